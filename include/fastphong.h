@@ -1,0 +1,299 @@
+/*
+ * fastphong.h - the one public header of libfastphong.
+ *
+ * A portable C99 software rasterizer that implements the machine of
+ * "Design of a Rasterizer Architecture for Fast Phong Shading" (Choi, Wee,
+ * Hwang): the paper's triangle traversal, its reference/current interpolator
+ * registers and Bishop & Weimer's quadratic ("fast Phong") shading, behind an
+ * immediate-mode API shaped like OpenGL 1.x.
+ *
+ * Conventions
+ *  - Every call takes the context first.  A NULL context is ignored (calls
+ *    return 0/NULL where they return something).
+ *  - Enum values equal OpenGL's where OpenGL has the same name, so a GL layer
+ *    maps calls one-to-one.  FP_PHONG and FP_FASTPHONG are ours.
+ *  - Errors follow GL semantics: the first error is recorded and kept until
+ *    fp_get_error() reads and clears it; the offending call has no effect.
+ *    fp_get_error_message() describes the recorded error in words.
+ *  - Matrices are column-major float[16], as in GL.
+ *  - The colour buffer is RGBA8 (bytes R,G,B,A), origin bottom-left as in GL:
+ *    row 0 is the bottom row; pixel (x,y) lives at base + y*stride + 4*x.
+ *  - The depth buffer holds 32-bit unsigned depth (window z * (2^32-1)).
+ */
+#ifndef FASTPHONG_H
+#define FASTPHONG_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#if defined(_WIN32) && defined(FP_BUILDING_LIBRARY)
+#define FP_API __declspec(dllexport)
+#elif defined(_WIN32)
+#define FP_API
+#elif defined(__GNUC__) && defined(FP_BUILDING_LIBRARY)
+#define FP_API __attribute__((visibility("default")))
+#else
+#define FP_API
+#endif
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define FP_VERSION_MAJOR 0
+#define FP_VERSION_MINOR 1
+
+typedef struct fp_context fp_context;
+typedef unsigned int fp_enum;
+
+/* ---- errors (GL values) ------------------------------------------------ */
+#define FP_NO_ERROR          0
+#define FP_INVALID_ENUM      0x0500
+#define FP_INVALID_VALUE     0x0501
+#define FP_INVALID_OPERATION 0x0502
+#define FP_STACK_OVERFLOW    0x0503
+#define FP_STACK_UNDERFLOW   0x0504
+#define FP_OUT_OF_MEMORY     0x0505
+
+/* ---- primitives (GL values) -------------------------------------------- */
+#define FP_TRIANGLES      0x0004
+#define FP_TRIANGLE_STRIP 0x0005
+#define FP_TRIANGLE_FAN   0x0006
+#define FP_QUADS          0x0007
+#define FP_QUAD_STRIP     0x0008
+#define FP_POLYGON        0x0009
+
+/* ---- matrices ----------------------------------------------------------- */
+#define FP_MODELVIEW  0x1700
+#define FP_PROJECTION 0x1701
+
+/* ---- enables ------------------------------------------------------------ */
+#define FP_CULL_FACE  0x0B44
+#define FP_LIGHTING   0x0B50
+#define FP_DEPTH_TEST 0x0B71
+#define FP_NORMALIZE  0x0BA1
+#define FP_COLOR_MATERIAL 0x0B57
+#define FP_LIGHT0     0x4000   /* FP_LIGHT0 + i, i < FP_MAX_LIGHTS */
+#define FP_MAX_LIGHTS 8
+
+/* ---- faces, winding, depth funcs --------------------------------------- */
+#define FP_FRONT          0x0404
+#define FP_BACK           0x0405
+#define FP_FRONT_AND_BACK 0x0408
+#define FP_CW  0x0900
+#define FP_CCW 0x0901
+#define FP_NEVER    0x0200
+#define FP_LESS     0x0201
+#define FP_EQUAL    0x0202
+#define FP_LEQUAL   0x0203
+#define FP_GREATER  0x0204
+#define FP_NOTEQUAL 0x0205
+#define FP_GEQUAL   0x0206
+#define FP_ALWAYS   0x0207
+
+/* ---- clear bits ---------------------------------------------------------- */
+#define FP_DEPTH_BUFFER_BIT 0x00000100
+#define FP_COLOR_BUFFER_BIT 0x00004000
+
+/* ---- lights and materials (GL values) ----------------------------------- */
+#define FP_AMBIENT               0x1200
+#define FP_DIFFUSE               0x1201
+#define FP_SPECULAR              0x1202
+#define FP_POSITION              0x1203
+#define FP_SPOT_DIRECTION        0x1204
+#define FP_SPOT_EXPONENT         0x1205
+#define FP_SPOT_CUTOFF           0x1206
+#define FP_CONSTANT_ATTENUATION  0x1207
+#define FP_LINEAR_ATTENUATION    0x1208
+#define FP_QUADRATIC_ATTENUATION 0x1209
+#define FP_EMISSION              0x1600
+#define FP_SHININESS             0x1601
+#define FP_AMBIENT_AND_DIFFUSE   0x1602
+#define FP_LIGHT_MODEL_LOCAL_VIEWER 0x0B51
+#define FP_LIGHT_MODEL_TWO_SIDE     0x0B52
+#define FP_LIGHT_MODEL_AMBIENT      0x0B53
+
+/* ---- shade models ---------------------------------------------------------
+ * FP_FLAT      one colour per triangle: lighting at the provoking vertex (GL).
+ * FP_SMOOTH    Gouraud: lighting per vertex, colours interpolated
+ *              perspective-correctly.  FP_GOURAUD is the same value.
+ * FP_PHONG     exact per-pixel Phong: the normal (and, where lights are
+ *              positional, spots are used or the viewer is local, the eye
+ *              position) is interpolated perspective-correctly, normalized
+ *              and lit with the full GL 1.x equation at every pixel.
+ * FP_FASTPHONG the paper's fast Phong: per light, quadratics in screen x,y
+ *              of N.L/|N| and N.H/|N| (Bishop & Weimer), stepped by exact
+ *              integer forward differences; the specular power comes from a
+ *              table.  Error bound: see docs in lib/funit.c and README.    */
+#define FP_FLAT      0x1D00
+#define FP_SMOOTH    0x1D01
+#define FP_GOURAUD   FP_SMOOTH
+#define FP_PHONG     0x8F00
+#define FP_FASTPHONG 0x8F01
+
+/* ---- triangle traversals (per context) ----------------------------------
+ * All give bit-identical images; they differ in the positions they visit. */
+#define FP_TRAVERSAL_CWH    0x8F10  /* the paper's (Choi, Wee, Hwang) default */
+#define FP_TRAVERSAL_BBOX   0x8F11  /* every pixel of the bounding box        */
+#define FP_TRAVERSAL_PINEDA 0x8F12  /* Pineda's, as the paper describes it    */
+
+/* ---- fast Phong quadratic construction ---------------------------------- */
+#define FP_QUADRATIC_TAYLOR_CENTROID 0x8F20 /* default */
+#define FP_QUADRATIC_TAYLOR_VERTEX   0x8F21 /* about the start vertex, as B&W */
+
+/* ---- limits --------------------------------------------------------------- */
+#define FP_MAX_SIZE              16384 /* buffer and viewport width/height */
+#define FP_MAX_MODELVIEW_DEPTH   32
+#define FP_MAX_PROJECTION_DEPTH  4
+#define FP_SUBPIXEL_BITS         8
+
+/* ---- context --------------------------------------------------------------
+ * fp_context_create: colour may be NULL, then the context allocates (and
+ * owns) the colour buffer and stride is ignored.  Otherwise stride is the
+ * row pitch in bytes, >= 4*width.  Sizes are 1..FP_MAX_SIZE.  The depth
+ * buffer is always owned by the context.  On failure returns NULL and, if
+ * err is non-NULL, stores an FP_* error code there.                        */
+FP_API fp_context *fp_context_create(void *color, int width, int height,
+                                     int stride, fp_enum *err);
+FP_API void fp_context_destroy(fp_context *ctx);
+FP_API uint8_t *fp_color_buffer(fp_context *ctx, int *width, int *height,
+                                int *stride);
+FP_API const uint32_t *fp_depth_buffer(fp_context *ctx);
+
+FP_API fp_enum fp_get_error(fp_context *ctx);
+FP_API const char *fp_get_error_message(const fp_context *ctx);
+FP_API const char *fp_error_string(fp_enum code);
+
+/* ---- frame ----------------------------------------------------------------- */
+FP_API void fp_viewport(fp_context *ctx, int x, int y, int width, int height);
+FP_API void fp_depth_range(fp_context *ctx, double znear, double zfar);
+FP_API void fp_clear_color(fp_context *ctx, float r, float g, float b, float a);
+FP_API void fp_clear_depth(fp_context *ctx, double depth);
+FP_API void fp_clear(fp_context *ctx, unsigned mask);
+
+/* ---- state ------------------------------------------------------------------ */
+FP_API void fp_enable(fp_context *ctx, fp_enum cap);
+FP_API void fp_disable(fp_context *ctx, fp_enum cap);
+FP_API int  fp_is_enabled(fp_context *ctx, fp_enum cap);
+FP_API void fp_depth_func(fp_context *ctx, fp_enum func);
+FP_API void fp_depth_mask(fp_context *ctx, int write);
+FP_API void fp_cull_face(fp_context *ctx, fp_enum face);
+FP_API void fp_front_face(fp_context *ctx, fp_enum winding);
+FP_API void fp_shade_model(fp_context *ctx, fp_enum model);
+FP_API void fp_traversal(fp_context *ctx, fp_enum traversal);
+FP_API void fp_quadratic(fp_context *ctx, fp_enum construction);
+
+/* ---- matrices -------------------------------------------------------------- */
+FP_API void fp_matrix_mode(fp_context *ctx, fp_enum mode);
+FP_API void fp_push_matrix(fp_context *ctx);
+FP_API void fp_pop_matrix(fp_context *ctx);
+FP_API void fp_load_identity(fp_context *ctx);
+FP_API void fp_load_matrixf(fp_context *ctx, const float m[16]);
+FP_API void fp_mult_matrixf(fp_context *ctx, const float m[16]);
+FP_API void fp_translatef(fp_context *ctx, float x, float y, float z);
+FP_API void fp_rotatef(fp_context *ctx, float angle_deg, float x, float y, float z);
+FP_API void fp_scalef(fp_context *ctx, float x, float y, float z);
+FP_API void fp_frustum(fp_context *ctx, double l, double r, double b, double t,
+                       double n, double f);
+FP_API void fp_ortho(fp_context *ctx, double l, double r, double b, double t,
+                     double n, double f);
+FP_API void fp_perspective(fp_context *ctx, double fovy_deg, double aspect,
+                           double znear, double zfar);
+FP_API void fp_get_matrixf(fp_context *ctx, fp_enum mode, float m[16]);
+
+/* ---- immediate mode ---------------------------------------------------------
+ * fp_begin/fp_end bracket vertices as glBegin/glEnd.  Between them only
+ * vertex, normal, color and fp_materialfv are allowed (others record
+ * FP_INVALID_OPERATION).  A vertex outside begin/end records
+ * FP_INVALID_OPERATION and is ignored.  Triangles with a non-finite
+ * coordinate record FP_INVALID_VALUE and are dropped and counted.          */
+FP_API void fp_begin(fp_context *ctx, fp_enum mode);
+FP_API void fp_end(fp_context *ctx);
+FP_API void fp_vertex3f(fp_context *ctx, float x, float y, float z);
+FP_API void fp_vertex4f(fp_context *ctx, float x, float y, float z, float w);
+FP_API void fp_vertex3fv(fp_context *ctx, const float v[3]);
+FP_API void fp_normal3f(fp_context *ctx, float x, float y, float z);
+FP_API void fp_normal3fv(fp_context *ctx, const float n[3]);
+FP_API void fp_color3f(fp_context *ctx, float r, float g, float b);
+FP_API void fp_color4f(fp_context *ctx, float r, float g, float b, float a);
+FP_API void fp_color4fv(fp_context *ctx, const float c[4]);
+
+/* Bulk draw of an indexed mesh: mode is any primitive mode; positions are
+ * xyz triples, normals xyz triples or NULL (current normal), colors rgba
+ * quadruples or NULL (current colour).  indices may be NULL: then the
+ * vertices are taken in order, count of them.  Each vertex is transformed
+ * and lit once.  Out-of-range indices record FP_INVALID_VALUE and draw
+ * nothing.                                                                  */
+FP_API void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
+                             const float *positions, const float *normals,
+                             const float *colors, int count,
+                             const unsigned *indices);
+
+/* ---- lights and materials ---------------------------------------------- */
+FP_API void fp_lightfv(fp_context *ctx, fp_enum light, fp_enum pname,
+                       const float *params);
+FP_API void fp_lightf(fp_context *ctx, fp_enum light, fp_enum pname, float v);
+FP_API void fp_light_modelfv(fp_context *ctx, fp_enum pname, const float *params);
+FP_API void fp_light_modeli(fp_context *ctx, fp_enum pname, int v);
+FP_API void fp_materialfv(fp_context *ctx, fp_enum face, fp_enum pname,
+                          const float *params);
+FP_API void fp_materialf(fp_context *ctx, fp_enum face, fp_enum pname, float v);
+FP_API void fp_color_material(fp_context *ctx, fp_enum face, fp_enum mode);
+
+/* ---- statistics -------------------------------------------------------------
+ * Frame counters accumulate until fp_reset_stats().  Per-triangle records
+ * are delivered to a callback, one per triangle that reached the
+ * rasterizer, in submission order.                                          */
+typedef struct fp_frame_stats {
+    uint64_t triangles_in;        /* triangles assembled from primitives   */
+    uint64_t triangles_culled;    /* back/front-face culled                 */
+    uint64_t triangles_clipped;   /* needed clipping (not trivially inside) */
+    uint64_t triangles_outside;   /* trivially rejected or clipped away     */
+    uint64_t triangles_degenerate;/* zero area after snapping               */
+    uint64_t triangles_dropped;   /* bad input (non-finite), see errors     */
+    uint64_t triangles_rasterized;/* reached traversal                      */
+    uint64_t zero_normals;        /* vertices lit with a zero normal        */
+    uint64_t visited;             /* positions whose edge functions were evaluated */
+    uint64_t covered;             /* pixels inside by the fill rule         */
+    uint64_t depth_rejected;      /* covered pixels that failed the depth test */
+    uint64_t pixels_written;      /* pixels whose colour was written        */
+    uint64_t fastphong_fallbacks; /* fast-Phong triangles shaded exactly    */
+} fp_frame_stats;
+
+typedef struct fp_triangle_stats {
+    uint64_t triangle;        /* index since the last fp_reset_stats()     */
+    uint32_t covered;         /* pixels inside by the fill rule            */
+    uint32_t visited;         /* boundary checks made (positions evaluated)*/
+    uint32_t visited_outside; /* of those, outside the triangle            */
+    uint32_t rows;            /* rows processed                            */
+    uint32_t vertical_moves;  /* reference moves to the next row           */
+    uint32_t horizontal_moves;/* reference moves along the current row     */
+    uint32_t ref_outside;     /* rows whose reference point was outside    */
+    uint32_t depth_rejected;  /* covered pixels that failed the depth test */
+    uint32_t written;         /* pixels written                            */
+    int32_t  bbox[4];         /* x0, y0, x1, y1 inclusive, in pixels       */
+} fp_triangle_stats;
+
+typedef void (*fp_triangle_stats_fn)(void *user, const fp_triangle_stats *s);
+
+FP_API void fp_get_stats(fp_context *ctx, fp_frame_stats *out);
+FP_API void fp_reset_stats(fp_context *ctx);
+FP_API void fp_set_triangle_stats_callback(fp_context *ctx,
+                                           fp_triangle_stats_fn fn, void *user);
+/* When counts is non-NULL, the frame-buffer accessor adds one to
+ * counts[y*width + x] for every pixel it writes (tests of coverage and
+ * watertightness use it).  The array must hold width*height entries.       */
+FP_API void fp_set_write_counter(fp_context *ctx, uint32_t *counts);
+
+/* Fast paths: span functions are chosen from a table keyed on state.  This
+ * forces the generic span function for every state (identical pixels,
+ * slower).  The environment variable FASTPHONG_NO_FASTPATH=1 does the same
+ * for every context created while it is set.                               */
+FP_API void fp_set_fast_paths(fp_context *ctx, int enable);
+/* Name of the span function the current state selects (for tests/tools). */
+FP_API const char *fp_current_span_name(fp_context *ctx);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

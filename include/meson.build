@@ -1,0 +1,2 @@
+install_headers('fastphong.h')
+fp_inc = include_directories('.')

@@ -1,0 +1,404 @@
+/*
+ * context.c - context creation, buffers, errors, frame operations and the
+ * state setters.  Setters validate their arguments with GL semantics, store
+ * the state and mark dirty bits; nothing is derived here.
+ */
+#include "context.h"
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+
+static const float ident[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+const char *fp_error_string(fp_enum code)
+{
+    switch (code) {
+    case FP_NO_ERROR:          return "no error";
+    case FP_INVALID_ENUM:      return "invalid enum";
+    case FP_INVALID_VALUE:     return "invalid value";
+    case FP_INVALID_OPERATION: return "invalid operation";
+    case FP_STACK_OVERFLOW:    return "stack overflow";
+    case FP_STACK_UNDERFLOW:   return "stack underflow";
+    case FP_OUT_OF_MEMORY:     return "out of memory";
+    default:                   return "unknown error";
+    }
+}
+
+void fp_set_error(fp_context *ctx, fp_enum code, const char *fmt, ...)
+{
+    va_list ap;
+    if (ctx->error != FP_NO_ERROR) return;   /* first error sticks (GL) */
+    ctx->error = code;
+    va_start(ap, fmt);
+    vsnprintf(ctx->errmsg, sizeof ctx->errmsg, fmt, ap);
+    va_end(ap);
+}
+
+fp_enum fp_get_error(fp_context *ctx)
+{
+    fp_enum e;
+    if (!ctx) return FP_INVALID_OPERATION;
+    e = ctx->error;
+    ctx->error = FP_NO_ERROR;
+    return e;
+}
+
+const char *fp_get_error_message(const fp_context *ctx)
+{
+    if (!ctx) return "NULL context";
+    return ctx->error == FP_NO_ERROR ? "no error" : ctx->errmsg;
+}
+
+static void default_material(fp_material *m)
+{
+    static const float a[4] = { 0.2f, 0.2f, 0.2f, 1.0f };
+    static const float d[4] = { 0.8f, 0.8f, 0.8f, 1.0f };
+    static const float z[4] = { 0.0f, 0.0f, 0.0f, 1.0f };
+    memcpy(m->ambient, a, sizeof a);
+    memcpy(m->diffuse, d, sizeof d);
+    memcpy(m->specular, z, sizeof z);
+    memcpy(m->emission, z, sizeof z);
+    m->shininess = 0.0f;
+}
+
+static void default_light(fp_light *l, int i)
+{
+    static const float black[4] = { 0, 0, 0, 1 }, white[4] = { 1, 1, 1, 1 };
+    static const float pos[4] = { 0, 0, 1, 0 };
+    memset(l, 0, sizeof *l);
+    memcpy(l->ambient, black, sizeof black);
+    memcpy(l->diffuse, i == 0 ? white : black, sizeof white);
+    memcpy(l->specular, i == 0 ? white : black, sizeof white);
+    memcpy(l->position, pos, sizeof pos);
+    l->spot_dir[2] = -1.0f;
+    l->spot_cutoff = 180.0f;
+    l->k0 = 1.0f;
+}
+
+fp_context *fp_context_create(void *color, int width, int height, int stride,
+                              fp_enum *err)
+{
+    fp_context *ctx;
+    const char *env;
+    int i;
+    if (err) *err = FP_NO_ERROR;
+    if (width < 1 || height < 1 || width > FP_MAX_SIZE || height > FP_MAX_SIZE ||
+        (color && stride < 4 * width)) {
+        if (err) *err = FP_INVALID_VALUE;
+        return NULL;
+    }
+    ctx = (fp_context *)calloc(1, sizeof *ctx);
+    if (!ctx) { if (err) *err = FP_OUT_OF_MEMORY; return NULL; }
+    ctx->width = width;
+    ctx->height = height;
+    if (color) {
+        ctx->color = (uint8_t *)color;
+        ctx->stride = stride;
+    } else {
+        ctx->stride = 4 * width;
+        ctx->color = (uint8_t *)calloc((size_t)width * (size_t)height, 4);
+        ctx->owns_color = 1;
+    }
+    ctx->depth = (uint32_t *)malloc((size_t)width * (size_t)height * sizeof(uint32_t));
+    if (!ctx->color || !ctx->depth) {
+        fp_context_destroy(ctx);
+        if (err) *err = FP_OUT_OF_MEMORY;
+        return NULL;
+    }
+    for (i = 0; i < width * height; i++) ctx->depth[i] = 0xffffffffu;
+
+    ctx->vp_w = width; ctx->vp_h = height;
+    ctx->depth_near = 0.0; ctx->depth_far = 1.0;
+    ctx->clear_depth = 1.0;
+    ctx->depth_func = FP_LESS;
+    ctx->depth_mask = 1;
+    ctx->cull_mode = FP_BACK;
+    ctx->front_face = FP_CCW;
+    ctx->shade_model = FP_SMOOTH;
+    ctx->traversal = FP_TRAVERSAL_CWH;
+    ctx->quadratic = FP_QUADRATIC_TAYLOR_CENTROID;
+    env = getenv("FASTPHONG_NO_FASTPATH");
+    ctx->fast_paths = !(env && env[0] && strcmp(env, "0") != 0);
+    ctx->matrix_mode = FP_MODELVIEW;
+    memcpy(ctx->modelview[0], ident, sizeof ident);
+    memcpy(ctx->projection[0], ident, sizeof ident);
+    for (i = 0; i < FP_MAX_LIGHTS; i++) default_light(&ctx->light[i], i);
+    ctx->global_ambient[0] = ctx->global_ambient[1] = ctx->global_ambient[2] = 0.2f;
+    ctx->global_ambient[3] = 1.0f;
+    default_material(&ctx->material[0]);
+    default_material(&ctx->material[1]);
+    ctx->cm_face = FP_FRONT_AND_BACK;
+    ctx->cm_mode = FP_AMBIENT_AND_DIFFUSE;
+    ctx->cur_normal[2] = 1.0f;
+    ctx->cur_color[0] = ctx->cur_color[1] = ctx->cur_color[2] = ctx->cur_color[3] = 1.0f;
+    ctx->dirty = FP_DIRTY_ALL;
+    return ctx;
+}
+
+void fp_context_destroy(fp_context *ctx)
+{
+    if (!ctx) return;
+    if (ctx->owns_color) free(ctx->color);
+    free(ctx->depth);
+    free(ctx);
+}
+
+uint8_t *fp_color_buffer(fp_context *ctx, int *width, int *height, int *stride)
+{
+    if (!ctx) return NULL;
+    if (width) *width = ctx->width;
+    if (height) *height = ctx->height;
+    if (stride) *stride = ctx->stride;
+    return ctx->color;
+}
+
+const uint32_t *fp_depth_buffer(fp_context *ctx)
+{
+    return ctx ? ctx->depth : NULL;
+}
+
+
+/* ---- frame ------------------------------------------------------------------ */
+
+void fp_viewport(fp_context *ctx, int x, int y, int width, int height)
+{
+    OUTSIDE_BEGIN(ctx, "fp_viewport");
+    if (width < 0 || height < 0) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_viewport: negative size %dx%d",
+                     width, height);
+        return;
+    }
+    /* GL clamps to the implementation's limits silently. */
+    if (width > FP_MAX_SIZE) width = FP_MAX_SIZE;
+    if (height > FP_MAX_SIZE) height = FP_MAX_SIZE;
+    if (x < -2 * FP_MAX_SIZE) x = -2 * FP_MAX_SIZE;
+    if (x > 2 * FP_MAX_SIZE) x = 2 * FP_MAX_SIZE;
+    if (y < -2 * FP_MAX_SIZE) y = -2 * FP_MAX_SIZE;
+    if (y > 2 * FP_MAX_SIZE) y = 2 * FP_MAX_SIZE;
+    ctx->vp_x = x; ctx->vp_y = y; ctx->vp_w = width; ctx->vp_h = height;
+}
+
+static double clampd01(double v)
+{
+    return v > 1.0 ? 1.0 : (v > 0.0 ? v : 0.0);   /* NaN -> 0 */
+}
+
+void fp_depth_range(fp_context *ctx, double znear, double zfar)
+{
+    OUTSIDE_BEGIN(ctx, "fp_depth_range");
+    ctx->depth_near = clampd01(znear);
+    ctx->depth_far = clampd01(zfar);
+}
+
+void fp_clear_color(fp_context *ctx, float r, float g, float b, float a)
+{
+    OUTSIDE_BEGIN(ctx, "fp_clear_color");
+    ctx->clear_color[0] = (float)clampd01(r);
+    ctx->clear_color[1] = (float)clampd01(g);
+    ctx->clear_color[2] = (float)clampd01(b);
+    ctx->clear_color[3] = (float)clampd01(a);
+}
+
+void fp_clear_depth(fp_context *ctx, double depth)
+{
+    OUTSIDE_BEGIN(ctx, "fp_clear_depth");
+    ctx->clear_depth = clampd01(depth);
+}
+
+static uint8_t to_unorm8(float c)
+{
+    return (uint8_t)(c * 255.0f + 0.5f);
+}
+
+void fp_clear(fp_context *ctx, unsigned mask)
+{
+    int x, y;
+    OUTSIDE_BEGIN(ctx, "fp_clear");
+    if (mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT)) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_clear: unknown bits in mask 0x%x", mask);
+        return;
+    }
+    if (mask & FP_COLOR_BUFFER_BIT) {
+        uint8_t px[4];
+        px[0] = to_unorm8(ctx->clear_color[0]);
+        px[1] = to_unorm8(ctx->clear_color[1]);
+        px[2] = to_unorm8(ctx->clear_color[2]);
+        px[3] = to_unorm8(ctx->clear_color[3]);
+        for (y = 0; y < ctx->height; y++) {
+            uint8_t *row = ctx->color + (size_t)y * ctx->stride;
+            for (x = 0; x < ctx->width; x++) memcpy(row + 4 * x, px, 4);
+        }
+    }
+    if (mask & FP_DEPTH_BUFFER_BIT) {
+        uint32_t d = (uint32_t)(ctx->clear_depth * 4294967295.0);
+        size_t i, n = (size_t)ctx->width * ctx->height;
+        for (i = 0; i < n; i++) ctx->depth[i] = d;
+    }
+}
+
+/* ---- enables and raster state --------------------------------------------- */
+
+static int cap_bit(fp_enum cap, unsigned *bit, int *light)
+{
+    *light = -1;
+    switch (cap) {
+    case FP_LIGHTING:   *bit = FP_EN_LIGHTING; return 1;
+    case FP_DEPTH_TEST: *bit = FP_EN_DEPTH_TEST; return 1;
+    case FP_CULL_FACE:  *bit = FP_EN_CULL; return 1;
+    case FP_NORMALIZE:  *bit = FP_EN_NORMALIZE; return 1;
+    case FP_COLOR_MATERIAL: *bit = FP_EN_COLOR_MATERIAL; return 1;
+    default:
+        if (cap >= FP_LIGHT0 && cap < FP_LIGHT0 + FP_MAX_LIGHTS) {
+            *bit = 0; *light = (int)(cap - FP_LIGHT0); return 1;
+        }
+        return 0;
+    }
+}
+
+static void set_cap(fp_context *ctx, fp_enum cap, int on, const char *name)
+{
+    unsigned bit;
+    int light;
+    OUTSIDE_BEGIN(ctx, name);
+    if (!cap_bit(cap, &bit, &light)) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "%s: unknown capability 0x%04x", name, cap);
+        return;
+    }
+    if (light >= 0) {
+        ctx->light[light].enabled = on;
+    } else if (on) {
+        ctx->enables |= bit;
+        if (bit == FP_EN_COLOR_MATERIAL) {   /* GL: takes effect at once */
+            if (ctx->cm_face != FP_BACK) fp_material_track(&ctx->material[0], ctx->cm_mode, ctx->cur_color);
+            if (ctx->cm_face != FP_FRONT) fp_material_track(&ctx->material[1], ctx->cm_mode, ctx->cur_color);
+        }
+    } else {
+        ctx->enables &= ~bit;
+    }
+    ctx->dirty |= FP_DIRTY_LIGHT | FP_DIRTY_MATERIAL | FP_DIRTY_RASTER;
+}
+
+void fp_enable(fp_context *ctx, fp_enum cap)  { set_cap(ctx, cap, 1, "fp_enable"); }
+void fp_disable(fp_context *ctx, fp_enum cap) { set_cap(ctx, cap, 0, "fp_disable"); }
+
+int fp_is_enabled(fp_context *ctx, fp_enum cap)
+{
+    unsigned bit;
+    int light;
+    if (!ctx) return 0;
+    if (!cap_bit(cap, &bit, &light)) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_is_enabled: unknown capability 0x%04x", cap);
+        return 0;
+    }
+    return light >= 0 ? ctx->light[light].enabled : (ctx->enables & bit) != 0;
+}
+
+void fp_depth_func(fp_context *ctx, fp_enum func)
+{
+    OUTSIDE_BEGIN(ctx, "fp_depth_func");
+    if (func < FP_NEVER || func > FP_ALWAYS) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_depth_func: bad function 0x%04x", func);
+        return;
+    }
+    ctx->depth_func = func;
+    ctx->dirty |= FP_DIRTY_RASTER;
+}
+
+void fp_depth_mask(fp_context *ctx, int write)
+{
+    OUTSIDE_BEGIN(ctx, "fp_depth_mask");
+    ctx->depth_mask = write != 0;
+    ctx->dirty |= FP_DIRTY_RASTER;
+}
+
+void fp_cull_face(fp_context *ctx, fp_enum face)
+{
+    OUTSIDE_BEGIN(ctx, "fp_cull_face");
+    if (face != FP_FRONT && face != FP_BACK && face != FP_FRONT_AND_BACK) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_cull_face: bad face 0x%04x", face);
+        return;
+    }
+    ctx->cull_mode = face;
+}
+
+void fp_front_face(fp_context *ctx, fp_enum winding)
+{
+    OUTSIDE_BEGIN(ctx, "fp_front_face");
+    if (winding != FP_CW && winding != FP_CCW) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_front_face: bad winding 0x%04x", winding);
+        return;
+    }
+    ctx->front_face = winding;
+}
+
+void fp_shade_model(fp_context *ctx, fp_enum model)
+{
+    OUTSIDE_BEGIN(ctx, "fp_shade_model");
+    if (model != FP_FLAT && model != FP_SMOOTH && model != FP_PHONG &&
+        model != FP_FASTPHONG) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_shade_model: bad model 0x%04x", model);
+        return;
+    }
+    ctx->shade_model = model;
+    ctx->dirty |= FP_DIRTY_LIGHT | FP_DIRTY_RASTER;
+}
+
+void fp_traversal(fp_context *ctx, fp_enum traversal)
+{
+    OUTSIDE_BEGIN(ctx, "fp_traversal");
+    if (traversal != FP_TRAVERSAL_CWH && traversal != FP_TRAVERSAL_BBOX &&
+        traversal != FP_TRAVERSAL_PINEDA) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_traversal: bad traversal 0x%04x", traversal);
+        return;
+    }
+    ctx->traversal = traversal;
+}
+
+void fp_quadratic(fp_context *ctx, fp_enum construction)
+{
+    OUTSIDE_BEGIN(ctx, "fp_quadratic");
+    if (construction != FP_QUADRATIC_TAYLOR_CENTROID &&
+        construction != FP_QUADRATIC_TAYLOR_VERTEX) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_quadratic: bad construction 0x%04x",
+                     construction);
+        return;
+    }
+    ctx->quadratic = construction;
+}
+
+void fp_set_fast_paths(fp_context *ctx, int enable)
+{
+    OUTSIDE_BEGIN(ctx, "fp_set_fast_paths");
+    ctx->fast_paths = enable != 0;
+    ctx->dirty |= FP_DIRTY_RASTER;
+}
+
+/* ---- statistics ---------------------------------------------------------------- */
+
+void fp_get_stats(fp_context *ctx, fp_frame_stats *out)
+{
+    if (!ctx || !out) return;
+    *out = ctx->stats;
+}
+
+void fp_reset_stats(fp_context *ctx)
+{
+    if (!ctx) return;
+    memset(&ctx->stats, 0, sizeof ctx->stats);
+}
+
+void fp_set_triangle_stats_callback(fp_context *ctx, fp_triangle_stats_fn fn,
+                                    void *user)
+{
+    if (!ctx) return;
+    ctx->tri_cb = fn;
+    ctx->tri_user = user;
+}
+
+void fp_set_write_counter(fp_context *ctx, uint32_t *counts)
+{
+    if (!ctx) return;
+    ctx->write_counter = counts;
+}

@@ -1,0 +1,121 @@
+/*
+ * context.h - the context: GL-style state, dirty bits and derived state.
+ *
+ * Setters only store state and mark dirty bits; fp_validate() (validate.c)
+ * derives everything the pipeline needs (matrix products, eye-space light
+ * data, power tables, the span function) once, before primitives run.
+ */
+#ifndef FP_CONTEXT_H
+#define FP_CONTEXT_H
+
+#include "fastphong.h"
+#include "geometry.h"
+#include "funit.h"
+
+/* enable bits */
+enum {
+    FP_EN_LIGHTING   = 1u << 0,
+    FP_EN_DEPTH_TEST = 1u << 1,
+    FP_EN_CULL       = 1u << 2,
+    FP_EN_NORMALIZE  = 1u << 3,
+    FP_EN_COLOR_MATERIAL = 1u << 4
+};
+
+/* dirty bits */
+enum {
+    FP_DIRTY_MATRIX   = 1u << 0,
+    FP_DIRTY_LIGHT    = 1u << 1,
+    FP_DIRTY_MATERIAL = 1u << 2,
+    FP_DIRTY_RASTER   = 1u << 3,
+    FP_DIRTY_ALL      = 0xffu
+};
+
+typedef struct fp_light {
+    int enabled;
+    float ambient[4], diffuse[4], specular[4];
+    float position[4];      /* eye space (transformed when set, as GL) */
+    float spot_dir[3];      /* eye space */
+    float spot_exponent, spot_cutoff;
+    float k0, k1, k2;       /* constant, linear, quadratic attenuation */
+} fp_light;
+
+struct fp_context {
+    /* buffers */
+    uint8_t *color;
+    int width, height, stride;
+    int owns_color;
+    uint32_t *depth;
+    uint32_t *write_counter;
+
+    /* frame state */
+    int vp_x, vp_y, vp_w, vp_h;
+    double depth_near, depth_far;
+    float clear_color[4];
+    double clear_depth;
+
+    /* raster state */
+    unsigned enables;
+    fp_enum depth_func;
+    int depth_mask;
+    fp_enum cull_mode, front_face, shade_model, traversal, quadratic;
+    int fast_paths;
+
+    /* matrices */
+    fp_enum matrix_mode;
+    float modelview[FP_MAX_MODELVIEW_DEPTH][16];
+    float projection[FP_MAX_PROJECTION_DEPTH][16];
+    int mv_top, proj_top;
+
+    /* lighting */
+    fp_light light[FP_MAX_LIGHTS];
+    float global_ambient[4];
+    int local_viewer, two_side;
+    fp_material material[2];          /* 0 front, 1 back */
+    fp_enum cm_face, cm_mode;
+
+    /* current vertex attributes */
+    float cur_normal[3];
+    float cur_color[4];
+
+    /* immediate mode */
+    int in_begin;
+    fp_enum prim_mode;
+    fp_assembler asm_state;
+
+    /* errors */
+    fp_enum error;
+    char errmsg[200];
+
+    /* derived */
+    unsigned dirty;
+    fp_derived derived;
+
+    /* statistics */
+    fp_frame_stats stats;
+    fp_triangle_stats_fn tri_cb;
+    void *tri_user;
+};
+
+/* Record an error (the first one sticks until fp_get_error). */
+void fp_set_error(fp_context *ctx, fp_enum code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* State calls are not allowed between fp_begin and fp_end (GL): they
+ * record FP_INVALID_OPERATION and return.  A NULL context is ignored. */
+#define OUTSIDE_BEGIN(ctx, name)                                              \
+    do {                                                                      \
+        if (!(ctx)) return;                                                   \
+        if ((ctx)->in_begin) {                                                \
+            fp_set_error((ctx), FP_INVALID_OPERATION,                         \
+                         "%s called between fp_begin and fp_end", name);      \
+            return;                                                           \
+        }                                                                     \
+    } while (0)
+
+/* Derive state marked dirty. */
+void fp_validate(fp_context *ctx);
+
+#endif

@@ -1,0 +1,55 @@
+/*
+ * fbaccess.h - the frame-buffer accessor (paper Section V): reads Z,
+ * compares, and writes R, G, B, A and Z when the new Z wins.
+ *
+ * Depth is 32-bit unsigned: window z * (2^32 - 1).  The interpolated depth
+ * register (FP_ZFRAC fractional bits) is rounded down and clamped.
+ * Every address is inside the buffers: setup clamps the bounding box to
+ * the buffer, and spans never leave it.
+ */
+#ifndef FP_FBACCESS_H
+#define FP_FBACCESS_H
+
+#include <stdint.h>
+#include "fastphong.h"
+#include "interp.h"
+
+static inline uint32_t fp_fb_depth(fp_reg z)
+{
+    int64_t s = (int64_t)z;
+    if (s < 0) return 0;
+    s >>= FP_ZFRAC;
+    return s > 0xffffffffLL ? 0xffffffffu : (uint32_t)s;
+}
+
+static inline int fp_fb_depth_pass(fp_enum func, uint32_t z, uint32_t stored)
+{
+    switch (func) {
+    case FP_NEVER:    return 0;
+    case FP_LESS:     return z <  stored;
+    case FP_EQUAL:    return z == stored;
+    case FP_LEQUAL:   return z <= stored;
+    case FP_GREATER:  return z >  stored;
+    case FP_NOTEQUAL: return z != stored;
+    case FP_GEQUAL:   return z >= stored;
+    default:          return 1;   /* FP_ALWAYS */
+    }
+}
+
+/* Float colour channel to 8 bits, round to nearest (as GL's unorm). */
+static inline uint8_t fp_fb_unorm8(float c)
+{
+    if (!(c > 0.0f)) return 0;        /* also catches NaN */
+    if (c >= 1.0f) return 255;
+    return (uint8_t)(c * 255.0f + 0.5f);
+}
+
+static inline void fp_fb_write(uint8_t *px, float r, float g, float b, float a)
+{
+    px[0] = fp_fb_unorm8(r);
+    px[1] = fp_fb_unorm8(g);
+    px[2] = fp_fb_unorm8(b);
+    px[3] = fp_fb_unorm8(a);
+}
+
+#endif

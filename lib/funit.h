@@ -1,0 +1,113 @@
+/*
+ * funit.h - the function processing unit (paper Section V): per-triangle
+ * shading set-up and the span functions that interpolate Z and the shading
+ * quantities along a run of pixels and hand them to the frame-buffer
+ * accessor.
+ *
+ * Span functions are chosen from a table keyed on state flags (shading
+ * kind, perspective, depth mode, specular); the generic function at the
+ * bottom of the table handles every state with run-time branches and gives
+ * identical pixels, because every entry instantiates the same code with
+ * different constants.
+ */
+#ifndef FP_FUNIT_H
+#define FP_FUNIT_H
+
+#include "interp.h"
+#include "lighting.h"
+
+#define FP_MAX_LIN  12
+#define FP_MAX_QUAD 16
+#define FP_POW_TABLE_SIZE 4096   /* intervals of the specular power table */
+
+struct fp_context;
+struct fp_tri;
+
+/* Shading kinds, the function unit's top-level key. */
+enum {
+    FP_SK_FLAT = 0,   /* one colour                                      */
+    FP_SK_LINEAR,     /* interpolated colour (Gouraud, or unlit smooth)  */
+    FP_SK_PHONG,      /* exact per-pixel lighting                        */
+    FP_SK_FASTPHONG,  /* quadratics (Bishop & Weimer / the paper)        */
+    FP_SK_COUNT
+};
+
+/* Depth modes of the frame-buffer accessor. */
+enum {
+    FP_DM_OFF = 0,    /* no depth test, no depth write                   */
+    FP_DM_LESS,       /* LESS with depth write (the common case)         */
+    FP_DM_GENERIC,    /* any function, any mask                          */
+    FP_DM_COUNT
+};
+
+/* Material fields that follow the colour under colour-material. */
+enum { FP_TRK_AMBIENT = 1, FP_TRK_DIFFUSE = 2, FP_TRK_SPECULAR = 4, FP_TRK_EMISSION = 8 };
+
+/* One light as the fast-Phong unit sees it. */
+typedef struct fp_fast_light {
+    int qd;            /* quadratic register of N.L/|N|                  */
+    int qs;            /* quadratic register of N.H/|N|, -1: no specular */
+    float dcol[3];     /* diffuse colour factor (material * light * att) */
+    float scol[3];     /* specular colour factor                         */
+} fp_fast_light;
+
+/* Per-triangle constants of the function unit. */
+typedef struct fp_shade {
+    int kind;
+    int persp;            /* 1/w differs between vertices                */
+    int dm;               /* depth mode                                  */
+    int cm;               /* colour material: per-pixel colour tracked   */
+    int back;             /* back face lit (two-sided): negate normal    */
+    uint8_t flat_rgba[4];
+    /* register offsets in fp_tri.lin, -1 when absent */
+    int lin_c, lin_n, lin_p, lin_q;
+    /* exact Phong */
+    const fp_lightset *ls;
+    fp_material mat;      /* material of the face being drawn */
+    unsigned cm_mode;
+    unsigned trk;         /* fast Phong: FP_TRK_* fields tracking colour  */
+    /* fast Phong */
+    int nl;
+    fp_fast_light fl[8];
+    float base[3];        /* emission + ambient terms (non-tracked part) */
+    float amb[3];         /* ambient light sum, for tracked ambient      */
+    float alpha;
+    const float *powtab;  /* FP_POW_TABLE_SIZE+1 entries of s^shininess  */
+    int any_spec;
+} fp_shade;
+
+/* A run of pixels in one row, with the interpolators' current registers
+ * (value at the first pixel and increment towards the next, in dir). */
+typedef struct fp_span {
+    int x, y, dir, n;
+    fp_reg z, dz;
+    fp_reg lin[FP_MAX_LIN], dlin[FP_MAX_LIN];
+    fp_reg qf[FP_MAX_QUAD], qd[FP_MAX_QUAD], qdd[FP_MAX_QUAD];
+} fp_span;
+
+typedef void (*fp_span_fn)(struct fp_context *ctx, struct fp_tri *t,
+                           fp_span *s);
+
+typedef struct fp_span_entry {
+    int kind, persp, dm, spec;   /* -1: any */
+    fp_span_fn fn;
+    const char *name;
+} fp_span_entry;
+
+/* Choose the span function for a triangle's key (fast paths first unless
+ * disabled, the generic function last). */
+const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int spec,
+                                    int fast_paths);
+
+/* Function-unit set-up for a triangle whose geometry setup is done:
+ * fills t->sh, the attribute registers and t->span.  Returns 0 if the
+ * triangle cannot be drawn (it is dropped).  */
+struct fp_wvert;
+int fp_funit_setup(struct fp_context *ctx, struct fp_tri *t,
+                   const struct fp_wvert *w[3], int front,
+                   const struct fp_vertex *provoking);
+
+/* Build the power table s^p, s in [0,1], FP_POW_TABLE_SIZE+1 entries. */
+void fp_build_pow_table(float *tab, float shininess);
+
+#endif

@@ -1,0 +1,286 @@
+/*
+ * geometry.c - the geometry stage.
+ *
+ *   vertex:    object -> eye (modelview), eye -> clip (projection), the
+ *              normal by the inverse transpose, optional GL_NORMALIZE, and
+ *              per-vertex lighting when flat or Gouraud shading needs it.
+ *   assembly:  GL's rules for each primitive mode and its provoking vertex.
+ *   clipping:  Sutherland-Hodgman in homogeneous space against the six
+ *              planes -w <= x,y,z <= w.  Every output vertex has w > 0, so
+ *              nothing that crosses w <= 0 reaches the rasterizer.  The
+ *              intersection on an edge is always computed from its inside
+ *              end, so two triangles sharing a clipped edge get the same
+ *              new vertex (watertight).
+ *   viewport:  perspective divide, viewport and depth range in double, then
+ *              a snap to 8 sub-pixel bits (round to nearest).
+ */
+#include "context.h"
+#include "setup.h"
+#include <math.h>
+#include <string.h>
+
+static void xform4(const float m[16], const float v[4], float out[4])
+{
+    int r;
+    for (r = 0; r < 4; r++)
+        out[r] = m[r] * v[0] + m[4 + r] * v[1] + m[8 + r] * v[2] + m[12 + r] * v[3];
+}
+
+static float clampf01(float x)
+{
+    return x > 1.0f ? 1.0f : (x > 0.0f ? x : 0.0f);
+}
+
+static unsigned clip_mask(const float c[4])
+{
+    unsigned m = 0;
+    if (c[0] < -c[3]) m |= 1;
+    if (c[0] >  c[3]) m |= 2;
+    if (c[1] < -c[3]) m |= 4;
+    if (c[1] >  c[3]) m |= 8;
+    if (c[2] < -c[3]) m |= 16;
+    if (c[2] >  c[3]) m |= 32;
+    return m;
+}
+
+/* Lit colour for one face; colour material replaces the tracked fields. */
+static void light_face(fp_context *ctx, int face, fp_vertex *out)
+{
+    const fp_derived *d = &ctx->derived;
+    fp_material m = ctx->material[face];
+    float n[3];
+    float *lit = &out->a[face ? FP_VA_LIT1 : FP_VA_LIT0];
+    if ((ctx->enables & FP_EN_COLOR_MATERIAL) &&
+        (ctx->cm_face == FP_FRONT_AND_BACK ||
+         ctx->cm_face == (face ? FP_BACK : FP_FRONT)))
+        fp_material_track(&m, ctx->cm_mode, &out->a[FP_VA_COLOR]);
+    n[0] = out->a[FP_VA_NORMAL + 0];
+    n[1] = out->a[FP_VA_NORMAL + 1];
+    n[2] = out->a[FP_VA_NORMAL + 2];
+    if (face) { n[0] = -n[0]; n[1] = -n[1]; n[2] = -n[2]; }
+    fp_light_eval(&d->lights, &m, n, &out->a[FP_VA_EYE], lit);
+}
+
+void fp_geom_vertex(fp_context *ctx, const float obj[4], const float normal[3],
+                    const float color[4], fp_vertex *out)
+{
+    const fp_derived *d = &ctx->derived;
+    const float *mv = ctx->modelview[ctx->mv_top];
+    float eye[4];
+    int k;
+
+    xform4(d->mvp, obj, &out->a[FP_VA_CLIP]);
+    xform4(mv, obj, eye);
+    /* eye position divided by w, used by positional lights / local viewer */
+    if (eye[3] != 0.0f && eye[3] != 1.0f) {
+        eye[0] /= eye[3]; eye[1] /= eye[3]; eye[2] /= eye[3];
+    }
+    out->a[FP_VA_EYE + 0] = eye[0];
+    out->a[FP_VA_EYE + 1] = eye[1];
+    out->a[FP_VA_EYE + 2] = eye[2];
+    {
+        const float *nm = d->normal_matrix;
+        float nx = nm[0] * normal[0] + nm[3] * normal[1] + nm[6] * normal[2];
+        float ny = nm[1] * normal[0] + nm[4] * normal[1] + nm[7] * normal[2];
+        float nz = nm[2] * normal[0] + nm[5] * normal[1] + nm[8] * normal[2];
+        float l2 = nx * nx + ny * ny + nz * nz;
+        if (l2 == 0.0f) {
+            ctx->stats.zero_normals++;
+        } else if (ctx->enables & FP_EN_NORMALIZE) {
+            float s = 1.0f / sqrtf(l2);
+            nx *= s; ny *= s; nz *= s;
+        }
+        out->a[FP_VA_NORMAL + 0] = nx;
+        out->a[FP_VA_NORMAL + 1] = ny;
+        out->a[FP_VA_NORMAL + 2] = nz;
+    }
+    for (k = 0; k < 4; k++)
+        out->a[FP_VA_COLOR + k] = clampf01(color[k]);
+
+    out->bad = 0;
+    for (k = 0; k < FP_VA_LIT0; k++)
+        if (!isfinite(out->a[k])) { out->bad = 1; break; }
+
+    if (d->vertex_lighting && !out->bad) {
+        light_face(ctx, 0, out);
+        if (d->two_side) light_face(ctx, 1, out);
+        else memcpy(&out->a[FP_VA_LIT1], &out->a[FP_VA_LIT0], 4 * sizeof(float));
+    } else {
+        memcpy(&out->a[FP_VA_LIT0], &out->a[FP_VA_COLOR], 4 * sizeof(float));
+        memcpy(&out->a[FP_VA_LIT1], &out->a[FP_VA_COLOR], 4 * sizeof(float));
+    }
+    out->clipmask = clip_mask(&out->a[FP_VA_CLIP]);
+}
+
+/* ---- primitive assembly -------------------------------------------------- */
+
+void fp_assembler_reset(fp_assembler *as)
+{
+    as->count = 0;
+    as->first = 0;
+}
+
+static const fp_vertex *vtx(const fp_assembler *as, long k)
+{
+    return k == 0 ? as->first : as->ring[k & 3];
+}
+
+void fp_assemble(fp_context *ctx, fp_enum mode, const fp_vertex *v)
+{
+    fp_assembler *as = &ctx->asm_state;
+    long k = as->count++;
+    as->ring[k & 3] = v;
+    if (k == 0) as->first = v;
+
+    switch (mode) {
+    case FP_TRIANGLES:
+        if (k % 3 == 2)
+            fp_geom_triangle(ctx, vtx(as, k - 2), vtx(as, k - 1), v, v);
+        break;
+    case FP_TRIANGLE_STRIP:
+        if (k >= 2) {
+            if ((k & 1) == 0)
+                fp_geom_triangle(ctx, vtx(as, k - 2), vtx(as, k - 1), v, v);
+            else
+                fp_geom_triangle(ctx, vtx(as, k - 1), vtx(as, k - 2), v, v);
+        }
+        break;
+    case FP_TRIANGLE_FAN:
+        if (k >= 2) fp_geom_triangle(ctx, as->first, vtx(as, k - 1), v, v);
+        break;
+    case FP_POLYGON:
+        if (k >= 2) fp_geom_triangle(ctx, as->first, vtx(as, k - 1), v, as->first);
+        break;
+    case FP_QUADS:
+        if (k % 4 == 3) {
+            const fp_vertex *q0 = vtx(as, k - 3), *q1 = vtx(as, k - 2),
+                            *q2 = vtx(as, k - 1);
+            fp_geom_triangle(ctx, q0, q1, q2, v);
+            fp_geom_triangle(ctx, q0, q2, v, v);
+        }
+        break;
+    case FP_QUAD_STRIP:
+        if (k >= 3 && (k & 1)) {
+            const fp_vertex *q0 = vtx(as, k - 3), *q1 = vtx(as, k - 2),
+                            *q3 = vtx(as, k - 1);
+            fp_geom_triangle(ctx, q0, q1, v, v);
+            fp_geom_triangle(ctx, q0, v, q3, v);
+        }
+        break;
+    default:
+        break;
+    }
+}
+
+/* ---- clipping and viewport ------------------------------------------------ */
+
+#define FP_CLIP_MAX 24   /* 3 vertices + at most 2 per plane, with margin */
+
+static float plane_dist(const fp_vertex *v, int plane)
+{
+    const float *c = &v->a[FP_VA_CLIP];
+    switch (plane) {
+    case 0:  return c[3] + c[0];
+    case 1:  return c[3] - c[0];
+    case 2:  return c[3] + c[1];
+    case 3:  return c[3] - c[1];
+    case 4:  return c[3] + c[2];
+    default: return c[3] - c[2];
+    }
+}
+
+/* New vertex on edge (in, out), computed from the inside end. */
+static void clip_lerp(const fp_vertex *in, const fp_vertex *out, float din,
+                      float dout, fp_vertex *r)
+{
+    float t = din / (din - dout);
+    int k;
+    for (k = 0; k < FP_VA_COUNT; k++)
+        r->a[k] = in->a[k] + t * (out->a[k] - in->a[k]);
+    r->bad = 0;
+    r->clipmask = 0;
+}
+
+static void to_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w)
+{
+    const float *c = &v->a[FP_VA_CLIP];
+    double iw = 1.0 / (double)c[3];
+    double x = ctx->vp_x + ((double)c[0] * iw + 1.0) * 0.5 * ctx->vp_w;
+    double y = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
+    double z = ctx->depth_near +
+               ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
+    w->x = (int32_t)lrint(x * 256.0);
+    w->y = (int32_t)lrint(y * 256.0);
+    w->z = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+    w->invw = iw;
+    w->v = v;
+}
+
+static void clip_and_draw(fp_context *ctx, const fp_vertex *a,
+                          const fp_vertex *b, const fp_vertex *c,
+                          const fp_vertex *prov)
+{
+    fp_vertex tmp[FP_CLIP_MAX];
+    const fp_vertex *buf0[FP_CLIP_MAX], *buf1[FP_CLIP_MAX];
+    const fp_vertex **in = buf0, **out = buf1;
+    int n = 3, ntmp = 0, plane, i;
+    unsigned all = a->clipmask | b->clipmask | c->clipmask;
+
+    in[0] = a; in[1] = b; in[2] = c;
+    for (plane = 0; plane < 6; plane++) {
+        int m = 0;
+        if (!(all & (1u << plane))) continue;
+        for (i = 0; i < n; i++) {
+            const fp_vertex *p = in[i], *q = in[(i + 1) % n];
+            float dp = plane_dist(p, plane), dq = plane_dist(q, plane);
+            int pin = dp >= 0.0f, qin = dq >= 0.0f;
+            if (pin) out[m++] = p;
+            if (pin != qin && ntmp < FP_CLIP_MAX && m < FP_CLIP_MAX) {
+                if (pin) clip_lerp(p, q, dp, dq, &tmp[ntmp]);
+                else     clip_lerp(q, p, dq, dp, &tmp[ntmp]);
+                out[m++] = &tmp[ntmp++];
+            }
+        }
+        { const fp_vertex **s = in; in = out; out = s; }
+        n = m;
+        if (n < 3) { ctx->stats.triangles_outside++; return; }
+    }
+    {
+        fp_wvert w[FP_CLIP_MAX];
+        for (i = 0; i < n; i++) {
+            if (!(in[i]->a[FP_VA_CLIP + 3] > 0.0f)) {   /* only degenerate */
+                ctx->stats.triangles_outside++;
+                return;
+            }
+            to_window(ctx, in[i], &w[i]);
+        }
+        for (i = 1; i + 1 < n; i++)
+            fp_setup_triangle(ctx, &w[0], &w[i], &w[i + 1], prov);
+    }
+}
+
+void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                      const fp_vertex *c, const fp_vertex *prov)
+{
+    ctx->stats.triangles_in++;
+    if (a->bad || b->bad || c->bad) {
+        ctx->stats.triangles_dropped++;
+        fp_set_error(ctx, FP_INVALID_VALUE,
+                     "non-finite vertex coordinate or attribute: triangle dropped");
+        return;
+    }
+    if (a->clipmask & b->clipmask & c->clipmask) {
+        ctx->stats.triangles_outside++;
+        return;
+    }
+    if ((a->clipmask | b->clipmask | c->clipmask) == 0) {
+        fp_wvert w[3];
+        to_window(ctx, a, &w[0]);
+        to_window(ctx, b, &w[1]);
+        to_window(ctx, c, &w[2]);
+        fp_setup_triangle(ctx, &w[0], &w[1], &w[2], prov);
+        return;
+    }
+    ctx->stats.triangles_clipped++;
+    clip_and_draw(ctx, a, b, c, prov);
+}

@@ -1,0 +1,74 @@
+/*
+ * geometry.h - the geometry stage: vertex transform and lighting, primitive
+ * assembly, homogeneous clipping, perspective divide and viewport.
+ */
+#ifndef FP_GEOMETRY_H
+#define FP_GEOMETRY_H
+
+#include "fastphong.h"
+#include "lighting.h"
+
+/* Vertex attributes as one float array, so clipping interpolates them all
+ * with one loop.  All are interpolated linearly in clip space, which is
+ * linear in object space and therefore correct for every attribute.      */
+enum {
+    FP_VA_CLIP   = 0,   /* x y z w clip coordinates                    */
+    FP_VA_EYE    = 4,   /* x y z eye-space position                   */
+    FP_VA_NORMAL = 7,   /* eye-space normal (unit if FP_NORMALIZE)    */
+    FP_VA_COLOR  = 10,  /* current colour, clamped to [0,1]           */
+    FP_VA_LIT0   = 14,  /* lit colour, front face (flat, Gouraud)      */
+    FP_VA_LIT1   = 18,  /* lit colour, back face (two-sided lighting)  */
+    FP_VA_COUNT  = 22
+};
+
+typedef struct fp_vertex {
+    float a[FP_VA_COUNT];
+    unsigned clipmask;     /* bit k: outside clip plane k */
+    int bad;               /* a coordinate or attribute was not finite */
+} fp_vertex;
+
+/* Primitive assembly: vertex k of the current primitive arrives; triangles
+ * are emitted as GL defines them for each mode. */
+typedef struct fp_assembler {
+    fp_vertex store[4], first_store;
+    const fp_vertex *ring[4];
+    const fp_vertex *first;
+    long count;
+} fp_assembler;
+
+/* Derived state used by the geometry stage and the rasterizer. */
+typedef struct fp_derived {
+    float mvp[16];
+    float normal_matrix[9];     /* inverse transpose of the modelview 3x3 */
+    int normal_matrix_ok;
+    fp_lightset lights;
+    int lighting;               /* lighting enabled and used */
+    int vertex_lighting;        /* lit colours are computed per vertex */
+    int two_side;
+    /* rasterizer state, keyed for the span table */
+    int kind;                   /* FP_SK_* */
+    int dm;                     /* FP_DM_* */
+    int spec[2];                /* specular work needed, per face */
+    const struct fp_span_entry *span[2][2];   /* [persp][spec] */
+    float powtab[2][4097];      /* s^shininess per face (fast Phong) */
+    float powtab_shin[2];       /* shininess the tables were built for */
+} fp_derived;
+
+struct fp_context;
+
+/* Transform and light one vertex (object coordinates, w). */
+void fp_geom_vertex(struct fp_context *ctx, const float obj[4],
+                    const float normal[3], const float color[4],
+                    fp_vertex *out);
+
+void fp_assembler_reset(fp_assembler *as);
+/* Feed vertex number as->count of the primitive (pointer must stay valid
+ * until the primitive ends; immediate mode copies it into as->store). */
+void fp_assemble(struct fp_context *ctx, fp_enum mode, const fp_vertex *v);
+
+/* One triangle into the geometry back end: clip, project, set up. */
+void fp_geom_triangle(struct fp_context *ctx, const fp_vertex *a,
+                      const fp_vertex *b, const fp_vertex *c,
+                      const fp_vertex *provoking);
+
+#endif

@@ -1,0 +1,161 @@
+/*
+ * immediate.c - begin/end, vertex attributes and the bulk indexed draw.
+ * Each vertex is transformed and lit as it arrives and handed to primitive
+ * assembly (geometry.c).
+ */
+#include "context.h"
+#include <math.h>
+#include <stdlib.h>
+
+static int valid_mode(fp_enum mode)
+{
+    return mode >= FP_TRIANGLES && mode <= FP_POLYGON;
+}
+
+void fp_begin(fp_context *ctx, fp_enum mode)
+{
+    if (!ctx) return;
+    if (ctx->in_begin) {
+        fp_set_error(ctx, FP_INVALID_OPERATION, "fp_begin: already between fp_begin and fp_end");
+        return;
+    }
+    if (!valid_mode(mode)) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_begin: bad primitive mode 0x%04x", mode);
+        return;
+    }
+    fp_validate(ctx);
+    ctx->in_begin = 1;
+    ctx->prim_mode = mode;
+    fp_assembler_reset(&ctx->asm_state);
+}
+
+void fp_end(fp_context *ctx)
+{
+    if (!ctx) return;
+    if (!ctx->in_begin) {
+        fp_set_error(ctx, FP_INVALID_OPERATION, "fp_end without fp_begin");
+        return;
+    }
+    ctx->in_begin = 0;
+}
+
+void fp_vertex4f(fp_context *ctx, float x, float y, float z, float w)
+{
+    fp_assembler *as;
+    fp_vertex *v;
+    float obj[4];
+    if (!ctx) return;
+    if (!ctx->in_begin) {
+        fp_set_error(ctx, FP_INVALID_OPERATION, "fp_vertex outside fp_begin/fp_end: ignored");
+        return;
+    }
+    if (ctx->dirty) fp_validate(ctx);   /* a material changed inside begin/end */
+    obj[0] = x; obj[1] = y; obj[2] = z; obj[3] = w;
+    as = &ctx->asm_state;
+    v = as->count == 0 ? &as->first_store : &as->store[as->count & 3];
+    fp_geom_vertex(ctx, obj, ctx->cur_normal, ctx->cur_color, v);
+    fp_assemble(ctx, ctx->prim_mode, v);
+}
+
+void fp_vertex3f(fp_context *ctx, float x, float y, float z)
+{
+    fp_vertex4f(ctx, x, y, z, 1.0f);
+}
+
+void fp_vertex3fv(fp_context *ctx, const float v[3])
+{
+    if (!ctx) return;
+    if (!v) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_vertex3fv: NULL pointer"); return; }
+    fp_vertex4f(ctx, v[0], v[1], v[2], 1.0f);
+}
+
+void fp_normal3f(fp_context *ctx, float x, float y, float z)
+{
+    if (!ctx) return;
+    ctx->cur_normal[0] = x; ctx->cur_normal[1] = y; ctx->cur_normal[2] = z;
+}
+
+void fp_normal3fv(fp_context *ctx, const float n[3])
+{
+    if (!ctx) return;
+    if (!n) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_normal3fv: NULL pointer"); return; }
+    fp_normal3f(ctx, n[0], n[1], n[2]);
+}
+
+void fp_color4f(fp_context *ctx, float r, float g, float b, float a)
+{
+    if (!ctx) return;
+    ctx->cur_color[0] = r; ctx->cur_color[1] = g;
+    ctx->cur_color[2] = b; ctx->cur_color[3] = a;
+    if (ctx->enables & FP_EN_COLOR_MATERIAL) {
+        /* GL: the tracked material follows the current colour. */
+        if (ctx->cm_face != FP_BACK) fp_material_track(&ctx->material[0], ctx->cm_mode, ctx->cur_color);
+        if (ctx->cm_face != FP_FRONT) fp_material_track(&ctx->material[1], ctx->cm_mode, ctx->cur_color);
+        ctx->dirty |= FP_DIRTY_MATERIAL;
+    }
+}
+
+void fp_color3f(fp_context *ctx, float r, float g, float b)
+{
+    fp_color4f(ctx, r, g, b, 1.0f);
+}
+
+void fp_color4fv(fp_context *ctx, const float c[4])
+{
+    if (!ctx) return;
+    if (!c) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_color4fv: NULL pointer"); return; }
+    fp_color4f(ctx, c[0], c[1], c[2], c[3]);
+}
+
+void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
+                      const float *positions, const float *normals,
+                      const float *colors, int count, const unsigned *indices)
+{
+    fp_vertex *vb;
+    int i;
+    OUTSIDE_BEGIN(ctx, "fp_draw_elements");
+    if (!valid_mode(mode)) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_draw_elements: bad primitive mode 0x%04x", mode);
+        return;
+    }
+    if (nvertices < 0 || count < 0) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_draw_elements: negative count");
+        return;
+    }
+    if (nvertices == 0 || count == 0) return;
+    if (!positions) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_draw_elements: NULL positions");
+        return;
+    }
+    if (!indices && count > nvertices) {
+        fp_set_error(ctx, FP_INVALID_VALUE,
+                     "fp_draw_elements: %d vertices requested, %d given", count, nvertices);
+        return;
+    }
+    if (indices) {
+        for (i = 0; i < count; i++)
+            if (indices[i] >= (unsigned)nvertices) {
+                fp_set_error(ctx, FP_INVALID_VALUE,
+                             "fp_draw_elements: index %u at %d out of range (%d vertices)",
+                             indices[i], i, nvertices);
+                return;
+            }
+    }
+    vb = (fp_vertex *)malloc((size_t)nvertices * sizeof *vb);
+    if (!vb) {
+        fp_set_error(ctx, FP_OUT_OF_MEMORY, "fp_draw_elements: %d vertices", nvertices);
+        return;
+    }
+    fp_validate(ctx);
+    for (i = 0; i < nvertices; i++) {
+        float obj[4];
+        obj[0] = positions[3 * i]; obj[1] = positions[3 * i + 1];
+        obj[2] = positions[3 * i + 2]; obj[3] = 1.0f;
+        fp_geom_vertex(ctx, obj, normals ? normals + 3 * i : ctx->cur_normal,
+                       colors ? colors + 4 * i : ctx->cur_color, &vb[i]);
+    }
+    fp_assembler_reset(&ctx->asm_state);
+    for (i = 0; i < count; i++)
+        fp_assemble(ctx, mode, &vb[indices ? indices[i] : (unsigned)i]);
+    free(vb);
+}

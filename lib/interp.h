@@ -1,0 +1,106 @@
+/*
+ * interp.h - the interpolator of the paper's Fig. 5, in exact integers.
+ *
+ * Every interpolated quantity lives in registers that hold fixed-point
+ * integers and are stepped by integer additions only:
+ *
+ *   linear  (E1..E3, Z, colours, normals, eye positions)
+ *     X_ref   value at the reference point
+ *     dX_x    increment per pixel in +x        (dX_y likewise for +y)
+ *     scanline: X = X_ref +- dX_x, then X = X +- dX_x;
+ *     vertical move: X_ref = X_ref +- dX_y; horizontal move: X_ref = X.
+ *
+ *   quadratic  F(u,v) = t0 + t1 u + t2 v + t3 uv + t4 u^2 + t5 v^2  (eq. 3)
+ *     F      value at the pixel
+ *     Fx     forward difference  F(u+1,v) - F(u,v) = t1 + t3 v + t4 (2u+1)
+ *     Fy     forward difference  F(u,v+1) - F(u,v) = t2 + t3 u + t5 (2v+1)
+ *     constants Fxx = 2 t4, Fxy = t3, Fyy = 2 t5.
+ *     step +x: F += Fx; Fx += Fxx; Fy += Fxy        (eq. 4 and 5)
+ *     step +y: F += Fy; Fy += Fyy; Fx += Fxy
+ *     and the exact inverses for -x and -y.
+ *
+ * Because the coefficients are integers, stepping is exact: the register
+ * value at pixel (u,v) equals the integer polynomial evaluated directly at
+ * (u,v), whatever path the traversal took to get there.  So every traversal
+ * gives bit-identical images, and the only error is the one-time rounding of
+ * the coefficients (bounded below).  Arithmetic is done in uint64_t, i.e.
+ * modulo 2^64 (defined behaviour in C): values at positions far outside the
+ * triangle may wrap, but any value whose true integer fits in int64_t is
+ * exact, and setup guarantees that for every position of the bounding box
+ * (see funit.c for quadratics, setup.c for linear planes).
+ *
+ * Formats (value = integer / 2^frac):
+ *   edge functions E1..E3   exact integers, 1/256-pixel units squared
+ *                           (8 sub-pixel bits), no fraction at all.
+ *   depth Z                 FP_ZFRAC = 24 fractional bits of z*(2^32-1).
+ *                           Coefficient rounding error <= 2^-25 per unit of
+ *                           |u|+|v|+1, i.e. < 2^-10 depth units on a
+ *                           16384-pixel triangle.
+ *   linear attributes       FP_LFRAC = 32 fractional bits.  Error at (u,v)
+ *                           <= 2^-33 (1 + |u| + |v|).
+ *   quadratics              FP_QFRAC = 40 fractional bits.  Error at (u,v)
+ *                           <= 2^-41 (1 + |u| + |v| + |uv| + u^2 + v^2),
+ *                           u,v measured from the triangle's bounding-box
+ *                           corner: < 2^-15 on a 4096-pixel triangle.
+ */
+#ifndef FP_INTERP_H
+#define FP_INTERP_H
+
+#include <stdint.h>
+#include <math.h>
+
+#define FP_ZFRAC 24
+#define FP_LFRAC 32
+#define FP_QFRAC 40
+
+typedef uint64_t fp_reg;   /* two's-complement register, modulo 2^64 */
+
+typedef struct fp_linreg {
+    fp_reg v;   /* value at the local origin (u = v = 0) */
+    fp_reg dx;  /* dX_x */
+    fp_reg dy;  /* dX_y */
+} fp_linreg;
+
+typedef struct fp_quadreg {
+    fp_reg f, fx, fy;      /* F, dF_x, dF_y at the local origin */
+    fp_reg fxx, fxy, fyy;  /* second differences (constants) */
+} fp_quadreg;
+
+/* Round a double to a fixed-point register with frac fractional bits,
+ * saturating at +-2^62 (non-finite input gives 0). */
+static inline fp_reg fp_fix(double x, int frac)
+{
+    double s = ldexp(x, frac);
+    if (!(s == s)) return 0;
+    if (s > 4611686018427387904.0) s = 4611686018427387904.0;
+    if (s < -4611686018427387904.0) s = -4611686018427387904.0;
+    return (fp_reg)(int64_t)llrint(s);
+}
+
+static inline double fp_unfix(fp_reg r, int frac)
+{
+    return ldexp((double)(int64_t)r, -frac);
+}
+
+/* Linear register value at local (u, v), exact. */
+static inline fp_reg fp_lin_at(const fp_linreg *r, int64_t u, int64_t v)
+{
+    return r->v + r->dx * (fp_reg)u + r->dy * (fp_reg)v;
+}
+
+/* Quadratic registers moved from the local origin to (u, v), exact:
+ * the same integers k steps of eq. (4)/(5) would produce. */
+static inline void fp_quad_at(const fp_quadreg *q, int64_t u, int64_t v,
+                              fp_reg *f, fp_reg *fx, fp_reg *fy)
+{
+    /* t4 = fxx/2 etc.; use the doubled forms to stay in integers:
+     * F(u,v) = f + u fx + v fy + u v fxy + (u(u-1)/2) fxx + (v(v-1)/2) fyy */
+    fp_reg uu = (fp_reg)u, vv = (fp_reg)v;
+    fp_reg tu = (fp_reg)((u * (u - 1)) / 2), tv = (fp_reg)((v * (v - 1)) / 2);
+    *f  = q->f + uu * q->fx + vv * q->fy + uu * vv * q->fxy
+        + tu * q->fxx + tv * q->fyy;
+    *fx = q->fx + uu * q->fxx + vv * q->fxy;
+    *fy = q->fy + vv * q->fyy + uu * q->fxy;
+}
+
+#endif

@@ -1,0 +1,43 @@
+# libfastphong: C99, needs only libc and libm.  One source file per stage
+# of the pipeline; see README.md for the map.
+fp_sources = files(
+  'context.c',     # context, buffers, errors, state setters
+  'matrix.c',      # MODELVIEW / PROJECTION stacks
+  'lights.c',      # light, light model and material setters
+  'immediate.c',   # begin/end, vertex attributes, bulk draw
+  'validate.c',    # dirty bits -> derived state, span-table choice
+  'lighting.c',    # the GL 1.x lighting equation
+  'geometry.c',    # transform, assembly, clipping, viewport
+  'setup.c',       # triangle setup: edge functions, register block
+  'traverse.c',    # the paper's traversal, Pineda's, bounding box
+  'funit.c',       # function processing unit: shading set-up, span functions
+)
+
+fp_c_args = ['-DFP_BUILDING_LIBRARY']
+
+# Everything, with internal symbols reachable: tests of single stages link it.
+fp_core = static_library('fastphong_core', fp_sources,
+  include_directories : fp_inc,
+  c_args : fp_c_args,
+  dependencies : m_dep,
+  gnu_symbol_visibility : 'hidden',
+  pic : true)
+
+libfastphong = library('fastphong',
+  link_whole : fp_core,
+  dependencies : m_dep,
+  gnu_symbol_visibility : 'hidden',
+  version : meson.project_version(),
+  install : true)
+
+fastphong_dep = declare_dependency(link_with : libfastphong,
+  include_directories : fp_inc, dependencies : m_dep)
+# For white-box tests: the static core plus the private stage headers.
+fastphong_core_dep = declare_dependency(link_with : fp_core,
+  include_directories : [fp_inc, include_directories('.')], dependencies : m_dep)
+
+pkg = import('pkgconfig')
+pkg.generate(libfastphong,
+  name : 'fastphong',
+  description : 'Software rasterizer with the fast-Phong architecture of Choi, Wee and Hwang',
+  libraries_private : ['-lm'])

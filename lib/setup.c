@@ -1,0 +1,156 @@
+/*
+ * setup.c - triangle setup (the geometry engine's loading of the register
+ * block, paper Section V).
+ *
+ * Vertices arrive snapped to 1/256 pixel (8 sub-pixel bits).  The three
+ * edge functions are exact 64-bit integers:
+ *
+ *     E(p) = A (px - xa) + B (py - ya),  A = ya - yb,  B = xb - xa
+ *
+ * for the directed edge a->b of the counter-clockwise triangle, positive on
+ * its left, i.e. inside.  They are evaluated at pixel centres
+ * (256 x + 128, 256 y + 128).  Top-left rule (as seen on screen, y up): an
+ * edge is "left" when the interior lies to its right (A > 0) and "top" when
+ * it is horizontal with the interior below (A == 0, B < 0); a centre exactly
+ * on such an edge is inside, on any other edge outside.  Setup folds this
+ * into a bias of -1 on non-top-left edges, so inside is all three >= 0.
+ * Two triangles sharing an edge see it with opposite direction, so exactly
+ * one of them owns each centre on it: meshes are watertight.
+ *
+ * Ranges: window coordinates are within the viewport (clipping), whose
+ * origin and size are limited to +-2*FP_MAX_SIZE and FP_MAX_SIZE, so
+ * |x|,|y| < 2^24 in 1/256 units, |A|,|B| < 2^25 and |E| < 2^51 over the
+ * bounding box: no int64_t overflow is possible.
+ */
+#include "context.h"
+#include "setup.h"
+#include "traverse.h"
+#include <string.h>
+
+static int floor_div256(int64_t v)
+{
+    return (int)(v >= 0 ? v / 256 : -((-v + 255) / 256));
+}
+
+static int ceil_div256(int64_t v)
+{
+    return -floor_div256(-v);
+}
+
+void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
+                       double *dadx, double *dady, double *a_origin)
+{
+    /* vertex positions in pixels relative to the origin pixel's centre */
+    double cx = t->ox + 0.5, cy = t->oy + 0.5;
+    double x0 = t->vx[0] / 256.0 - cx, y0 = t->vy[0] / 256.0 - cy;
+    double d1x = (t->vx[1] - t->vx[0]) / 256.0, d1y = (t->vy[1] - t->vy[0]) / 256.0;
+    double d2x = (t->vx[2] - t->vx[0]) / 256.0, d2y = (t->vy[2] - t->vy[0]) / 256.0;
+    double det = d1x * d2y - d2x * d1y;
+    double gx = ((a1 - a0) * d2y - (a2 - a0) * d1y) / det;
+    double gy = ((a2 - a0) * d1x - (a1 - a0) * d2x) / det;
+    *dadx = gx;
+    *dady = gy;
+    *a_origin = a0 - gx * x0 - gy * y0;
+}
+
+fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2, int frac)
+{
+    fp_linreg r;
+    double gx, gy, o;
+    fp_setup_gradient(t, a0, a1, a2, &gx, &gy, &o);
+    r.v = fp_fix(o, frac);
+    r.dx = fp_fix(gx, frac);
+    r.dy = fp_fix(gy, frac);
+    return r;
+}
+
+static void finish_stats(fp_context *ctx, fp_tri *t)
+{
+    fp_frame_stats *fs = &ctx->stats;
+    t->st.triangle = fs->triangles_rasterized++;
+    fs->visited += t->st.visited;
+    fs->covered += t->st.covered;
+    fs->depth_rejected += t->st.depth_rejected;
+    fs->pixels_written += t->st.written;
+    if (ctx->tri_cb) ctx->tri_cb(ctx->tri_user, &t->st);
+}
+
+void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
+                       const fp_wvert *c, const fp_vertex *provoking)
+{
+    fp_tri t;
+    const fp_wvert *w[3];
+    int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
+                    (int64_t)(c->x - a->x) * (b->y - a->y);
+    int ccw, front, i, bx0, by0, bx1, by1;
+    int32_t xmin, xmax, ymin, ymax;
+
+    if (area2 == 0) { ctx->stats.triangles_degenerate++; return; }
+    ccw = area2 > 0;
+    front = ccw == (ctx->front_face == FP_CCW);
+    if ((ctx->enables & FP_EN_CULL) &&
+        (ctx->cull_mode == FP_FRONT_AND_BACK ||
+         (ctx->cull_mode == FP_FRONT) == front)) {
+        ctx->stats.triangles_culled++;
+        return;
+    }
+    w[0] = a;
+    w[1] = ccw ? b : c;
+    w[2] = ccw ? c : b;
+
+    memset(&t.st, 0, sizeof t.st);
+    for (i = 0; i < 3; i++) { t.vx[i] = w[i]->x; t.vy[i] = w[i]->y; }
+    xmin = xmax = t.vx[0]; ymin = ymax = t.vy[0];
+    for (i = 1; i < 3; i++) {
+        if (t.vx[i] < xmin) xmin = t.vx[i];
+        if (t.vx[i] > xmax) xmax = t.vx[i];
+        if (t.vy[i] < ymin) ymin = t.vy[i];
+        if (t.vy[i] > ymax) ymax = t.vy[i];
+    }
+    /* pixel centres 256 X + 128 inside [min, max] */
+    t.x0 = ceil_div256((int64_t)xmin - 128);
+    t.x1 = floor_div256((int64_t)xmax - 128);
+    t.y0 = ceil_div256((int64_t)ymin - 128);
+    t.y1 = floor_div256((int64_t)ymax - 128);
+    bx0 = ctx->vp_x > 0 ? ctx->vp_x : 0;
+    by0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
+    bx1 = ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width;
+    by1 = ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height;
+    if (t.x0 < bx0) t.x0 = bx0;
+    if (t.y0 < by0) t.y0 = by0;
+    if (t.x1 > bx1 - 1) t.x1 = bx1 - 1;
+    if (t.y1 > by1 - 1) t.y1 = by1 - 1;
+    t.st.bbox[0] = t.x0; t.st.bbox[1] = t.y0;
+    t.st.bbox[2] = t.x1; t.st.bbox[3] = t.y1;
+    if (t.x0 > t.x1 || t.y0 > t.y1) {   /* no pixel centre: nothing to do */
+        finish_stats(ctx, &t);
+        return;
+    }
+    t.ox = t.x0;
+    t.oy = t.y0;
+
+    for (i = 0; i < 3; i++) {
+        int j = (i + 1) % 3;
+        int64_t A = (int64_t)t.vy[i] - t.vy[j];
+        int64_t B = (int64_t)t.vx[j] - t.vx[i];
+        int64_t cx = 256 * (int64_t)t.ox + 128, cy = 256 * (int64_t)t.oy + 128;
+        int top_left = A > 0 || (A == 0 && B < 0);
+        t.e[i] = A * (cx - t.vx[i]) + B * (cy - t.vy[i]) - (top_left ? 0 : 1);
+        t.ex[i] = 256 * A;
+        t.ey[i] = 256 * B;
+    }
+
+    t.z = fp_setup_plane(&t, w[0]->z * 4294967295.0, w[1]->z * 4294967295.0,
+                         w[2]->z * 4294967295.0, FP_ZFRAC);
+    t.nlin = t.nquad = 0;
+    if (!fp_funit_setup(ctx, &t, w, front, provoking)) {
+        ctx->stats.triangles_dropped++;
+        return;
+    }
+    switch (ctx->traversal) {
+    case FP_TRAVERSAL_BBOX:   fp_traverse_bbox(ctx, &t); break;
+    case FP_TRAVERSAL_PINEDA: fp_traverse_pineda(ctx, &t); break;
+    default:                  fp_traverse_cwh(ctx, &t); break;
+    }
+    finish_stats(ctx, &t);
+}

@@ -1,0 +1,58 @@
+/*
+ * setup.h - triangle setup: snapped vertices, exact integer edge functions
+ * with the top-left rule, bounding box, and the register block (paper
+ * Section V) that the traversal and the function unit step.
+ */
+#ifndef FP_SETUP_H
+#define FP_SETUP_H
+
+#include "fastphong.h"
+#include "interp.h"
+#include "funit.h"
+
+struct fp_context;
+struct fp_vertex;
+
+/* A vertex in window space. */
+typedef struct fp_wvert {
+    int32_t x, y;          /* window position, 1/256 pixel (8 sub-pixel bits) */
+    double z;              /* window depth, [0,1]                             */
+    double invw;           /* 1 / clip w                                      */
+    const struct fp_vertex *v;
+} fp_wvert;
+
+/* The register block of one triangle. */
+typedef struct fp_tri {
+    int32_t vx[3], vy[3];  /* counter-clockwise, 1/256 pixel */
+    int ox, oy;            /* local origin: pixel (u,v) = (x-ox, y-oy) */
+    int x0, y0, x1, y1;    /* bounding box in pixels, inclusive, clamped to
+                              the buffer and viewport */
+    int64_t e[3];          /* edge functions at the origin's pixel centre,
+                              biased by the top-left rule: inside <=> all >= 0 */
+    int64_t ex[3], ey[3];  /* per-pixel increments (exact) */
+    fp_linreg z;           /* depth, FP_ZFRAC */
+    int nlin, nquad;
+    fp_linreg lin[FP_MAX_LIN];
+    fp_quadreg quad[FP_MAX_QUAD];
+    fp_shade sh;
+    fp_span_fn span;
+    fp_triangle_stats st;
+} fp_tri;
+
+/* Set up and rasterize one window-space triangle.  provoking supplies the
+ * flat colour. */
+void fp_setup_triangle(struct fp_context *ctx, const fp_wvert *a,
+                       const fp_wvert *b, const fp_wvert *c,
+                       const struct fp_vertex *provoking);
+
+/* Plane through three vertex values, as a linear register in the local
+ * frame of t with frac fractional bits. */
+fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2,
+                         int frac);
+
+/* Screen-space gradient of a vertex quantity (per pixel) and its value at
+ * local (u,v) = (0,0); used by planes and by fast-Phong set-up. */
+void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
+                       double *dadx, double *dady, double *a_origin);
+
+#endif

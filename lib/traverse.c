@@ -1,0 +1,338 @@
+/*
+ * traverse.c - the paper's triangle traversal (Section III), Pineda's as the
+ * paper describes it (Section II), and a bounding-box traversal.
+ *
+ * The paper's traversal, with the points it leaves open settled:
+ *
+ *  Start vertex.  The vertex of largest y; the traversal moves down (-y).
+ *    If the vertex of smallest y has the middle x of the three (strictly
+ *    between the others), start there and move up (+y) instead, so the end
+ *    vertex is always x-extreme.  Ties in y take the lower vertex index.
+ *    The reference starts in the start vertex's pixel column, clamped to the
+ *    bounding box, on the first row of pixel centres inside the triangle's
+ *    y-range (the bounding box's top or bottom row).
+ *
+ *  Scanline interpolation.  From the reference, step +x one pixel at a time
+ *    until the boundary checking unit says outside (or the bounding box
+ *    ends), then -x likewise.  The first outside position on each side is
+ *    a visit outside the triangle: at most two per row, plus those below.
+ *
+ *  Vertical move with the direction determinator.  Before moving to the
+ *    next row the boundary unit checks the candidate X_ref +- dX_y.  When it
+ *    is outside, the edge(s) with negative function decide the direction:
+ *    an edge E = A x + B y + C grows along sign(A), so the reference first
+ *    moves horizontally to the last pixel of the current row on that side
+ *    (the paper's "horizontal move"), then vertically.  This is the paper's
+ *    slope rule (moving -y: slope > 0 -> -x, slope < 0 -> +x; moving +y the
+ *    reverse) written without dividing: for an inside-positive edge sign(A)
+ *    equals both.  A vertical edge (B = 0) has a definite A and is no
+ *    special case; a horizontal edge (A = 0) that turns negative means the
+ *    traversal has passed the end vertex's side: it terminates.  Two
+ *    negative edges agreeing in sign(A) give that direction; disagreeing,
+ *    no horizontal move (the next row is empty at that column).
+ *
+ *  Reference outside.  Near the end vertex (and near the start vertex, whose
+ *    pixel column need not contain a covered centre) the reference can be
+ *    outside, as the paper's caveat says.  Then the determinator walks along
+ *    the row, one visit per position, until a centre is inside (the new
+ *    reference) or the row is proven empty: an edge with the opposite sign
+ *    of A turns negative, or the bounding box ends.  Counted as ref_outside.
+ *
+ *  Termination.  After the row of the last pixel centre in the triangle's
+ *    y-range (the end row of the bounding box), or earlier when a
+ *    horizontal edge is passed.  Every loop is bounded by the bounding box.
+ *
+ * Positions known to be outside are not evaluated twice: a candidate that
+ * failed bounds the scan of the next row, and a walk bounds the scan behind
+ * it.  So every covered pixel is visited exactly once.
+ *
+ * Pineda's traversal is the same machine without the start-vertex rule
+ * (always from the top vertex, moving down) and without horizontal moves:
+ * the reference line goes straight down and, when it leaves the triangle,
+ * walks back along the row to the edge (the "staircase"), visiting the
+ * positions in between outside the triangle.
+ */
+#include "context.h"
+#include "setup.h"
+#include "traverse.h"
+#include "boundary.h"
+
+/* Registers at the reference point: E1..E3, Z, linear attributes and the
+ * quadratics' F, dF_x, dF_y (paper Fig. 5, X_ref of each interpolator). */
+typedef struct fp_regs {
+    fp_edges E;
+    fp_reg z;
+    fp_reg lin[FP_MAX_LIN];
+    fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];
+} fp_regs;
+
+/* Load the register block at pixel (x, y) (the geometry engine's start
+ * values, in closed form). */
+static void regs_at(const fp_tri *t, int x, int y, fp_regs *r)
+{
+    int64_t u = x - t->ox, v = y - t->oy;
+    int k;
+    for (k = 0; k < 3; k++) r->E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
+    r->z = fp_lin_at(&t->z, u, v);
+    for (k = 0; k < t->nlin; k++) r->lin[k] = fp_lin_at(&t->lin[k], u, v);
+    for (k = 0; k < t->nquad; k++) fp_quad_at(&t->quad[k], u, v, &r->qf[k], &r->qx[k], &r->qy[k]);
+}
+
+/* Horizontal move by k pixels: X_ref = X of the pixel k steps away.  The
+ * closed form equals k scanline steps exactly (integer registers). */
+static void regs_move_x(const fp_tri *t, fp_regs *r, int64_t k)
+{
+    int i;
+    fp_reg kk = (fp_reg)k, tk = (fp_reg)((k * (k - 1)) / 2);
+    fp_bc_step_x(&r->E, t->ex, k);
+    r->z += kk * t->z.dx;
+    for (i = 0; i < t->nlin; i++) r->lin[i] += kk * t->lin[i].dx;
+    for (i = 0; i < t->nquad; i++) {
+        const fp_quadreg *q = &t->quad[i];
+        r->qf[i] += kk * r->qx[i] + tk * q->fxx;
+        r->qx[i] += kk * q->fxx;
+        r->qy[i] += kk * q->fxy;
+    }
+}
+
+/* Vertical move: X_ref = X_ref +- dX_y (eq. 4/5 in y). */
+static void regs_move_y(const fp_tri *t, fp_regs *r, int dir)
+{
+    int i;
+    if (dir > 0) {
+        fp_bc_step_y(&r->E, t->ey, 1);
+        r->z += t->z.dy;
+        for (i = 0; i < t->nlin; i++) r->lin[i] += t->lin[i].dy;
+        for (i = 0; i < t->nquad; i++) {
+            r->qf[i] += r->qy[i];
+            r->qy[i] += t->quad[i].fyy;
+            r->qx[i] += t->quad[i].fxy;
+        }
+    } else {
+        fp_bc_step_y(&r->E, t->ey, -1);
+        r->z -= t->z.dy;
+        for (i = 0; i < t->nlin; i++) r->lin[i] -= t->lin[i].dy;
+        for (i = 0; i < t->nquad; i++) {
+            r->qx[i] -= t->quad[i].fxy;
+            r->qy[i] -= t->quad[i].fyy;
+            r->qf[i] -= r->qy[i];
+        }
+    }
+}
+
+/* Scanline interpolation of n pixels from the reference in direction dir:
+ * X = X_ref (skip = 0) or X = X_ref +- dX_x (skip = 1), then X = X +- dX_x. */
+static void emit_span(fp_context *ctx, fp_tri *t, const fp_regs *r, int x,
+                      int y, int dir, int n, int skip)
+{
+    fp_span s;
+    int k;
+    if (n <= 0) return;
+    s.x = x; s.y = y; s.dir = dir; s.n = n;
+    s.z = r->z;
+    s.dz = dir > 0 ? t->z.dx : (fp_reg)0 - t->z.dx;
+    for (k = 0; k < t->nlin; k++) {
+        s.lin[k] = r->lin[k];
+        s.dlin[k] = dir > 0 ? t->lin[k].dx : (fp_reg)0 - t->lin[k].dx;
+    }
+    for (k = 0; k < t->nquad; k++) {
+        /* difference towards the next pixel in dir: +x: dF_x; -x: -(dF_x
+         * at x-1) = Fxx - dF_x.  Both then grow by Fxx per step. */
+        s.qf[k] = r->qf[k];
+        s.qd[k] = dir > 0 ? r->qx[k] : t->quad[k].fxx - r->qx[k];
+        s.qdd[k] = t->quad[k].fxx;
+    }
+    if (skip) {
+        s.x += dir;
+        s.z += s.dz;
+        for (k = 0; k < t->nlin; k++) s.lin[k] += s.dlin[k];
+        for (k = 0; k < t->nquad; k++) { s.qf[k] += s.qd[k]; s.qd[k] += s.qdd[k]; }
+    }
+    t->span(ctx, t, &s);
+}
+
+/* Direction determinator (paper Fig. 6). */
+enum { DIR_NONE = 0, DIR_END = 2 };
+static int determinator(const fp_tri *t, const fp_edges *E)
+{
+    int k, d = DIR_NONE;
+    for (k = 0; k < 3; k++) {
+        int s;
+        if (E->e[k] >= 0) continue;
+        if (t->ex[k] == 0) return DIR_END;      /* horizontal edge passed */
+        s = t->ex[k] > 0 ? 1 : -1;
+        if (d == DIR_NONE) d = s;
+        else if (d != s) return DIR_NONE;      /* outside on both sides */
+    }
+    return d;
+}
+
+static int floor_div256(int32_t v)
+{
+    return v >= 0 ? v / 256 : -((-v + 255) / 256);
+}
+
+static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
+{
+    fp_triangle_stats *st = &t->st;
+    fp_regs R;
+    int top = 0, bot = 0, start, dy, y, yend, xr, k;
+    int have_span = 0, sl = 0, sr = 0;
+    int known = 0, known_in = 0;           /* ref already evaluated? */
+    int lim_lo, lim_hi;                    /* known-outside bounds of the row */
+
+    for (k = 1; k < 3; k++) {
+        if (t->vy[k] > t->vy[top]) top = k;
+        if (t->vy[k] < t->vy[bot]) bot = k;
+    }
+    start = top; dy = -1;
+    if (paper) {
+        int o1 = (bot + 1) % 3, o2 = (bot + 2) % 3;
+        int32_t xb = t->vx[bot], xa = t->vx[o1], xc = t->vx[o2];
+        if ((xa < xb && xb < xc) || (xc < xb && xb < xa)) { start = bot; dy = 1; }
+    }
+    y = dy < 0 ? t->y1 : t->y0;
+    yend = dy < 0 ? t->y0 : t->y1;
+    xr = floor_div256(t->vx[start]);
+    if (xr < t->x0) xr = t->x0;
+    if (xr > t->x1) xr = t->x1;
+    regs_at(t, xr, y, &R);
+    lim_lo = t->x0 - 1;
+    lim_hi = t->x1 + 1;
+
+    for (;;) {
+        int in, row = 1;
+        st->rows++;
+        if (known) {
+            in = known_in;
+        } else {
+            in = fp_bc_inside(&R.E);
+            st->visited++;
+            if (!in) st->visited_outside++;
+        }
+        if (!in) {
+            /* reference outside: walk along the row with the determinator */
+            int d = determinator(t, &R.E), x = xr;
+            fp_edges E = R.E;
+            st->ref_outside++;
+            if (d == DIR_END) break;
+            row = 0;
+            while (d != DIR_NONE) {
+                x += d;
+                if (x < t->x0 || x > t->x1) break;
+                fp_bc_step_x(&E, t->ex, d);
+                st->visited++;
+                if (fp_bc_inside(&E)) { row = 1; break; }
+                st->visited_outside++;
+                {
+                    int d2 = determinator(t, &E);
+                    if (d2 == DIR_END) goto done;
+                    if (d2 != d) break;
+                }
+            }
+            if (row) {
+                if (d > 0) lim_lo = x - 1; else lim_hi = x + 1;
+                regs_move_x(t, &R, x - xr);
+                xr = x;
+                st->horizontal_moves++;
+            }
+        }
+        if (row) {
+            int xrt = xr, xlt = xr;
+            fp_edges E = R.E;
+            while (xrt + 1 < lim_hi) {
+                fp_bc_step_x(&E, t->ex, 1);
+                st->visited++;
+                if (!fp_bc_inside(&E)) { st->visited_outside++; break; }
+                xrt++;
+            }
+            E = R.E;
+            while (xlt - 1 > lim_lo) {
+                fp_bc_step_x(&E, t->ex, -1);
+                st->visited++;
+                if (!fp_bc_inside(&E)) { st->visited_outside++; break; }
+                xlt--;
+            }
+            st->covered += (uint32_t)(xrt - xlt + 1);
+            emit_span(ctx, t, &R, xr, y, 1, xrt - xr + 1, 0);
+            emit_span(ctx, t, &R, xr, y, -1, xr - xlt, 1);
+            have_span = 1; sl = xlt; sr = xrt;
+        } else {
+            have_span = 0;
+        }
+        if (y == yend) break;
+
+        /* next row: candidate check, horizontal move, vertical move */
+        lim_lo = t->x0 - 1;
+        lim_hi = t->x1 + 1;
+        known = 0;
+        {
+            fp_edges C = R.E;
+            fp_bc_step_y(&C, t->ey, dy);
+            st->visited++;
+            if (fp_bc_inside(&C)) {
+                known = 1; known_in = 1;
+            } else {
+                int d = determinator(t, &C);
+                st->visited_outside++;
+                if (d == DIR_END) break;
+                if (paper && have_span && d != DIR_NONE && (d > 0 ? sr : sl) != xr) {
+                    int target = d > 0 ? sr : sl;
+                    if (d > 0) lim_lo = xr; else lim_hi = xr;
+                    regs_move_x(t, &R, target - xr);
+                    xr = target;
+                    st->horizontal_moves++;
+                } else {
+                    known = 1; known_in = 0;
+                }
+            }
+        }
+        regs_move_y(t, &R, dy);
+        st->vertical_moves++;
+        y += dy;
+    }
+done:
+    return;
+}
+
+void fp_traverse_cwh(fp_context *ctx, fp_tri *t)
+{
+    traverse_ref(ctx, t, 1);
+}
+
+void fp_traverse_pineda(fp_context *ctx, fp_tri *t)
+{
+    traverse_ref(ctx, t, 0);
+}
+
+void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
+{
+    fp_triangle_stats *st = &t->st;
+    int x, y;
+    for (y = t->y0; y <= t->y1; y++) {
+        fp_edges E;
+        int run = -1;
+        int64_t v = y - t->oy;
+        st->rows++;
+        E.e[0] = t->e[0] + v * t->ey[0];
+        E.e[1] = t->e[1] + v * t->ey[1];
+        E.e[2] = t->e[2] + v * t->ey[2];
+        for (x = t->x0; x <= t->x1 + 1; x++) {
+            int in = 0;
+            if (x <= t->x1) {
+                in = fp_bc_inside(&E);
+                st->visited++;
+                if (!in) st->visited_outside++;
+                fp_bc_step_x(&E, t->ex, 1);
+            }
+            if (in && run < 0) run = x;
+            if (!in && run >= 0) {
+                fp_regs R;
+                regs_at(t, run, y, &R);
+                st->covered += (uint32_t)(x - run);
+                emit_span(ctx, t, &R, run, y, 1, x - run, 0);
+                run = -1;
+            }
+        }
+    }
+}

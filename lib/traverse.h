@@ -1,0 +1,21 @@
+/*
+ * traverse.h - triangle traversals.  Each visits positions of the bounding
+ * box, asks the boundary checking unit whether they are inside, and hands
+ * runs of inside pixels to the triangle's span function.  All produce the
+ * same pixels because the interpolators are exact (interp.h).
+ */
+#ifndef FP_TRAVERSE_H
+#define FP_TRAVERSE_H
+
+struct fp_context;
+struct fp_tri;
+
+/* The paper's traversal (Section III): start-vertex rule, scanline
+ * interpolation, vertical and horizontal moves, direction determinator. */
+void fp_traverse_cwh(struct fp_context *ctx, struct fp_tri *t);
+/* Pineda's, as the paper describes it (Section II, Fig. 1). */
+void fp_traverse_pineda(struct fp_context *ctx, struct fp_tri *t);
+/* Every position of the bounding box, row by row. */
+void fp_traverse_bbox(struct fp_context *ctx, struct fp_tri *t);
+
+#endif
