@@ -122,7 +122,7 @@ static int setup_phong(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
 /* Bishop & Weimer's Taylor coefficients of (N.L)/|N| for N = A du + B dv + C
  * about (du, dv) = (0, 0): T[0..5] = T0, T1 (du), T2 (dv), T3 (du dv),
  * T4 (du^2), T5 (dv^2).  Returns 0 when |C| is zero. */
-static int bw_taylor(const double A[3], const double B[3], const double C[3],
+int fp_bw_taylor(const double A[3], const double B[3], const double C[3],
                      const float L[3], double T[6])
 {
     double a = L[0] * A[0] + L[1] * A[1] + L[2] * A[2];
@@ -150,7 +150,7 @@ static int bw_taylor(const double A[3], const double B[3], const double C[3],
 
 /* Re-express a quadratic about (ue, ve) in the local frame (u, v), check
  * its range over the bounding box and load the interpolator registers. */
-static int load_quadratic(fp_tri *t, const double T[6], double ue, double ve)
+int fp_funit_load_quadratic(fp_tri *t, const double T[6], double ue, double ve)
 {
     double c0 = T[0] - T[1] * ue - T[2] * ve + T[3] * ue * ve + T[4] * ue * ue + T[5] * ve * ve;
     double cu = T[1] - T[3] * ve - 2.0 * T[4] * ue;
@@ -233,15 +233,15 @@ static int setup_fastphong(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
         fp_light_vectors(ls, l, Pf, L, H, &att);
         if (att == 0.0f) continue;
         for (k = 0; k < 3; k++) sh->amb[k] += att * l->ambient[k];
-        if (!bw_taylor(A, B, Ce, L, T)) return 0;
-        fl->qd = load_quadratic(t, T, ue, ve);
+        if (!fp_bw_taylor(A, B, Ce, L, T)) return 0;
+        fl->qd = fp_funit_load_quadratic(t, T, ue, ve);
         if (fl->qd < 0) return 0;
         spec = sh->any_spec && (l->specular[0] != 0.0f || l->specular[1] != 0.0f ||
                                 l->specular[2] != 0.0f);
         fl->qs = -1;
         if (spec) {
-            if (!bw_taylor(A, B, Ce, H, T)) return 0;
-            fl->qs = load_quadratic(t, T, ue, ve);
+            if (!fp_bw_taylor(A, B, Ce, H, T)) return 0;
+            fl->qs = fp_funit_load_quadratic(t, T, ue, ve);
             if (fl->qs < 0) return 0;
         }
         for (k = 0; k < 3; k++) {

@@ -107,6 +107,20 @@ int fp_funit_setup(struct fp_context *ctx, struct fp_tri *t,
                    const struct fp_wvert *w[3], int front,
                    const struct fp_vertex *provoking);
 
+/* Bishop & Weimer's Taylor coefficients of N.L/|N| for the screen-linear
+ * normal N = A du + B dv + C about (du,dv) = (0,0): T = T0..T5 of eq. (3)
+ * (1, du, dv, du dv, du^2, dv^2).  Returns 0 if C is zero. */
+int fp_bw_taylor(const double A[3], const double B[3], const double C[3],
+                 const float L[3], double T[6]);
+
+/* Load a quadratic given about local point (ue,ve) into the next quadratic
+ * register of t (re-expressed about the local origin, rounded to
+ * FP_QFRAC).  Returns the register index, or -1 when its values could
+ * exceed +-2^21 somewhere in the bounding box. */
+struct fp_tri;
+int fp_funit_load_quadratic(struct fp_tri *t, const double T[6], double ue,
+                            double ve);
+
 /* Build the power table s^p, s in [0,1], FP_POW_TABLE_SIZE+1 entries. */
 void fp_build_pow_table(float *tab, float shininess);
 

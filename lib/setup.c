@@ -64,6 +64,48 @@ fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2, int f
     return r;
 }
 
+int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
+                   int cx0, int cy0, int cx1, int cy1)
+{
+    int32_t xmin, xmax, ymin, ymax;
+    int i;
+    memset(&t->st, 0, sizeof t->st);
+    for (i = 0; i < 3; i++) { t->vx[i] = vx[i]; t->vy[i] = vy[i]; }
+    xmin = xmax = vx[0]; ymin = ymax = vy[0];
+    for (i = 1; i < 3; i++) {
+        if (vx[i] < xmin) xmin = vx[i];
+        if (vx[i] > xmax) xmax = vx[i];
+        if (vy[i] < ymin) ymin = vy[i];
+        if (vy[i] > ymax) ymax = vy[i];
+    }
+    /* pixel centres 256 X + 128 inside [min, max], clamped to the clip box */
+    t->x0 = ceil_div256((int64_t)xmin - 128);
+    t->x1 = floor_div256((int64_t)xmax - 128);
+    t->y0 = ceil_div256((int64_t)ymin - 128);
+    t->y1 = floor_div256((int64_t)ymax - 128);
+    if (t->x0 < cx0) t->x0 = cx0;
+    if (t->y0 < cy0) t->y0 = cy0;
+    if (t->x1 > cx1) t->x1 = cx1;
+    if (t->y1 > cy1) t->y1 = cy1;
+    t->st.bbox[0] = t->x0; t->st.bbox[1] = t->y0;
+    t->st.bbox[2] = t->x1; t->st.bbox[3] = t->y1;
+    if (t->x0 > t->x1 || t->y0 > t->y1) return 0;
+    t->ox = t->x0;
+    t->oy = t->y0;
+    for (i = 0; i < 3; i++) {
+        int j = (i + 1) % 3;
+        int64_t A = (int64_t)vy[i] - vy[j];
+        int64_t B = (int64_t)vx[j] - vx[i];
+        int64_t px = 256 * (int64_t)t->ox + 128, py = 256 * (int64_t)t->oy + 128;
+        int top_left = A > 0 || (A == 0 && B < 0);
+        t->e[i] = A * (px - vx[i]) + B * (py - vy[i]) - (top_left ? 0 : 1);
+        t->ex[i] = 256 * A;
+        t->ey[i] = 256 * B;
+    }
+    t->nlin = t->nquad = 0;
+    return 1;
+}
+
 static void finish_stats(fp_context *ctx, fp_tri *t)
 {
     fp_frame_stats *fs = &ctx->stats;
@@ -83,7 +125,7 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
                     (int64_t)(c->x - a->x) * (b->y - a->y);
     int ccw, front, i, bx0, by0, bx1, by1;
-    int32_t xmin, xmax, ymin, ymax;
+    int32_t vx[3], vy[3];
 
     if (area2 == 0) { ctx->stats.triangles_degenerate++; return; }
     ccw = area2 > 0;
@@ -98,51 +140,17 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     w[1] = ccw ? b : c;
     w[2] = ccw ? c : b;
 
-    memset(&t.st, 0, sizeof t.st);
-    for (i = 0; i < 3; i++) { t.vx[i] = w[i]->x; t.vy[i] = w[i]->y; }
-    xmin = xmax = t.vx[0]; ymin = ymax = t.vy[0];
-    for (i = 1; i < 3; i++) {
-        if (t.vx[i] < xmin) xmin = t.vx[i];
-        if (t.vx[i] > xmax) xmax = t.vx[i];
-        if (t.vy[i] < ymin) ymin = t.vy[i];
-        if (t.vy[i] > ymax) ymax = t.vy[i];
-    }
-    /* pixel centres 256 X + 128 inside [min, max] */
-    t.x0 = ceil_div256((int64_t)xmin - 128);
-    t.x1 = floor_div256((int64_t)xmax - 128);
-    t.y0 = ceil_div256((int64_t)ymin - 128);
-    t.y1 = floor_div256((int64_t)ymax - 128);
+    for (i = 0; i < 3; i++) { vx[i] = w[i]->x; vy[i] = w[i]->y; }
     bx0 = ctx->vp_x > 0 ? ctx->vp_x : 0;
     by0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
     bx1 = ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width;
     by1 = ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height;
-    if (t.x0 < bx0) t.x0 = bx0;
-    if (t.y0 < by0) t.y0 = by0;
-    if (t.x1 > bx1 - 1) t.x1 = bx1 - 1;
-    if (t.y1 > by1 - 1) t.y1 = by1 - 1;
-    t.st.bbox[0] = t.x0; t.st.bbox[1] = t.y0;
-    t.st.bbox[2] = t.x1; t.st.bbox[3] = t.y1;
-    if (t.x0 > t.x1 || t.y0 > t.y1) {   /* no pixel centre: nothing to do */
-        finish_stats(ctx, &t);
+    if (!fp_setup_edges(&t, vx, vy, bx0, by0, bx1 - 1, by1 - 1)) {
+        finish_stats(ctx, &t);   /* no pixel centre: nothing to do */
         return;
     }
-    t.ox = t.x0;
-    t.oy = t.y0;
-
-    for (i = 0; i < 3; i++) {
-        int j = (i + 1) % 3;
-        int64_t A = (int64_t)t.vy[i] - t.vy[j];
-        int64_t B = (int64_t)t.vx[j] - t.vx[i];
-        int64_t cx = 256 * (int64_t)t.ox + 128, cy = 256 * (int64_t)t.oy + 128;
-        int top_left = A > 0 || (A == 0 && B < 0);
-        t.e[i] = A * (cx - t.vx[i]) + B * (cy - t.vy[i]) - (top_left ? 0 : 1);
-        t.ex[i] = 256 * A;
-        t.ey[i] = 256 * B;
-    }
-
     t.z = fp_setup_plane(&t, w[0]->z * 4294967295.0, w[1]->z * 4294967295.0,
                          w[2]->z * 4294967295.0, FP_ZFRAC);
-    t.nlin = t.nquad = 0;
     if (!fp_funit_setup(ctx, &t, w, front, provoking)) {
         ctx->stats.triangles_dropped++;
         return;

@@ -45,6 +45,13 @@ void fp_setup_triangle(struct fp_context *ctx, const fp_wvert *a,
                        const fp_wvert *b, const fp_wvert *c,
                        const struct fp_vertex *provoking);
 
+/* Edge functions, top-left bias and bounding box of a counter-clockwise
+ * triangle (1/256-pixel vertices), the box clamped to the pixel rectangle
+ * [cx0,cx1] x [cy0,cy1].  Clears t->st and the attribute registers.
+ * Returns 0 when the box holds no pixel centre. */
+int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
+                   int cx0, int cy0, int cx1, int cy1);
+
 /* Plane through three vertex values, as a linear register in the local
  * frame of t with frac fractional bits. */
 fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2,
