@@ -1,0 +1,138 @@
+/*
+ * scene.h - scene descriptions shared by the fastphong tools.
+ *
+ * A scene is plain data: one indexed triangle mesh, a camera, up to
+ * FP_SCENE_MAX_LIGHTS GL-style lights, one material and a few global
+ * settings.  Nothing here is tied to libfastphong's state, so a renderer on
+ * real OpenGL can consume the same struct and draw the same picture.
+ *
+ * Coordinate conventions
+ *  - Mesh positions and normals are in world space (the model matrix is the
+ *    identity).
+ *  - Light positions and spot directions are in WORLD space.  To reproduce
+ *    them with a GL-like API, load the view matrix (fp_scene_view_matrix)
+ *    into the modelview matrix first and then set the light position and
+ *    spot direction: GL transforms them by the modelview matrix current at
+ *    the time of the call.  w = 0 in position means a directional light
+ *    whose direction *towards* the light is xyz, as in GL.
+ *  - Triangles are counter-clockwise seen from outside (front faces are
+ *    CCW), so back-face culling is safe on closed meshes.
+ */
+#ifndef FASTPHONG_APPS_SCENE_H
+#define FASTPHONG_APPS_SCENE_H
+
+#include "fastphong.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define FP_SCENE_MAX_LIGHTS 8
+#define FP_SCENE_NAME_MAX   64
+
+typedef struct fp_scene_camera {
+    float eye[3];     /* world-space eye position                       */
+    float center[3];  /* world-space point looked at                    */
+    float up[3];      /* world-space up hint (need not be orthogonal)   */
+    float fovy_deg;   /* vertical field of view, degrees                */
+    float znear;      /* near plane distance (> 0)                      */
+    float zfar;       /* far plane distance (> znear)                   */
+} fp_scene_camera;
+
+typedef struct fp_scene_light {
+    float ambient[4];
+    float diffuse[4];
+    float specular[4];
+    float position[4];        /* world space; w = 0: directional            */
+    float spot_direction[3];  /* world space; used when spot_cutoff != 180  */
+    float spot_exponent;      /* 0..128                                     */
+    float spot_cutoff;        /* degrees, 0..90, or 180 (no spot)           */
+    float attenuation[3];     /* constant k0, linear k1, quadratic k2       */
+} fp_scene_light;
+
+typedef struct fp_scene_material {
+    float ambient[4];
+    float diffuse[4];
+    float specular[4];
+    float emission[4];
+    float shininess;          /* 0..128                                     */
+} fp_scene_material;
+
+typedef struct fp_scene {
+    char name[FP_SCENE_NAME_MAX];
+
+    /* Mesh: nvertices positions and normals (xyz each), ntriangles*3
+     * indices into them.  The arrays are malloc'ed and owned by the scene;
+     * normals may be NULL until fp_mesh_compute_normals() fills them.      */
+    float    *positions;
+    float    *normals;
+    unsigned *indices;
+    int       nvertices;
+    int       ntriangles;
+
+    fp_scene_camera   camera;
+    int               nlights;   /* lights[0..nlights-1] are enabled   */
+    fp_scene_light    lights[FP_SCENE_MAX_LIGHTS];
+    fp_scene_material material;  /* front and back                      */
+    float             global_ambient[4];
+    int               local_viewer; /* FP_LIGHT_MODEL_LOCAL_VIEWER      */
+    float             clear_color[4];
+} fp_scene;
+
+/* NULL-terminated list of the names fp_scene_builtin() accepts. */
+const char *const *fp_scene_builtin_names(void);
+
+/* Builds a procedural scene: "default" (smooth torus and sphere, a white
+ * directional and a coloured positional light), "sphere" (coarse UV sphere
+ * whose specular peak lies inside a triangle, so Gouraud misses it) or
+ * "torus" (coarse torus).  Normals are the exact analytic unit normals.
+ * The camera is framed for a square image; call fp_scene_frame_mesh() for
+ * other aspect ratios.  Returns 0 on success, -1 for an unknown name or
+ * when memory runs out (out is then empty).                               */
+int fp_scene_builtin(const char *name, fp_scene *out);
+
+/* Clears *s to an empty scene: no mesh, no lights (every slot holds
+ * GL's LIGHT0 defaults), GL's default material and light model, a camera
+ * at (0,0,5) looking at the origin, a black clear colour.                 */
+void fp_scene_init(fp_scene *s);
+
+/* Appends a light initialized to GL's LIGHT0 defaults (white diffuse and
+ * specular, directional towards +z, no spot, no attenuation) and returns
+ * it, or NULL when the scene has FP_SCENE_MAX_LIGHTS already.           */
+fp_scene_light *fp_scene_add_light(fp_scene *s);
+
+/* Frees the mesh arrays and empties *s (safe on an empty scene). */
+void fp_scene_free(fp_scene *s);
+
+/* Area-weighted vertex normals: each vertex gets the sum of the
+ * unnormalized cross products of its triangles, normalized; a zero sum
+ * stays the zero vector.  Allocates s->normals if needed.  Returns 0, or
+ * -1 when an index is out of range or memory runs out (normals are then
+ * unchanged).                                                              */
+int fp_mesh_compute_normals(fp_scene *s);
+
+/* Points the camera at the mesh's bounding sphere (centre of the bounding
+ * box, radius to the farthest vertex) from its current viewing direction
+ * (+z if eye == center) with fovy 30 degrees, at the distance where the
+ * sphere fits both the width and the height of a width x height image.
+ * Near and far planes enclose the sphere with margin.                     */
+void fp_scene_frame_mesh(fp_scene *s, int width, int height);
+
+/* The camera's view matrix (gluLookAt), column-major. */
+void fp_scene_view_matrix(const fp_scene_camera *c, float m[16]);
+
+/* Loads the whole scene state into ctx: viewport, projection
+ * (fp_perspective), modelview (the view matrix), lights (positions set
+ * after the view matrix, so they are world space), light model, material,
+ * enables (lighting, normalize, depth test LESS, back-face culling with
+ * CCW front faces), shade model and clear colour.                         */
+void fp_scene_apply(fp_context *ctx, const fp_scene *s, int width, int height,
+                    fp_enum shade_model);
+
+/* Draws the mesh with one fp_draw_elements(FP_TRIANGLES) call. */
+void fp_scene_draw(fp_context *ctx, const fp_scene *s);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,37 @@
+# Tools around libfastphong.
+#
+# Exported for tests/ and bench/:
+#   fp_scene_lib_dep  the scene descriptions of apps/common (scene.h, and
+#                     mesh_vtk.h when have_vtk; the dependency then defines
+#                     FASTPHONG_HAVE_VTK)
+#   vtk_dep, have_vtk, oiio_dep, have_oiio
+
+vtk_dep = dependency('VTK', method : 'cmake',
+                     modules : ['VTK::IOGeometry', 'VTK::FiltersCore',
+                                'VTK::CommonCore', 'VTK::CommonDataModel'],
+                     required : get_option('vtk'),
+                     include_type : 'system')
+have_vtk = vtk_dep.found()
+
+oiio_dep = dependency('OpenImageIO', required : get_option('oiio'),
+                      include_type : 'system')
+have_oiio = oiio_dep.found()
+
+fp_scene_src = files('common/scene.c')
+fp_scene_deps = [fastphong_dep, m_dep]
+fp_scene_args = []
+if have_vtk
+  fp_scene_src += files('common/mesh_vtk.cpp')
+  fp_scene_deps += vtk_dep
+  fp_scene_args += '-DFASTPHONG_HAVE_VTK=1'
+endif
+
+fp_scene_lib = static_library('fpscene', fp_scene_src,
+                              dependencies : fp_scene_deps)
+fp_scene_lib_dep = declare_dependency(
+  link_with : fp_scene_lib,
+  include_directories : include_directories('common'),
+  compile_args : fp_scene_args,
+  dependencies : fp_scene_deps)
+
+subdir('render')

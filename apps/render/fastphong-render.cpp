@@ -1,0 +1,317 @@
+/*
+ * fastphong-render - renders a built-in scene or an OBJ mesh with
+ * libfastphong, times it and optionally writes the image.
+ *
+ * stdout gets exactly one line, a JSON object with the timing and the
+ * frame counters of the last frame; everything else goes to stderr.
+ */
+#include "scene.h"
+#ifdef FASTPHONG_HAVE_VTK
+#include "mesh_vtk.h"
+#endif
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct named_enum {
+    const char *name;
+    fp_enum value;
+};
+
+const named_enum shadings[] = {
+    { "flat", FP_FLAT },
+    { "gouraud", FP_GOURAUD },
+    { "phong", FP_PHONG },
+    { "fastphong", FP_FASTPHONG },
+};
+
+const named_enum traversals[] = {
+    { "cwh", FP_TRAVERSAL_CWH },
+    { "bbox", FP_TRAVERSAL_BBOX },
+    { "pineda", FP_TRAVERSAL_PINEDA },
+};
+
+struct options {
+    std::string scene = "default";
+    std::string mesh;
+    std::string out;
+    const named_enum *shading = &shadings[3];
+    const named_enum *traversal = &traversals[0];
+    int width = 1024;
+    int height = 1024;
+    int frames = 1;
+    bool fast_paths = true;
+};
+
+void usage(std::FILE *to)
+{
+    std::fprintf(to,
+        "usage: fastphong-render [options]\n"
+        "  --scene NAME        built-in scene (default \"default\"):");
+    for (const char *const *n = fp_scene_builtin_names(); *n; n++)
+        std::fprintf(to, " %s", *n);
+    std::fprintf(to,
+        "\n"
+        "  --mesh FILE         render a Wavefront OBJ mesh instead%s\n"
+        "  --shading MODE      flat | gouraud | phong | fastphong (default)\n"
+        "  --size WxH          image size (default 1024x1024)\n"
+        "  --frames N          render N times, report the median (default 1)\n"
+        "  --traversal T       cwh (default) | bbox | pineda\n"
+        "  --no-fastpath       use the generic span functions only\n"
+        "  --out FILE          write the image; format from the extension\n"
+        "                      (png, exr, tif, ...) through OpenImageIO\n"
+        "  --help              this text\n"
+        "Prints one JSON line: ms_per_frame (median time of clear + draw) and\n"
+        "the frame counters of the last frame.\n",
+#ifdef FASTPHONG_HAVE_VTK
+        ""
+#else
+        " (not available: built without VTK)"
+#endif
+    );
+}
+
+const named_enum *find_enum(const named_enum *table, size_t n, const char *name)
+{
+    for (size_t i = 0; i < n; i++)
+        if (std::strcmp(table[i].name, name) == 0)
+            return &table[i];
+    return nullptr;
+}
+
+bool parse_int(const char *s, int lo, int hi, int *out)
+{
+    char *end;
+    long v = std::strtol(s, &end, 10);
+    if (end == s || *end != '\0' || v < lo || v > hi)
+        return false;
+    *out = static_cast<int>(v);
+    return true;
+}
+
+bool parse_size(const char *s, int *w, int *h)
+{
+    const char *x = std::strchr(s, 'x');
+    if (!x)
+        return false;
+    std::string ws(s, x);
+    return parse_int(ws.c_str(), 1, FP_MAX_SIZE, w) &&
+           parse_int(x + 1, 1, FP_MAX_SIZE, h);
+}
+
+/* Returns 0 to go on, 1 to exit successfully (--help), 2 on a usage error. */
+int parse_args(int argc, char **argv, options *o)
+{
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {
+            usage(stdout);
+            return 1;
+        }
+        if (std::strcmp(a, "--no-fastpath") == 0) {
+            o->fast_paths = false;
+            continue;
+        }
+        static const char *const with_value[] = {
+            "--scene", "--mesh", "--shading", "--size", "--frames",
+            "--out", "--traversal",
+        };
+        bool known = false;
+        for (const char *opt : with_value)
+            known = known || std::strcmp(a, opt) == 0;
+        if (!known) {
+            std::fprintf(stderr, "fastphong-render: unknown option '%s'\n", a);
+            return 2;
+        }
+        if (i + 1 >= argc) {
+            std::fprintf(stderr, "fastphong-render: %s needs a value\n", a);
+            return 2;
+        }
+        const char *v = argv[++i];
+        bool ok = true;
+        if (std::strcmp(a, "--scene") == 0) {
+            o->scene = v;
+        } else if (std::strcmp(a, "--mesh") == 0) {
+            o->mesh = v;
+        } else if (std::strcmp(a, "--out") == 0) {
+            o->out = v;
+        } else if (std::strcmp(a, "--shading") == 0) {
+            o->shading = find_enum(shadings, sizeof shadings / sizeof *shadings, v);
+            ok = o->shading != nullptr;
+        } else if (std::strcmp(a, "--traversal") == 0) {
+            o->traversal = find_enum(traversals, sizeof traversals / sizeof *traversals, v);
+            ok = o->traversal != nullptr;
+        } else if (std::strcmp(a, "--size") == 0) {
+            ok = parse_size(v, &o->width, &o->height);
+        } else { /* --frames */
+            ok = parse_int(v, 1, 1000000, &o->frames);
+        }
+        if (!ok) {
+            std::fprintf(stderr, "fastphong-render: bad value '%s' for %s\n", v, a);
+            return 2;
+        }
+    }
+    return 0;
+}
+
+int load_scene(const options &o, fp_scene *s)
+{
+    if (!o.mesh.empty()) {
+#ifdef FASTPHONG_HAVE_VTK
+        return fp_scene_load_obj(o.mesh.c_str(), s);
+#else
+        fp_scene_init(s);
+        std::fprintf(stderr, "fastphong-render: --mesh needs VTK, and this "
+                             "build has no VTK (meson option 'vtk')\n");
+        return -1;
+#endif
+    }
+    if (fp_scene_builtin(o.scene.c_str(), s) != 0) {
+        std::fprintf(stderr, "fastphong-render: unknown scene '%s' (or out of "
+                             "memory); see --help\n", o.scene.c_str());
+        return -1;
+    }
+    return 0;
+}
+
+/* Writes the RGBA8 bottom-up buffer as a top-down image. */
+bool write_image(const std::string &path, const uint8_t *pixels, int width,
+                 int height, int stride)
+{
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) {
+        std::fprintf(stderr, "fastphong-render: %s: %s\n", path.c_str(),
+                     OIIO::geterror().c_str());
+        return false;
+    }
+    /* Drop alpha for formats without it (e.g. JPEG); the scene clears to
+     * an opaque colour, so nothing is lost. */
+    int channels = out->supports("alpha") ? 4 : 3;
+    std::vector<uint8_t> rows(static_cast<size_t>(width) * height * channels);
+    for (int y = 0; y < height; y++) {
+        const uint8_t *src = pixels + static_cast<size_t>(height - 1 - y) * stride;
+        uint8_t *dst = rows.data() + static_cast<size_t>(y) * width * channels;
+        for (int x = 0; x < width; x++)
+            for (int c = 0; c < channels; c++)
+                dst[x * channels + c] = src[4 * x + c];
+    }
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    if (!out->open(path, spec) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, rows.data()) ||
+        !out->close()) {
+        std::fprintf(stderr, "fastphong-render: %s: %s\n", path.c_str(),
+                     out->geterror().c_str());
+        return false;
+    }
+    return true;
+}
+
+/* JSON string literal for s (quotes, backslashes and controls escaped). */
+std::string json_string(const std::string &s)
+{
+    std::string r = "\"";
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\') {
+            r += '\\';
+            r += static_cast<char>(c);
+        } else if (c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            r += buf;
+        } else {
+            r += static_cast<char>(c);
+        }
+    }
+    return r + "\"";
+}
+
+bool report_error(fp_context *ctx, const char *when)
+{
+    fp_enum err = fp_get_error(ctx);
+    if (err == FP_NO_ERROR)
+        return false;
+    std::fprintf(stderr, "fastphong-render: fastphong error %s %s: %s\n",
+                 fp_error_string(err), when, fp_get_error_message(ctx));
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    options o;
+    int rc = parse_args(argc, argv, &o);
+    if (rc != 0)
+        return rc == 1 ? 0 : 2;
+
+    fp_scene scene;
+    if (load_scene(o, &scene) != 0)
+        return 1;
+    fp_scene_frame_mesh(&scene, o.width, o.height);
+
+    fp_enum err = FP_NO_ERROR;
+    fp_context *ctx = fp_context_create(nullptr, o.width, o.height, 0, &err);
+    if (!ctx) {
+        std::fprintf(stderr, "fastphong-render: cannot create a %dx%d context: %s\n",
+                     o.width, o.height, fp_error_string(err));
+        fp_scene_free(&scene);
+        return 1;
+    }
+    fp_scene_apply(ctx, &scene, o.width, o.height, o.shading->value);
+    fp_traversal(ctx, o.traversal->value);
+    if (!o.fast_paths)
+        fp_set_fast_paths(ctx, 0);
+    rc = 0;
+    if (report_error(ctx, "setting up the scene"))
+        rc = 1;
+
+    std::vector<double> ms;
+    for (int f = 0; rc == 0 && f < o.frames; f++) {
+        auto t0 = std::chrono::steady_clock::now();
+        fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+        fp_reset_stats(ctx);
+        fp_scene_draw(ctx, &scene);
+        auto t1 = std::chrono::steady_clock::now();
+        ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        if (report_error(ctx, "drawing"))
+            rc = 1;
+    }
+
+    if (rc == 0 && !o.out.empty()) {
+        int w, h, stride;
+        const uint8_t *pixels = fp_color_buffer(ctx, &w, &h, &stride);
+        if (!write_image(o.out, pixels, w, h, stride))
+            rc = 1;
+    }
+
+    if (rc == 0) {
+        fp_frame_stats st;
+        fp_get_stats(ctx, &st);
+        std::sort(ms.begin(), ms.end());
+        size_t n = ms.size();
+        double median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+        std::string name = o.mesh.empty() ? o.scene : o.mesh;
+        std::printf("{\"ms_per_frame\":%.4f, \"triangles\":%d, "
+                    "\"pixels_written\":%" PRIu64 ", \"covered\":%" PRIu64 ", "
+                    "\"visited\":%" PRIu64 ", \"shading\":\"%s\", "
+                    "\"width\":%d, \"height\":%d, \"scene\":%s, "
+                    "\"traversal\":\"%s\"}\n",
+                    median, scene.ntriangles, st.pixels_written, st.covered,
+                    st.visited, o.shading->name, o.width, o.height,
+                    json_string(name).c_str(), o.traversal->name);
+    }
+
+    fp_context_destroy(ctx);
+    fp_scene_free(&scene);
+    return rc;
+}
