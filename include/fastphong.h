@@ -8,8 +8,9 @@
  * immediate-mode API shaped like OpenGL 1.x.
  *
  * Conventions
- *  - Every call takes the context first.  A NULL context is ignored (calls
- *    return 0/NULL where they return something).
+ *  - Every call takes the context first.  A NULL context is ignored: the
+ *    call does nothing; queries return 0, NULL or "" and fp_get_error(NULL)
+ *    returns FP_INVALID_OPERATION.
  *  - Enum values equal OpenGL's where OpenGL has the same name, so a GL layer
  *    maps calls one-to-one.  FP_PHONG and FP_FASTPHONG are ours.
  *  - Errors follow GL semantics: the first error is recorded and kept until

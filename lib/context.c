@@ -288,6 +288,10 @@ int fp_is_enabled(fp_context *ctx, fp_enum cap)
     unsigned bit;
     int light;
     if (!ctx) return 0;
+    if (ctx->in_begin) {
+        fp_set_error(ctx, FP_INVALID_OPERATION, "fp_is_enabled called between fp_begin and fp_end");
+        return 0;
+    }
     if (!cap_bit(cap, &bit, &light)) {
         fp_set_error(ctx, FP_INVALID_ENUM, "fp_is_enabled: unknown capability 0x%04x", cap);
         return 0;

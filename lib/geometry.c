@@ -176,9 +176,10 @@ void fp_assemble(fp_context *ctx, fp_enum mode, const fp_vertex *v)
 
 #define FP_CLIP_MAX 24   /* 3 vertices + at most 2 per plane, with margin */
 
-static float plane_dist(const fp_vertex *v, int plane)
+static double plane_dist(const fp_vertex *v, int plane)
 {
-    const float *c = &v->a[FP_VA_CLIP];
+    const double c[4] = { v->a[FP_VA_CLIP], v->a[FP_VA_CLIP + 1],
+                          v->a[FP_VA_CLIP + 2], v->a[FP_VA_CLIP + 3] };
     switch (plane) {
     case 0:  return c[3] + c[0];
     case 1:  return c[3] - c[0];
@@ -189,14 +190,18 @@ static float plane_dist(const fp_vertex *v, int plane)
     }
 }
 
-/* New vertex on edge (in, out), computed from the inside end. */
-static void clip_lerp(const fp_vertex *in, const fp_vertex *out, float din,
-                      float dout, fp_vertex *r)
+/* New vertex on edge (in, out), computed from the inside end, in double:
+ * with huge clip coordinates the float plane distances w +- x cancel.  The
+ * clipped coordinate is then set exactly onto the plane. */
+static void clip_lerp(const fp_vertex *in, const fp_vertex *out, double din,
+                      double dout, int plane, fp_vertex *r)
 {
-    float t = din / (din - dout);
+    double t = din / (din - dout);
+    float *c = &r->a[FP_VA_CLIP];
     int k;
     for (k = 0; k < FP_VA_COUNT; k++)
-        r->a[k] = in->a[k] + t * (out->a[k] - in->a[k]);
+        r->a[k] = (float)(in->a[k] + t * ((double)out->a[k] - in->a[k]));
+    c[plane >> 1] = (plane & 1) ? c[3] : -c[3];
     r->bad = 0;
     r->clipmask = 0;
 }
@@ -232,12 +237,12 @@ static void clip_and_draw(fp_context *ctx, const fp_vertex *a,
         if (!(all & (1u << plane))) continue;
         for (i = 0; i < n; i++) {
             const fp_vertex *p = in[i], *q = in[(i + 1) % n];
-            float dp = plane_dist(p, plane), dq = plane_dist(q, plane);
-            int pin = dp >= 0.0f, qin = dq >= 0.0f;
+            double dp = plane_dist(p, plane), dq = plane_dist(q, plane);
+            int pin = dp >= 0.0, qin = dq >= 0.0;
             if (pin) out[m++] = p;
             if (pin != qin && ntmp < FP_CLIP_MAX && m < FP_CLIP_MAX) {
-                if (pin) clip_lerp(p, q, dp, dq, &tmp[ntmp]);
-                else     clip_lerp(q, p, dq, dp, &tmp[ntmp]);
+                if (pin) clip_lerp(p, q, dp, dq, plane, &tmp[ntmp]);
+                else     clip_lerp(q, p, dq, dp, plane, &tmp[ntmp]);
                 out[m++] = &tmp[ntmp++];
             }
         }

@@ -212,7 +212,7 @@ void fp_perspective(fp_context *ctx, double fovy, double aspect, double zn, doub
 
 void fp_get_matrixf(fp_context *ctx, fp_enum mode, float m[16])
 {
-    if (!ctx) return;
+    OUTSIDE_BEGIN(ctx, "fp_get_matrixf");
     if (!m) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_get_matrixf: NULL output"); return; }
     if (mode == FP_MODELVIEW) memcpy(m, ctx->modelview[ctx->mv_top], 16 * sizeof(float));
     else if (mode == FP_PROJECTION) memcpy(m, ctx->projection[ctx->proj_top], 16 * sizeof(float));

@@ -5,9 +5,11 @@
  * The paper's traversal, with the points it leaves open settled:
  *
  *  Start vertex.  The vertex of largest y; the traversal moves down (-y).
- *    If the vertex of smallest y has the middle x of the three (strictly
- *    between the others), start there and move up (+y) instead, so the end
- *    vertex is always x-extreme.  Ties in y take the lower vertex index.
+ *    If the vertex of smallest y is unique and has the middle x of the three
+ *    (strictly between the others), start there and move up (+y) instead,
+ *    so the end vertex is always x-extreme.  (A horizontal bottom edge has
+ *    no single end vertex to converge to: no exception.)  Ties in y for
+ *    the top vertex take the lower vertex index.
  *    The reference starts in the start vertex's pixel column, clamped to the
  *    bounding box, on the first row of pixel centres inside the triangle's
  *    y-range (the bounding box's top or bottom row).
@@ -26,8 +28,10 @@
  *    slope rule (moving -y: slope > 0 -> -x, slope < 0 -> +x; moving +y the
  *    reverse) written without dividing: for an inside-positive edge sign(A)
  *    equals both.  A vertical edge (B = 0) has a definite A and is no
- *    special case; a horizontal edge (A = 0) that turns negative means the
- *    traversal has passed the end vertex's side: it terminates.  Two
+ *    special case; a horizontal edge (A = 0) that is negative and falls
+ *    further behind with each row means the traversal has passed the end
+ *    side: it terminates.  One not reached yet (the first row lies on an
+ *    excluded horizontal edge) only makes that row empty.  Two
  *    negative edges agreeing in sign(A) give that direction; disagreeing,
  *    no horizontal move (the next row is empty at that column).
  *
@@ -151,15 +155,21 @@ static void emit_span(fp_context *ctx, fp_tri *t, const fp_regs *r, int x,
     t->span(ctx, t, &s);
 }
 
-/* Direction determinator (paper Fig. 6). */
+/* Direction determinator (paper Fig. 6), for a traversal moving dy. */
 enum { DIR_NONE = 0, DIR_END = 2 };
-static int determinator(const fp_tri *t, const fp_edges *E)
+static int determinator(const fp_tri *t, const fp_edges *E, int dy)
 {
     int k, d = DIR_NONE;
     for (k = 0; k < 3; k++) {
         int s;
         if (E->e[k] >= 0) continue;
-        if (t->ex[k] == 0) return DIR_END;      /* horizontal edge passed */
+        if (t->ex[k] == 0) {
+            /* horizontal edge: passed (it only gets more negative) -> end;
+             * not reached yet (a start row on an excluded edge) -> this
+             * row is empty */
+            if ((t->ey[k] > 0) != (dy > 0)) return DIR_END;
+            return DIR_NONE;
+        }
         s = t->ex[k] > 0 ? 1 : -1;
         if (d == DIR_NONE) d = s;
         else if (d != s) return DIR_NONE;      /* outside on both sides */
@@ -189,7 +199,8 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
     if (paper) {
         int o1 = (bot + 1) % 3, o2 = (bot + 2) % 3;
         int32_t xb = t->vx[bot], xa = t->vx[o1], xc = t->vx[o2];
-        if ((xa < xb && xb < xc) || (xc < xb && xb < xa)) { start = bot; dy = 1; }
+        int unique = t->vy[o1] != t->vy[bot] && t->vy[o2] != t->vy[bot];
+        if (unique && ((xa < xb && xb < xc) || (xc < xb && xb < xa))) { start = bot; dy = 1; }
     }
     y = dy < 0 ? t->y1 : t->y0;
     yend = dy < 0 ? t->y0 : t->y1;
@@ -212,7 +223,7 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
         }
         if (!in) {
             /* reference outside: walk along the row with the determinator */
-            int d = determinator(t, &R.E), x = xr;
+            int d = determinator(t, &R.E, dy), x = xr;
             fp_edges E = R.E;
             st->ref_outside++;
             if (d == DIR_END) break;
@@ -225,7 +236,7 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
                 if (fp_bc_inside(&E)) { row = 1; break; }
                 st->visited_outside++;
                 {
-                    int d2 = determinator(t, &E);
+                    int d2 = determinator(t, &E, dy);
                     if (d2 == DIR_END) goto done;
                     if (d2 != d) break;
                 }
@@ -273,7 +284,7 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
             if (fp_bc_inside(&C)) {
                 known = 1; known_in = 1;
             } else {
-                int d = determinator(t, &C);
+                int d = determinator(t, &C, dy);
                 st->visited_outside++;
                 if (d == DIR_END) break;
                 if (paper && have_span && d != DIR_NONE && (d > 0 ? sr : sl) != xr) {
