@@ -138,9 +138,20 @@ typedef unsigned int fp_enum;
 #define FP_TRAVERSAL_BBOX   0x8F11  /* every pixel of the bounding box        */
 #define FP_TRAVERSAL_PINEDA 0x8F12  /* Pineda's, as the paper describes it    */
 
-/* ---- fast Phong quadratic construction ---------------------------------- */
+/* ---- fast Phong quadratic construction (fp_quadratic) -------------------
+ * TAYLOR_*: Bishop & Weimer's second-order Taylor series of N.L/|N| with a
+ * screen-linear normal, about the centroid (default) or the top vertex.
+ * FIT6: the quadratic through the exact values at the vertices and edge
+ * midpoints; neighbours agree along shared edges (no seams).             */
 #define FP_QUADRATIC_TAYLOR_CENTROID 0x8F20 /* default */
-#define FP_QUADRATIC_TAYLOR_VERTEX   0x8F21 /* about the start vertex, as B&W */
+#define FP_QUADRATIC_TAYLOR_VERTEX   0x8F21
+#define FP_QUADRATIC_FIT6            0x8F22
+
+/* ---- fast Phong specular (fp_specular_mode) ----------------------------
+ * POWER_TABLE: a quadratic of N.H/|N|, the power from a table (B&W).
+ * QUADRATIC: one quadratic of the whole term (N.H/|N|)^p, as the paper.  */
+#define FP_SPECULAR_POWER_TABLE 0x8F30 /* default */
+#define FP_SPECULAR_QUADRATIC   0x8F31
 
 /* ---- limits --------------------------------------------------------------- */
 #define FP_MAX_SIZE              16384 /* buffer and viewport width/height */
@@ -183,6 +194,13 @@ FP_API void fp_front_face(fp_context *ctx, fp_enum winding);
 FP_API void fp_shade_model(fp_context *ctx, fp_enum model);
 FP_API void fp_traversal(fp_context *ctx, fp_enum traversal);
 FP_API void fp_quadratic(fp_context *ctx, fp_enum construction);
+FP_API void fp_specular_mode(fp_context *ctx, fp_enum mode);
+/* Error-bounded fast Phong: tolerance in 1/255 units against exact
+ * per-pixel Phong; 0 (default) turns it off.  With a tolerance, each
+ * triangle's error is estimated from samples and the triangle is shaded
+ * exactly when the estimate exceeds it (or when it is too small for a
+ * quadratic to pay off).  Negative or non-finite: FP_INVALID_VALUE.      */
+FP_API void fp_tolerance(fp_context *ctx, float tolerance);
 
 /* ---- matrices -------------------------------------------------------------- */
 FP_API void fp_matrix_mode(fp_context *ctx, fp_enum mode);
@@ -258,7 +276,11 @@ typedef struct fp_frame_stats {
     uint64_t covered;             /* pixels inside by the fill rule         */
     uint64_t depth_rejected;      /* covered pixels that failed the depth test */
     uint64_t pixels_written;      /* pixels whose colour was written        */
-    uint64_t fastphong_fallbacks; /* fast-Phong triangles shaded exactly    */
+    uint64_t fastphong_fallbacks; /* fast-Phong triangles shaded exactly:
+                                     quadratic out of range or over the
+                                     tolerance                              */
+    uint64_t fastphong_small;     /* fast-Phong triangles shaded exactly
+                                     because they are small (tolerance on)  */
 } fp_frame_stats;
 
 typedef struct fp_triangle_stats {
@@ -272,6 +294,8 @@ typedef struct fp_triangle_stats {
     uint32_t ref_outside;     /* rows whose reference point was outside    */
     uint32_t depth_rejected;  /* covered pixels that failed the depth test */
     uint32_t written;         /* pixels written                            */
+    uint32_t exact;           /* fast Phong shaded exactly: 0 no, 1 range,
+                                 2 over the tolerance, 3 small             */
     int32_t  bbox[4];         /* x0, y0, x1, y1 inclusive, in pixels       */
 } fp_triangle_stats;
 

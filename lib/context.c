@@ -119,6 +119,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->shade_model = FP_SMOOTH;
     ctx->traversal = FP_TRAVERSAL_CWH;
     ctx->quadratic = FP_QUADRATIC_TAYLOR_CENTROID;
+    ctx->specular_mode = FP_SPECULAR_POWER_TABLE;
     env = getenv("FASTPHONG_NO_FASTPATH");
     ctx->fast_paths = !(env && env[0] && strcmp(env, "0") != 0);
     ctx->matrix_mode = FP_MODELVIEW;
@@ -364,12 +365,34 @@ void fp_quadratic(fp_context *ctx, fp_enum construction)
 {
     OUTSIDE_BEGIN(ctx, "fp_quadratic");
     if (construction != FP_QUADRATIC_TAYLOR_CENTROID &&
-        construction != FP_QUADRATIC_TAYLOR_VERTEX) {
+        construction != FP_QUADRATIC_TAYLOR_VERTEX &&
+        construction != FP_QUADRATIC_FIT6) {
         fp_set_error(ctx, FP_INVALID_ENUM, "fp_quadratic: bad construction 0x%04x",
                      construction);
         return;
     }
     ctx->quadratic = construction;
+}
+
+void fp_specular_mode(fp_context *ctx, fp_enum mode)
+{
+    OUTSIDE_BEGIN(ctx, "fp_specular_mode");
+    if (mode != FP_SPECULAR_POWER_TABLE && mode != FP_SPECULAR_QUADRATIC) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_specular_mode: bad mode 0x%04x", mode);
+        return;
+    }
+    ctx->specular_mode = mode;
+}
+
+void fp_tolerance(fp_context *ctx, float tolerance)
+{
+    OUTSIDE_BEGIN(ctx, "fp_tolerance");
+    if (!(tolerance >= 0.0f) || !isfinite(tolerance)) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_tolerance: %g is not a finite value >= 0",
+                     tolerance);
+        return;
+    }
+    ctx->tolerance = tolerance;
 }
 
 void fp_set_fast_paths(fp_context *ctx, int enable)

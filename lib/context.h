@@ -58,6 +58,8 @@ struct fp_context {
     fp_enum depth_func;
     int depth_mask;
     fp_enum cull_mode, front_face, shade_model, traversal, quadratic;
+    fp_enum specular_mode;
+    float tolerance;
     int fast_paths;
 
     /* matrices */

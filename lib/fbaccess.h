@@ -3,7 +3,8 @@
  * compares, and writes R, G, B, A and Z when the new Z wins.
  *
  * Depth is 32-bit unsigned: window z * (2^32 - 1).  The interpolated depth
- * register (FP_ZFRAC fractional bits) is rounded down and clamped.
+ * register (FP_ZFRAC fractional bits) is rounded down and clamped to the
+ * triangle's depth range.
  * Every address is inside the buffers: setup clamps the bounding box to
  * the buffer, and spans never leave it.
  */
@@ -14,12 +15,14 @@
 #include "fastphong.h"
 #include "interp.h"
 
-static inline uint32_t fp_fb_depth(fp_reg z)
+/* Depth of a pixel from its register, clamped to [lo, hi] (the triangle's
+ * vertex depth range; interpolation inside a triangle cannot leave it). */
+static inline uint32_t fp_fb_depth(fp_reg z, uint32_t lo, uint32_t hi)
 {
     int64_t s = (int64_t)z;
-    if (s < 0) return 0;
+    if (s < 0) return lo;
     s >>= FP_ZFRAC;
-    return s > 0xffffffffLL ? 0xffffffffu : (uint32_t)s;
+    return s < (int64_t)lo ? lo : (s > (int64_t)hi ? hi : (uint32_t)s);
 }
 
 static inline int fp_fb_depth_pass(fp_enum func, uint32_t z, uint32_t stored)

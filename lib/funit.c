@@ -59,18 +59,6 @@ void fp_build_pow_table(float *tab, float shininess)
     if (shininess == 0.0f) tab[0] = 0.0f;   /* n.h <= 0 contributes nothing */
 }
 
-static FP_ALWAYS_INLINE float pow_lookup(const float *tab, float s)
-{
-    float f;
-    int i;
-    if (!(s > 0.0f)) return 0.0f;
-    if (s >= 1.0f) return tab[FP_POW_TABLE_SIZE];
-    f = s * FP_POW_TABLE_SIZE;
-    i = (int)f;
-    f -= (float)i;
-    return tab[i] + f * (tab[i + 1] - tab[i]);
-}
-
 /* ---- set-up --------------------------------------------------------------- */
 
 static int add_plane(fp_tri *t, double a0, double a1, double a2)
@@ -101,6 +89,12 @@ static void setup_material(fp_context *ctx, fp_shade *sh, int face)
              (ctx->cm_face == FP_FRONT_AND_BACK ||
               ctx->cm_face == (face ? FP_BACK : FP_FRONT));
     sh->cm_mode = ctx->cm_mode;
+    sh->trk = !sh->cm ? 0
+            : sh->cm_mode == FP_AMBIENT ? FP_TRK_AMBIENT
+            : sh->cm_mode == FP_DIFFUSE ? FP_TRK_DIFFUSE
+            : sh->cm_mode == FP_SPECULAR ? FP_TRK_SPECULAR
+            : sh->cm_mode == FP_EMISSION ? FP_TRK_EMISSION
+            : FP_TRK_AMBIENT | FP_TRK_DIFFUSE;
 }
 
 static int setup_phong(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
@@ -116,35 +110,6 @@ static int setup_phong(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
     sh->lin_c = sh->cm ? add_attr(t, w, q, FP_VA_COLOR, 4, 0) : -1;
     sh->lin_q = (sh->persp && (sh->lin_p >= 0 || sh->lin_c >= 0))
                 ? add_plane(t, q[0], q[1], q[2]) : -1;
-    return 1;
-}
-
-/* Bishop & Weimer's Taylor coefficients of (N.L)/|N| for N = A du + B dv + C
- * about (du, dv) = (0, 0): T[0..5] = T0, T1 (du), T2 (dv), T3 (du dv),
- * T4 (du^2), T5 (dv^2).  Returns 0 when |C| is zero. */
-int fp_bw_taylor(const double A[3], const double B[3], const double C[3],
-                     const float L[3], double T[6])
-{
-    double a = L[0] * A[0] + L[1] * A[1] + L[2] * A[2];
-    double b = L[0] * B[0] + L[1] * B[1] + L[2] * B[2];
-    double c = L[0] * C[0] + L[1] * C[1] + L[2] * C[2];
-    double d = A[0] * A[0] + A[1] * A[1] + A[2] * A[2];
-    double e = 2.0 * (A[0] * B[0] + A[1] * B[1] + A[2] * B[2]);
-    double f = B[0] * B[0] + B[1] * B[1] + B[2] * B[2];
-    double g = 2.0 * (A[0] * C[0] + A[1] * C[1] + A[2] * C[2]);
-    double h = 2.0 * (B[0] * C[0] + B[1] * C[1] + B[2] * C[2]);
-    double i = C[0] * C[0] + C[1] * C[1] + C[2] * C[2];
-    double si, i15, i25;
-    if (!(i > 1e-30)) return 0;
-    si = sqrt(i);
-    i15 = i * si;
-    i25 = i15 * i;
-    T[0] = c / si;
-    T[1] = (a * i - c * g / 2.0) / i15;
-    T[2] = (b * i - c * h / 2.0) / i15;
-    T[3] = (3.0 * c * g * h - 2.0 * i * (a * h + b * g + c * e)) / (4.0 * i25);
-    T[4] = (3.0 * c * g * g - 4.0 * i * (a * g + c * d)) / (8.0 * i25);
-    T[5] = (3.0 * c * h * h - 4.0 * i * (b * h + c * f)) / (8.0 * i25);
     return 1;
 }
 
@@ -172,93 +137,6 @@ int fp_funit_load_quadratic(fp_tri *t, const double T[6], double ue, double ve)
     q->fxy = t3;
     q->fyy = 2 * t5;
     return t->nquad++;
-}
-
-static int setup_fastphong(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
-                           const double q[3], int face)
-{
-    fp_shade *sh = &t->sh;
-    const fp_derived *d = &ctx->derived;
-    const fp_lightset *ls = &d->lights;
-    double A[3], B[3], Co[3], Ce[3], ue, ve, P[3] = { 0, 0, 0 };
-    int k, li, e;
-    float s = face ? -1.0f : 1.0f;
-
-    setup_material(ctx, sh, face);
-    sh->kind = FP_SK_FASTPHONG;
-    sh->back = face;
-    sh->ls = ls;
-    sh->powtab = d->powtab[face];
-    sh->any_spec = d->spec[face];
-
-    /* expansion point in local pixel coordinates */
-    if (ctx->quadratic == FP_QUADRATIC_TAYLOR_VERTEX) {
-        e = 0;
-        for (k = 1; k < 3; k++) if (t->vy[k] > t->vy[e]) e = k;
-        ue = t->vx[e] / 256.0 - (t->ox + 0.5);
-        ve = t->vy[e] / 256.0 - (t->oy + 0.5);
-    } else {
-        ue = (t->vx[0] + t->vx[1] + t->vx[2]) / 768.0 - (t->ox + 0.5);
-        ve = (t->vy[0] + t->vy[1] + t->vy[2]) / 768.0 - (t->oy + 0.5);
-    }
-    for (k = 0; k < 3; k++) {
-        fp_setup_gradient(t, s * w[0]->v->a[FP_VA_NORMAL + k],
-                          s * w[1]->v->a[FP_VA_NORMAL + k],
-                          s * w[2]->v->a[FP_VA_NORMAL + k], &A[k], &B[k], &Co[k]);
-        Ce[k] = Co[k] + A[k] * ue + B[k] * ve;
-        if (ls->needs_eye_pos) {
-            double gx, gy, o;
-            fp_setup_gradient(t, w[0]->v->a[FP_VA_EYE + k], w[1]->v->a[FP_VA_EYE + k],
-                              w[2]->v->a[FP_VA_EYE + k], &gx, &gy, &o);
-            P[k] = o + gx * ue + gy * ve;
-        }
-    }
-
-    sh->trk = !sh->cm ? 0
-            : sh->cm_mode == FP_AMBIENT ? FP_TRK_AMBIENT
-            : sh->cm_mode == FP_DIFFUSE ? FP_TRK_DIFFUSE
-            : sh->cm_mode == FP_SPECULAR ? FP_TRK_SPECULAR
-            : sh->cm_mode == FP_EMISSION ? FP_TRK_EMISSION
-            : FP_TRK_AMBIENT | FP_TRK_DIFFUSE;
-
-    for (k = 0; k < 3; k++) sh->amb[k] = ls->global_ambient[k];
-    sh->nl = 0;
-    for (li = 0; li < ls->n; li++) {
-        const fp_light_eye *l = &ls->l[li];
-        fp_fast_light *fl = &sh->fl[sh->nl];
-        float Pf[3], L[3], H[3], att;
-        double T[6];
-        int spec;
-        Pf[0] = (float)P[0]; Pf[1] = (float)P[1]; Pf[2] = (float)P[2];
-        fp_light_vectors(ls, l, Pf, L, H, &att);
-        if (att == 0.0f) continue;
-        for (k = 0; k < 3; k++) sh->amb[k] += att * l->ambient[k];
-        if (!fp_bw_taylor(A, B, Ce, L, T)) return 0;
-        fl->qd = fp_funit_load_quadratic(t, T, ue, ve);
-        if (fl->qd < 0) return 0;
-        spec = sh->any_spec && (l->specular[0] != 0.0f || l->specular[1] != 0.0f ||
-                                l->specular[2] != 0.0f);
-        fl->qs = -1;
-        if (spec) {
-            if (!fp_bw_taylor(A, B, Ce, H, T)) return 0;
-            fl->qs = fp_funit_load_quadratic(t, T, ue, ve);
-            if (fl->qs < 0) return 0;
-        }
-        for (k = 0; k < 3; k++) {
-            fl->dcol[k] = att * l->diffuse[k] * (sh->trk & FP_TRK_DIFFUSE ? 1.0f : sh->mat.diffuse[k]);
-            fl->scol[k] = att * l->specular[k] * (sh->trk & FP_TRK_SPECULAR ? 1.0f : sh->mat.specular[k]);
-        }
-        sh->nl++;
-    }
-    for (k = 0; k < 3; k++)
-        sh->base[k] = (sh->trk & FP_TRK_EMISSION ? 0.0f : sh->mat.emission[k]) +
-                      (sh->trk & FP_TRK_AMBIENT ? 0.0f : sh->mat.ambient[k] * sh->amb[k]);
-    sh->alpha = sh->mat.diffuse[3];
-    if (sh->cm) {
-        sh->lin_c = add_attr(t, w, q, FP_VA_COLOR, 4, 0);
-        sh->lin_q = sh->persp ? add_plane(t, q[0], q[1], q[2]) : -1;
-    }
-    return 1;
 }
 
 int fp_funit_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int front,
@@ -294,18 +172,33 @@ int fp_funit_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int front,
     case FP_SK_PHONG:
         setup_phong(ctx, t, w, q, face);
         break;
-    default:
-        if (!setup_fastphong(ctx, t, w, q, face)) {
-            /* out of the quadratics' range: shade this one exactly */
+    default: {
+        int why = 0;
+        setup_material(ctx, sh, face);
+        sh->kind = FP_SK_FASTPHONG;
+        sh->ls = &d->lights;
+        sh->powtab = d->powtab[face];
+        sh->any_spec = d->spec[face];
+        if (fp_quadratic_setup(ctx, t, w, q, face, &why)) {
+            if (sh->cm) {
+                sh->lin_c = add_attr(t, w, q, FP_VA_COLOR, 4, 0);
+                sh->lin_q = sh->persp ? add_plane(t, q[0], q[1], q[2]) : -1;
+            }
+        } else {
+            /* shade this one exactly (out of range, over the tolerance, or
+             * too small to be worth it) */
             t->nlin = t->nquad = 0;
             sh->lin_c = sh->lin_n = sh->lin_p = sh->lin_q = -1;
             setup_phong(ctx, t, w, q, face);
-            ctx->stats.fastphong_fallbacks++;
+            t->st.exact = (uint32_t)why;
+            if (why == 3) ctx->stats.fastphong_small++;
+            else ctx->stats.fastphong_fallbacks++;
         }
         break;
     }
+    }
     if (sh->kind == d->kind)
-        t->span = d->span[sh->persp][sh->kind == FP_SK_FASTPHONG ? (sh->any_spec != 0) : 0]->fn;
+        t->span = d->span[sh->persp][sh->kind == FP_SK_FASTPHONG ? (sh->nl > 0) : 0]->fn;
     else
         t->span = fp_choose_span(sh->kind, sh->persp, sh->dm, 0, ctx->fast_paths)->fn;
     return 1;
@@ -366,48 +259,24 @@ static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
 }
 
 static FP_ALWAYS_INLINE void shade_fast(const fp_shade *sh, const fp_reg *lin,
-                                        const fp_reg *qf, int persp, int spec,
+                                        const fp_reg *qf, int nquad, int persp,
                                         float rgba[4])
 {
-    float dr = 0, dg = 0, db = 0, sr = 0, sg = 0, sb = 0;
-    int i;
-    for (i = 0; i < sh->nl; i++) {
-        const fp_fast_light *l = &sh->fl[i];
-        float dv = quad_f(qf[l->qd]);
-        if (dv > 0.0f) {
-            dr += l->dcol[0] * dv; dg += l->dcol[1] * dv; db += l->dcol[2] * dv;
-            if (spec && l->qs >= 0) {
-                float sp = pow_lookup(sh->powtab, quad_f(qf[l->qs]));
-                sr += l->scol[0] * sp; sg += l->scol[1] * sp; sb += l->scol[2] * sp;
-            }
-        }
-    }
-    rgba[0] = sh->base[0];
-    rgba[1] = sh->base[1];
-    rgba[2] = sh->base[2];
-    rgba[3] = sh->alpha;
-    if (sh->cm) {   /* the tracked material fields are the pixel's colour */
-        float c[4];
-        attr(lin, sh->lin_c, 4, sh->lin_q, persp, c);
-        if (sh->trk & FP_TRK_DIFFUSE) { dr *= c[0]; dg *= c[1]; db *= c[2]; rgba[3] = c[3]; }
-        if (sh->trk & FP_TRK_SPECULAR) { sr *= c[0]; sg *= c[1]; sb *= c[2]; }
-        if (sh->trk & FP_TRK_AMBIENT) {
-            rgba[0] += c[0] * sh->amb[0]; rgba[1] += c[1] * sh->amb[1]; rgba[2] += c[2] * sh->amb[2];
-        }
-        if (sh->trk & FP_TRK_EMISSION) { rgba[0] += c[0]; rgba[1] += c[1]; rgba[2] += c[2]; }
-    }
-    rgba[0] += dr + sr; rgba[1] += dg + sg; rgba[2] += db + sb;
+    float qv[FP_MAX_QUAD], c[4];
+    int k;
+    for (k = 0; k < nquad; k++) qv[k] = quad_f(qf[k]);
+    if (sh->cm) attr(lin, sh->lin_c, 4, sh->lin_q, persp, c);
+    fp_fast_colour(sh, qv, sh->cm ? c : NULL, rgba);
 }
 
 static FP_ALWAYS_INLINE void span_body(fp_context *ctx, fp_tri *t, fp_span *s,
                                        const int kind_c, const int persp_c,
-                                       const int dm_c, const int spec_c)
+                                       const int dm_c, const int nquad_c)
 {
     const fp_shade *sh = &t->sh;
     const int kind = KEY(kind_c, sh->kind);
     const int persp = KEY(persp_c, sh->persp);
     const int dm = KEY(dm_c, sh->dm);
-    const int spec = KEY(spec_c, sh->any_spec);
     const fp_enum func = ctx->depth_func;
     const int zwrite = dm == FP_DM_LESS || (dm == FP_DM_GENERIC && ctx->depth_mask);
     const ptrdiff_t step = s->dir;
@@ -416,13 +285,13 @@ static FP_ALWAYS_INLINE void span_body(fp_context *ctx, fp_tri *t, fp_span *s,
     uint32_t *wc = ctx->write_counter
                    ? ctx->write_counter + (size_t)s->y * (size_t)ctx->width + (size_t)s->x
                    : NULL;
-    const int nlin = t->nlin, nquad = t->nquad;
+    const int nlin = t->nlin, nquad = KEY(nquad_c, t->nquad);
     fp_reg z = s->z;
     uint32_t rejected = 0, written = 0;
     int i, k;
 
     for (i = 0; i < s->n; i++) {
-        const uint32_t d = fp_fb_depth(z);
+        const uint32_t d = fp_fb_depth(z, t->zlo, t->zhi);
         int pass;
         if (dm == FP_DM_OFF) pass = 1;
         else if (dm == FP_DM_LESS) pass = d < *zb;
@@ -434,7 +303,7 @@ static FP_ALWAYS_INLINE void span_body(fp_context *ctx, fp_tri *t, fp_span *s,
                 float c[4];
                 if (kind == FP_SK_LINEAR) attr(s->lin, sh->lin_c, 4, sh->lin_q, persp, c);
                 else if (kind == FP_SK_PHONG) shade_phong(sh, s->lin, persp, c);
-                else shade_fast(sh, s->lin, s->qf, persp, spec, c);
+                else shade_fast(sh, s->lin, s->qf, nquad, persp, c);
                 fp_fb_write(px, c[0], c[1], c[2], c[3]);
             }
             if (zwrite) *zb = d;
@@ -457,10 +326,10 @@ static FP_ALWAYS_INLINE void span_body(fp_context *ctx, fp_tri *t, fp_span *s,
     t->st.written += written;
 }
 
-#define SPAN(name, kind, persp, dm, spec)                                     \
+#define SPAN(name, kind, persp, dm, nquad)                                    \
     static void name(fp_context *ctx, fp_tri *t, fp_span *s)                  \
     {                                                                         \
-        span_body(ctx, t, s, kind, persp, dm, spec);                          \
+        span_body(ctx, t, s, kind, persp, dm, nquad);                         \
     }
 
 SPAN(span_flat_zless,          FP_SK_FLAT,      0, FP_DM_LESS, 0)
@@ -470,8 +339,8 @@ SPAN(span_linear_persp_zless,  FP_SK_LINEAR,    1, FP_DM_LESS, 0)
 SPAN(span_linear_affine_noz,   FP_SK_LINEAR,    0, FP_DM_OFF,  0)
 SPAN(span_linear_persp_noz,    FP_SK_LINEAR,    1, FP_DM_OFF,  0)
 SPAN(span_phong_zless,         FP_SK_PHONG,    -1, FP_DM_LESS, 0)
-SPAN(span_fast_diffuse_zless,  FP_SK_FASTPHONG,-1, FP_DM_LESS, 0)
-SPAN(span_fast_spec_zless,     FP_SK_FASTPHONG,-1, FP_DM_LESS, 1)
+SPAN(span_fast_folded_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, 3)
+SPAN(span_fast_lights_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, -1)
 SPAN(span_generic,             -1,             -1, -1,        -1)
 
 static const fp_span_entry span_table[] = {
@@ -482,12 +351,12 @@ static const fp_span_entry span_table[] = {
     { FP_SK_LINEAR,     0, FP_DM_OFF,  -1, span_linear_affine_noz,   "linear_affine_noz" },
     { FP_SK_LINEAR,     1, FP_DM_OFF,  -1, span_linear_persp_noz,    "linear_persp_noz" },
     { FP_SK_PHONG,     -1, FP_DM_LESS, -1, span_phong_zless,         "phong_zless" },
-    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, span_fast_diffuse_zless,  "fastphong_diffuse_zless" },
-    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, span_fast_spec_zless,     "fastphong_spec_zless" },
+    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, span_fast_folded_zless,   "fastphong_folded_zless" },
+    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, span_fast_lights_zless,   "fastphong_lights_zless" },
     { -1,              -1, -1,         -1, span_generic,             "generic" }
 };
 
-const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int spec,
+const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int lights,
                                     int fast_paths)
 {
     size_t i, n = sizeof span_table / sizeof span_table[0];
@@ -495,7 +364,7 @@ const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int spec,
         for (i = 0; i + 1 < n; i++) {
             const fp_span_entry *e = &span_table[i];
             if ((e->kind < 0 || e->kind == kind) && (e->persp < 0 || e->persp == persp) &&
-                (e->dm < 0 || e->dm == dm) && (e->spec < 0 || e->spec == spec))
+                (e->dm < 0 || e->dm == dm) && (e->lights < 0 || e->lights == lights))
                 return e;
         }
     }
@@ -506,5 +375,5 @@ const char *fp_current_span_name(fp_context *ctx)
 {
     if (!ctx) return "";
     fp_validate(ctx);
-    return ctx->derived.span[1][ctx->derived.spec[0]]->name;
+    return ctx->derived.span[1][ctx->derived.kind == FP_SK_FASTPHONG]->name;
 }

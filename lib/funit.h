@@ -15,6 +15,7 @@
 
 #include "interp.h"
 #include "lighting.h"
+#include "quadratic.h"
 
 #define FP_MAX_LIN  12
 #define FP_MAX_QUAD 16
@@ -22,6 +23,7 @@
 
 struct fp_context;
 struct fp_tri;
+struct fp_vertex;
 
 /* Shading kinds, the function unit's top-level key. */
 enum {
@@ -43,10 +45,11 @@ enum {
 /* Material fields that follow the colour under colour-material. */
 enum { FP_TRK_AMBIENT = 1, FP_TRK_DIFFUSE = 2, FP_TRK_SPECULAR = 4, FP_TRK_EMISSION = 8 };
 
-/* One light as the fast-Phong unit sees it. */
+/* A light the fast-Phong unit handles per pixel (not folded into F). */
 typedef struct fp_fast_light {
-    int qd;            /* quadratic register of N.L/|N|                  */
-    int qs;            /* quadratic register of N.H/|N|, -1: no specular */
+    int qd;            /* register of N.L/|N|; -1: folded into F (N.L > 0) */
+    int qs;            /* register of N.H/|N| or of the whole specular
+                          term; -1: no specular                          */
     float dcol[3];     /* diffuse colour factor (material * light * att) */
     float scol[3];     /* specular colour factor                         */
 } fp_fast_light;
@@ -66,14 +69,15 @@ typedef struct fp_shade {
     fp_material mat;      /* material of the face being drawn */
     unsigned cm_mode;
     unsigned trk;         /* fast Phong: FP_TRK_* fields tracking colour  */
-    /* fast Phong */
+    /* fast Phong: registers 0..2 are F_R, F_G, F_B (constant terms and
+     * folded lights), then the per-pixel lights' registers */
     int nl;
     fp_fast_light fl[8];
-    float base[3];        /* emission + ambient terms (non-tracked part) */
     float amb[3];         /* ambient light sum, for tracked ambient      */
     float alpha;
     const float *powtab;  /* FP_POW_TABLE_SIZE+1 entries of s^shininess  */
     int any_spec;
+    int spec_quadratic;   /* qs holds the whole term, not N.H/|N|        */
 } fp_shade;
 
 /* A run of pixels in one row, with the interpolators' current registers
@@ -89,14 +93,65 @@ typedef void (*fp_span_fn)(struct fp_context *ctx, struct fp_tri *t,
                            fp_span *s);
 
 typedef struct fp_span_entry {
-    int kind, persp, dm, spec;   /* -1: any */
+    int kind, persp, dm;
+    int lights;                  /* fast Phong: per-pixel light terms */
+                                 /* -1: any */
     fp_span_fn fn;
     const char *name;
 } fp_span_entry;
 
+static inline float fp_pow_lookup(const float *tab, float s)
+{
+    float f;
+    int i;
+    if (!(s > 0.0f)) return 0.0f;
+    if (s >= 1.0f) return tab[FP_POW_TABLE_SIZE];
+    f = s * FP_POW_TABLE_SIZE;
+    i = (int)f;
+    f -= (float)i;
+    return tab[i] + f * (tab[i + 1] - tab[i]);
+}
+
+/* The fast-Phong colour from the quadratics' values qv (in register order)
+ * and, under colour material, the pixel's colour c.  Shared by the span
+ * functions and the error estimate, so both see the same colour. */
+static inline void fp_fast_colour(const fp_shade *sh, const float *qv,
+                                  const float *c, float rgba[4])
+{
+    float dr = 0, dg = 0, db = 0, sr = 0, sg = 0, sb = 0;
+    int i;
+    for (i = 0; i < sh->nl; i++) {
+        const fp_fast_light *l = &sh->fl[i];
+        float dv = l->qd >= 0 ? qv[l->qd] : 1.0f;
+        if (!(dv > 0.0f)) continue;        /* GL: no light, no highlight */
+        if (l->qd >= 0) {
+            dr += l->dcol[0] * dv; dg += l->dcol[1] * dv; db += l->dcol[2] * dv;
+        }
+        if (l->qs >= 0) {
+            float sv = qv[l->qs], sp;
+            if (sh->spec_quadratic) sp = sv > 0.0f ? (sv < 1.0f ? sv : 1.0f) : 0.0f;
+            else sp = fp_pow_lookup(sh->powtab, sv);
+            sr += l->scol[0] * sp; sg += l->scol[1] * sp; sb += l->scol[2] * sp;
+        }
+    }
+    rgba[0] = qv[0];
+    rgba[1] = qv[1];
+    rgba[2] = qv[2];
+    rgba[3] = sh->alpha;
+    if (c) {   /* colour material: the tracked fields are the pixel's colour */
+        if (sh->trk & FP_TRK_DIFFUSE) { dr *= c[0]; dg *= c[1]; db *= c[2]; rgba[3] = c[3]; }
+        if (sh->trk & FP_TRK_SPECULAR) { sr *= c[0]; sg *= c[1]; sb *= c[2]; }
+        if (sh->trk & FP_TRK_AMBIENT) {
+            rgba[0] += c[0] * sh->amb[0]; rgba[1] += c[1] * sh->amb[1]; rgba[2] += c[2] * sh->amb[2];
+        }
+        if (sh->trk & FP_TRK_EMISSION) { rgba[0] += c[0]; rgba[1] += c[1]; rgba[2] += c[2]; }
+    }
+    rgba[0] += dr + sr; rgba[1] += dg + sg; rgba[2] += db + sb;
+}
+
 /* Choose the span function for a triangle's key (fast paths first unless
  * disabled, the generic function last). */
-const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int spec,
+const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int lights,
                                     int fast_paths);
 
 /* Function-unit set-up for a triangle whose geometry setup is done:
@@ -106,12 +161,6 @@ struct fp_wvert;
 int fp_funit_setup(struct fp_context *ctx, struct fp_tri *t,
                    const struct fp_wvert *w[3], int front,
                    const struct fp_vertex *provoking);
-
-/* Bishop & Weimer's Taylor coefficients of N.L/|N| for the screen-linear
- * normal N = A du + B dv + C about (du,dv) = (0,0): T = T0..T5 of eq. (3)
- * (1, du, dv, du dv, du^2, dv^2).  Returns 0 if C is zero. */
-int fp_bw_taylor(const double A[3], const double B[3], const double C[3],
-                 const float L[3], double T[6]);
 
 /* Load a quadratic given about local point (ue,ve) into the next quadratic
  * register of t (re-expressed about the local origin, rounded to

@@ -26,18 +26,25 @@
  * the coefficients (bounded below).  Arithmetic is done in uint64_t, i.e.
  * modulo 2^64 (defined behaviour in C): values at positions far outside the
  * triangle may wrap, but any value whose true integer fits in int64_t is
- * exact, and setup guarantees that for every position of the bounding box
- * (see funit.c for quadratics, setup.c for linear planes).
+ * exact.  Linear planes are anchored next to a vertex (setup.c), so their
+ * values inside the triangle are exact even when the bounding-box corner
+ * lies far away; quadratics are range-checked over the whole bounding box
+ * (funit.c).
  *
  * Formats (value = integer / 2^frac):
  *   edge functions E1..E3   exact integers, 1/256-pixel units squared
  *                           (8 sub-pixel bits), no fraction at all.
- *   depth Z                 FP_ZFRAC = 24 fractional bits of z*(2^32-1).
- *                           Coefficient rounding error <= 2^-25 per unit of
- *                           |u|+|v|+1, i.e. < 2^-10 depth units on a
- *                           16384-pixel triangle.
+ *   depth Z                 FP_ZFRAC = 16 fractional bits of z*(2^32-1).
+ *                           Increments up to 2^46 depth units per pixel fit
+ *                           (a full-range depth change over 1/2^14 pixel).
+ *                           Rounding error <= 2^-17 (1 + |u-ua| + |v-va|),
+ *                           (ua,va) the anchor pixel (setup.c): < 1/4 depth
+ *                           unit (of 2^32) on a 16384-pixel triangle.
+ *                           Set-up computes the plane in double, which adds
+ *                           a relative 2^-52 of the terms it combines (a
+ *                           fraction of a depth unit; tests/unit measure it).
  *   linear attributes       FP_LFRAC = 32 fractional bits.  Error at (u,v)
- *                           <= 2^-33 (1 + |u| + |v|).
+ *                           <= 2^-33 (1 + |u-ua| + |v-va|).
  *   quadratics              FP_QFRAC = 40 fractional bits.  Error at (u,v)
  *                           <= 2^-41 (1 + |u| + |v| + |uv| + u^2 + v^2),
  *                           u,v measured from the triangle's bounding-box
@@ -49,7 +56,7 @@
 #include <stdint.h>
 #include <math.h>
 
-#define FP_ZFRAC 24
+#define FP_ZFRAC 16
 #define FP_LFRAC 32
 #define FP_QFRAC 40
 

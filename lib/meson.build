@@ -10,6 +10,7 @@ fp_sources = files(
   'geometry.c',    # transform, assembly, clipping, viewport
   'setup.c',       # triangle setup: edge functions, register block
   'traverse.c',    # the paper's traversal, Pineda's, bounding box
+  'quadratic.c',   # fast-Phong quadratics: Taylor, 6-point fit, folding, error
   'funit.c',       # function processing unit: shading set-up, span functions
 )
 

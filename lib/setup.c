@@ -25,6 +25,7 @@
 #include "context.h"
 #include "setup.h"
 #include "traverse.h"
+#include <math.h>
 #include <string.h>
 
 static int floor_div256(int64_t v)
@@ -53,14 +54,25 @@ void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
     *a_origin = a0 - gx * x0 - gy * y0;
 }
 
+/* The value is rounded at an anchor pixel next to vertex 0, where it is of
+ * the size of the vertex values, and carried to the local origin in
+ * modular integer arithmetic: the origin of a long sliver's bounding box
+ * may lie far outside the triangle, where the plane's value can exceed any
+ * register, yet every pixel inside gets the exact integer plane value
+ * anchored there.  Only the increments are rounded (and saturate on
+ * triangles whose height is a tiny fraction of a pixel; setup.c's depth
+ * clamp keeps even those inside the triangle's depth range). */
 fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2, int frac)
 {
     fp_linreg r;
     double gx, gy, o;
+    double X0 = t->vx[0] / 256.0 - (t->ox + 0.5), Y0 = t->vy[0] / 256.0 - (t->oy + 0.5);
+    int64_t ua = (int64_t)floor(X0 + 0.5), va = (int64_t)floor(Y0 + 0.5);
     fp_setup_gradient(t, a0, a1, a2, &gx, &gy, &o);
-    r.v = fp_fix(o, frac);
     r.dx = fp_fix(gx, frac);
     r.dy = fp_fix(gy, frac);
+    r.v = fp_fix(a0 + gx * ((double)ua - X0) + gy * ((double)va - Y0), frac)
+          - r.dx * (fp_reg)ua - r.dy * (fp_reg)va;
     return r;
 }
 
@@ -151,6 +163,16 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     }
     t.z = fp_setup_plane(&t, w[0]->z * 4294967295.0, w[1]->z * 4294967295.0,
                          w[2]->z * 4294967295.0, FP_ZFRAC);
+    {
+        /* every covered pixel's depth lies within the vertices' */
+        double zlo = w[0]->z, zhi = w[0]->z;
+        for (i = 1; i < 3; i++) {
+            if (w[i]->z < zlo) zlo = w[i]->z;
+            if (w[i]->z > zhi) zhi = w[i]->z;
+        }
+        t.zlo = (uint32_t)floor(zlo * 4294967295.0);
+        t.zhi = (uint32_t)ceil(zhi * 4294967295.0);
+    }
     if (!fp_funit_setup(ctx, &t, w, front, provoking)) {
         ctx->stats.triangles_dropped++;
         return;

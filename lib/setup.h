@@ -31,6 +31,7 @@ typedef struct fp_tri {
                               biased by the top-left rule: inside <=> all >= 0 */
     int64_t ex[3], ey[3];  /* per-pixel increments (exact) */
     fp_linreg z;           /* depth, FP_ZFRAC */
+    uint32_t zlo, zhi;     /* depth range of the vertices: pixels clamp to it */
     int nlin, nquad;
     fp_linreg lin[FP_MAX_LIN];
     fp_quadreg quad[FP_MAX_QUAD];

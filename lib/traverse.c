@@ -40,7 +40,11 @@
  *    outside, as the paper's caveat says.  Then the determinator walks along
  *    the row, one visit per position, until a centre is inside (the new
  *    reference) or the row is proven empty: an edge with the opposite sign
- *    of A turns negative, or the bounding box ends.  Counted as ref_outside.
+ *    of A turns negative, or the walk reaches the bounding box or a position
+ *    already known to be outside.  The reference stays where the walk
+ *    stopped (next to the edge), so on a sliver whose rows hold no centre
+ *    the next row's walk starts there, not back at the start column.
+ *    Counted as ref_outside.
  *
  *  Termination.  After the row of the last pixel centre in the triangle's
  *    y-range (the end row of the bounding box), or earlier when a
@@ -229,8 +233,8 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
             if (d == DIR_END) break;
             row = 0;
             while (d != DIR_NONE) {
+                if (x + d <= lim_lo || x + d >= lim_hi) break;  /* known outside */
                 x += d;
-                if (x < t->x0 || x > t->x1) break;
                 fp_bc_step_x(&E, t->ex, d);
                 st->visited++;
                 if (fp_bc_inside(&E)) { row = 1; break; }
@@ -243,6 +247,10 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
             }
             if (row) {
                 if (d > 0) lim_lo = x - 1; else lim_hi = x + 1;
+            }
+            if (x != xr) {
+                /* the reference follows the walk (the staircase along the
+                 * edge), also when the row proved empty */
                 regs_move_x(t, &R, x - xr);
                 xr = x;
                 st->horizontal_moves++;

@@ -306,7 +306,7 @@ static const char *bad_call(fp_context *ctx, int i, fp_enum *want)
     case 12: fp_shade_model(ctx, FP_FASTPHONG + 1); return "fp_shade_model(FP_FASTPHONG+1)";
     case 13: fp_traversal(ctx, FP_TRAVERSAL_PINEDA + 1); return "fp_traversal(PINEDA+1)";
     case 14: fp_traversal(ctx, FP_FLAT); return "fp_traversal(FP_FLAT)";
-    case 15: fp_quadratic(ctx, FP_QUADRATIC_TAYLOR_VERTEX + 1); return "fp_quadratic(VERTEX+1)";
+    case 15: fp_quadratic(ctx, FP_QUADRATIC_FIT6 + 1); return "fp_quadratic(FIT6+1)";
     case 16: fp_quadratic(ctx, 0); return "fp_quadratic(0)";
     case 17: fp_matrix_mode(ctx, 0x1702); return "fp_matrix_mode(GL_TEXTURE)";
     case 18: fp_matrix_mode(ctx, 0); return "fp_matrix_mode(0)";
