@@ -1,0 +1,21 @@
+# White-box tests of single stages (suite 'unit').  Most link the static
+# core and see the private stage headers; test_traversal_identical uses the
+# public API and the apps' scene library (and its VTK mesh loader when the
+# build has VTK).
+unit_tests = {
+  'forward_diff' : 'test_forward_diff.c',
+  'taylor' : 'test_taylor.c',
+  'lighting' : 'test_lighting.c',
+  'fastpath' : 'test_fastpath.c',
+}
+foreach name, src : unit_tests
+  exe = executable('test_' + name, src,
+                   dependencies : fastphong_core_dep,
+                   include_directories : fpt_inc)
+  test(name, exe, suite : 'unit', env : test_env, timeout : 120)
+endforeach
+
+exe = executable('test_traversal_identical', 'test_traversal_identical.c',
+                 dependencies : fp_scene_lib_dep,
+                 include_directories : fpt_inc)
+test('traversal_identical', exe, suite : 'unit', env : test_env, timeout : 120)

@@ -1,0 +1,318 @@
+/*
+ * test_fastpath.c - the span table's fast paths (funit.c) against the
+ * generic span function: the same scenes rendered with fast paths (default)
+ * and with fp_set_fast_paths(ctx, 0) give byte-identical colour and depth
+ * buffers and identical frame statistics.
+ *
+ * Scenes: a lit sphere drawn as FP_QUAD_STRIPs plus overlapping triangles
+ * that cut into it; every combination of shading (flat, Gouraud lit and
+ * unlit, Phong, fast Phong with and without specular, fast Phong about the
+ * vertex), depth (LESS, LEQUAL, off, GREATER, LESS without depth writes),
+ * projection (perspective, orthographic), colour material, two-sided
+ * lighting with culling off, one light or four (directional, positional
+ * with attenuation, spot, local viewer).
+ *
+ * So that the comparison cannot pass trivially, the test asserts that the
+ * fast context selects a non-generic span function for the common states
+ * (LESS for every kind, depth off for flat and Gouraud), both through
+ * fp_current_span_name() and the derived table entries for affine and
+ * perspective triangles, that the generic context selects "generic" for all,
+ * and that every image has many written pixels and many distinct colours.
+ */
+#include "context.h"
+#include "fptest.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI_ 3.14159265358979323846
+#define IW 160
+#define IH 160
+
+typedef struct {
+    fp_enum shade;
+    int lit;
+    int depth;     /* 0 off, 1 LESS, 2 LEQUAL, 3 GREATER, 4 LESS no write */
+    int persp, cm, two, lights, spec, vertex_quad;
+} config;
+
+static const char *const depth_names[] = { "off", "LESS", "LEQUAL", "GREATER", "LESS-nowrite" };
+
+static const char *shade_name(fp_enum s, int lit)
+{
+    switch (s) {
+    case FP_FLAT: return lit ? "flat" : "flat-unlit";
+    case FP_SMOOTH: return lit ? "gouraud" : "smooth-unlit";
+    case FP_PHONG: return "phong";
+    default: return "fastphong";
+    }
+}
+
+static void set_state(fp_context *ctx, const config *c)
+{
+    static const float white[4] = { 1, 1, 1, 1 };
+    float v4[4];
+    int i;
+    fp_viewport(ctx, 0, 0, IW, IH);
+    fp_matrix_mode(ctx, FP_PROJECTION);
+    fp_load_identity(ctx);
+    if (c->persp) fp_frustum(ctx, -0.45, 0.45, -0.45, 0.45, 1.0, 10.0);
+    else fp_ortho(ctx, -1.6, 1.6, -1.6, 1.6, 1.0, 10.0);
+    fp_matrix_mode(ctx, FP_MODELVIEW);
+    fp_load_identity(ctx);
+
+    for (i = 0; i < FP_MAX_LIGHTS; i++) fp_disable(ctx, FP_LIGHT0 + i);
+    fp_enable(ctx, FP_LIGHT0);
+    v4[0] = -0.4f; v4[1] = 0.7f; v4[2] = 0.6f; v4[3] = 0.0f;
+    fp_lightfv(ctx, FP_LIGHT0, FP_POSITION, v4);
+    fp_lightfv(ctx, FP_LIGHT0, FP_DIFFUSE, white);
+    fp_lightfv(ctx, FP_LIGHT0, FP_SPECULAR, white);
+    if (c->lights > 1) {
+        fp_enable(ctx, (FP_LIGHT0 + 1));
+        v4[0] = 1.5f; v4[1] = -0.5f; v4[2] = -2.0f; v4[3] = 1.0f;
+        fp_lightfv(ctx, (FP_LIGHT0 + 1), FP_POSITION, v4);
+        v4[0] = 0.9f; v4[1] = 0.5f; v4[2] = 0.2f; v4[3] = 1.0f;
+        fp_lightfv(ctx, (FP_LIGHT0 + 1), FP_DIFFUSE, v4);
+        fp_lightfv(ctx, (FP_LIGHT0 + 1), FP_SPECULAR, v4);
+        fp_lightf(ctx, (FP_LIGHT0 + 1), FP_LINEAR_ATTENUATION, 0.2f);
+        fp_lightf(ctx, (FP_LIGHT0 + 1), FP_QUADRATIC_ATTENUATION, 0.05f);
+
+        fp_enable(ctx, (FP_LIGHT0 + 2));
+        v4[0] = -1.0f; v4[1] = -1.0f; v4[2] = -1.5f; v4[3] = 1.0f;
+        fp_lightfv(ctx, (FP_LIGHT0 + 2), FP_POSITION, v4);
+        v4[0] = 0.8f; v4[1] = 1.6f; v4[2] = -2.5f; v4[3] = 0.0f;
+        fp_lightfv(ctx, (FP_LIGHT0 + 2), FP_SPOT_DIRECTION, v4);
+        fp_lightf(ctx, (FP_LIGHT0 + 2), FP_SPOT_CUTOFF, 35.0f);
+        fp_lightf(ctx, (FP_LIGHT0 + 2), FP_SPOT_EXPONENT, 8.0f);
+        v4[0] = 0.2f; v4[1] = 0.4f; v4[2] = 1.0f; v4[3] = 1.0f;
+        fp_lightfv(ctx, (FP_LIGHT0 + 2), FP_DIFFUSE, v4);
+        fp_lightfv(ctx, (FP_LIGHT0 + 2), FP_SPECULAR, v4);
+
+        fp_enable(ctx, (FP_LIGHT0 + 3));
+        v4[0] = 0.0f; v4[1] = -0.3f; v4[2] = 1.0f; v4[3] = 0.0f;
+        fp_lightfv(ctx, (FP_LIGHT0 + 3), FP_POSITION, v4);
+        v4[0] = 0.3f; v4[1] = 0.3f; v4[2] = 0.3f; v4[3] = 1.0f;
+        fp_lightfv(ctx, (FP_LIGHT0 + 3), FP_DIFFUSE, v4);
+        fp_lightfv(ctx, (FP_LIGHT0 + 3), FP_AMBIENT, v4);
+        v4[0] = v4[1] = v4[2] = 0.0f;
+        fp_lightfv(ctx, (FP_LIGHT0 + 3), FP_SPECULAR, v4);
+    }
+    fp_light_modeli(ctx, FP_LIGHT_MODEL_LOCAL_VIEWER, c->lights > 1);
+    fp_light_modeli(ctx, FP_LIGHT_MODEL_TWO_SIDE, c->two);
+
+    v4[0] = 0.25f; v4[1] = 0.2f; v4[2] = 0.15f; v4[3] = 1.0f;
+    fp_materialfv(ctx, FP_FRONT_AND_BACK, FP_AMBIENT, v4);
+    v4[0] = 0.6f; v4[1] = 0.55f; v4[2] = 0.8f; v4[3] = 0.9f;
+    fp_materialfv(ctx, FP_FRONT_AND_BACK, FP_DIFFUSE, v4);
+    v4[0] = v4[1] = v4[2] = c->spec ? 0.8f : 0.0f; v4[3] = 1.0f;
+    fp_materialfv(ctx, FP_FRONT_AND_BACK, FP_SPECULAR, v4);
+    fp_materialf(ctx, FP_FRONT_AND_BACK, FP_SHININESS, 30.0f);
+    if (c->two) {
+        v4[0] = 0.9f; v4[1] = 0.3f; v4[2] = 0.2f; v4[3] = 1.0f;
+        fp_materialfv(ctx, FP_BACK, FP_DIFFUSE, v4);
+        fp_materialf(ctx, FP_BACK, FP_SHININESS, 8.0f);
+    }
+    if (c->cm) {
+        fp_color_material(ctx, FP_FRONT, c->spec && c->lights > 1 ? FP_SPECULAR
+                                          : FP_AMBIENT_AND_DIFFUSE);
+        fp_enable(ctx, FP_COLOR_MATERIAL);
+    } else {
+        fp_disable(ctx, FP_COLOR_MATERIAL);
+    }
+    if (c->lit) fp_enable(ctx, FP_LIGHTING); else fp_disable(ctx, FP_LIGHTING);
+    fp_enable(ctx, FP_NORMALIZE);
+    fp_shade_model(ctx, c->shade);
+    fp_quadratic(ctx, c->vertex_quad ? FP_QUADRATIC_TAYLOR_VERTEX : FP_QUADRATIC_TAYLOR_CENTROID);
+    if (c->two) fp_disable(ctx, FP_CULL_FACE); else fp_enable(ctx, FP_CULL_FACE);
+    fp_clear_color(ctx, 0.05f, 0.1f, 0.15f, 1.0f);
+    fp_depth_mask(ctx, 1);
+    switch (c->depth) {
+    case 0: fp_disable(ctx, FP_DEPTH_TEST); fp_clear_depth(ctx, 1.0); break;
+    case 1: fp_enable(ctx, FP_DEPTH_TEST); fp_depth_func(ctx, FP_LESS); fp_clear_depth(ctx, 1.0); break;
+    case 2: fp_enable(ctx, FP_DEPTH_TEST); fp_depth_func(ctx, FP_LEQUAL); fp_clear_depth(ctx, 1.0); break;
+    case 3: fp_enable(ctx, FP_DEPTH_TEST); fp_depth_func(ctx, FP_GREATER); fp_clear_depth(ctx, 0.0); break;
+    default: fp_enable(ctx, FP_DEPTH_TEST); fp_depth_func(ctx, FP_LESS); fp_clear_depth(ctx, 1.0); break;
+    }
+    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    if (c->depth == 4) {
+        /* a depth image to test against, then no writes */
+        fp_begin(ctx, FP_TRIANGLES);
+        fp_normal3f(ctx, 0, 0, 1);
+        fp_color3f(ctx, 0.5f, 0.5f, 0.5f);
+        fp_vertex3f(ctx, -3, -3, -4.8f);
+        fp_vertex3f(ctx, 3, -3, -4.1f);
+        fp_vertex3f(ctx, 0, 3, -4.5f);
+        fp_end(ctx);
+        fp_depth_mask(ctx, 0);
+    }
+}
+
+static void draw_scene(fp_context *ctx)
+{
+    const int stacks = 14, slices = 22;
+    int i, j;
+    /* sphere of radius 1 at (0,0,-4) */
+    for (i = 0; i < stacks; i++) {
+        double t0 = PI_ / 2 - PI_ * i / stacks, t1 = PI_ / 2 - PI_ * (i + 1) / stacks;
+        fp_begin(ctx, FP_QUAD_STRIP);
+        for (j = 0; j <= slices; j++) {
+            double p = 2 * PI_ * j / slices;
+            int k;
+            for (k = 0; k < 2; k++) {
+                double t = k ? t1 : t0;
+                float nx = (float)(cos(t) * cos(p)), ny = (float)sin(t), nz = (float)(cos(t) * sin(p));
+                fp_normal3f(ctx, nx, ny, nz);
+                fp_color4f(ctx, 0.5f + 0.5f * nx, 0.5f + 0.5f * ny, 0.5f + 0.5f * nz, 0.8f);
+                fp_vertex3f(ctx, nx, ny, nz - 4.0f);
+            }
+        }
+        fp_end(ctx);
+    }
+    /* overlapping triangles cutting through the sphere and each other */
+    fp_begin(ctx, FP_TRIANGLES);
+    for (i = 0; i < 6; i++) {
+        double a = i * 1.0471975511965976;
+        float cx = (float)(0.8 * cos(a)), cy = (float)(0.8 * sin(a));
+        fp_color3f(ctx, 1.0f, 0.2f + 0.13f * i, 0.1f);
+        fp_normal3f(ctx, (float)cos(a), (float)sin(a), 1.0f);
+        fp_vertex3f(ctx, cx - 0.45f, cy - 0.3f, -3.0f - 0.3f * i);
+        fp_color3f(ctx, 0.1f, 1.0f, 0.2f + 0.1f * i);
+        fp_normal3f(ctx, -(float)sin(a), (float)cos(a), 0.7f);
+        fp_vertex3f(ctx, cx + 0.45f, cy - 0.2f, -4.5f + 0.2f * i);
+        fp_color3f(ctx, 0.2f, 0.3f, 1.0f);
+        fp_normal3f(ctx, 0.2f, -0.3f, 1.0f);
+        fp_vertex3f(ctx, cx + 0.05f, cy + 0.45f, -3.8f);
+        /* and the same one wound the other way, slightly behind */
+        fp_vertex3f(ctx, cx + 0.05f, cy + 0.45f, -3.85f);
+        fp_vertex3f(ctx, cx + 0.45f, cy - 0.2f, -4.55f + 0.2f * i);
+        fp_vertex3f(ctx, cx - 0.45f, cy - 0.3f, -3.05f - 0.3f * i);
+    }
+    fp_end(ctx);
+}
+
+static int distinct_colours(fp_context *ctx)
+{
+    static uint8_t bits[1 << 21];
+    static uint32_t set[IW * IH];
+    int n = 0, i, w, h, stride;
+    const uint8_t *b = fp_color_buffer(ctx, &w, &h, &stride);
+    for (i = 0; i < w * h; i++) {
+        uint32_t c = (uint32_t)b[4 * i] | (uint32_t)b[4 * i + 1] << 8 | (uint32_t)b[4 * i + 2] << 16;
+        if (!(bits[c >> 3] & (1u << (c & 7)))) {
+            bits[c >> 3] |= (uint8_t)(1u << (c & 7));
+            set[n++] = c;
+        }
+    }
+    for (i = 0; i < n; i++) bits[set[i] >> 3] = 0;
+    return n;
+}
+
+int main(void)
+{
+    static const fp_enum shades[] = { FP_FLAT, FP_FLAT, FP_SMOOTH, FP_SMOOTH, FP_PHONG,
+                                      FP_FASTPHONG };
+    static const int shade_lit[] = { 1, 0, 1, 0, 1, 1 };
+    fp_context *fast = fp_context_create(NULL, IW, IH, 0, NULL);
+    fp_context *gen = fp_context_create(NULL, IW, IH, 0, NULL);
+    int si, depth, persp, cm, two, lights, spec, vq;
+    long renders = 0, identical = 0, fast_named = 0, total_written = 0;
+    int min_colours = 1 << 30;
+
+    fp_set_fast_paths(gen, 0);
+    for (si = 0; si < 6; si++)
+        for (depth = 0; depth < 5; depth++)
+            for (persp = 0; persp < 2; persp++)
+                for (cm = 0; cm < 2; cm++)
+                    for (two = 0; two < 2; two++)
+                        for (lights = 1; lights <= 4; lights += 3)
+                            for (spec = 0; spec < 2; spec++)
+                                for (vq = 0; vq < 2; vq++) {
+        config c;
+        fp_frame_stats sf, sg;
+        const char *nf, *ng;
+        int common;
+        size_t bytes = (size_t)IW * IH * 4;
+        /* prune: variations that do not apply */
+        if (vq && shades[si] != FP_FASTPHONG) continue;
+        if (!shade_lit[si] && (lights > 1 || spec || two)) continue;
+        if (spec && shades[si] == FP_FLAT) continue;
+        c.shade = shades[si]; c.lit = shade_lit[si]; c.depth = depth; c.persp = persp;
+        c.cm = cm; c.two = two; c.lights = lights; c.spec = spec; c.vertex_quad = vq;
+
+        set_state(fast, &c);
+        set_state(gen, &c);
+        fp_reset_stats(fast);
+        fp_reset_stats(gen);
+        draw_scene(fast);
+        draw_scene(gen);
+        renders++;
+        FPT_CHECK(fp_get_error(fast) == FP_NO_ERROR && fp_get_error(gen) == FP_NO_ERROR,
+                  "GL error in %s", shade_name(c.shade, c.lit));
+
+        nf = fp_current_span_name(fast);
+        ng = fp_current_span_name(gen);
+        common = c.depth == 1 || (c.depth == 0 && (c.shade == FP_FLAT || c.shade == FP_SMOOTH ||
+                                                   !c.lit));
+        if (common) {
+            /* white box: both the affine and the perspective entry */
+            const fp_derived *d = &fast->derived;
+            int s = d->spec[0];
+            FPT_CHECK(strcmp(nf, "generic") != 0 && strcmp(d->span[0][s]->name, "generic") != 0 &&
+                      strcmp(d->span[1][s]->name, "generic") != 0,
+                      "%s depth %s: fast context uses %s / %s / %s", shade_name(c.shade, c.lit),
+                      depth_names[c.depth], nf, d->span[0][s]->name, d->span[1][s]->name);
+            fast_named++;
+        }
+        FPT_CHECK(strcmp(ng, "generic") == 0 && strcmp(gen->derived.span[0][0]->name, "generic") == 0 &&
+                  strcmp(gen->derived.span[1][1]->name, "generic") == 0,
+                  "fast paths disabled but span %s", ng);
+
+        fp_get_stats(fast, &sf);
+        fp_get_stats(gen, &sg);
+        {
+            int same_c = memcmp(fp_color_buffer(fast, NULL, NULL, NULL),
+                                fp_color_buffer(gen, NULL, NULL, NULL), bytes) == 0;
+            int same_z = memcmp(fp_depth_buffer(fast), fp_depth_buffer(gen),
+                                (size_t)IW * IH * sizeof(uint32_t)) == 0;
+            int same_s = sf.pixels_written == sg.pixels_written &&
+                         sf.depth_rejected == sg.depth_rejected && sf.covered == sg.covered &&
+                         sf.visited == sg.visited &&
+                         sf.fastphong_fallbacks == sg.fastphong_fallbacks;
+            int ncol = distinct_colours(fast);
+            if (!(same_c && same_z && same_s)) {
+                int i, diff = 0;
+                const uint8_t *a = fp_color_buffer(fast, NULL, NULL, NULL);
+                const uint8_t *b = fp_color_buffer(gen, NULL, NULL, NULL);
+                for (i = 0; i < IW * IH * 4; i++) diff += a[i] != b[i];
+                fprintf(stderr, "%s depth %s persp %d cm %d two %d lights %d spec %d vq %d "
+                        "(span %s): colour %s (%d bytes differ), depth %s, stats %s\n",
+                        shade_name(c.shade, c.lit), depth_names[c.depth], persp, cm, two,
+                        lights, spec, vq, nf, same_c ? "same" : "DIFFERENT", diff,
+                        same_z ? "same" : "DIFFERENT", same_s ? "same" : "DIFFERENT");
+            } else {
+                identical++;
+            }
+            FPT_CHECK(same_c && same_z && same_s, "fast and generic images differ");
+            FPT_CHECK(sf.pixels_written > 4000, "%s depth %s: only %llu pixels written",
+                      shade_name(c.shade, c.lit), depth_names[c.depth],
+                      (unsigned long long)sf.pixels_written);
+            if (ncol < min_colours) min_colours = ncol;
+            if (ncol < 16)
+                fprintf(stderr, "few colours (%d): %s depth %s persp %d cm %d two %d lights %d "
+                        "spec %d\n", ncol, shade_name(c.shade, c.lit), depth_names[c.depth],
+                        persp, cm, two, lights, spec);
+            total_written += (long)sf.pixels_written;
+        }
+    }
+    printf("renders: %ld, identical (colour, depth, stats): %ld, fast span asserted: %ld, "
+           "pixels written %ld, min distinct colours %d\n", renders, identical, fast_named,
+           total_written, min_colours);
+    FPT_CHECK(fast_named >= 40, "only %ld states checked for a fast span", fast_named);
+    FPT_CHECK(min_colours >= 8, "an image had only %d colours", min_colours);
+    fp_context_destroy(fast);
+    fp_context_destroy(gen);
+    return fpt_finish("test_fastpath");
+}
