@@ -38,7 +38,7 @@ build() {
     else
         meson setup "$BUILD" "${opts[@]}" >/dev/null
     fi
-    ninja -C "$BUILD" >/dev/null
+    ninja -C "$BUILD" | tail -n 3
 }
 
 case "${1:-}" in

@@ -130,6 +130,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "accuracy: no FASTPHONG_SHARED_DATA: shared meshes skipped\n");
 #else
     (void)meshes;
+    (void)data;
     fprintf(stderr, "accuracy: built without VTK: shared meshes skipped\n");
 #endif
     csv = fopen(csv_path, "w");
