@@ -281,6 +281,8 @@ typedef struct fp_frame_stats {
                                      tolerance                              */
     uint64_t fastphong_small;     /* fast-Phong triangles shaded exactly
                                      because they are small (tolerance on)  */
+    uint64_t cycles;              /* pipeline model: machine cycles         */
+    uint64_t cycles_unpipelined;  /* pipeline model: without overlap        */
 } fp_frame_stats;
 
 typedef struct fp_triangle_stats {
@@ -297,6 +299,10 @@ typedef struct fp_triangle_stats {
     uint32_t exact;           /* fast Phong shaded exactly: 0 no, 1 range,
                                  2 over the tolerance, 3 small             */
     int32_t  bbox[4];         /* x0, y0, x1, y1 inclusive, in pixels       */
+    uint64_t cycles;          /* pipeline model (0 when off): machine cycles
+                                 from the first boundary check to the last
+                                 frame-buffer write, pipelined as Fig. 4  */
+    uint64_t cycles_unpipelined; /* the same operations one after another */
 } fp_triangle_stats;
 
 typedef void (*fp_triangle_stats_fn)(void *user, const fp_triangle_stats *s);
@@ -309,6 +315,34 @@ FP_API void fp_set_triangle_stats_callback(fp_context *ctx,
  * counts[y*width + x] for every pixel it writes (tests of coverage and
  * watertightness use it).  The array must hold width*height entries.       */
 FP_API void fp_set_write_counter(fp_context *ctx, uint32_t *counts);
+
+/* ---- cycle model of the paper's pipeline (Section V) ---------------------
+ * When enabled, every triangle's traversal is repeated on a register-level
+ * model of the rasterizer (X_ref/X/dX_x/dX_y interpolators, F blocks fed by
+ * the dF blocks) that shades into its own buffers and counts machine
+ * cycles through the three stages: boundary check, function processing,
+ * frame-buffer access.  Its pixels equal the context's bit for bit.
+ * Defaults are the paper's: 1, 3 and 3 cycles per pixel; see
+ * lib/pipeline.c for what the other costs mean.                          */
+typedef struct fp_pipeline_config {
+    unsigned bc_cycles;        /* boundary check of one position       (1) */
+    unsigned fp_cycles;        /* function processing of one pixel     (3) */
+    unsigned fb_cycles;        /* frame-buffer access of one pixel     (3) */
+    unsigned vmove_cycles;     /* vertical move of the reference       (1) */
+    unsigned hmove_cycles;     /* horizontal move of the reference     (1) */
+    unsigned row_cycles;       /* extra cost of starting a row         (0) */
+    unsigned triangle_cycles;  /* loading the register block           (0) */
+    int ambient_adder;         /* the variant with one more adder      (0) */
+} fp_pipeline_config;
+
+FP_API void fp_pipeline_defaults(fp_pipeline_config *cfg);
+/* cfg NULL disables the model.  FP_OUT_OF_MEMORY if its buffers cannot be
+ * allocated. */
+FP_API void fp_pipeline_model(fp_context *ctx, const fp_pipeline_config *cfg);
+/* The model's own buffers (same size and layout as the context's, stride
+ * 4*width), or NULL when the model is off.  fp_clear clears them too. */
+FP_API const uint8_t *fp_pipeline_color(fp_context *ctx);
+FP_API const uint32_t *fp_pipeline_depth(fp_context *ctx);
 
 /* Fast paths: span functions are chosen from a table keyed on state.  This
  * forces the generic span function for every state (identical pixels,

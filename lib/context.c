@@ -4,6 +4,7 @@
  * the state and mark dirty bits; nothing is derived here.
  */
 #include "context.h"
+#include "pipeline.h"
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -108,12 +109,16 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
         return NULL;
     }
     for (i = 0; i < width * height; i++) ctx->depth[i] = 0xffffffffu;
+    ctx->fb.color = ctx->color;
+    ctx->fb.stride = (size_t)ctx->stride;
+    ctx->fb.depth = ctx->depth;
+    ctx->fb.dstride = (size_t)width;
 
     ctx->vp_w = width; ctx->vp_h = height;
     ctx->depth_near = 0.0; ctx->depth_far = 1.0;
     ctx->clear_depth = 1.0;
-    ctx->depth_func = FP_LESS;
-    ctx->depth_mask = 1;
+    ctx->depth_func = ctx->fb.depth_func = FP_LESS;
+    ctx->depth_mask = ctx->fb.depth_mask = 1;
     ctx->cull_mode = FP_BACK;
     ctx->front_face = FP_CCW;
     ctx->shade_model = FP_SMOOTH;
@@ -143,6 +148,7 @@ void fp_context_destroy(fp_context *ctx)
     if (!ctx) return;
     if (ctx->owns_color) free(ctx->color);
     free(ctx->depth);
+    fp_pm_destroy(ctx->pm);
     free(ctx);
 }
 
@@ -231,11 +237,17 @@ void fp_clear(fp_context *ctx, unsigned mask)
             uint8_t *row = ctx->color + (size_t)y * ctx->stride;
             for (x = 0; x < ctx->width; x++) memcpy(row + 4 * x, px, 4);
         }
+        if (ctx->pm) {
+            size_t i, n = (size_t)ctx->width * ctx->height;
+            for (i = 0; i < n; i++) memcpy(ctx->pm->color + 4 * i, px, 4);
+        }
     }
     if (mask & FP_DEPTH_BUFFER_BIT) {
         uint32_t d = (uint32_t)(ctx->clear_depth * 4294967295.0);
         size_t i, n = (size_t)ctx->width * ctx->height;
         for (i = 0; i < n; i++) ctx->depth[i] = d;
+        if (ctx->pm)
+            for (i = 0; i < n; i++) ctx->pm->depth[i] = d;
     }
 }
 
@@ -308,6 +320,7 @@ void fp_depth_func(fp_context *ctx, fp_enum func)
         return;
     }
     ctx->depth_func = func;
+    ctx->fb.depth_func = func;
     ctx->dirty |= FP_DIRTY_RASTER;
 }
 
@@ -315,6 +328,7 @@ void fp_depth_mask(fp_context *ctx, int write)
 {
     OUTSIDE_BEGIN(ctx, "fp_depth_mask");
     ctx->depth_mask = write != 0;
+    ctx->fb.depth_mask = write != 0;
     ctx->dirty |= FP_DIRTY_RASTER;
 }
 
@@ -427,5 +441,5 @@ void fp_set_triangle_stats_callback(fp_context *ctx, fp_triangle_stats_fn fn,
 void fp_set_write_counter(fp_context *ctx, uint32_t *counts)
 {
     if (!ctx) return;
-    ctx->write_counter = counts;
+    ctx->fb.counter = counts;
 }

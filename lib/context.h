@@ -11,6 +11,7 @@
 #include "fastphong.h"
 #include "geometry.h"
 #include "funit.h"
+#include "fbaccess.h"
 
 /* enable bits */
 enum {
@@ -45,7 +46,8 @@ struct fp_context {
     int width, height, stride;
     int owns_color;
     uint32_t *depth;
-    uint32_t *write_counter;
+    fp_fb fb;               /* the frame-buffer accessor's target */
+    struct fp_pipeline *pm; /* cycle model, NULL when off */
 
     /* frame state */
     int vp_x, vp_y, vp_w, vp_h;

@@ -17,6 +17,18 @@
 
 /* Depth of a pixel from its register, clamped to [lo, hi] (the triangle's
  * vertex depth range; interpolation inside a triangle cannot leave it). */
+/* The accessor's target: colour and depth buffers and their state.  The
+ * context owns one; the pipeline model (pipeline.c) owns a second. */
+typedef struct fp_fb {
+    uint8_t *color;
+    size_t stride;          /* bytes per colour row */
+    uint32_t *depth;
+    size_t dstride;         /* depth values per row */
+    uint32_t *counter;      /* optional write counter, dstride per row */
+    fp_enum depth_func;
+    int depth_mask;
+} fp_fb;
+
 static inline uint32_t fp_fb_depth(fp_reg z, uint32_t lo, uint32_t hi)
 {
     int64_t s = (int64_t)z;

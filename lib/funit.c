@@ -269,7 +269,7 @@ static FP_ALWAYS_INLINE void shade_fast(const fp_shade *sh, const fp_reg *lin,
     fp_fast_colour(sh, qv, sh->cm ? c : NULL, rgba);
 }
 
-static FP_ALWAYS_INLINE void span_body(fp_context *ctx, fp_tri *t, fp_span *s,
+static FP_ALWAYS_INLINE void span_body(const fp_fb *fb, fp_tri *t, fp_span *s,
                                        const int kind_c, const int persp_c,
                                        const int dm_c, const int nquad_c)
 {
@@ -277,14 +277,13 @@ static FP_ALWAYS_INLINE void span_body(fp_context *ctx, fp_tri *t, fp_span *s,
     const int kind = KEY(kind_c, sh->kind);
     const int persp = KEY(persp_c, sh->persp);
     const int dm = KEY(dm_c, sh->dm);
-    const fp_enum func = ctx->depth_func;
-    const int zwrite = dm == FP_DM_LESS || (dm == FP_DM_GENERIC && ctx->depth_mask);
+    const fp_enum func = fb->depth_func;
+    const int zwrite = dm == FP_DM_LESS || (dm == FP_DM_GENERIC && fb->depth_mask);
     const ptrdiff_t step = s->dir;
-    uint8_t *px = ctx->color + (size_t)s->y * (size_t)ctx->stride + 4 * (size_t)s->x;
-    uint32_t *zb = ctx->depth + (size_t)s->y * (size_t)ctx->width + (size_t)s->x;
-    uint32_t *wc = ctx->write_counter
-                   ? ctx->write_counter + (size_t)s->y * (size_t)ctx->width + (size_t)s->x
-                   : NULL;
+    uint8_t *px = fb->color + (size_t)s->y * fb->stride + 4 * (size_t)s->x;
+    uint32_t *zb = fb->depth + (size_t)s->y * fb->dstride + (size_t)s->x;
+    uint32_t *wc = fb->counter ? fb->counter + (size_t)s->y * fb->dstride + (size_t)s->x
+                               : NULL;
     const int nlin = t->nlin, nquad = KEY(nquad_c, t->nquad);
     fp_reg z = s->z;
     uint32_t rejected = 0, written = 0;
@@ -327,9 +326,9 @@ static FP_ALWAYS_INLINE void span_body(fp_context *ctx, fp_tri *t, fp_span *s,
 }
 
 #define SPAN(name, kind, persp, dm, nquad)                                    \
-    static void name(fp_context *ctx, fp_tri *t, fp_span *s)                  \
+    static void name(const fp_fb *fb, fp_tri *t, fp_span *s)                  \
     {                                                                         \
-        span_body(ctx, t, s, kind, persp, dm, nquad);                         \
+        span_body(fb, t, s, kind, persp, dm, nquad);                          \
     }
 
 SPAN(span_flat_zless,          FP_SK_FLAT,      0, FP_DM_LESS, 0)

@@ -89,7 +89,8 @@ typedef struct fp_span {
     fp_reg qf[FP_MAX_QUAD], qd[FP_MAX_QUAD], qdd[FP_MAX_QUAD];
 } fp_span;
 
-typedef void (*fp_span_fn)(struct fp_context *ctx, struct fp_tri *t,
+struct fp_fb;
+typedef void (*fp_span_fn)(const struct fp_fb *fb, struct fp_tri *t,
                            fp_span *s);
 
 typedef struct fp_span_entry {

@@ -12,6 +12,7 @@ fp_sources = files(
   'traverse.c',    # the paper's traversal, Pineda's, bounding box
   'quadratic.c',   # fast-Phong quadratics: Taylor, 6-point fit, folding, error
   'funit.c',       # function processing unit: shading set-up, span functions
+  'pipeline.c',    # cycle model of the 3-stage pipeline (Section V)
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']

@@ -25,6 +25,7 @@
 #include "context.h"
 #include "setup.h"
 #include "traverse.h"
+#include "pipeline.h"
 #include <math.h>
 #include <string.h>
 
@@ -126,6 +127,8 @@ static void finish_stats(fp_context *ctx, fp_tri *t)
     fs->covered += t->st.covered;
     fs->depth_rejected += t->st.depth_rejected;
     fs->pixels_written += t->st.written;
+    fs->cycles += t->st.cycles;
+    fs->cycles_unpipelined += t->st.cycles_unpipelined;
     if (ctx->tri_cb) ctx->tri_cb(ctx->tri_user, &t->st);
 }
 
@@ -176,6 +179,10 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     if (!fp_funit_setup(ctx, &t, w, front, provoking)) {
         ctx->stats.triangles_dropped++;
         return;
+    }
+    if (ctx->pm) {   /* the model's accessor follows the context's state */
+        ctx->pm->fb.depth_func = ctx->fb.depth_func;
+        ctx->pm->fb.depth_mask = ctx->fb.depth_mask;
     }
     switch (ctx->traversal) {
     case FP_TRAVERSAL_BBOX:   fp_traverse_bbox(ctx, &t); break;

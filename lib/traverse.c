@@ -50,6 +50,12 @@
  *    y-range (the end row of the bounding box), or earlier when a
  *    horizontal edge is passed.  Every loop is bounded by the bounding box.
  *
+ * Order within a row: the reference's check (or walk), then the candidate
+ * for the next row, then the scanline, first away from the side the
+ * determinator chose and then towards it, so that X ends next to the pixel
+ * the horizontal move makes the new X_ref (the register-level model,
+ * pipeline.c, repeats exactly these operations).
+ *
  * Positions known to be outside are not evaluated twice: a candidate that
  * failed bounds the scan of the next row, and a walk bounds the scan behind
  * it.  So every covered pixel is visited exactly once.
@@ -64,6 +70,7 @@
 #include "setup.h"
 #include "traverse.h"
 #include "boundary.h"
+#include "pipeline.h"
 
 /* Registers at the reference point: E1..E3, Z, linear attributes and the
  * quadratics' F, dF_x, dF_y (paper Fig. 5, X_ref of each interpolator). */
@@ -156,7 +163,7 @@ static void emit_span(fp_context *ctx, fp_tri *t, const fp_regs *r, int x,
         for (k = 0; k < t->nlin; k++) s.lin[k] += s.dlin[k];
         for (k = 0; k < t->nquad; k++) { s.qf[k] += s.qd[k]; s.qd[k] += s.qdd[k]; }
     }
-    t->span(ctx, t, &s);
+    t->span(&ctx->fb, t, &s);
 }
 
 /* Direction determinator (paper Fig. 6), for a traversal moving dy. */
@@ -189,6 +196,7 @@ static int floor_div256(int32_t v)
 static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
 {
     fp_triangle_stats *st = &t->st;
+    fp_pipeline *pm = ctx->pm;
     fp_regs R;
     int top = 0, bot = 0, start, dy, y, yend, xr, k;
     int have_span = 0, sl = 0, sr = 0;
@@ -212,12 +220,14 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
     if (xr < t->x0) xr = t->x0;
     if (xr > t->x1) xr = t->x1;
     regs_at(t, xr, y, &R);
+    if (pm) fp_pm_begin(pm, t, xr, y);
     lim_lo = t->x0 - 1;
     lim_hi = t->x1 + 1;
 
     for (;;) {
-        int in, row = 1;
+        int in, row = 1, next = y != yend, cand_in = 0, d = DIR_NONE;
         st->rows++;
+        if (pm) fp_pm_row(pm);
         if (known) {
             in = known_in;
         } else {
@@ -225,28 +235,32 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
             st->visited++;
             if (!in) st->visited_outside++;
         }
+        if (pm) fp_pm_ref(pm, in, !known);
         if (!in) {
             /* reference outside: walk along the row with the determinator */
-            int d = determinator(t, &R.E, dy), x = xr;
+            int x = xr, dw = determinator(t, &R.E, dy);
             fp_edges E = R.E;
             st->ref_outside++;
-            if (d == DIR_END) break;
+            if (dw == DIR_END) break;
             row = 0;
-            while (d != DIR_NONE) {
-                if (x + d <= lim_lo || x + d >= lim_hi) break;  /* known outside */
-                x += d;
-                fp_bc_step_x(&E, t->ex, d);
+            while (dw != DIR_NONE) {
+                int inside;
+                if (x + dw <= lim_lo || x + dw >= lim_hi) break;  /* known outside */
+                x += dw;
+                fp_bc_step_x(&E, t->ex, dw);
                 st->visited++;
-                if (fp_bc_inside(&E)) { row = 1; break; }
+                inside = fp_bc_inside(&E);
+                if (pm) fp_pm_step(pm, dw, inside);
+                if (inside) { row = 1; break; }
                 st->visited_outside++;
                 {
                     int d2 = determinator(t, &E, dy);
                     if (d2 == DIR_END) goto done;
-                    if (d2 != d) break;
+                    if (d2 != dw) break;
                 }
             }
             if (row) {
-                if (d > 0) lim_lo = x - 1; else lim_hi = x + 1;
+                if (dw > 0) lim_lo = x - 1; else lim_hi = x + 1;
             }
             if (x != xr) {
                 /* the reference follows the walk (the staircase along the
@@ -254,23 +268,50 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
                 regs_move_x(t, &R, x - xr);
                 xr = x;
                 st->horizontal_moves++;
+                if (pm) fp_pm_hmove(pm, x);
+            }
+        }
+        if (next) {
+            /* candidate for the next row, checked before the scanline so
+             * that the scan ends on the side the reference will move to */
+            fp_edges C = R.E;
+            fp_bc_step_y(&C, t->ey, dy);
+            st->visited++;
+            cand_in = fp_bc_inside(&C);
+            if (pm) fp_pm_candidate(pm);
+            if (!cand_in) {
+                st->visited_outside++;
+                d = determinator(t, &C, dy);
             }
         }
         if (row) {
-            int xrt = xr, xlt = xr;
-            fp_edges E = R.E;
-            while (xrt + 1 < lim_hi) {
-                fp_bc_step_x(&E, t->ex, 1);
-                st->visited++;
-                if (!fp_bc_inside(&E)) { st->visited_outside++; break; }
-                xrt++;
-            }
-            E = R.E;
-            while (xlt - 1 > lim_lo) {
-                fp_bc_step_x(&E, t->ex, -1);
-                st->visited++;
-                if (!fp_bc_inside(&E)) { st->visited_outside++; break; }
-                xlt--;
+            int xrt = xr, xlt = xr, side;
+            for (side = 0; side < 2; side++) {
+                /* scan away from the move direction first */
+                int dir = (side == 0) == (d > 0) ? -1 : 1;
+                fp_edges E = R.E;
+                if (pm) fp_pm_scan(pm);
+                if (dir > 0) {
+                    while (xrt + 1 < lim_hi) {
+                        int inside;
+                        fp_bc_step_x(&E, t->ex, 1);
+                        st->visited++;
+                        inside = fp_bc_inside(&E);
+                        if (pm) fp_pm_step(pm, 1, inside);
+                        if (!inside) { st->visited_outside++; break; }
+                        xrt++;
+                    }
+                } else {
+                    while (xlt - 1 > lim_lo) {
+                        int inside;
+                        fp_bc_step_x(&E, t->ex, -1);
+                        st->visited++;
+                        inside = fp_bc_inside(&E);
+                        if (pm) fp_pm_step(pm, -1, inside);
+                        if (!inside) { st->visited_outside++; break; }
+                        xlt--;
+                    }
+                }
             }
             st->covered += (uint32_t)(xrt - xlt + 1);
             emit_span(ctx, t, &R, xr, y, 1, xrt - xr + 1, 0);
@@ -279,39 +320,34 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
         } else {
             have_span = 0;
         }
-        if (y == yend) break;
+        if (!next) break;
 
-        /* next row: candidate check, horizontal move, vertical move */
+        /* horizontal move (the paper's traversal only), vertical move */
         lim_lo = t->x0 - 1;
         lim_hi = t->x1 + 1;
         known = 0;
-        {
-            fp_edges C = R.E;
-            fp_bc_step_y(&C, t->ey, dy);
-            st->visited++;
-            if (fp_bc_inside(&C)) {
-                known = 1; known_in = 1;
+        if (cand_in) {
+            known = 1; known_in = 1;
+        } else {
+            if (d == DIR_END) break;
+            if (paper && have_span && d != DIR_NONE && (d > 0 ? sr : sl) != xr) {
+                int target = d > 0 ? sr : sl;
+                if (d > 0) lim_lo = xr; else lim_hi = xr;
+                regs_move_x(t, &R, target - xr);
+                xr = target;
+                st->horizontal_moves++;
+                if (pm) fp_pm_hmove(pm, target);
             } else {
-                int d = determinator(t, &C, dy);
-                st->visited_outside++;
-                if (d == DIR_END) break;
-                if (paper && have_span && d != DIR_NONE && (d > 0 ? sr : sl) != xr) {
-                    int target = d > 0 ? sr : sl;
-                    if (d > 0) lim_lo = xr; else lim_hi = xr;
-                    regs_move_x(t, &R, target - xr);
-                    xr = target;
-                    st->horizontal_moves++;
-                } else {
-                    known = 1; known_in = 0;
-                }
+                known = 1; known_in = 0;
             }
         }
         regs_move_y(t, &R, dy);
         st->vertical_moves++;
+        if (pm) fp_pm_vmove(pm, dy);
         y += dy;
     }
 done:
-    return;
+    if (pm) fp_pm_end(pm, st);
 }
 
 void fp_traverse_cwh(fp_context *ctx, fp_tri *t)
@@ -327,12 +363,15 @@ void fp_traverse_pineda(fp_context *ctx, fp_tri *t)
 void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
 {
     fp_triangle_stats *st = &t->st;
+    fp_pipeline *pm = ctx->pm;
     int x, y;
+    if (pm) fp_pm_begin(pm, t, t->x0, t->y0);
     for (y = t->y0; y <= t->y1; y++) {
         fp_edges E;
         int run = -1;
         int64_t v = y - t->oy;
         st->rows++;
+        if (pm) fp_pm_row(pm);
         E.e[0] = t->e[0] + v * t->ey[0];
         E.e[1] = t->e[1] + v * t->ey[1];
         E.e[2] = t->e[2] + v * t->ey[2];
@@ -342,6 +381,10 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
                 in = fp_bc_inside(&E);
                 st->visited++;
                 if (!in) st->visited_outside++;
+                if (pm) {
+                    if (x == t->x0) fp_pm_ref(pm, in, 1);
+                    else fp_pm_step(pm, 1, in);
+                }
                 fp_bc_step_x(&E, t->ex, 1);
             }
             if (in && run < 0) run = x;
@@ -353,5 +396,10 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
                 run = -1;
             }
         }
+        if (y < t->y1) {
+            st->vertical_moves++;
+            if (pm) fp_pm_vmove(pm, 1);
+        }
     }
+    if (pm) fp_pm_end(pm, st);
 }

@@ -272,10 +272,10 @@ static void check_pixel(const fp_tri *t, int x, int y, int dir, const fp_reg *z,
     }
 }
 
-static void test_span(fp_context *ctx, fp_tri *t, fp_span *s)
+static void test_span(const fp_fb *fb, fp_tri *t, fp_span *s)
 {
     int i, k;
-    (void)ctx;
+    (void)fb;
     if (S.aborted) return;
     S.delivered += s->n;
     if (S.delivered > S.limit) { S.aborted = 1; return; }
