@@ -126,6 +126,7 @@ int fp_funit_load_quadratic(fp_tri *t, const double T[6], double ue, double ve)
     fp_quadreg *q;
     fp_reg t0, t1, t2, t3, t4, t5;
     if (!(bound < 2097152.0)) return -1;   /* 2^21, also catches NaN */
+    if (t->nquad >= FP_MAX_QUAD) return -1;
     t0 = fp_fix(c0, FP_QFRAC);  t1 = fp_fix(cu, FP_QFRAC);
     t2 = fp_fix(cv, FP_QFRAC);  t3 = fp_fix(T[3], FP_QFRAC);
     t4 = fp_fix(T[4], FP_QFRAC); t5 = fp_fix(T[5], FP_QFRAC);

@@ -18,7 +18,7 @@
 #include "quadratic.h"
 
 #define FP_MAX_LIN  12
-#define FP_MAX_QUAD 16
+#define FP_MAX_QUAD 20   /* F_R, F_G, F_B + 2 per light, 8 lights */
 #define FP_POW_TABLE_SIZE 4096   /* intervals of the specular power table */
 
 struct fp_context;

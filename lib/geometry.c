@@ -40,6 +40,9 @@ static unsigned clip_mask(const float c[4])
     if (c[1] >  c[3]) m |= 8;
     if (c[2] < -c[3]) m |= 16;
     if (c[2] >  c[3]) m |= 32;
+    /* w <= 0 (also NaN-free zero vectors, which satisfy every plane): the
+     * clipper's output check drops what remains of such a triangle */
+    if (!(c[3] > 0.0f)) m |= 64;
     return m;
 }
 

@@ -388,7 +388,7 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
 
     if (ctx->tolerance > 0.0f) {
         /* error estimate: order-4 lattice plus interior critical points */
-        double pts[15 + 3 + 2 * FP_MAX_LIGHTS][2], err = 0.0;
+        double pts[15 + FP_MAX_QUAD][2], err = 0.0;
         int np = 0, a, b, m;
         for (a = 0; a <= 4; a++)
             for (b = 0; a + b <= 4; b++) {
