@@ -33,11 +33,14 @@
  * Error-bounded mode (fp_tolerance(), in 1/255 units, > 0):
  *   triangles smaller than FP_FAST_MIN_AREA pixels are shaded exactly (the
  *   estimate would cost more than exact shading), others are estimated: the
- *   fast colour and the exact per-pixel Phong colour are compared at the 15
- *   points of the order-4 barycentric lattice plus the interior critical
+ *   fast colour and the exact per-pixel Phong colour are compared at the 45
+ *   points of the order-8 barycentric lattice plus the interior critical
  *   point of every quadratic (where a highlight peaks or a terminator bends)
  *   and the triangle is shaded exactly when the largest channel difference
- *   exceeds the tolerance.
+ *   exceeds the tolerance.  This is an estimate from samples, not a proof:
+ *   the error between samples is bounded only by the smoothness of the
+ *   shading over the lattice spacing (tests and bench/accuracy measure the
+ *   result).
  */
 #include "context.h"
 #include "setup.h"
@@ -46,6 +49,13 @@
 #include <string.h>
 
 #define FP_FAST_MIN_AREA 24.0   /* pixels: below, exact shading is cheaper */
+/* Error estimate: the barycentric lattice of this order (45 points).
+ * Measured at 1024^2 with tolerance 1: order 4 (15 points) let 3/255
+ * through on the teapot with the 6-point fit and 7/255 with Taylor; order 6
+ * held the fit to 1/255 but not Taylor; order 8 holds both to <= 2/255 on
+ * every shared mesh and built-in scene. */
+#define FP_ESTIMATE_ORDER 8
+#define FP_ESTIMATE_POINTS ((FP_ESTIMATE_ORDER + 1) * (FP_ESTIMATE_ORDER + 2) / 2)
 
 double fp_quad_eval(const fp_quad *f, double u, double v)
 {
@@ -388,11 +398,12 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
 
     if (ctx->tolerance > 0.0f) {
         /* error estimate: order-4 lattice plus interior critical points */
-        double pts[15 + FP_MAX_QUAD][2], err = 0.0;
+        double pts[FP_ESTIMATE_POINTS + FP_MAX_QUAD][2], err = 0.0;
         int np = 0, a, b, m;
-        for (a = 0; a <= 4; a++)
-            for (b = 0; a + b <= 4; b++) {
-                double l0 = a / 4.0, l1 = b / 4.0, l2 = 1.0 - l0 - l1;
+        for (a = 0; a <= FP_ESTIMATE_ORDER; a++)
+            for (b = 0; a + b <= FP_ESTIMATE_ORDER; b++) {
+                double l0 = (double)a / FP_ESTIMATE_ORDER, l1 = (double)b / FP_ESTIMATE_ORDER;
+                double l2 = 1.0 - l0 - l1;
                 pts[np][0] = l0 * U[0] + l1 * U[1] + l2 * U[2];
                 pts[np][1] = l0 * V[0] + l1 * V[1] + l2 * V[2];
                 np++;
