@@ -298,6 +298,8 @@ typedef struct fp_triangle_stats {
     uint32_t written;         /* pixels written                            */
     uint32_t exact;           /* fast Phong shaded exactly: 0 no, 1 range,
                                  2 over the tolerance, 3 small             */
+    uint32_t quadratics;      /* fast Phong: quadratics stepped per pixel
+                                 (3 per-channel F plus unfolded lights')   */
     int32_t  bbox[4];         /* x0, y0, x1, y1 inclusive, in pixels       */
     uint64_t cycles;          /* pipeline model (0 when off): machine cycles
                                  from the first boundary check to the last

@@ -181,6 +181,7 @@ int fp_funit_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int front,
         sh->powtab = d->powtab[face];
         sh->any_spec = d->spec[face];
         if (fp_quadratic_setup(ctx, t, w, q, face, &why)) {
+            t->st.quadratics = (uint32_t)t->nquad;
             if (sh->cm) {
                 sh->lin_c = add_attr(t, w, q, FP_VA_COLOR, 4, 0);
                 sh->lin_q = sh->persp ? add_plane(t, q[0], q[1], q[2]) : -1;

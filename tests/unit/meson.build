@@ -15,6 +15,11 @@ foreach name, src : unit_tests
   test(name, exe, suite : 'unit', env : test_env, timeout : 120)
 endforeach
 
+exe = executable('test_fastphong_work', 'test_fastphong_work.c',
+                 dependencies : fp_scene_lib_dep,
+                 include_directories : fpt_inc)
+test('fastphong_work', exe, suite : 'unit', env : test_env, timeout : 300)
+
 exe = executable('test_pipeline', 'test_pipeline.c',
                  dependencies : fp_scene_lib_dep,
                  include_directories : fpt_inc)

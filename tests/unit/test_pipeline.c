@@ -88,7 +88,9 @@ static void run_big(fp_enum trav, const fp_pipeline_config *cfg, acc *a)
     fp_context *ctx = fp_context_create(NULL, 256, 256, 0, NULL);
     memset(a, 0, sizeof *a);
     fp_pipeline_model(ctx, cfg);
+    fp_matrix_mode(ctx, FP_PROJECTION);
     fp_ortho(ctx, 0, 256, 0, 256, -1, 1);
+    fp_matrix_mode(ctx, FP_MODELVIEW);
     fp_shade_model(ctx, FP_FLAT);
     fp_traversal(ctx, trav);
     fp_set_triangle_stats_callback(ctx, on_tri, a);
