@@ -86,12 +86,13 @@ void fp_geom_vertex(fp_context *ctx, const float obj[4], const float normal[3],
         float nx = nm[0] * normal[0] + nm[3] * normal[1] + nm[6] * normal[2];
         float ny = nm[1] * normal[0] + nm[4] * normal[1] + nm[7] * normal[2];
         float nz = nm[2] * normal[0] + nm[5] * normal[1] + nm[8] * normal[2];
-        float l2 = nx * nx + ny * ny + nz * nz;
-        if (l2 == 0.0f) {
+        /* length in double: the float square of a 1e20 normal overflows */
+        double l2 = (double)nx * nx + (double)ny * ny + (double)nz * nz;
+        if (l2 == 0.0) {
             ctx->stats.zero_normals++;
         } else if (ctx->enables & FP_EN_NORMALIZE) {
-            float s = 1.0f / sqrtf(l2);
-            nx *= s; ny *= s; nz *= s;
+            double s = 1.0 / sqrt(l2);
+            nx = (float)(nx * s); ny = (float)(ny * s); nz = (float)(nz * s);
         }
         out->a[FP_VA_NORMAL + 0] = nx;
         out->a[FP_VA_NORMAL + 1] = ny;

@@ -44,7 +44,12 @@
  *                           a relative 2^-52 of the terms it combines (a
  *                           fraction of a depth unit; tests/unit measure it).
  *   linear attributes       FP_LFRAC = 32 fractional bits.  Error at (u,v)
- *                           <= 2^-33 (1 + |u-ua| + |v-va|).
+ *                           <= 2^-33 (1 + |u-ua| + |v-va|), plus, as for Z,
+ *                           set-up's double rounding of the gradient: about
+ *                           2^-52 |gradient| per pixel from the anchor, which
+ *                           only matters on near-degenerate triangles (their
+ *                           gradients reach 2^28: 1e-5 of a unit, 0.003 of an
+ *                           8-bit step, over the few pixels they cover).
  *   quadratics              FP_QFRAC = 40 fractional bits.  Error at (u,v)
  *                           <= 2^-41 (1 + |u| + |v| + |uv| + u^2 + v^2),
  *                           u,v measured from the triangle's bounding-box

@@ -37,7 +37,8 @@
  *   points of the order-8 barycentric lattice plus the interior critical
  *   point of every quadratic (where a highlight peaks or a terminator bends)
  *   and the triangle is shaded exactly when the largest channel difference
- *   exceeds the tolerance.  This is an estimate from samples, not a proof:
+ *   exceeds the tolerance, or when a light with a specular term has its
+ *   terminator inside the triangle (GL's N.L > 0 gate is a step there).  This is an estimate from samples, not a proof:
  *   the error between samples is bounded only by the smoothness of the
  *   shading over the lattice spacing (tests and bench/accuracy measure the
  *   result).
@@ -361,6 +362,12 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
         }
         fp_quad_range(&Dq[n], U, V, &mn, &mx);
         fold[n] = !sh->cm && mn > 0.0;
+        /* Error-bounded mode and a terminator inside the triangle with a
+         * highlight term: GL switches the specular off where N.L <= 0, a
+         * step that no sampling of the quadratic can bound (measured: 33/255
+         * at shininess 1 in a one-pixel band).  Shade such triangles
+         * exactly. */
+        if (ctx->tolerance > 0.0f && has_s[n] && mn <= 0.0 && mx > 0.0) { *why = 2; return 0; }
         n++;
     }
 

@@ -379,7 +379,7 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
     if (pm) fp_pm_begin(pm, t, t->x0, t->y0);
     for (y = t->y0; y <= t->y1; y++) {
         fp_edges E;
-        int run = -1;
+        int run = 0, in_run = 0;
         int64_t v = y - t->oy;
         st->rows++;
         if (pm) fp_pm_row(pm);
@@ -398,13 +398,13 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
                 }
                 fp_bc_step_x(&E, t->ex, 1);
             }
-            if (in && run < 0) run = x;
-            if (!in && run >= 0) {
+            if (in && !in_run) { run = x; in_run = 1; }
+            if (!in && in_run) {
                 fp_regs R;
                 regs_at(t, run, y, &R);
                 st->covered += (uint32_t)(x - run);
                 emit_span(ctx, t, &R, run, y, 1, x - run, 0);
-                run = -1;
+                in_run = 0;
             }
         }
         if (y < t->y1) {

@@ -7,6 +7,7 @@ unit_tests = {
   'taylor' : 'test_taylor.c',
   'lighting' : 'test_lighting.c',
   'fastpath' : 'test_fastpath.c',
+  'stress' : 'test_stress.c',
 }
 foreach name, src : unit_tests
   exe = executable('test_' + name, src,
@@ -29,3 +30,4 @@ exe = executable('test_traversal_identical', 'test_traversal_identical.c',
                  dependencies : fp_scene_lib_dep,
                  include_directories : fpt_inc)
 test('traversal_identical', exe, suite : 'unit', env : test_env, timeout : 120)
+
