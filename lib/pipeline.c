@@ -27,13 +27,16 @@
  * and FP for vmove_cycles / hmove_cycles (default 1): every interpolator
  * has a single ALU (Fig. 5) that updates X_ref between pixels.  A row
  * start may cost row_cycles (default 0: its first step is an ordinary
- * scanline step), a triangle triangle_cycles (default 0: the geometry
- * engine loads the next register block while the last one drains).
- * ambient_adder adds the paper's variant with one more adder stage (1
- * cycle) between FP and FB: same throughput, one more cycle of latency.
- * Each triangle starts on an empty pipeline and ends when its last pixel
- * leaves FB (fill and drain included); cycles_unpipelined adds every
- * stage's cycles of every operation without overlap.
+ * scanline step), a triangle triangle_cycles (default 0: loading the
+ * register block is not charged).  ambient_adder adds the paper's variant
+ * with one more adder stage (1 cycle) between FP and FB: same throughput,
+ * one more cycle of latency.  Each triangle is timed on its own: it starts
+ * on an empty pipeline and ends when its last pixel leaves FB, so fill and
+ * drain (6 cycles with the defaults) are charged to every triangle.  For a
+ * machine that overlaps consecutive triangles the count is an upper bound;
+ * on large triangles the difference vanishes, on one-pixel triangles it
+ * dominates.  cycles_unpipelined adds every stage's cycles of every
+ * operation without overlap.
  */
 #include "context.h"
 #include "setup.h"

@@ -31,3 +31,7 @@ exe = executable('test_traversal_identical', 'test_traversal_identical.c',
                  include_directories : fpt_inc)
 test('traversal_identical', exe, suite : 'unit', env : test_env, timeout : 120)
 
+exe = executable('test_traversal_props', 'test_traversal_props.c',
+                 dependencies : fastphong_core_dep,
+                 include_directories : fpt_inc)
+test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 120)

@@ -1,0 +1,202 @@
+// traversal_chart.cpp - grouped bar charts for bench/traversal, drawn with
+// OpenImageIO's ImageBufAlgo (see traversal_chart.h).
+#include "traversal_chart.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace OIIO;
+
+namespace {
+
+const float kSeries[][3] = {
+    { 0.12f, 0.47f, 0.71f },   // blue
+    { 1.00f, 0.50f, 0.05f },   // orange
+    { 0.60f, 0.60f, 0.60f },   // grey
+    { 0.17f, 0.63f, 0.17f },   // green
+};
+const float kBlack[3] = { 0.0f, 0.0f, 0.0f };
+const float kGrid[3] = { 0.88f, 0.88f, 0.88f };
+const float kRef[3] = { 0.80f, 0.10f, 0.10f };
+
+struct Text {
+    std::string font;
+    bool ok = false;
+    int width(const std::string &s, int size) const
+    {
+        if (!ok || s.empty()) return 0;
+        ROI r = ImageBufAlgo::text_size(s, size, font);
+        return r.defined() ? r.width() : 0;
+    }
+    void draw(ImageBuf &b, int x, int y, const std::string &s, int size,
+              const float *col, ImageBufAlgo::TextAlignX ax = ImageBufAlgo::TextAlignX::Left)
+    {
+        if (ok && !s.empty())
+            ImageBufAlgo::render_text(b, x, y, s, size, font, cspan<float>(col, 3), ax,
+                                      ImageBufAlgo::TextAlignY::Baseline);
+    }
+};
+
+// A font OpenImageIO can load: its default needs a font of its own; the
+// Debian font packages put DejaVu Sans under /usr/share/fonts.
+Text find_font()
+{
+    const char *cands[] = { "DejaVuSans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+                            "" };
+    Text t;
+    ImageBuf probe(ImageSpec(64, 32, 3, TypeDesc::UINT8));
+    for (const char *c : cands) {
+        if (ImageBufAlgo::render_text(probe, 2, 20, "0.5", 12, c, cspan<float>(kBlack, 3))) {
+            t.font = c;
+            t.ok = true;
+            return t;
+        }
+        (void)probe.geterror();
+    }
+    return t;
+}
+
+double nice_step(double maxv, int want)
+{
+    double raw = maxv / want, p = std::pow(10.0, std::floor(std::log10(raw))), f = raw / p;
+    return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * p;
+}
+
+std::string num_label(double v)
+{
+    char buf[32];
+    if (v == std::floor(v)) std::snprintf(buf, sizeof buf, "%.0f", v);
+    else std::snprintf(buf, sizeof buf, "%.1f", v);
+    return buf;
+}
+
+void hline_dashed(ImageBuf &b, int x0, int x1, int y, const float *col)
+{
+    for (int x = x0; x < x1; x += 10)
+        ImageBufAlgo::render_line(b, x, y, std::min(x + 5, x1), y, cspan<float>(col, 3));
+}
+
+}  // namespace
+
+extern "C" int fp_chart_write(const char *png, const char *legend_path, const char *title,
+                              int ngroups, const char *const *group_labels, int nseries,
+                              const char *const *series_names, int npanels,
+                              const fp_chart_panel *panels, int *text_ok)
+{
+    const int left = 70, right = 20, top = 64, group_w = std::max(12 * nseries + 18, 56);
+    const int plot_h = 300, panel_title = 28, labels_h = 46, gap = 16;
+    const int W = std::max(left + ngroups * group_w + right, 720);
+    const int panel_h = panel_title + plot_h + labels_h + gap;
+    const int H = top + npanels * panel_h;
+    const int bar_w = (group_w - 14) / std::max(nseries, 1);
+    if (nseries > 4 || nseries < 1 || ngroups < 1) {
+        std::fprintf(stderr, "chart: 1..4 series and at least one group\n");
+        return -1;
+    }
+    ImageBuf img(ImageSpec(W, H, 3, TypeDesc::UINT8));
+    const float white[3] = { 1.0f, 1.0f, 1.0f };
+    ImageBufAlgo::fill(img, cspan<float>(white, 3));
+    Text tx = find_font();
+    if (text_ok) *text_ok = tx.ok;
+
+    tx.draw(img, left, 26, title ? title : "", 18, kBlack);
+    // legend of the series
+    for (int s = 0, x = left; s < nseries; s++) {
+        ImageBufAlgo::render_box(img, x, 38, x + 14, 52, cspan<float>(kSeries[s], 3), true);
+        tx.draw(img, x + 20, 51, series_names[s], 14, kBlack);
+        x += 20 + 10 * (int)std::string(series_names[s]).size() + 30;
+    }
+
+    std::vector<std::string> legend;
+    for (int p = 0; p < npanels; p++) {
+        const fp_chart_panel &pn = panels[p];
+        const int y0 = top + p * panel_h + panel_title;   // plot top
+        const int yb = y0 + plot_h;                      // plot bottom (value 0)
+        double maxv = pn.ref;
+        for (int i = 0; i < ngroups * nseries; i++)
+            if (std::isfinite(pn.values[i])) maxv = std::max(maxv, pn.values[i]);
+        if (maxv <= 0) maxv = 1;
+        double step = nice_step(maxv, 5), axis = std::ceil(maxv / step) * step;
+        tx.draw(img, left, y0 - 9, pn.title ? pn.title : "", 15, kBlack);
+        // grid and ticks
+        for (double v = 0; v <= axis + step * 0.01; v += step) {
+            int y = yb - (int)std::lround(v / axis * plot_h);
+            ImageBufAlgo::render_line(img, left, y, W - right, y, cspan<float>(kGrid, 3));
+            ImageBufAlgo::render_line(img, left - 5, y, left, y, cspan<float>(kBlack, 3));
+            tx.draw(img, left - 8, y + 5, num_label(v), 12, kBlack, ImageBufAlgo::TextAlignX::Right);
+        }
+        ImageBufAlgo::render_line(img, left, y0, left, yb, cspan<float>(kBlack, 3));
+        ImageBufAlgo::render_line(img, left, yb, W - right, yb, cspan<float>(kBlack, 3));
+        // bars
+        for (int g = 0; g < ngroups; g++) {
+            int gx = left + g * group_w + 7;
+            if (g > 0)
+                ImageBufAlgo::render_line(img, left + g * group_w, yb, left + g * group_w,
+                                          yb + 6, cspan<float>(kBlack, 3));
+            for (int s = 0; s < nseries; s++) {
+                double v = pn.values[g * nseries + s];
+                if (!std::isfinite(v) || v <= 0) continue;
+                int h = (int)std::lround(std::min(v, axis) / axis * plot_h);
+                int x = gx + s * bar_w;
+                if (h > 0)
+                    ImageBufAlgo::render_box(img, x, yb - h, x + bar_w - 2, yb - 1,
+                                             cspan<float>(kSeries[s], 3), true);
+            }
+            // group label, up to two lines
+            std::string lab = group_labels[g], l1 = lab, l2;
+            size_t nl = lab.find('\n');
+            if (nl != std::string::npos) { l1 = lab.substr(0, nl); l2 = lab.substr(nl + 1); }
+            int cx = left + g * group_w + group_w / 2;
+            tx.draw(img, cx, yb + 18, l1, 12, kBlack, ImageBufAlgo::TextAlignX::Center);
+            tx.draw(img, cx, yb + 34, l2, 12, kBlack, ImageBufAlgo::TextAlignX::Center);
+        }
+        if (pn.ref > 0 && pn.ref <= axis) {
+            int y = yb - (int)std::lround(pn.ref / axis * plot_h);
+            hline_dashed(img, left, W - right, y, kRef);
+            // its key on the panel's title line, after the title
+            int kx = left + tx.width(pn.title ? pn.title : "", 15) + 30;
+            hline_dashed(img, kx, kx + 24, y0 - 14, kRef);
+            tx.draw(img, kx + 30, y0 - 9, pn.ref_label ? pn.ref_label : "", 12, kRef);
+        }
+        char buf[256];
+        std::snprintf(buf, sizeof buf, "panel %d, %s: y from 0 (bottom) to %g, grid every %g",
+                      p + 1, pn.title ? pn.title : "", axis, step);
+        legend.push_back(buf);
+        if (pn.ref > 0) {
+            std::snprintf(buf, sizeof buf, "  red dashed line at %g: %s", pn.ref,
+                          pn.ref_label ? pn.ref_label : "");
+            legend.push_back(buf);
+        }
+    }
+    if (!img.write(png)) {
+        std::fprintf(stderr, "chart: cannot write %s: %s\n", png, img.geterror().c_str());
+        return -1;
+    }
+    if (!tx.ok && legend_path) {
+        FILE *f = std::fopen(legend_path, "w");
+        if (!f) {
+            std::fprintf(stderr, "chart: cannot write %s\n", legend_path);
+            return -1;
+        }
+        std::fprintf(f, "%s\n(no font for text: labels are listed here)\n\n", title ? title : "");
+        std::fprintf(f, "series, left to right within each group:\n");
+        static const char *cn[] = { "blue", "orange", "grey", "green" };
+        for (int s = 0; s < nseries; s++) std::fprintf(f, "  %s: %s\n", cn[s], series_names[s]);
+        std::fprintf(f, "\ngroups, left to right:\n");
+        for (int g = 0; g < ngroups; g++) {
+            std::string lab = group_labels[g];
+            std::replace(lab.begin(), lab.end(), '\n', ' ');
+            std::fprintf(f, "  %2d: %s\n", g + 1, lab.c_str());
+        }
+        std::fprintf(f, "\n");
+        for (const std::string &l : legend) std::fprintf(f, "%s\n", l.c_str());
+        std::fclose(f);
+    }
+    return 0;
+}
