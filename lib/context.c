@@ -214,11 +214,6 @@ void fp_clear_depth(fp_context *ctx, double depth)
     ctx->clear_depth = clampd01(depth);
 }
 
-static uint8_t to_unorm8(float c)
-{
-    return (uint8_t)(c * 255.0f + 0.5f);
-}
-
 void fp_clear(fp_context *ctx, unsigned mask)
 {
     int x, y;
@@ -229,10 +224,10 @@ void fp_clear(fp_context *ctx, unsigned mask)
     }
     if (mask & FP_COLOR_BUFFER_BIT) {
         uint8_t px[4];
-        px[0] = to_unorm8(ctx->clear_color[0]);
-        px[1] = to_unorm8(ctx->clear_color[1]);
-        px[2] = to_unorm8(ctx->clear_color[2]);
-        px[3] = to_unorm8(ctx->clear_color[3]);
+        px[0] = fp_fb_unorm8(ctx->clear_color[0]);
+        px[1] = fp_fb_unorm8(ctx->clear_color[1]);
+        px[2] = fp_fb_unorm8(ctx->clear_color[2]);
+        px[3] = fp_fb_unorm8(ctx->clear_color[3]);
         for (y = 0; y < ctx->height; y++) {
             uint8_t *row = ctx->color + (size_t)y * ctx->stride;
             for (x = 0; x < ctx->width; x++) memcpy(row + 4 * x, px, 4);

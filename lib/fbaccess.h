@@ -51,12 +51,16 @@ static inline int fp_fb_depth_pass(fp_enum func, uint32_t z, uint32_t stored)
     }
 }
 
-/* Float colour channel to 8 bits, round to nearest (as GL's unorm). */
+/* Float colour channel to 8 bits: c*255 rounded to nearest, ties to even,
+ * as llvmpipe converts (measured: tests/regression).  Adding 2^23 makes the
+ * float unit round the product to an integer in the default rounding mode. */
 static inline uint8_t fp_fb_unorm8(float c)
 {
+    float big;
     if (!(c > 0.0f)) return 0;        /* also catches NaN */
     if (c >= 1.0f) return 255;
-    return (uint8_t)(c * 255.0f + 0.5f);
+    big = c * 255.0f + 8388608.0f;    /* exact: no fast-math in this project */
+    return (uint8_t)(big - 8388608.0f);
 }
 
 static inline void fp_fb_write(uint8_t *px, float r, float g, float b, float a)

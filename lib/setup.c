@@ -9,11 +9,14 @@
  *
  * for the directed edge a->b of the counter-clockwise triangle, positive on
  * its left, i.e. inside.  They are evaluated at pixel centres
- * (256 x + 128, 256 y + 128).  Top-left rule (as seen on screen, y up): an
- * edge is "left" when the interior lies to its right (A > 0) and "top" when
- * it is horizontal with the interior below (A == 0, B < 0); a centre exactly
- * on such an edge is inside, on any other edge outside.  Setup folds this
- * into a bias of -1 on non-top-left edges, so inside is all three >= 0.
+ * (256 x + 128, 256 y + 128).  Fill rule: the top-left rule of a y-down
+ * raster (Direct3D's, and the one Mesa's llvmpipe applies to GL, measured
+ * with OSMesa and EGL: tests/regression).  In GL's y-up window coordinates
+ * that owns centres on "left" edges, whose interior lies to their right
+ * (A > 0), and on horizontal edges with the interior above them (A == 0,
+ * B > 0: the top edge of the y-down image); a centre exactly on any other
+ * edge is outside.  Setup folds this into a bias of -1 on the other edges,
+ * so inside is all three >= 0.
  * Two triangles sharing an edge see it with opposite direction, so exactly
  * one of them owns each centre on it: meshes are watertight.
  *
@@ -110,7 +113,7 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
         int64_t A = (int64_t)vy[i] - vy[j];
         int64_t B = (int64_t)vx[j] - vx[i];
         int64_t px = 256 * (int64_t)t->ox + 128, py = 256 * (int64_t)t->oy + 128;
-        int top_left = A > 0 || (A == 0 && B < 0);
+        int top_left = A > 0 || (A == 0 && B > 0);
         t->e[i] = A * (px - vx[i]) + B * (py - vy[i]) - (top_left ? 0 : 1);
         t->ex[i] = 256 * A;
         t->ey[i] = 256 * B;

@@ -14,9 +14,10 @@
  * the view volume, so triangles up to 256 times the size of a 64x64
  * buffer need no clipping.
  *
- * Reference fill rule (y up, as lib/setup.c documents): orient the
- * triangle counter-clockwise; the directed edge a->b with A = ya - yb,
- * B = xb - xa is top-left iff A > 0 || (A == 0 && B < 0); a pixel centre
+ * Reference fill rule (y up, as lib/setup.c documents: the top-left rule of
+ * a y-down raster, llvmpipe's): orient the triangle counter-clockwise; the
+ * directed edge a->b with A = ya - yb, B = xb - xa owns its centres iff
+ * A > 0 || (A == 0 && B > 0); a pixel centre
  * (256x + 128, 256y + 128) is covered when it is strictly left of all three
  * edges, or on an edge only if that edge is top-left.  Zero-area triangles
  * cover nothing.
@@ -60,7 +61,7 @@ static inline void fpx_prepare(fpx_tri *t, const long *xs, const long *ys)
     for (i = 0; i < 3; i++) {
         int j = (i + 1) % 3;
         int64_t A = t->y[i] - t->y[j], B = t->x[j] - t->x[i];
-        t->tl[i] = A > 0 || (A == 0 && B < 0);
+        t->tl[i] = A > 0 || (A == 0 && B > 0);
     }
 }
 

@@ -12,7 +12,7 @@
  *
  * Reference: for each pixel centre (256x+128, 256y+128) an exact int64
  * point-in-triangle test, CCW orientation, top-left rule for y up (edge a->b
- * with A = ya-yb, B = xb-xa is top-left iff A > 0 || (A == 0 && B < 0); a
+ * with A = ya-yb, B = xb-xa is top-left iff A > 0 || (A == 0 && B > 0); a
  * centre on an edge is inside only for top-left edges); zero-area
  * triangles cover nothing.  Every pixel write is counted with
  * fp_set_write_counter and compared with the reference per triangle; the
@@ -295,13 +295,15 @@ static void check_exact_mapping(uint32_t *counts)
                   "k=%ld does not map exactly (window*256 = %.17g)", probes[i], win * 256.0);
     }
     /* Behavioural probes, 1/256 resolution: a huge triangle whose top edge
-     * is horizontal at y = k/256.  Rows whose centre is on or below it are
-     * covered (the top edge owns its centres).  Far vertices at +-KMAX. */
+     * is horizontal at y = k/256.  Rows whose centre is strictly below it
+     * are covered: with y up, a horizontal edge with the interior below
+     * does not own its centres (llvmpipe's rule, lib/setup.c).  Far
+     * vertices at +-KMAX. */
     {
         static const struct { long ytop; int rows; } yp[] = {
-            { 256 * 10 + 128, 11 }, { 256 * 10 + 127, 10 }, { 256 * 10 + 129, 11 },
-            { 256 * 0 + 128, 1 }, { 256 * 0 + 127, 0 }, { 256 * 63 + 128, 64 },
-            { 256 * 63 + 127, 63 },
+            { 256 * 10 + 128, 10 }, { 256 * 10 + 127, 10 }, { 256 * 10 + 129, 11 },
+            { 256 * 0 + 128, 0 }, { 256 * 0 + 127, 0 }, { 256 * 0 + 129, 1 },
+            { 256 * 63 + 128, 63 }, { 256 * 63 + 127, 63 }, { 256 * 63 + 129, 64 },
         };
         for (i = 0; i < (int)(sizeof yp / sizeof yp[0]); i++) {
             tri_k t;
@@ -362,10 +364,10 @@ static void check_exact_mapping(uint32_t *counts)
 static void check_known_cases(uint32_t *counts)
 {
     static const struct { long x[3], y[3]; int want; const char *what; } kc[] = {
-        { { 384, 4224, 4992 }, { 16000, 2944, 2944 }, 75,
-          "(1.5,62.5) (16.5,11.5) (19.5,11.5): bottom edge on row 11" },
-        { { 4224, 4992, 384 }, { 2944, 2944, 16000 }, 75, "same, other vertex order" },
-        { { 4992, 4224, 384 }, { 2944, 2944, 16000 }, 75, "same, clockwise" },
+        { { 384, 4224, 4992 }, { 16000, 2944, 2944 }, 78,
+          "(1.5,62.5) (16.5,11.5) (19.5,11.5): bottom edge on row 11, owned" },
+        { { 4224, 4992, 384 }, { 2944, 2944, 16000 }, 78, "same, other vertex order" },
+        { { 4992, 4224, 384 }, { 2944, 2944, 16000 }, 78, "same, clockwise" },
         { { 384, 4224, 4992 }, { 16000, 2945, 2945 }, 75,
           "bottom edge 1/256 above row 11 (control)" },
         { { 384, 4224, 4992 }, { 16001, 2944, 16000 }, -1, "no horizontal edge (control)" },

@@ -422,7 +422,7 @@ static void test_grids(fpt_rng *r, int ngrids, int tv)
         per_how[how]++;
         for (p = 0; p < W * H; p++) {
             long cx = centre(p % W), cy = centre(p / W);
-            int in = g.X0 <= cx && cx < g.X1 && g.Y0 < cy && cy <= g.Y1;
+            int in = g.X0 <= cx && cx < g.X1 && g.Y0 <= cy && cy < g.Y1;
             if (in) { px_in++; if (counts[p] != 1) { bad_in++; bad++; } }
             else    { px_out++; if (counts[p] != 0) { bad_out++; bad++; } }
             expect[p] = (uint32_t)in;

@@ -313,8 +313,9 @@ static int inside_bf(const int32_t vx[3], const int32_t vy[3], int x, int y)
         if (c < 0) return 0;
         if (c == 0) {
             /* on the edge: inside only for left edges (going down, ey < 0)
-             * and top edges (horizontal, going left, ex < 0) */
-            int tl = ey < 0 || (ey == 0 && ex < 0);
+             * and horizontal edges going right (ex > 0: interior above, the
+             * top edge of a y-down raster) */
+            int tl = ey < 0 || (ey == 0 && ex > 0);
             if (!tl) return 0;
         }
     }

@@ -154,7 +154,7 @@ static int inside_tl(const int32_t vx[3], const int32_t vy[3], int64_t x, int64_
         i128 ex = (i128)vx[j] - vx[i], ey = (i128)vy[j] - vy[i];
         i128 c = ex * (py - vy[i]) - ey * (px - vx[i]);
         if (c < 0) return 0;
-        if (c == 0 && !(ey < 0 || (ey == 0 && ex < 0))) return 0;
+        if (c == 0 && !(ey < 0 || (ey == 0 && ex > 0))) return 0;
     }
     return 1;
 }
@@ -165,7 +165,7 @@ static i128 edge_ref(const int32_t vx[3], const int32_t vy[3], int i, int64_t x,
     int j = (i + 1) % 3;
     i128 A = (i128)vy[i] - vy[j], B = (i128)vx[j] - vx[i];
     i128 px = 256 * (i128)x + 128, py = 256 * (i128)y + 128;
-    int tl = A > 0 || (A == 0 && B < 0);
+    int tl = A > 0 || (A == 0 && B > 0);
     return A * (px - vx[i]) + B * (py - vy[i]) - (tl ? 0 : 1);
 }
 #endif

@@ -187,7 +187,7 @@ static int inside_bf(const int32_t vx[3], const int32_t vy[3], int x, int y)
         int64_t ex = (int64_t)vx[j] - vx[i], ey = (int64_t)vy[j] - vy[i];
         int64_t c = ex * (py - vy[i]) - ey * (px - vx[i]);   /* > 0: left = inside */
         if (c < 0) return 0;
-        if (c == 0 && !(ey < 0 || (ey == 0 && ex < 0))) return 0;
+        if (c == 0 && !(ey < 0 || (ey == 0 && ex > 0))) return 0;
     }
     return 1;
 }
@@ -211,7 +211,7 @@ static void row_limits(const int32_t vx[3], const int32_t vy[3], int y,
     for (i = 0; i < 3; i++) {
         int j = (i + 1) % 3;
         int64_t ex = (int64_t)vx[j] - vx[i], ey = (int64_t)vy[j] - vy[i];
-        int tl = ey < 0 || (ey == 0 && ex < 0);
+        int tl = ey < 0 || (ey == 0 && ex > 0);
         /* c(x) = ex (py - vy_i) - ey (256 x + 128 - vx_i) >= (tl ? 0 : 1) */
         int64_t K = ex * (py - vy[i]) - ey * (128 - (int64_t)vx[i]);
         int64_t th = tl ? 0 : 1;
