@@ -1,10 +1,13 @@
-# Tools around libfastphong.
+# Tools around libfastphong: render/ (fastphong-render), ref/ (fastphong-ref
+# and the probes, on real Mesa), compare/ (fastphong-compare).
 #
 # Exported for tests/ and bench/:
-#   fp_scene_lib_dep  the scene descriptions of apps/common (scene.h, and
-#                     mesh_vtk.h when have_vtk; the dependency then defines
-#                     FASTPHONG_HAVE_VTK)
+#   fp_scene_lib_dep  the scene descriptions of apps/common (scene.h,
+#                     scenefile.h, and mesh_vtk.h when have_vtk; the
+#                     dependency then defines FASTPHONG_HAVE_VTK)
 #   vtk_dep, have_vtk, oiio_dep, have_oiio
+#   fastphong_render (when have_oiio), have_fastphong_ref, fastphong_ref,
+#   have_osmesa, have_egl, have_fastphong_compare (see ref/, compare/)
 
 vtk_dep = dependency('VTK', method : 'cmake',
                      modules : ['VTK::IOGeometry', 'VTK::FiltersCore',
@@ -17,7 +20,7 @@ oiio_dep = dependency('OpenImageIO', required : get_option('oiio'),
                       include_type : 'system')
 have_oiio = oiio_dep.found()
 
-fp_scene_src = files('common/scene.c')
+fp_scene_src = files('common/scene.c', 'common/scenefile.c')
 fp_scene_deps = [fastphong_dep, m_dep]
 fp_scene_args = []
 if have_vtk
@@ -27,6 +30,7 @@ if have_vtk
 endif
 
 fp_scene_lib = static_library('fpscene', fp_scene_src,
+                              c_args : fp_scene_args,
                               dependencies : fp_scene_deps)
 fp_scene_lib_dep = declare_dependency(
   link_with : fp_scene_lib,
@@ -35,3 +39,5 @@ fp_scene_lib_dep = declare_dependency(
   dependencies : fp_scene_deps)
 
 subdir('render')
+subdir('ref')
+subdir('compare')

@@ -247,6 +247,88 @@ static void add_torus(fp_scene *s, const double center[3], double R, double r,
     }
 }
 
+/* ---- appending procedural geometry --------------------------------------- */
+
+/* Grows the mesh arrays by nv vertices and nt triangles (contents kept). */
+static int mesh_grow(fp_scene *s, int nv, int nt)
+{
+    size_t v = (size_t)s->nvertices + (size_t)nv;
+    size_t t = (size_t)s->ntriangles + (size_t)nt;
+    float *p, *n;
+    unsigned *ix;
+    if (v > 0x7fffffff / 3 || t > 0x7fffffff / 3)
+        return -1;
+    p = (float *)realloc(s->positions, v * 3 * sizeof(float));
+    if (!p) return -1;
+    s->positions = p;
+    n = (float *)realloc(s->normals, v * 3 * sizeof(float));
+    if (!n) return -1;
+    if (!s->normals && s->nvertices > 0)   /* keep normals defined */
+        memset(n, 0, (size_t)s->nvertices * 3 * sizeof(float));
+    s->normals = n;
+    ix = (unsigned *)realloc(s->indices, t * 3 * sizeof(unsigned));
+    if (!ix) return -1;
+    s->indices = ix;
+    return 0;
+}
+
+int fp_scene_append_sphere(fp_scene *s, const double center[3], double radius,
+                           int slices, int stacks)
+{
+    int nv = 0, nt = 0;
+    if (slices < 3 || stacks < 2 || !(radius > 0.0) || slices > 4096 ||
+        stacks > 4096)
+        return -1;
+    sphere_counts(slices, stacks, &nv, &nt);
+    if (mesh_grow(s, nv, nt)) return -1;
+    add_sphere(s, center, radius, slices, stacks);
+    return 0;
+}
+
+int fp_scene_append_torus(fp_scene *s, const double center[3], double R,
+                          double r, int major, int minor, double tilt_deg)
+{
+    int nv = 0, nt = 0;
+    if (major < 3 || minor < 3 || major > 4096 || minor > 4096 ||
+        !(R > 0.0) || !(r > 0.0))
+        return -1;
+    torus_counts(major, minor, &nv, &nt);
+    if (mesh_grow(s, nv, nt)) return -1;
+    add_torus(s, center, R, r, major, minor, tilt_deg);
+    return 0;
+}
+
+int fp_scene_append_grid(fp_scene *s, const double center[3], double size,
+                         int n)
+{
+    static const double up[3] = { 0.0, 1.0, 0.0 };
+    int base, i, j;
+    if (n < 1 || n > 4096 || !(size > 0.0))
+        return -1;
+    if (mesh_grow(s, (n + 1) * (n + 1), 2 * n * n)) return -1;
+    base = s->nvertices;
+    /* vertex (i, j) at x = -size/2 + size i/n, z = -size/2 + size j/n */
+    for (j = 0; j <= n; j++) {
+        for (i = 0; i <= n; i++) {
+            double p[3];
+            p[0] = center[0] - 0.5 * size + size * i / n;
+            p[1] = center[1];
+            p[2] = center[2] - 0.5 * size + size * j / n;
+            put_vertex(s, p, up);
+        }
+    }
+    /* seen from +y (looking down -y, x right, z towards the viewer's
+     * bottom), (i,j),(i,j+1),(i+1,j+1) is counter-clockwise */
+    for (j = 0; j < n; j++) {
+        for (i = 0; i < n; i++) {
+            int a = base + j * (n + 1) + i, b = a + (n + 1);
+            put_triangle(s, a, b, b + 1);
+            put_triangle(s, a, b + 1, a + 1);
+        }
+    }
+    return 0;
+}
+
 /* ---- built-in scenes ------------------------------------------------------ */
 
 /* Smooth torus (left, tilted towards the viewer) and sphere (right), one
@@ -551,7 +633,7 @@ void fp_scene_apply(fp_context *ctx, const fp_scene *s, int width, int height,
     }
     fp_light_modelfv(ctx, FP_LIGHT_MODEL_AMBIENT, s->global_ambient);
     fp_light_modeli(ctx, FP_LIGHT_MODEL_LOCAL_VIEWER, s->local_viewer);
-    fp_light_modeli(ctx, FP_LIGHT_MODEL_TWO_SIDE, 0);
+    fp_light_modeli(ctx, FP_LIGHT_MODEL_TWO_SIDE, s->two_side ? 1 : 0);
 
     fp_disable(ctx, FP_COLOR_MATERIAL);
     fp_materialfv(ctx, FP_FRONT_AND_BACK, FP_AMBIENT, mat->ambient);
@@ -565,7 +647,10 @@ void fp_scene_apply(fp_context *ctx, const fp_scene *s, int width, int height,
     fp_enable(ctx, FP_DEPTH_TEST);
     fp_depth_func(ctx, FP_LESS);
     fp_depth_mask(ctx, 1);
-    fp_enable(ctx, FP_CULL_FACE);
+    if (s->no_cull)
+        fp_disable(ctx, FP_CULL_FACE);
+    else
+        fp_enable(ctx, FP_CULL_FACE);
     fp_cull_face(ctx, FP_BACK);
     fp_front_face(ctx, FP_CCW);
     fp_shade_model(ctx, shade_model);

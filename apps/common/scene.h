@@ -76,6 +76,8 @@ typedef struct fp_scene {
     fp_scene_material material;  /* front and back                      */
     float             global_ambient[4];
     int               local_viewer; /* FP_LIGHT_MODEL_LOCAL_VIEWER      */
+    int               two_side;     /* FP_LIGHT_MODEL_TWO_SIDE (0: off) */
+    int               no_cull;      /* 1: draw back faces too (0: cull) */
     float             clear_color[4];
 } fp_scene;
 
@@ -101,6 +103,25 @@ void fp_scene_init(fp_scene *s);
  * it, or NULL when the scene has FP_SCENE_MAX_LIGHTS already.           */
 fp_scene_light *fp_scene_add_light(fp_scene *s);
 
+/* Procedural geometry appended to the scene's mesh (in world space),
+ * growing its arrays; normals are the exact analytic unit normals and the
+ * triangles are counter-clockwise seen from outside (from +normal for the
+ * grid).  They are the generators of the built-in scenes:
+ *   sphere  UV sphere of `slices` x `stacks` (>= 3 x >= 2), single poles;
+ *   torus   ring radius R, tube radius r around the y axis, major x minor
+ *           (>= 3 each) segments, then tilted by tilt_deg about x;
+ *   grid    square of side `size` centred at center in the plane y =
+ *           center[1], facing +y, n x n quads (n >= 1) split along the
+ *           diagonal (-x,-z)-(+x,+z).
+ * Return 0, or -1 on bad arguments or when memory runs out (the mesh is
+ * then unchanged).                                                        */
+int fp_scene_append_sphere(fp_scene *s, const double center[3], double radius,
+                           int slices, int stacks);
+int fp_scene_append_torus(fp_scene *s, const double center[3], double R,
+                          double r, int major, int minor, double tilt_deg);
+int fp_scene_append_grid(fp_scene *s, const double center[3], double size,
+                         int n);
+
 /* Frees the mesh arrays and empties *s (safe on an empty scene). */
 void fp_scene_free(fp_scene *s);
 
@@ -125,7 +146,8 @@ void fp_scene_view_matrix(const fp_scene_camera *c, float m[16]);
  * (fp_perspective), modelview (the view matrix), lights (positions set
  * after the view matrix, so they are world space), light model, material,
  * enables (lighting, normalize, depth test LESS, back-face culling with
- * CCW front faces), shade model and clear colour.                         */
+ * CCW front faces unless no_cull), two-sided lighting when two_side,
+ * shade model and clear colour.                                           */
 void fp_scene_apply(fp_context *ctx, const fp_scene *s, int width, int height,
                     fp_enum shade_model);
 

@@ -6,9 +6,7 @@
  * frame counters of the last frame; everything else goes to stderr.
  */
 #include "scene.h"
-#ifdef FASTPHONG_HAVE_VTK
-#include "mesh_vtk.h"
-#endif
+#include "scenefile.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -43,6 +41,7 @@ const named_enum traversals[] = {
 
 struct options {
     std::string scene = "default";
+    std::string scene_file;
     std::string mesh;
     std::string out;
     const named_enum *shading = &shadings[3];
@@ -51,6 +50,8 @@ struct options {
     int height = 1024;
     int frames = 1;
     bool fast_paths = true;
+    bool shading_given = false;
+    float clear_alpha = -1.0f;   /* < 0: the scene's */
 };
 
 void usage(std::FILE *to)
@@ -62,17 +63,23 @@ void usage(std::FILE *to)
         std::fprintf(to, " %s", *n);
     std::fprintf(to,
         "\n"
+        "  --scene-file FILE   render a scene description file instead\n"
+        "                      (format: data/scenes/README.md)\n"
         "  --mesh FILE         render a Wavefront OBJ mesh instead%s\n"
-        "  --shading MODE      flat | gouraud | phong | fastphong (default)\n"
+        "  --shading MODE      flat | gouraud | phong | fastphong (default:\n"
+        "                      the scene file's, else fastphong)\n"
         "  --size WxH          image size (default 1024x1024)\n"
         "  --frames N          render N times, report the median (default 1)\n"
         "  --traversal T       cwh (default) | bbox | pineda\n"
         "  --no-fastpath       use the generic span functions only\n"
+        "  --clear-alpha A     clear alpha instead of the scene's (0 gives a\n"
+        "                      coverage mask in the alpha channel)\n"
         "  --out FILE          write the image; format from the extension\n"
         "                      (png, exr, tif, ...) through OpenImageIO\n"
         "  --help              this text\n"
         "Prints one JSON line: ms_per_frame (median time of clear + draw) and\n"
-        "the frame counters of the last frame.\n",
+        "the frame counters of the last frame.  Exit status: 0 success,\n"
+        "1 error, 2 usage error, 3 the mesh file does not exist.\n",
 #ifdef FASTPHONG_HAVE_VTK
         ""
 #else
@@ -123,8 +130,8 @@ int parse_args(int argc, char **argv, options *o)
             continue;
         }
         static const char *const with_value[] = {
-            "--scene", "--mesh", "--shading", "--size", "--frames",
-            "--out", "--traversal",
+            "--scene", "--scene-file", "--mesh", "--shading", "--size",
+            "--frames", "--out", "--traversal", "--clear-alpha",
         };
         bool known = false;
         for (const char *opt : with_value)
@@ -141,6 +148,13 @@ int parse_args(int argc, char **argv, options *o)
         bool ok = true;
         if (std::strcmp(a, "--scene") == 0) {
             o->scene = v;
+        } else if (std::strcmp(a, "--scene-file") == 0) {
+            o->scene_file = v;
+        } else if (std::strcmp(a, "--clear-alpha") == 0) {
+            char *end;
+            double al = std::strtod(v, &end);
+            ok = end != v && *end == '\0' && al >= 0.0 && al <= 1.0;
+            o->clear_alpha = static_cast<float>(al);
         } else if (std::strcmp(a, "--mesh") == 0) {
             o->mesh = v;
         } else if (std::strcmp(a, "--out") == 0) {
@@ -148,6 +162,7 @@ int parse_args(int argc, char **argv, options *o)
         } else if (std::strcmp(a, "--shading") == 0) {
             o->shading = find_enum(shadings, sizeof shadings / sizeof *shadings, v);
             ok = o->shading != nullptr;
+            o->shading_given = true;
         } else if (std::strcmp(a, "--traversal") == 0) {
             o->traversal = find_enum(traversals, sizeof traversals / sizeof *traversals, v);
             ok = o->traversal != nullptr;
@@ -160,26 +175,6 @@ int parse_args(int argc, char **argv, options *o)
             std::fprintf(stderr, "fastphong-render: bad value '%s' for %s\n", v, a);
             return 2;
         }
-    }
-    return 0;
-}
-
-int load_scene(const options &o, fp_scene *s)
-{
-    if (!o.mesh.empty()) {
-#ifdef FASTPHONG_HAVE_VTK
-        return fp_scene_load_obj(o.mesh.c_str(), s);
-#else
-        fp_scene_init(s);
-        std::fprintf(stderr, "fastphong-render: --mesh needs VTK, and this "
-                             "build has no VTK (meson option 'vtk')\n");
-        return -1;
-#endif
-    }
-    if (fp_scene_builtin(o.scene.c_str(), s) != 0) {
-        std::fprintf(stderr, "fastphong-render: unknown scene '%s' (or out of "
-                             "memory); see --help\n", o.scene.c_str());
-        return -1;
     }
     return 0;
 }
@@ -254,10 +249,26 @@ int main(int argc, char **argv)
     if (rc != 0)
         return rc == 1 ? 0 : 2;
 
+    int sources = !o.scene_file.empty() + !o.mesh.empty();
+    if (sources > 1) {
+        std::fprintf(stderr, "fastphong-render: give at most one of "
+                             "--scene-file and --mesh\n");
+        return 2;
+    }
     fp_scene scene;
-    if (load_scene(o, &scene) != 0)
-        return 1;
-    fp_scene_frame_mesh(&scene, o.width, o.height);
+    fp_scene_file_info info;
+    rc = fp_scene_load_source("fastphong-render", o.scene.c_str(),
+                              o.scene_file.c_str(), o.mesh.c_str(), o.width,
+                              o.height, &scene, &info);
+    if (rc != 0)
+        return rc == -2 ? 3 : 1;   /* 3: the mesh file does not exist */
+    if (!o.shading_given && info.has_shading) {
+        for (const named_enum &e : shadings)
+            if (e.value == info.shading)
+                o.shading = &e;
+    }
+    if (o.clear_alpha >= 0.0f)
+        scene.clear_color[3] = o.clear_alpha;
 
     fp_enum err = FP_NO_ERROR;
     fp_context *ctx = fp_context_create(nullptr, o.width, o.height, 0, &err);
@@ -300,7 +311,8 @@ int main(int argc, char **argv)
         std::sort(ms.begin(), ms.end());
         size_t n = ms.size();
         double median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-        std::string name = o.mesh.empty() ? o.scene : o.mesh;
+        std::string name = !o.mesh.empty() ? o.mesh
+                         : !o.scene_file.empty() ? o.scene_file : o.scene;
         std::printf("{\"ms_per_frame\":%.4f, \"triangles\":%d, "
                     "\"pixels_written\":%" PRIu64 ", \"covered\":%" PRIu64 ", "
                     "\"visited\":%" PRIu64 ", \"shading\":\"%s\", "

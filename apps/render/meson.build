@@ -1,6 +1,6 @@
 # fastphong-render: needs OpenImageIO for its image output.
 if have_oiio
-  executable('fastphong-render', 'fastphong-render.cpp',
+  fastphong_render = executable('fastphong-render', 'fastphong-render.cpp',
              dependencies : [fp_scene_lib_dep, oiio_dep],
              install : true)
 endif

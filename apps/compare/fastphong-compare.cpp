@@ -1,0 +1,295 @@
+/*
+ * fastphong-compare - difference statistics between two renders of the
+ * same scene (usually fastphong-render against fastphong-ref), read through
+ * OpenImageIO.
+ *
+ * Per pixel, d = max over R, G, B of |A - B| in 8-bit units.  Reported
+ * over three pixel sets:
+ *   all       every pixel of the image;
+ *   both      pixels both renderers cover (needs coverage masks);
+ *   interior  pixels of `both` whose 8 neighbours are in `both` too, i.e.
+ *             away from silhouettes and coverage differences.
+ * For each: pixels, differ (d > 0), over1 (d > 1), over2 (d > 2), max d,
+ * mean d, as counts and percentages; where the maximum is (max_at: x, y
+ * in the file's top-down pixel coordinates); and how many channel values
+ * are higher / lower in A than in B (a bias shows as an imbalance);
+ * over_pct: % of pixels with d > 4, 8, 16, 32, 64, 128.
+ *
+ * Coverage: --mask-a/--mask-b name images whose alpha is the coverage
+ * (alpha > 127 = covered; render with --clear-alpha 0 to get them), or
+ * --alpha-masks takes the alpha of A and B themselves.  Reports covered_a,
+ * covered_b, only_a (A covers, B does not) and only_b.
+ *
+ * --diff FILE writes |A - B| (RGB) scaled by --diff-scale (default 16),
+ * --coverage-diff FILE writes only_a in red, only_b in green, pixels both
+ * cover in dark grey.  Prints one JSON line.
+ */
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace {
+
+struct image {
+    int w = 0, h = 0;
+    std::vector<uint8_t> rgba;   /* top-down, 4 channels */
+};
+
+bool load(const std::string &path, image *img)
+{
+    OIIO::ImageBuf buf(path);
+    if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
+        std::fprintf(stderr, "fastphong-compare: %s: %s\n", path.c_str(),
+                     buf.geterror().c_str());
+        return false;
+    }
+    const OIIO::ImageSpec &spec = buf.spec();
+    img->w = spec.width;
+    img->h = spec.height;
+    int nc = spec.nchannels;
+    std::vector<uint8_t> px(static_cast<size_t>(img->w) * img->h * nc);
+    if (!buf.get_pixels(OIIO::ROI(0, img->w, 0, img->h, 0, 1, 0, nc),
+                        OIIO::TypeDesc::UINT8, px.data())) {
+        std::fprintf(stderr, "fastphong-compare: %s: %s\n", path.c_str(),
+                     buf.geterror().c_str());
+        return false;
+    }
+    img->rgba.assign(static_cast<size_t>(img->w) * img->h * 4, 255);
+    for (size_t i = 0; i < static_cast<size_t>(img->w) * img->h; i++)
+        for (int c = 0; c < 4; c++) {
+            if (c < nc)
+                img->rgba[4 * i + c] = px[i * nc + c];
+            else if (c < 3)
+                img->rgba[4 * i + c] = px[i * nc];   /* grey */
+        }
+    return true;
+}
+
+bool write_rgb(const std::string &path, int w, int h, const std::vector<uint8_t> &rgb)
+{
+    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+    OIIO::ImageBuf buf(spec);
+    buf.set_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
+                   rgb.data());
+    if (!buf.write(path)) {
+        std::fprintf(stderr, "fastphong-compare: %s: %s\n", path.c_str(),
+                     buf.geterror().c_str());
+        return false;
+    }
+    return true;
+}
+
+struct stats {
+    uint64_t pixels = 0, differ = 0, over1 = 0, over2 = 0, sum = 0;
+    uint64_t a_higher = 0, a_lower = 0;   /* channel values, A > B / A < B */
+    static constexpr int nover = 6;
+    static constexpr int over_t[nover] = { 4, 8, 16, 32, 64, 128 };
+    uint64_t over[nover] = { 0 };         /* d > over_t[k] */
+    int max = 0, max_x = -1, max_y = -1;
+    void add(int d, int x, int y, int higher, int lower)
+    {
+        pixels++;
+        sum += static_cast<uint64_t>(d);
+        a_higher += static_cast<uint64_t>(higher);
+        a_lower += static_cast<uint64_t>(lower);
+        if (d > 0) differ++;
+        if (d > 1) over1++;
+        if (d > 2) over2++;
+        if (d > max) { max = d; max_x = x; max_y = y; }
+        for (int k = 0; k < nover; k++)
+            over[k] += d > over_t[k];
+    }
+    std::string json() const
+    {
+        char b[768];
+        double p = pixels ? 100.0 / static_cast<double>(pixels) : 0.0;
+        std::string ov = ", \"over_pct\":{";
+        for (int k = 0; k < nover; k++) {
+            char t[64];
+            std::snprintf(t, sizeof t, "%s\"%d\":%.4f", k ? ", " : "", over_t[k],
+                          over[k] * (pixels ? 100.0 / static_cast<double>(pixels) : 0.0));
+            ov += t;
+        }
+        ov += "}";
+        std::snprintf(b, sizeof b,
+                      "{\"pixels\":%llu, \"differ\":%llu, \"over1\":%llu, "
+                      "\"over2\":%llu, \"differ_pct\":%.4f, \"over1_pct\":%.4f, "
+                      "\"over2_pct\":%.4f, \"max\":%d, \"max_at\":[%d,%d], "
+                      "\"mean\":%.5f, \"channels_a_higher\":%llu, "
+                      "\"channels_a_lower\":%llu",
+                      static_cast<unsigned long long>(pixels),
+                      static_cast<unsigned long long>(differ),
+                      static_cast<unsigned long long>(over1),
+                      static_cast<unsigned long long>(over2),
+                      differ * p, over1 * p, over2 * p, max, max_x, max_y,
+                      pixels ? static_cast<double>(sum) / pixels : 0.0,
+                      static_cast<unsigned long long>(a_higher),
+                      static_cast<unsigned long long>(a_lower));
+        return std::string(b) + ov + "}";
+    }
+};
+
+void usage(std::FILE *to)
+{
+    std::fprintf(to,
+        "usage: fastphong-compare [options] A B\n"
+        "  --mask-a FILE, --mask-b FILE  coverage masks (alpha > 127)\n"
+        "  --alpha-masks                 take coverage from A's and B's alpha\n"
+        "  --diff FILE                   write |A-B| * scale\n"
+        "  --diff-scale S                (default 16)\n"
+        "  --coverage-diff FILE          red: only A covers, green: only B\n"
+        "  --label TEXT                  copied into the JSON\n"
+        "Prints one JSON line of statistics (see the source's header).\n");
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    std::string a_path, b_path, ma_path, mb_path, diff_path, cov_path, label;
+    bool alpha_masks = false;
+    int scale = 16;
+    for (int i = 1; i < argc; i++) {
+        std::string a = argv[i];
+        auto value = [&](std::string *dst) {
+            if (i + 1 >= argc) {
+                std::fprintf(stderr, "fastphong-compare: %s needs a value\n", a.c_str());
+                std::exit(2);
+            }
+            *dst = argv[++i];
+        };
+        if (a == "--help" || a == "-h") {
+            usage(stdout);
+            return 0;
+        } else if (a == "--mask-a") {
+            value(&ma_path);
+        } else if (a == "--mask-b") {
+            value(&mb_path);
+        } else if (a == "--alpha-masks") {
+            alpha_masks = true;
+        } else if (a == "--diff") {
+            value(&diff_path);
+        } else if (a == "--coverage-diff") {
+            value(&cov_path);
+        } else if (a == "--label") {
+            value(&label);
+        } else if (a == "--diff-scale") {
+            std::string v;
+            value(&v);
+            scale = std::atoi(v.c_str());
+            if (scale < 1) scale = 1;
+        } else if (!a.empty() && a[0] == '-') {
+            std::fprintf(stderr, "fastphong-compare: unknown option '%s'\n", a.c_str());
+            return 2;
+        } else if (a_path.empty()) {
+            a_path = a;
+        } else if (b_path.empty()) {
+            b_path = a;
+        } else {
+            usage(stderr);
+            return 2;
+        }
+    }
+    if (a_path.empty() || b_path.empty() || (ma_path.empty() != mb_path.empty())) {
+        usage(stderr);
+        return 2;
+    }
+
+    image A, B, MA, MB;
+    if (!load(a_path, &A) || !load(b_path, &B))
+        return 1;
+    if (A.w != B.w || A.h != B.h) {
+        std::fprintf(stderr, "fastphong-compare: sizes differ (%dx%d vs %dx%d)\n",
+                     A.w, A.h, B.w, B.h);
+        return 1;
+    }
+    bool masks = alpha_masks || !ma_path.empty();
+    if (!ma_path.empty()) {
+        if (!load(ma_path, &MA) || !load(mb_path, &MB))
+            return 1;
+        if (MA.w != A.w || MA.h != A.h || MB.w != A.w || MB.h != A.h) {
+            std::fprintf(stderr, "fastphong-compare: mask sizes differ\n");
+            return 1;
+        }
+    } else if (alpha_masks) {
+        MA = A;
+        MB = B;
+    }
+
+    const int w = A.w, h = A.h;
+    const size_t n = static_cast<size_t>(w) * h;
+    std::vector<uint8_t> ca(n, 1), cb(n, 1);
+    if (masks)
+        for (size_t i = 0; i < n; i++) {
+            ca[i] = MA.rgba[4 * i + 3] > 127;
+            cb[i] = MB.rgba[4 * i + 3] > 127;
+        }
+
+    stats all, both, interior;
+    uint64_t cov_a = 0, cov_b = 0, only_a = 0, only_b = 0;
+    std::vector<uint8_t> diff(n * 3), cov(n * 3, 0);
+    for (int y = 0; y < h; y++) {
+        for (int x = 0; x < w; x++) {
+            size_t i = static_cast<size_t>(y) * w + x;
+            int d = 0, hi = 0, lo = 0;
+            for (int c = 0; c < 3; c++) {
+                int sd = static_cast<int>(A.rgba[4 * i + c]) -
+                         static_cast<int>(B.rgba[4 * i + c]);
+                int v = std::abs(sd);
+                hi += sd > 0;
+                lo += sd < 0;
+                if (v > d) d = v;
+                int s = v * scale;
+                diff[3 * i + c] = static_cast<uint8_t>(s > 255 ? 255 : s);
+            }
+            all.add(d, x, y, hi, lo);
+            cov_a += ca[i];
+            cov_b += cb[i];
+            if (ca[i] && !cb[i]) { only_a++; cov[3 * i] = 255; }
+            if (!ca[i] && cb[i]) { only_b++; cov[3 * i + 1] = 255; }
+            if (ca[i] && cb[i]) {
+                cov[3 * i] = cov[3 * i + 1] = cov[3 * i + 2] = 64;
+                both.add(d, x, y, hi, lo);
+                bool in = x > 0 && y > 0 && x < w - 1 && y < h - 1;
+                for (int dy = -1; in && dy <= 1; dy++)
+                    for (int dx = -1; in && dx <= 1; dx++) {
+                        size_t j = i + static_cast<size_t>(dy * w + dx);
+                        in = ca[j] && cb[j];
+                    }
+                if (in)
+                    interior.add(d, x, y, hi, lo);
+            }
+        }
+    }
+    if (!diff_path.empty() && !write_rgb(diff_path, w, h, diff))
+        return 1;
+    if (!cov_path.empty() && !write_rgb(cov_path, w, h, cov))
+        return 1;
+
+    double p = 100.0 / static_cast<double>(n);
+    std::string lab;
+    for (char c : label)
+        if (c != '"' && c != '\\')
+            lab += c;
+    std::printf("{\"label\":\"%s\", \"width\":%d, \"height\":%d, \"all\":%s",
+                lab.c_str(), w, h, all.json().c_str());
+    if (masks)
+        std::printf(", \"both\":%s, \"interior\":%s, \"covered_a\":%llu, "
+                    "\"covered_b\":%llu, \"only_a\":%llu, \"only_b\":%llu, "
+                    "\"only_a_pct\":%.4f, \"only_b_pct\":%.4f",
+                    both.json().c_str(), interior.json().c_str(),
+                    static_cast<unsigned long long>(cov_a),
+                    static_cast<unsigned long long>(cov_b),
+                    static_cast<unsigned long long>(only_a),
+                    static_cast<unsigned long long>(only_b),
+                    only_a * p, only_b * p);
+    std::printf("}\n");
+    return 0;
+}

@@ -1,0 +1,568 @@
+/*
+ * fastphong-ref - renders the scenes fastphong-render renders, on real
+ * Mesa, to make the reference images the regression tests compare against.
+ *
+ * Backends (--backend):
+ *   osmesa  OSMesa, compatibility profile, RGBA8 colour buffer and a 24-bit
+ *           depth buffer (Z24X8: the gallium OSMesa frontend gives 24 bits
+ *           to any request of 24 or more, so 32 is not available).  Gallium
+ *           driver llvmpipe by default; GALLIUM_DRIVER=softpipe selects
+ *           softpipe.
+ *   egl     EGL on EGL_PLATFORM_SURFACELESS_MESA, no surface and no config
+ *           (EGL_KHR_surfaceless_context, EGL_KHR_no_config_context), a
+ *           desktop-GL compatibility context rendering into an FBO with
+ *           GL_RGBA8 colour and GL_DEPTH_COMPONENT32 depth renderbuffers.
+ *           LIBGL_ALWAYS_SOFTWARE=1 is set unless the environment sets it,
+ *           so this is llvmpipe even on machines with a GPU.
+ *
+ * Pipelines:
+ *   flat, gouraud   fixed function: glShadeModel(GL_FLAT / GL_SMOOTH),
+ *                   glLight*, glMaterial*, GL_NORMALIZE, vertex arrays.
+ *   phong,          a GLSL 1.20 per-fragment implementation of the same
+ *   fastphong       GL 1.5 section 2.14.1 equation read from the fixed-
+ *                   function state (gl_LightSource[], gl_FrontMaterial,
+ *                   gl_BackMaterial, gl_LightModel): varyings are the eye-
+ *                   space normal (normalized per vertex, as GL_NORMALIZE)
+ *                   and the eye-space position; the normal is normalized
+ *                   per fragment; attenuation and spot for positional
+ *                   lights, local viewer, two-sided lighting, specular only
+ *                   where N.L > 0, clamp to [0,1].  gl_Position =
+ *                   ftransform(), so coverage equals the fixed-function
+ *                   path's.  fastphong is drawn exactly like phong: it is
+ *                   the image fast Phong approximates.
+ *
+ * Conventions copied from libfastphong and fp_scene_apply(): viewport 0 0 W
+ * H; the projection matrix is built exactly as fp_perspective() builds it
+ * (double arithmetic, rounded to float) and loaded with glLoadMatrixf; the
+ * modelview is the scene's view matrix; light positions and spot
+ * directions are set with that matrix current; depth test LESS, clear
+ * depth 1, back faces culled (CCW front) unless the scene says cull 0.
+ * Pixels are read back bottom-up (glReadPixels) and written top-down, as
+ * fastphong-render writes them.
+ *
+ * stdout gets one JSON line (timing, GL_RENDERER, GL_VERSION, ...).
+ * GL entry points are all fetched with the backend's GetProcAddress
+ * (glbackend.h), so the program links libOSMesa and libEGL, never libGL.
+ */
+#include "glbackend.h"
+#include "scene.h"
+#include "scenefile.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using fpref::G;
+
+/* ---- options --------------------------------------------------------------- */
+
+struct options {
+    std::string scene = "default";
+    std::string scene_file;
+    std::string mesh;
+    std::string out;
+    std::string backend = "osmesa";
+    fp_enum shading = FP_FASTPHONG;
+    bool shading_given = false;
+    int width = 1024;
+    int height = 1024;
+    int frames = 1;
+    float clear_alpha = -1.0f;
+};
+
+void usage(std::FILE *to)
+{
+    std::fprintf(to,
+        "usage: fastphong-ref [options]\n"
+        "  --backend B         osmesa (default) | egl; built here:%s\n"
+        "  --scene NAME        built-in scene (default \"default\"):",
+        fpref::backends_built());
+    for (const char *const *n = fp_scene_builtin_names(); *n; n++)
+        std::fprintf(to, " %s", *n);
+    std::fprintf(to,
+        "\n"
+        "  --scene-file FILE   render a scene description file instead\n"
+        "  --mesh FILE         render a Wavefront OBJ mesh instead\n"
+        "  --shading MODE      flat | gouraud (fixed function) | phong |\n"
+        "                      fastphong (both GLSL per-fragment Phong);\n"
+        "                      default: the scene file's, else fastphong\n"
+        "  --size WxH          image size (default 1024x1024)\n"
+        "  --frames N          render N times, report the median (default 1)\n"
+        "  --clear-alpha A     clear alpha instead of the scene's (0 gives a\n"
+        "                      coverage mask in the alpha channel)\n"
+        "  --out FILE          write the image through OpenImageIO\n"
+        "  --help              this text\n"
+        "Prints one JSON line: ms_per_frame (median of clear + draw +\n"
+        "glFinish), GL_RENDERER, GL_VERSION, depth bits, ...  Exit status:\n"
+        "0 success, 1 error, 2 usage error, 3 the mesh file does not exist,\n"
+        "4 the backend is not available (not built, or no context).\n");
+}
+
+bool parse_int(const char *s, int lo, int hi, int *out)
+{
+    char *end;
+    long v = std::strtol(s, &end, 10);
+    if (end == s || *end != '\0' || v < lo || v > hi)
+        return false;
+    *out = static_cast<int>(v);
+    return true;
+}
+
+bool parse_size(const char *s, int *w, int *h)
+{
+    const char *x = std::strchr(s, 'x');
+    if (!x)
+        return false;
+    std::string ws(s, x);
+    return parse_int(ws.c_str(), 1, FP_MAX_SIZE, w) &&
+           parse_int(x + 1, 1, FP_MAX_SIZE, h);
+}
+
+int parse_args(int argc, char **argv, options *o)
+{
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {
+            usage(stdout);
+            return 1;
+        }
+        static const char *const with_value[] = {
+            "--scene", "--scene-file", "--mesh", "--shading", "--size",
+            "--frames", "--out", "--backend", "--clear-alpha",
+        };
+        bool known = false;
+        for (const char *opt : with_value)
+            known = known || std::strcmp(a, opt) == 0;
+        if (!known) {
+            std::fprintf(stderr, "fastphong-ref: unknown option '%s'\n", a);
+            return 2;
+        }
+        if (i + 1 >= argc) {
+            std::fprintf(stderr, "fastphong-ref: %s needs a value\n", a);
+            return 2;
+        }
+        const char *v = argv[++i];
+        bool ok = true;
+        if (std::strcmp(a, "--scene") == 0) {
+            o->scene = v;
+        } else if (std::strcmp(a, "--scene-file") == 0) {
+            o->scene_file = v;
+        } else if (std::strcmp(a, "--mesh") == 0) {
+            o->mesh = v;
+        } else if (std::strcmp(a, "--out") == 0) {
+            o->out = v;
+        } else if (std::strcmp(a, "--backend") == 0) {
+            o->backend = v;
+            ok = o->backend == "osmesa" || o->backend == "egl";
+        } else if (std::strcmp(a, "--shading") == 0) {
+            ok = fp_scene_shading_from_name(v, &o->shading) == 0;
+            o->shading_given = true;
+        } else if (std::strcmp(a, "--size") == 0) {
+            ok = parse_size(v, &o->width, &o->height);
+        } else if (std::strcmp(a, "--clear-alpha") == 0) {
+            char *end;
+            double al = std::strtod(v, &end);
+            ok = end != v && *end == '\0' && al >= 0.0 && al <= 1.0;
+            o->clear_alpha = static_cast<float>(al);
+        } else { /* --frames */
+            ok = parse_int(v, 1, 1000000, &o->frames);
+        }
+        if (!ok) {
+            std::fprintf(stderr, "fastphong-ref: bad value '%s' for %s\n", v, a);
+            return 2;
+        }
+    }
+    return 0;
+}
+
+/* ---- GLSL Phong -------------------------------------------------------------- */
+
+const char *const vertex_src =
+    "#version 120\n"
+    "varying vec3 v_normal;   /* eye space, unit per vertex (GL_NORMALIZE) */\n"
+    "varying vec3 v_eye;      /* eye-space position, divided by w */\n"
+    "void main()\n"
+    "{\n"
+    "    vec4 e = gl_ModelViewMatrix * gl_Vertex;\n"
+    "    v_eye = e.xyz / e.w;\n"
+    "    vec3 n = gl_NormalMatrix * gl_Normal;\n"
+    "    float l2 = dot(n, n);\n"
+    "    v_normal = l2 > 0.0 ? n * inversesqrt(l2) : n;\n"
+    "    gl_Position = ftransform();\n"
+    "}\n";
+
+/* The GL 1.5 section 2.14.1 equation, per fragment:
+ *   c = e_cm + a_cm a_cs + sum_i att_i spot_i [a_cm a_cli
+ *       + (n.VP_i)+ d_cm d_cli + f_i (n.h_i)+^s_rm s_cm s_cli]
+ * NLIGHTS and the two switches are compile-time constants so the loop
+ * unrolls with constant indices into gl_LightSource[]. */
+const char *const fragment_body =
+    "varying vec3 v_normal;\n"
+    "varying vec3 v_eye;\n"
+    "void main()\n"
+    "{\n"
+    "    vec3 n = v_normal;\n"
+    "    float l2 = dot(n, n);\n"
+    "    if (l2 > 0.0) n *= inversesqrt(l2);\n"
+    "    bool back = TWO_SIDE && !gl_FrontFacing;\n"
+    "    if (back) n = -n;\n"
+    "    vec4 m_em = back ? gl_BackMaterial.emission : gl_FrontMaterial.emission;\n"
+    "    vec4 m_am = back ? gl_BackMaterial.ambient : gl_FrontMaterial.ambient;\n"
+    "    vec4 m_di = back ? gl_BackMaterial.diffuse : gl_FrontMaterial.diffuse;\n"
+    "    vec4 m_sp = back ? gl_BackMaterial.specular : gl_FrontMaterial.specular;\n"
+    "    float m_sh = back ? gl_BackMaterial.shininess : gl_FrontMaterial.shininess;\n"
+    "    vec3 c = m_em.rgb + m_am.rgb * gl_LightModel.ambient.rgb;\n"
+    "    vec3 v = LOCAL_VIEWER ? normalize(-v_eye) : vec3(0.0, 0.0, 1.0);\n"
+    "    for (int i = 0; i < NLIGHTS; i++) {\n"
+    "        vec3 L;\n"
+    "        float att = 1.0;\n"
+    "        if (gl_LightSource[i].position.w != 0.0) {\n"
+    "            vec3 d = gl_LightSource[i].position.xyz / gl_LightSource[i].position.w - v_eye;\n"
+    "            float dist = length(d);\n"
+    "            L = dist > 0.0 ? d / dist : d;\n"
+    "            float den = gl_LightSource[i].constantAttenuation\n"
+    "                      + gl_LightSource[i].linearAttenuation * dist\n"
+    "                      + gl_LightSource[i].quadraticAttenuation * dist * dist;\n"
+    "            att = den > 0.0 ? 1.0 / den : 0.0;\n"
+    "        } else {\n"
+    "            L = normalize(gl_LightSource[i].position.xyz);\n"
+    "        }\n"
+    "        if (gl_LightSource[i].spotCutoff != 180.0) {\n"
+    "            float s = dot(-L, normalize(gl_LightSource[i].spotDirection));\n"
+    "            if (s >= gl_LightSource[i].spotCosCutoff)\n"
+    "                att *= gl_LightSource[i].spotExponent == 0.0 ? 1.0\n"
+    "                       : pow(max(s, 0.0), gl_LightSource[i].spotExponent);\n"
+    "            else\n"
+    "                att = 0.0;\n"
+    "        }\n"
+    "        vec3 ca = m_am.rgb * gl_LightSource[i].ambient.rgb;\n"
+    "        float nl = dot(n, L);\n"
+    "        if (nl > 0.0) {\n"
+    "            ca += nl * m_di.rgb * gl_LightSource[i].diffuse.rgb;\n"
+    "            float nh = dot(n, normalize(L + v));\n"
+    "            if (nh > 0.0) {\n"
+    "                float sp = m_sh == 0.0 ? 1.0 : pow(nh, m_sh);\n"
+    "                ca += sp * m_sp.rgb * gl_LightSource[i].specular.rgb;\n"
+    "            }\n"
+    "        }\n"
+    "        c += att * ca;\n"
+    "    }\n"
+    "    gl_FragColor = vec4(clamp(c, 0.0, 1.0), clamp(m_di.a, 0.0, 1.0));\n"
+    "}\n";
+
+GLuint compile(GLenum type, const std::string &src)
+{
+    GLuint sh = G.glCreateShader(type);
+    const char *p = src.c_str();
+    G.glShaderSource(sh, 1, &p, nullptr);
+    G.glCompileShader(sh);
+    GLint ok = 0;
+    G.glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        G.glGetShaderInfoLog(sh, sizeof log, nullptr, log);
+        std::fprintf(stderr, "fastphong-ref: shader compile failed:\n%s\n", log);
+        G.glDeleteShader(sh);
+        return 0;
+    }
+    return sh;
+}
+
+GLuint phong_program(const fp_scene &s)
+{
+    char head[256];
+    std::snprintf(head, sizeof head,
+                  "#version 120\n#define NLIGHTS %d\n#define LOCAL_VIEWER %s\n"
+                  "#define TWO_SIDE %s\n",
+                  s.nlights, s.local_viewer ? "true" : "false",
+                  s.two_side ? "true" : "false");
+    GLuint vs = compile(GL_VERTEX_SHADER, vertex_src);
+    GLuint fs = compile(GL_FRAGMENT_SHADER, std::string(head) + fragment_body);
+    if (!vs || !fs)
+        return 0;
+    GLuint prog = G.glCreateProgram();
+    G.glAttachShader(prog, vs);
+    G.glAttachShader(prog, fs);
+    G.glLinkProgram(prog);
+    G.glDeleteShader(vs);
+    G.glDeleteShader(fs);
+    GLint ok = 0;
+    G.glGetProgramiv(prog, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        G.glGetProgramInfoLog(prog, sizeof log, nullptr, log);
+        std::fprintf(stderr, "fastphong-ref: program link failed:\n%s\n", log);
+        G.glDeleteProgram(prog);
+        return 0;
+    }
+    return prog;
+}
+
+/* ---- scene state ------------------------------------------------------------- */
+
+/* fp_perspective(): h = n tan(fovy/2), fp_frustum(-h a, h a, -h, h, n, f),
+ * each entry computed in double and rounded to float. */
+void projection_matrix(const fp_scene_camera &c, double aspect, float m[16])
+{
+    double n = c.znear, f = c.zfar;
+    double h = n * std::tan(c.fovy_deg * 3.14159265358979323846 / 360.0);
+    double l = -h * aspect, r = h * aspect, b = -h, t = h;
+    for (int i = 0; i < 16; i++)
+        m[i] = 0.0f;
+    m[0] = static_cast<float>(2 * n / (r - l));
+    m[5] = static_cast<float>(2 * n / (t - b));
+    m[8] = static_cast<float>((r + l) / (r - l));
+    m[9] = static_cast<float>((t + b) / (t - b));
+    m[10] = static_cast<float>(-(f + n) / (f - n));
+    m[11] = -1.0f;
+    m[14] = static_cast<float>(-2 * f * n / (f - n));
+}
+
+void apply_scene(const fp_scene &s, int w, int h, fp_enum shading)
+{
+    float proj[16], view[16];
+    G.glViewport(0, 0, w, h);
+    G.glDepthRange(0.0, 1.0);
+    projection_matrix(s.camera, static_cast<double>(w) / h, proj);
+    G.glMatrixMode(GL_PROJECTION);
+    G.glLoadMatrixf(proj);
+    G.glMatrixMode(GL_MODELVIEW);
+    fp_scene_view_matrix(&s.camera, view);
+    G.glLoadMatrixf(view);
+
+    for (int i = 0; i < FP_SCENE_MAX_LIGHTS; i++) {
+        GLenum id = GL_LIGHT0 + i;
+        const fp_scene_light &l = s.lights[i];
+        if (i >= s.nlights) {
+            G.glDisable(id);
+            continue;
+        }
+        G.glEnable(id);
+        G.glLightfv(id, GL_AMBIENT, l.ambient);
+        G.glLightfv(id, GL_DIFFUSE, l.diffuse);
+        G.glLightfv(id, GL_SPECULAR, l.specular);
+        G.glLightfv(id, GL_POSITION, l.position);
+        G.glLightfv(id, GL_SPOT_DIRECTION, l.spot_direction);
+        G.glLightf(id, GL_SPOT_EXPONENT, l.spot_exponent);
+        G.glLightf(id, GL_SPOT_CUTOFF, l.spot_cutoff);
+        G.glLightf(id, GL_CONSTANT_ATTENUATION, l.attenuation[0]);
+        G.glLightf(id, GL_LINEAR_ATTENUATION, l.attenuation[1]);
+        G.glLightf(id, GL_QUADRATIC_ATTENUATION, l.attenuation[2]);
+    }
+    G.glLightModelfv(GL_LIGHT_MODEL_AMBIENT, s.global_ambient);
+    G.glLightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, s.local_viewer ? 1 : 0);
+    G.glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, s.two_side ? 1 : 0);
+    G.glLightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SINGLE_COLOR);
+
+    G.glDisable(GL_COLOR_MATERIAL);
+    const fp_scene_material &m = s.material;
+    G.glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, m.ambient);
+    G.glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, m.diffuse);
+    G.glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, m.specular);
+    G.glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, m.emission);
+    G.glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m.shininess);
+
+    G.glEnable(GL_LIGHTING);
+    G.glEnable(GL_NORMALIZE);
+    G.glEnable(GL_DEPTH_TEST);
+    G.glDepthFunc(GL_LESS);
+    G.glDepthMask(GL_TRUE);
+    if (s.no_cull)
+        G.glDisable(GL_CULL_FACE);
+    else
+        G.glEnable(GL_CULL_FACE);
+    G.glCullFace(GL_BACK);
+    G.glFrontFace(GL_CCW);
+    G.glDisable(GL_DITHER);
+    G.glShadeModel(shading == FP_FLAT ? GL_FLAT : GL_SMOOTH);
+
+    G.glClearColor(s.clear_color[0], s.clear_color[1], s.clear_color[2],
+                   s.clear_color[3]);
+    G.glClearDepth(1.0);
+
+    G.glEnableClientState(GL_VERTEX_ARRAY);
+    G.glEnableClientState(GL_NORMAL_ARRAY);
+    G.glVertexPointer(3, GL_FLOAT, 0, s.positions);
+    G.glNormalPointer(GL_FLOAT, 0, s.normals);
+}
+
+/* ---- output ------------------------------------------------------------------- */
+
+bool write_image(const std::string &path, const uint8_t *pixels, int width,
+                 int height)
+{
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) {
+        std::fprintf(stderr, "fastphong-ref: %s: %s\n", path.c_str(),
+                     OIIO::geterror().c_str());
+        return false;
+    }
+    int channels = out->supports("alpha") ? 4 : 3;
+    std::vector<uint8_t> rows(static_cast<size_t>(width) * height * channels);
+    for (int y = 0; y < height; y++) {
+        const uint8_t *src = pixels + static_cast<size_t>(height - 1 - y) * width * 4;
+        uint8_t *dst = rows.data() + static_cast<size_t>(y) * width * channels;
+        for (int x = 0; x < width; x++)
+            for (int c = 0; c < channels; c++)
+                dst[x * channels + c] = src[4 * x + c];
+    }
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    if (!out->open(path, spec) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, rows.data()) ||
+        !out->close()) {
+        std::fprintf(stderr, "fastphong-ref: %s: %s\n", path.c_str(),
+                     out->geterror().c_str());
+        return false;
+    }
+    return true;
+}
+
+std::string json_string(const char *p)
+{
+    std::string r = "\"";
+    for (const unsigned char *c = reinterpret_cast<const unsigned char *>(p ? p : "");
+         *c; c++) {
+        if (*c == '"' || *c == '\\') {
+            r += '\\';
+            r += static_cast<char>(*c);
+        } else if (*c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", *c);
+            r += buf;
+        } else {
+            r += static_cast<char>(*c);
+        }
+    }
+    return r + "\"";
+}
+
+bool gl_error(const char *when)
+{
+    GLenum e = G.glGetError();
+    if (e == GL_NO_ERROR)
+        return false;
+    std::fprintf(stderr, "fastphong-ref: GL error 0x%04x %s\n", e, when);
+    while (G.glGetError() != GL_NO_ERROR) {
+    }
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    options o;
+    int rc = parse_args(argc, argv, &o);
+    if (rc != 0)
+        return rc == 1 ? 0 : 2;
+    if (!o.scene_file.empty() && !o.mesh.empty()) {
+        std::fprintf(stderr, "fastphong-ref: give at most one of --scene-file "
+                             "and --mesh\n");
+        return 2;
+    }
+
+    fp_scene scene;
+    fp_scene_file_info info;
+    rc = fp_scene_load_source("fastphong-ref", o.scene.c_str(),
+                              o.scene_file.c_str(), o.mesh.c_str(), o.width,
+                              o.height, &scene, &info);
+    if (rc != 0)
+        return rc == -2 ? 3 : 1;
+    if (!o.shading_given && info.has_shading)
+        o.shading = info.shading;
+    if (o.clear_alpha >= 0.0f)
+        scene.clear_color[3] = o.clear_alpha;
+    if (!scene.normals && fp_mesh_compute_normals(&scene) != 0) {
+        std::fprintf(stderr, "fastphong-ref: cannot compute normals\n");
+        fp_scene_free(&scene);
+        return 1;
+    }
+
+    int status = 0;
+    std::unique_ptr<fpref::backend> be =
+        fpref::open_backend(o.backend, o.width, o.height, &status);
+    if (!be) {
+        fp_scene_free(&scene);
+        return status;
+    }
+
+    const bool glsl = o.shading == FP_PHONG || o.shading == FP_FASTPHONG;
+    GLuint prog = 0;
+    if (glsl) {
+        prog = phong_program(scene);
+        if (!prog) {
+            fp_scene_free(&scene);
+            return 1;
+        }
+    }
+    apply_scene(scene, o.width, o.height, o.shading);
+    G.glUseProgram(prog);
+    if (gl_error("setting up the scene"))
+        rc = 1;
+
+    std::vector<double> ms;
+    for (int f = 0; rc == 0 && f < o.frames; f++) {
+        auto t0 = std::chrono::steady_clock::now();
+        G.glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        G.glDrawElements(GL_TRIANGLES, 3 * scene.ntriangles, GL_UNSIGNED_INT,
+                         scene.indices);
+        G.glFinish();
+        auto t1 = std::chrono::steady_clock::now();
+        ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+        if (gl_error("drawing"))
+            rc = 1;
+    }
+
+    std::vector<uint8_t> pixels(static_cast<size_t>(o.width) * o.height * 4);
+    if (rc == 0) {
+        G.glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        G.glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE,
+                       pixels.data());
+        if (gl_error("reading pixels"))
+            rc = 1;
+    }
+    if (rc == 0 && !o.out.empty() &&
+        !write_image(o.out, pixels.data(), o.width, o.height))
+        rc = 1;
+
+    if (rc == 0) {
+        int depth_bits = be->depth_bits;
+        std::sort(ms.begin(), ms.end());
+        size_t n = ms.size();
+        double median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+        std::string name = !o.mesh.empty() ? o.mesh
+                         : !o.scene_file.empty() ? o.scene_file : o.scene;
+        const char *drv = std::getenv("GALLIUM_DRIVER");
+        std::printf("{\"ms_per_frame\":%.4f, \"triangles\":%d, "
+                    "\"shading\":\"%s\", \"pipeline\":\"%s\", "
+                    "\"backend\":\"%s\", \"width\":%d, \"height\":%d, "
+                    "\"scene\":%s, \"depth_bits\":%d, \"gallium_driver\":%s, "
+                    "\"gl_renderer\":%s, \"gl_version\":%s, \"gl_vendor\":%s}\n",
+                    median, scene.ntriangles, fp_scene_shading_name(o.shading),
+                    glsl ? "glsl-phong" : "fixed-function", o.backend.c_str(),
+                    o.width, o.height, json_string(name.c_str()).c_str(),
+                    depth_bits, json_string(drv ? drv : "").c_str(),
+                    json_string(reinterpret_cast<const char *>(
+                        G.glGetString(GL_RENDERER))).c_str(),
+                    json_string(reinterpret_cast<const char *>(
+                        G.glGetString(GL_VERSION))).c_str(),
+                    json_string(reinterpret_cast<const char *>(
+                        G.glGetString(GL_VENDOR))).c_str());
+    }
+    if (prog)
+        G.glDeleteProgram(prog);
+    G.glUseProgram(0);
+    be.reset();
+    fp_scene_free(&scene);
+    return rc;
+}
