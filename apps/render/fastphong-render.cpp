@@ -39,6 +39,17 @@ const named_enum traversals[] = {
     { "pineda", FP_TRAVERSAL_PINEDA },
 };
 
+const named_enum quadratics[] = {
+    { "taylor-centroid", FP_QUADRATIC_TAYLOR_CENTROID },
+    { "taylor-vertex", FP_QUADRATIC_TAYLOR_VERTEX },
+    { "fit6", FP_QUADRATIC_FIT6 },
+};
+
+const named_enum speculars[] = {
+    { "table", FP_SPECULAR_POWER_TABLE },
+    { "quadratic", FP_SPECULAR_QUADRATIC },
+};
+
 struct options {
     std::string scene = "default";
     std::string scene_file;
@@ -46,6 +57,10 @@ struct options {
     std::string out;
     const named_enum *shading = &shadings[3];
     const named_enum *traversal = &traversals[0];
+    const named_enum *quadratic = &quadratics[0];
+    const named_enum *specular = &speculars[0];
+    double tolerance = 0.0;
+    std::string stats;
     int width = 1024;
     int height = 1024;
     int frames = 1;
@@ -72,6 +87,11 @@ void usage(std::FILE *to)
         "  --frames N          render N times, report the median (default 1)\n"
         "  --traversal T       cwh (default) | bbox | pineda\n"
         "  --no-fastpath       use the generic span functions only\n"
+        "  --quadratic Q       fast Phong: taylor-centroid (default) | taylor-vertex | fit6\n"
+        "  --specular S        fast Phong specular: table (default) | quadratic\n"
+        "  --tolerance T       fast Phong error bound in 1/255 units (0: off)\n"
+        "  --stats FILE.csv    per-triangle statistics of one more frame, rendered\n"
+        "                      with the cycle model of the paper's pipeline\n"
         "  --clear-alpha A     clear alpha instead of the scene's (0 gives a\n"
         "                      coverage mask in the alpha channel)\n"
         "  --out FILE          write the image; format from the extension\n"
@@ -131,7 +151,8 @@ int parse_args(int argc, char **argv, options *o)
         }
         static const char *const with_value[] = {
             "--scene", "--scene-file", "--mesh", "--shading", "--size",
-            "--frames", "--out", "--traversal", "--clear-alpha",
+            "--frames", "--out", "--traversal", "--clear-alpha", "--quadratic",
+            "--specular", "--tolerance", "--stats",
         };
         bool known = false;
         for (const char *opt : with_value)
@@ -166,6 +187,18 @@ int parse_args(int argc, char **argv, options *o)
         } else if (std::strcmp(a, "--traversal") == 0) {
             o->traversal = find_enum(traversals, sizeof traversals / sizeof *traversals, v);
             ok = o->traversal != nullptr;
+        } else if (std::strcmp(a, "--stats") == 0) {
+            o->stats = v;
+        } else if (std::strcmp(a, "--quadratic") == 0) {
+            o->quadratic = find_enum(quadratics, sizeof quadratics / sizeof *quadratics, v);
+            ok = o->quadratic != nullptr;
+        } else if (std::strcmp(a, "--specular") == 0) {
+            o->specular = find_enum(speculars, sizeof speculars / sizeof *speculars, v);
+            ok = o->specular != nullptr;
+        } else if (std::strcmp(a, "--tolerance") == 0) {
+            char *end = nullptr;
+            o->tolerance = std::strtod(v, &end);
+            ok = end != v && *end == '\0' && o->tolerance >= 0.0 && o->tolerance < 1e6;
         } else if (std::strcmp(a, "--size") == 0) {
             ok = parse_size(v, &o->width, &o->height);
         } else { /* --frames */
@@ -212,6 +245,17 @@ bool write_image(const std::string &path, const uint8_t *pixels, int width,
 }
 
 /* JSON string literal for s (quotes, backslashes and controls escaped). */
+/* One --stats row per triangle (columns: lib/PIPELINE.md). */
+extern "C" void write_stats_row(void *user, const fp_triangle_stats *t)
+{
+    std::fprintf(static_cast<std::FILE *>(user),
+                 "%" PRIu64 ",%u,%u,%u,%u,%u,%u,%u,%u,%u,%" PRIu64 ",%" PRIu64 ",%u,%u,%d,%d,%d,%d\n",
+                 t->triangle, t->covered, t->visited, t->visited_outside, t->rows,
+                 t->vertical_moves, t->horizontal_moves, t->ref_outside, t->depth_rejected,
+                 t->written, t->cycles, t->cycles_unpipelined, t->quadratics, t->exact,
+                 t->bbox[0], t->bbox[1], t->bbox[2], t->bbox[3]);
+}
+
 std::string json_string(const std::string &s)
 {
     std::string r = "\"";
@@ -280,6 +324,9 @@ int main(int argc, char **argv)
     }
     fp_scene_apply(ctx, &scene, o.width, o.height, o.shading->value);
     fp_traversal(ctx, o.traversal->value);
+    fp_quadratic(ctx, o.quadratic->value);
+    fp_specular_mode(ctx, o.specular->value);
+    fp_tolerance(ctx, static_cast<float>(o.tolerance));
     if (!o.fast_paths)
         fp_set_fast_paths(ctx, 0);
     rc = 0;
@@ -296,6 +343,41 @@ int main(int argc, char **argv)
         ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
         if (report_error(ctx, "drawing"))
             rc = 1;
+    }
+
+    /* One more frame, not timed, through the cycle model of the paper's
+     * pipeline: the totals of the JSON line (visited, covered, cycles) and
+     * the per-triangle rows of --stats come from it. */
+    std::FILE *csv = nullptr;
+    if (rc == 0 && !o.stats.empty()) {
+        csv = std::fopen(o.stats.c_str(), "w");
+        if (!csv) {
+            std::fprintf(stderr, "fastphong-render: cannot write %s\n", o.stats.c_str());
+            rc = 1;
+        } else {
+            std::fprintf(csv, "triangle,covered,visited,visited_outside,rows,vertical_moves,"
+                              "horizontal_moves,ref_outside,depth_rejected,written,cycles,"
+                              "cycles_unpipelined,quadratics,exact,x0,y0,x1,y1\n");
+            fp_set_triangle_stats_callback(ctx, write_stats_row, csv);
+        }
+    }
+    fp_frame_stats model{};
+    if (rc == 0) {
+        fp_pipeline_config cfg;
+        fp_pipeline_defaults(&cfg);
+        fp_pipeline_model(ctx, &cfg);
+        fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+        fp_reset_stats(ctx);
+        fp_scene_draw(ctx, &scene);
+        fp_get_stats(ctx, &model);
+        fp_set_triangle_stats_callback(ctx, nullptr, nullptr);
+        fp_pipeline_model(ctx, nullptr);
+        if (report_error(ctx, "drawing with the cycle model"))
+            rc = 1;
+    }
+    if (csv && std::fclose(csv) != 0) {
+        std::fprintf(stderr, "fastphong-render: error writing %s\n", o.stats.c_str());
+        rc = 1;
     }
 
     if (rc == 0 && !o.out.empty()) {
@@ -317,10 +399,15 @@ int main(int argc, char **argv)
                     "\"pixels_written\":%" PRIu64 ", \"covered\":%" PRIu64 ", "
                     "\"visited\":%" PRIu64 ", \"shading\":\"%s\", "
                     "\"width\":%d, \"height\":%d, \"scene\":%s, "
-                    "\"traversal\":\"%s\"}\n",
+                    "\"traversal\":\"%s\", \"quadratic\":\"%s\", "
+                    "\"specular\":\"%s\", \"tolerance\":%g, "
+                    "\"fastphong_fallbacks\":%" PRIu64 ", \"fastphong_small\":%" PRIu64 ", "
+                    "\"cycles\":%" PRIu64 ", \"cycles_unpipelined\":%" PRIu64 "}\n",
                     median, scene.ntriangles, st.pixels_written, st.covered,
                     st.visited, o.shading->name, o.width, o.height,
-                    json_string(name).c_str(), o.traversal->name);
+                    json_string(name).c_str(), o.traversal->name, o.quadratic->name,
+                    o.specular->name, o.tolerance, st.fastphong_fallbacks,
+                    st.fastphong_small, model.cycles, model.cycles_unpipelined);
     }
 
     fp_context_destroy(ctx);
