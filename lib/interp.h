@@ -19,6 +19,12 @@
  *     step +y: F += Fy; Fy += Fyy; Fx += Fxy
  *     and the exact inverses for -x and -y.
  *
+ * Drift.  Forward differencing in floating point accumulates rounding: the
+ * second difference is added n times into the first and the first n times
+ * into F, so after n steps F drifts by about n(n-1)/2 ulps of the second
+ * difference (tests/unit/test_stress.c measures 1.6e-5 in float after 4096
+ * steps).  These registers drift by zero: see below.
+ *
  * Because the coefficients are integers, stepping is exact: the register
  * value at pixel (u,v) equals the integer polynomial evaluated directly at
  * (u,v), whatever path the traversal took to get there.  So every traversal
