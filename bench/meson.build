@@ -1,13 +1,28 @@
 # Benchmarks: built with the project, never run by `meson test`.
 #   build/bench/accuracy --size 1024 --frames 3     run time against error
-accuracy = executable('accuracy', 'accuracy.c',
-  dependencies : fp_scene_lib_dep,
-  c_args : ['-D_POSIX_C_SOURCE=200809L'])
-run_target('bench-accuracy',
-  command : [accuracy, '--size', '1024', '--frames', '3',
-             '--data', meson.project_source_root() / '..' / 'shared' / 'data',
-             '--csv', meson.project_build_root() / 'accuracy.csv',
-             '--md', meson.project_build_root() / 'accuracy.md'])
+#   (--ref-tool: the osmesa-llvmpipe-phong row from fastphong-ref; --png:
+#   the chart, with OpenImageIO; accuracy_chart.cpp and traversal_chart.cpp
+#   share chart_common.h)
+accuracy_src = ['accuracy.c']
+accuracy_deps = [fp_scene_lib_dep]
+accuracy_args = ['-D_POSIX_C_SOURCE=200809L']
+if have_oiio
+  accuracy_src += 'accuracy_chart.cpp'
+  accuracy_deps += oiio_dep
+  accuracy_args += '-DFASTPHONG_HAVE_OIIO=1'
+endif
+accuracy = executable('accuracy', accuracy_src,
+  dependencies : accuracy_deps,
+  c_args : accuracy_args)
+accuracy_cmd = [accuracy, '--size', '1024', '--frames', '3',
+                '--data', meson.project_source_root() / '..' / 'shared' / 'data',
+                '--csv', meson.project_build_root() / 'accuracy.csv',
+                '--md', meson.project_build_root() / 'accuracy.md',
+                '--png', meson.project_build_root() / 'accuracy.png']
+if have_fastphong_ref
+  accuracy_cmd += ['--ref-tool', fastphong_ref]
+endif
+run_target('bench-accuracy', command : accuracy_cmd)
 
 #   build/bench/traversal --sizes 512,1024,2048     traversals on the cycle model
 traversal_src = ['traversal.c']

@@ -2,8 +2,7 @@
 // OpenImageIO's ImageBufAlgo (see traversal_chart.h).
 #include "traversal_chart.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "chart_common.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,77 +11,14 @@
 #include <vector>
 
 using namespace OIIO;
-
-namespace {
-
-const float kSeries[][3] = {
-    { 0.12f, 0.47f, 0.71f },   // blue
-    { 1.00f, 0.50f, 0.05f },   // orange
-    { 0.60f, 0.60f, 0.60f },   // grey
-    { 0.17f, 0.63f, 0.17f },   // green
-};
-const float kBlack[3] = { 0.0f, 0.0f, 0.0f };
-const float kGrid[3] = { 0.88f, 0.88f, 0.88f };
-const float kRef[3] = { 0.80f, 0.10f, 0.10f };
-
-struct Text {
-    std::string font;
-    bool ok = false;
-    int width(const std::string &s, int size) const
-    {
-        if (!ok || s.empty()) return 0;
-        ROI r = ImageBufAlgo::text_size(s, size, font);
-        return r.defined() ? r.width() : 0;
-    }
-    void draw(ImageBuf &b, int x, int y, const std::string &s, int size,
-              const float *col, ImageBufAlgo::TextAlignX ax = ImageBufAlgo::TextAlignX::Left)
-    {
-        if (ok && !s.empty())
-            ImageBufAlgo::render_text(b, x, y, s, size, font, cspan<float>(col, 3), ax,
-                                      ImageBufAlgo::TextAlignY::Baseline);
-    }
-};
-
-// A font OpenImageIO can load: its default needs a font of its own; the
-// Debian font packages put DejaVu Sans under /usr/share/fonts.
-Text find_font()
-{
-    const char *cands[] = { "DejaVuSans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                            "" };
-    Text t;
-    ImageBuf probe(ImageSpec(64, 32, 3, TypeDesc::UINT8));
-    for (const char *c : cands) {
-        if (ImageBufAlgo::render_text(probe, 2, 20, "0.5", 12, c, cspan<float>(kBlack, 3))) {
-            t.font = c;
-            t.ok = true;
-            return t;
-        }
-        (void)probe.geterror();
-    }
-    return t;
-}
-
-double nice_step(double maxv, int want)
-{
-    double raw = maxv / want, p = std::pow(10.0, std::floor(std::log10(raw))), f = raw / p;
-    return (f <= 1 ? 1 : f <= 2 ? 2 : f <= 5 ? 5 : 10) * p;
-}
-
-std::string num_label(double v)
-{
-    char buf[32];
-    if (v == std::floor(v)) std::snprintf(buf, sizeof buf, "%.0f", v);
-    else std::snprintf(buf, sizeof buf, "%.1f", v);
-    return buf;
-}
-
-void hline_dashed(ImageBuf &b, int x0, int x1, int y, const float *col)
-{
-    for (int x = x0; x < x1; x += 10)
-        ImageBufAlgo::render_line(b, x, y, std::min(x + 5, x1), y, cspan<float>(col, 3));
-}
-
-}  // namespace
+using fpchart::kBlack;
+using fpchart::kGrid;
+using fpchart::kRef;
+using fpchart::Text;
+using fpchart::find_font;
+using fpchart::nice_step;
+using fpchart::num_label;
+using fpchart::hline_dashed;
 
 extern "C" int fp_chart_write(const char *png, const char *legend_path, const char *title,
                               int ngroups, const char *const *group_labels, int nseries,
@@ -108,7 +44,7 @@ extern "C" int fp_chart_write(const char *png, const char *legend_path, const ch
     tx.draw(img, left, 26, title ? title : "", 18, kBlack);
     // legend of the series
     for (int s = 0, x = left; s < nseries; s++) {
-        ImageBufAlgo::render_box(img, x, 38, x + 14, 52, cspan<float>(kSeries[s], 3), true);
+        ImageBufAlgo::render_box(img, x, 38, x + 14, 52, cspan<float>(fpchart::series_colour(s), 3), true);
         tx.draw(img, x + 20, 51, series_names[s], 14, kBlack);
         x += 20 + 10 * (int)std::string(series_names[s]).size() + 30;
     }
@@ -146,7 +82,7 @@ extern "C" int fp_chart_write(const char *png, const char *legend_path, const ch
                 int x = gx + s * bar_w;
                 if (h > 0)
                     ImageBufAlgo::render_box(img, x, yb - h, x + bar_w - 2, yb - 1,
-                                             cspan<float>(kSeries[s], 3), true);
+                                             cspan<float>(fpchart::series_colour(s), 3), true);
             }
             // group label, up to two lines
             std::string lab = group_labels[g], l1 = lab, l2;
@@ -186,8 +122,8 @@ extern "C" int fp_chart_write(const char *png, const char *legend_path, const ch
         }
         std::fprintf(f, "%s\n(no font for text: labels are listed here)\n\n", title ? title : "");
         std::fprintf(f, "series, left to right within each group:\n");
-        static const char *cn[] = { "blue", "orange", "grey", "green" };
-        for (int s = 0; s < nseries; s++) std::fprintf(f, "  %s: %s\n", cn[s], series_names[s]);
+        for (int s = 0; s < nseries; s++)
+            std::fprintf(f, "  %s: %s\n", fpchart::series_colour_name(s), series_names[s]);
         std::fprintf(f, "\ngroups, left to right:\n");
         for (int g = 0; g < ngroups; g++) {
             std::string lab = group_labels[g];
