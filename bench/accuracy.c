@@ -335,6 +335,7 @@ int main(int argc, char **argv)
             gl_ms = run_ref(ref_tool, src_opt, src, size, frames, ref_png);
             gl_sec = (now_ms() - t0) * 1e-3;
         }
+        (void)gl_sec;   /* reported with the image comparison (OIIO builds) */
         plotted[nplotted] = name;
         for (mi = 0; mi < NMODES; mi++) {
             double ms, qpp = -1.0;
@@ -413,6 +414,7 @@ int main(int argc, char **argv)
         }
     }
 #else
+    (void)pts; (void)npts;
     if (png_path) fprintf(stderr, "accuracy: built without OpenImageIO: no chart\n");
 #endif
     remove(ref_png);
