@@ -414,7 +414,7 @@ int main(int argc, char **argv)
         }
     }
 #else
-    (void)pts; (void)npts;
+    (void)pts; (void)npts; (void)plotted; (void)short_names;
     if (png_path) fprintf(stderr, "accuracy: built without OpenImageIO: no chart\n");
 #endif
     remove(ref_png);
