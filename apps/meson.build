@@ -38,6 +38,15 @@ fp_scene_lib_dep = declare_dependency(
   compile_args : fp_scene_args,
   dependencies : fp_scene_deps)
 
+# Helpers of the command-line tools (option parsing, JSON, image output).
+if have_oiio
+  fp_cli_lib = static_library('fpcli', 'common/cli.cpp',
+                              dependencies : [fastphong_dep, oiio_dep])
+  fp_cli_dep = declare_dependency(link_with : fp_cli_lib,
+                                  include_directories : include_directories('common'),
+                                  dependencies : oiio_dep)
+endif
+
 subdir('render')
 subdir('ref')
 subdir('compare')

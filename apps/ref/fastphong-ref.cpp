@@ -47,6 +47,7 @@
 #include "glbackend.h"
 #include "scene.h"
 #include "scenefile.h"
+#include "cli.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -108,26 +109,6 @@ void usage(std::FILE *to)
         "4 the backend is not available (not built, or no context).\n");
 }
 
-bool parse_int(const char *s, int lo, int hi, int *out)
-{
-    char *end;
-    long v = std::strtol(s, &end, 10);
-    if (end == s || *end != '\0' || v < lo || v > hi)
-        return false;
-    *out = static_cast<int>(v);
-    return true;
-}
-
-bool parse_size(const char *s, int *w, int *h)
-{
-    const char *x = std::strchr(s, 'x');
-    if (!x)
-        return false;
-    std::string ws(s, x);
-    return parse_int(ws.c_str(), 1, FP_MAX_SIZE, w) &&
-           parse_int(x + 1, 1, FP_MAX_SIZE, h);
-}
-
 int parse_args(int argc, char **argv, options *o)
 {
     for (int i = 1; i < argc; i++) {
@@ -168,14 +149,14 @@ int parse_args(int argc, char **argv, options *o)
             ok = fp_scene_shading_from_name(v, &o->shading) == 0;
             o->shading_given = true;
         } else if (std::strcmp(a, "--size") == 0) {
-            ok = parse_size(v, &o->width, &o->height);
+            ok = fpcli::parse_size(v, &o->width, &o->height);
         } else if (std::strcmp(a, "--clear-alpha") == 0) {
             char *end;
             double al = std::strtod(v, &end);
             ok = end != v && *end == '\0' && al >= 0.0 && al <= 1.0;
             o->clear_alpha = static_cast<float>(al);
         } else { /* --frames */
-            ok = parse_int(v, 1, 1000000, &o->frames);
+            ok = fpcli::parse_int(v, 1, 1000000, &o->frames);
         }
         if (!ok) {
             std::fprintf(stderr, "fastphong-ref: bad value '%s' for %s\n", v, a);
@@ -398,54 +379,6 @@ void apply_scene(const fp_scene &s, int w, int h, fp_enum shading)
 
 /* ---- output ------------------------------------------------------------------- */
 
-bool write_image(const std::string &path, const uint8_t *pixels, int width,
-                 int height)
-{
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) {
-        std::fprintf(stderr, "fastphong-ref: %s: %s\n", path.c_str(),
-                     OIIO::geterror().c_str());
-        return false;
-    }
-    int channels = out->supports("alpha") ? 4 : 3;
-    std::vector<uint8_t> rows(static_cast<size_t>(width) * height * channels);
-    for (int y = 0; y < height; y++) {
-        const uint8_t *src = pixels + static_cast<size_t>(height - 1 - y) * width * 4;
-        uint8_t *dst = rows.data() + static_cast<size_t>(y) * width * channels;
-        for (int x = 0; x < width; x++)
-            for (int c = 0; c < channels; c++)
-                dst[x * channels + c] = src[4 * x + c];
-    }
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    if (!out->open(path, spec) ||
-        !out->write_image(OIIO::TypeDesc::UINT8, rows.data()) ||
-        !out->close()) {
-        std::fprintf(stderr, "fastphong-ref: %s: %s\n", path.c_str(),
-                     out->geterror().c_str());
-        return false;
-    }
-    return true;
-}
-
-std::string json_string(const char *p)
-{
-    std::string r = "\"";
-    for (const unsigned char *c = reinterpret_cast<const unsigned char *>(p ? p : "");
-         *c; c++) {
-        if (*c == '"' || *c == '\\') {
-            r += '\\';
-            r += static_cast<char>(*c);
-        } else if (*c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", *c);
-            r += buf;
-        } else {
-            r += static_cast<char>(*c);
-        }
-    }
-    return r + "\"";
-}
-
 bool gl_error(const char *when)
 {
     GLenum e = G.glGetError();
@@ -532,7 +465,8 @@ int main(int argc, char **argv)
             rc = 1;
     }
     if (rc == 0 && !o.out.empty() &&
-        !write_image(o.out, pixels.data(), o.width, o.height))
+        !fpcli::write_image("fastphong-ref", o.out, pixels.data(), o.width, o.height,
+                            4 * o.width))
         rc = 1;
 
     if (rc == 0) {
@@ -550,13 +484,13 @@ int main(int argc, char **argv)
                     "\"gl_renderer\":%s, \"gl_version\":%s, \"gl_vendor\":%s}\n",
                     median, scene.ntriangles, fp_scene_shading_name(o.shading),
                     glsl ? "glsl-phong" : "fixed-function", o.backend.c_str(),
-                    o.width, o.height, json_string(name.c_str()).c_str(),
-                    depth_bits, json_string(drv ? drv : "").c_str(),
-                    json_string(reinterpret_cast<const char *>(
+                    o.width, o.height, fpcli::json_string(name.c_str()).c_str(),
+                    depth_bits, fpcli::json_string(drv ? drv : "").c_str(),
+                    fpcli::json_string(reinterpret_cast<const char *>(
                         G.glGetString(GL_RENDERER))).c_str(),
-                    json_string(reinterpret_cast<const char *>(
+                    fpcli::json_string(reinterpret_cast<const char *>(
                         G.glGetString(GL_VERSION))).c_str(),
-                    json_string(reinterpret_cast<const char *>(
+                    fpcli::json_string(reinterpret_cast<const char *>(
                         G.glGetString(GL_VENDOR))).c_str());
     }
     if (prog)

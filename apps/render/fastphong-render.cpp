@@ -7,6 +7,7 @@
  */
 #include "scene.h"
 #include "scenefile.h"
+#include "cli.h"
 
 #include <OpenImageIO/imageio.h>
 
@@ -116,26 +117,6 @@ const named_enum *find_enum(const named_enum *table, size_t n, const char *name)
     return nullptr;
 }
 
-bool parse_int(const char *s, int lo, int hi, int *out)
-{
-    char *end;
-    long v = std::strtol(s, &end, 10);
-    if (end == s || *end != '\0' || v < lo || v > hi)
-        return false;
-    *out = static_cast<int>(v);
-    return true;
-}
-
-bool parse_size(const char *s, int *w, int *h)
-{
-    const char *x = std::strchr(s, 'x');
-    if (!x)
-        return false;
-    std::string ws(s, x);
-    return parse_int(ws.c_str(), 1, FP_MAX_SIZE, w) &&
-           parse_int(x + 1, 1, FP_MAX_SIZE, h);
-}
-
 /* Returns 0 to go on, 1 to exit successfully (--help), 2 on a usage error. */
 int parse_args(int argc, char **argv, options *o)
 {
@@ -200,9 +181,9 @@ int parse_args(int argc, char **argv, options *o)
             o->tolerance = std::strtod(v, &end);
             ok = end != v && *end == '\0' && o->tolerance >= 0.0 && o->tolerance < 1e6;
         } else if (std::strcmp(a, "--size") == 0) {
-            ok = parse_size(v, &o->width, &o->height);
+            ok = fpcli::parse_size(v, &o->width, &o->height);
         } else { /* --frames */
-            ok = parse_int(v, 1, 1000000, &o->frames);
+            ok = fpcli::parse_int(v, 1, 1000000, &o->frames);
         }
         if (!ok) {
             std::fprintf(stderr, "fastphong-render: bad value '%s' for %s\n", v, a);
@@ -210,38 +191,6 @@ int parse_args(int argc, char **argv, options *o)
         }
     }
     return 0;
-}
-
-/* Writes the RGBA8 bottom-up buffer as a top-down image. */
-bool write_image(const std::string &path, const uint8_t *pixels, int width,
-                 int height, int stride)
-{
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) {
-        std::fprintf(stderr, "fastphong-render: %s: %s\n", path.c_str(),
-                     OIIO::geterror().c_str());
-        return false;
-    }
-    /* Drop alpha for formats without it (e.g. JPEG); the scene clears to
-     * an opaque colour, so nothing is lost. */
-    int channels = out->supports("alpha") ? 4 : 3;
-    std::vector<uint8_t> rows(static_cast<size_t>(width) * height * channels);
-    for (int y = 0; y < height; y++) {
-        const uint8_t *src = pixels + static_cast<size_t>(height - 1 - y) * stride;
-        uint8_t *dst = rows.data() + static_cast<size_t>(y) * width * channels;
-        for (int x = 0; x < width; x++)
-            for (int c = 0; c < channels; c++)
-                dst[x * channels + c] = src[4 * x + c];
-    }
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    if (!out->open(path, spec) ||
-        !out->write_image(OIIO::TypeDesc::UINT8, rows.data()) ||
-        !out->close()) {
-        std::fprintf(stderr, "fastphong-render: %s: %s\n", path.c_str(),
-                     out->geterror().c_str());
-        return false;
-    }
-    return true;
 }
 
 /* JSON string literal for s (quotes, backslashes and controls escaped). */
@@ -254,24 +203,6 @@ extern "C" void write_stats_row(void *user, const fp_triangle_stats *t)
                  t->vertical_moves, t->horizontal_moves, t->ref_outside, t->depth_rejected,
                  t->written, t->cycles, t->cycles_unpipelined, t->quadratics, t->exact,
                  t->bbox[0], t->bbox[1], t->bbox[2], t->bbox[3]);
-}
-
-std::string json_string(const std::string &s)
-{
-    std::string r = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\') {
-            r += '\\';
-            r += static_cast<char>(c);
-        } else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            r += buf;
-        } else {
-            r += static_cast<char>(c);
-        }
-    }
-    return r + "\"";
 }
 
 bool report_error(fp_context *ctx, const char *when)
@@ -383,7 +314,7 @@ int main(int argc, char **argv)
     if (rc == 0 && !o.out.empty()) {
         int w, h, stride;
         const uint8_t *pixels = fp_color_buffer(ctx, &w, &h, &stride);
-        if (!write_image(o.out, pixels, w, h, stride))
+        if (!fpcli::write_image("fastphong-render", o.out, pixels, w, h, stride))
             rc = 1;
     }
 
@@ -405,7 +336,7 @@ int main(int argc, char **argv)
                     "\"cycles\":%" PRIu64 ", \"cycles_unpipelined\":%" PRIu64 "}\n",
                     median, scene.ntriangles, st.pixels_written, st.covered,
                     st.visited, o.shading->name, o.width, o.height,
-                    json_string(name).c_str(), o.traversal->name, o.quadratic->name,
+                    fpcli::json_string(name).c_str(), o.traversal->name, o.quadratic->name,
                     o.specular->name, o.tolerance, st.fastphong_fallbacks,
                     st.fastphong_small, model.cycles, model.cycles_unpipelined);
     }
