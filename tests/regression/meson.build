@@ -117,8 +117,9 @@ foreach line : fs.read('cases.txt').split('\n')
   endforeach
 endforeach
 
-# The stored references are still what the installed Mesa renders (exactly):
-# notices Mesa, driver or CPU-feature changes that would make the refs stale.
+# The stored references are still what the installed Mesa renders (within
+# 1/255 on 99.9% of pixels, Mesa-against-Mesa noise): notices Mesa or driver
+# changes that would make the refs stale.
 test('refs-current', python,
      args : [files('update_refs.py'), '--check', '--idiff', idiff.full_path(),
              '--log-dir', regress_log_dir / 'refs-current',

@@ -11,7 +11,8 @@ GL_RENDERER, GL_VERSION, depth bits, image size and one line per image.
 Called by `ninja update-refs` (meson run target).
 
 --check renders the same images into D instead and compares each with the
-stored one with idiff, exactly (any difference fails): the regression test
+stored one with idiff (more than 0.1% of pixels off by over 1/255 fails;
+the exact match is reported): the regression test
 `refs-current`, which notices when the installed Mesa no longer makes the
 stored references.  Exit 77 when fastphong-ref cannot run OSMesa.
 """
@@ -80,7 +81,12 @@ def main():
         if args.check:
             stored = os.path.join(args.out, name)
             diff = os.path.join(out_dir, 'live-' + name.replace('.png', '-diff.png'))
-            p = subprocess.run([args.idiff, '-fail', '0', '-warn', '0', '-abs',
+            # Within 1/255 on all but 0.1% of the pixels: Mesa against Mesa
+            # (EGL FBO against OSMesa) differs by 1 on up to 0.017%, which a
+            # CPU-feature change of llvmpipe's code generation can also cause
+            # on another machine; a change in what Mesa renders is larger.
+            p = subprocess.run([args.idiff, '-fail', '0.004', '-failpercent', '0.1',
+                                '-warn', '0', '-abs',
                                 '-scale', '16', '-od', '-o', diff, path, stored],
                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                universal_newlines=True)
@@ -104,7 +110,7 @@ def main():
                   'inspect the live-*-diff.png images in %s and regenerate with '
                   '`ninja update-refs`.' % (len(failed), len(jobs), ', '.join(failed), out_dir))
             return 1
-        print('all %d references match this Mesa exactly' % len(jobs))
+        print('all %d references match this Mesa (within 1/255 on 99.9%% of pixels)' % len(jobs))
         return 0
 
     version = info['gl_version']
