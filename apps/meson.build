@@ -50,3 +50,4 @@ endif
 subdir('render')
 subdir('ref')
 subdir('compare')
+subdir('viewer')

@@ -1,0 +1,18 @@
+# fastphong-viewer: an interactive window (GLFW); GL is reached through
+# glfwGetProcAddress, so it does not link libGL.
+glfw_dep = dependency('glfw3', required : get_option('glfw'))
+if glfw_dep.found()
+  fastphong_viewer = executable('fastphong-viewer', 'fastphong-viewer.c',
+                                dependencies : [fp_scene_lib_dep, glfw_dep, m_dep],
+                                install : true)
+endif
+
+# The window shows exactly fastphong's image (read back after the last
+# frame), under a virtual X server.
+xvfb_run = find_program('xvfb-run', required : false)
+if glfw_dep.found() and xvfb_run.found()
+  test('viewer-window', xvfb_run,
+       args : ['-a', '-s', '-screen 0 1024x768x24', fastphong_viewer,
+               '--scene', 'sphere', '--size', '320x240', '--frames', '5', '--check'],
+       suite : 'viewer', timeout : 60)
+endif
