@@ -51,6 +51,7 @@
 #include "funit.h"
 #include "interp.h"
 #include "fptest.h"
+#include "fpref.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -124,24 +125,7 @@ static fp_reg quad_poly(const fp_quadreg *q, int64_t u, int64_t v)
     return t0 + t1 * uu + t2 * vv + t3 * uu * vv + t4 * uu * uu + t5 * vv * vv;
 }
 
-/* Barycentric numerators at the centre of pixel (x, y), exact. */
-static void bary(const fp_tri *t, int x, int y, int64_t n[3])
-{
-    int64_t px = 256 * (int64_t)x + 128, py = 256 * (int64_t)y + 128;
-    int i;
-    for (i = 0; i < 3; i++) {
-        int j = (i + 1) % 3, k = (i + 2) % 3;
-        /* area of (p, v_j, v_k) */
-        n[i] = ((int64_t)t->vx[j] - px) * ((int64_t)t->vy[k] - py) -
-               ((int64_t)t->vx[k] - px) * ((int64_t)t->vy[j] - py);
-    }
-}
 
-static long double plane_ref(const int64_t n[3], int64_t D, const double a[3])
-{
-    return ((long double)a[0] * n[0] + (long double)a[1] * n[1] +
-            (long double)a[2] * n[2]) / (long double)D;
-}
 
 static void check_pixel(const fp_tri *t, int x, int y, int dir, const fp_reg *z,
                         const fp_reg *lin, const fp_reg *qf, const fp_reg *qd,
@@ -165,14 +149,14 @@ static void check_pixel(const fp_tri *t, int x, int y, int dir, const fp_reg *z,
     idx = (size_t)(y - t->y0) * (size_t)S.bw + (size_t)(x - t->x0);
     if (S.count[idx] < 255) S.count[idx]++;
     S.pixels_checked++;
-    if (S.check_error) bary(t, x, y, n);
+    if (S.check_error) fpref_bary(t->vx, t->vy, x, y, n);
 
     /* Z */
     vals[0] = *z;
     if (fp_lin_at(&t->z, u, v) != *z) S.exact_bad++;
     if (dz != (dir > 0 ? t->z.dx : (fp_reg)0 - t->z.dx)) S.diff_bad++;
     if (S.check_error) {
-        long double ref = plane_ref(n, S.D, S.zv);
+        long double ref = fpref_plane(n, S.D, S.zv);
         double got = fp_unfix(*z, FP_ZFRAC);
         double err = fabs((double)((long double)got - ref));
         double bound = ldexp(1.0, -(FP_ZFRAC + 1)) * (1.0 + lu + lv);
@@ -209,7 +193,7 @@ static void check_pixel(const fp_tri *t, int x, int y, int dir, const fp_reg *z,
         if (fp_lin_at(&t->lin[k], u, v) != lin[k]) S.exact_bad++;
         if (dlin[k] != (dir > 0 ? t->lin[k].dx : (fp_reg)0 - t->lin[k].dx)) S.diff_bad++;
         if (S.check_error) {
-            long double ref = plane_ref(n, S.D, S.lv[k]);
+            long double ref = fpref_plane(n, S.D, S.lv[k]);
             double got = fp_unfix(lin[k], FP_LFRAC);
             double err = fabs((double)((long double)got - ref));
             double bound = ldexp(1.0, -(FP_LFRAC + 1)) * (1.0 + lu + lv);
@@ -297,29 +281,6 @@ static void test_span(const fp_fb *fb, fp_tri *t, fp_span *s)
         for (k = 0; k < t->nlin; k++) s->lin[k] += s->dlin[k];
         for (k = 0; k < t->nquad; k++) { s->qf[k] += s->qd[k]; s->qd[k] += s->qdd[k]; }
     }
-}
-
-/* ---- brute force coverage ---------------------------------------------------- */
-
-/* Independent top-left test at pixel centre (x, y) of a CCW triangle. */
-static int inside_bf(const int32_t vx[3], const int32_t vy[3], int x, int y)
-{
-    int64_t px = 256 * (int64_t)x + 128, py = 256 * (int64_t)y + 128;
-    int i;
-    for (i = 0; i < 3; i++) {
-        int j = (i + 1) % 3;
-        int64_t ex = (int64_t)vx[j] - vx[i], ey = (int64_t)vy[j] - vy[i];
-        int64_t c = ex * (py - vy[i]) - ey * (px - vx[i]);   /* > 0: left = inside */
-        if (c < 0) return 0;
-        if (c == 0) {
-            /* on the edge: inside only for left edges (going down, ey < 0)
-             * and horizontal edges going right (ex > 0: interior above, the
-             * top edge of a y-down raster) */
-            int tl = ey < 0 || (ey == 0 && ex > 0);
-            if (!tl) return 0;
-        }
-    }
-    return 1;
 }
 
 /* ---- triangle generation ------------------------------------------------------- */
@@ -493,7 +454,7 @@ static void run_triangle(fp_context *ctx, fpt_rng *r, const int32_t vx[3],
         int xs = vx[0] / 256 - 2, ys = vy[0] / 256 - 2;
         for (y = ys; y < ys + 5; y++)
             for (x = xs; x < xs + 5; x++)
-                if (x >= cx0 && y >= cy0 && x <= cx1 && y <= cy1 && inside_bf(vx, vy, x, y))
+                if (x >= cx0 && y >= cy0 && x <= cx1 && y <= cy1 && fpref_inside(vx, vy, x, y))
                     tot->cover_bad++;
         return;
     }
@@ -511,7 +472,7 @@ static void run_triangle(fp_context *ctx, fpt_rng *r, const int32_t vx[3],
     }
     for (y = base.y0; y <= base.y1; y++)
         for (x = base.x0; x <= base.x1; x++) {
-            int in = inside_bf(vx, vy, x, y);
+            int in = fpref_inside(vx, vy, x, y);
             g_inside[(size_t)(y - base.y0) * S.bw + (x - base.x0)] = (uint8_t)in;
             bf += in;
         }
@@ -796,7 +757,7 @@ int main(void)
         fp_tri base;
         fp_setup_edges(&base, vx, vy, 0, 0, W - 1, H - 1);
         for (y = base.y0; y <= base.y1; y++)
-            for (x = base.x0; x <= base.x1; x++) bf += inside_bf(vx, vy, x, y);
+            for (x = base.x0; x <= base.x1; x++) bf += fpref_inside(vx, vy, x, y);
         for (ti = 0; ti < 3; ti++) {
             fp_tri t = base;
             size_t area = (size_t)(t.x1 - t.x0 + 1) * (size_t)(t.y1 - t.y0 + 1);
@@ -836,7 +797,7 @@ int main(void)
         for (y = t.y0; y <= t.y1; y++)
             for (x = t.x0; x <= t.x1; x++) {
                 double z, e;
-                if (!inside_bf(vx, vy, x, y)) continue;
+                if (!fpref_inside(vx, vy, x, y)) continue;
                 covered++;
                 z = fp_unfix(fp_lin_at(&t.z, x - t.ox, y - t.oy), FP_ZFRAC);
                 e = fabs(z - zv[0]);

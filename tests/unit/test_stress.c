@@ -97,6 +97,7 @@
 #include "quadratic.h"
 #include "fbaccess.h"
 #include "fptest.h"
+#include "fpref.h"
 
 #include <float.h>
 #include <limits.h>
@@ -144,20 +145,6 @@ static void make_ccw(int32_t vx[3], int32_t vy[3])
 static i128 i128abs(i128 a) { return a < 0 ? -a : a; }
 static double i128d(i128 a) { return (double)a; }
 
-/* Independent top-left test at the centre of pixel (x, y), CCW triangle. */
-static int inside_tl(const int32_t vx[3], const int32_t vy[3], int64_t x, int64_t y)
-{
-    i128 px = 256 * (i128)x + 128, py = 256 * (i128)y + 128;
-    int i;
-    for (i = 0; i < 3; i++) {
-        int j = (i + 1) % 3;
-        i128 ex = (i128)vx[j] - vx[i], ey = (i128)vy[j] - vy[i];
-        i128 c = ex * (py - vy[i]) - ey * (px - vx[i]);
-        if (c < 0) return 0;
-        if (c == 0 && !(ey < 0 || (ey == 0 && ex > 0))) return 0;
-    }
-    return 1;
-}
 
 /* Edge function i of setup.c, written independently (with its bias). */
 static i128 edge_ref(const int32_t vx[3], const int32_t vy[3], int i, int64_t x, int64_t y)
@@ -221,22 +208,7 @@ static i128 quad_poly128(const fp_quadreg *q, int64_t u, int64_t v)
 }
 #endif
 
-static void bary(const fp_tri *t, int x, int y, int64_t n[3])
-{
-    int64_t px = 256 * (int64_t)x + 128, py = 256 * (int64_t)y + 128;
-    int i;
-    for (i = 0; i < 3; i++) {
-        int j = (i + 1) % 3, k = (i + 2) % 3;
-        n[i] = ((int64_t)t->vx[j] - px) * ((int64_t)t->vy[k] - py) -
-               ((int64_t)t->vx[k] - px) * ((int64_t)t->vy[j] - py);
-    }
-}
 
-static long double plane_ref(const int64_t n[3], int64_t D, const double a[3])
-{
-    return ((long double)a[0] * n[0] + (long double)a[1] * n[1] +
-            (long double)a[2] * n[2]) / (long double)D;
-}
 
 static uint64_t absdiff_reg(fp_reg a, fp_reg b)
 {
@@ -257,11 +229,11 @@ static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
 
     c->pixels++;
     if (x < t->x0 || x > t->x1 || y < t->y0 || y > t->y1 ||
-        !inside_tl(t->vx, t->vy, x, y)) {
+        !fpref_inside(t->vx, t->vy, x, y)) {
         c->outside++;
         return;
     }
-    bary(t, x, y, n);
+    fpref_bary(t->vx, t->vy, x, y, n);
 
     /* quadratics: drift against the own integer polynomial, error against T */
     for (k = 0; k < WB.nq; k++) {
@@ -305,7 +277,7 @@ static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
         const fp_linreg *L = &t->lin[k];
         fp_reg own = L->v + L->dx * (fp_reg)u + L->dy * (fp_reg)v;
         uint64_t d = absdiff_reg(s->lin[k], own);
-        long double ref = plane_ref(n, WB.D, WB.lv[k]);
+        long double ref = fpref_plane(n, WB.D, WB.lv[k]);
         long double got = ldexpl((long double)(int64_t)s->lin[k], -FP_LFRAC);
         double err = (double)fabsl(got - ref);
         double bound = ldexp(1.0, -(FP_LFRAC + 1)) * (1.0 + lu + lvv);
@@ -339,7 +311,7 @@ static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
         if (WB.z_sat) {
             c->z_sat_px++;
         } else {
-            long double ref = plane_ref(n, WB.D, WB.zv);
+            long double ref = fpref_plane(n, WB.D, WB.zv);
             long double got = ldexpl((long double)(int64_t)s->z, -FP_ZFRAC);
             double err = (double)fabsl(got - ref);
             double bound = ldexp(1.0, -(FP_ZFRAC + 1)) * (1.0 + lu + lvv);
@@ -899,7 +871,7 @@ static void part2_edges(fp_context *ctx)
                     travs++;
                     for (y = 0; y < CV.h; y++)
                         for (x = 0; x < CV.w; x++) {
-                            int in = inside_tl(vx, vy, CV.x0 + x, CV.y0 + y);
+                            int in = fpref_inside(vx, vy, CV.x0 + x, CV.y0 + y);
                             if (CV.cnt[y * CV.w + x] != in && k == 2 && CV.x0 < 0) {
                                 /* latent: see the report below */
                                 neg_bbox_bad++;

@@ -108,6 +108,7 @@
 #include "setup.h"
 #include "traverse.h"
 #include "fptest.h"
+#include "fpref.h"
 
 #include <math.h>
 #include <stdint.h>
@@ -176,21 +177,6 @@ static void rec_span(const fp_fb *fb, fp_tri *t, fp_span *s)
 
 /* ---- independent coverage --------------------------------------------------- */
 
-/* Top-left test at pixel centre (x, y) of a CCW triangle, written from the
- * definition (not from setup.c's biased edge functions). */
-static int inside_bf(const int32_t vx[3], const int32_t vy[3], int x, int y)
-{
-    int64_t px = 256 * (int64_t)x + 128, py = 256 * (int64_t)y + 128;
-    int i;
-    for (i = 0; i < 3; i++) {
-        int j = (i + 1) % 3;
-        int64_t ex = (int64_t)vx[j] - vx[i], ey = (int64_t)vy[j] - vy[i];
-        int64_t c = ex * (py - vy[i]) - ey * (px - vx[i]);   /* > 0: left = inside */
-        if (c < 0) return 0;
-        if (c == 0 && !(ey < 0 || (ey == 0 && ex > 0))) return 0;
-    }
-    return 1;
-}
 
 static int64_t floor_div(int64_t a, int64_t b)   /* b > 0 */
 {
@@ -502,7 +488,7 @@ static void run_triangle(fp_context *ctx, const int32_t vx[3], const int32_t vy[
         tot->empty_box++;
         for (y = ys; y < ys + 7; y++)
             for (x = xs; x < xs + 7; x++)
-                if (x >= cx0 && y >= cy0 && x <= cx1 && y <= cy1 && inside_bf(vx, vy, x, y))
+                if (x >= cx0 && y >= cy0 && x <= cx1 && y <= cy1 && fpref_inside(vx, vy, x, y))
                     tot->cover_bad++;
         return;
     }
@@ -550,7 +536,7 @@ static void run_triangle(fp_context *ctx, const int32_t vx[3], const int32_t vy[
                 const rowiv *v = &g_iv[y - base.y0];
                 int in = !v->empty && x >= v->lo && x <= v->hi;
                 tot->bf_checked++;
-                if (in != inside_bf(vx, vy, x, y)) tot->bf_bad++;
+                if (in != fpref_inside(vx, vy, x, y)) tot->bf_bad++;
             }
     } else {
         for (y = base.y0; y <= base.y1; y++) {
@@ -563,7 +549,7 @@ static void run_triangle(fp_context *ctx, const int32_t vx[3], const int32_t vy[
                 int expect = q == 1 || q == 2;
                 if (xs[q] < base.x0 || xs[q] > base.x1) continue;
                 tot->bf_checked++;
-                if (inside_bf(vx, vy, (int)xs[q], y) != expect) tot->bf_bad++;
+                if (fpref_inside(vx, vy, (int)xs[q], y) != expect) tot->bf_bad++;
             }
         }
     }
