@@ -171,6 +171,11 @@ FP_API void fp_context_destroy(fp_context *ctx);
 FP_API uint8_t *fp_color_buffer(fp_context *ctx, int *width, int *height,
                                 int *stride);
 FP_API const uint32_t *fp_depth_buffer(fp_context *ctx);
+/* fp_resize: new colour and depth buffers of width x height (1..
+ * FP_MAX_SIZE), cleared to 0 and to the far depth; all state is kept.
+ * Only for contexts that own their colour buffer (FP_INVALID_OPERATION
+ * otherwise, and while the pipeline model is on).                        */
+FP_API void fp_resize(fp_context *ctx, int width, int height);
 
 FP_API fp_enum fp_get_error(fp_context *ctx);
 FP_API const char *fp_get_error_message(const fp_context *ctx);

@@ -13,6 +13,7 @@ fp_sources = files(
   'quadratic.c',   # fast-Phong quadratics: Taylor, 6-point fit, folding, error
   'funit.c',       # function processing unit: shading set-up, span functions
   'pipeline.c',    # cycle model of the 3-stage pipeline (Section V)
+  'resize.c',      # fp_resize: new buffers for a context
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']
@@ -43,3 +44,6 @@ pkg.generate(libfastphong,
   name : 'fastphong',
   description : 'Software rasterizer with the fast-Phong architecture of Choi, Wee and Hwang',
   libraries_private : ['-lm'])
+
+# The libOSMesa.so.8 drop-in (GL 1.x layer): lib/gl/.
+subdir('gl')

@@ -1,0 +1,172 @@
+/*
+ * glcontext.h - fastphong's GL 1.x layer: the state a GL context keeps on
+ * top of its fp_context.
+ *
+ * The layer is a thin stage above the public fp_* API: every drawing
+ * command becomes fp_* calls; what GL has and the core does not need
+ * (query shadows, client arrays, display lists, the OSMesa buffer formats)
+ * lives here.  Entry points are generated from gl.xml (gen_gl.py): each
+ * exported glFoo() records itself into the list being compiled, applies
+ * GL's glBegin/glEnd rule and calls fpgl_glFoo() of the files in lib/gl/.
+ */
+#ifndef FPGL_CONTEXT_H
+#define FPGL_CONTEXT_H
+
+#include "gl_gen.h"
+#include "fastphong.h"
+
+#define FPGL_MAX_LIST_NESTING 64
+#define FPGL_MAX_ATTRIB_DEPTH 16
+
+/* One argument of a compiled command. */
+typedef union fpgl_slot {
+    int64_t i;
+    double d;
+    const void *p;
+} fpgl_slot;
+
+typedef void (*fpgl_replay_fn)(const fpgl_slot *args);
+
+typedef struct fpgl_cmd {
+    struct fpgl_cmd *next;
+    fpgl_replay_fn fn;
+    fpgl_slot a[1];        /* n arguments, then copied array data */
+} fpgl_cmd;
+
+typedef struct fpgl_list {
+    GLuint name;
+    int defined;           /* glEndList seen (or empty list created) */
+    fpgl_cmd *head, *tail;
+} fpgl_list;
+
+typedef struct fpgl_array {
+    int enabled;
+    GLint size;
+    GLenum type;
+    GLsizei stride;
+    const void *ptr;
+} fpgl_array;
+
+typedef struct fpgl_light_shadow {
+    float ambient[4], diffuse[4], specular[4], position[4], spot_dir[3];
+    float spot_exponent, spot_cutoff, k[3];
+} fpgl_light_shadow;
+
+/* An OSMesa context with its GL state. */
+typedef struct fpgl_ctx {
+    fp_context *fp;              /* NULL until the first MakeCurrent */
+    /* OSMesa */
+    GLenum format;
+    GLint depth_bits, stencil_bits, accum_bits;
+    void *buffer;                /* the user's image */
+    GLenum type;
+    GLint width, height;
+    GLint row_length, user_row_length;  /* pixels; user: 0 = width */
+    GLint y_up;
+    int direct;                  /* fp renders straight into buffer */
+    uint8_t *rgba;               /* fp colour buffer when not direct */
+    GLboolean color_clamp;
+
+    /* GL errors of the layer (the core keeps its own, merged on read) */
+    GLenum error;
+    int in_begin;
+    GLenum prim;
+
+    /* shadows of state set through fp_* (for glGet*) */
+    unsigned enables_bits;       /* see glstate.c */
+    GLenum cap_extra[32];        /* accepted capabilities we do not apply */
+    int n_extra;
+    float clear_color[4];
+    double clear_depth;
+    GLint viewport[4];
+    double depth_range[2];
+    GLenum depth_func, cull_face, front_face, shade_model, matrix_mode;
+    GLboolean depth_mask;
+    GLenum cm_face, cm_mode;
+    fpgl_light_shadow light[8];
+    float mat[2][5][4];          /* ambient diffuse specular emission shininess */
+    float lm_ambient[4];
+    GLint lm_local, lm_two_side;
+    int mv_depth, proj_depth;
+    GLenum hint_phong;
+    GLenum hint[5];              /* perspective, point, line, polygon, fog */
+
+    /* current attributes */
+    float cur_color[4], cur_normal[3], cur_tex[4];
+
+    /* pixel store */
+    GLint pack_alignment, unpack_alignment;
+
+    /* client arrays */
+    fpgl_array va, na, ca, ta;
+
+    /* display lists */
+    fpgl_list *lists;
+    int nlists, cap_lists;
+    GLuint list_base;
+    int compiling;               /* a glNewList is open */
+    int compile_execute;
+    GLuint compile_name;
+    fpgl_cmd *compile_head, *compile_tail;
+    int call_depth;
+
+    /* shading switches (FASTPHONG_SHADING / FASTPHONG_TOLERANCE) */
+    GLenum smooth_as;            /* what GL_SMOOTH selects in the core */
+    float tolerance;
+} fpgl_ctx;
+
+/* The current context (OSMesa contexts are current per process here). */
+extern fpgl_ctx *fpgl_cur;
+
+typedef void (*fpgl_proc)(void);
+typedef struct fpgl_proc_entry { const char *name; fpgl_proc fn; } fpgl_proc_entry;
+typedef struct fpgl_enum_name { unsigned value; const char *name; } fpgl_enum_name;
+extern const fpgl_proc_entry fpgl_procs[];
+extern const fpgl_enum_name fpgl_enum_names[];
+
+/* Record a GL error on the current context (first sticks); prints nothing. */
+void fpgl_error(GLenum code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+/* An entry point without an implementation was called. */
+void fpgl_unimplemented(const char *name);
+/* A one-line note on stderr, once per key, unless FASTPHONG_QUIET=1. */
+void fpgl_note_once(const char *key, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+const char *fpgl_enum_str(GLenum e);
+/* Move the core's recorded error (if any) into the layer's; returns it. */
+GLenum fpgl_take(fp_context *fp);
+/* Count of values of a glLight/glMaterial/glLightModel/glFog/... pname. */
+size_t fpgl_pname_count(GLenum pname);
+/* Append a command to the list being compiled: n argument slots and extra
+ * bytes of copied data (*data).  NULL when out of memory (then recorded). */
+fpgl_slot *fpgl_list_add(fpgl_replay_fn fn, int n, size_t extra,
+                         unsigned char **data);
+/* Free every list of a context. */
+void fpgl_lists_free(fpgl_ctx *c);
+
+/* Attribute sinks of the generated variants (glvertex.c). */
+void fpgl_attr_vertex(float x, float y, float z, float w);
+void fpgl_attr_normal(float x, float y, float z);
+void fpgl_attr_color(float r, float g, float b, float a);
+void fpgl_attr_texcoord(GLenum unit, float s, float t, float r, float q);
+void fpgl_rect(float x1, float y1, float x2, float y2);
+
+/* Copy the fp colour buffer into the user's image (formats, Y_UP). */
+void fpgl_flush_to_user(fpgl_ctx *c);
+/* Apply the shading switch after glShadeModel/glHint changes. */
+void fpgl_apply_shading(fpgl_ctx *c);
+
+/* The current context's fp_context, or NULL (then the call is ignored and
+ * nothing else happens, as GL without a context). */
+#define FPGL_FP(fpvar)                                                       \
+    fpgl_ctx *c = fpgl_cur;                                                  \
+    fp_context *fpvar = c ? c->fp : NULL;                                    \
+    if (!fpvar) return
+
+#endif

@@ -1,0 +1,267 @@
+/*
+ * glget.c - glGet{Integer,Float,Double,Boolean}v, glGetLight*,
+ * glGetMaterial*, glGetError, glGetString.
+ *
+ * Every query fills doubles first (get_values), then converts as GL 1.1
+ * sec. 6.1.2 says: to integer by rounding, colours and depth values to
+ * integer by mapping [0,1] (or [-1,1]) linearly onto the integer range;
+ * to boolean by != 0.
+ */
+#include "glcontext.h"
+#include <math.h>
+#include <string.h>
+
+int fpgl_cap_enabled(fpgl_ctx *c, GLenum cap);   /* glstate.c */
+
+enum { PLAIN = 0, COLOR = 1 };   /* integer conversion kinds */
+
+/* Returns the count of values, 0 for an unknown pname. */
+static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
+{
+    int i;
+    float m[16];
+    *kind = PLAIN;
+    switch (p) {
+    case GL_VIEWPORT: for (i = 0; i < 4; i++) v[i] = c->viewport[i]; return 4;
+    case GL_DEPTH_RANGE: *kind = COLOR; v[0] = c->depth_range[0]; v[1] = c->depth_range[1]; return 2;
+    case GL_COLOR_CLEAR_VALUE: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->clear_color[i]; return 4;
+    case GL_DEPTH_CLEAR_VALUE: *kind = COLOR; v[0] = c->clear_depth; return 1;
+    case GL_DEPTH_FUNC: v[0] = c->depth_func; return 1;
+    case GL_DEPTH_WRITEMASK: v[0] = c->depth_mask; return 1;
+    case GL_CULL_FACE_MODE: v[0] = c->cull_face; return 1;
+    case GL_FRONT_FACE: v[0] = c->front_face; return 1;
+    case GL_SHADE_MODEL: v[0] = c->shade_model; return 1;
+    case GL_MATRIX_MODE: v[0] = c->matrix_mode; return 1;
+    case GL_MODELVIEW_STACK_DEPTH: v[0] = c->mv_depth; return 1;
+    case GL_PROJECTION_STACK_DEPTH: v[0] = c->proj_depth; return 1;
+    case GL_MAX_MODELVIEW_STACK_DEPTH: v[0] = FP_MAX_MODELVIEW_DEPTH; return 1;
+    case GL_MAX_PROJECTION_STACK_DEPTH: v[0] = FP_MAX_PROJECTION_DEPTH; return 1;
+    case GL_MAX_LIGHTS: v[0] = 8; return 1;
+    case GL_MAX_LIST_NESTING: v[0] = FPGL_MAX_LIST_NESTING; return 1;
+    case GL_MAX_VIEWPORT_DIMS: v[0] = v[1] = 16384; return 2;
+    case GL_MODELVIEW_MATRIX: case GL_PROJECTION_MATRIX:
+        fp_get_matrixf(c->fp, p == GL_MODELVIEW_MATRIX ? FP_MODELVIEW : FP_PROJECTION, m);
+        for (i = 0; i < 16; i++) v[i] = m[i];
+        return 16;
+    case GL_CURRENT_COLOR: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->cur_color[i]; return 4;
+    case GL_CURRENT_NORMAL: *kind = COLOR; for (i = 0; i < 3; i++) v[i] = c->cur_normal[i]; return 3;
+    case GL_CURRENT_TEXTURE_COORDS: for (i = 0; i < 4; i++) v[i] = c->cur_tex[i]; return 4;
+    case GL_LIGHT_MODEL_AMBIENT: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->lm_ambient[i]; return 4;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = c->lm_local; return 1;
+    case GL_LIGHT_MODEL_TWO_SIDE: v[0] = c->lm_two_side; return 1;
+    case GL_COLOR_MATERIAL_FACE: v[0] = c->cm_face; return 1;
+    case GL_COLOR_MATERIAL_PARAMETER: v[0] = c->cm_mode; return 1;
+    case GL_PACK_ALIGNMENT: v[0] = c->pack_alignment; return 1;
+    case GL_UNPACK_ALIGNMENT: v[0] = c->unpack_alignment; return 1;
+    case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS:
+        v[0] = c->format == 0x5 ? (p == GL_GREEN_BITS ? 6 : 5) : 8; return 1;
+    case GL_ALPHA_BITS: v[0] = (c->format == GL_RGB || c->format == 0x4 || c->format == 0x5) ? 0 : 8; return 1;
+    case GL_DEPTH_BITS: v[0] = c->depth_bits; return 1;
+    case GL_STENCIL_BITS: case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
+    case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: case GL_INDEX_BITS: v[0] = 0; return 1;
+    case GL_SUBPIXEL_BITS: v[0] = FP_SUBPIXEL_BITS; return 1;
+    case GL_RGBA_MODE: v[0] = 1; return 1;
+    case GL_DOUBLEBUFFER: case GL_STEREO: v[0] = 0; return 1;
+    case GL_LIST_BASE: v[0] = c->list_base; return 1;
+    case GL_LIST_INDEX: v[0] = c->compiling ? c->compile_name : 0; return 1;
+    case GL_LIST_MODE: v[0] = c->compiling ? (c->compile_execute ? GL_COMPILE_AND_EXECUTE : GL_COMPILE) : 0; return 1;
+    case GL_PERSPECTIVE_CORRECTION_HINT: v[0] = c->hint[0]; return 1;
+    case GL_POINT_SMOOTH_HINT: v[0] = c->hint[1]; return 1;
+    case GL_LINE_SMOOTH_HINT: v[0] = c->hint[2]; return 1;
+    case GL_POLYGON_SMOOTH_HINT: v[0] = c->hint[3]; return 1;
+    case GL_FOG_HINT: v[0] = c->hint[4]; return 1;
+    case GL_PHONG_HINT_WIN: v[0] = c->hint_phong; return 1;
+    case GL_VERTEX_ARRAY_SIZE: v[0] = c->va.size ? c->va.size : 4; return 1;
+    case GL_VERTEX_ARRAY_TYPE: v[0] = c->va.type ? c->va.type : GL_FLOAT; return 1;
+    case GL_VERTEX_ARRAY_STRIDE: v[0] = c->va.stride; return 1;
+    case GL_NORMAL_ARRAY_TYPE: v[0] = c->na.type ? c->na.type : GL_FLOAT; return 1;
+    case GL_NORMAL_ARRAY_STRIDE: v[0] = c->na.stride; return 1;
+    case GL_COLOR_ARRAY_SIZE: v[0] = c->ca.size ? c->ca.size : 4; return 1;
+    case GL_COLOR_ARRAY_TYPE: v[0] = c->ca.type ? c->ca.type : GL_FLOAT; return 1;
+    case GL_COLOR_ARRAY_STRIDE: v[0] = c->ca.stride; return 1;
+    case GL_VERTEX_ARRAY: v[0] = c->va.enabled; return 1;
+    case GL_NORMAL_ARRAY: v[0] = c->na.enabled; return 1;
+    case GL_COLOR_ARRAY: v[0] = c->ca.enabled; return 1;
+    case GL_TEXTURE_COORD_ARRAY: v[0] = c->ta.enabled; return 1;
+    default: break;
+    }
+    /* capabilities */
+    switch (p) {
+    case GL_CULL_FACE: case GL_LIGHTING: case GL_DEPTH_TEST: case GL_NORMALIZE:
+    case GL_COLOR_MATERIAL: case GL_RESCALE_NORMAL: case GL_BLEND: case GL_FOG:
+    case GL_ALPHA_TEST: case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_DITHER:
+    case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_POLYGON_OFFSET_FILL:
+    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
+    case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
+    case GL_POLYGON_SMOOTH: case GL_MULTISAMPLE:
+        v[0] = fpgl_cap_enabled(c, p);
+        return 1;
+    default:
+        if (p >= GL_LIGHT0 && p < GL_LIGHT0 + 8) { v[0] = fpgl_cap_enabled(c, p); return 1; }
+        return 0;
+    }
+}
+
+static int query(GLenum p, double *v, int *kind, const char *who)
+{
+    fpgl_ctx *c = fpgl_cur;
+    int n;
+    if (!c || !c->fp) return 0;
+    n = get_values(c, p, v, kind);
+    if (!n) fpgl_error(GL_INVALID_ENUM, "%s: unknown pname %s", who, fpgl_enum_str(p));
+    return n;
+}
+
+static GLint color_to_int(double x)
+{
+    /* GL: [-1,1] -> [-2^31, 2^31-1] linearly */
+    double r = ((x + 1.0) * 4294967295.0 - 1.0) / 2.0 - 2147483648.0 + 0.5;
+    if (x >= 1.0) return 2147483647;
+    if (x <= -1.0) return (GLint)(-2147483647 - 1);
+    return (GLint)floor(r + 0.5);
+}
+
+static GLint round_int(double x)
+{
+    if (x >= 2147483647.0) return 2147483647;
+    if (x <= -2147483648.0) return (GLint)(-2147483647 - 1);
+    return (GLint)floor(x + 0.5);
+}
+
+void fpgl_glGetIntegerv(GLenum p, GLint *out)
+{
+    double v[16];
+    int kind, n = query(p, v, &kind, "glGetIntegerv"), i;
+    if (!out) return;
+    for (i = 0; i < n; i++) out[i] = kind == COLOR ? color_to_int(v[i]) : round_int(v[i]);
+}
+
+void fpgl_glGetFloatv(GLenum p, GLfloat *out)
+{
+    double v[16];
+    int kind, n = query(p, v, &kind, "glGetFloatv"), i;
+    if (!out) return;
+    for (i = 0; i < n; i++) out[i] = (float)v[i];
+}
+
+void fpgl_glGetDoublev(GLenum p, GLdouble *out)
+{
+    double v[16];
+    int kind, n = query(p, v, &kind, "glGetDoublev"), i;
+    if (!out) return;
+    for (i = 0; i < n; i++) out[i] = v[i];
+}
+
+void fpgl_glGetBooleanv(GLenum p, GLboolean *out)
+{
+    double v[16];
+    int kind, n = query(p, v, &kind, "glGetBooleanv"), i;
+    if (!out) return;
+    for (i = 0; i < n; i++) out[i] = v[i] != 0.0 ? GL_TRUE : GL_FALSE;
+}
+
+static int light_values(GLenum light, GLenum p, float *v, const char *who)
+{
+    fpgl_ctx *c = fpgl_cur;
+    const fpgl_light_shadow *l;
+    if (!c || !c->fp) return 0;
+    if (light < GL_LIGHT0 || light >= GL_LIGHT0 + 8) {
+        fpgl_error(GL_INVALID_ENUM, "%s: bad light %s", who, fpgl_enum_str(light));
+        return 0;
+    }
+    l = &c->light[light - GL_LIGHT0];
+    switch (p) {
+    case GL_AMBIENT: memcpy(v, l->ambient, 16); return 4;
+    case GL_DIFFUSE: memcpy(v, l->diffuse, 16); return 4;
+    case GL_SPECULAR: memcpy(v, l->specular, 16); return 4;
+    case GL_POSITION: memcpy(v, l->position, 16); return 4;
+    case GL_SPOT_DIRECTION: memcpy(v, l->spot_dir, 12); return 3;
+    case GL_SPOT_EXPONENT: v[0] = l->spot_exponent; return 1;
+    case GL_SPOT_CUTOFF: v[0] = l->spot_cutoff; return 1;
+    case GL_CONSTANT_ATTENUATION: v[0] = l->k[0]; return 1;
+    case GL_LINEAR_ATTENUATION: v[0] = l->k[1]; return 1;
+    case GL_QUADRATIC_ATTENUATION: v[0] = l->k[2]; return 1;
+    default:
+        fpgl_error(GL_INVALID_ENUM, "%s: bad pname %s", who, fpgl_enum_str(p));
+        return 0;
+    }
+}
+
+void fpgl_glGetLightfv(GLenum light, GLenum p, GLfloat *out)
+{
+    float v[4];
+    int n = light_values(light, p, v, "glGetLightfv"), i;
+    if (out) for (i = 0; i < n; i++) out[i] = v[i];
+}
+
+void fpgl_glGetLightiv(GLenum light, GLenum p, GLint *out)
+{
+    float v[4];
+    int n = light_values(light, p, v, "glGetLightiv"), i;
+    int col = p == GL_AMBIENT || p == GL_DIFFUSE || p == GL_SPECULAR;
+    if (out) for (i = 0; i < n; i++) out[i] = col ? color_to_int(v[i]) : round_int(v[i]);
+}
+
+static int material_values(GLenum face, GLenum p, float *v, const char *who)
+{
+    fpgl_ctx *c = fpgl_cur;
+    int f, k;
+    if (!c || !c->fp) return 0;
+    if (face != GL_FRONT && face != GL_BACK) {
+        fpgl_error(GL_INVALID_ENUM, "%s: bad face %s", who, fpgl_enum_str(face));
+        return 0;
+    }
+    f = face == GL_BACK;
+    switch (p) {
+    case GL_AMBIENT: k = 0; break;
+    case GL_DIFFUSE: k = 1; break;
+    case GL_SPECULAR: k = 2; break;
+    case GL_EMISSION: k = 3; break;
+    case GL_SHININESS: v[0] = c->mat[f][4][0]; return 1;
+    default:
+        fpgl_error(GL_INVALID_ENUM, "%s: bad pname %s", who, fpgl_enum_str(p));
+        return 0;
+    }
+    memcpy(v, c->mat[f][k], 16);
+    return 4;
+}
+
+void fpgl_glGetMaterialfv(GLenum face, GLenum p, GLfloat *out)
+{
+    float v[4];
+    int n = material_values(face, p, v, "glGetMaterialfv"), i;
+    if (out) for (i = 0; i < n; i++) out[i] = v[i];
+}
+
+void fpgl_glGetMaterialiv(GLenum face, GLenum p, GLint *out)
+{
+    float v[4];
+    int n = material_values(face, p, v, "glGetMaterialiv"), i;
+    if (out) for (i = 0; i < n; i++) out[i] = p == GL_SHININESS ? round_int(v[i]) : color_to_int(v[i]);
+}
+
+GLenum fpgl_glGetError(void)
+{
+    fpgl_ctx *c = fpgl_cur;
+    GLenum e;
+    if (!c) return GL_NO_ERROR;   /* no context: nothing can be recorded */
+    fpgl_take(c->fp);
+    e = c->error;
+    c->error = GL_NO_ERROR;
+    return e;
+}
+
+const GLubyte *fpgl_glGetString(GLenum name)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c || !c->fp) return NULL;
+    switch (name) {
+    case GL_VENDOR: return (const GLubyte *)"fastphong";
+    case GL_RENDERER: return (const GLubyte *)"fastphong (software rasterizer, fast Phong shading)";
+    case GL_VERSION: return (const GLubyte *)"1.3 fastphong 0.1";
+    case GL_EXTENSIONS: return (const GLubyte *)"GL_ARB_multitexture GL_WIN_phong_shading";
+    default:
+        fpgl_error(GL_INVALID_ENUM, "glGetString: bad name %s", fpgl_enum_str(name));
+        return NULL;
+    }
+}

@@ -1,0 +1,103 @@
+/*
+ * glpixels.c - glReadPixels, glPixelStore, glFlush, glFinish.
+ *
+ * glReadPixels reads the core's buffers through the public API
+ * (fp_color_buffer, fp_depth_buffer), so rendering still in flight is
+ * finished first.  Formats: GL_RGBA, GL_RGB, GL_BGRA, GL_DEPTH_COMPONENT;
+ * types GL_UNSIGNED_BYTE (colour), GL_FLOAT, GL_UNSIGNED_INT,
+ * GL_UNSIGNED_SHORT (depth).  Rows are GL_PACK_ALIGNMENT aligned.
+ */
+#include "glcontext.h"
+#include <string.h>
+
+void fpgl_glPixelStorei(GLenum p, GLint v)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c) return;
+    switch (p) {
+    case GL_PACK_ALIGNMENT: case GL_UNPACK_ALIGNMENT:
+        if (v != 1 && v != 2 && v != 4 && v != 8) {
+            fpgl_error(GL_INVALID_VALUE, "glPixelStorei: alignment %d", v);
+            return;
+        }
+        if (p == GL_PACK_ALIGNMENT) c->pack_alignment = v; else c->unpack_alignment = v;
+        return;
+    case GL_PACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS: case GL_PACK_SKIP_PIXELS:
+    case GL_UNPACK_ROW_LENGTH: case GL_UNPACK_SKIP_ROWS: case GL_UNPACK_SKIP_PIXELS:
+    case GL_PACK_SWAP_BYTES: case GL_PACK_LSB_FIRST: case GL_UNPACK_SWAP_BYTES:
+    case GL_UNPACK_LSB_FIRST: case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT:
+    case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES:
+        if (v < 0) { fpgl_error(GL_INVALID_VALUE, "glPixelStorei: negative value"); return; }
+        if (v != 0) fpgl_note_once(fpgl_enum_str(p), "glPixelStorei(%s): only 0 is applied", fpgl_enum_str(p));
+        return;
+    default:
+        fpgl_error(GL_INVALID_ENUM, "glPixelStorei: bad pname %s", fpgl_enum_str(p));
+    }
+}
+
+void fpgl_glPixelStoref(GLenum p, GLfloat v)
+{
+    fpgl_glPixelStorei(p, (GLint)(v + (v >= 0 ? 0.5f : -0.5f)));
+}
+
+void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type,
+                       void *pixels)
+{
+    fpgl_ctx *c = fpgl_cur;
+    int bw, bh, stride, i, j;
+    size_t bpp, row;
+    const uint8_t *col;
+    const uint32_t *dep;
+    if (!c || !c->fp) return;
+    if (w < 0 || h < 0) { fpgl_error(GL_INVALID_VALUE, "glReadPixels: negative size"); return; }
+    if (format == GL_DEPTH_COMPONENT) {
+        if (type != GL_FLOAT && type != GL_UNSIGNED_INT && type != GL_UNSIGNED_SHORT) {
+            fpgl_error(GL_INVALID_ENUM, "glReadPixels: depth type %s not supported", fpgl_enum_str(type));
+            return;
+        }
+        if (c->depth_bits == 0) { fpgl_error(GL_INVALID_OPERATION, "glReadPixels: no depth buffer"); return; }
+        bpp = type == GL_UNSIGNED_SHORT ? 2 : 4;
+    } else if (format == GL_RGBA || format == GL_BGRA || format == GL_RGB) {
+        if (type != GL_UNSIGNED_BYTE) {
+            fpgl_error(GL_INVALID_ENUM, "glReadPixels: colour type %s not supported", fpgl_enum_str(type));
+            return;
+        }
+        bpp = format == GL_RGB ? 3 : 4;
+    } else {
+        fpgl_error(GL_INVALID_ENUM, "glReadPixels: format %s not supported", fpgl_enum_str(format));
+        return;
+    }
+    if (!pixels || w == 0 || h == 0) return;
+    row = (size_t)w * bpp;
+    row = (row + (size_t)c->pack_alignment - 1) / (size_t)c->pack_alignment * (size_t)c->pack_alignment;
+    col = fp_color_buffer(c->fp, &bw, &bh, &stride);
+    dep = fp_depth_buffer(c->fp);
+    for (j = 0; j < h; j++) {
+        uint8_t *d = (uint8_t *)pixels + (size_t)j * row;
+        int yy = y + j;
+        for (i = 0; i < w; i++, d += bpp) {
+            int xx = x + i;
+            if (xx < 0 || yy < 0 || xx >= bw || yy >= bh) continue;   /* GL: undefined */
+            if (format == GL_DEPTH_COMPONENT) {
+                uint32_t z = dep[(size_t)yy * (size_t)bw + (size_t)xx];
+                if (type == GL_FLOAT) { float f = (float)(z / 4294967295.0); memcpy(d, &f, 4); }
+                else if (type == GL_UNSIGNED_INT) memcpy(d, &z, 4);
+                else { uint16_t s = (uint16_t)(z >> 16); memcpy(d, &s, 2); }
+            } else {
+                const uint8_t *s = col + (size_t)yy * (size_t)stride + 4 * (size_t)xx;
+                if (format == GL_BGRA) { d[0] = s[2]; d[1] = s[1]; d[2] = s[0]; d[3] = s[3]; }
+                else memcpy(d, s, bpp);
+            }
+        }
+    }
+}
+
+void fpgl_glFlush(void)
+{
+    if (fpgl_cur) fpgl_flush_to_user(fpgl_cur);
+}
+
+void fpgl_glFinish(void)
+{
+    if (fpgl_cur) fpgl_flush_to_user(fpgl_cur);
+}

@@ -1,0 +1,567 @@
+/*
+ * glstate.c - GL state commands: capabilities, depth, clear, viewport,
+ * faces, shading, hints, matrices, lights and materials.  Each maps to the
+ * fp_* call of the same meaning; the layer keeps a shadow of what it set
+ * for glGet*.  Argument errors are left to the core (same GL codes) unless
+ * the core lacks the state.
+ */
+#include "glcontext.h"
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const float ident[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+
+void fpgl_init_state(fpgl_ctx *c)
+{
+    static const float black[4] = { 0, 0, 0, 1 }, white[4] = { 1, 1, 1, 1 };
+    int i;
+    const char *s, *t;
+    c->clear_depth = 1.0;
+    c->depth_range[1] = 1.0;
+    c->depth_func = GL_LESS;
+    c->depth_mask = GL_TRUE;
+    c->cull_face = GL_BACK;
+    c->front_face = GL_CCW;
+    c->shade_model = GL_SMOOTH;
+    c->matrix_mode = GL_MODELVIEW;
+    c->mv_depth = c->proj_depth = 1;
+    c->cm_face = GL_FRONT_AND_BACK;
+    c->cm_mode = GL_AMBIENT_AND_DIFFUSE;
+    for (i = 0; i < 8; i++) {
+        fpgl_light_shadow *l = &c->light[i];
+        memcpy(l->ambient, black, sizeof black);
+        memcpy(l->diffuse, i ? black : white, sizeof white);
+        memcpy(l->specular, i ? black : white, sizeof white);
+        l->position[2] = 1.0f;
+        l->spot_dir[2] = -1.0f;
+        l->spot_cutoff = 180.0f;
+        l->k[0] = 1.0f;
+    }
+    for (i = 0; i < 2; i++) {
+        static const float a[4] = { 0.2f, 0.2f, 0.2f, 1 }, d[4] = { 0.8f, 0.8f, 0.8f, 1 };
+        memcpy(c->mat[i][0], a, sizeof a);
+        memcpy(c->mat[i][1], d, sizeof d);
+        memcpy(c->mat[i][2], black, sizeof black);
+        memcpy(c->mat[i][3], black, sizeof black);
+    }
+    c->lm_ambient[0] = c->lm_ambient[1] = c->lm_ambient[2] = 0.2f;
+    c->lm_ambient[3] = 1.0f;
+    c->cur_color[0] = c->cur_color[1] = c->cur_color[2] = c->cur_color[3] = 1.0f;
+    c->cur_normal[2] = 1.0f;
+    c->cur_tex[3] = 1.0f;
+    c->pack_alignment = c->unpack_alignment = 4;
+    c->hint_phong = GL_DONT_CARE;
+    for (i = 0; i < 5; i++) c->hint[i] = GL_DONT_CARE;
+    /* FASTPHONG_SHADING upgrades GL_SMOOTH in programs that never asked */
+    c->smooth_as = FP_SMOOTH;
+    s = getenv("FASTPHONG_SHADING");
+    if (s && strcmp(s, "phong") == 0) c->smooth_as = FP_PHONG;
+    else if (s && strcmp(s, "fastphong") == 0) c->smooth_as = FP_FASTPHONG;
+    else if (s && s[0] && strcmp(s, "gouraud") != 0)
+        fpgl_note_once("FASTPHONG_SHADING", "FASTPHONG_SHADING=%s unknown (gouraud|phong|fastphong): Gouraud", s);
+    t = getenv("FASTPHONG_TOLERANCE");
+    if (t && t[0]) {
+        char *end;
+        double v = strtod(t, &end);
+        if (*end || !(v >= 0.0) || !isfinite(v))
+            fpgl_note_once("FASTPHONG_TOLERANCE", "FASTPHONG_TOLERANCE=%s is not a number >= 0: ignored", t);
+        else c->tolerance = (float)v;
+    }
+    (void)ident;
+}
+
+/* GL_SMOOTH (or GL_PHONG_WIN with its hint) to the core's shade model. */
+void fpgl_apply_shading(fpgl_ctx *c)
+{
+    fp_enum m;
+    if (!c->fp) return;
+    if (c->shade_model == GL_FLAT) m = FP_FLAT;
+    else if (c->shade_model == GL_PHONG_WIN)
+        m = c->hint_phong == GL_FASTEST ? FP_FASTPHONG : FP_PHONG;
+    else m = c->smooth_as;
+    fp_shade_model(c->fp, m);
+}
+
+/* ---- capabilities ------------------------------------------------------- */
+
+/* Capabilities of GL 1.0-1.3 the layer accepts (glIsEnabled reports them)
+ * without applying them; enabling one notes it once. */
+static int accepted_cap(GLenum cap)
+{
+    switch (cap) {
+    case GL_ALPHA_TEST: case GL_AUTO_NORMAL: case GL_BLEND:
+    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
+    case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
+    case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_FOG: case GL_INDEX_LOGIC_OP:
+    case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
+    case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+    case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE: case GL_SCISSOR_TEST:
+    case GL_STENCIL_TEST: case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
+    case GL_TEXTURE_CUBE_MAP: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
+    case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q: case GL_MULTISAMPLE:
+    case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
+    case GL_MAP1_COLOR_4: case GL_MAP1_INDEX: case GL_MAP1_NORMAL:
+    case GL_MAP1_TEXTURE_COORD_1: case GL_MAP1_TEXTURE_COORD_2: case GL_MAP1_TEXTURE_COORD_3:
+    case GL_MAP1_TEXTURE_COORD_4: case GL_MAP1_VERTEX_3: case GL_MAP1_VERTEX_4:
+    case GL_MAP2_COLOR_4: case GL_MAP2_INDEX: case GL_MAP2_NORMAL:
+    case GL_MAP2_TEXTURE_COORD_1: case GL_MAP2_TEXTURE_COORD_2: case GL_MAP2_TEXTURE_COORD_3:
+    case GL_MAP2_TEXTURE_COORD_4: case GL_MAP2_VERTEX_3: case GL_MAP2_VERTEX_4:
+    case GL_RESCALE_NORMAL:
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+static int core_cap(GLenum cap)
+{
+    return cap == GL_CULL_FACE || cap == GL_LIGHTING || cap == GL_DEPTH_TEST ||
+           cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL ||
+           (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8);
+}
+
+static int extra_index(const fpgl_ctx *c, GLenum cap)
+{
+    int i;
+    for (i = 0; i < c->n_extra; i++)
+        if (c->cap_extra[i] == cap) return i;
+    return -1;
+}
+
+static int extra_enabled(const fpgl_ctx *c, GLenum cap)
+{
+    if (cap == GL_DITHER || cap == GL_MULTISAMPLE)   /* on by default */
+        return extra_index(c, cap) < 0;
+    return extra_index(c, cap) >= 0;
+}
+
+static void set_extra(fpgl_ctx *c, GLenum cap, int on)
+{
+    int i = extra_index(c, cap), want = on;
+    if (cap == GL_DITHER || cap == GL_MULTISAMPLE) want = !on;   /* list holds non-defaults */
+    if (want && i < 0 && c->n_extra < 32) c->cap_extra[c->n_extra++] = cap;
+    if (!want && i >= 0) c->cap_extra[i] = c->cap_extra[--c->n_extra];
+}
+
+static void normalize_state(fpgl_ctx *c)
+{
+    /* GL_RESCALE_NORMAL is applied as GL_NORMALIZE: equal for unit
+     * normals under uniform scales, which is what RESCALE is for */
+    if (extra_enabled(c, GL_RESCALE_NORMAL) || (c->enables_bits & 1u))
+        fp_enable(c->fp, FP_NORMALIZE);
+    else
+        fp_disable(c->fp, FP_NORMALIZE);
+}
+
+static void enable(GLenum cap, int on, const char *who)
+{
+    FPGL_FP(fp);
+    if (cap == GL_NORMALIZE) {
+        c->enables_bits = on ? (c->enables_bits | 1u) : (c->enables_bits & ~1u);
+        normalize_state(c);
+        return;
+    }
+    if (core_cap(cap)) {
+        if (on) fp_enable(fp, cap); else fp_disable(fp, cap);
+        return;
+    }
+    if (accepted_cap(cap)) {
+        set_extra(c, cap, on);
+        if (cap == GL_RESCALE_NORMAL) normalize_state(c);
+        else if (on && cap != GL_DITHER && cap != GL_MULTISAMPLE)
+            fpgl_note_once(fpgl_enum_str(cap), "%s(%s): accepted, not applied", who, fpgl_enum_str(cap));
+        return;
+    }
+    fpgl_error(GL_INVALID_ENUM, "%s: bad capability %s", who, fpgl_enum_str(cap));
+}
+
+void fpgl_glEnable(GLenum cap) { enable(cap, 1, "glEnable"); }
+void fpgl_glDisable(GLenum cap) { enable(cap, 0, "glDisable"); }
+
+GLboolean fpgl_glIsEnabled(GLenum cap)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c || !c->fp) return GL_FALSE;
+    if (cap == GL_NORMALIZE) return (c->enables_bits & 1u) ? GL_TRUE : GL_FALSE;
+    if (core_cap(cap)) return fp_is_enabled(c->fp, cap) ? GL_TRUE : GL_FALSE;
+    if (accepted_cap(cap)) return extra_enabled(c, cap) ? GL_TRUE : GL_FALSE;
+    if (cap == GL_VERTEX_ARRAY) return (GLboolean)c->va.enabled;
+    if (cap == GL_NORMAL_ARRAY) return (GLboolean)c->na.enabled;
+    if (cap == GL_COLOR_ARRAY) return (GLboolean)c->ca.enabled;
+    if (cap == GL_TEXTURE_COORD_ARRAY) return (GLboolean)c->ta.enabled;
+    if (cap == GL_INDEX_ARRAY || cap == GL_EDGE_FLAG_ARRAY) return GL_FALSE;
+    fpgl_error(GL_INVALID_ENUM, "glIsEnabled: bad capability %s", fpgl_enum_str(cap));
+    return GL_FALSE;
+}
+
+int fpgl_cap_enabled(fpgl_ctx *c, GLenum cap)   /* for glGet */
+{
+    if (cap == GL_NORMALIZE) return (c->enables_bits & 1u) != 0;
+    if (core_cap(cap)) return fp_is_enabled(c->fp, cap);
+    return extra_enabled(c, cap);
+}
+
+/* ---- frame ---------------------------------------------------------------- */
+
+void fpgl_glViewport(GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    FPGL_FP(fp);
+    fp_viewport(fp, x, y, w, h);
+    if (w >= 0 && h >= 0) {
+        c->viewport[0] = x; c->viewport[1] = y;
+        c->viewport[2] = w > 16384 ? 16384 : w;
+        c->viewport[3] = h > 16384 ? 16384 : h;
+    }
+}
+
+static double clamp01(double v) { return v > 1.0 ? 1.0 : (v > 0.0 ? v : 0.0); }
+
+void fpgl_glDepthRange(GLdouble n, GLdouble f)
+{
+    FPGL_FP(fp);
+    fp_depth_range(fp, n, f);
+    c->depth_range[0] = clamp01(n);
+    c->depth_range[1] = clamp01(f);
+}
+
+void fpgl_glClearColor(GLfloat r, GLfloat g, GLfloat b, GLfloat a)
+{
+    FPGL_FP(fp);
+    c->clear_color[0] = (float)clamp01(r); c->clear_color[1] = (float)clamp01(g);
+    c->clear_color[2] = (float)clamp01(b); c->clear_color[3] = (float)clamp01(a);
+    fp_clear_color(fp, c->clear_color[0], c->clear_color[1], c->clear_color[2], c->clear_color[3]);
+}
+
+void fpgl_glClearDepth(GLdouble d)
+{
+    FPGL_FP(fp);
+    c->clear_depth = clamp01(d);
+    fp_clear_depth(fp, c->clear_depth);
+}
+
+void fpgl_glClear(GLbitfield mask)
+{
+    FPGL_FP(fp);
+    if (mask & ~(GLbitfield)(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT |
+                             GL_ACCUM_BUFFER_BIT)) {
+        fpgl_error(GL_INVALID_VALUE, "glClear: bad mask 0x%x", mask);
+        return;
+    }
+    if (c->depth_bits == 0) mask &= ~(GLbitfield)GL_DEPTH_BUFFER_BIT;
+    fp_clear(fp, mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT));
+}
+
+void fpgl_glDepthFunc(GLenum func)
+{
+    FPGL_FP(fp);
+    fp_depth_func(fp, func);
+    if (func >= GL_NEVER && func <= GL_ALWAYS) c->depth_func = func;
+}
+
+void fpgl_glDepthMask(GLboolean flag)
+{
+    FPGL_FP(fp);
+    fp_depth_mask(fp, flag);
+    c->depth_mask = flag ? GL_TRUE : GL_FALSE;
+}
+
+void fpgl_glCullFace(GLenum mode)
+{
+    FPGL_FP(fp);
+    fp_cull_face(fp, mode);
+    if (mode == GL_FRONT || mode == GL_BACK || mode == GL_FRONT_AND_BACK) c->cull_face = mode;
+}
+
+void fpgl_glFrontFace(GLenum mode)
+{
+    FPGL_FP(fp);
+    fp_front_face(fp, mode);
+    if (mode == GL_CW || mode == GL_CCW) c->front_face = mode;
+}
+
+void fpgl_glShadeModel(GLenum mode)
+{
+    FPGL_FP(fp);
+    if (mode != GL_FLAT && mode != GL_SMOOTH && mode != GL_PHONG_WIN) {
+        fpgl_error(GL_INVALID_ENUM, "glShadeModel: bad mode %s", fpgl_enum_str(mode));
+        return;
+    }
+    (void)fp;
+    c->shade_model = mode;
+    fpgl_apply_shading(c);
+}
+
+void fpgl_glHint(GLenum target, GLenum mode)
+{
+    int k;
+    FPGL_FP(fp);
+    (void)fp;
+    if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
+        fpgl_error(GL_INVALID_ENUM, "glHint: bad mode %s", fpgl_enum_str(mode));
+        return;
+    }
+    switch (target) {
+    case GL_PHONG_HINT_WIN: c->hint_phong = mode; fpgl_apply_shading(c); return;
+    case GL_PERSPECTIVE_CORRECTION_HINT: k = 0; break;
+    case GL_POINT_SMOOTH_HINT: k = 1; break;
+    case GL_LINE_SMOOTH_HINT: k = 2; break;
+    case GL_POLYGON_SMOOTH_HINT: k = 3; break;
+    case GL_FOG_HINT: k = 4; break;
+    case GL_TEXTURE_COMPRESSION_HINT: return;
+    default:
+        fpgl_error(GL_INVALID_ENUM, "glHint: bad target %s", fpgl_enum_str(target));
+        return;
+    }
+    c->hint[k] = mode;
+}
+
+/* ---- matrices ------------------------------------------------------------ */
+/* GL_TEXTURE is accepted as a matrix mode (texturing is out of scope): its
+ * operations only keep the stack depth. */
+static int tex_mode(fpgl_ctx *c) { return c->matrix_mode == GL_TEXTURE; }
+static int tex_depth = 1;
+
+void fpgl_glMatrixMode(GLenum mode)
+{
+    FPGL_FP(fp);
+    if (mode == GL_TEXTURE) { c->matrix_mode = mode; return; }
+    if (mode != GL_MODELVIEW && mode != GL_PROJECTION) {
+        fpgl_error(GL_INVALID_ENUM, "glMatrixMode: bad mode %s", fpgl_enum_str(mode));
+        return;
+    }
+    fp_matrix_mode(fp, mode);
+    c->matrix_mode = mode;
+}
+
+void fpgl_glPushMatrix(void)
+{
+    int *d, max;
+    FPGL_FP(fp);
+    if (tex_mode(c)) { d = &tex_depth; max = 10; }
+    else if (c->matrix_mode == GL_MODELVIEW) { d = &c->mv_depth; max = FP_MAX_MODELVIEW_DEPTH; }
+    else { d = &c->proj_depth; max = FP_MAX_PROJECTION_DEPTH; }
+    if (*d >= max) { fpgl_error(GL_STACK_OVERFLOW, "glPushMatrix: stack full"); return; }
+    if (!tex_mode(c)) fp_push_matrix(fp);
+    (*d)++;
+}
+
+void fpgl_glPopMatrix(void)
+{
+    int *d;
+    FPGL_FP(fp);
+    if (tex_mode(c)) d = &tex_depth;
+    else d = c->matrix_mode == GL_MODELVIEW ? &c->mv_depth : &c->proj_depth;
+    if (*d <= 1) { fpgl_error(GL_STACK_UNDERFLOW, "glPopMatrix: stack empty"); return; }
+    if (!tex_mode(c)) fp_pop_matrix(fp);
+    (*d)--;
+}
+
+#define MATRIX_OP(call)                                                      \
+    FPGL_FP(fp);                                                             \
+    if (tex_mode(c)) return;                                                 \
+    call
+
+void fpgl_glLoadIdentity(void) { MATRIX_OP(fp_load_identity(fp)); }
+
+static int copy_matrix(const void *src, int dbl, float m[16])
+{
+    int i;
+    if (!src) { fpgl_error(GL_INVALID_VALUE, "matrix: NULL pointer"); return 0; }
+    for (i = 0; i < 16; i++) m[i] = dbl ? (float)((const double *)src)[i] : ((const float *)src)[i];
+    return 1;
+}
+
+void fpgl_glLoadMatrixf(const GLfloat *m) { float f[16]; MATRIX_OP(if (copy_matrix(m, 0, f)) fp_load_matrixf(fp, f)); }
+void fpgl_glLoadMatrixd(const GLdouble *m) { float f[16]; MATRIX_OP(if (copy_matrix(m, 1, f)) fp_load_matrixf(fp, f)); }
+void fpgl_glMultMatrixf(const GLfloat *m) { float f[16]; MATRIX_OP(if (copy_matrix(m, 0, f)) fp_mult_matrixf(fp, f)); }
+void fpgl_glMultMatrixd(const GLdouble *m) { float f[16]; MATRIX_OP(if (copy_matrix(m, 1, f)) fp_mult_matrixf(fp, f)); }
+
+static void transpose(const float *in, float *out)
+{
+    int r, k;
+    for (r = 0; r < 4; r++) for (k = 0; k < 4; k++) out[r * 4 + k] = in[k * 4 + r];
+}
+
+void fpgl_glLoadTransposeMatrixf(const GLfloat *m) { float f[16], t[16]; MATRIX_OP(if (copy_matrix(m, 0, f)) { transpose(f, t); fp_load_matrixf(fp, t); }); }
+void fpgl_glLoadTransposeMatrixd(const GLdouble *m) { float f[16], t[16]; MATRIX_OP(if (copy_matrix(m, 1, f)) { transpose(f, t); fp_load_matrixf(fp, t); }); }
+void fpgl_glMultTransposeMatrixf(const GLfloat *m) { float f[16], t[16]; MATRIX_OP(if (copy_matrix(m, 0, f)) { transpose(f, t); fp_mult_matrixf(fp, t); }); }
+void fpgl_glMultTransposeMatrixd(const GLdouble *m) { float f[16], t[16]; MATRIX_OP(if (copy_matrix(m, 1, f)) { transpose(f, t); fp_mult_matrixf(fp, t); }); }
+
+void fpgl_glTranslatef(GLfloat x, GLfloat y, GLfloat z) { MATRIX_OP(fp_translatef(fp, x, y, z)); }
+void fpgl_glTranslated(GLdouble x, GLdouble y, GLdouble z) { MATRIX_OP(fp_translatef(fp, (float)x, (float)y, (float)z)); }
+void fpgl_glScalef(GLfloat x, GLfloat y, GLfloat z) { MATRIX_OP(fp_scalef(fp, x, y, z)); }
+void fpgl_glScaled(GLdouble x, GLdouble y, GLdouble z) { MATRIX_OP(fp_scalef(fp, (float)x, (float)y, (float)z)); }
+void fpgl_glRotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) { MATRIX_OP(fp_rotatef(fp, a, x, y, z)); }
+void fpgl_glRotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) { MATRIX_OP(fp_rotatef(fp, (float)a, (float)x, (float)y, (float)z)); }
+
+void fpgl_glFrustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+{
+    MATRIX_OP(fp_frustum(fp, l, r, b, t, n, f));
+}
+
+void fpgl_glOrtho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f)
+{
+    MATRIX_OP(fp_ortho(fp, l, r, b, t, n, f));
+}
+
+/* ---- lights and materials ---------------------------------------------- */
+
+static void eye_transform(fp_context *fp, const float *p, int n, float *out)
+{
+    float mv[16];
+    int r;
+    fp_get_matrixf(fp, FP_MODELVIEW, mv);
+    for (r = 0; r < n; r++)
+        out[r] = mv[r] * p[0] + mv[4 + r] * p[1] + mv[8 + r] * p[2] + (n == 4 ? mv[12 + r] * p[3] : 0.0f);
+}
+
+void fpgl_glLightfv(GLenum light, GLenum pname, const GLfloat *params)
+{
+    fpgl_light_shadow *l;
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_lightfv(fp, light, pname, params);
+    if (fpgl_take(fp)) return;
+    l = &c->light[light - GL_LIGHT0];
+    switch (pname) {
+    case GL_AMBIENT: memcpy(l->ambient, params, 16); break;
+    case GL_DIFFUSE: memcpy(l->diffuse, params, 16); break;
+    case GL_SPECULAR: memcpy(l->specular, params, 16); break;
+    case GL_POSITION: eye_transform(fp, params, 4, l->position); break;
+    case GL_SPOT_DIRECTION: eye_transform(fp, params, 3, l->spot_dir); break;
+    case GL_SPOT_EXPONENT: l->spot_exponent = params[0]; break;
+    case GL_SPOT_CUTOFF: l->spot_cutoff = params[0]; break;
+    case GL_CONSTANT_ATTENUATION: l->k[0] = params[0]; break;
+    case GL_LINEAR_ATTENUATION: l->k[1] = params[0]; break;
+    case GL_QUADRATIC_ATTENUATION: l->k[2] = params[0]; break;
+    default: break;
+    }
+}
+
+static int is_color_pname(GLenum p)
+{
+    return p == GL_AMBIENT || p == GL_DIFFUSE || p == GL_SPECULAR || p == GL_EMISSION ||
+           p == GL_AMBIENT_AND_DIFFUSE || p == GL_LIGHT_MODEL_AMBIENT;
+}
+
+/* GL: integer colours map linearly to [-1,1]; other values convert directly. */
+static void ints_to_floats(GLenum pname, const GLint *p, float *out)
+{
+    size_t i, n = fpgl_pname_count(pname);
+    for (i = 0; i < n; i++)
+        out[i] = is_color_pname(pname) ? (float)((2.0 * p[i] + 1.0) / 4294967295.0) : (float)p[i];
+}
+
+void fpgl_glLightf(GLenum light, GLenum pname, GLfloat v)
+{
+    if (fpgl_pname_count(pname) > 1) { fpgl_error(GL_INVALID_ENUM, "glLightf: vector parameter"); return; }
+    fpgl_glLightfv(light, pname, &v);
+}
+
+void fpgl_glLighti(GLenum light, GLenum pname, GLint v)
+{
+    fpgl_glLightf(light, pname, (float)v);
+}
+
+void fpgl_glLightiv(GLenum light, GLenum pname, const GLint *p)
+{
+    float f[4];
+    if (!p) { fpgl_error(GL_INVALID_VALUE, "glLightiv: NULL"); return; }
+    ints_to_floats(pname, p, f);
+    fpgl_glLightfv(light, pname, f);
+}
+
+void fpgl_glLightModelfv(GLenum pname, const GLfloat *p)
+{
+    FPGL_FP(fp);
+    fp_light_modelfv(fp, pname, p);
+    if (!p) return;
+    switch (pname) {
+    case GL_LIGHT_MODEL_AMBIENT: memcpy(c->lm_ambient, p, 16); break;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER: c->lm_local = p[0] != 0.0f; break;
+    case GL_LIGHT_MODEL_TWO_SIDE: c->lm_two_side = p[0] != 0.0f; break;
+    default: break;
+    }
+}
+
+void fpgl_glLightModelf(GLenum pname, GLfloat v)
+{
+    if (pname == GL_LIGHT_MODEL_AMBIENT) { fpgl_error(GL_INVALID_ENUM, "glLightModelf: vector parameter"); return; }
+    fpgl_glLightModelfv(pname, &v);
+}
+
+void fpgl_glLightModeli(GLenum pname, GLint v) { fpgl_glLightModelf(pname, (float)v); }
+
+void fpgl_glLightModeliv(GLenum pname, const GLint *p)
+{
+    float f[4];
+    if (!p) { fpgl_error(GL_INVALID_VALUE, "glLightModeliv: NULL"); return; }
+    ints_to_floats(pname, p, f);
+    fpgl_glLightModelfv(pname, f);
+}
+
+static int mat_index(GLenum pname)
+{
+    switch (pname) {
+    case GL_AMBIENT: return 0;
+    case GL_DIFFUSE: return 1;
+    case GL_SPECULAR: return 2;
+    case GL_EMISSION: return 3;
+    case GL_SHININESS: return 4;
+    default: return -1;
+    }
+}
+
+void fpgl_mat_shadow(fpgl_ctx *c, GLenum face, GLenum pname, const float *p)
+{
+    int f;
+    for (f = 0; f < 2; f++) {
+        if (face == (f ? GL_FRONT : GL_BACK)) continue;
+        if (pname == GL_AMBIENT_AND_DIFFUSE) {
+            memcpy(c->mat[f][0], p, 16);
+            memcpy(c->mat[f][1], p, 16);
+        } else if (pname == GL_SHININESS) {
+            c->mat[f][4][0] = p[0];
+        } else if (mat_index(pname) >= 0) {
+            memcpy(c->mat[f][mat_index(pname)], p, 16);
+        }
+    }
+}
+
+void fpgl_glMaterialfv(GLenum face, GLenum pname, const GLfloat *p)
+{
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_materialfv(fp, face, pname, p);
+    if (fpgl_take(fp)) return;
+    fpgl_mat_shadow(c, face, pname, p);
+}
+
+void fpgl_glMaterialf(GLenum face, GLenum pname, GLfloat v)
+{
+    if (pname != GL_SHININESS) { fpgl_error(GL_INVALID_ENUM, "glMaterialf: vector parameter"); return; }
+    fpgl_glMaterialfv(face, pname, &v);
+}
+
+void fpgl_glMateriali(GLenum face, GLenum pname, GLint v) { fpgl_glMaterialf(face, pname, (float)v); }
+
+void fpgl_glMaterialiv(GLenum face, GLenum pname, const GLint *p)
+{
+    float f[4];
+    if (!p) { fpgl_error(GL_INVALID_VALUE, "glMaterialiv: NULL"); return; }
+    ints_to_floats(pname, p, f);
+    fpgl_glMaterialfv(face, pname, f);
+}
+
+void fpgl_glColorMaterial(GLenum face, GLenum mode)
+{
+    FPGL_FP(fp);
+    fp_color_material(fp, face, mode);
+    if ((face == GL_FRONT || face == GL_BACK || face == GL_FRONT_AND_BACK) &&
+        (mode == GL_AMBIENT || mode == GL_DIFFUSE || mode == GL_SPECULAR ||
+         mode == GL_EMISSION || mode == GL_AMBIENT_AND_DIFFUSE)) {
+        c->cm_face = face;
+        c->cm_mode = mode;
+    }
+}

@@ -1,0 +1,307 @@
+/*
+ * glvertex.c - glBegin/glEnd, current attributes, glRect and the client
+ * vertex arrays.  The attribute variants (glVertex2s ... glColor4uiv) are
+ * generated from gl.xml and convert to float before reaching the sinks
+ * here.  Triangle-based modes go to the core's immediate mode; points and
+ * lines are accepted and not rasterized (noted once).
+ */
+#include "glcontext.h"
+#include <string.h>
+
+static int triangle_mode(GLenum m)
+{
+    return m >= GL_TRIANGLES && m <= GL_POLYGON;
+}
+
+void fpgl_glBegin(GLenum mode)
+{
+    FPGL_FP(fp);
+    if (c->in_begin) { fpgl_error(GL_INVALID_OPERATION, "glBegin inside glBegin/glEnd"); return; }
+    if (mode > GL_POLYGON) { fpgl_error(GL_INVALID_ENUM, "glBegin: bad mode %s", fpgl_enum_str(mode)); return; }
+    if (triangle_mode(mode)) {
+        fpgl_take(fp);
+        fp_begin(fp, mode);
+        if (fpgl_take(fp)) return;
+    } else {
+        fpgl_note_once("points-lines", "GL_POINTS and GL_LINE* primitives are accepted, not rasterized");
+    }
+    c->in_begin = 1;
+    c->prim = mode;
+}
+
+void fpgl_glEnd(void)
+{
+    FPGL_FP(fp);
+    if (!c->in_begin) { fpgl_error(GL_INVALID_OPERATION, "glEnd without glBegin"); return; }
+    if (triangle_mode(c->prim)) fp_end(fp);
+    c->in_begin = 0;
+}
+
+void fpgl_attr_vertex(float x, float y, float z, float w)
+{
+    FPGL_FP(fp);
+    /* GL leaves a vertex outside glBegin/glEnd undefined: ignored, no error */
+    if (!c->in_begin || !triangle_mode(c->prim)) return;
+    fp_vertex4f(fp, x, y, z, w);
+}
+
+void fpgl_attr_normal(float x, float y, float z)
+{
+    FPGL_FP(fp);
+    c->cur_normal[0] = x; c->cur_normal[1] = y; c->cur_normal[2] = z;
+    fp_normal3f(fp, x, y, z);
+}
+
+void fpgl_attr_color(float r, float g, float b, float a)
+{
+    FPGL_FP(fp);
+    c->cur_color[0] = r; c->cur_color[1] = g; c->cur_color[2] = b; c->cur_color[3] = a;
+    fp_color4f(fp, r, g, b, a);
+    if ((fp_is_enabled(fp, FP_COLOR_MATERIAL))) {
+        extern void fpgl_mat_shadow(fpgl_ctx *, GLenum, GLenum, const float *);
+        fpgl_mat_shadow(c, c->cm_face, c->cm_mode, c->cur_color);
+    }
+}
+
+void fpgl_attr_texcoord(GLenum unit, float s, float t, float r, float q)
+{
+    FPGL_FP(fp);
+    (void)fp;
+    if (unit < GL_TEXTURE0 || unit > GL_TEXTURE31) {
+        fpgl_error(GL_INVALID_ENUM, "glMultiTexCoord: bad unit %s", fpgl_enum_str(unit));
+        return;
+    }
+    if (unit != GL_TEXTURE0) return;   /* one unit (texturing is out of scope) */
+    c->cur_tex[0] = s; c->cur_tex[1] = t; c->cur_tex[2] = r; c->cur_tex[3] = q;
+}
+
+void fpgl_rect(float x1, float y1, float x2, float y2)
+{
+    FPGL_FP(fp);
+    (void)fp;
+    if (c->in_begin) { fpgl_error(GL_INVALID_OPERATION, "glRect between glBegin and glEnd"); return; }
+    fpgl_glBegin(GL_POLYGON);
+    fpgl_attr_vertex(x1, y1, 0.0f, 1.0f);
+    fpgl_attr_vertex(x2, y1, 0.0f, 1.0f);
+    fpgl_attr_vertex(x2, y2, 0.0f, 1.0f);
+    fpgl_attr_vertex(x1, y2, 0.0f, 1.0f);
+    fpgl_glEnd();
+}
+
+/* ---- client arrays ---------------------------------------------------------- */
+
+static size_t type_size(GLenum t)
+{
+    switch (t) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: return 2;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_DOUBLE: return 8;
+    default: return 0;
+    }
+}
+
+static void set_array(fpgl_array *a, GLint size, GLenum type, GLsizei stride, const void *p,
+                      int size_lo, int size_hi, unsigned types, const char *who)
+{
+    /* types: bit per type, B UB S US I UI F D */
+    static const GLenum all[8] = { GL_BYTE, GL_UNSIGNED_BYTE, GL_SHORT, GL_UNSIGNED_SHORT,
+                                   GL_INT, GL_UNSIGNED_INT, GL_FLOAT, GL_DOUBLE };
+    int k, ok = 0;
+    if (!fpgl_cur) return;
+    for (k = 0; k < 8; k++) if ((types >> k & 1u) && all[k] == type) ok = 1;
+    if (!ok) { fpgl_error(GL_INVALID_ENUM, "%s: bad type %s", who, fpgl_enum_str(type)); return; }
+    if (size < size_lo || size > size_hi || stride < 0) {
+        fpgl_error(GL_INVALID_VALUE, "%s: bad size %d or stride %d", who, size, stride);
+        return;
+    }
+    a->size = size;
+    a->type = type;
+    a->stride = stride;
+    a->ptr = p;
+}
+
+#define T_B 1u
+#define T_UB 2u
+#define T_S 4u
+#define T_US 8u
+#define T_I 16u
+#define T_UI 32u
+#define T_F 64u
+#define T_D 128u
+
+void fpgl_glVertexPointer(GLint size, GLenum type, GLsizei stride, const void *p)
+{
+    if (fpgl_cur) set_array(&fpgl_cur->va, size, type, stride, p, 2, 4, T_S | T_I | T_F | T_D, "glVertexPointer");
+}
+
+void fpgl_glNormalPointer(GLenum type, GLsizei stride, const void *p)
+{
+    if (fpgl_cur) set_array(&fpgl_cur->na, 3, type, stride, p, 3, 3, T_B | T_S | T_I | T_F | T_D, "glNormalPointer");
+}
+
+void fpgl_glColorPointer(GLint size, GLenum type, GLsizei stride, const void *p)
+{
+    if (fpgl_cur) set_array(&fpgl_cur->ca, size, type, stride, p, 3, 4, 0xffu, "glColorPointer");
+}
+
+void fpgl_glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const void *p)
+{
+    if (fpgl_cur) set_array(&fpgl_cur->ta, size, type, stride, p, 1, 4, T_S | T_I | T_F | T_D, "glTexCoordPointer");
+}
+
+static fpgl_array *client_array(GLenum cap, const char *who)
+{
+    fpgl_ctx *c = fpgl_cur;
+    switch (cap) {
+    case GL_VERTEX_ARRAY: return &c->va;
+    case GL_NORMAL_ARRAY: return &c->na;
+    case GL_COLOR_ARRAY: return &c->ca;
+    case GL_TEXTURE_COORD_ARRAY: return &c->ta;
+    case GL_INDEX_ARRAY: case GL_EDGE_FLAG_ARRAY:
+        fpgl_note_once(who, "%s(%s): accepted, not applied", who, fpgl_enum_str(cap));
+        return NULL;
+    default:
+        fpgl_error(GL_INVALID_ENUM, "%s: bad array %s", who, fpgl_enum_str(cap));
+        return NULL;
+    }
+}
+
+void fpgl_glEnableClientState(GLenum cap)
+{
+    fpgl_array *a;
+    if (!fpgl_cur) return;
+    if ((a = client_array(cap, "glEnableClientState")) != NULL) a->enabled = 1;
+}
+
+void fpgl_glDisableClientState(GLenum cap)
+{
+    fpgl_array *a;
+    if (!fpgl_cur) return;
+    if ((a = client_array(cap, "glDisableClientState")) != NULL) a->enabled = 0;
+}
+
+/* Element i of an array as floats; normalized: GL's integer mapping. */
+static void fetch(const fpgl_array *a, GLint i, int normalized, float out[4])
+{
+    size_t es = type_size(a->type);
+    const unsigned char *p = (const unsigned char *)a->ptr +
+        (size_t)i * (a->stride ? (size_t)a->stride : es * (size_t)a->size);
+    int k;
+    for (k = 0; k < a->size; k++, p += es) {
+        double v;
+        switch (a->type) {
+        case GL_BYTE: { signed char x; memcpy(&x, p, 1); v = normalized ? (2.0 * x + 1.0) / 255.0 : x; break; }
+        case GL_UNSIGNED_BYTE: v = normalized ? *p / 255.0 : *p; break;
+        case GL_SHORT: { short x; memcpy(&x, p, 2); v = normalized ? (2.0 * x + 1.0) / 65535.0 : x; break; }
+        case GL_UNSIGNED_SHORT: { unsigned short x; memcpy(&x, p, 2); v = normalized ? x / 65535.0 : x; break; }
+        case GL_INT: { int x; memcpy(&x, p, 4); v = normalized ? (2.0 * x + 1.0) / 4294967295.0 : x; break; }
+        case GL_UNSIGNED_INT: { unsigned x; memcpy(&x, p, 4); v = normalized ? x / 4294967295.0 : x; break; }
+        case GL_FLOAT: { float x; memcpy(&x, p, 4); v = x; break; }
+        default: { double x; memcpy(&x, p, 8); v = x; break; }
+        }
+        out[k] = (float)v;
+    }
+}
+
+/* One element through the exported entry points, so that a list being
+ * compiled records it (GL 1.1 sec. 5.4: arrays are dereferenced). */
+static void element(fpgl_ctx *c, GLint i)
+{
+    float v[4];
+    if (c->ta.enabled && c->ta.ptr) {
+        v[1] = v[2] = 0.0f; v[3] = 1.0f;
+        fetch(&c->ta, i, 0, v);
+        glTexCoord4fv(v);
+    }
+    if (c->na.enabled && c->na.ptr) { fetch(&c->na, i, 1, v); glNormal3fv(v); }
+    if (c->ca.enabled && c->ca.ptr) {
+        v[3] = 1.0f;
+        fetch(&c->ca, i, 1, v);
+        glColor4fv(v);
+    }
+    if (c->va.enabled && c->va.ptr) {
+        v[2] = 0.0f; v[3] = 1.0f;
+        fetch(&c->va, i, 0, v);
+        glVertex4fv(v);
+    }
+}
+
+void fpgl_glArrayElement(GLint i)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c || !c->fp) return;
+    if (i < 0) { fpgl_error(GL_INVALID_VALUE, "glArrayElement: negative index"); return; }
+    element(c, i);
+}
+
+void fpgl_glDrawArrays(GLenum mode, GLint first, GLsizei count)
+{
+    fpgl_ctx *c = fpgl_cur;
+    GLint i;
+    if (!c || !c->fp) return;
+    if (mode > GL_POLYGON) { fpgl_error(GL_INVALID_ENUM, "glDrawArrays: bad mode %s", fpgl_enum_str(mode)); return; }
+    if (count < 0 || first < 0) { fpgl_error(GL_INVALID_VALUE, "glDrawArrays: negative first or count"); return; }
+    if (!c->va.enabled) return;
+    glBegin(mode);
+    for (i = 0; i < count; i++) element(c, first + i);
+    glEnd();
+}
+
+void fpgl_glDrawElements(GLenum mode, GLsizei count, GLenum type, const void *indices)
+{
+    fpgl_ctx *c = fpgl_cur;
+    GLsizei i;
+    if (!c || !c->fp) return;
+    if (mode > GL_POLYGON) { fpgl_error(GL_INVALID_ENUM, "glDrawElements: bad mode %s", fpgl_enum_str(mode)); return; }
+    if (type != GL_UNSIGNED_BYTE && type != GL_UNSIGNED_SHORT && type != GL_UNSIGNED_INT) {
+        fpgl_error(GL_INVALID_ENUM, "glDrawElements: bad type %s", fpgl_enum_str(type));
+        return;
+    }
+    if (count < 0) { fpgl_error(GL_INVALID_VALUE, "glDrawElements: negative count"); return; }
+    if (!c->va.enabled || !indices) return;
+    glBegin(mode);
+    for (i = 0; i < count; i++) {
+        GLuint k;
+        if (type == GL_UNSIGNED_BYTE) k = ((const GLubyte *)indices)[i];
+        else if (type == GL_UNSIGNED_SHORT) k = ((const GLushort *)indices)[i];
+        else k = ((const GLuint *)indices)[i];
+        element(c, (GLint)k);
+    }
+    glEnd();
+}
+
+void fpgl_glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer)
+{
+    /* GL 1.1 table 2.5: t c n v flags, sizes, colour type */
+    static const struct { GLenum f; int t, c, v; GLenum ct; int n; } tab[] = {
+        { GL_V2F, 0, 0, 2, 0, 0 }, { GL_V3F, 0, 0, 3, 0, 0 },
+        { GL_C4UB_V2F, 0, 4, 2, GL_UNSIGNED_BYTE, 0 }, { GL_C4UB_V3F, 0, 4, 3, GL_UNSIGNED_BYTE, 0 },
+        { GL_C3F_V3F, 0, 3, 3, GL_FLOAT, 0 }, { GL_N3F_V3F, 0, 0, 3, 0, 1 },
+        { GL_C4F_N3F_V3F, 0, 4, 3, GL_FLOAT, 1 }, { GL_T2F_V3F, 2, 0, 3, 0, 0 },
+        { GL_T4F_V4F, 4, 0, 4, 0, 0 }, { GL_T2F_C4UB_V3F, 2, 4, 3, GL_UNSIGNED_BYTE, 0 },
+        { GL_T2F_C3F_V3F, 2, 3, 3, GL_FLOAT, 0 }, { GL_T2F_N3F_V3F, 2, 0, 3, 0, 1 },
+        { GL_T2F_C4F_N3F_V3F, 2, 4, 3, GL_FLOAT, 1 }, { GL_T4F_C4F_N3F_V4F, 4, 4, 4, GL_FLOAT, 1 },
+    };
+    fpgl_ctx *c = fpgl_cur;
+    const unsigned char *p = (const unsigned char *)pointer;
+    size_t k, off = 0, csize;
+    int s;
+    if (!c) return;
+    if (stride < 0) { fpgl_error(GL_INVALID_VALUE, "glInterleavedArrays: negative stride"); return; }
+    for (k = 0; k < sizeof tab / sizeof tab[0]; k++) if (tab[k].f == format) break;
+    if (k == sizeof tab / sizeof tab[0]) {
+        fpgl_error(GL_INVALID_ENUM, "glInterleavedArrays: bad format %s", fpgl_enum_str(format));
+        return;
+    }
+    csize = tab[k].ct == GL_UNSIGNED_BYTE ? 4 : (size_t)tab[k].c * 4;
+    s = stride ? stride : (int)(4 * (size_t)tab[k].t + csize + (tab[k].n ? 12 : 0) + 4 * (size_t)tab[k].v);
+    c->ta.enabled = tab[k].t != 0;
+    c->ca.enabled = tab[k].c != 0;
+    c->na.enabled = tab[k].n;
+    c->va.enabled = 1;
+    if (tab[k].t) { set_array(&c->ta, tab[k].t, GL_FLOAT, s, p, 1, 4, T_F, "glInterleavedArrays"); off += 4 * (size_t)tab[k].t; }
+    if (tab[k].c) { set_array(&c->ca, tab[k].c, tab[k].ct, s, p + off, 3, 4, 0xffu, "glInterleavedArrays"); off += csize; }
+    if (tab[k].n) { set_array(&c->na, 3, GL_FLOAT, s, p + off, 3, 3, T_F, "glInterleavedArrays"); off += 12; }
+    set_array(&c->va, tab[k].v, GL_FLOAT, s, p + off, 2, 4, T_F, "glInterleavedArrays");
+}

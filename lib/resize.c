@@ -1,0 +1,50 @@
+/*
+ * resize.c - fp_resize: give a context new colour and depth buffers of
+ * another size (an OSMesa context bound to an image of a different size
+ * keeps its GL state).  Only for contexts that own their colour buffer.
+ */
+#include "context.h"
+#include <stdlib.h>
+
+void fp_resize(fp_context *ctx, int width, int height)
+{
+    uint8_t *color;
+    uint32_t *depth;
+    size_t i, n;
+    OUTSIDE_BEGIN(ctx, "fp_resize");
+    if (width < 1 || height < 1 || width > FP_MAX_SIZE || height > FP_MAX_SIZE) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_resize: size %dx%d outside 1..%d",
+                     width, height, FP_MAX_SIZE);
+        return;
+    }
+    if (!ctx->owns_color) {
+        fp_set_error(ctx, FP_INVALID_OPERATION, "fp_resize: the colour buffer belongs to the caller");
+        return;
+    }
+    if (ctx->pm) {
+        fp_set_error(ctx, FP_INVALID_OPERATION, "fp_resize: turn the pipeline model off first");
+        return;
+    }
+    if (width == ctx->width && height == ctx->height) return;
+    n = (size_t)width * (size_t)height;
+    color = (uint8_t *)calloc(n, 4);
+    depth = (uint32_t *)malloc(n * sizeof(uint32_t));
+    if (!color || !depth) {
+        free(color);
+        free(depth);
+        fp_set_error(ctx, FP_OUT_OF_MEMORY, "fp_resize: %dx%d", width, height);
+        return;
+    }
+    for (i = 0; i < n; i++) depth[i] = 0xffffffffu;
+    free(ctx->color);
+    free(ctx->depth);
+    ctx->color = color;
+    ctx->depth = depth;
+    ctx->width = width;
+    ctx->height = height;
+    ctx->stride = 4 * width;
+    ctx->fb.color = color;
+    ctx->fb.stride = (size_t)ctx->stride;
+    ctx->fb.depth = depth;
+    ctx->fb.dstride = (size_t)width;
+}
