@@ -164,6 +164,8 @@ static void enable(GLenum cap, int on, const char *who)
     }
     if (core_cap(cap)) {
         if (on) fp_enable(fp, cap); else fp_disable(fp, cap);
+        if (cap == GL_COLOR_MATERIAL)   /* glColor needs it inside glBegin */
+            c->enables_bits = on ? (c->enables_bits | 2u) : (c->enables_bits & ~2u);
         return;
     }
     if (accepted_cap(cap)) {

@@ -57,7 +57,7 @@ void fpgl_attr_color(float r, float g, float b, float a)
     FPGL_FP(fp);
     c->cur_color[0] = r; c->cur_color[1] = g; c->cur_color[2] = b; c->cur_color[3] = a;
     fp_color4f(fp, r, g, b, a);
-    if ((fp_is_enabled(fp, FP_COLOR_MATERIAL))) {
+    if (c->enables_bits & 2u) {   /* GL_COLOR_MATERIAL */
         extern void fpgl_mat_shadow(fpgl_ctx *, GLenum, GLenum, const float *);
         fpgl_mat_shadow(c, c->cm_face, c->cm_mode, c->cur_color);
     }

@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""difftest.py - run one GL program on Mesa and through fastphong, compare.
+
+  difftest.py --prog P --lib DIR --idiff I --log-dir D
+              [--fail F --failpercent Q] [--image NAME=F:Q ...]
+              [--ours-env K=V ...] [--mesa-env K=V ...]
+
+The program (tests/gl/*.c, linked with -lOSMesa) runs twice: with the
+system's libOSMesa (Mesa) and with LD_LIBRARY_PATH=DIR (fastphong).  Its
+standard output (glGetError codes, glGet values) must be identical.  Every
+image it wrote into its output directory is compared with idiff: a pixel
+fails when a channel differs by more than F/255; more than Q percent of
+failing pixels fail the test.  On a failure both images and idiff's
+|difference| x16 stay in D/NAME/; on success the directory is removed.
+Exit: 0 pass, 1 fail.
+"""
+import argparse
+import difflib
+import os
+import shutil
+import subprocess
+import sys
+
+
+def run(prog, outdir, env):
+    os.makedirs(outdir, exist_ok=True)
+    p = subprocess.run([prog, outdir], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                       universal_newlines=True, env=env, timeout=300)
+    return p.returncode, p.stdout, p.stderr
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument('--prog', required=True)
+    ap.add_argument('--lib', required=True)
+    ap.add_argument('--idiff', required=True)
+    ap.add_argument('--log-dir', required=True)
+    ap.add_argument('--fail', type=float, default=0.5)
+    ap.add_argument('--failpercent', type=float, default=0.0)
+    ap.add_argument('--image', action='append', default=[])
+    ap.add_argument('--ours-env', action='append', default=[])
+    ap.add_argument('--mesa-env', action='append', default=[])
+    args = ap.parse_args()
+    name = os.path.basename(args.prog)
+    work = os.path.join(args.log_dir, name)
+    shutil.rmtree(work, ignore_errors=True)
+
+    base = dict(os.environ)
+    base.pop('LD_LIBRARY_PATH', None)
+    for k in list(base):
+        if k.startswith('FASTPHONG_'):
+            del base[k]
+    mesa_env = dict(base)
+    mesa_env['LIBGL_ALWAYS_SOFTWARE'] = '1'
+    for kv in args.mesa_env:
+        k, v = kv.split('=', 1)
+        mesa_env[k] = v
+    ours_env = dict(base)
+    ours_env['LD_LIBRARY_PATH'] = os.path.abspath(args.lib)
+    ours_env['FASTPHONG_QUIET'] = '1'
+    for kv in args.ours_env:
+        k, v = kv.split('=', 1)
+        ours_env[k] = v
+
+    rc_m, out_m, err_m = run(args.prog, os.path.join(work, 'mesa'), mesa_env)
+    rc_o, out_o, err_o = run(args.prog, os.path.join(work, 'fastphong'), ours_env)
+    ok = True
+    if rc_m != 0:
+        print('FAIL: program exits %d on Mesa\n%s%s' % (rc_m, out_m, err_m))
+        return 1
+    if rc_o != 0:
+        print('FAIL: program exits %d on fastphong\n%s%s' % (rc_o, out_o, err_o))
+        ok = False
+    if out_m != out_o:
+        print('FAIL: output differs (- Mesa, + fastphong):')
+        sys.stdout.writelines(difflib.unified_diff(out_m.splitlines(True), out_o.splitlines(True),
+                                                   'mesa', 'fastphong'))
+        ok = False
+    else:
+        print('output identical (%d lines)' % len(out_m.splitlines()))
+    thresholds = {}
+    for s in args.image:
+        n, fq = s.split('=', 1)
+        f, q = fq.split(':')
+        thresholds[n] = (float(f), float(q))
+    images = sorted(f for f in os.listdir(os.path.join(work, 'mesa')) if f.endswith('.png'))
+    for img in images:
+        a = os.path.join(work, 'mesa', img)
+        b = os.path.join(work, 'fastphong', img)
+        if not os.path.exists(b):
+            print('FAIL %s: fastphong wrote no image' % img)
+            ok = False
+            continue
+        f, q = thresholds.get(img[:-4], (args.fail, args.failpercent))
+        diff = os.path.join(work, 'diff-' + img)
+        cmd = [args.idiff, '-v', '-fail', '%.6g' % (f / 255.0), '-failpercent', '%g' % q,
+               '-abs', '-scale', '16', '-o', diff, b, a]
+        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           universal_newlines=True)
+        summary = ' '.join(l.strip() for l in p.stdout.splitlines()
+                           if 'Mean error' in l or 'Max error' in l or 'above' in l)
+        if p.returncode in (0, 1):
+            print('image %s: pass (fail > %g/255 on > %g%%) %s' % (img, f, q, summary))
+        else:
+            print('FAIL image %s (idiff exit %d): %s\n  kept %s, %s and |difference| x16 %s'
+                  % (img, p.returncode, p.stdout, a, b, diff))
+            ok = False
+    if not images:
+        print('no images')
+    if ok:
+        shutil.rmtree(work, ignore_errors=True)
+        return 0
+    return 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,40 @@
+# Differential GL tests: `meson test --suite gl`.
+#
+# Each program here is an ordinary OSMesa program, compiled once against
+# the system's GL headers and linked with -lOSMesa (and -lGLU).
+# difftest.py runs it on Mesa and through fastphong's libOSMesa.so.8
+# (LD_LIBRARY_PATH) and compares what it prints exactly and its images
+# with idiff.  A failing comparison leaves both images and the difference
+# in BUILD/meson-logs/gl/NAME/.
+osmesa_sys = dependency('osmesa', required : false)
+glu_sys = dependency('glu', required : false)
+gl_idiff = find_program('idiff', required : false)
+if not (have_gl and osmesa_sys.found() and glu_sys.found() and have_oiio and gl_idiff.found())
+  message('gl suite disabled: needs the GL layer, Mesa OSMesa and GLU, OpenImageIO and idiff')
+  subdir_done()
+endif
+
+gl_log_dir = meson.project_build_root() / 'meson-logs' / 'gl'
+difftest = files('difftest.py')
+gl_python = import('python').find_installation('python3')
+gltest_image = static_library('gltest_image', 'gltest_image.cpp', dependencies : oiio_dep)
+
+# name : [extra difftest arguments]; thresholds are justified in README.md
+# of this directory... see the comments at each entry.
+gl_tests = {
+  # Primitives and colours: the fill rule and colour rounding are Mesa's
+  # (measured, tests/regression), so flat/depth/cull images are bit-exact;
+  # smooth colours may differ by 1/255 where interpolation crosses a
+  # rounding boundary (tests/regression: <= 0.8% of pixels).
+  'gl_primitives' : ['--fail', '1.5', '--failpercent', '0'],
+}
+
+foreach name, extra : gl_tests
+  exe = executable(name, name + '.c',
+    dependencies : [osmesa_sys, glu_sys],
+    link_with : gltest_image,
+    link_language : 'cpp')
+  test(name, gl_python, args : [difftest, '--prog', exe, '--lib', libosmesa_dir,
+                             '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir] + extra,
+       depends : [libosmesa], suite : 'gl', timeout : 120)
+endforeach
