@@ -154,6 +154,16 @@ static void normalize_state(fpgl_ctx *c)
         fp_disable(c->fp, FP_NORMALIZE);
 }
 
+void fpgl_mat_shadow(fpgl_ctx *c, GLenum face, GLenum pname, const float *p);
+
+/* GL: enabling colour material, or changing its face or mode while it is
+ * enabled, sets the tracked material to the current colour at once. */
+static void track_now(fpgl_ctx *c)
+{
+    fp_materialfv(c->fp, c->cm_face, c->cm_mode, c->cur_color);
+    fpgl_mat_shadow(c, c->cm_face, c->cm_mode, c->cur_color);
+}
+
 static void enable(GLenum cap, int on, const char *who)
 {
     FPGL_FP(fp);
@@ -164,8 +174,10 @@ static void enable(GLenum cap, int on, const char *who)
     }
     if (core_cap(cap)) {
         if (on) fp_enable(fp, cap); else fp_disable(fp, cap);
-        if (cap == GL_COLOR_MATERIAL)   /* glColor needs it inside glBegin */
+        if (cap == GL_COLOR_MATERIAL) {   /* glColor needs it inside glBegin */
             c->enables_bits = on ? (c->enables_bits | 2u) : (c->enables_bits & ~2u);
+            if (on) track_now(c);
+        }
         return;
     }
     if (accepted_cap(cap)) {
@@ -565,5 +577,6 @@ void fpgl_glColorMaterial(GLenum face, GLenum mode)
          mode == GL_EMISSION || mode == GL_AMBIENT_AND_DIFFUSE)) {
         c->cm_face = face;
         c->cm_mode = mode;
+        if (c->enables_bits & 2u) track_now(c);
     }
 }

@@ -27,6 +27,10 @@ gl_tests = {
   # smooth colours may differ by 1/255 where interpolation crosses a
   # rounding boundary (tests/regression: <= 0.8% of pixels).
   'gl_primitives' : ['--fail', '1.5', '--failpercent', '0'],
+  # Lighting per vertex in float, in a different order of operations from
+  # llvmpipe's: colours within 1/255 on most pixels (see tests/regression
+  # for Gouraud: <= 0.8% differ by 1/255)
+  'gl_lighting' : ['--fail', '1.5', '--failpercent', '0'],
 }
 
 foreach name, extra : gl_tests
