@@ -31,6 +31,15 @@ gl_tests = {
   # llvmpipe's: colours within 1/255 on most pixels (see tests/regression
   # for Gouraud: <= 0.8% differ by 1/255)
   'gl_lighting' : ['--fail', '1.5', '--failpercent', '0'],
+  # Arrays and lists reach the same immediate-mode path: as primitives.
+  'gl_arrays_lists' : ['--fail', '1.5', '--failpercent', '0'],
+  # OSMesa formats: the same smooth-shaded picture in every byte layout;
+  # measured: at most 2/255 on one pixel (Gouraud rounding).  RGB_565:
+  # fastphong rounds its 8-bit colours to 5/6/5 bits, llvmpipe its float
+  # colours: one 5-bit step (9/255 in the image, 5 bits widened to 8 by bit
+  # replication) on ~18% of pixels.
+  'gl_osmesa' : ['--fail', '2.5', '--failpercent', '0',
+                 '--image', 'rgb565_yup=9.5:0', '--image', 'rgb565_ydown_rowlen=9.5:0'],
 }
 
 foreach name, extra : gl_tests
