@@ -115,7 +115,7 @@ def main():
     impl = set()
     for src in sys.argv[3:]:
         with open(src, encoding='utf-8') as f:
-            impl |= set(re.findall(r'^[A-Za-z][\w ]*\bfpgl_(gl\w+)\s*\(', f.read(), re.M))
+            impl |= set(re.findall(r'^[A-Za-z][\w *]*\bfpgl_(gl\w+)\s*\(', f.read(), re.M))
     root = ET.parse(xml_path).getroot()
     cmds = {}
     for c in root.find('commands').findall('command'):

@@ -231,7 +231,7 @@ void fpgl_glArrayElement(GLint i)
 {
     fpgl_ctx *c = fpgl_cur;
     if (!c || !c->fp) return;
-    if (i < 0) { fpgl_error(GL_INVALID_VALUE, "glArrayElement: negative index"); return; }
+    if (i < 0) return;   /* undefined in GL; ignored without an error, as Mesa */
     element(c, i);
 }
 

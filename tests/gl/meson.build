@@ -40,6 +40,8 @@ gl_tests = {
   # replication) on ~18% of pixels.
   'gl_osmesa' : ['--fail', '2.5', '--failpercent', '0',
                  '--image', 'rgb565_yup=9.5:0', '--image', 'rgb565_ydown_rowlen=9.5:0'],
+  # Error codes must equal Mesa's; the image is one flat triangle.
+  'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }
 
 foreach name, extra : gl_tests
