@@ -22,11 +22,57 @@ import subprocess
 import sys
 
 
-def run(prog, outdir, env):
+def run(prog, outdir, env, extra):
     os.makedirs(outdir, exist_ok=True)
-    p = subprocess.run([prog, outdir], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+    p = subprocess.run([prog, outdir] + extra, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                        universal_newlines=True, env=env, timeout=300)
     return p.returncode, p.stdout, p.stderr
+
+
+def compare(args, img, ours, ref, f, q, diff):
+    cmd = [args.idiff, '-v', '-fail', '%.6g' % (f / 255.0), '-failpercent', '%g' % q,
+           '-abs', '-scale', '16', '-o', diff, ours, ref]
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       universal_newlines=True)
+    summary = ' '.join(l.strip() for l in p.stdout.splitlines()
+                       if 'Mean error' in l or 'Max error' in l or 'over' in l)
+    if p.returncode in (0, 1):
+        print('image %s vs %s: pass (fail > %g/255 on > %g%%) %s' % (img, ref, f, q, summary))
+        return True
+    print('FAIL image %s (idiff exit %d): %s\n  kept %s, %s and |difference| x16 %s'
+          % (img, p.returncode, p.stdout, ref, ours, diff))
+    return False
+
+
+def finish_refs(args, work, rc_o, out_o, err_o):
+    """fastphong's images against given references and fastphong-render."""
+    ok = rc_o == 0
+    if not ok:
+        print('FAIL: program exits %d on fastphong\n%s%s' % (rc_o, out_o, err_o))
+    print(out_o, end='')
+    outdir = os.path.join(work, 'fastphong')
+    images = sorted(f for f in os.listdir(outdir) if f.endswith('.png'))
+    for s in args.ref:
+        n, path = s.split('=', 1)
+        f, q = (args.fail, args.failpercent)
+        ok = compare(args, n, os.path.join(outdir, n + '.png'), path, f, q,
+                     os.path.join(work, 'diff-ref-' + n + '.png')) and ok
+    if args.render:
+        out = os.path.join(work, 'render.png')
+        cmd = [args.render] + args.render_arg + ['--out', out]
+        p = subprocess.run(cmd, stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True)
+        if p.returncode != 0 or not images:
+            print('FAIL: %s: %s' % (' '.join(cmd), p.stdout))
+            ok = False
+        else:
+            f, q = (float(x) for x in args.render_threshold.split(':'))
+            ok = compare(args, images[0], os.path.join(outdir, images[0]), out, f, q,
+                         os.path.join(work, 'diff-render.png')) and ok
+    if ok:
+        shutil.rmtree(work, ignore_errors=True)
+        return 0
+    return 1
 
 
 def main():
@@ -40,8 +86,19 @@ def main():
     ap.add_argument('--image', action='append', default=[])
     ap.add_argument('--ours-env', action='append', default=[])
     ap.add_argument('--mesa-env', action='append', default=[])
+    ap.add_argument('--arg', action='append', default=[], help='program argument after OUTDIR')
+    ap.add_argument('--no-mesa', action='store_true',
+                    help='compare fastphong with --ref / --render images only')
+    ap.add_argument('--ref', action='append', default=[],
+                    help='NAME=PATH: compare image NAME with PATH (a Mesa reference)')
+    ap.add_argument('--render', default=None,
+                    help='fastphong-render: its image (--render-arg=..., --out added) is '
+                         'compared with the first image of the program')
+    ap.add_argument('--render-arg', action='append', default=[])
+    ap.add_argument('--name', default=None, help='test name (log directory)')
+    ap.add_argument('--render-threshold', default='0.5:0')
     args = ap.parse_args()
-    name = os.path.basename(args.prog)
+    name = args.name or os.path.basename(args.prog)
     work = os.path.join(args.log_dir, name)
     shutil.rmtree(work, ignore_errors=True)
 
@@ -62,9 +119,15 @@ def main():
         k, v = kv.split('=', 1)
         ours_env[k] = v
 
-    rc_m, out_m, err_m = run(args.prog, os.path.join(work, 'mesa'), mesa_env)
-    rc_o, out_o, err_o = run(args.prog, os.path.join(work, 'fastphong'), ours_env)
     ok = True
+    rc_o, out_o, err_o = run(args.prog, os.path.join(work, 'fastphong'), ours_env, args.arg)
+    if rc_o == 77:
+        print('SKIP: %s' % (out_o + err_o).strip())
+        shutil.rmtree(work, ignore_errors=True)
+        return 77
+    if args.no_mesa:
+        return finish_refs(args, work, rc_o, out_o, err_o)
+    rc_m, out_m, err_m = run(args.prog, os.path.join(work, 'mesa'), mesa_env, args.arg)
     if rc_m != 0:
         print('FAIL: program exits %d on Mesa\n%s%s' % (rc_m, out_m, err_m))
         return 1
@@ -93,18 +156,7 @@ def main():
             continue
         f, q = thresholds.get(img[:-4], (args.fail, args.failpercent))
         diff = os.path.join(work, 'diff-' + img)
-        cmd = [args.idiff, '-v', '-fail', '%.6g' % (f / 255.0), '-failpercent', '%g' % q,
-               '-abs', '-scale', '16', '-o', diff, b, a]
-        p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                           universal_newlines=True)
-        summary = ' '.join(l.strip() for l in p.stdout.splitlines()
-                           if 'Mean error' in l or 'Max error' in l or 'above' in l)
-        if p.returncode in (0, 1):
-            print('image %s: pass (fail > %g/255 on > %g%%) %s' % (img, f, q, summary))
-        else:
-            print('FAIL image %s (idiff exit %d): %s\n  kept %s, %s and |difference| x16 %s'
-                  % (img, p.returncode, p.stdout, a, b, diff))
-            ok = False
+        ok = compare(args, img, b, a, f, q, diff) and ok
     if not images:
         print('no images')
     if ok:

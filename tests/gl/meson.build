@@ -53,3 +53,41 @@ foreach name, extra : gl_tests
                              '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir] + extra,
        depends : [libosmesa], suite : 'gl', timeout : 120)
 endforeach
+
+# A scene drawn as GL programs draw lit meshes (glBegin/glNormal3fv/
+# glVertex3fv): on Mesa against fastphong in Gouraud (thresholds of
+# tests/regression: > 1/255 on at most 0.01% of pixels, the measured
+# depth ties), and with FASTPHONG_SHADING=phong, fastphong only, against
+# Mesa's GLSL per-fragment reference (data/ref, tests/regression's phong
+# thresholds: > 2/255 on at most 0.01%) and fastphong-render --shading
+# phong of the same scene (the same core; bit-identical).
+gl_scene = executable('gl_scene', 'gl_scene.c',
+  dependencies : [osmesa_sys, fp_scene_lib_dep],
+  link_with : gltest_image,
+  link_language : 'cpp')
+gl_scene_sources = {
+  'default' : 'builtin:default',
+  'spots' : meson.project_source_root() / 'data' / 'scenes' / 'spots.scene',
+}
+foreach name, src : gl_scene_sources
+  test('gl_scene_' + name, gl_python,
+       args : [difftest, '--prog', gl_scene, '--lib', libosmesa_dir,
+               '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir, '--name', 'gl_scene_' + name,
+               '--arg', src, '--arg', '128x128', '--fail', '1.5', '--failpercent', '0.01'],
+       depends : [libosmesa], suite : 'gl', timeout : 120)
+  render_src = src.startswith('builtin:') ? ['--scene', name] : ['--scene-file', src]
+  render_args = []
+  foreach a : render_src + ['--shading', 'phong', '--size', '256x256']
+    render_args += '--render-arg=' + a
+  endforeach
+  test('gl_phong_' + name, gl_python,
+       args : [difftest, '--prog', gl_scene, '--lib', libosmesa_dir,
+               '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir, '--name', 'gl_phong_' + name,
+               '--arg', src, '--arg', '256x256', '--no-mesa',
+               '--ours-env', 'FASTPHONG_SHADING=phong',
+               '--ref', name + '=' + (meson.project_source_root() / 'data' / 'ref' / name + '-phong.png'),
+               '--fail', '2.5', '--failpercent', '0.01',
+               '--render', fastphong_render.full_path(), '--render-threshold', '0.5:0']
+              + render_args,
+       depends : [libosmesa, fastphong_render], suite : 'gl', timeout : 120)
+endforeach
