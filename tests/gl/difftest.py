@@ -49,6 +49,14 @@ def finish_refs(args, work, rc_o, out_o, err_o):
     ok = rc_o == 0
     if not ok:
         print('FAIL: program exits %d on fastphong\n%s%s' % (rc_o, out_o, err_o))
+    if args.stderr_once is not None:
+        n = sum(1 for l in err_o.splitlines() if args.stderr_once in l)
+        quiet = args.ours_env and any(e == 'FASTPHONG_QUIET=1' for e in args.ours_env)
+        want = 0 if quiet else 1
+        print('stderr lines with "%s": %d (want %d)' % (args.stderr_once, n, want))
+        if n != want:
+            print(err_o)
+            ok = False
     print(out_o, end='')
     outdir = os.path.join(work, 'fastphong')
     images = sorted(f for f in os.listdir(outdir) if f.endswith('.png'))
@@ -96,6 +104,8 @@ def main():
                          'compared with the first image of the program')
     ap.add_argument('--render-arg', action='append', default=[])
     ap.add_argument('--name', default=None, help='test name (log directory)')
+    ap.add_argument('--stderr-once', default=None,
+                    help='fastphong only: this text must appear on exactly one stderr line')
     ap.add_argument('--render-threshold', default='0.5:0')
     args = ap.parse_args()
     name = args.name or os.path.basename(args.prog)
@@ -114,7 +124,8 @@ def main():
         mesa_env[k] = v
     ours_env = dict(base)
     ours_env['LD_LIBRARY_PATH'] = os.path.abspath(args.lib)
-    ours_env['FASTPHONG_QUIET'] = '1'
+    if args.stderr_once is None:
+        ours_env['FASTPHONG_QUIET'] = '1'
     for kv in args.ours_env:
         k, v = kv.split('=', 1)
         ours_env[k] = v

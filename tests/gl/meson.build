@@ -91,3 +91,25 @@ foreach name, src : gl_scene_sources
               + render_args,
        depends : [libosmesa, fastphong_render], suite : 'gl', timeout : 120)
 endforeach
+
+# fastphong only: checks of its own (see the program's header); the
+# unimplemented entry point names itself once on stderr, not at all under
+# FASTPHONG_QUIET=1.
+gl_only = executable('gl_fastphong_only', 'gl_fastphong_only.c',
+  dependencies : [osmesa_sys], link_with : gltest_image, link_language : 'cpp')
+foreach quiet : ['0', '1']
+  test('gl_fastphong_only' + (quiet == '1' ? '_quiet' : ''), gl_python,
+       args : [difftest, '--prog', gl_only, '--lib', libosmesa_dir,
+               '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir,
+               '--name', 'gl_fastphong_only' + quiet, '--no-mesa',
+               '--stderr-once', 'glStencilFunc is not implemented',
+               '--ours-env', 'FASTPHONG_QUIET=' + quiet],
+       depends : [libosmesa], suite : 'gl', timeout : 60)
+endforeach
+
+# Symbol coverage: exactly the gl.xml list (all of GL/gl.h) and OSMesa.
+gl_sys_inc = osmesa_sys.get_variable(pkgconfig : 'includedir', default_value : '/usr/include')
+test('gl_symbols', gl_python,
+     args : [files('symbols.py'), libosmesa, gl_functions_txt,
+             gl_sys_inc / 'GL' / 'gl.h', gl_sys_inc / 'GL' / 'osmesa.h'],
+     suite : 'gl', timeout : 30)

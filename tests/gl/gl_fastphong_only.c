@@ -1,0 +1,143 @@
+/* gl_fastphong_only: what only fastphong's libOSMesa is checked for
+ * (Mesa differs or crashes): calls without a current context, refused
+ * context requests, sizes, OSMesaGetProcAddress of unknown names,
+ * unimplemented entry points, the strings, GL_WIN_phong_shading, formats
+ * RGB and BGR against RGBA byte for byte, a context rebound to an image of
+ * another size.  Exits 1 at the first failed check. */
+#include "gltest.h"
+
+#define W 40
+#define H 30
+
+static int failures;
+#define CHECK(cond) do { if (!(cond)) { printf("FAIL line %d: %s\n", __LINE__, #cond); failures++; } } while (0)
+
+static void draw(void)
+{
+    glClearColor(0.2f, 0.3f, 0.4f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    glColor3f(1, 0, 0); glVertex2f(-0.9f, -0.9f);
+    glColor3f(0, 1, 0); glVertex2f(0.9f, -0.7f);
+    glColor3f(0, 0, 1); glVertex2f(-0.2f, 0.9f);
+    glEnd();
+    glColor3f(1, 1, 0);
+    glRectf(-1, 0.7f, -0.7f, 1);
+    glFinish();
+}
+
+int main(int argc, char **argv)
+{
+    static const int core[] = { OSMESA_PROFILE, OSMESA_CORE_PROFILE, 0 };
+    static const int v2[] = { OSMESA_CONTEXT_MAJOR_VERSION, 2, 0 };
+    static const int compat13[] = { OSMESA_CONTEXT_MAJOR_VERSION, 1, OSMESA_CONTEXT_MINOR_VERSION, 3,
+                                    OSMESA_DEPTH_BITS, 32, 0 };
+    unsigned char rgba[W * H * 4], rgb[(W + 3) * H * 3], bgr[W * H * 3];
+    unsigned char *big = (unsigned char *)calloc(4 * W * H, 4), *ref = (unsigned char *)calloc(4 * W * H, 4);
+    OSMesaContext c, d;
+    GLint v;
+    int i, x, y;
+    const char *ext;
+    gt_init(argc, argv);
+
+    /* no current context: nothing happens, nothing crashes */
+    CHECK(OSMesaGetCurrentContext() == NULL);
+    glBegin(GL_TRIANGLES); glVertex3f(0, 0, 0); glEnd();
+    glEnable(GL_LIGHTING); glClear(GL_COLOR_BUFFER_BIT); glFinish();
+    glNewList(1, GL_COMPILE); glEndList(); glCallList(1);
+    glStencilFunc(GL_ALWAYS, 0, 0);
+    CHECK(glGetError() == GL_NO_ERROR);
+    CHECK(glGetString(GL_RENDERER) == NULL);
+    v = 7; glGetIntegerv(GL_VIEWPORT, &v); CHECK(v == 7);
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+
+    /* refused requests */
+    CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL) == NULL);
+    CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 16, NULL) == NULL);
+    CHECK(OSMesaCreateContext(OSMESA_COLOR_INDEX, NULL) == NULL);
+    CHECK(OSMesaCreateContextAttribs(core, NULL) == NULL);
+    CHECK(OSMesaCreateContextAttribs(v2, NULL) == NULL);
+    c = OSMesaCreateContextAttribs(compat13, NULL);
+    CHECK(c != NULL);
+    CHECK(!OSMesaMakeCurrent(c, rgba, GL_UNSIGNED_BYTE, 1 << 20, 1 << 20));
+    CHECK(!OSMesaMakeCurrent(c, rgba, GL_UNSIGNED_BYTE, -3, 5));
+    CHECK(!OSMesaMakeCurrent(c, rgba, GL_FLOAT, W, H));
+    CHECK(OSMesaGetCurrentContext() == NULL);
+    CHECK(OSMesaMakeCurrent(c, rgba, GL_UNSIGNED_BYTE, W, H));
+    gt_geti("depth bits", GL_DEPTH_BITS, 1);
+
+    /* names and strings */
+    CHECK(OSMesaGetProcAddress("glNoSuchFunction") == NULL);
+    CHECK(OSMesaGetProcAddress("OSMesaNoSuchFunction") == NULL);
+    CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin);
+    CHECK(OSMesaGetProcAddress("glStencilFunc") != NULL);
+    ext = (const char *)glGetString(GL_EXTENSIONS);
+    CHECK(ext && strstr(ext, "GL_WIN_phong_shading"));
+    CHECK(gt_is_fastphong());
+
+    /* an unimplemented entry point: GL_INVALID_OPERATION each time, one
+     * line on stderr (difftest counts it) */
+    glStencilFunc(GL_ALWAYS, 0, 0);
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    glStencilFunc(GL_ALWAYS, 0, 0);
+    CHECK(glGetError() == GL_INVALID_OPERATION);
+    CHECK(glGetError() == GL_NO_ERROR);
+
+    /* GL_WIN_phong_shading */
+    glShadeModel(GL_PHONG_WIN);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glGetIntegerv(GL_SHADE_MODEL, &v); CHECK(v == GL_PHONG_WIN);
+    glHint(GL_PHONG_HINT_WIN, GL_FASTEST);
+    glGetIntegerv(GL_PHONG_HINT_WIN, &v); CHECK(v == GL_FASTEST);
+    CHECK(glGetError() == GL_NO_ERROR);
+    glShadeModel(GL_SMOOTH);
+
+    /* RGB and BGR equal RGBA, also with Y_UP = 0 and a row length */
+    draw();
+    d = OSMesaCreateContextExt(OSMESA_RGB, 0, 0, 0, NULL);
+    CHECK(OSMesaMakeCurrent(d, rgb, GL_UNSIGNED_BYTE, W, H));
+    OSMesaPixelStore(OSMESA_ROW_LENGTH, W + 3);
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
+    draw();
+    for (y = 0; y < H; y++)
+        for (x = 0; x < W; x++)
+            for (i = 0; i < 3; i++)
+                if (rgb[((size_t)(H - 1 - y) * (W + 3) + x) * 3 + i] != rgba[((size_t)y * W + x) * 4 + i]) {
+                    CHECK(!"RGB row-length y-down pixel equals RGBA");
+                    y = H; x = W; break;
+                }
+    OSMesaDestroyContext(d);
+    d = OSMesaCreateContextExt(OSMESA_BGR, 16, 0, 0, NULL);
+    CHECK(OSMesaMakeCurrent(d, bgr, GL_UNSIGNED_BYTE, W, H));
+    draw();
+    for (i = 0; i < W * H; i++)
+        if (bgr[3 * i] != rgba[4 * i + 2] || bgr[3 * i + 1] != rgba[4 * i + 1] ||
+            bgr[3 * i + 2] != rgba[4 * i]) {
+            CHECK(!"BGR pixel equals RGBA");
+            break;
+        }
+    OSMesaDestroyContext(d);
+
+    /* rebinding to a bigger image keeps the state and renders like a new
+     * context of that size */
+    CHECK(OSMesaMakeCurrent(c, rgba, GL_UNSIGNED_BYTE, W, H));
+    glShadeModel(GL_FLAT);
+    CHECK(OSMesaMakeCurrent(c, big, GL_UNSIGNED_BYTE, 2 * W, 2 * H));
+    glGetIntegerv(GL_SHADE_MODEL, &v); CHECK(v == GL_FLAT);
+    OSMesaGetIntegerv(OSMESA_WIDTH, &v); CHECK(v == 2 * W);
+    glViewport(0, 0, 2 * W, 2 * H);
+    draw();
+    d = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    CHECK(OSMesaMakeCurrent(d, ref, GL_UNSIGNED_BYTE, 2 * W, 2 * H));
+    glShadeModel(GL_FLAT);
+    draw();
+    CHECK(memcmp(big, ref, (size_t)4 * W * H * 4) == 0);
+    OSMesaDestroyContext(d);
+    OSMesaDestroyContext(c);
+    CHECK(OSMesaGetCurrentContext() == NULL);
+    glBegin(GL_TRIANGLES); glEnd();   /* destroyed current context: ignored */
+    free(big);
+    free(ref);
+    printf("%d failures\n", failures);
+    return failures ? 1 : 0;
+}
