@@ -42,3 +42,13 @@ run_target('bench-traversal',
              '--csv', meson.project_build_root() / 'traversal.csv',
              '--md', meson.project_build_root() / 'traversal.md',
              '--png', meson.project_build_root() / 'traversal.png'])
+
+#   ninja -C build bench-gl     the GL row: the lit bunny in immediate mode,
+#   one OSMesa program on Mesa and through fastphong's libOSMesa (gl_row.py)
+if is_variable('gl_scene')
+  run_target('bench-gl',
+    command : [find_program('python3'), files('gl_row.py'), '--prog', gl_scene,
+               '--lib', libosmesa_dir, '--size', '1024', '--frames', '10',
+               '--md', meson.project_build_root() / 'gl_row.md'],
+    depends : [libosmesa])
+endif
