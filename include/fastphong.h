@@ -56,7 +56,13 @@ typedef unsigned int fp_enum;
 #define FP_STACK_UNDERFLOW   0x0504
 #define FP_OUT_OF_MEMORY     0x0505
 
-/* ---- primitives (GL values) -------------------------------------------- */
+/* ---- primitives (GL values) --------------------------------------------
+ * Points and lines are drawn at width 1, aliased, with the per-vertex
+ * colours in every shading mode (lib/lines.c).                            */
+#define FP_POINTS         0x0000
+#define FP_LINES          0x0001
+#define FP_LINE_LOOP      0x0002
+#define FP_LINE_STRIP     0x0003
 #define FP_TRIANGLES      0x0004
 #define FP_TRIANGLE_STRIP 0x0005
 #define FP_TRIANGLE_FAN   0x0006

@@ -171,9 +171,27 @@ void fp_assemble(fp_context *ctx, fp_enum mode, const fp_vertex *v)
             fp_geom_triangle(ctx, q0, v, q3, v);
         }
         break;
+    case FP_POINTS:
+        fp_geom_point(ctx, v);
+        break;
+    case FP_LINES:
+        if (k & 1) fp_geom_line(ctx, vtx(as, k - 1), v, v);
+        break;
+    case FP_LINE_STRIP:
+    case FP_LINE_LOOP:
+        if (k >= 1) fp_geom_line(ctx, vtx(as, k - 1), v, v);
+        break;
     default:
         break;
     }
+}
+
+/* GL_LINE_LOOP: the closing line from the last vertex to the first. */
+void fp_assemble_close(fp_context *ctx)
+{
+    fp_assembler *as = &ctx->asm_state;
+    if (as->count >= 2)
+        fp_geom_line(ctx, vtx(as, as->count - 1), as->first, as->first);
 }
 
 /* ---- clipping and viewport ------------------------------------------------ */
@@ -292,4 +310,10 @@ void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
     }
     ctx->stats.triangles_clipped++;
     clip_and_draw(ctx, a, b, c, prov);
+}
+
+/* The window transform, for the point and line stage (lines.c). */
+void fp_geom_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w)
+{
+    to_window(ctx, v, w);
 }

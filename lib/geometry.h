@@ -71,4 +71,10 @@ void fp_geom_triangle(struct fp_context *ctx, const fp_vertex *a,
                       const fp_vertex *b, const fp_vertex *c,
                       const fp_vertex *provoking);
 
+/* Points and lines (lines.c); GL_LINE_LOOP's closing line at fp_end. */
+void fp_geom_point(struct fp_context *ctx, const fp_vertex *v);
+void fp_geom_line(struct fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                  const fp_vertex *provoking);
+void fp_assemble_close(struct fp_context *ctx);
+
 #endif

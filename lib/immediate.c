@@ -9,7 +9,7 @@
 
 static int valid_mode(fp_enum mode)
 {
-    return mode >= FP_TRIANGLES && mode <= FP_POLYGON;
+    return mode <= FP_POLYGON;   /* FP_POINTS (0) .. FP_POLYGON (9) */
 }
 
 void fp_begin(fp_context *ctx, fp_enum mode)
@@ -37,6 +37,7 @@ void fp_end(fp_context *ctx)
         return;
     }
     ctx->in_begin = 0;
+    if (ctx->prim_mode == FP_LINE_LOOP) fp_assemble_close(ctx);
 }
 
 void fp_vertex4f(fp_context *ctx, float x, float y, float z, float w)

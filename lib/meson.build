@@ -14,6 +14,7 @@ fp_sources = files(
   'funit.c',       # function processing unit: shading set-up, span functions
   'pipeline.c',    # cycle model of the 3-stage pipeline (Section V)
   'resize.c',      # fp_resize: new buffers for a context
+  'lines.c',       # points and lines: clipping, rasterization, accessor
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']

@@ -2,15 +2,15 @@
  * glvertex.c - glBegin/glEnd, current attributes, glRect and the client
  * vertex arrays.  The attribute variants (glVertex2s ... glColor4uiv) are
  * generated from gl.xml and convert to float before reaching the sinks
- * here.  Triangle-based modes go to the core's immediate mode; points and
- * lines are accepted and not rasterized (noted once).
+ * here.  Every primitive mode goes to the core's immediate mode (points
+ * and lines: lib/lines.c).
  */
 #include "glcontext.h"
 #include <string.h>
 
 static int triangle_mode(GLenum m)
 {
-    return m >= GL_TRIANGLES && m <= GL_POLYGON;
+    return m <= GL_POLYGON;   /* every mode reaches the core */
 }
 
 void fpgl_glBegin(GLenum mode)
@@ -22,8 +22,6 @@ void fpgl_glBegin(GLenum mode)
         fpgl_take(fp);
         fp_begin(fp, mode);
         if (fpgl_take(fp)) return;
-    } else {
-        fpgl_note_once("points-lines", "GL_POINTS and GL_LINE* primitives are accepted, not rasterized");
     }
     c->in_begin = 1;
     c->prim = mode;

@@ -310,8 +310,8 @@ static const char *bad_call(fp_context *ctx, int i, fp_enum *want)
     case 16: fp_quadratic(ctx, 0); return "fp_quadratic(0)";
     case 17: fp_matrix_mode(ctx, 0x1702); return "fp_matrix_mode(GL_TEXTURE)";
     case 18: fp_matrix_mode(ctx, 0); return "fp_matrix_mode(0)";
-    case 19: fp_begin(ctx, 0); return "fp_begin(0 = GL_POINTS)";
-    case 20: fp_begin(ctx, 0x0003); return "fp_begin(GL_LINE_STRIP)";
+    case 19: fp_begin(ctx, 0x000B); return "fp_begin(0x000B)";
+    case 20: fp_begin(ctx, 0x1234); return "fp_begin(0x1234)";
     case 21: fp_begin(ctx, FP_POLYGON + 1); return "fp_begin(FP_POLYGON+1)";
     case 22: fp_draw_elements(ctx, 0x000A, 3, pos, NULL, NULL, 3, idx);
         return "fp_draw_elements(mode 0x000A)";

@@ -40,6 +40,12 @@ gl_tests = {
   # replication) on ~18% of pixels.
   'gl_osmesa' : ['--fail', '2.5', '--failpercent', '0',
                  '--image', 'rgb565_yup=9.5:0', '--image', 'rgb565_ydown_rowlen=9.5:0'],
+  # Points and lines: points and depth-tested lines are bit-exact; of the
+  # star of 24 lines, strips and loops, 4 pixels (0.024%) differ where a
+  # line ends at or grazes a pixel's diamond (llvmpipe approximates GL's
+  # diamond-exit rule; lib/lines.c applies it), and smooth colours by 1/255
+  # on 6 more.  Fail: > 1/255 on more than 0.05% (8 pixels).
+  'gl_points_lines' : ['--fail', '1.5', '--failpercent', '0.05'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }

@@ -1,0 +1,164 @@
+/*
+ * lines.c - points and lines (GL_POINTS, GL_LINES, GL_LINE_STRIP,
+ * GL_LINE_LOOP) at width 1, aliased, as GL 1.1 sec. 3.3-3.4 specifies.
+ *
+ *   clipping:  a point is kept when its clip coordinates lie inside the
+ *              view volume; a line is clipped against the six planes in
+ *              homogeneous space (Liang-Barsky), attributes interpolated.
+ *   points:    the fragment at (floor(xw), floor(yw)) of the window
+ *              position (GL: the pixel whose square holds the point).
+ *   lines:     the diamond-exit rule for x- or y-major lines: for every
+ *              pixel column (x-major) whose centre lies in [xa, xb) of the
+ *              snapped window end points, the pixel in that column whose
+ *              centre is nearest to the line (ties go down/left), so a
+ *              strip's shared end point is drawn once.
+ *   colours:   the lit vertex colours (flat: the provoking, i.e. second,
+ *              vertex's; smooth: interpolated linearly in window space),
+ *              depth interpolated the same way; both go through the
+ *              frame-buffer accessor's depth test and write (fbaccess.h).
+ *              Per-pixel (Phong) shading is for polygons only: points and
+ *              lines use the per-vertex colours in every shading mode.
+ * Every pixel written lies inside the viewport and the buffer.
+ */
+#include "context.h"
+#include "setup.h"
+#include <math.h>
+#include <string.h>
+
+/* The window transform of geometry.c. */
+void fp_geom_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w);
+
+typedef struct box { int x0, y0, x1, y1; } box;   /* pixels, inclusive */
+
+static int draw_box(const fp_context *ctx, box *b)
+{
+    b->x0 = ctx->vp_x > 0 ? ctx->vp_x : 0;
+    b->y0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
+    b->x1 = (ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width) - 1;
+    b->y1 = (ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height) - 1;
+    return b->x0 <= b->x1 && b->y0 <= b->y1;
+}
+
+/* One fragment through the accessor: depth test, colour and depth write. */
+static void fragment(fp_context *ctx, int x, int y, double z, const float c[4])
+{
+    fp_fb *fb = &ctx->fb;
+    uint32_t *zb = fb->depth + (size_t)y * fb->dstride + (size_t)x;
+    double zc = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+    uint32_t d = (uint32_t)(zc * 4294967295.0);
+    ctx->stats.covered++;
+    if ((ctx->enables & FP_EN_DEPTH_TEST) && !fp_fb_depth_pass(fb->depth_func, d, *zb)) {
+        ctx->stats.depth_rejected++;
+        return;
+    }
+    fp_fb_write(fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c[0], c[1], c[2], c[3]);
+    if ((ctx->enables & FP_EN_DEPTH_TEST) && fb->depth_mask) *zb = d;
+    if (fb->counter) fb->counter[(size_t)y * fb->dstride + (size_t)x]++;
+    ctx->stats.pixels_written++;
+}
+
+static const float *lit(const fp_vertex *v)
+{
+    return &v->a[FP_VA_LIT0];
+}
+
+void fp_geom_point(fp_context *ctx, const fp_vertex *v)
+{
+    fp_wvert w;
+    box b;
+    double x, y;
+    if (v->bad) {
+        ctx->stats.triangles_dropped++;
+        fp_set_error(ctx, FP_INVALID_VALUE, "non-finite vertex coordinate or attribute: point dropped");
+        return;
+    }
+    if (v->clipmask || !draw_box(ctx, &b)) return;
+    fp_geom_window(ctx, v, &w);
+    x = floor(w.x / 256.0);
+    y = floor(w.y / 256.0);
+    if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) return;
+    fragment(ctx, (int)x, (int)y, w.z, lit(v));
+}
+
+/* Clip the segment a-b to the view volume: parameters t0 < t1 on it. */
+static int clip_segment(const fp_vertex *a, const fp_vertex *b, double *t0, double *t1)
+{
+    const float *p = &a->a[FP_VA_CLIP], *q = &b->a[FP_VA_CLIP];
+    int k;
+    *t0 = 0.0;
+    *t1 = 1.0;
+    for (k = 0; k < 6; k++) {
+        int axis = k >> 1;
+        double s = (k & 1) ? -1.0 : 1.0;   /* w + x >= 0, w - x >= 0 ... */
+        double dp = (double)p[3] + s * p[axis], dq = (double)q[3] + s * q[axis];
+        if (dp < 0.0 && dq < 0.0) return 0;
+        if (dp < 0.0) { double t = dp / (dp - dq); if (t > *t0) *t0 = t; }
+        else if (dq < 0.0) { double t = dp / (dp - dq); if (t < *t1) *t1 = t; }
+    }
+    return *t0 < *t1;
+}
+
+static void lerp_vertex(const fp_vertex *a, const fp_vertex *b, double t, fp_vertex *out)
+{
+    int k;
+    for (k = 0; k < FP_VA_COUNT; k++)
+        out->a[k] = (float)(a->a[k] + t * ((double)b->a[k] - a->a[k]));
+    out->clipmask = 0;
+    out->bad = 0;
+}
+
+void fp_geom_line(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                  const fp_vertex *provoking)
+{
+    fp_vertex ca, cb;
+    fp_wvert wa, wb;
+    double t0, t1, dx, dy;
+    int flat = ctx->shade_model == FP_FLAT, xmajor, k;
+    box bx;
+    if (a->bad || b->bad) {
+        ctx->stats.triangles_dropped++;
+        fp_set_error(ctx, FP_INVALID_VALUE, "non-finite vertex coordinate or attribute: line dropped");
+        return;
+    }
+    if ((a->clipmask & b->clipmask) || !draw_box(ctx, &bx)) return;
+    if (a->clipmask | b->clipmask) {
+        if (!clip_segment(a, b, &t0, &t1)) return;
+        lerp_vertex(a, b, t0, &ca);
+        lerp_vertex(a, b, t1, &cb);
+        a = &ca;
+        b = &cb;
+        if (!(a->a[FP_VA_CLIP + 3] > 0.0f) || !(b->a[FP_VA_CLIP + 3] > 0.0f)) return;
+    }
+    fp_geom_window(ctx, a, &wa);
+    fp_geom_window(ctx, b, &wb);
+    dx = (wb.x - wa.x) / 256.0;
+    dy = (wb.y - wa.y) / 256.0;
+    if (dx == 0.0 && dy == 0.0) return;
+    xmajor = fabs(dx) >= fabs(dy);
+    {
+        /* major axis u, minor v, in pixels */
+        double ua = (xmajor ? wa.x : wa.y) / 256.0, ub = (xmajor ? wb.x : wb.y) / 256.0;
+        double va = (xmajor ? wa.y : wa.x) / 256.0, vb = (xmajor ? wb.y : wb.x) / 256.0;
+        double du = ub - ua, slope = (vb - va) / du;
+        double lo = ua < ub ? ua : ub, hi = ua < ub ? ub : ua;
+        long c, c0 = (long)floor(lo) - 1, c1 = (long)floor(hi) + 1;
+        for (c = c0; c <= c1; c++) {
+            double cu = c + 0.5, vv = va + slope * (cu - ua), t = (cu - ua) / du;
+            long r = (long)floor(vv);   /* the row whose square the line crosses */
+            double rc = r + 0.5;
+            int crossed = cu >= lo && cu <= hi;
+            int ina = fabs(ua - cu) + fabs(va - rc) < 0.5, inb = fabs(ub - cu) + fabs(vb - rc) < 0.5;
+            long x = xmajor ? c : r, y = xmajor ? r : c;
+            float col[4];
+            /* diamond exit: the segment meets the diamond and leaves it */
+            if (inb || !(crossed || ina)) continue;
+            if (t < 0.0) t = 0.0;
+            if (t > 1.0) t = 1.0;
+            if (x < bx.x0 || x > bx.x1 || y < bx.y0 || y > bx.y1) continue;
+            for (k = 0; k < 4; k++)
+                col[k] = flat ? lit(provoking)[k]
+                              : (float)(lit(a)[k] + t * ((double)lit(b)[k] - lit(a)[k]));
+            fragment(ctx, (int)x, (int)y, wa.z + t * (wb.z - wa.z), col);
+        }
+    }
+}
