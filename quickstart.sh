@@ -12,7 +12,7 @@ cd "$(dirname "$0")"
 PACKAGES=(meson ninja-build pkg-config gcc g++ cmake
           libosmesa6-dev libegl-dev libgl1-mesa-dri libglu1-mesa-dev
           libglfw3-dev xvfb libopenimageio-dev openimageio-tools libvtk9-dev
-          fonts-dejavu-core python3 xauth)
+          fonts-dejavu-core python3 xauth khronos-api)
 BUILD=${FP_BUILD_DIR:-build}
 
 install_deps() {
