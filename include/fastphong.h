@@ -80,6 +80,7 @@ typedef unsigned int fp_enum;
 #define FP_DEPTH_TEST 0x0B71
 #define FP_NORMALIZE  0x0BA1
 #define FP_COLOR_MATERIAL 0x0B57
+#define FP_SCISSOR_TEST   0x0C11
 #define FP_LIGHT0     0x4000   /* FP_LIGHT0 + i, i < FP_MAX_LIGHTS */
 #define FP_MAX_LIGHTS 8
 
@@ -193,6 +194,10 @@ FP_API void fp_depth_range(fp_context *ctx, double znear, double zfar);
 FP_API void fp_clear_color(fp_context *ctx, float r, float g, float b, float a);
 FP_API void fp_clear_depth(fp_context *ctx, double depth);
 FP_API void fp_clear(fp_context *ctx, unsigned mask);
+/* Scissor box in window pixels (GL): with FP_SCISSOR_TEST enabled only
+ * pixels inside it are drawn or cleared.  Initially the whole buffer.
+ * Negative width or height: FP_INVALID_VALUE.                             */
+FP_API void fp_scissor(fp_context *ctx, int x, int y, int width, int height);
 
 /* ---- state ------------------------------------------------------------------ */
 FP_API void fp_enable(fp_context *ctx, fp_enum cap);

@@ -222,6 +222,7 @@ void fp_clear(fp_context *ctx, unsigned mask)
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_clear: unknown bits in mask 0x%x", mask);
         return;
     }
+    if (ctx->enables & FP_EN_SCISSOR) { fp_scissor_clear(ctx, mask); return; }
     if (mask & FP_COLOR_BUFFER_BIT) {
         uint8_t px[4];
         px[0] = fp_fb_unorm8(ctx->clear_color[0]);
@@ -257,6 +258,7 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_CULL_FACE:  *bit = FP_EN_CULL; return 1;
     case FP_NORMALIZE:  *bit = FP_EN_NORMALIZE; return 1;
     case FP_COLOR_MATERIAL: *bit = FP_EN_COLOR_MATERIAL; return 1;
+    case FP_SCISSOR_TEST: *bit = FP_EN_SCISSOR; return 1;
     default:
         if (cap >= FP_LIGHT0 && cap < FP_LIGHT0 + FP_MAX_LIGHTS) {
             *bit = 0; *light = (int)(cap - FP_LIGHT0); return 1;

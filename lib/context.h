@@ -19,7 +19,8 @@ enum {
     FP_EN_DEPTH_TEST = 1u << 1,
     FP_EN_CULL       = 1u << 2,
     FP_EN_NORMALIZE  = 1u << 3,
-    FP_EN_COLOR_MATERIAL = 1u << 4
+    FP_EN_COLOR_MATERIAL = 1u << 4,
+    FP_EN_SCISSOR    = 1u << 5
 };
 
 /* dirty bits */
@@ -54,6 +55,10 @@ struct fp_context {
     double depth_near, depth_far;
     float clear_color[4];
     double clear_depth;
+
+    /* scissor box (scissor.c) */
+    int sc_x, sc_y, sc_w, sc_h;
+    int sc_set;             /* 0: the initial box, the whole buffer */
 
     /* raster state */
     unsigned enables;
@@ -118,6 +123,11 @@ void fp_set_error(fp_context *ctx, fp_enum code, const char *fmt, ...)
             return;                                                           \
         }                                                                     \
     } while (0)
+
+/* Scissor test (scissor.c): clamp a pixel box [x0,x1] x [y0,y1] to the
+ * scissor box when the test is on; fp_clear of the scissor box only. */
+void fp_scissor_clamp(const fp_context *ctx, int *x0, int *y0, int *x1, int *y1);
+void fp_scissor_clear(fp_context *ctx, unsigned mask);
 
 /* Derive state marked dirty. */
 void fp_validate(fp_context *ctx);

@@ -36,6 +36,11 @@ static int draw_box(const fp_context *ctx, box *b)
     b->y0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
     b->x1 = (ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width) - 1;
     b->y1 = (ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height) - 1;
+    if (ctx->enables & FP_EN_SCISSOR) {
+        b->x1++; b->y1++;
+        fp_scissor_clamp(ctx, &b->x0, &b->y0, &b->x1, &b->y1);
+        b->x1--; b->y1--;
+    }
     return b->x0 <= b->x1 && b->y0 <= b->y1;
 }
 

@@ -15,6 +15,7 @@ fp_sources = files(
   'pipeline.c',    # cycle model of the 3-stage pipeline (Section V)
   'resize.c',      # fp_resize: new buffers for a context
   'lines.c',       # points and lines: clipping, rasterization, accessor
+  'scissor.c',     # scissor test: box clamp and scissored clear
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']

@@ -163,6 +163,7 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     by0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
     bx1 = ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width;
     by1 = ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height;
+    if (ctx->enables & FP_EN_SCISSOR) fp_scissor_clamp(ctx, &bx0, &by0, &bx1, &by1);
     if (!fp_setup_edges(&t, vx, vy, bx0, by0, bx1 - 1, by1 - 1)) {
         finish_stats(ctx, &t);   /* no pixel centre: nothing to do */
         return;

@@ -78,7 +78,7 @@ typedef struct fpgl_ctx {
     int n_extra;
     float clear_color[4];
     double clear_depth;
-    GLint viewport[4];
+    GLint viewport[4], scissor[4];
     double depth_range[2];
     GLenum depth_func, cull_face, front_face, shade_model, matrix_mode;
     GLboolean depth_mask;

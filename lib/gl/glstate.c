@@ -96,7 +96,7 @@ static int accepted_cap(GLenum cap)
     case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_FOG: case GL_INDEX_LOGIC_OP:
     case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
     case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
-    case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE: case GL_SCISSOR_TEST:
+    case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
     case GL_STENCIL_TEST: case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
     case GL_TEXTURE_CUBE_MAP: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
     case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q: case GL_MULTISAMPLE:
@@ -117,7 +117,7 @@ static int accepted_cap(GLenum cap)
 static int core_cap(GLenum cap)
 {
     return cap == GL_CULL_FACE || cap == GL_LIGHTING || cap == GL_DEPTH_TEST ||
-           cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL ||
+           cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL || cap == GL_SCISSOR_TEST ||
            (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8);
 }
 
@@ -226,6 +226,15 @@ void fpgl_glViewport(GLint x, GLint y, GLsizei w, GLsizei h)
         c->viewport[0] = x; c->viewport[1] = y;
         c->viewport[2] = w > 16384 ? 16384 : w;
         c->viewport[3] = h > 16384 ? 16384 : h;
+    }
+}
+
+void fpgl_glScissor(GLint x, GLint y, GLsizei w, GLsizei h)
+{
+    FPGL_FP(fp);
+    fp_scissor(fp, x, y, w, h);
+    if (w >= 0 && h >= 0) {
+        c->scissor[0] = x; c->scissor[1] = y; c->scissor[2] = w; c->scissor[3] = h;
     }
 }
 

@@ -150,6 +150,8 @@ FPGL_API GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, G
         c->height = height;
         c->viewport[2] = width;   /* GL: the first binding sets the viewport */
         c->viewport[3] = height;
+        c->scissor[2] = width;
+        c->scissor[3] = height;
         fpgl_apply_shading(c);
         if (c->tolerance > 0.0f) fp_tolerance(c->fp, c->tolerance);
     } else if (width != c->width || height != c->height) {

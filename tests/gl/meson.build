@@ -46,6 +46,8 @@ gl_tests = {
   # diamond-exit rule; lib/lines.c applies it), and smooth colours by 1/255
   # on 6 more.  Fail: > 1/255 on more than 0.05% (8 pixels).
   'gl_points_lines' : ['--fail', '1.5', '--failpercent', '0.05'],
+  # Scissor: boxes are exact; lines within the star's measured 0.05%.
+  'gl_scissor' : ['--fail', '1.5', '--failpercent', '0.05'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }
