@@ -81,6 +81,21 @@ typedef unsigned int fp_enum;
 #define FP_NORMALIZE  0x0BA1
 #define FP_COLOR_MATERIAL 0x0B57
 #define FP_SCISSOR_TEST   0x0C11
+#define FP_BLEND          0x0BE2
+#define FP_ALPHA_TEST     0x0BC0
+
+/* ---- blend factors (GL values) ------------------------------------------ */
+#define FP_FACTOR_ZERO         0   /* GL_ZERO (FP_ZERO belongs to math.h) */
+#define FP_FACTOR_ONE          1   /* GL_ONE */
+#define FP_SRC_COLOR           0x0300
+#define FP_ONE_MINUS_SRC_COLOR 0x0301
+#define FP_SRC_ALPHA           0x0302
+#define FP_ONE_MINUS_SRC_ALPHA 0x0303
+#define FP_DST_ALPHA           0x0304
+#define FP_ONE_MINUS_DST_ALPHA 0x0305
+#define FP_DST_COLOR           0x0306
+#define FP_ONE_MINUS_DST_COLOR 0x0307
+#define FP_SRC_ALPHA_SATURATE  0x0308
 #define FP_LIGHT0     0x4000   /* FP_LIGHT0 + i, i < FP_MAX_LIGHTS */
 #define FP_MAX_LIGHTS 8
 
@@ -198,6 +213,18 @@ FP_API void fp_clear(fp_context *ctx, unsigned mask);
  * pixels inside it are drawn or cleared.  Initially the whole buffer.
  * Negative width or height: FP_INVALID_VALUE.                             */
 FP_API void fp_scissor(fp_context *ctx, int x, int y, int width, int height);
+/* Per-fragment operations (GL 1.1 sec. 4.1; lib/fragment.c).  With
+ * FP_ALPHA_TEST enabled a fragment whose 8-bit alpha fails func against
+ * ref (clamped to [0,1]) is dropped before depth and colour are written;
+ * with FP_BLEND enabled C = Cs*sfactor + Cd*dfactor (GL 1.1 factors;
+ * SRC_COLOR/ONE_MINUS_SRC_COLOR for dfactor, DST_COLOR/ONE_MINUS_DST_COLOR/
+ * SRC_ALPHA_SATURATE for sfactor only, else FP_INVALID_ENUM); the colour
+ * mask keeps channels that are off.  Defaults: ONE, ZERO; ALWAYS, 0; all
+ * channels on.  While any is on, spans go through the generic span
+ * function and fragment.c.                                              */
+FP_API void fp_blend_func(fp_context *ctx, fp_enum sfactor, fp_enum dfactor);
+FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
+FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);
 
 /* ---- state ------------------------------------------------------------------ */
 FP_API void fp_enable(fp_context *ctx, fp_enum cap);

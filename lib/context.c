@@ -140,6 +140,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->cur_normal[2] = 1.0f;
     ctx->cur_color[0] = ctx->cur_color[1] = ctx->cur_color[2] = ctx->cur_color[3] = 1.0f;
     ctx->dirty = FP_DIRTY_ALL;
+    fp_fragment_defaults(&ctx->frag);
     return ctx;
 }
 
@@ -149,6 +150,7 @@ void fp_context_destroy(fp_context *ctx)
     if (ctx->owns_color) free(ctx->color);
     free(ctx->depth);
     fp_pm_destroy(ctx->pm);
+    free(ctx->frag.scratch);
     free(ctx);
 }
 
@@ -259,6 +261,8 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_NORMALIZE:  *bit = FP_EN_NORMALIZE; return 1;
     case FP_COLOR_MATERIAL: *bit = FP_EN_COLOR_MATERIAL; return 1;
     case FP_SCISSOR_TEST: *bit = FP_EN_SCISSOR; return 1;
+    case FP_BLEND:        *bit = FP_EN_BLEND; return 1;
+    case FP_ALPHA_TEST:   *bit = FP_EN_ALPHA_TEST; return 1;
     default:
         if (cap >= FP_LIGHT0 && cap < FP_LIGHT0 + FP_MAX_LIGHTS) {
             *bit = 0; *light = (int)(cap - FP_LIGHT0); return 1;
@@ -288,6 +292,7 @@ static void set_cap(fp_context *ctx, fp_enum cap, int on, const char *name)
         ctx->enables &= ~bit;
     }
     ctx->dirty |= FP_DIRTY_LIGHT | FP_DIRTY_MATERIAL | FP_DIRTY_RASTER;
+    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST)) fp_fragment_update(ctx);
 }
 
 void fp_enable(fp_context *ctx, fp_enum cap)  { set_cap(ctx, cap, 1, "fp_enable"); }

@@ -20,8 +20,21 @@ enum {
     FP_EN_CULL       = 1u << 2,
     FP_EN_NORMALIZE  = 1u << 3,
     FP_EN_COLOR_MATERIAL = 1u << 4,
-    FP_EN_SCISSOR    = 1u << 5
+    FP_EN_SCISSOR    = 1u << 5,
+    FP_EN_BLEND      = 1u << 6,
+    FP_EN_ALPHA_TEST = 1u << 7
 };
+
+/* Per-fragment operations state (fragment.c). */
+typedef struct fp_fragment {
+    fp_enum sfactor, dfactor;   /* blend factors */
+    fp_enum alpha_func;
+    float alpha_ref;
+    int mask[4];                /* colour mask R, G, B, A */
+    int blend, alpha, masked;   /* derived: which operations are on */
+    uint32_t *scratch;          /* write counter of the span being drawn */
+    size_t scratch_n;
+} fp_fragment;
 
 /* dirty bits */
 enum {
@@ -55,6 +68,9 @@ struct fp_context {
     double depth_near, depth_far;
     float clear_color[4];
     double clear_depth;
+
+    /* per-fragment operations (fragment.c) */
+    fp_fragment frag;
 
     /* scissor box (scissor.c) */
     int sc_x, sc_y, sc_w, sc_h;
@@ -128,6 +144,16 @@ void fp_set_error(fp_context *ctx, fp_enum code, const char *fmt, ...)
  * scissor box when the test is on; fp_clear of the scissor box only. */
 void fp_scissor_clamp(const fp_context *ctx, int *x0, int *y0, int *x1, int *y1);
 void fp_scissor_clear(fp_context *ctx, unsigned mask);
+
+/* Per-fragment operations (fragment.c): defaults, derive fb.frag after a
+ * change, the span wrapper and the single-pixel form (points, lines;
+ * returns 0 when the alpha test rejects). */
+struct fp_tri;
+struct fp_span;
+void fp_fragment_defaults(fp_fragment *f);
+void fp_fragment_update(fp_context *ctx);
+void fp_fragment_span(const fp_fb *fb, struct fp_tri *t, struct fp_span *s);
+int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4]);
 
 /* Derive state marked dirty. */
 void fp_validate(fp_context *ctx);

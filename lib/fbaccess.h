@@ -27,6 +27,8 @@ typedef struct fp_fb {
     uint32_t *counter;      /* optional write counter, dstride per row */
     fp_enum depth_func;
     int depth_mask;
+    const struct fp_fragment *frag;   /* per-fragment operations (fragment.c),
+                                         NULL when none is on */
 } fp_fb;
 
 static inline uint32_t fp_fb_depth(fp_reg z, uint32_t lo, uint32_t hi)

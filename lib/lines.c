@@ -56,7 +56,12 @@ static void fragment(fp_context *ctx, int x, int y, double z, const float c[4])
         ctx->stats.depth_rejected++;
         return;
     }
-    fp_fb_write(fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c[0], c[1], c[2], c[3]);
+    if (fb->frag) {
+        if (!fp_fragment_pixel(fb->frag, fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c))
+            return;   /* alpha test: no colour, no depth */
+    } else {
+        fp_fb_write(fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c[0], c[1], c[2], c[3]);
+    }
     if ((ctx->enables & FP_EN_DEPTH_TEST) && fb->depth_mask) *zb = d;
     if (fb->counter) fb->counter[(size_t)y * fb->dstride + (size_t)x]++;
     ctx->stats.pixels_written++;

@@ -16,6 +16,7 @@ fp_sources = files(
   'resize.c',      # fp_resize: new buffers for a context
   'lines.c',       # points and lines: clipping, rasterization, accessor
   'scissor.c',     # scissor test: box clamp and scissored clear
+  'fragment.c',    # per-fragment operations: alpha test, blending, colour mask
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']

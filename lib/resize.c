@@ -47,4 +47,5 @@ void fp_resize(fp_context *ctx, int width, int height)
     ctx->fb.stride = (size_t)ctx->stride;
     ctx->fb.depth = depth;
     ctx->fb.dstride = (size_t)width;
+    fp_fragment_update(ctx);   /* its scratch follows the size */
 }

@@ -184,6 +184,7 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
         ctx->stats.triangles_dropped++;
         return;
     }
+    if (ctx->fb.frag) t.span = fp_fragment_span;   /* blend, alpha test, mask */
     if (ctx->pm) {   /* the model's accessor follows the context's state */
         ctx->pm->fb.depth_func = ctx->fb.depth_func;
         ctx->pm->fb.depth_mask = ctx->fb.depth_mask;

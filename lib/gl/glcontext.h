@@ -79,6 +79,9 @@ typedef struct fpgl_ctx {
     float clear_color[4];
     double clear_depth;
     GLint viewport[4], scissor[4];
+    GLenum blend[2], alpha_func;
+    float alpha_ref;
+    GLboolean color_mask[4];
     double depth_range[2];
     GLenum depth_func, cull_face, front_face, shade_model, matrix_mode;
     GLboolean depth_mask;

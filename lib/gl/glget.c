@@ -24,6 +24,11 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     switch (p) {
     case GL_VIEWPORT: for (i = 0; i < 4; i++) v[i] = c->viewport[i]; return 4;
     case GL_SCISSOR_BOX: for (i = 0; i < 4; i++) v[i] = c->scissor[i]; return 4;
+    case GL_BLEND_SRC: v[0] = c->blend[0]; return 1;
+    case GL_BLEND_DST: v[0] = c->blend[1]; return 1;
+    case GL_ALPHA_TEST_FUNC: v[0] = c->alpha_func; return 1;
+    case GL_ALPHA_TEST_REF: *kind = COLOR; v[0] = c->alpha_ref; return 1;
+    case GL_COLOR_WRITEMASK: for (i = 0; i < 4; i++) v[i] = c->color_mask[i]; return 4;
     case GL_DEPTH_RANGE: *kind = COLOR; v[0] = c->depth_range[0]; v[1] = c->depth_range[1]; return 2;
     case GL_COLOR_CLEAR_VALUE: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->clear_color[i]; return 4;
     case GL_DEPTH_CLEAR_VALUE: *kind = COLOR; v[0] = c->clear_depth; return 1;

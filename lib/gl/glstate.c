@@ -20,6 +20,10 @@ void fpgl_init_state(fpgl_ctx *c)
     c->clear_depth = 1.0;
     c->depth_range[1] = 1.0;
     c->depth_func = GL_LESS;
+    c->blend[0] = GL_ONE;
+    c->blend[1] = GL_ZERO;
+    c->alpha_func = GL_ALWAYS;
+    c->color_mask[0] = c->color_mask[1] = c->color_mask[2] = c->color_mask[3] = GL_TRUE;
     c->depth_mask = GL_TRUE;
     c->cull_face = GL_BACK;
     c->front_face = GL_CCW;
@@ -90,7 +94,7 @@ void fpgl_apply_shading(fpgl_ctx *c)
 static int accepted_cap(GLenum cap)
 {
     switch (cap) {
-    case GL_ALPHA_TEST: case GL_AUTO_NORMAL: case GL_BLEND:
+    case GL_AUTO_NORMAL:
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
     case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_FOG: case GL_INDEX_LOGIC_OP:
@@ -118,6 +122,7 @@ static int core_cap(GLenum cap)
 {
     return cap == GL_CULL_FACE || cap == GL_LIGHTING || cap == GL_DEPTH_TEST ||
            cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL || cap == GL_SCISSOR_TEST ||
+           cap == GL_BLEND || cap == GL_ALPHA_TEST ||
            (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8);
 }
 
@@ -236,6 +241,33 @@ void fpgl_glScissor(GLint x, GLint y, GLsizei w, GLsizei h)
     if (w >= 0 && h >= 0) {
         c->scissor[0] = x; c->scissor[1] = y; c->scissor[2] = w; c->scissor[3] = h;
     }
+}
+
+void fpgl_glBlendFunc(GLenum s, GLenum d)
+{
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_blend_func(fp, s, d);
+    if (fpgl_take(fp)) return;
+    c->blend[0] = s; c->blend[1] = d;
+}
+
+void fpgl_glAlphaFunc(GLenum func, GLclampf ref)
+{
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_alpha_func(fp, func, ref);
+    if (fpgl_take(fp)) return;
+    c->alpha_func = func;
+    c->alpha_ref = ref > 1.0f ? 1.0f : (ref > 0.0f ? ref : 0.0f);
+}
+
+void fpgl_glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)
+{
+    FPGL_FP(fp);
+    fp_color_mask(fp, r, g, b, a);
+    c->color_mask[0] = r != 0; c->color_mask[1] = g != 0;
+    c->color_mask[2] = b != 0; c->color_mask[3] = a != 0;
 }
 
 static double clamp01(double v) { return v > 1.0 ? 1.0 : (v > 0.0 ? v : 0.0); }

@@ -48,6 +48,11 @@ gl_tests = {
   'gl_points_lines' : ['--fail', '1.5', '--failpercent', '0.05'],
   # Scissor: boxes are exact; lines within the star's measured 0.05%.
   'gl_scissor' : ['--fail', '1.5', '--failpercent', '0.05'],
+  # Alpha test and colour mask: bit-exact.  Blending: 10.8% of pixels
+  # differ by 1/255 and 0.2% by 2/255 (llvmpipe blends in 8-bit fixed
+  # point, fastphong in float from the 8-bit colours; both round).
+  # Fail: any pixel off by more than 2/255.
+  'gl_fragment' : ['--fail', '2.5', '--failpercent', '0'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }
