@@ -20,6 +20,8 @@ void fpgl_init_state(fpgl_ctx *c)
     c->clear_depth = 1.0;
     c->depth_range[1] = 1.0;
     c->depth_func = GL_LESS;
+    c->line_width = c->point_size = 1.0f;
+    c->edge_flag = GL_TRUE;
     c->blend[0] = GL_ONE;
     c->blend[1] = GL_ZERO;
     c->alpha_func = GL_ALWAYS;

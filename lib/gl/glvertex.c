@@ -303,3 +303,54 @@ void fpgl_glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer
     if (tab[k].n) { set_array(&c->na, 3, GL_FLOAT, s, p + off, 3, 3, T_F, "glInterleavedArrays"); off += 12; }
     set_array(&c->va, tab[k].v, GL_FLOAT, s, p + off, 2, 4, T_F, "glInterleavedArrays");
 }
+
+/* ---- widths, edge flags, array pointers --------------------------------- */
+
+void fpgl_glLineWidth(GLfloat w)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c) return;
+    if (!(w > 0.0f)) { fpgl_error(GL_INVALID_VALUE, "glLineWidth: %g", w); return; }
+    c->line_width = w;
+    if (w != 1.0f) fpgl_note_once("glLineWidth", "glLineWidth(%g): lines are drawn 1 pixel wide", w);
+}
+
+void fpgl_glPointSize(GLfloat s)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c) return;
+    if (!(s > 0.0f)) { fpgl_error(GL_INVALID_VALUE, "glPointSize: %g", s); return; }
+    c->point_size = s;
+    if (s != 1.0f) fpgl_note_once("glPointSize", "glPointSize(%g): points are drawn 1 pixel wide", s);
+}
+
+/* Edge flags only matter for GL_LINE/GL_POINT polygon modes, which are not
+ * implemented: the flag is kept for glGet. */
+void fpgl_glEdgeFlag(GLboolean flag)
+{
+    if (fpgl_cur) fpgl_cur->edge_flag = flag ? GL_TRUE : GL_FALSE;
+}
+
+void fpgl_glEdgeFlagv(const GLboolean *flag)
+{
+    if (!flag) { fpgl_error(GL_INVALID_VALUE, "glEdgeFlagv: NULL"); return; }
+    fpgl_glEdgeFlag(*flag);
+}
+
+void fpgl_glGetPointerv(GLenum pname, void **params)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c || !params) return;
+    switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER: *params = (void *)(uintptr_t)c->va.ptr; break;
+    case GL_NORMAL_ARRAY_POINTER: *params = (void *)(uintptr_t)c->na.ptr; break;
+    case GL_COLOR_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ca.ptr; break;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ta.ptr; break;
+    case GL_INDEX_ARRAY_POINTER: case GL_EDGE_FLAG_ARRAY_POINTER:
+    case GL_FEEDBACK_BUFFER_POINTER: case GL_SELECTION_BUFFER_POINTER:
+        *params = NULL;
+        break;
+    default:
+        fpgl_error(GL_INVALID_ENUM, "glGetPointerv: bad pname %s", fpgl_enum_str(pname));
+    }
+}

@@ -102,6 +102,8 @@ int main(int argc, char **argv)
     E(glPixelStorei(GL_PACK_ALIGNMENT, 3));
     E(glReadPixels(0, 0, -1, 1, GL_RGBA, GL_UNSIGNED_BYTE, iv));
     E(glCallLists(-1, GL_UNSIGNED_BYTE, iv));
+    E(glLineWidth(0));
+    E(glPointSize(-1));
 
     /* lists: nested NewList, and state afterwards */
     glNewList(5, GL_COMPILE);

@@ -61,6 +61,16 @@ int main(int argc, char **argv)
     glVertex2f(-3, 50);
     glVertex2f(64, 130);
     glEnd();
+    gt_getf("line width", GL_LINE_WIDTH, 1);
+    gt_getf("point size", GL_POINT_SIZE, 1);
+    gt_geti("edge flag", GL_EDGE_FLAG, 1);
+    {
+        void *p = (void *)1;
+        static const float arr[4] = { 0 };
+        glVertexPointer(2, GL_FLOAT, 0, arr);
+        glGetPointerv(GL_VERTEX_ARRAY_POINTER, &p);
+        printf("vertex pointer: %d\n", p == (const void *)arr);
+    }
     gt_err("2d");
     gt_save_read("lines2d", W, H);
 
