@@ -83,6 +83,7 @@ typedef unsigned int fp_enum;
 #define FP_SCISSOR_TEST   0x0C11
 #define FP_BLEND          0x0BE2
 #define FP_ALPHA_TEST     0x0BC0
+#define FP_POLYGON_OFFSET_FILL 0x8037
 
 /* ---- blend factors (GL values) ------------------------------------------ */
 #define FP_FACTOR_ZERO         0   /* GL_ZERO (FP_ZERO belongs to math.h) */
@@ -222,6 +223,11 @@ FP_API void fp_scissor(fp_context *ctx, int x, int y, int width, int height);
  * mask keeps channels that are off.  Defaults: ONE, ZERO; ALWAYS, 0; all
  * channels on.  While any is on, spans go through the generic span
  * function and fragment.c.                                              */
+/* Polygon offset (GL): with FP_POLYGON_OFFSET_FILL enabled each
+ * triangle's depth moves by factor * max|dz/dx|,|dz/dy| + units * r, r the
+ * depth buffer's step 1/(2^32-1) (lib/offset.c).  Non-finite:
+ * FP_INVALID_VALUE.                                                       */
+FP_API void fp_polygon_offset(fp_context *ctx, float factor, float units);
 FP_API void fp_blend_func(fp_context *ctx, fp_enum sfactor, fp_enum dfactor);
 FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
 FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);

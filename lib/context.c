@@ -263,6 +263,7 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_SCISSOR_TEST: *bit = FP_EN_SCISSOR; return 1;
     case FP_BLEND:        *bit = FP_EN_BLEND; return 1;
     case FP_ALPHA_TEST:   *bit = FP_EN_ALPHA_TEST; return 1;
+    case FP_POLYGON_OFFSET_FILL: *bit = FP_EN_POLYGON_OFFSET_FILL; return 1;
     default:
         if (cap >= FP_LIGHT0 && cap < FP_LIGHT0 + FP_MAX_LIGHTS) {
             *bit = 0; *light = (int)(cap - FP_LIGHT0); return 1;

@@ -22,7 +22,8 @@ enum {
     FP_EN_COLOR_MATERIAL = 1u << 4,
     FP_EN_SCISSOR    = 1u << 5,
     FP_EN_BLEND      = 1u << 6,
-    FP_EN_ALPHA_TEST = 1u << 7
+    FP_EN_ALPHA_TEST = 1u << 7,
+    FP_EN_POLYGON_OFFSET_FILL = 1u << 8
 };
 
 /* Per-fragment operations state (fragment.c). */
@@ -71,6 +72,9 @@ struct fp_context {
 
     /* per-fragment operations (fragment.c) */
     fp_fragment frag;
+
+    /* polygon offset (offset.c) */
+    float offset_factor, offset_units;
 
     /* scissor box (scissor.c) */
     int sc_x, sc_y, sc_w, sc_h;
@@ -154,6 +158,9 @@ void fp_fragment_defaults(fp_fragment *f);
 void fp_fragment_update(fp_context *ctx);
 void fp_fragment_span(const fp_fb *fb, struct fp_tri *t, struct fp_span *s);
 int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4]);
+
+/* Polygon offset of one set-up triangle's depth (offset.c). */
+void fp_offset_triangle(const fp_context *ctx, struct fp_tri *t);
 
 /* Derive state marked dirty. */
 void fp_validate(fp_context *ctx);

@@ -17,6 +17,7 @@ fp_sources = files(
   'lines.c',       # points and lines: clipping, rasterization, accessor
   'scissor.c',     # scissor test: box clamp and scissored clear
   'fragment.c',    # per-fragment operations: alpha test, blending, colour mask
+  'offset.c',      # polygon offset of filled triangles' depth
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']

@@ -180,6 +180,7 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
         t.zlo = (uint32_t)floor(zlo * 4294967295.0);
         t.zhi = (uint32_t)ceil(zhi * 4294967295.0);
     }
+    if (ctx->enables & FP_EN_POLYGON_OFFSET_FILL) fp_offset_triangle(ctx, &t);
     if (!fp_funit_setup(ctx, &t, w, front, provoking)) {
         ctx->stats.triangles_dropped++;
         return;

@@ -82,7 +82,7 @@ typedef struct fpgl_ctx {
     GLenum blend[2], alpha_func;
     float alpha_ref;
     GLboolean color_mask[4];
-    float line_width, point_size;
+    float line_width, point_size, offset[2];
     GLboolean edge_flag;
     double depth_range[2];
     GLenum depth_func, cull_face, front_face, shade_model, matrix_mode;

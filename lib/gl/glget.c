@@ -26,6 +26,8 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_SCISSOR_BOX: for (i = 0; i < 4; i++) v[i] = c->scissor[i]; return 4;
     case GL_BLEND_SRC: v[0] = c->blend[0]; return 1;
     case GL_LINE_WIDTH: v[0] = c->line_width; return 1;
+    case GL_POLYGON_OFFSET_FACTOR: v[0] = c->offset[0]; return 1;
+    case GL_POLYGON_OFFSET_UNITS: v[0] = c->offset[1]; return 1;
     case GL_POINT_SIZE: v[0] = c->point_size; return 1;
     case GL_EDGE_FLAG: v[0] = c->edge_flag; return 1;
     case GL_BLEND_DST: v[0] = c->blend[1]; return 1;

@@ -101,7 +101,7 @@ static int accepted_cap(GLenum cap)
     case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
     case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_FOG: case GL_INDEX_LOGIC_OP:
     case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
-    case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+    case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
     case GL_STENCIL_TEST: case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
     case GL_TEXTURE_CUBE_MAP: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
@@ -124,7 +124,7 @@ static int core_cap(GLenum cap)
 {
     return cap == GL_CULL_FACE || cap == GL_LIGHTING || cap == GL_DEPTH_TEST ||
            cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL || cap == GL_SCISSOR_TEST ||
-           cap == GL_BLEND || cap == GL_ALPHA_TEST ||
+           cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_POLYGON_OFFSET_FILL ||
            (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8);
 }
 
@@ -262,6 +262,18 @@ void fpgl_glAlphaFunc(GLenum func, GLclampf ref)
     if (fpgl_take(fp)) return;
     c->alpha_func = func;
     c->alpha_ref = ref > 1.0f ? 1.0f : (ref > 0.0f ? ref : 0.0f);
+}
+
+/* units count steps of the depth buffer the context asked for (GL's r):
+ * 2^(32 - depth bits) steps of the core's 32-bit buffer each. */
+void fpgl_glPolygonOffset(GLfloat factor, GLfloat units)
+{
+    int bits;
+    FPGL_FP(fp);
+    bits = c->depth_bits ? c->depth_bits : 24;
+    fp_polygon_offset(fp, factor, units * (float)ldexp(1.0, 32 - bits));
+    c->offset[0] = factor;
+    c->offset[1] = units;
 }
 
 void fpgl_glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)

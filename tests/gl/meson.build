@@ -53,6 +53,8 @@ gl_tests = {
   # point, fastphong in float from the 8-bit colours; both round).
   # Fail: any pixel off by more than 2/255.
   'gl_fragment' : ['--fail', '2.5', '--failpercent', '0'],
+  # Polygon offset: decals and a plane pushed back, see the measured figure.
+  'gl_offset' : ['--fail', '1.5', '--failpercent', '0'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }
