@@ -1,11 +1,12 @@
 # Black-box tests of the public API (suite 'api').  Each is one program
 # printing what it checked; exit 77 means skipped.  See the comment at the
-# top of each source for what it asserts.
+# top of each source for what it asserts.  Timeouts: the budgets of
+# tests/README.md.
 
 test_coverage = executable('test_coverage', 'test_coverage.c',
   include_directories : fpt_inc,
   dependencies : fastphong_dep)
-test('coverage', test_coverage, suite : 'api', env : test_env, timeout : 120)
+test('coverage', test_coverage, suite : 'api', env : test_env, timeout : 60)
 
 # The mesh part needs the OBJ reader of apps/common (VTK) and the shared
 # meshes; it is a separate test so that it can be skipped on its own.
@@ -13,11 +14,11 @@ test_watertight = executable('test_watertight', 'test_watertight.c',
   include_directories : fpt_inc,
   dependencies : [fastphong_dep, fp_scene_lib_dep])
 test('watertight', test_watertight, args : ['2d'], suite : 'api', env : test_env,
-     timeout : 120)
+     timeout : 150)
 test('watertight_meshes', test_watertight, args : ['meshes'], suite : 'api',
-     env : test_env, timeout : 120)
+     env : test_env, timeout : 60)
 
 test_bad_input = executable('test_bad_input', 'test_bad_input.c',
   include_directories : fpt_inc,
   dependencies : fastphong_dep)
-test('bad_input', test_bad_input, suite : 'api', env : test_env, timeout : 120)
+test('bad_input', test_bad_input, suite : 'api', env : test_env, timeout : 30)

@@ -412,7 +412,8 @@ int main(void)
         { FP_TRAVERSAL_BBOX, 0, "BBOX/begin-end" },
         { FP_TRAVERSAL_CWH, 1, "CWH/draw_elements" },
     };
-    const int ntri = NTRI_PER_CAT * NCAT;
+    /* NTRI_PER_CAT random triangles of each category at scale 1 (fptest.h) */
+    const int ntri = (int)fpt_scaled(NTRI_PER_CAT, 1) * NCAT;
     tri_k *tris = (tri_k *)malloc((size_t)ntri * sizeof *tris);
     int *refn = (int *)malloc((size_t)ntri * sizeof *refn);
     long cat_tris[NCAT] = { 0 }, cat_cov[NCAT] = { 0 }, cat_degen[NCAT] = { 0 };

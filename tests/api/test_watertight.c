@@ -718,8 +718,10 @@ int main(int argc, char **argv)
         for (tv = 0; tv < 3; tv++) {
             /* the same fans and grids for each traversal */
             fpt_rng rng = { 0x77a7e471647ULL };
-            test_fans(&rng, 2400, tv);
-            test_grids(&rng, 500, tv);
+            /* at any FASTPHONG_TEST_SCALE: every fan drawing (f % 4) and
+             * every grid kind x drawing ((n / 5) % 5, n % 5) */
+            test_fans(&rng, (int)fpt_scaled(2400, 8), tv);
+            test_grids(&rng, (int)fpt_scaled(500, 25), tv);
         }
     }
     if (domesh && test_meshes() == 0 && !do2d && fpt_failures == 0)

@@ -12,5 +12,5 @@ if host_machine.system() != 'windows'
                           dependencies : fastphong_dep)
   test('fuzz-corpus', fuzz_replay,
        args : [meson.current_source_dir() / 'corpus'],
-       suite : 'fuzz', env : test_env, timeout : 300)
+       suite : 'fuzz', env : test_env, timeout : 60)
 endif

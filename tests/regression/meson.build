@@ -127,7 +127,7 @@ test('refs-current', python,
      depends : ref_deps,
      env : regress_env,
      suite : 'regression',
-     timeout : 300)
+     timeout : 420)
 
 # Mesa's coverage rule against fastphong's on tie-heavy tiny triangles
 # (apps/ref/fastphong-coverage-probe.cpp): llvmpipe (OSMesa and EGL) owns

@@ -2,36 +2,38 @@
 # core and see the private stage headers; test_traversal_identical uses the
 # public API and the apps' scene library (and its VTK mesh loader when the
 # build has VTK).
+# Timeouts: the budgets of tests/README.md (about 9x the time measured on
+# the development machine, so a 3x slower machine stays within a third).
 unit_tests = {
-  'forward_diff' : 'test_forward_diff.c',
-  'taylor' : 'test_taylor.c',
-  'lighting' : 'test_lighting.c',
-  'fastpath' : 'test_fastpath.c',
-  'stress' : 'test_stress.c',
+  'forward_diff' : ['test_forward_diff.c', 420],
+  'taylor' : ['test_taylor.c', 30],
+  'lighting' : ['test_lighting.c', 30],
+  'fastpath' : ['test_fastpath.c', 90],
+  'stress' : ['test_stress.c', 240],
 }
-foreach name, src : unit_tests
-  exe = executable('test_' + name, src,
+foreach name, t : unit_tests
+  exe = executable('test_' + name, t[0],
                    dependencies : fastphong_core_dep,
                    include_directories : fpt_inc)
-  test(name, exe, suite : 'unit', env : test_env, timeout : 120)
+  test(name, exe, suite : 'unit', env : test_env, timeout : t[1])
 endforeach
 
 exe = executable('test_fastphong_work', 'test_fastphong_work.c',
                  dependencies : fp_scene_lib_dep,
                  include_directories : fpt_inc)
-test('fastphong_work', exe, suite : 'unit', env : test_env, timeout : 300)
+test('fastphong_work', exe, suite : 'unit', env : test_env, timeout : 60)
 
 exe = executable('test_pipeline', 'test_pipeline.c',
                  dependencies : fp_scene_lib_dep,
                  include_directories : fpt_inc)
-test('pipeline', exe, suite : 'unit', env : test_env, timeout : 120)
+test('pipeline', exe, suite : 'unit', env : test_env, timeout : 30)
 
 exe = executable('test_traversal_identical', 'test_traversal_identical.c',
                  dependencies : fp_scene_lib_dep,
                  include_directories : fpt_inc)
-test('traversal_identical', exe, suite : 'unit', env : test_env, timeout : 120)
+test('traversal_identical', exe, suite : 'unit', env : test_env, timeout : 90)
 
 exe = executable('test_traversal_props', 'test_traversal_props.c',
                  dependencies : fastphong_core_dep,
                  include_directories : fpt_inc)
-test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 120)
+test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 90)

@@ -58,6 +58,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #define NQ 3
 #define NL 2
@@ -695,7 +696,11 @@ static void run_collinear(fp_context *ctx, totals *tot)
 
 int main(void)
 {
+    /* random triangles per kind at FASTPHONG_TEST_SCALE=1 (fpt_scaled: at
+     * least 1 of each kind, 2 clamped ones so that both the clipped and the
+     * unclipped variant run, at any scale) */
     static const int counts[G_COUNT] = { 1500, 400, 600, 400, 2, 400, 600 };
+    static const int min_counts[G_COUNT] = { 1, 1, 1, 1, 1, 1, 2 };
     fpt_rng rng = { 0x5eed1234abcdULL };
     fp_enum err;
     fp_context *ctx = fp_context_create(NULL, W, H, 0, &err);
@@ -710,7 +715,9 @@ int main(void)
     memset(tot, 0, sizeof tot);
 
     for (g = 0; g < G_COUNT; g++) {
-        for (n = 0; n < counts[g]; n++) {
+        long ng = fpt_scaled(counts[g], min_counts[g]);
+        clock_t t0 = clock();
+        for (n = 0; n < ng; n++) {
             int32_t vx[3], vy[3];
             int c0x = 0, c0y = 0, c1x = W - 1, c1y = H - 1;
             gen_triangle(&rng, g, vx, vy);
@@ -740,6 +747,8 @@ int main(void)
             S.clip[0] = c0x; S.clip[1] = c0y; S.clip[2] = c1x; S.clip[3] = c1y;
             run_triangle(ctx, &rng, vx, vy, c0x, c0y, c1x, c1y, &tot[g], 1);
         }
+        printf("%-16s %5ld random triangles, %.2f s\n", gen_names[g], ng,
+               (double)(clock() - t0) / CLOCKS_PER_SEC);
     }
     run_collinear(ctx, &tot[0]);
 

@@ -101,8 +101,8 @@
  * visited/covered, outside visits per row and ref_outside (rows whose
  * reference was outside) per triangle and per row, for each traversal.
  * FPT_VERBOSE=1 prints the triangles where Pineda's exceeds B_cwh 2x or
- * more; FPT_SEED=n changes the random triangles, FPT_SCALE=k makes k times
- * as many.
+ * more; FPT_SEED=n changes the random triangles; FASTPHONG_TEST_SCALE=k
+ * (tests/common/fptest.h) makes k times as many of each kind (at least 1).
  */
 #include "context.h"
 #include "setup.h"
@@ -780,8 +780,7 @@ int main(void)
     fpt_rng rng = { 0x7a3c5e9b1d2f4861ULL };
     totals tot;
     int g, n, sc, ti;
-    const char *v = getenv("FPT_VERBOSE"), *seed = getenv("FPT_SEED"), *scale = getenv("FPT_SCALE");
-    int mult = scale && atoi(scale) > 0 ? atoi(scale) : 1;
+    const char *v = getenv("FPT_VERBOSE"), *seed = getenv("FPT_SEED");
     verbose = v && v[0] == '1';
     if (seed && seed[0]) rng.s = (strtoull(seed, NULL, 0) + 1) * 0x9E3779B97F4A7C15ULL;
     FPT_CHECK(ctx != NULL, "fp_context_create failed: 0x%x", err);
@@ -790,7 +789,8 @@ int main(void)
 
     for (g = 0; g < G_COUNT; g++) {
         long long t0 = tot.tris;
-        for (n = 0; n < gen_count[g] * mult; n++) {
+        long ng = fpt_scaled(gen_count[g], 1);
+        for (n = 0; n < ng; n++) {
             int32_t vx[3], vy[3];
             gen_triangle(&rng, g, vx, vy);
             g_gen = g;
