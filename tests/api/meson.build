@@ -22,3 +22,8 @@ test_bad_input = executable('test_bad_input', 'test_bad_input.c',
   include_directories : fpt_inc,
   dependencies : fastphong_dep)
 test('bad_input', test_bad_input, suite : 'api', env : test_env, timeout : 30)
+
+test_depth_ties = executable('test_depth_ties', 'test_depth_ties.c',
+  include_directories : fpt_inc,
+  dependencies : fastphong_dep)
+test('depth_ties', test_depth_ties, suite : 'api', env : test_env, timeout : 30)
