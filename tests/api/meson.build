@@ -27,3 +27,8 @@ test_depth_ties = executable('test_depth_ties', 'test_depth_ties.c',
   include_directories : fpt_inc,
   dependencies : fastphong_dep)
 test('depth_ties', test_depth_ties, suite : 'api', env : test_env, timeout : 30)
+
+test_unorm8 = executable('test_unorm8', 'test_unorm8.c',
+  include_directories : fpt_inc,
+  dependencies : fastphong_dep)
+test('unorm8', test_unorm8, suite : 'api', env : test_env, timeout : 30)
