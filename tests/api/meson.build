@@ -32,3 +32,8 @@ test_unorm8 = executable('test_unorm8', 'test_unorm8.c',
   include_directories : fpt_inc,
   dependencies : fastphong_dep)
 test('unorm8', test_unorm8, suite : 'api', env : test_env, timeout : 30)
+
+test_snap = executable('test_snap', 'test_snap.c',
+  include_directories : fpt_inc,
+  dependencies : fastphong_dep)
+test('snap', test_snap, suite : 'api', env : test_env, timeout : 60)
