@@ -37,3 +37,8 @@ test_snap = executable('test_snap', 'test_snap.c',
   include_directories : fpt_inc,
   dependencies : fastphong_dep)
 test('snap', test_snap, suite : 'api', env : test_env, timeout : 60)
+
+test_normalize = executable('test_normalize', 'test_normalize.c',
+  include_directories : fpt_inc,
+  dependencies : fastphong_dep)
+test('normalize', test_normalize, suite : 'api', env : test_env, timeout : 30)
