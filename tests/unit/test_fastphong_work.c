@@ -7,7 +7,9 @@
  *     N.L is positive over the triangle fold into the three per-channel
  *     quadratics whatever their number; no specular anywhere means no
  *     specular quadratics; a light crossing the terminator keeps its own;
- *     unlit fast Phong runs no quadratics at all.
+ *     unlit fast Phong runs no quadratics at all; a light whose N.L falls
+ *     to exactly 0 at a vertex (tangent there, positive elsewhere: the
+ *     minimum is 0, not positive) is not folded.
  *  2. With fp_tolerance(ctx, 1), fast Phong stays within 2/255 (1 + 8-bit
  *     rounding) of exact Phong on the built-in scenes and, when present,
  *     on the teapot, the bunny and spot at 1024^2.
@@ -65,6 +67,47 @@ static rec draw(int nlights, int spec, fp_enum specmode, int lighting, float nz)
     return r;
 }
 
+/* One triangle whose vertex at the pixel centre (4.5, 4.5) has a normal
+ * perpendicular to the light (0, 0, 1): N.L is exactly 0 there and
+ * positive over the rest.  FIT6 interpolates the exact vertex values, so
+ * the diffuse quadratic's minimum over the triangle is exactly 0.  Light
+ * with table specular: folded it costs 3 + 1 quadratics, kept 3 + 2. */
+static rec draw_tangent(int rot, int which)
+{
+    static const float tangent[3][3] = { { 1, 0, 0 }, { 0.6f, 0.8f, 0 }, { -1, 0, 0 } };
+    const float P[3][2] = { { 4.5f, 4.5f }, { 60, 6 }, { 30, 60 } };
+    float N[3][3] = { { 0, 0, 0 }, { 0.1f, -0.1f, 1 }, { 0, 0.1f, 1 } };
+    fp_context *ctx = fp_context_create(NULL, 64, 64, 0, NULL);
+    float white[4] = { 1, 1, 1, 1 }, L[4] = { 0, 0, 1, 0 };
+    rec r;
+    int i;
+    memcpy(N[0], tangent[which], sizeof N[0]);
+    memset(&r, 0, sizeof r);
+    fp_matrix_mode(ctx, FP_PROJECTION);
+    fp_ortho(ctx, 0, 64, 0, 64, -1, 1);
+    fp_matrix_mode(ctx, FP_MODELVIEW);
+    fp_shade_model(ctx, FP_FASTPHONG);
+    fp_quadratic(ctx, FP_QUADRATIC_FIT6);
+    fp_enable(ctx, FP_LIGHTING);
+    fp_enable(ctx, FP_LIGHT0);
+    fp_lightfv(ctx, FP_LIGHT0, FP_POSITION, L);
+    fp_lightfv(ctx, FP_LIGHT0, FP_DIFFUSE, white);
+    fp_lightfv(ctx, FP_LIGHT0, FP_SPECULAR, white);
+    fp_materialfv(ctx, FP_FRONT_AND_BACK, FP_SPECULAR, white);
+    fp_materialf(ctx, FP_FRONT_AND_BACK, FP_SHININESS, 20);
+    fp_set_triangle_stats_callback(ctx, on_tri, &r);
+    fp_begin(ctx, FP_TRIANGLES);
+    for (i = 0; i < 3; i++) {
+        int k = (i + rot) % 3;
+        fp_normal3fv(ctx, N[k]);
+        fp_vertex3f(ctx, P[k][0], P[k][1], 0);
+    }
+    fp_end(ctx);
+    FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "error");
+    fp_context_destroy(ctx);
+    return r;
+}
+
 static void check_work(void)
 {
     rec r;
@@ -85,10 +128,22 @@ static void check_work(void)
     FPT_CHECK(r.quads == 4, "terminator, no specular: %u quadratics, want 4", r.quads);
     r = draw(1, 1, FP_SPECULAR_POWER_TABLE, 1, 0.02f);
     FPT_CHECK(r.quads == 5, "terminator, specular: %u quadratics, want 5", r.quads);
+    {
+        int rot, which;
+        for (which = 0; which < 3; which++)
+            for (rot = 0; rot < 3; rot++) {
+                r = draw_tangent(rot, which);
+                FPT_CHECK(r.n == 1 && r.exact == 0 && r.quads == 5,
+                          "light tangent at a vertex (normal %d, rotation %d): %u quadratics, "
+                          "exact %u; want 5 (N.L is not positive over the whole triangle: "
+                          "the light must not fold)", which, rot, r.quads, r.exact);
+            }
+    }
     r = draw(2, 0, FP_SPECULAR_POWER_TABLE, 0, 1.0f);
     FPT_CHECK(r.n == 1 && r.quads == 0, "unlit fast Phong: %u quadratics, want 0", r.quads);
     printf("quadratics per pixel: lit lights fold into 3 for 1..8 lights; table specular adds "
-           "1 per light; a terminator adds 1 (+1 specular); unlit: 0\n");
+           "1 per light; a terminator adds 1 (+1 specular), and so does a light tangent at a "
+           "vertex; unlit: 0\n");
 }
 
 static void compare(const char *name, fp_scene *sc, int size)
