@@ -42,3 +42,8 @@ test_normalize = executable('test_normalize', 'test_normalize.c',
   include_directories : fpt_inc,
   dependencies : fastphong_dep)
 test('normalize', test_normalize, suite : 'api', env : test_env, timeout : 30)
+
+test_tolerance = executable('test_tolerance', 'test_tolerance.c',
+  include_directories : fpt_inc,
+  dependencies : fastphong_dep)
+test('tolerance', test_tolerance, suite : 'api', env : test_env, timeout : 60)
