@@ -14,7 +14,7 @@ test_watertight = executable('test_watertight', 'test_watertight.c',
   include_directories : fpt_inc,
   dependencies : [fastphong_dep, fp_scene_lib_dep])
 test('watertight', test_watertight, args : ['2d'], suite : 'api', env : test_env,
-     timeout : 150)
+     timeout : 150, priority : 15)
 test('watertight_meshes', test_watertight, args : ['meshes'], suite : 'api',
      env : test_env, timeout : 60)
 

@@ -127,7 +127,8 @@ test('refs-current', python,
      depends : ref_deps,
      env : regress_env,
      suite : 'regression',
-     timeout : 420)
+     timeout : 420,
+     priority : 25)   # the longest test of the suite: start it first
 
 # Mesa's coverage rule against fastphong's on tie-heavy tiny triangles
 # (apps/ref/fastphong-coverage-probe.cpp): llvmpipe (OSMesa and EGL) owns

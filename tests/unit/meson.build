@@ -4,18 +4,20 @@
 # build has VTK).
 # Timeouts: the budgets of tests/README.md (about 9x the time measured on
 # the development machine, so a 3x slower machine stays within a third).
+# Priorities: the longest tests start first, so that they do not run alone
+# at the end of `meson test` (higher starts earlier; default 0).
 unit_tests = {
-  'forward_diff' : ['test_forward_diff.c', 420],
-  'taylor' : ['test_taylor.c', 30],
-  'lighting' : ['test_lighting.c', 30],
-  'fastpath' : ['test_fastpath.c', 90],
-  'stress' : ['test_stress.c', 240],
+  'forward_diff' : ['test_forward_diff.c', 420, 30],
+  'taylor' : ['test_taylor.c', 30, 0],
+  'lighting' : ['test_lighting.c', 30, 0],
+  'fastpath' : ['test_fastpath.c', 90, 10],
+  'stress' : ['test_stress.c', 240, 20],
 }
 foreach name, t : unit_tests
   exe = executable('test_' + name, t[0],
                    dependencies : fastphong_core_dep,
                    include_directories : fpt_inc)
-  test(name, exe, suite : 'unit', env : test_env, timeout : t[1])
+  test(name, exe, suite : 'unit', env : test_env, timeout : t[1], priority : t[2])
 endforeach
 
 exe = executable('test_fastphong_work', 'test_fastphong_work.c',
@@ -36,4 +38,5 @@ test('traversal_identical', exe, suite : 'unit', env : test_env, timeout : 90)
 exe = executable('test_traversal_props', 'test_traversal_props.c',
                  dependencies : fastphong_core_dep,
                  include_directories : fpt_inc)
-test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 90)
+test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 90,
+     priority : 10)
