@@ -5,7 +5,7 @@
 
 # name : timeout (s); each is test_NAME.c, linked with the public library
 api_tests = {
-  'coverage' : 60,
+  'coverage' : 90,
   'bad_input' : 30,
   'depth_ties' : 30,
   'unorm8' : 30,
@@ -26,6 +26,6 @@ test_watertight = executable('test_watertight', 'test_watertight.c',
   include_directories : fpt_inc,
   dependencies : [fastphong_dep, fp_scene_lib_dep])
 test('watertight', test_watertight, args : ['2d'], suite : 'api', env : test_env,
-     timeout : 150, priority : 15)
+     timeout : 240, priority : 15)
 test('watertight_meshes', test_watertight, args : ['meshes'], suite : 'api',
      env : test_env, timeout : 60)

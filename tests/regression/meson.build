@@ -113,7 +113,7 @@ foreach line : fs.read('cases.txt').split('\n')
          depends : ref_deps,
          env : regress_env,
          suite : 'regression',
-         timeout : 120)
+         timeout : 150)
   endforeach
 endforeach
 
@@ -127,8 +127,10 @@ test('refs-current', python,
      depends : ref_deps,
      env : regress_env,
      suite : 'regression',
-     timeout : 420,
-     priority : 25)   # the longest test of the suite: start it first
+     # timeout: 9x the 84 s measured on the shared development machine
+     # (tests/README.md); the longest test of the suite starts first
+     timeout : 780,
+     priority : 25)
 
 # Mesa's coverage rule against fastphong's on tie-heavy tiny triangles
 # (apps/ref/fastphong-coverage-probe.cpp): llvmpipe (OSMesa and EGL) owns

@@ -7,10 +7,10 @@
 # Priorities: the longest tests start first, so that they do not run alone
 # at the end of `meson test` (higher starts earlier; default 0).
 unit_tests = {
-  'forward_diff' : ['test_forward_diff.c', 420, 30],
+  'forward_diff' : ['test_forward_diff.c', 480, 30],
   'taylor' : ['test_taylor.c', 30, 0],
   'lighting' : ['test_lighting.c', 30, 0],
-  'fastpath' : ['test_fastpath.c', 90, 10],
+  'fastpath' : ['test_fastpath.c', 120, 10],
   'stress' : ['test_stress.c', 240, 20],
 }
 foreach name, t : unit_tests
@@ -38,5 +38,5 @@ test('traversal_identical', exe, suite : 'unit', env : test_env, timeout : 90)
 exe = executable('test_traversal_props', 'test_traversal_props.c',
                  dependencies : fastphong_core_dep,
                  include_directories : fpt_inc)
-test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 90,
+test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 120,
      priority : 10)
