@@ -305,6 +305,11 @@ typedef struct fp_triangle_stats {
                                  from the first boundary check to the last
                                  frame-buffer write, pipelined as Fig. 4  */
     uint64_t cycles_unpipelined; /* the same operations one after another */
+    uint64_t cycles_overlapped;  /* pipeline model with overlap on (else 0):
+                                    how much later the pipeline finishes
+                                    because of this triangle, when it
+                                    shares the pipeline with the one
+                                    before; <= cycles (lib/PIPELINE.md)   */
 } fp_triangle_stats;
 
 typedef void (*fp_triangle_stats_fn)(void *user, const fp_triangle_stats *s);
@@ -335,6 +340,9 @@ typedef struct fp_pipeline_config {
     unsigned row_cycles;       /* extra cost of starting a row         (0) */
     unsigned triangle_cycles;  /* loading the register block           (0) */
     int ambient_adder;         /* the variant with one more adder      (0) */
+    int overlap;               /* nonzero: consecutive triangles share the
+                                  pipeline, counted in cycles_overlapped
+                                  beside the per-triangle cycles        (0) */
 } fp_pipeline_config;
 
 FP_API void fp_pipeline_defaults(fp_pipeline_config *cfg);

@@ -37,6 +37,21 @@
  * on large triangles the difference vanishes, on one-pixel triangles it
  * dominates.  cycles_unpipelined adds every stage's cycles of every
  * operation without overlap.
+ *
+ * Overlap (cfg.overlap).  A second clock runs beside the per-triangle one
+ * and is not reset between triangles: the next triangle's first boundary
+ * check enters BC as soon as BC has passed the previous triangle's last
+ * position on (after triangle_cycles more), while the previous triangle's
+ * last pixels are still in FP and FB (the register block is taken to be
+ * double-buffered).  A triangle's cycles_overlapped is how much later the
+ * last item leaves FB because of it: ovl.last after it minus ovl.last
+ * before it, so the counts of a frame add up to its overlapped length.
+ * The stage times are max-plus expressions, monotone in the times at
+ * which the stages become free; those times are all <= ovl.last before
+ * the triangle, so cycles_overlapped <= cycles, with equality for the
+ * first triangle, which starts on an empty pipeline.  The chain starts
+ * empty when the model is turned on and after fp_reset_stats(): the frame
+ * total of cycles is then lower than the chain expects.
  */
 #include "context.h"
 #include "setup.h"
@@ -55,6 +70,7 @@ void fp_pipeline_defaults(fp_pipeline_config *c)
     c->row_cycles = 0;
     c->triangle_cycles = 0;
     c->ambient_adder = 0;
+    c->overlap = 0;
 }
 
 fp_pipeline *fp_pm_create(int width, int height, const fp_pipeline_config *cfg)
@@ -84,41 +100,46 @@ void fp_pm_destroy(fp_pipeline *pm)
 
 static uint64_t max64(uint64_t a, uint64_t b) { return a > b ? a : b; }
 
-/* One operation through the stages: bc cycles in BC, then fp in FP (0:
- * leaves after BC), and for a pixel the (adder and) accessor. */
-static void item(fp_pipeline *pm, unsigned bc, unsigned fp, int pixel)
+/* One operation through the stages of clock k: bc cycles in BC, then fp in
+ * FP (0: leaves after BC), and for a pixel the (adder and) accessor. */
+static void clock_item(fp_pm_clock *k, const fp_pipeline_config *c, unsigned bc,
+                       unsigned fp, int pixel)
 {
-    const fp_pipeline_config *c = &pm->cfg;
-    uint64_t done = pm->free_bc + bc, s;
-    pm->unpipelined += bc;
+    uint64_t done = k->free_bc + bc, s;
     if (fp == 0) {
-        pm->free_bc = done;
-        pm->last = max64(pm->last, done);
+        k->free_bc = done;
+        k->last = max64(k->last, done);
         return;
     }
-    s = max64(done, pm->free_fp);          /* enters FP */
-    pm->free_bc = s;
+    s = max64(done, k->free_fp);           /* enters FP */
+    k->free_bc = s;
     done = s + fp;
-    pm->unpipelined += fp;
     if (!pixel) {
-        pm->free_fp = done;
-        pm->last = max64(pm->last, done);
+        k->free_fp = done;
+        k->last = max64(k->last, done);
         return;
     }
     if (c->ambient_adder) {
-        s = max64(done, pm->free_add);
-        pm->free_fp = s;
+        s = max64(done, k->free_add);
+        k->free_fp = s;
         done = s + 1;
-        pm->unpipelined += 1;
-        s = max64(done, pm->free_fb);
-        pm->free_add = s;
+        s = max64(done, k->free_fb);
+        k->free_add = s;
     } else {
-        s = max64(done, pm->free_fb);
-        pm->free_fp = s;
+        s = max64(done, k->free_fb);
+        k->free_fp = s;
     }
-    pm->free_fb = s + c->fb_cycles;
-    pm->unpipelined += c->fb_cycles;
-    pm->last = max64(pm->last, pm->free_fb);
+    k->free_fb = s + c->fb_cycles;
+    k->last = max64(k->last, k->free_fb);
+}
+
+static void item(fp_pipeline *pm, unsigned bc, unsigned fp, int pixel)
+{
+    const fp_pipeline_config *c = &pm->cfg;
+    pm->unpipelined += bc;
+    if (fp) pm->unpipelined += fp + (pixel ? c->fb_cycles + (c->ambient_adder ? 1u : 0u) : 0u);
+    clock_item(&pm->tri, c, bc, fp, pixel);
+    if (c->overlap) clock_item(&pm->ovl, c, bc, fp, pixel);
 }
 
 /* Shade the pixel at X into the model's buffers (the span function with
@@ -154,8 +175,20 @@ void fp_pm_begin(fp_pipeline *pm, const fp_tri *t, int x, int y)
         pm->fx[k].x = pm->fx[k].ref;
         pm->fy[k].x = pm->fy[k].ref;
     }
-    pm->free_bc = pm->free_fp = pm->free_add = pm->free_fb = pm->last = pm->cfg.triangle_cycles;
+    pm->tri.free_bc = pm->tri.free_fp = pm->tri.free_add = pm->tri.free_fb =
+        pm->tri.last = pm->cfg.triangle_cycles;
     pm->unpipelined = pm->cfg.triangle_cycles;
+    if (pm->cfg.overlap) {
+        uint64_t frame = pm->fs ? pm->fs->cycles : 0;
+        if (frame < pm->ovl_expect || (frame == 0 && pm->ovl_expect == 0)) {
+            pm->ovl = pm->tri;              /* first triangle: an empty pipeline */
+            pm->ovl_start = 0;
+        } else {
+            pm->ovl_start = pm->ovl.last;   /* BC starts once it has passed on */
+            pm->ovl.free_bc += pm->cfg.triangle_cycles;   /* the last position */
+        }
+        pm->ovl_expect = frame;
+    }
 }
 
 void fp_pm_row(fp_pipeline *pm)
@@ -269,8 +302,12 @@ void fp_pm_vmove(fp_pipeline *pm, int dy)
 
 void fp_pm_end(fp_pipeline *pm, fp_triangle_stats *st)
 {
-    st->cycles = pm->last;
+    st->cycles = pm->tri.last;
     st->cycles_unpipelined = pm->unpipelined;
+    if (pm->cfg.overlap) {
+        st->cycles_overlapped = pm->ovl.last - pm->ovl_start;
+        pm->ovl_expect += st->cycles;
+    }
     pm->t = NULL;
 }
 
@@ -289,6 +326,7 @@ void fp_pipeline_model(fp_context *ctx, const fp_pipeline_config *cfg)
         return;
     }
     ctx->pm = fp_pm_create(ctx->width, ctx->height, cfg);
+    if (ctx->pm) ctx->pm->fs = &ctx->stats;
     if (!ctx->pm)
         fp_set_error(ctx, FP_OUT_OF_MEMORY, "fp_pipeline_model: no memory for its buffers");
 }

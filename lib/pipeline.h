@@ -22,6 +22,9 @@ struct fp_tri;
 /* One interpolator of Fig. 5: reference and current registers. */
 typedef struct fp_pm_reg { fp_reg ref, x; } fp_pm_reg;
 
+/* When each stage can take the next item, and when the last item left FB. */
+typedef struct fp_pm_clock { uint64_t free_bc, free_fp, free_add, free_fb, last; } fp_pm_clock;
+
 typedef struct fp_pipeline {
     fp_pipeline_config cfg;
     fp_fb fb;                       /* the model's own buffers */
@@ -33,9 +36,16 @@ typedef struct fp_pipeline {
     int xref;                       /* position of X_ref          */
     fp_pm_reg z, lin[FP_MAX_LIN];
     fp_pm_reg f[FP_MAX_QUAD], fx[FP_MAX_QUAD], fy[FP_MAX_QUAD];
-    /* timing of the current triangle: when each stage can take the next item */
-    uint64_t free_bc, free_fp, free_add, free_fb, last;
+    /* timing of the current triangle on an empty pipeline */
+    fp_pm_clock tri;
     uint64_t unpipelined;
+    /* cfg.overlap: the clock shared by consecutive triangles, where the
+     * current triangle started (ovl.last before it), and the frame's cycle
+     * total expected at the next triangle (less: the stats were reset, the
+     * chain restarts) */
+    fp_pm_clock ovl;
+    uint64_t ovl_start, ovl_expect;
+    const fp_frame_stats *fs;
 } fp_pipeline;
 
 fp_pipeline *fp_pm_create(int width, int height, const fp_pipeline_config *cfg);
