@@ -4,7 +4,9 @@
 # libEGL (libglvnd) can live in one program.
 #
 # Exported for tests/: have_fastphong_ref and fastphong_ref (when built),
-# have_osmesa, have_egl.
+# have_osmesa, have_egl; for stats/: fp_gl_dep, the static library of the
+# GL contexts (glbackend) and the scene drawn on them (glscene, with the ID
+# pass) that fastphong-ref renders with.
 osmesa_dep = dependency('osmesa', required : get_option('osmesa'))
 egl_dep = dependency('egl', required : get_option('egl'))
 have_osmesa = osmesa_dep.found()
@@ -29,8 +31,15 @@ if (have_osmesa or have_egl) and have_oiio
     ref_args += '-DFP_REF_HAVE_EGL=1'
     ref_deps += egl_dep
   endif
+  fp_gl_lib = static_library('fpgl', 'glbackend.cpp', 'glscene.cpp',
+                             cpp_args : ref_args,
+                             dependencies : ref_deps)
+  fp_gl_dep = declare_dependency(link_with : fp_gl_lib,
+                                 include_directories : include_directories('.'),
+                                 dependencies : ref_deps)
+  ref_deps = [fp_gl_dep]
   fastphong_ref = executable('fastphong-ref',
-                             'fastphong-ref.cpp', 'glbackend.cpp',
+                             'fastphong-ref.cpp',
                              cpp_args : ref_args,
                              dependencies : ref_deps,
                              install : false)
@@ -38,14 +47,14 @@ if (have_osmesa or have_egl) and have_oiio
   # Mesa's coverage rule, measured against libfastphong's (a tool; the
   # regression suite's coverage test runs it).
   fastphong_coverage_probe = executable('fastphong-coverage-probe',
-                             'fastphong-coverage-probe.cpp', 'glbackend.cpp',
+                             'fastphong-coverage-probe.cpp',
                              cpp_args : ref_args,
                              dependencies : ref_deps + [fastphong_dep],
                              install : false)
   # float -> unorm8 conversion and colour interpolation, against Mesa and
   # against exact arithmetic (a measuring tool, not a test).
   fastphong_color_probe = executable('fastphong-color-probe',
-                             'fastphong-color-probe.cpp', 'glbackend.cpp',
+                             'fastphong-color-probe.cpp',
                              cpp_args : ref_args,
                              dependencies : ref_deps + [fastphong_dep],
                              install : false)
