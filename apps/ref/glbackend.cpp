@@ -55,6 +55,16 @@ struct osmesa_backend : backend {
     }
     bool init(int w, int h)
     {
+        /* OSMesaCreateContextAttribs crashes (Mesa 22) when GALLIUM_DRIVER
+         * names a driver it was not built with; its software drivers are
+         * llvmpipe and softpipe. */
+        const char *drv = std::getenv("GALLIUM_DRIVER");
+        if (drv && *drv && std::strcmp(drv, "llvmpipe") != 0 &&
+            std::strcmp(drv, "softpipe") != 0) {
+            std::fprintf(stderr, "fastphong-ref: OSMesa has no gallium driver '%s' "
+                                 "(GALLIUM_DRIVER: llvmpipe or softpipe)\n", drv);
+            return false;
+        }
         /* The gallium OSMesa frontend maps every depth request >= 24 bits
          * to Z24X8 (Mesa 22: osmesa.c), so ask for what it gives. */
         const int attribs[] = {
