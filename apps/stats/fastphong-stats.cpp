@@ -667,6 +667,19 @@ int main(int argc, char **argv)
         return 2;
     }
 
+    /* Can the outputs be written?  Asked before the long part. */
+    {
+        std::string probe = o.out + ".csv.part";
+        std::FILE *f = std::fopen(probe.c_str(), "w");
+        if (!f) {
+            std::fprintf(stderr, "fastphong-stats: cannot write %s.*: %s\n", o.out.c_str(),
+                         std::strerror(errno));
+            return 1;
+        }
+        std::fclose(f);
+        std::remove(probe.c_str());
+    }
+
     fp_scene scene;
     fp_scene_file_info info;
     rc = fp_scene_load_source("fastphong-stats", o.scene.c_str(), o.scene_file.c_str(),

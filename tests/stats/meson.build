@@ -3,3 +3,37 @@ exe = executable('test_overlap', 'test_overlap.c',
                  dependencies : fastphong_dep,
                  include_directories : fpt_inc)
 test('overlap', exe, suite : 'stats', env : test_env, timeout : 60)
+
+if not have_fastphong_stats
+  message('stats suite: fastphong-stats not built (needs VTK, OpenImageIO, OSMesa or EGL)')
+  subdir_done()
+endif
+
+test_stats = executable('test_stats', 'test_stats.cpp',
+                        dependencies : [vtk_stats_dep, oiio_dep])
+stats_work = meson.current_build_dir() / 'work'
+src = meson.current_source_dir()
+# Per-triangle coverage against Mesa at 512x512 (the shared meshes skip
+# when ../shared/data is absent).
+coverage_cases = {
+  'default' : ['--scene', 'default'],
+  'spot' : ['--mesh', '@shared/spot.obj'],
+  'cow' : ['--mesh', '@shared/cow.obj'],
+  'fandisk' : ['--mesh', '@shared/fandisk.obj'],
+}
+foreach name, args : coverage_cases
+  test('coverage-' + name, test_stats,
+       args : [fastphong_stats, stats_work / 'coverage-' + name, 'coverage', name,
+               '--size', '512x512', '--shading', 'flat'] + args,
+       depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 120)
+endforeach
+test('consistency', test_stats,
+     args : [fastphong_stats, stats_work / 'consistency', 'consistency',
+             '--scene', 'default', '--size', '256x256'],
+     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 120)
+test('single-triangle', test_stats,
+     args : [fastphong_stats, stats_work / 'single', 'single', src / 'one-triangle.obj'],
+     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 60)
+test('bad-input', test_stats,
+     args : [fastphong_stats, stats_work / 'bad-input', 'bad-input', src],
+     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 120)
