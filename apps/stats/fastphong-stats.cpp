@@ -138,7 +138,7 @@ void usage(std::FILE *to)
         "                      PREFIX.csv, PREFIX-{visits,cycles,error,mismatch,chart}.png\n"
         "  --help              this text\n"
         "Prints one JSON line with the totals and the coverage agreement with\n"
-        "Mesa.  Columns: the README section \"Per-triangle statistics\".  Exit\n"
+        "Mesa.  Columns: README.md, section fastphong-stats.  Exit\n"
         "status: 0 success, 1 error, 2 usage error, 3 the mesh file does not\n"
         "exist, 4 Mesa (the backend) is not available.\n",
         FP_MAX_SIZE, fpref::backends_built());
@@ -955,21 +955,21 @@ int main(int argc, char **argv)
         m.title = "colour error against Mesa, 1/255 (max channel)";
         m.value = pix_err;
         m.mask.assign(npix, 0);
-        double hi = 0;
+        std::vector<double> errs;
         for (size_t i = 0; i < npix; i++)
             if (fp_ids[i] || mesa_ids[i]) {
                 m.mask[i] = 1;
-                hi = std::max(hi, static_cast<double>(pix_err[i]));
+                errs.push_back(pix_err[i]);
             }
         m.lo = 0;
-        m.hi = std::max(4.0, hi);
+        m.hi = std::max(4.0, percentile(errs, 0.999));   /* a few outliers saturate */
         maps.push_back(m);
     }
     {
         fpstats::heatmap m;
         m.width = o.width;
         m.height = o.height;
-        m.title = "visible-pixel mismatch against Mesa (ID passes)";
+        m.title = "visible-pixel mismatch against Mesa (ID passes; boxed)";
         m.value.assign(npix, 0.0f);
         m.mask.assign(npix, 0);
         m.categories = 2;
@@ -978,6 +978,10 @@ int main(int argc, char **argv)
             if (fp_ids[i] || mesa_ids[i]) {
                 m.mask[i] = 1;
                 m.value[i] = fp_ids[i] == mesa_ids[i] ? 0.0f : 1.0f;
+                if (fp_ids[i] != mesa_ids[i] && m.marks.size() < 2000) {
+                    m.marks.push_back(static_cast<int>(i % static_cast<size_t>(o.width)));
+                    m.marks.push_back(static_cast<int>(i / static_cast<size_t>(o.width)));
+                }
             }
         maps.push_back(m);
     }

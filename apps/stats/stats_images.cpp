@@ -134,6 +134,13 @@ bool write_heatmap(const heatmap &m, const std::string &path)
 
     const int fs = std::max(9, std::min(w / 34, h / 26));
     const int pad = std::max(2, fs / 2);
+    const int r = std::max(3, std::min(w, h) / 120);
+    for (size_t i = 0; i + 1 < m.marks.size(); i += 2) {
+        int x = m.marks[i], y = h - 1 - m.marks[i + 1];
+        for (int d = 0; d < 2; d++)
+            ImageBufAlgo::render_box(img, x - r - d, y - r - d, x + r + d, y + r + d,
+                                     cspan<float>(red, 3), false);
+    }
     text(img, pad, pad + fs, m.title, fs, black);
     /* colour bar along the bottom */
     const int bx0 = w / 10, bx1 = w - w / 10;

@@ -23,6 +23,9 @@ struct heatmap {
     int categories = 0;           /* > 0: integer values 0..categories-1,
                                      one colour each, labelled below       */
     std::vector<std::string> labels;
+    /* pixels (x, y bottom-up) to mark with a square: single pixels would
+     * not show */
+    std::vector<int> marks;
 };
 
 /* Writes the map as a w x h PNG: lookup-table colours, a title and a
