@@ -708,6 +708,10 @@ int main(int argc, char **argv)
     const size_t npix = static_cast<size_t>(o.width) * o.height;
 
     /* Mesa first: without it there is nothing to compare against. */
+    const bool big = scene.ntriangles > 100000;
+    if (big)
+        std::fprintf(stderr, "fastphong-stats: %d triangles: Mesa, shaded and ID passes\n",
+                     scene.ntriangles);
     std::vector<uint8_t> mesa_rgba, fp_rgba;
     std::vector<uint32_t> mesa_ids, fp_ids;
     rc = mesa_passes(o, scene, &mesa_rgba, &mesa_ids);
@@ -717,6 +721,8 @@ int main(int argc, char **argv)
     }
     std::vector<tri_rec> recs[ntrav];
     double proj[16], view[16];
+    if (big)
+        std::fprintf(stderr, "fastphong-stats: fastphong, ID pass\n");
     bool ok = fp_id_pass(o, scene, &fp_ids, proj, view);
     for (int k = 0; ok && k < ntrav; k++)
         ok = run_traversal(o, scene, k, &recs[k], k == o.traversal ? &fp_rgba : nullptr);
@@ -987,6 +993,8 @@ int main(int argc, char **argv)
     }
 
     /* write everything under temporary names, then rename */
+    if (big)
+        std::fprintf(stderr, "fastphong-stats: writing %s.*\n", o.out.c_str());
     const std::string names[] = { o.out + ".vtp", o.out + ".csv", o.out + "-visits.png",
                                   o.out + "-cycles.png", o.out + "-error.png",
                                   o.out + "-mismatch.png", o.out + "-chart.png" };
