@@ -459,7 +459,11 @@ void expect_failure(const std::string &what, const std::string &env,
     CHECK(r.out.empty(), "%s: stdout '%s'", what.c_str(), r.out.c_str());
     for (const char *s : suffixes) {
         CHECK(!exists(prefix + s), "%s: %s%s was written", what.c_str(), prefix.c_str(), s);
-        CHECK(!exists(prefix + s + std::string(".part")), "%s: partial output", what.c_str());
+        std::string part = std::string(s);   /* the tool's temporary names */
+        part = part.size() > 4 && part.compare(part.size() - 4, 4, ".png") == 0
+                   ? part.substr(0, part.size() - 4) + ".part.png" : part + ".part";
+        CHECK(!exists(prefix + part), "%s: partial output %s%s", what.c_str(), prefix.c_str(),
+              part.c_str());
     }
     std::string first = r.err.substr(0, r.err.find('\n'));
     std::printf("%s: exit %d, \"%s\"\n", what.c_str(), r.status, first.c_str());
