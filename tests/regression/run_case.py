@@ -58,7 +58,9 @@ def main():
             print('SKIP %s: live reference needs fastphong-ref (meson option '
                   'osmesa), not built' % name)
             return 77
-        ref = os.path.join(args.log_dir, '%s-%s.ref.png' % (case.id, fr.REF_MODE[args.mode]))
+        # one file per test: ID-phong and ID-fastphong both need the phong
+        # reference and may run at the same time
+        ref = os.path.join(args.log_dir, '%s-%s.ref.png' % (case.id, args.mode))
         try:
             info = fr.render(args.ref_tool, case, fr.REF_MODE[args.mode], size, ref,
                              extra=['--backend', 'osmesa'])
