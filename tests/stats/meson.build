@@ -1,8 +1,11 @@
-# fastphong-stats and the cycle model's overlap (suite 'stats').
+# fastphong-stats and the cycle model's overlap (suite 'stats').  Timeouts
+# about 9x the worst time measured on the shared development machine
+# (tests/README.md): overlap 0.4 s, coverage 9 s, single 6 s, consistency
+# 14 s, bad-input 23 s (seven launches of the tool, mostly start-up).
 exe = executable('test_overlap', 'test_overlap.c',
                  dependencies : fastphong_dep,
                  include_directories : fpt_inc)
-test('overlap', exe, suite : 'stats', env : test_env, timeout : 60)
+test('overlap', exe, suite : 'stats', env : test_env, timeout : 30)
 
 if not have_fastphong_stats
   message('stats suite: fastphong-stats not built (needs VTK, OpenImageIO, OSMesa or EGL)')
@@ -25,15 +28,15 @@ foreach name, args : coverage_cases
   test('coverage-' + name, test_stats,
        args : [fastphong_stats, stats_work / 'coverage-' + name, 'coverage', name,
                '--size', '512x512', '--shading', 'flat'] + args,
-       depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 120)
+       depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 90)
 endforeach
 test('consistency', test_stats,
      args : [fastphong_stats, stats_work / 'consistency', 'consistency',
              '--scene', 'default', '--size', '256x256'],
-     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 120)
+     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 150)
 test('single-triangle', test_stats,
      args : [fastphong_stats, stats_work / 'single', 'single', src / 'one-triangle.obj'],
      depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 60)
 test('bad-input', test_stats,
      args : [fastphong_stats, stats_work / 'bad-input', 'bad-input', src],
-     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 120)
+     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 240)

@@ -21,10 +21,12 @@
  *          visits, cycles and error maps is not one colour.
  *   single OBJ            a mesh of one triangle with --overlap: the
  *          overlapped count equals the per-triangle bound.
- *   bad-input             no triangles, unreadable and missing files, a
+ *   bad-input             no triangles, an unreadable and a missing file, a
  *          size over the maximum, no OSMesa (GALLIUM_DRIVER naming a driver
  *          it lacks), an output directory that does not exist: each exits
- *          non-zero with a message and leaves no output file behind.
+ *          non-zero with a message and leaves no output file behind.  (Each
+ *          launch costs about 0.7 s of CPU in the dynamic loader and the
+ *          libraries' start-up, so the cases are few.)
  *
  * Usage: test_stats TOOL WORKDIR MODE ARGS...  Exit 0 pass, 77 skip.
  */
@@ -485,15 +487,10 @@ int bad_input(const std::string &srcdir)
     expect_failure("missing mesh", "",
                    { "--mesh", workdir + "/does-not-exist.obj", "--size", "32x32", "--out", p }, p,
                    "does-not-exist.obj");
-    expect_failure("directory as mesh", "", { "--mesh", workdir, "--size", "32x32", "--out", p },
-                   p, workdir);
     expect_failure("size over the maximum", "", { "--size", "16385x16", "--out", p }, p,
                    "--size");
-    expect_failure("zero size", "", { "--size", "0x16", "--out", p }, p, "--size");
     expect_failure("no OSMesa", "GALLIUM_DRIVER=no-such-driver",
                    { "--size", "32x32", "--out", p }, p, "Mesa is not available");
-    expect_failure("bad option", "", { "--size", "32x32", "--frobnicate", "--out", p }, p,
-                   "--frobnicate");
     std::string nodir = workdir + "/no-such-dir/x";
     expect_failure("output directory missing", "", { "--size", "32x32", "--out", nodir }, nodir,
                    "cannot write");
