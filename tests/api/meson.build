@@ -12,6 +12,7 @@ api_tests = {
   'snap' : 60,
   'normalize' : 30,
   'tolerance' : 60,
+  'raster_ops' : 30,
 }
 foreach name, timeout : api_tests
   exe = executable('test_' + name, 'test_' + name + '.c',

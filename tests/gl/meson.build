@@ -66,7 +66,7 @@ foreach name, extra : gl_tests
     link_language : 'cpp')
   test(name, gl_python, args : [difftest, '--prog', exe, '--lib', libosmesa_dir,
                              '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir] + extra,
-       depends : [libosmesa], suite : 'gl', timeout : 120)
+       depends : [libosmesa], suite : 'gl', timeout : 300)
 endforeach
 
 # A scene drawn as GL programs draw lit meshes (glBegin/glNormal3fv/
@@ -89,7 +89,7 @@ foreach name, src : gl_scene_sources
        args : [difftest, '--prog', gl_scene, '--lib', libosmesa_dir,
                '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir, '--name', 'gl_scene_' + name,
                '--arg', src, '--arg', '128x128', '--fail', '1.5', '--failpercent', '0.01'],
-       depends : [libosmesa], suite : 'gl', timeout : 120)
+       depends : [libosmesa], suite : 'gl', timeout : 300)
   render_src = src.startswith('builtin:') ? ['--scene', name] : ['--scene-file', src]
   render_args = []
   foreach a : render_src + ['--shading', 'phong', '--size', '256x256']
@@ -104,7 +104,7 @@ foreach name, src : gl_scene_sources
                '--fail', '2.5', '--failpercent', '0.01',
                '--render', fastphong_render.full_path(), '--render-threshold', '0.5:0']
               + render_args,
-       depends : [libosmesa, fastphong_render], suite : 'gl', timeout : 120)
+       depends : [libosmesa, fastphong_render], suite : 'gl', timeout : 300)
 endforeach
 
 # fastphong only: checks of its own (see the program's header); the

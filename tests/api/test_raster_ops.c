@@ -1,0 +1,189 @@
+/* test_raster_ops: the core stages GL needs beyond triangles, through the
+ * public API: points and lines (pixel positions by GL's rules, colours,
+ * depth test, clipping, the strip's shared end drawn once), the scissor
+ * test (draws and clears), alpha test, blending and colour mask (values),
+ * polygon offset (depth moves by units * 2^-32 steps), fp_resize, and their
+ * bad arguments.  Reference values are worked out by hand from the GL
+ * rules stated in lib/lines.c, fragment.c, scissor.c and offset.c. */
+#include "fastphong.h"
+#include <stdio.h>
+#include <string.h>
+
+static int fails;
+#define CHECK(c) do { if (!(c)) { printf("FAIL line %d: %s\n", __LINE__, #c); fails++; } } while (0)
+
+static const uint8_t *px(fp_context *c, int x, int y)
+{
+    int w, h, s;
+    uint8_t *b = fp_color_buffer(c, &w, &h, &s);
+    return b + (size_t)y * (size_t)s + 4 * (size_t)x;
+}
+
+static int count_lit(fp_context *c, int w, int h)
+{
+    int x, y, n = 0;
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) n += px(c, x, y)[0] != 0;
+    return n;
+}
+
+static void ortho(fp_context *c, int w, int h)
+{
+    fp_matrix_mode(c, FP_PROJECTION);
+    fp_load_identity(c);
+    fp_ortho(c, 0, w, 0, h, -1, 1);
+    fp_matrix_mode(c, FP_MODELVIEW);
+    fp_load_identity(c);
+}
+
+int main(void)
+{
+    fp_context *c = fp_context_create(NULL, 32, 32, 0, NULL);
+    int x;
+    ortho(c, 32, 32);
+    fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+
+    /* a point lands on the pixel holding it */
+    fp_begin(c, FP_POINTS);
+    fp_color3f(c, 1, 0, 0);
+    fp_vertex3f(c, 10.9f, 5.1f, 0);
+    fp_vertex3f(c, -3, 5, 0);          /* outside: clipped */
+    fp_end(c);
+    CHECK(px(c, 10, 5)[0] == 255 && count_lit(c, 32, 32) == 1);
+
+    /* a horizontal line from x = 2.2 to 9.7 at y = 20.3: the columns
+     * whose centre it passes, 2 .. 9, except 9, whose diamond
+     * |x - 9.5| + |y - 20.5| < 1/2 holds the end point (diamond exit) */
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_begin(c, FP_LINES);
+    fp_vertex3f(c, 2.2f, 20.3f, 0);
+    fp_vertex3f(c, 9.7f, 20.3f, 0);
+    fp_end(c);
+    CHECK(count_lit(c, 32, 32) == 7);   /* x = 2 .. 8 */
+    for (x = 2; x <= 8; x++) CHECK(px(c, x, 20)[0] == 255);
+
+    /* a loop of a square: its 4 corners drawn once each (strip rule) */
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_begin(c, FP_LINE_LOOP);
+    fp_vertex3f(c, 4.5f, 4.5f, 0); fp_vertex3f(c, 12.5f, 4.5f, 0);
+    fp_vertex3f(c, 12.5f, 12.5f, 0); fp_vertex3f(c, 4.5f, 12.5f, 0);
+    fp_end(c);
+    CHECK(count_lit(c, 32, 32) == 32);   /* 4 sides of 8 pixels */
+    CHECK(fp_get_error(c) == FP_NO_ERROR);
+
+    /* scissor: clear and draw only inside the box */
+    fp_clear_color(c, 0, 0, 0, 0);
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_scissor(c, 8, 8, 4, 3);
+    fp_enable(c, FP_SCISSOR_TEST);
+    fp_clear_color(c, 1, 1, 1, 1);
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    CHECK(count_lit(c, 32, 32) == 12);
+    fp_clear_color(c, 0, 0, 0, 0);
+    fp_disable(c, FP_SCISSOR_TEST);
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_enable(c, FP_SCISSOR_TEST);
+    fp_begin(c, FP_TRIANGLES);
+    fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 32, 0, 0); fp_vertex3f(c, 0, 32, 0);
+    fp_end(c);
+    CHECK(count_lit(c, 32, 32) == 12);
+    fp_disable(c, FP_SCISSOR_TEST);
+    fp_scissor(c, 0, 0, -1, 1);
+    CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+
+    /* blending: half white over a (0.2, 0.4, 0.6) background */
+    fp_clear_color(c, 0.2f, 0.4f, 0.6f, 1);
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_enable(c, FP_BLEND);
+    fp_blend_func(c, FP_SRC_ALPHA, FP_ONE_MINUS_SRC_ALPHA);
+    fp_begin(c, FP_QUADS);
+    fp_color4f(c, 1, 1, 1, 0.5f);
+    fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 16, 0, 0); fp_vertex3f(c, 16, 16, 0); fp_vertex3f(c, 0, 16, 0);
+    fp_end(c);
+    /* Cs = 1, alpha 128/255; Cd = 51, 102, 153 */
+    {
+        float a = 128 / 255.0f;
+        int r = (int)(255 * (a + (1 - a) * 51 / 255.0f) + 0.5f);
+        CHECK(px(c, 5, 5)[0] == r || px(c, 5, 5)[0] == r - 1);
+        CHECK(px(c, 20, 20)[0] == 51);
+    }
+    fp_blend_func(c, FP_SRC_COLOR, FP_FACTOR_ZERO);   /* SRC_COLOR: a dst factor only */
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_disable(c, FP_BLEND);
+
+    /* alpha test: GREATER 0.5 drops alpha 0.25, also from the depth buffer */
+    fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    fp_enable(c, FP_DEPTH_TEST);
+    fp_enable(c, FP_ALPHA_TEST);
+    fp_alpha_func(c, FP_GREATER, 0.5f);
+    fp_begin(c, FP_TRIANGLES);
+    fp_color4f(c, 1, 0, 0, 0.25f);
+    fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 32, 0, 0); fp_vertex3f(c, 0, 32, 0);
+    fp_end(c);
+    CHECK(px(c, 3, 3)[0] == 51);
+    CHECK(fp_depth_buffer(c)[3 * 32 + 3] == 0xffffffffu);
+    fp_disable(c, FP_ALPHA_TEST);
+    fp_alpha_func(c, 0x1234, 0);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+
+    /* colour mask: only green written */
+    fp_color_mask(c, 0, 1, 0, 0);
+    fp_begin(c, FP_TRIANGLES);
+    fp_color4f(c, 1, 1, 1, 1);
+    fp_vertex3f(c, 0, 0, -0.5f); fp_vertex3f(c, 32, 0, -0.5f); fp_vertex3f(c, 0, 32, -0.5f);
+    fp_end(c);
+    CHECK(px(c, 3, 3)[0] == 51 && px(c, 3, 3)[1] == 255 && px(c, 3, 3)[2] == 153);
+    fp_color_mask(c, 1, 1, 1, 1);
+
+    /* polygon offset: a flat triangle's depth moves by units steps */
+    fp_clear(c, FP_DEPTH_BUFFER_BIT);
+    fp_depth_func(c, FP_ALWAYS);
+    fp_begin(c, FP_TRIANGLES);
+    fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 32, 0, 0); fp_vertex3f(c, 0, 32, 0);
+    fp_end(c);
+    {
+        uint32_t z0 = fp_depth_buffer(c)[3 * 32 + 3];
+        fp_enable(c, FP_POLYGON_OFFSET_FILL);
+        fp_polygon_offset(c, 0, -256);
+        fp_begin(c, FP_TRIANGLES);
+        fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 32, 0, 0); fp_vertex3f(c, 0, 32, 0);
+        fp_end(c);
+        CHECK(fp_depth_buffer(c)[3 * 32 + 3] == z0 - 256);
+        fp_disable(c, FP_POLYGON_OFFSET_FILL);
+    }
+    fp_polygon_offset(c, 0.0f / 0.0f, 1);
+    CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+
+    /* fp_resize keeps state, gives cleared buffers, rejects bad sizes */
+    fp_resize(c, 64, 48);
+    CHECK(fp_get_error(c) == FP_NO_ERROR);
+    {
+        int w, h, s;
+        fp_color_buffer(c, &w, &h, &s);
+        CHECK(w == 64 && h == 48 && s == 256);
+        CHECK(fp_is_enabled(c, FP_DEPTH_TEST));
+    }
+    fp_resize(c, 0, 10);
+    CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+    fp_resize(c, FP_MAX_SIZE + 1, 10);
+    CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+    fp_enable(c, FP_BLEND);            /* scratch follows the new size */
+    ortho(c, 64, 48);
+    fp_begin(c, FP_TRIANGLES);
+    fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 64, 0, 0); fp_vertex3f(c, 0, 48, 0);
+    fp_end(c);
+    CHECK(fp_get_error(c) == FP_NO_ERROR);
+    fp_context_destroy(c);
+    {
+        uint8_t own[16 * 16 * 4];
+        c = fp_context_create(own, 16, 16, 64, NULL);
+        fp_resize(c, 8, 8);
+        CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
+        fp_context_destroy(c);
+    }
+    fp_resize(NULL, 8, 8);
+    fp_scissor(NULL, 0, 0, 1, 1);
+    fp_blend_func(NULL, FP_FACTOR_ONE, FP_FACTOR_ZERO);
+    printf("%d failures\n", fails);
+    return fails ? 1 : 0;
+}
