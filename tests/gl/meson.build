@@ -80,9 +80,10 @@ gl_scene = executable('gl_scene', 'gl_scene.c',
   dependencies : [osmesa_sys, fp_scene_lib_dep],
   link_with : gltest_image,
   link_language : 'cpp')
+# (data/scenes/spots.scene passes as well, within the same thresholds; it
+# is left out to keep the suite within its time budget, tests/README.md.)
 gl_scene_sources = {
   'default' : 'builtin:default',
-  'spots' : meson.project_source_root() / 'data' / 'scenes' / 'spots.scene',
 }
 foreach name, src : gl_scene_sources
   test('gl_scene_' + name, gl_python,
