@@ -42,3 +42,33 @@ run_target('bench-traversal',
              '--csv', meson.project_build_root() / 'traversal.csv',
              '--md', meson.project_build_root() / 'traversal.md',
              '--png', meson.project_build_root() / 'traversal.png'])
+
+#   build/bench/speed --quick                 the speed goals against llvmpipe
+#   (ninja -C build bench-speed; CSV, Markdown, PNG chart with OpenImageIO)
+#   build/bench/frame --scene stanford-bunny --mode fastphong-tol1
+#                                             one timed mode, no image library
+#                                             (for callgrind / perf stat)
+speed_src = ['speed.c']
+speed_deps = [fp_scene_lib_dep]
+speed_args = ['-D_POSIX_C_SOURCE=200809L']
+if have_oiio
+  speed_src += 'traversal_chart.cpp'
+  speed_deps += oiio_dep
+  speed_args += '-DFASTPHONG_HAVE_OIIO=1'
+endif
+speed = executable('speed', speed_src,
+  dependencies : speed_deps,
+  c_args : speed_args)
+executable('frame', 'frame.c',
+  dependencies : [fp_scene_lib_dep],
+  c_args : ['-D_POSIX_C_SOURCE=200809L'])
+speed_cmd = [speed,
+             '--data', meson.project_source_root() / '..' / 'shared' / 'data',
+             '--csv', meson.project_build_root() / 'speed.csv',
+             '--md', meson.project_build_root() / 'speed.md',
+             '--png', meson.project_build_root() / 'speed.png']
+if have_fastphong_ref
+  speed_cmd += ['--ref-tool', fastphong_ref]
+endif
+run_target('bench-speed', command : speed_cmd)
+run_target('bench-speed-quick', command : speed_cmd + ['--quick'])

@@ -127,6 +127,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->specular_mode = FP_SPECULAR_POWER_TABLE;
     env = getenv("FASTPHONG_NO_FASTPATH");
     ctx->fast_paths = !(env && env[0] && strcmp(env, "0") != 0);
+    ctx->nthreads = 1;
     ctx->matrix_mode = FP_MODELVIEW;
     memcpy(ctx->modelview[0], ident, sizeof ident);
     memcpy(ctx->projection[0], ident, sizeof ident);
@@ -437,4 +438,24 @@ void fp_set_write_counter(fp_context *ctx, uint32_t *counts)
 {
     if (!ctx) return;
     ctx->fb.counter = counts;
+}
+
+void fp_threads(fp_context *ctx, int n)
+{
+    OUTSIDE_BEGIN(ctx, "fp_threads");
+    if (n < 0 || n > FP_MAX_THREADS) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_threads: %d outside 0..%d", n, FP_MAX_THREADS);
+        return;
+    }
+    ctx->nthreads = n == 0 ? 1 : n;
+}
+
+int fp_get_threads(fp_context *ctx)
+{
+    return ctx ? ctx->nthreads : 0;
+}
+
+void fp_finish(fp_context *ctx)
+{
+    OUTSIDE_BEGIN(ctx, "fp_finish");
 }

@@ -63,6 +63,7 @@ struct fp_context {
     fp_enum specular_mode;
     float tolerance;
     int fast_paths;
+    int nthreads;           /* rasterizer threads (raster.c) */
 
     /* matrices */
     fp_enum matrix_mode;
