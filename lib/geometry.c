@@ -218,8 +218,8 @@ static void to_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w)
     double y = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
     double z = ctx->depth_near +
                ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
-    w->x = (int32_t)lrint(x * 256.0);
-    w->y = (int32_t)lrint(y * 256.0);
+    w->x = (int32_t)fp_rint(x * 256.0);   /* within +-2^24: clipped */
+    w->y = (int32_t)fp_rint(y * 256.0);
     w->z = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
     w->invw = iw;
     w->v = v;

@@ -66,6 +66,7 @@
 
 #include <stdint.h>
 #include <math.h>
+#include <float.h>
 
 #define FP_ZFRAC 16
 #define FP_LFRAC 32
@@ -84,20 +85,50 @@ typedef struct fp_quadreg {
     fp_reg fxx, fxy, fyy;  /* second differences (constants) */
 } fp_quadreg;
 
+/* 2^frac as a double, for frac in 0..62 (exact). */
+static inline double fp_pow2(int frac)
+{
+    return (double)((uint64_t)1 << frac);
+}
+
+/* Round to the nearest integer, ties to even, as llrint in the default
+ * rounding mode, for |s| <= 2^62, without a libm call: below 2^51 adding
+ * and subtracting 1.5 * 2^52 rounds to an integer (C99 double arithmetic
+ * with FLT_EVAL_METHOD 0: no excess precision); from 2^52 on a double is
+ * an integer already; in [2^51, 2^52) only halves occur, which llrint
+ * settles. */
+static inline int64_t fp_rint(double s)
+{
+#if defined(FLT_EVAL_METHOD) && FLT_EVAL_METHOD == 0
+    if (s < 2251799813685248.0 && s > -2251799813685248.0)     /* |s| < 2^51 */
+        return (int64_t)((s + 6755399441055744.0) - 6755399441055744.0);
+    if (s >= 4503599627370496.0 || s <= -4503599627370496.0)   /* |s| >= 2^52 */
+        return (int64_t)s;
+#endif
+    return (int64_t)llrint(s);
+}
+
 /* Round a double to a fixed-point register with frac fractional bits,
- * saturating at +-2^62 (non-finite input gives 0). */
+ * saturating at +-2^62 (non-finite input gives 0).  Scaling by 2^frac is
+ * exact. */
 static inline fp_reg fp_fix(double x, int frac)
 {
-    double s = ldexp(x, frac);
+    double s = x * fp_pow2(frac);
     if (!(s == s)) return 0;
     if (s > 4611686018427387904.0) s = 4611686018427387904.0;
     if (s < -4611686018427387904.0) s = -4611686018427387904.0;
-    return (fp_reg)(int64_t)llrint(s);
+    return (fp_reg)fp_rint(s);
 }
 
 static inline double fp_unfix(fp_reg r, int frac)
 {
-    return ldexp((double)(int64_t)r, -frac);
+    return (double)(int64_t)r / fp_pow2(frac);   /* exact: a power of two */
+}
+
+/* floor(v / 256): pixel of a 1/256-pixel coordinate (8 sub-pixel bits). */
+static inline int64_t fp_floor_div256(int64_t v)
+{
+    return v >= 0 ? v / 256 : -((-v + 255) / 256);
 }
 
 /* Linear register value at local (u, v), exact. */

@@ -256,7 +256,7 @@ static void sample_light(const sampler *s, const fp_lightset *ls,
     fp_light_vectors(ls, l, pos, L, H, &att);
     *D = dot3f(n, L);
     *S = dot3f(n, H);
-    *G = *S > 0.0 ? pow(*S, p) : 0.0;
+    if (G) *G = *S > 0.0 ? pow(*S, p) : 0.0;   /* only for QUADRATIC specular */
 }
 
 /* ---- set-up ---------------------------------------------------------------- */
@@ -338,7 +338,7 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
             for (k = 0; k < 6; k++) {
                 double u = bu[k][0] * U[0] + bu[k][1] * U[1] + bu[k][2] * U[2];
                 double v = bu[k][0] * V[0] + bu[k][1] * V[1] + bu[k][2] * V[2];
-                sample_light(&smp, ls, l, u, v, shin, &fd[k], &fs[k], &fg[k]);
+                sample_light(&smp, ls, l, u, v, shin, &fd[k], &fs[k], spec_quad ? &fg[k] : NULL);
             }
             fp_quad_fit6(fd, U, V, &Dq[n]);
             fp_quad_fit6(spec_quad ? fg : fs, U, V, &Sq[n]);

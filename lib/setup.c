@@ -32,14 +32,9 @@
 #include <math.h>
 #include <string.h>
 
-static int floor_div256(int64_t v)
-{
-    return (int)(v >= 0 ? v / 256 : -((-v + 255) / 256));
-}
-
 static int ceil_div256(int64_t v)
 {
-    return -floor_div256(-v);
+    return (int)-fp_floor_div256(-v);
 }
 
 void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
@@ -71,7 +66,9 @@ fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2, int f
     fp_linreg r;
     double gx, gy, o;
     double X0 = t->vx[0] / 256.0 - (t->ox + 0.5), Y0 = t->vy[0] / 256.0 - (t->oy + 0.5);
-    int64_t ua = (int64_t)floor(X0 + 0.5), va = (int64_t)floor(Y0 + 0.5);
+    /* floor(X0 + 0.5) in integers: X0 + 0.5 = (vx - 256 ox) / 256 */
+    int64_t ua = fp_floor_div256((int64_t)t->vx[0] - 256 * (int64_t)t->ox);
+    int64_t va = fp_floor_div256((int64_t)t->vy[0] - 256 * (int64_t)t->oy);
     fp_setup_gradient(t, a0, a1, a2, &gx, &gy, &o);
     r.dx = fp_fix(gx, frac);
     r.dy = fp_fix(gy, frac);
@@ -96,9 +93,9 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
     }
     /* pixel centres 256 X + 128 inside [min, max], clamped to the clip box */
     t->x0 = ceil_div256((int64_t)xmin - 128);
-    t->x1 = floor_div256((int64_t)xmax - 128);
+    t->x1 = (int)fp_floor_div256((int64_t)xmax - 128);
     t->y0 = ceil_div256((int64_t)ymin - 128);
-    t->y1 = floor_div256((int64_t)ymax - 128);
+    t->y1 = (int)fp_floor_div256((int64_t)ymax - 128);
     if (t->x0 < cx0) t->x0 = cx0;
     if (t->y0 < cy0) t->y0 = cy0;
     if (t->x1 > cx1) t->x1 = cx1;
@@ -176,8 +173,12 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
             if (w[i]->z < zlo) zlo = w[i]->z;
             if (w[i]->z > zhi) zhi = w[i]->z;
         }
-        t.zlo = (uint32_t)floor(zlo * 4294967295.0);
-        t.zhi = (uint32_t)ceil(zhi * 4294967295.0);
+        /* floor and ceil of values in [0, 2^32 - 1]: truncation, then up
+         * when a fraction was cut */
+        double lo = zlo * 4294967295.0, hi = zhi * 4294967295.0;
+        t.zlo = (uint32_t)lo;
+        t.zhi = (uint32_t)hi;
+        if ((double)t.zhi < hi) t.zhi++;
     }
     if (!fp_funit_setup(ctx, &t, w, front, provoking)) {
         ctx->stats.triangles_dropped++;

@@ -198,11 +198,6 @@ static int determinator(const fp_tri *t, const fp_edges *E, int dy)
     return d;
 }
 
-static int floor_div256(int32_t v)
-{
-    return v >= 0 ? v / 256 : -((-v + 255) / 256);
-}
-
 static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
 {
     fp_triangle_stats *st = &t->st;
@@ -227,7 +222,7 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
     }
     y = dy < 0 ? t->y1 : t->y0;
     yend = dy < 0 ? t->y0 : t->y1;
-    xr = floor_div256(t->vx[start]);
+    xr = (int)fp_floor_div256(t->vx[start]);
     if (xr < t->x0) xr = t->x0;
     if (xr > t->x1) xr = t->x1;
     regs_at(t, xr, y, &R);
