@@ -13,12 +13,9 @@
 #ifndef FP_FUNIT_H
 #define FP_FUNIT_H
 
-#include "interp.h"
-#include "lighting.h"
+#include "tri.h"
 #include "quadratic.h"
 
-#define FP_MAX_LIN  12
-#define FP_MAX_QUAD 20   /* F_R, F_G, F_B + 2 per light, 8 lights */
 #define FP_POW_TABLE_SIZE 4096   /* intervals of the specular power table */
 
 struct fp_context;
@@ -45,53 +42,9 @@ enum {
 /* Material fields that follow the colour under colour-material. */
 enum { FP_TRK_AMBIENT = 1, FP_TRK_DIFFUSE = 2, FP_TRK_SPECULAR = 4, FP_TRK_EMISSION = 8 };
 
-/* A light the fast-Phong unit handles per pixel (not folded into F). */
-typedef struct fp_fast_light {
-    int qd;            /* register of N.L/|N|; -1: folded into F (N.L > 0) */
-    int qs;            /* register of N.H/|N| or of the whole specular
-                          term; -1: no specular                          */
-    float dcol[3];     /* diffuse colour factor (material * light * att) */
-    float scol[3];     /* specular colour factor                         */
-} fp_fast_light;
 
-/* Per-triangle constants of the function unit. */
-typedef struct fp_shade {
-    int kind;
-    int persp;            /* 1/w differs between vertices                */
-    int dm;               /* depth mode                                  */
-    int cm;               /* colour material: per-pixel colour tracked   */
-    int back;             /* back face lit (two-sided): negate normal    */
-    uint8_t flat_rgba[4];
-    /* register offsets in fp_tri.lin, -1 when absent */
-    int lin_c, lin_n, lin_p, lin_q;
-    /* exact Phong */
-    const fp_lightset *ls;
-    fp_material mat;      /* material of the face being drawn */
-    unsigned cm_mode;
-    unsigned trk;         /* fast Phong: FP_TRK_* fields tracking colour  */
-    /* fast Phong: registers 0..2 are F_R, F_G, F_B (constant terms and
-     * folded lights), then the per-pixel lights' registers */
-    int nl;
-    fp_fast_light fl[8];
-    float amb[3];         /* ambient light sum, for tracked ambient      */
-    float alpha;
-    const float *powtab;  /* FP_POW_TABLE_SIZE+1 entries of s^shininess  */
-    int any_spec;
-    int spec_quadratic;   /* qs holds the whole term, not N.H/|N|        */
-} fp_shade;
 
-/* A run of pixels in one row, with the interpolators' current registers
- * (value at the first pixel and increment towards the next, in dir). */
-typedef struct fp_span {
-    int x, y, dir, n;
-    fp_reg z, dz;
-    fp_reg lin[FP_MAX_LIN], dlin[FP_MAX_LIN];
-    fp_reg qf[FP_MAX_QUAD], qd[FP_MAX_QUAD], qdd[FP_MAX_QUAD];
-} fp_span;
 
-struct fp_fb;
-typedef void (*fp_span_fn)(const struct fp_fb *fb, struct fp_tri *t,
-                           fp_span *s);
 
 typedef struct fp_span_entry {
     int kind, persp, dm;

@@ -6,39 +6,12 @@
 #ifndef FP_SETUP_H
 #define FP_SETUP_H
 
-#include "fastphong.h"
-#include "interp.h"
-#include "funit.h"
+#include "tri.h"
 
 struct fp_context;
 struct fp_vertex;
 
-/* A vertex in window space. */
-typedef struct fp_wvert {
-    int32_t x, y;          /* window position, 1/256 pixel (8 sub-pixel bits) */
-    double z;              /* window depth, [0,1]                             */
-    double invw;           /* 1 / clip w                                      */
-    const struct fp_vertex *v;
-} fp_wvert;
 
-/* The register block of one triangle. */
-typedef struct fp_tri {
-    int32_t vx[3], vy[3];  /* counter-clockwise, 1/256 pixel */
-    int ox, oy;            /* local origin: pixel (u,v) = (x-ox, y-oy) */
-    int x0, y0, x1, y1;    /* bounding box in pixels, inclusive, clamped to
-                              the buffer and viewport */
-    int64_t e[3];          /* edge functions at the origin's pixel centre,
-                              biased by the top-left rule: inside <=> all >= 0 */
-    int64_t ex[3], ey[3];  /* per-pixel increments (exact) */
-    fp_linreg z;           /* depth, FP_ZFRAC */
-    uint32_t zlo, zhi;     /* depth range of the vertices: pixels clamp to it */
-    int nlin, nquad;
-    fp_linreg lin[FP_MAX_LIN];
-    fp_quadreg quad[FP_MAX_QUAD];
-    fp_shade sh;
-    fp_span_fn span;
-    fp_triangle_stats st;
-} fp_tri;
 
 /* Set up and rasterize one window-space triangle.  provoking supplies the
  * flat colour. */

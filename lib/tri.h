@@ -1,0 +1,111 @@
+/*
+ * tri.h - one triangle as the rasterizer's stages see it: the window-space
+ * vertex (geometry -> setup), the register block (setup -> traversal ->
+ * function unit), the function unit's per-triangle constants and the span
+ * (traversal -> span function -> frame-buffer accessor).
+ *
+ * Flow (raster.c is the driver): geometry emits fp_wvert triples; setup
+ * fills the edge functions, box and depth plane of an fp_tri; the function
+ * unit adds the attribute registers and fp_shade; a traversal walks the
+ * box and hands fp_span runs to the span function chosen at validate.
+ */
+#ifndef FP_TRI_H
+#define FP_TRI_H
+
+#include "fastphong.h"
+#include "interp.h"
+#include "lighting.h"
+
+struct fp_vertex;
+struct fp_fb;
+struct fp_tri;
+
+#define FP_MAX_LIN  12
+#define FP_MAX_QUAD 20   /* F_R, F_G, F_B + 2 per light, 8 lights */
+
+/* Why a fast-Phong triangle is shaded exactly (fp_triangle_stats.exact). */
+typedef enum fp_fallback {
+    FP_FALLBACK_NONE = 0,
+    FP_FALLBACK_RANGE = 1,      /* a quadratic out of range, or a zero normal */
+    FP_FALLBACK_TOLERANCE = 2,  /* error estimate above the tolerance         */
+    FP_FALLBACK_SMALL = 3       /* too small for a quadratic to pay off       */
+} fp_fallback;
+
+/* A vertex in window space. */
+typedef struct fp_wvert {
+    int32_t x, y;          /* window position, 1/256 pixel (8 sub-pixel bits) */
+    double z;              /* window depth, [0,1]                             */
+    double invw;           /* 1 / clip w                                      */
+    const struct fp_vertex *v;
+} fp_wvert;
+
+/* A light the fast-Phong unit handles per pixel (not folded into F). */
+typedef struct fp_fast_light {
+    int qd;            /* register of N.L/|N|; -1: folded into F (N.L > 0) */
+    int qs;            /* register of N.H/|N| or of the whole specular
+                          term; -1: no specular                          */
+    float dcol[3];     /* diffuse colour factor (material * light * att) */
+    float scol[3];     /* specular colour factor                         */
+} fp_fast_light;
+
+/* Per-triangle constants of the function unit. */
+typedef struct fp_shade {
+    int kind;
+    int persp;            /* 1/w differs between vertices                */
+    int dm;               /* depth mode                                  */
+    int cm;               /* colour material: per-pixel colour tracked   */
+    int back;             /* back face lit (two-sided): negate normal    */
+    uint8_t flat_rgba[4];
+    /* register offsets in fp_tri.lin, -1 when absent */
+    int lin_c, lin_n, lin_p, lin_q;
+    /* exact Phong */
+    const fp_lightset *ls;
+    fp_material mat;      /* material of the face being drawn */
+    unsigned cm_mode;
+    unsigned trk;         /* fast Phong: FP_TRK_* fields tracking colour  */
+    /* fast Phong: registers 0..2 are F_R, F_G, F_B (constant terms and
+     * folded lights), then the per-pixel lights' registers */
+    int nl;
+    fp_fast_light fl[FP_MAX_LIGHTS];
+    float amb[3];         /* ambient light sum, for tracked ambient      */
+    float alpha;
+    const float *powtab;  /* FP_POW_TABLE_SIZE+1 entries of s^shininess  */
+    int any_spec;
+    int spec_quadratic;   /* qs holds the whole term, not N.H/|N|        */
+} fp_shade;
+
+/* A run of pixels in one row, with the interpolators' current registers
+ * (value at the first pixel and increment towards the next, in dir). */
+typedef struct fp_span {
+    int x, y, dir, n;
+    fp_reg z, dz;
+    fp_reg lin[FP_MAX_LIN], dlin[FP_MAX_LIN];
+    fp_reg qf[FP_MAX_QUAD], qd[FP_MAX_QUAD], qdd[FP_MAX_QUAD];
+} fp_span;
+
+typedef void (*fp_span_fn)(const struct fp_fb *fb, struct fp_tri *t,
+                           fp_span *s);
+
+/* The register block of one triangle.  The attribute registers come last
+ * so that a copy (raster.c, a triangle clipped to a tile) takes only the
+ * nlin and nquad registers in use. */
+typedef struct fp_tri {
+    int32_t vx[3], vy[3];  /* counter-clockwise, 1/256 pixel */
+    int ox, oy;            /* local origin: pixel (u,v) = (x-ox, y-oy) */
+    int x0, y0, x1, y1;    /* box the traversal covers, in pixels, inclusive:
+                              the bounding box clamped to the buffer and
+                              viewport (and to a tile, raster.c) */
+    int64_t e[3];          /* edge functions at the origin's pixel centre,
+                              biased by the top-left rule: inside <=> all >= 0 */
+    int64_t ex[3], ey[3];  /* per-pixel increments (exact) */
+    fp_linreg z;           /* depth, FP_ZFRAC */
+    uint32_t zlo, zhi;     /* depth range of the vertices: pixels clamp to it */
+    int nlin, nquad;
+    fp_span_fn span;
+    fp_triangle_stats st;
+    fp_shade sh;
+    fp_linreg lin[FP_MAX_LIN];
+    fp_quadreg quad[FP_MAX_QUAD];
+} fp_tri;
+
+#endif
