@@ -127,7 +127,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->specular_mode = FP_SPECULAR_POWER_TABLE;
     env = getenv("FASTPHONG_NO_FASTPATH");
     ctx->fast_paths = !(env && env[0] && strcmp(env, "0") != 0);
-    ctx->nthreads = 1;
+    ctx->nthreads = fp_raster_default_threads();
     ctx->matrix_mode = FP_MODELVIEW;
     memcpy(ctx->modelview[0], ident, sizeof ident);
     memcpy(ctx->projection[0], ident, sizeof ident);
@@ -147,6 +147,8 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
 void fp_context_destroy(fp_context *ctx)
 {
     if (!ctx) return;
+    fp_raster_flush(ctx);   /* the colour buffer may be the caller's */
+    fp_raster_destroy(ctx->raster);
     if (ctx->owns_color) free(ctx->color);
     free(ctx->depth);
     fp_pm_destroy(ctx->pm);
@@ -156,6 +158,7 @@ void fp_context_destroy(fp_context *ctx)
 uint8_t *fp_color_buffer(fp_context *ctx, int *width, int *height, int *stride)
 {
     if (!ctx) return NULL;
+    fp_raster_flush(ctx);
     if (width) *width = ctx->width;
     if (height) *height = ctx->height;
     if (stride) *stride = ctx->stride;
@@ -164,7 +167,9 @@ uint8_t *fp_color_buffer(fp_context *ctx, int *width, int *height, int *stride)
 
 const uint32_t *fp_depth_buffer(fp_context *ctx)
 {
-    return ctx ? ctx->depth : NULL;
+    if (!ctx) return NULL;
+    fp_raster_flush(ctx);
+    return ctx->depth;
 }
 
 
@@ -369,6 +374,7 @@ void fp_traversal(fp_context *ctx, fp_enum traversal)
         return;
     }
     ctx->traversal = traversal;
+    ctx->dirty |= FP_DIRTY_RASTER;
 }
 
 void fp_quadratic(fp_context *ctx, fp_enum construction)
@@ -417,12 +423,14 @@ void fp_set_fast_paths(fp_context *ctx, int enable)
 void fp_get_stats(fp_context *ctx, fp_frame_stats *out)
 {
     if (!ctx || !out) return;
+    fp_raster_flush(ctx);
     *out = ctx->stats;
 }
 
 void fp_reset_stats(fp_context *ctx)
 {
     if (!ctx) return;
+    fp_raster_flush(ctx);
     memset(&ctx->stats, 0, sizeof ctx->stats);
 }
 
@@ -430,6 +438,7 @@ void fp_set_triangle_stats_callback(fp_context *ctx, fp_triangle_stats_fn fn,
                                     void *user)
 {
     if (!ctx) return;
+    fp_raster_flush(ctx);   /* records of queued triangles go to the old one */
     ctx->tri_cb = fn;
     ctx->tri_user = user;
 }
@@ -437,6 +446,7 @@ void fp_set_triangle_stats_callback(fp_context *ctx, fp_triangle_stats_fn fn,
 void fp_set_write_counter(fp_context *ctx, uint32_t *counts)
 {
     if (!ctx) return;
+    fp_raster_flush(ctx);
     ctx->fb.counter = counts;
 }
 
@@ -447,7 +457,8 @@ void fp_threads(fp_context *ctx, int n)
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_threads: %d outside 0..%d", n, FP_MAX_THREADS);
         return;
     }
-    ctx->nthreads = n == 0 ? 1 : n;
+    ctx->nthreads = n == 0 ? fp_raster_cores() : n;
+    ctx->dirty |= FP_DIRTY_RASTER;
 }
 
 int fp_get_threads(fp_context *ctx)
@@ -457,5 +468,5 @@ int fp_get_threads(fp_context *ctx)
 
 void fp_finish(fp_context *ctx)
 {
-    OUTSIDE_BEGIN(ctx, "fp_finish");
+    OUTSIDE_BEGIN(ctx, "fp_finish");   /* which draws the queue */
 }

@@ -12,6 +12,31 @@
 #include "geometry.h"
 #include "funit.h"
 #include "fbaccess.h"
+#include "traverse.h"
+#include "raster.h"
+
+/* Derived state used by the geometry stage and the rasterizer. */
+typedef struct fp_derived {
+    float mvp[16];
+    float normal_matrix[9];     /* inverse transpose of the modelview 3x3 */
+    int normal_matrix_ok;
+    fp_lightset lights;
+    int lighting;               /* lighting enabled and used */
+    int vertex_lighting;        /* lit colours are computed per vertex */
+    int two_side;
+    /* rasterizer state, keyed for the span table */
+    int kind;                   /* FP_SK_* */
+    int dm;                     /* FP_DM_* */
+    int spec[2];                /* specular work needed, per face */
+    const struct fp_span_entry *span[2][2];   /* [persp][spec] */
+    const struct fp_span_entry *span_fallback[2]; /* [persp]: exact Phong
+                                   for fast-Phong triangles shaded exactly */
+    fp_traverse_fn traverse;    /* the context's traversal */
+    fp_raster_fn raster;        /* window-space triangles from geometry:
+                                   drawn now, or queued for the threads */
+    float powtab[2][4097];      /* s^shininess per face (fast Phong) */
+    float powtab_shin[2];       /* shininess the tables were built for */
+} fp_derived;
 
 /* enable bits */
 enum {
@@ -64,6 +89,7 @@ struct fp_context {
     float tolerance;
     int fast_paths;
     int nthreads;           /* rasterizer threads (raster.c) */
+    struct fp_raster *raster; /* queue and thread pool, NULL until needed */
 
     /* matrices */
     fp_enum matrix_mode;
@@ -109,8 +135,11 @@ void fp_set_error(fp_context *ctx, fp_enum code, const char *fmt, ...)
     ;
 
 /* State calls are not allowed between fp_begin and fp_end (GL): they
- * record FP_INVALID_OPERATION and return.  A NULL context is ignored. */
-#define OUTSIDE_BEGIN(ctx, name)                                              \
+ * record FP_INVALID_OPERATION and return.  A NULL context is ignored.
+ * OUTSIDE_BEGIN also draws the queued triangles first (raster.c), since
+ * their set-up reads the state; OUTSIDE_BEGIN_KEEP is for calls the queued
+ * triangles do not depend on (matrices: they are in window space). */
+#define OUTSIDE_BEGIN_KEEP(ctx, name)                                         \
     do {                                                                      \
         if (!(ctx)) return;                                                   \
         if ((ctx)->in_begin) {                                                \
@@ -118,6 +147,11 @@ void fp_set_error(fp_context *ctx, fp_enum code, const char *fmt, ...)
                          "%s called between fp_begin and fp_end", name);      \
             return;                                                           \
         }                                                                     \
+    } while (0)
+#define OUTSIDE_BEGIN(ctx, name)                                              \
+    do {                                                                      \
+        OUTSIDE_BEGIN_KEEP(ctx, name);                                        \
+        fp_raster_flush(ctx);                                                 \
     } while (0)
 
 /* Derive state marked dirty. */

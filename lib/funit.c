@@ -82,7 +82,7 @@ static int add_attr(fp_tri *t, const fp_wvert *w[3], const double q[3],
     return first;
 }
 
-static void setup_material(fp_context *ctx, fp_shade *sh, int face)
+static void setup_material(const fp_context *ctx, fp_shade *sh, int face)
 {
     sh->mat = ctx->material[face];
     sh->cm = (ctx->enables & FP_EN_COLOR_MATERIAL) &&
@@ -97,7 +97,7 @@ static void setup_material(fp_context *ctx, fp_shade *sh, int face)
             : FP_TRK_AMBIENT | FP_TRK_DIFFUSE;
 }
 
-static int setup_phong(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
+static int setup_phong(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
                        const double q[3], int face)
 {
     fp_shade *sh = &t->sh;
@@ -140,10 +140,10 @@ int fp_funit_load_quadratic(fp_tri *t, const double T[6], double ue, double ve)
     return t->nquad++;
 }
 
-int fp_funit_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int front,
-                   const fp_vertex *prov)
+void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int front,
+                    const fp_vertex *prov, fp_frame_stats *fs)
 {
-    fp_derived *d = &ctx->derived;
+    const fp_derived *d = &ctx->derived;
     fp_shade *sh = &t->sh;
     int face = (!front && d->two_side) ? 1 : 0;
     double q[3], qmax;
@@ -174,7 +174,7 @@ int fp_funit_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int front,
         setup_phong(ctx, t, w, q, face);
         break;
     default: {
-        int why = 0;
+        fp_fallback why = FP_FALLBACK_NONE;
         setup_material(ctx, sh, face);
         sh->kind = FP_SK_FASTPHONG;
         sh->ls = &d->lights;
@@ -193,17 +193,18 @@ int fp_funit_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int front,
             sh->lin_c = sh->lin_n = sh->lin_p = sh->lin_q = -1;
             setup_phong(ctx, t, w, q, face);
             t->st.exact = (uint32_t)why;
-            if (why == 3) ctx->stats.fastphong_small++;
-            else ctx->stats.fastphong_fallbacks++;
+            if (why == FP_FALLBACK_SMALL) fs->fastphong_small++;
+            else fs->fastphong_fallbacks++;
         }
         break;
     }
     }
+    /* chosen at validate: the state's span, or the exact-Phong span for a
+     * fast-Phong triangle that falls back */
     if (sh->kind == d->kind)
         t->span = d->span[sh->persp][sh->kind == FP_SK_FASTPHONG ? (sh->nl > 0) : 0]->fn;
     else
-        t->span = fp_choose_span(sh->kind, sh->persp, sh->dm, 0, ctx->fast_paths)->fn;
-    return 1;
+        t->span = d->span_fallback[sh->persp]->fn;
 }
 
 /* ---- span functions -------------------------------------------------------

@@ -109,12 +109,13 @@ const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int lights,
                                     int fast_paths);
 
 /* Function-unit set-up for a triangle whose geometry setup is done:
- * fills t->sh, the attribute registers and t->span.  Returns 0 if the
- * triangle cannot be drawn (it is dropped).  */
+ * fills t->sh, the attribute registers and t->span.  Fast-Phong triangles
+ * shaded exactly are counted in fs. */
 struct fp_wvert;
-int fp_funit_setup(struct fp_context *ctx, struct fp_tri *t,
-                   const struct fp_wvert *w[3], int front,
-                   const struct fp_vertex *provoking);
+struct fp_frame_stats;
+void fp_funit_setup(const struct fp_context *ctx, struct fp_tri *t,
+                    const struct fp_wvert *w[3], int front,
+                    const struct fp_vertex *provoking, fp_frame_stats *fs);
 
 /* Load a quadratic given about local point (ue,ve) into the next quadratic
  * register of t (re-expressed about the local origin, rounded to

@@ -264,7 +264,7 @@ static void clip_and_draw(fp_context *ctx, const fp_vertex *a,
             to_window(ctx, in[i], &w[i]);
         }
         for (i = 1; i + 1 < n; i++)
-            fp_setup_triangle(ctx, &w[0], &w[i], &w[i + 1], prov);
+            ctx->derived.raster(ctx, &w[0], &w[i], &w[i + 1], prov);
     }
 }
 
@@ -287,7 +287,7 @@ void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
         to_window(ctx, a, &w[0]);
         to_window(ctx, b, &w[1]);
         to_window(ctx, c, &w[2]);
-        fp_setup_triangle(ctx, &w[0], &w[1], &w[2], prov);
+        ctx->derived.raster(ctx, &w[0], &w[1], &w[2], prov);
         return;
     }
     ctx->stats.triangles_clipped++;

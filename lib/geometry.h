@@ -36,23 +36,6 @@ typedef struct fp_assembler {
     long count;
 } fp_assembler;
 
-/* Derived state used by the geometry stage and the rasterizer. */
-typedef struct fp_derived {
-    float mvp[16];
-    float normal_matrix[9];     /* inverse transpose of the modelview 3x3 */
-    int normal_matrix_ok;
-    fp_lightset lights;
-    int lighting;               /* lighting enabled and used */
-    int vertex_lighting;        /* lit colours are computed per vertex */
-    int two_side;
-    /* rasterizer state, keyed for the span table */
-    int kind;                   /* FP_SK_* */
-    int dm;                     /* FP_DM_* */
-    int spec[2];                /* specular work needed, per face */
-    const struct fp_span_entry *span[2][2];   /* [persp][spec] */
-    float powtab[2][4097];      /* s^shininess per face (fast Phong) */
-    float powtab_shin[2];       /* shininess the tables were built for */
-} fp_derived;
 
 struct fp_context;
 

@@ -113,7 +113,7 @@ void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
 {
     fp_vertex *vb;
     int i;
-    OUTSIDE_BEGIN(ctx, "fp_draw_elements");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_draw_elements");
     if (!valid_mode(mode)) {
         fp_set_error(ctx, FP_INVALID_ENUM, "fp_draw_elements: bad primitive mode 0x%04x", mode);
         return;

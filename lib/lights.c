@@ -135,6 +135,7 @@ void fp_materialfv(fp_context *ctx, fp_enum face, fp_enum pname, const float *p)
 {
     int f, n = pname == FP_SHININESS ? 1 : 4;
     if (!ctx) return;
+    fp_raster_flush(ctx);   /* allowed inside begin/end: queued set-up reads it */
     if (face != FP_FRONT && face != FP_BACK && face != FP_FRONT_AND_BACK) {
         fp_set_error(ctx, FP_INVALID_ENUM, "fp_materialfv: bad face 0x%04x", face);
         return;

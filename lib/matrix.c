@@ -39,7 +39,7 @@ static void mult(fp_context *ctx, const float m[16])
 
 void fp_matrix_mode(fp_context *ctx, fp_enum mode)
 {
-    OUTSIDE_BEGIN(ctx, "fp_matrix_mode");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_matrix_mode");
     if (mode != FP_MODELVIEW && mode != FP_PROJECTION) {
         fp_set_error(ctx, FP_INVALID_ENUM, "fp_matrix_mode: bad mode 0x%04x", mode);
         return;
@@ -49,7 +49,7 @@ void fp_matrix_mode(fp_context *ctx, fp_enum mode)
 
 void fp_push_matrix(fp_context *ctx)
 {
-    OUTSIDE_BEGIN(ctx, "fp_push_matrix");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_push_matrix");
     if (ctx->matrix_mode == FP_MODELVIEW) {
         if (ctx->mv_top + 1 >= FP_MAX_MODELVIEW_DEPTH) {
             fp_set_error(ctx, FP_STACK_OVERFLOW, "fp_push_matrix: modelview stack full (%d)",
@@ -72,7 +72,7 @@ void fp_push_matrix(fp_context *ctx)
 void fp_pop_matrix(fp_context *ctx)
 {
     int *t;
-    OUTSIDE_BEGIN(ctx, "fp_pop_matrix");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_pop_matrix");
     t = ctx->matrix_mode == FP_MODELVIEW ? &ctx->mv_top : &ctx->proj_top;
     if (*t == 0) {
         fp_set_error(ctx, FP_STACK_UNDERFLOW, "fp_pop_matrix: stack has one matrix");
@@ -85,14 +85,14 @@ void fp_pop_matrix(fp_context *ctx)
 void fp_load_identity(fp_context *ctx)
 {
     static const float id[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-    OUTSIDE_BEGIN(ctx, "fp_load_identity");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_load_identity");
     memcpy(top(ctx), id, sizeof id);
     ctx->dirty |= FP_DIRTY_MATRIX;
 }
 
 void fp_load_matrixf(fp_context *ctx, const float m[16])
 {
-    OUTSIDE_BEGIN(ctx, "fp_load_matrixf");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_load_matrixf");
     if (!m) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_load_matrixf: NULL matrix"); return; }
     if (!all_finite(m, 16)) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_load_matrixf: non-finite element");
@@ -104,7 +104,7 @@ void fp_load_matrixf(fp_context *ctx, const float m[16])
 
 void fp_mult_matrixf(fp_context *ctx, const float m[16])
 {
-    OUTSIDE_BEGIN(ctx, "fp_mult_matrixf");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_mult_matrixf");
     if (!m) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_mult_matrixf: NULL matrix"); return; }
     if (!all_finite(m, 16)) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_mult_matrixf: non-finite element");
@@ -116,7 +116,7 @@ void fp_mult_matrixf(fp_context *ctx, const float m[16])
 void fp_translatef(fp_context *ctx, float x, float y, float z)
 {
     float m[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-    OUTSIDE_BEGIN(ctx, "fp_translatef");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_translatef");
     m[12] = x; m[13] = y; m[14] = z;
     if (!all_finite(m, 16)) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_translatef: non-finite"); return; }
     mult(ctx, m);
@@ -125,7 +125,7 @@ void fp_translatef(fp_context *ctx, float x, float y, float z)
 void fp_scalef(fp_context *ctx, float x, float y, float z)
 {
     float m[16] = { 0 };
-    OUTSIDE_BEGIN(ctx, "fp_scalef");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_scalef");
     m[0] = x; m[5] = y; m[10] = z; m[15] = 1;
     if (!all_finite(m, 16)) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_scalef: non-finite"); return; }
     mult(ctx, m);
@@ -136,7 +136,7 @@ void fp_rotatef(fp_context *ctx, float angle, float x, float y, float z)
     float m[16] = { 0 };
     double len = sqrt((double)x * x + (double)y * y + (double)z * z);
     double a = angle * (3.14159265358979323846 / 180.0), c = cos(a), s = sin(a);
-    OUTSIDE_BEGIN(ctx, "fp_rotatef");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_rotatef");
     if (!isfinite(len) || !isfinite(a)) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_rotatef: non-finite argument");
         return;
@@ -162,7 +162,7 @@ void fp_frustum(fp_context *ctx, double l, double r, double b, double t,
                 double n, double f)
 {
     float m[16] = { 0 };
-    OUTSIDE_BEGIN(ctx, "fp_frustum");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_frustum");
     if (!(n > 0.0) || !(f > 0.0) || l == r || b == t || n == f ||
         !isfinite(l + r + b + t + n + f)) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_frustum: invalid planes");
@@ -182,7 +182,7 @@ void fp_ortho(fp_context *ctx, double l, double r, double b, double t,
               double n, double f)
 {
     float m[16] = { 0 };
-    OUTSIDE_BEGIN(ctx, "fp_ortho");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_ortho");
     if (l == r || b == t || n == f || !isfinite(l + r + b + t + n + f)) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_ortho: invalid planes");
         return;
@@ -200,7 +200,7 @@ void fp_ortho(fp_context *ctx, double l, double r, double b, double t,
 void fp_perspective(fp_context *ctx, double fovy, double aspect, double zn, double zf)
 {
     double h;
-    OUTSIDE_BEGIN(ctx, "fp_perspective");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_perspective");
     if (!(fovy > 0.0 && fovy < 180.0) || !(aspect > 0.0) || !(zn > 0.0) ||
         !(zf > 0.0) || zn == zf || !isfinite(aspect + zn + zf)) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_perspective: invalid arguments");
@@ -212,7 +212,7 @@ void fp_perspective(fp_context *ctx, double fovy, double aspect, double zn, doub
 
 void fp_get_matrixf(fp_context *ctx, fp_enum mode, float m[16])
 {
-    OUTSIDE_BEGIN(ctx, "fp_get_matrixf");
+    OUTSIDE_BEGIN_KEEP(ctx, "fp_get_matrixf");
     if (!m) { fp_set_error(ctx, FP_INVALID_VALUE, "fp_get_matrixf: NULL output"); return; }
     if (mode == FP_MODELVIEW) memcpy(m, ctx->modelview[ctx->mv_top], 16 * sizeof(float));
     else if (mode == FP_PROJECTION) memcpy(m, ctx->projection[ctx->proj_top], 16 * sizeof(float));

@@ -8,6 +8,7 @@ fp_sources = files(
   'validate.c',    # dirty bits -> derived state, span-table choice
   'lighting.c',    # the GL 1.x lighting equation
   'geometry.c',    # transform, assembly, clipping, viewport
+  'raster.c',      # the driver: set-up -> bin -> traversal -> span; threads
   'setup.c',       # triangle setup: edge functions, register block
   'traverse.c',    # the paper's traversal, Pineda's, bounding box
   'quadratic.c',   # fast-Phong quadratics: Taylor, 6-point fit, folding, error
@@ -16,30 +17,31 @@ fp_sources = files(
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']
+threads_dep = dependency('threads')
 
 # Everything, with internal symbols reachable: tests of single stages link it.
 fp_core = static_library('fastphong_core', fp_sources,
   include_directories : fp_inc,
   c_args : fp_c_args,
-  dependencies : m_dep,
+  dependencies : [m_dep, threads_dep],
   gnu_symbol_visibility : 'hidden',
   pic : true)
 
 libfastphong = library('fastphong',
   link_whole : fp_core,
-  dependencies : m_dep,
+  dependencies : [m_dep, threads_dep],
   gnu_symbol_visibility : 'hidden',
   version : meson.project_version(),
   install : true)
 
 fastphong_dep = declare_dependency(link_with : libfastphong,
-  include_directories : fp_inc, dependencies : m_dep)
+  include_directories : fp_inc, dependencies : [m_dep, threads_dep])
 # For white-box tests: the static core plus the private stage headers.
 fastphong_core_dep = declare_dependency(link_with : fp_core,
-  include_directories : [fp_inc, include_directories('.')], dependencies : m_dep)
+  include_directories : [fp_inc, include_directories('.')], dependencies : [m_dep, threads_dep])
 
 pkg = import('pkgconfig')
 pkg.generate(libfastphong,
   name : 'fastphong',
   description : 'Software rasterizer with the fast-Phong architecture of Choi, Wee and Hwang',
-  libraries_private : ['-lm'])
+  libraries_private : ['-lm', '-lpthread'])

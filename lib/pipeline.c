@@ -279,6 +279,7 @@ void fp_pm_end(fp_pipeline *pm, fp_triangle_stats *st)
 void fp_pipeline_model(fp_context *ctx, const fp_pipeline_config *cfg)
 {
     OUTSIDE_BEGIN(ctx, "fp_pipeline_model");
+    ctx->dirty |= FP_DIRTY_RASTER;   /* the model draws on the calling thread */
     fp_pm_destroy(ctx->pm);
     ctx->pm = NULL;
     if (!cfg) return;

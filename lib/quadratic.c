@@ -270,8 +270,8 @@ static int load(fp_tri *t, const fp_quad *f, fp_quad *loaded)
     return r;
 }
 
-int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
-                       const double q[3], int face, int *why)
+int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
+                       const double q[3], int face, fp_fallback *why)
 {
     fp_shade *sh = &t->sh;
     const fp_derived *d = &ctx->derived;
@@ -292,7 +292,7 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
         V[i] = t->vy[i] / 256.0 - (t->oy + 0.5);
     }
     area = 0.5 * ((U[1] - U[0]) * (V[2] - V[0]) - (U[2] - U[0]) * (V[1] - V[0]));
-    if (ctx->tolerance > 0.0f && area < FP_FAST_MIN_AREA) { *why = 3; return 0; }
+    if (ctx->tolerance > 0.0f && area < FP_FAST_MIN_AREA) { *why = FP_FALLBACK_SMALL; return 0; }
 
     smp.t = t; smp.w = w; smp.q = q; smp.sign = face ? -1.0 : 1.0;
     barycentric_forms(U, V, smp.l);
@@ -343,10 +343,10 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
             fp_quad_fit6(fd, U, V, &Dq[n]);
             fp_quad_fit6(spec_quad ? fg : fs, U, V, &Sq[n]);
         } else {
-            if (!fp_bw_taylor(A, B, Ce, L, T)) { *why = 1; return 0; }
+            if (!fp_bw_taylor(A, B, Ce, L, T)) { *why = FP_FALLBACK_RANGE; return 0; }
             shift_series(T, ue, ve, &Dq[n]);
             if (has_s[n]) {
-                if (!fp_bw_taylor(A, B, Ce, H, Ts)) { *why = 1; return 0; }
+                if (!fp_bw_taylor(A, B, Ce, H, Ts)) { *why = FP_FALLBACK_RANGE; return 0; }
                 if (spec_quad) {
                     double G[6];
                     power_series(Ts, shin, G);
@@ -367,7 +367,7 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
          * step that no sampling of the quadratic can bound (measured: 33/255
          * at shininess 1 in a one-pixel band).  Shade such triangles
          * exactly. */
-        if (ctx->tolerance > 0.0f && has_s[n] && mn <= 0.0 && mx > 0.0) { *why = 2; return 0; }
+        if (ctx->tolerance > 0.0f && has_s[n] && mn <= 0.0 && mx > 0.0) { *why = FP_FALLBACK_TOLERANCE; return 0; }
         n++;
     }
 
@@ -387,15 +387,15 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
             }
     }
     for (k = 0; k < 3; k++)
-        if (load(t, &F[k], loaded) < 0) { *why = 1; return 0; }
+        if (load(t, &F[k], loaded) < 0) { *why = FP_FALLBACK_RANGE; return 0; }
     sh->nl = 0;
     for (i = 0; i < n; i++) {
         fp_fast_light *fl = &sh->fl[sh->nl];
         if (fold[i] && (!has_s[i] || spec_quad)) continue;
         fl->qd = -1;
         fl->qs = -1;
-        if (!fold[i] && (fl->qd = load(t, &Dq[i], loaded)) < 0) { *why = 1; return 0; }
-        if (has_s[i] && (fl->qs = load(t, &Sq[i], loaded)) < 0) { *why = 1; return 0; }
+        if (!fold[i] && (fl->qd = load(t, &Dq[i], loaded)) < 0) { *why = FP_FALLBACK_RANGE; return 0; }
+        if (has_s[i] && (fl->qs = load(t, &Sq[i], loaded)) < 0) { *why = FP_FALLBACK_RANGE; return 0; }
         memcpy(fl->dcol, dcol[i], sizeof fl->dcol);
         memcpy(fl->scol, scol[i], sizeof fl->scol);
         sh->nl++;
@@ -449,7 +449,7 @@ int fp_quadratic_setup(fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
                 if (e > err) err = e;
             }
         }
-        if (err * 255.0 > ctx->tolerance) { *why = 2; return 0; }
+        if (err * 255.0 > ctx->tolerance) { *why = FP_FALLBACK_TOLERANCE; return 0; }
     }
     return 1;
 }

@@ -10,6 +10,8 @@
 #ifndef FP_QUADRATIC_H
 #define FP_QUADRATIC_H
 
+#include "tri.h"
+
 typedef struct fp_quad { double t[6]; } fp_quad;
 
 struct fp_context;
@@ -40,8 +42,8 @@ int fp_bw_taylor(const double A[3], const double B[3], const double C[3],
  * refuse.  Returns 1 when set up, 0 when the triangle must be shaded
  * exactly (*why: 1 quadratic out of range or degenerate normal, 2 error
  * estimate above the tolerance, 3 too small to be worth a quadratic). */
-int fp_quadratic_setup(struct fp_context *ctx, struct fp_tri *t,
+int fp_quadratic_setup(const struct fp_context *ctx, struct fp_tri *t,
                        const struct fp_wvert *w[3], const double q[3],
-                       int face, int *why);
+                       int face, fp_fallback *why);
 
 #endif

@@ -27,8 +27,6 @@
  */
 #include "context.h"
 #include "setup.h"
-#include "traverse.h"
-#include "pipeline.h"
 #include <math.h>
 #include <string.h>
 
@@ -119,37 +117,23 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
     return 1;
 }
 
-static void finish_stats(fp_context *ctx, fp_tri *t)
+int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
+                      const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
+                      int *front, fp_frame_stats *fs)
 {
-    fp_frame_stats *fs = &ctx->stats;
-    t->st.triangle = fs->triangles_rasterized++;
-    fs->visited += t->st.visited;
-    fs->covered += t->st.covered;
-    fs->depth_rejected += t->st.depth_rejected;
-    fs->pixels_written += t->st.written;
-    fs->cycles += t->st.cycles;
-    fs->cycles_unpipelined += t->st.cycles_unpipelined;
-    if (ctx->tri_cb) ctx->tri_cb(ctx->tri_user, &t->st);
-}
-
-void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
-                       const fp_wvert *c, const fp_vertex *provoking)
-{
-    fp_tri t;
-    const fp_wvert *w[3];
     int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
                     (int64_t)(c->x - a->x) * (b->y - a->y);
-    int ccw, front, i, bx0, by0, bx1, by1;
+    int ccw, i, bx0, by0, bx1, by1;
     int32_t vx[3], vy[3];
 
-    if (area2 == 0) { ctx->stats.triangles_degenerate++; return; }
+    if (area2 == 0) { fs->triangles_degenerate++; return FP_SETUP_REJECT; }
     ccw = area2 > 0;
-    front = ccw == (ctx->front_face == FP_CCW);
+    *front = ccw == (ctx->front_face == FP_CCW);
     if ((ctx->enables & FP_EN_CULL) &&
         (ctx->cull_mode == FP_FRONT_AND_BACK ||
-         (ctx->cull_mode == FP_FRONT) == front)) {
-        ctx->stats.triangles_culled++;
-        return;
+         (ctx->cull_mode == FP_FRONT) == *front)) {
+        fs->triangles_culled++;
+        return FP_SETUP_REJECT;
     }
     w[0] = a;
     w[1] = ccw ? b : c;
@@ -160,38 +144,24 @@ void fp_setup_triangle(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     by0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
     bx1 = ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width;
     by1 = ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height;
-    if (!fp_setup_edges(&t, vx, vy, bx0, by0, bx1 - 1, by1 - 1)) {
-        finish_stats(ctx, &t);   /* no pixel centre: nothing to do */
-        return;
-    }
-    t.z = fp_setup_plane(&t, w[0]->z * 4294967295.0, w[1]->z * 4294967295.0,
-                         w[2]->z * 4294967295.0, FP_ZFRAC);
+    if (!fp_setup_edges(t, vx, vy, bx0, by0, bx1 - 1, by1 - 1))
+        return FP_SETUP_EMPTY;   /* no pixel centre: nothing to do */
+    t->z = fp_setup_plane(t, w[0]->z * 4294967295.0, w[1]->z * 4294967295.0,
+                          w[2]->z * 4294967295.0, FP_ZFRAC);
     {
         /* every covered pixel's depth lies within the vertices' */
-        double zlo = w[0]->z, zhi = w[0]->z;
+        double zlo = w[0]->z, zhi = w[0]->z, lo, hi;
         for (i = 1; i < 3; i++) {
             if (w[i]->z < zlo) zlo = w[i]->z;
             if (w[i]->z > zhi) zhi = w[i]->z;
         }
         /* floor and ceil of values in [0, 2^32 - 1]: truncation, then up
          * when a fraction was cut */
-        double lo = zlo * 4294967295.0, hi = zhi * 4294967295.0;
-        t.zlo = (uint32_t)lo;
-        t.zhi = (uint32_t)hi;
-        if ((double)t.zhi < hi) t.zhi++;
+        lo = zlo * 4294967295.0;
+        hi = zhi * 4294967295.0;
+        t->zlo = (uint32_t)lo;
+        t->zhi = (uint32_t)hi;
+        if ((double)t->zhi < hi) t->zhi++;
     }
-    if (!fp_funit_setup(ctx, &t, w, front, provoking)) {
-        ctx->stats.triangles_dropped++;
-        return;
-    }
-    if (ctx->pm) {   /* the model's accessor follows the context's state */
-        ctx->pm->fb.depth_func = ctx->fb.depth_func;
-        ctx->pm->fb.depth_mask = ctx->fb.depth_mask;
-    }
-    switch (ctx->traversal) {
-    case FP_TRAVERSAL_BBOX:   fp_traverse_bbox(ctx, &t); break;
-    case FP_TRAVERSAL_PINEDA: fp_traverse_pineda(ctx, &t); break;
-    default:                  fp_traverse_cwh(ctx, &t); break;
-    }
-    finish_stats(ctx, &t);
+    return FP_SETUP_DRAW;
 }

@@ -9,15 +9,19 @@
 #include "tri.h"
 
 struct fp_context;
-struct fp_vertex;
 
 
 
-/* Set up and rasterize one window-space triangle.  provoking supplies the
- * flat colour. */
-void fp_setup_triangle(struct fp_context *ctx, const fp_wvert *a,
-                       const fp_wvert *b, const fp_wvert *c,
-                       const struct fp_vertex *provoking);
+/* Set-up of one window-space triangle: orientation, face culling, edge
+ * functions, box and depth plane.  Returns
+ *   FP_SETUP_REJECT  zero area or culled (counted in fs): no record;
+ *   FP_SETUP_EMPTY   no pixel centre in the box: t->st holds the box;
+ *   FP_SETUP_DRAW    t is ready for the function unit;
+ * w receives the vertices counter-clockwise, *front the face. */
+enum { FP_SETUP_REJECT = 0, FP_SETUP_EMPTY = 1, FP_SETUP_DRAW = 2 };
+int fp_setup_triangle(const struct fp_context *ctx, fp_tri *t, const fp_wvert *a,
+                      const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
+                      int *front, fp_frame_stats *fs);
 
 /* Edge functions, top-left bias and bounding box of a counter-clockwise
  * triangle (1/256-pixel vertices), the box clamped to the pixel rectangle

@@ -375,12 +375,11 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
     for (y = t->y0; y <= t->y1; y++) {
         fp_edges E;
         int run = 0, in_run = 0;
-        int64_t v = y - t->oy;
+        int64_t u = t->x0 - t->ox, v = y - t->oy;   /* the box may be a tile's */
+        int k;
         st->rows++;
         if (pm) fp_pm_row(pm);
-        E.e[0] = t->e[0] + v * t->ey[0];
-        E.e[1] = t->e[1] + v * t->ey[1];
-        E.e[2] = t->e[2] + v * t->ey[2];
+        for (k = 0; k < 3; k++) E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
         for (x = t->x0; x <= t->x1 + 1; x++) {
             int in = 0;
             if (x <= t->x1) {

@@ -1,14 +1,17 @@
 /*
- * traverse.h - triangle traversals.  Each visits positions of the bounding
- * box, asks the boundary checking unit whether they are inside, and hands
- * runs of inside pixels to the triangle's span function.  All produce the
- * same pixels because the interpolators are exact (interp.h).
+ * traverse.h - triangle traversals.  Each visits positions of the box of
+ * the triangle (fp_tri x0..x1, y0..y1), asks the boundary checking unit
+ * whether they are inside, and hands runs of inside pixels to the
+ * triangle's span function.  All produce the same pixels because the
+ * interpolators are exact (interp.h), also on a box clipped to a tile.
  */
 #ifndef FP_TRAVERSE_H
 #define FP_TRAVERSE_H
 
 struct fp_context;
 struct fp_tri;
+
+typedef void (*fp_traverse_fn)(struct fp_context *ctx, struct fp_tri *t);
 
 /* The paper's traversal (Section III): start-vertex rule, scanline
  * interpolation, vertical and horizontal moves, direction determinator. */

@@ -138,8 +138,16 @@ void fp_validate(fp_context *ctx)
         if (!(ctx->enables & FP_EN_DEPTH_TEST)) d->dm = FP_DM_OFF;
         else if (ctx->depth_func == FP_LESS && ctx->depth_mask) d->dm = FP_DM_LESS;
         else d->dm = FP_DM_GENERIC;
-        for (p = 0; p < 2; p++)
+        for (p = 0; p < 2; p++) {
             for (s = 0; s < 2; s++)
                 d->span[p][s] = fp_choose_span(d->kind, p, d->dm, s, ctx->fast_paths);
+            d->span_fallback[p] = fp_choose_span(FP_SK_PHONG, p, d->dm, 0, ctx->fast_paths);
+        }
+        d->traverse = ctx->traversal == FP_TRAVERSAL_BBOX ? fp_traverse_bbox
+                    : ctx->traversal == FP_TRAVERSAL_PINEDA ? fp_traverse_pineda
+                    : fp_traverse_cwh;
+        /* threads rasterize binned tiles; the cycle model follows one
+         * traversal on the calling thread */
+        d->raster = ctx->nthreads > 1 && !ctx->pm ? fp_raster_queue : fp_raster_now;
     }
 }

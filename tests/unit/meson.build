@@ -35,3 +35,10 @@ exe = executable('test_traversal_props', 'test_traversal_props.c',
                  dependencies : fastphong_core_dep,
                  include_directories : fpt_inc)
 test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 120)
+
+# Threads: byte-identical images and exact per-triangle statistics for
+# 1, 2, 3 and 8 threads (also built under ThreadSanitizer by .ci/run).
+exe = executable('test_threads', 'test_threads.c',
+                 dependencies : fp_scene_lib_dep,
+                 include_directories : fpt_inc)
+test('threads', exe, suite : ['unit', 'threads'], env : test_env, timeout : 600)

@@ -1,0 +1,37 @@
+/*
+ * raster.h - the rasterizer's driver (raster.c): window-space triangles
+ * from the geometry stage through set-up, the function unit's set-up, a
+ * traversal and the span functions, drawn at once (one thread, or with the
+ * cycle model) or binned into screen tiles and drawn by a thread pool when
+ * the pixels are needed.
+ */
+#ifndef FP_RASTER_H
+#define FP_RASTER_H
+
+struct fp_context;
+struct fp_wvert;
+struct fp_vertex;
+struct fp_raster;
+
+typedef void (*fp_raster_fn)(struct fp_context *ctx, const struct fp_wvert *a,
+                             const struct fp_wvert *b, const struct fp_wvert *c,
+                             const struct fp_vertex *provoking);
+
+/* Draws the triangle now, on the calling thread. */
+void fp_raster_now(struct fp_context *ctx, const struct fp_wvert *a,
+                   const struct fp_wvert *b, const struct fp_wvert *c,
+                   const struct fp_vertex *provoking);
+/* Queues the triangle (its vertices are copied) for fp_raster_flush. */
+void fp_raster_queue(struct fp_context *ctx, const struct fp_wvert *a,
+                     const struct fp_wvert *b, const struct fp_wvert *c,
+                     const struct fp_vertex *provoking);
+/* Draws every queued triangle, in submission order per pixel; their
+ * statistics are complete afterwards.  Cheap when nothing is queued. */
+void fp_raster_flush(struct fp_context *ctx);
+/* Default thread count: FASTPHONG_THREADS, else the online cores. */
+int fp_raster_default_threads(void);
+/* Online cores (at least 1, at most FP_MAX_THREADS). */
+int fp_raster_cores(void);
+void fp_raster_destroy(struct fp_raster *r);
+
+#endif

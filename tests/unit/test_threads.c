@@ -1,0 +1,236 @@
+/*
+ * test_threads.c - threads change nothing but the time.
+ *
+ * Scenes: the scene library's built-in scenes at 300x200 (tiles cut
+ * through the image's edges), the shared meshes at 512x512 when the build
+ * has VTK and FASTPHONG_SHARED_DATA points at them, and a frame that
+ * changes state between draws (material, depth function, viewport) without
+ * fp_finish.  Modes: flat, Gouraud, Phong, fast Phong, error-bounded fast
+ * Phong; traversals CWH, Pineda and bounding box.  For 2, 3 and 8 threads
+ * against 1 the test asserts byte-identical colour and depth buffers,
+ * identical frame statistics apart from visits, and one per-triangle
+ * record per triangle in the same order with the same covered, written,
+ * depth-rejected, exact and quadratics counts and bounding box.  It also
+ * checks the API: fp_threads(ctx, -1) is FP_INVALID_VALUE,
+ * fp_threads(ctx, 0) picks at least one, and queued triangles are drawn by
+ * fp_color_buffer, fp_depth_buffer and fp_get_stats.
+ */
+#include "fastphong.h"
+#include "scene.h"
+#ifdef FASTPHONG_HAVE_VTK
+#include "mesh_vtk.h"
+#endif
+#include "fptest.h"
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct rec {
+    uint32_t covered, written, rejected, exact, quads;
+    int32_t bbox[4];
+} rec;
+
+typedef struct log_t { rec *r; long n, cap; } log_t;
+
+static void on_tri(void *user, const fp_triangle_stats *s)
+{
+    log_t *l = (log_t *)user;
+    if (l->n == l->cap) {
+        long cap = l->cap ? 2 * l->cap : 1024;
+        rec *p = (rec *)realloc(l->r, (size_t)cap * sizeof *p);
+        if (!p) return;
+        l->r = p;
+        l->cap = cap;
+    }
+    l->r[l->n].covered = s->covered;
+    l->r[l->n].written = s->written;
+    l->r[l->n].rejected = s->depth_rejected;
+    l->r[l->n].exact = s->exact;
+    l->r[l->n].quads = s->quadratics;
+    memcpy(l->r[l->n].bbox, s->bbox, sizeof s->bbox);
+    l->n++;
+}
+
+typedef struct image {
+    unsigned char *color;
+    uint32_t *depth;
+    fp_frame_stats st;
+    log_t log;
+} image;
+
+static const fp_enum shades[5] = { FP_FLAT, FP_SMOOTH, FP_PHONG, FP_FASTPHONG, FP_FASTPHONG };
+static const char *const shade_names[5] = { "flat", "gouraud", "phong", "fastphong",
+                                            "fastphong-tol1" };
+static const fp_enum travs[3] = { FP_TRAVERSAL_CWH, FP_TRAVERSAL_PINEDA, FP_TRAVERSAL_BBOX };
+static const char *const trav_names[3] = { "cwh", "pineda", "bbox" };
+
+/* A frame with state changes between draws and no fp_finish until the
+ * buffers are read. */
+static void draw_changing(fp_context *ctx, const fp_scene *sc, int w, int h)
+{
+    static const float red[4] = { 0.9f, 0.1f, 0.1f, 1.0f };
+    fp_scene_draw(ctx, sc);
+    fp_materialfv(ctx, FP_FRONT_AND_BACK, FP_DIFFUSE, red);
+    fp_depth_func(ctx, FP_LEQUAL);
+    fp_viewport(ctx, w / 4, h / 4, w / 2, h / 2);
+    fp_scene_draw(ctx, sc);
+    fp_depth_mask(ctx, 0);
+    fp_viewport(ctx, -w / 3, 0, w, h);
+    fp_scene_draw(ctx, sc);
+}
+
+static void render(const fp_scene *sc, int w, int h, int si, int ti, int threads,
+                   int changing, image *out)
+{
+    fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
+    memset(out, 0, sizeof *out);
+    fp_threads(ctx, threads);
+    fp_scene_apply(ctx, sc, w, h, shades[si]);
+    if (si == 4) fp_tolerance(ctx, 1.0f);
+    fp_traversal(ctx, travs[ti]);
+    fp_set_triangle_stats_callback(ctx, on_tri, &out->log);
+    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    if (changing) draw_changing(ctx, sc, w, h);
+    else fp_scene_draw(ctx, sc);
+    /* no fp_finish: reading the buffers draws the queue */
+    out->color = (unsigned char *)malloc((size_t)w * h * 4);
+    out->depth = (uint32_t *)malloc((size_t)w * h * 4);
+    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
+    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
+    fp_get_stats(ctx, &out->st);
+    FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "render: error %s", fp_get_error_message(ctx));
+    fp_context_destroy(ctx);
+}
+
+static void image_free(image *im)
+{
+    free(im->color);
+    free(im->depth);
+    free(im->log.r);
+}
+
+static void compare(const char *what, const image *a, const image *b, int w, int h)
+{
+    long i;
+    int same_log = a->log.n == b->log.n;
+    FPT_CHECK(memcmp(a->color, b->color, (size_t)w * h * 4) == 0, "%s: colour differs", what);
+    FPT_CHECK(memcmp(a->depth, b->depth, (size_t)w * h * 4) == 0, "%s: depth differs", what);
+    FPT_CHECK(a->st.covered == b->st.covered && a->st.pixels_written == b->st.pixels_written &&
+              a->st.depth_rejected == b->st.depth_rejected &&
+              a->st.triangles_rasterized == b->st.triangles_rasterized &&
+              a->st.triangles_culled == b->st.triangles_culled &&
+              a->st.triangles_degenerate == b->st.triangles_degenerate &&
+              a->st.fastphong_fallbacks == b->st.fastphong_fallbacks &&
+              a->st.fastphong_small == b->st.fastphong_small,
+              "%s: frame statistics differ (covered %llu/%llu written %llu/%llu)", what,
+              (unsigned long long)a->st.covered, (unsigned long long)b->st.covered,
+              (unsigned long long)a->st.pixels_written, (unsigned long long)b->st.pixels_written);
+    FPT_CHECK(same_log && (uint64_t)a->log.n == a->st.triangles_rasterized,
+              "%s: %ld and %ld triangle records (%llu rasterized)", what, a->log.n, b->log.n,
+              (unsigned long long)a->st.triangles_rasterized);
+    if (!same_log) return;
+    for (i = 0; i < a->log.n; i++) {
+        const rec *p = &a->log.r[i], *q = &b->log.r[i];
+        if (memcmp(p, q, sizeof *p) != 0) {
+            FPT_CHECK(0, "%s: triangle %ld: covered %u/%u written %u/%u rejected %u/%u exact %u/%u",
+                      what, i, p->covered, q->covered, p->written, q->written, p->rejected,
+                      q->rejected, p->exact, q->exact);
+            return;
+        }
+    }
+}
+
+static void scene_case(const char *name, const fp_scene *sc, int w, int h, int all_travs)
+{
+    static const int counts[3] = { 2, 3, 8 };
+    int si, ti, k, c;
+    for (c = 0; c < 2; c++)
+        for (si = 0; si < 5; si++)
+            for (ti = 0; ti < (all_travs ? 3 : 1); ti++) {
+                image one;
+                render(sc, w, h, si, ti, 1, c, &one);
+                FPT_CHECK(one.st.covered > 0, "%s: nothing drawn", name);
+                for (k = 0; k < 3; k++) {
+                    image many;
+                    char what[160];
+                    snprintf(what, sizeof what, "%s %s %s%s, %d threads", name, shade_names[si],
+                             trav_names[ti], c ? " with state changes" : "", counts[k]);
+                    render(sc, w, h, si, ti, counts[k], c, &many);
+                    compare(what, &one, &many, w, h);
+                    image_free(&many);
+                }
+                image_free(&one);
+            }
+}
+
+static void api_checks(void)
+{
+    fp_context *ctx = fp_context_create(NULL, 64, 64, 0, NULL);
+    fp_frame_stats st;
+    const unsigned char *px;
+    fp_threads(ctx, -1);
+    FPT_CHECK(fp_get_error(ctx) == FP_INVALID_VALUE, "fp_threads(-1) not FP_INVALID_VALUE");
+    fp_threads(ctx, FP_MAX_THREADS + 1);
+    FPT_CHECK(fp_get_error(ctx) == FP_INVALID_VALUE, "fp_threads(max+1) not FP_INVALID_VALUE");
+    fp_threads(ctx, 0);
+    FPT_CHECK(fp_get_threads(ctx) >= 1, "fp_threads(0): %d threads", fp_get_threads(ctx));
+    fp_threads(ctx, 4);
+    FPT_CHECK(fp_get_threads(ctx) == 4, "fp_threads(4): %d threads", fp_get_threads(ctx));
+    fp_begin(ctx, FP_TRIANGLES);
+    fp_threads(ctx, 2);
+    FPT_CHECK(fp_get_error(ctx) == FP_INVALID_OPERATION, "fp_threads inside begin/end accepted");
+    fp_color3f(ctx, 1, 0, 0);
+    fp_vertex3f(ctx, -1, -1, 0);
+    fp_vertex3f(ctx, 1, -1, 0);
+    fp_vertex3f(ctx, 0, 1, 0);
+    fp_end(ctx);
+    fp_get_stats(ctx, &st);
+    FPT_CHECK(st.triangles_rasterized == 1 && st.pixels_written > 1000,
+              "fp_get_stats before fp_finish: %llu triangles, %llu pixels",
+              (unsigned long long)st.triangles_rasterized, (unsigned long long)st.pixels_written);
+    px = fp_color_buffer(ctx, NULL, NULL, NULL);
+    FPT_CHECK(px[4 * (32 * 64 + 32)] == 255, "centre pixel not drawn: %d", px[4 * (32 * 64 + 32)]);
+    fp_finish(ctx);
+    FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "fp_finish: %s", fp_get_error_message(ctx));
+    fp_finish(NULL);
+    fp_threads(NULL, 2);
+    FPT_CHECK(fp_get_threads(NULL) == 0, "fp_get_threads(NULL)");
+    fp_context_destroy(ctx);
+}
+
+int main(void)
+{
+    const char *const *names = fp_scene_builtin_names();
+    int i;
+    api_checks();
+    for (i = 0; names[i]; i++) {
+        fp_scene sc;
+        if (fp_scene_builtin(names[i], &sc) != 0) continue;
+        scene_case(names[i], &sc, 300, 200, 1);
+        fp_scene_free(&sc);
+    }
+#ifdef FASTPHONG_HAVE_VTK
+    {
+        const char *data = fpt_shared_data();
+        static const char *meshes[] = { "teapot", "stanford-bunny" };
+        if (!data) fprintf(stderr, "test_threads: no FASTPHONG_SHARED_DATA: meshes skipped\n");
+        for (i = 0; data && i < 2; i++) {
+            char path[4096];
+            fp_scene sc;
+            snprintf(path, sizeof path, "%s/%s.obj", data, meshes[i]);
+            if (fp_scene_load_obj(path, &sc) != 0) {
+                fprintf(stderr, "test_threads: %s not loaded: skipped\n", path);
+                continue;
+            }
+            fp_scene_frame_mesh(&sc, 512, 512);
+            scene_case(meshes[i], &sc, 512, 512, 0);
+            fp_scene_free(&sc);
+        }
+    }
+#else
+    fprintf(stderr, "test_threads: built without VTK: meshes skipped\n");
+#endif
+    return fpt_finish("threads");
+}
