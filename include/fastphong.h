@@ -352,10 +352,12 @@ FP_API const uint32_t *fp_pipeline_depth(fp_context *ctx);
  * for every context created while it is set.                               */
 FP_API void fp_set_fast_paths(fp_context *ctx, int enable);
 /* Threads that rasterize: 1 draws every triangle as it arrives, on the
- * calling thread.  n > 1 bins set-up triangles into screen tiles and
- * rasterizes the tiles on n threads when the pixels are needed: at
- * fp_finish, fp_color_buffer/fp_depth_buffer, fp_clear, or a state change
- * the queued triangles depend on.  Images are byte-identical for every n.
+ * calling thread.  n > 1 queues the triangles of a drawing call, sets them
+ * up and bins them into screen tiles in parallel, and rasterizes the tiles
+ * on n threads; fp_end and fp_draw_elements return with their pixels drawn
+ * (so a caller's own colour buffer is complete after each call, as with one
+ * thread), and a queue that fills up is drawn early.  Images are
+ * byte-identical for every n.
  * n = 0 picks the number of online cores; the default is the value of
  * FASTPHONG_THREADS when set, else the number of cores.  n outside
  * 0..FP_MAX_THREADS: FP_INVALID_VALUE.  The cycle model runs on the
@@ -363,7 +365,8 @@ FP_API void fp_set_fast_paths(fp_context *ctx, int enable);
 #define FP_MAX_THREADS 64
 FP_API void fp_threads(fp_context *ctx, int n);
 FP_API int  fp_get_threads(fp_context *ctx);
-/* Complete every queued triangle (glFinish). */
+/* Complete every queued triangle (glFinish; a no-op outside a drawing
+ * call today, since drawing calls complete their own). */
 FP_API void fp_finish(fp_context *ctx);
 /* Name of the span function the current state selects (for tests/tools). */
 FP_API const char *fp_current_span_name(fp_context *ctx);

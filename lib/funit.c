@@ -255,9 +255,9 @@ static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
         float c[4];
         attr(lin, sh->lin_c, 4, sh->lin_q, persp, c);
         fp_material_track(&m, sh->cm_mode, c);
-        fp_light_eval(sh->ls, &m, n, p, rgba);
+        fp_light_eval_inline(sh->ls, &m, n, p, rgba);
     } else {
-        fp_light_eval(sh->ls, &sh->mat, n, p, rgba);
+        fp_light_eval_inline(sh->ls, &sh->mat, n, p, rgba);
     }
 }
 

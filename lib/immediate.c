@@ -37,6 +37,7 @@ void fp_end(fp_context *ctx)
         return;
     }
     ctx->in_begin = 0;
+    fp_raster_flush(ctx);   /* the call returns with its pixels drawn */
 }
 
 void fp_vertex4f(fp_context *ctx, float x, float y, float z, float w)
@@ -158,4 +159,5 @@ void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
     for (i = 0; i < count; i++)
         fp_assemble(ctx, mode, &vb[indices ? indices[i] : (unsigned)i]);
     free(vb);
+    fp_raster_flush(ctx);   /* the call returns with its pixels drawn */
 }

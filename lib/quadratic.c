@@ -241,11 +241,6 @@ static void sample_inputs(const sampler *s, double u, double v, float n[3],
         }
 }
 
-static float dot3f(const float a[3], const float b[3])
-{
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 /* Exact N.L, N.H and the specular power at (u,v) for light l. */
 static void sample_light(const sampler *s, const fp_lightset *ls,
                          const fp_light_eye *l, double u, double v, double p,
@@ -254,8 +249,8 @@ static void sample_light(const sampler *s, const fp_lightset *ls,
     float n[3], pos[3], L[3], H[3], att;
     sample_inputs(s, u, v, n, pos, NULL);
     fp_light_vectors(ls, l, pos, L, H, &att);
-    *D = dot3f(n, L);
-    *S = dot3f(n, H);
+    *D = fp_dot3(n, L);
+    *S = fp_dot3(n, H);
     if (G) *G = *S > 0.0 ? pow(*S, p) : 0.0;   /* only for QUADRATIC specular */
 }
 

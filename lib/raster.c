@@ -138,6 +138,7 @@ struct fp_raster {
     fp_triangle_stats *ws;          /* [worker][FP_BATCH] split triangles */
     fp_frame_stats fs[FP_MAX_THREADS];
     int oom;
+    int flushing;                   /* a statistics callback may call back */
 #ifdef FP_HAVE_THREADS
     pthread_t th[FP_MAX_THREADS];
     int started;
@@ -412,6 +413,10 @@ void fp_raster_queue(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     struct fp_raster *r = ctx->raster;
     fp_qtri *q;
     int k;
+    if (r && r->flushing) {   /* drawn from a statistics callback */
+        fp_raster_now(ctx, a, b, c, provoking);
+        return;
+    }
     if (r && (r->nthreads != ctx->nthreads || r->width != ctx->width ||
               r->height != ctx->height)) {
         fp_raster_flush(ctx);
@@ -436,7 +441,8 @@ void fp_raster_flush(fp_context *ctx)
 {
     struct fp_raster *r = ctx ? ctx->raster : NULL;
     int i, k;
-    if (!r || r->nq == 0) return;
+    if (!r || r->nq == 0 || r->flushing) return;
+    r->flushing = 1;
     r->oom = 0;
     run_parallel(r, 0);
     run_parallel(r, 1);
@@ -450,6 +456,7 @@ void fp_raster_flush(fp_context *ctx)
     }
     for (i = 0; i < r->nthreads * r->ntiles; i++) r->bins[i].n = 0;
     r->nq = 0;
+    r->flushing = 0;
     if (r->oom)
         fp_set_error(ctx, FP_OUT_OF_MEMORY, "rasterizer: no memory for a tile list: triangles lost");
 }

@@ -41,12 +41,6 @@ static void derive_matrices(fp_context *ctx)
     }
 }
 
-static void normalize3(float v[3])
-{
-    float l = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    if (l > 0.0f) { v[0] /= l; v[1] /= l; v[2] /= l; }
-}
-
 static void derive_lights(fp_context *ctx)
 {
     fp_lightset *ls = &ctx->derived.lights;
@@ -70,15 +64,15 @@ static void derive_lights(fp_context *ctx)
             e->pos[2] = l->position[2] / l->position[3];
         } else {
             memcpy(e->pos, l->position, 3 * sizeof(float));
-            normalize3(e->pos);
+            fp_normalize3(e->pos);
         }
         e->halfway[0] = e->pos[0];
         e->halfway[1] = e->pos[1];
         e->halfway[2] = e->pos[2] + 1.0f;
-        normalize3(e->halfway);
+        fp_normalize3(e->halfway);
         e->spot = l->spot_cutoff != 180.0f;
         memcpy(e->spot_dir, l->spot_dir, sizeof e->spot_dir);
-        normalize3(e->spot_dir);
+        fp_normalize3(e->spot_dir);
         e->spot_cos_cutoff = cosf(l->spot_cutoff * 3.14159265f / 180.0f);
         e->spot_exponent = l->spot_exponent;
         e->k0 = l->k0; e->k1 = l->k1; e->k2 = l->k2;

@@ -14,6 +14,8 @@
  * checks the API: fp_threads(ctx, -1) is FP_INVALID_VALUE,
  * fp_threads(ctx, 0) picks at least one, and queued triangles are drawn by
  * fp_color_buffer, fp_depth_buffer and fp_get_stats.
+ * FPT_QUICK=1 (the ThreadSanitizer build in .ci/run) keeps two modes,
+ * Gouraud and error-bounded fast Phong.
  */
 #include "fastphong.h"
 #include "scene.h"
@@ -145,10 +147,13 @@ static void compare(const char *what, const image *a, const image *b, int w, int
 static void scene_case(const char *name, const fp_scene *sc, int w, int h, int all_travs)
 {
     static const int counts[3] = { 2, 3, 8 };
+    const char *q = getenv("FPT_QUICK");
+    int quick = q && q[0] && strcmp(q, "0") != 0;
     int si, ti, k, c;
     for (c = 0; c < 2; c++)
         for (si = 0; si < 5; si++)
             for (ti = 0; ti < (all_travs ? 3 : 1); ti++) {
+                if (quick && si != 1 && si != 4) continue;
                 image one;
                 render(sc, w, h, si, ti, 1, c, &one);
                 FPT_CHECK(one.st.covered > 0, "%s: nothing drawn", name);
