@@ -275,11 +275,11 @@ int main(int argc, char **argv)
             if (!strcmp(rows[i].scene, "flat-large")) continue;
             for (g = 0; g < ng; g++) {
                 char lab[80];
-                snprintf(lab, sizeof lab, "%s\n%d^2", rows[i].scene, rows[i].size);
+                snprintf(lab, sizeof lab, "%.60s\n%d^2", rows[i].scene, rows[i].size);
                 if (!strcmp(lab, glabels[g])) found = 1;
             }
             if (!found) {
-                snprintf(glabels[ng], sizeof glabels[ng], "%s\n%d^2", rows[i].scene, rows[i].size);
+                snprintf(glabels[ng], sizeof glabels[ng], "%.60s\n%d^2", rows[i].scene, rows[i].size);
                 gl_ptr[ng] = glabels[ng];
                 ng++;
             }
@@ -289,7 +289,7 @@ int main(int argc, char **argv)
             for (i = 0; i < nrows; i++) {
                 char lab[80];
                 if (strcmp(rows[i].mode, panel_modes[p])) continue;
-                snprintf(lab, sizeof lab, "%s\n%d^2", rows[i].scene, rows[i].size);
+                snprintf(lab, sizeof lab, "%.60s\n%d^2", rows[i].scene, rows[i].size);
                 for (g = 0; g < ng; g++)
                     if (!strcmp(lab, glabels[g]))
                         vals[p][g * 2 + (p >= 3 ? 1 : rows[i].threads - 1)] = rows[i].ratio;

@@ -121,6 +121,8 @@ static inline double speed_flat_large(int size, int frames, int threads, double 
     double med;
     int f, l;
     fp_frame_stats st;
+    *clear_ms = -1.0;
+    *pixels = 0;
     if (!ctx || !ms || !cm) { free(ms); free(cm); fp_context_destroy(ctx); return -1.0; }
     fp_threads(ctx, threads);
     fp_viewport(ctx, 0, 0, size, size);
