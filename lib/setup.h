@@ -6,45 +6,22 @@
 #ifndef FP_SETUP_H
 #define FP_SETUP_H
 
-#include "fastphong.h"
-#include "interp.h"
-#include "funit.h"
+#include "tri.h"
 
 struct fp_context;
-struct fp_vertex;
 
-/* A vertex in window space. */
-typedef struct fp_wvert {
-    int32_t x, y;          /* window position, 1/256 pixel (8 sub-pixel bits) */
-    double z;              /* window depth, [0,1]                             */
-    double invw;           /* 1 / clip w                                      */
-    const struct fp_vertex *v;
-} fp_wvert;
 
-/* The register block of one triangle. */
-typedef struct fp_tri {
-    int32_t vx[3], vy[3];  /* counter-clockwise, 1/256 pixel */
-    int ox, oy;            /* local origin: pixel (u,v) = (x-ox, y-oy) */
-    int x0, y0, x1, y1;    /* bounding box in pixels, inclusive, clamped to
-                              the buffer and viewport */
-    int64_t e[3];          /* edge functions at the origin's pixel centre,
-                              biased by the top-left rule: inside <=> all >= 0 */
-    int64_t ex[3], ey[3];  /* per-pixel increments (exact) */
-    fp_linreg z;           /* depth, FP_ZFRAC */
-    uint32_t zlo, zhi;     /* depth range of the vertices: pixels clamp to it */
-    int nlin, nquad;
-    fp_linreg lin[FP_MAX_LIN];
-    fp_quadreg quad[FP_MAX_QUAD];
-    fp_shade sh;
-    fp_span_fn span;
-    fp_triangle_stats st;
-} fp_tri;
 
-/* Set up and rasterize one window-space triangle.  provoking supplies the
- * flat colour. */
-void fp_setup_triangle(struct fp_context *ctx, const fp_wvert *a,
-                       const fp_wvert *b, const fp_wvert *c,
-                       const struct fp_vertex *provoking);
+/* Set-up of one window-space triangle: orientation, face culling, edge
+ * functions, box and depth plane.  Returns
+ *   FP_SETUP_REJECT  zero area or culled (counted in fs): no record;
+ *   FP_SETUP_EMPTY   no pixel centre in the box: t->st holds the box;
+ *   FP_SETUP_DRAW    t is ready for the function unit;
+ * w receives the vertices counter-clockwise, *front the face. */
+enum { FP_SETUP_REJECT = 0, FP_SETUP_EMPTY = 1, FP_SETUP_DRAW = 2 };
+int fp_setup_triangle(const struct fp_context *ctx, fp_tri *t, const fp_wvert *a,
+                      const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
+                      int *front, fp_frame_stats *fs);
 
 /* Edge functions, top-left bias and bounding box of a counter-clockwise
  * triangle (1/256-pixel vertices), the box clamped to the pixel rectangle

@@ -40,3 +40,12 @@ exe = executable('test_traversal_props', 'test_traversal_props.c',
                  include_directories : fpt_inc)
 test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 120,
      priority : 10)
+
+# Threads: byte-identical images and exact per-triangle statistics for
+# 1, 2, 3 and 8 threads; suite 'thread' is the ThreadSanitizer stage's
+# (.ci/run, with FPT_QUICK=1).
+exe = executable('test_threads', 'test_threads.c',
+                 dependencies : fp_scene_lib_dep,
+                 include_directories : fpt_inc)
+test('threads', exe, suite : ['unit', 'thread'], env : test_env, timeout : 300,
+     priority : 5)
