@@ -2,6 +2,7 @@
 # and the probes, on real Mesa), compare/ (fastphong-compare).
 #
 # Exported for tests/ and bench/:
+#   fp_opt_dep        the option parser and exit statuses (opts.h)
 #   fp_scene_lib_dep  the scene descriptions of apps/common (scene.h,
 #                     scenefile.h, and mesh_vtk.h when have_vtk; the
 #                     dependency then defines FASTPHONG_HAVE_VTK)
@@ -10,8 +11,10 @@
 #   have_osmesa, have_egl, have_fastphong_compare (see ref/, compare/)
 
 vtk_dep = dependency('VTK', method : 'cmake',
-                     modules : ['VTK::IOGeometry', 'VTK::FiltersCore',
-                                'VTK::CommonCore', 'VTK::CommonDataModel'],
+                     modules : ['VTK::IOGeometry', 'VTK::IOPLY', 'VTK::IOXML',
+                                'VTK::IOLegacy', 'VTK::FiltersCore',
+                                'VTK::CommonCore', 'VTK::CommonDataModel',
+                                'VTK::CommonExecutionModel'],
                      required : get_option('vtk'),
                      include_type : 'system')
 have_vtk = vtk_dep.found()
@@ -20,11 +23,19 @@ oiio_dep = dependency('OpenImageIO', required : get_option('oiio'),
                       include_type : 'system')
 have_oiio = oiio_dep.found()
 
+# The command-line convention of every tool (apps/common/opts.h): C99 and
+# libc only, so the viewer and the bench programs use it too.
+fp_opt_lib = static_library('fpopt', 'common/opts.c',
+                            c_args : ['-DFASTPHONG_VERSION="@0@"'.format(meson.project_version())],
+                            dependencies : m_dep)
+fp_opt_dep = declare_dependency(link_with : fp_opt_lib,
+                                include_directories : include_directories('common'))
+
 fp_scene_src = files('common/scene.c', 'common/scenefile.c')
-fp_scene_deps = [fastphong_dep, m_dep]
+fp_scene_deps = [fastphong_dep, m_dep, fp_opt_dep]
 fp_scene_args = []
 if have_vtk
-  fp_scene_src += files('common/mesh_vtk.cpp')
+  fp_scene_src += files('common/mesh_vtk.cpp', 'common/objcheck.c')
   fp_scene_deps += vtk_dep
   fp_scene_args += '-DFASTPHONG_HAVE_VTK=1'
 endif
@@ -41,10 +52,10 @@ fp_scene_lib_dep = declare_dependency(
 # Helpers of the command-line tools (option parsing, JSON, image output).
 if have_oiio
   fp_cli_lib = static_library('fpcli', 'common/cli.cpp',
-                              dependencies : [fastphong_dep, oiio_dep])
+                              dependencies : [fastphong_dep, oiio_dep, fp_opt_dep])
   fp_cli_dep = declare_dependency(link_with : fp_cli_lib,
                                   include_directories : include_directories('common'),
-                                  dependencies : oiio_dep)
+                                  dependencies : [oiio_dep, fp_opt_dep])
 endif
 
 subdir('render')

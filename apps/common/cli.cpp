@@ -1,11 +1,16 @@
 /*
- * cli.cpp - helpers shared by the command-line tools.
+ * cli.cpp - helpers shared by the command-line tools, see cli.h.
  */
 #include "cli.h"
 #include "fastphong.h"
 
 #include <OpenImageIO/imageio.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,22 +20,12 @@ namespace fpcli {
 
 bool parse_int(const char *s, int lo, int hi, int *out)
 {
-    char *end;
-    long v = std::strtol(s, &end, 10);
-    if (end == s || *end != '\0' || v < lo || v > hi)
-        return false;
-    *out = static_cast<int>(v);
-    return true;
+    return fp_cli_parse_int(s, lo, hi, out) == 0;
 }
 
 bool parse_size(const char *s, int *w, int *h)
 {
-    const char *x = std::strchr(s, 'x');
-    if (!x)
-        return false;
-    std::string ws(s, x);
-    return parse_int(ws.c_str(), 1, FP_MAX_SIZE, w) &&
-           parse_int(x + 1, 1, FP_MAX_SIZE, h);
+    return fp_cli_parse_size(s, 1, FP_MAX_SIZE, w, h) == 0;
 }
 
 std::string json_string(const std::string &s)
@@ -56,6 +51,81 @@ std::string json_string(const char *s)
     return json_string(std::string(s ? s : ""));
 }
 
+namespace {
+
+std::string dir_of(const std::string &path)
+{
+    size_t slash = path.rfind('/');
+    if (slash == std::string::npos)
+        return ".";
+    return slash == 0 ? "/" : path.substr(0, slash);
+}
+
+/* Creates dir/.base.XXXXXX.ext (same extension, so format plug-ins that
+ * look at the name see the right one) with the permissions a new file
+ * would get.  Returns the open descriptor, or -1 with errno set. */
+int make_temp(const std::string &path, std::string *tmp)
+{
+    size_t slash = path.rfind('/');
+    std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+    size_t dot = base.rfind('.');
+    std::string ext = dot == std::string::npos ? "" : base.substr(dot);
+    std::string stem = dot == std::string::npos ? base : base.substr(0, dot);
+    std::string name = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) +
+                       "." + stem + ".XXXXXX" + ext;
+    std::vector<char> buf(name.begin(), name.end());
+    buf.push_back('\0');
+    int fd = mkstemps(buf.data(), static_cast<int>(ext.size()));
+    if (fd < 0)
+        return -1;
+    mode_t mask = umask(0);
+    umask(mask);
+    if (fchmod(fd, 0666 & ~mask) != 0) {
+        int e = errno;
+        close(fd);
+        unlink(buf.data());
+        errno = e;
+        return -1;
+    }
+    *tmp = buf.data();
+    return fd;
+}
+
+bool sync_file(const std::string &path)
+{
+    int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0)
+        return false;
+    bool ok = fsync(fd) == 0;
+    return close(fd) == 0 && ok;
+}
+
+} // namespace
+
+bool check_image_path(const char *tool, const std::string &path)
+{
+    std::string fmt = path;
+    auto out = OIIO::ImageOutput::create(fmt);
+    if (!out) {
+        std::string e = OIIO::geterror();
+        std::fprintf(stderr, "%s: %s: no image format for this name%s%s\n", tool,
+                     path.c_str(), e.empty() ? "" : ": ", e.c_str());
+        return false;
+    }
+    struct stat st;
+    std::string dir = dir_of(path);
+    if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+        std::fprintf(stderr, "%s: %s: directory '%s' does not exist\n", tool,
+                     path.c_str(), dir.c_str());
+        return false;
+    }
+    if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+        std::fprintf(stderr, "%s: %s: is a directory\n", tool, path.c_str());
+        return false;
+    }
+    return true;
+}
+
 bool write_image(const char *tool, const std::string &path, const uint8_t *pixels,
                  int width, int height, int stride)
 {
@@ -64,6 +134,15 @@ bool write_image(const char *tool, const std::string &path, const uint8_t *pixel
         std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), OIIO::geterror().c_str());
         return false;
     }
+    std::string tmp;
+    int fd = make_temp(path, &tmp);
+    if (fd < 0) {
+        std::fprintf(stderr, "%s: %s: cannot create a file in '%s': %s\n", tool,
+                     path.c_str(), dir_of(path).c_str(), std::strerror(errno));
+        return false;
+    }
+    close(fd);
+
     int channels = out->supports("alpha") ? 4 : 3;
     std::vector<uint8_t> rows(static_cast<size_t>(width) * height * channels);
     for (int y = 0; y < height; y++) {
@@ -74,13 +153,86 @@ bool write_image(const char *tool, const std::string &path, const uint8_t *pixel
                 dst[x * channels + c] = src[4 * x + c];
     }
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
-    if (!out->open(path, spec) ||
+    std::string why;
+    if (!out->open(tmp, spec) ||
         !out->write_image(OIIO::TypeDesc::UINT8, rows.data()) ||
         !out->close()) {
-        std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), out->geterror().c_str());
+        why = out->geterror();
+        if (why.empty())
+            why = "write failed";
+    }
+    out.reset();
+    if (why.empty() && !sync_file(tmp))
+        why = std::string("cannot sync: ") + std::strerror(errno);
+    if (why.empty()) {
+        /* read it back: writers that ignore a failed fwrite (PNG) leave a
+         * truncated file that only a reader notices */
+        auto in = OIIO::ImageInput::open(tmp);
+        std::vector<uint8_t> back(static_cast<size_t>(width) * height * channels);
+        if (!in || in->spec().width != width || in->spec().height != height ||
+            in->spec().nchannels != channels ||
+            !in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, back.data()))
+            why = "the written file does not read back whole (disk full?)";
+        if (in)
+            in->close();
+        (void)OIIO::geterror();
+    }
+    if (why.empty() && std::rename(tmp.c_str(), path.c_str()) != 0)
+        why = std::string("cannot rename into place: ") + std::strerror(errno);
+    if (!why.empty()) {
+        unlink(tmp.c_str());
+        std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), why.c_str());
         return false;
     }
     return true;
+}
+
+atomic_file::~atomic_file()
+{
+    if (f_) {
+        std::fclose(f_);
+        unlink(tmp_.c_str());
+    }
+}
+
+bool atomic_file::open(const char *tool, const std::string &path)
+{
+    tool_ = tool;
+    path_ = path;
+    int fd = make_temp(path, &tmp_);
+    if (fd < 0) {
+        std::fprintf(stderr, "%s: %s: cannot create a file in '%s': %s\n", tool,
+                     path.c_str(), dir_of(path).c_str(), std::strerror(errno));
+        return false;
+    }
+    f_ = fdopen(fd, "w");
+    if (!f_) {
+        close(fd);
+        unlink(tmp_.c_str());
+        std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), std::strerror(errno));
+        return false;
+    }
+    return true;
+}
+
+bool atomic_file::commit()
+{
+    if (!f_)
+        return false;
+    bool ok = std::fflush(f_) == 0 && !std::ferror(f_) && fsync(fileno(f_)) == 0;
+    int e = errno;
+    ok = std::fclose(f_) == 0 && ok;
+    f_ = nullptr;
+    if (ok && std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+        e = errno;
+        ok = false;
+    }
+    if (!ok) {
+        unlink(tmp_.c_str());
+        std::fprintf(stderr, "%s: %s: write failed: %s\n", tool_.c_str(), path_.c_str(),
+                     std::strerror(e ? e : EIO));
+    }
+    return ok;
 }
 
 } // namespace fpcli

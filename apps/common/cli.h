@@ -1,26 +1,58 @@
 /*
- * cli.h - helpers shared by the command-line tools (C++17, OpenImageIO).
+ * cli.h - helpers shared by the command-line tools (C++17, OpenImageIO):
+ * image output that never leaves a partial file, JSON strings.  The option
+ * parser and the exit statuses are in opts.h (C, used by every tool).
  */
 #ifndef FASTPHONG_APPS_CLI_H
 #define FASTPHONG_APPS_CLI_H
 
+#include "opts.h"
+
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 namespace fpcli {
 
-/* Decimal integer in [lo, hi], the whole string. */
+/* Decimal integer in [lo, hi], the whole string (fp_cli_parse_int). */
 bool parse_int(const char *s, int lo, int hi, int *out);
-/* "WxH", each 1..FP_MAX_SIZE. */
+/* "WxH", each 1..FP_MAX_SIZE (fp_cli_parse_size). */
 bool parse_size(const char *s, int *w, int *h);
 /* A JSON string literal (quotes, escapes); NULL gives "". */
 std::string json_string(const std::string &s);
 std::string json_string(const char *s);
-/* Write a bottom-up RGBA8 buffer (row 0 at the bottom, as GL) through
+
+/* Checks, before any work, that an image can be written to path: an
+ * extension OpenImageIO writes, and an existing directory.  Errors go to
+ * stderr as "tool: path: reason".                                        */
+bool check_image_path(const char *tool, const std::string &path);
+
+/* Writes a bottom-up RGBA8 buffer (row 0 at the bottom, as GL) through
  * OpenImageIO, format from the extension; alpha is dropped for formats
- * without it.  Errors go to stderr prefixed with tool.  */
+ * without it.  The image goes to a temporary file in the same directory,
+ * which is synced, read back in full (a short write, e.g. on a full disk,
+ * fails here even where the format's writer does not report it) and only
+ * then renamed onto path; on any failure the temporary file is removed,
+ * path is left as it was, and the reason goes to stderr prefixed by tool. */
 bool write_image(const char *tool, const std::string &path, const uint8_t *pixels,
                  int width, int height, int stride);
+
+/* A text output written the same way: open() creates the temporary file,
+ * commit() flushes, syncs and renames it onto the path, and the destructor
+ * (without commit) removes it.                                           */
+class atomic_file {
+public:
+    atomic_file() = default;
+    ~atomic_file();
+    atomic_file(const atomic_file &) = delete;
+    atomic_file &operator=(const atomic_file &) = delete;
+    bool open(const char *tool, const std::string &path);
+    std::FILE *get() const { return f_; }
+    bool commit();
+private:
+    std::string tool_, path_, tmp_;
+    std::FILE *f_ = nullptr;
+};
 
 } // namespace fpcli
 

@@ -4,7 +4,11 @@
  */
 #include "scene.h"
 
+#include <ctype.h>
+#include <float.h>
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -516,14 +520,15 @@ int fp_mesh_compute_normals(fp_scene *s)
     return 0;
 }
 
-void fp_scene_frame_mesh(fp_scene *s, int width, int height)
+int fp_scene_frame_mesh(fp_scene *s, int width, int height)
 {
     fp_scene_camera *c = &s->camera;
     double lo[3], hi[3], ctr[3], dir[3], r2 = 0.0, r, half_v, half_h, d;
+    double eye[3];
     int i, k;
 
     if (s->nvertices <= 0 || width <= 0 || height <= 0)
-        return;
+        return -1;
     for (k = 0; k < 3; k++)
         lo[k] = hi[k] = s->positions[k];
     for (i = 1; i < s->nvertices; i++) {
@@ -551,16 +556,23 @@ void fp_scene_frame_mesh(fp_scene *s, int width, int height)
         dir[0] = 0.0, dir[1] = 0.0, dir[2] = 1.0;
 
     /* The sphere fits a cone of half-angle a at distance r / sin(a). */
-    c->fovy_deg = 30.0f;
-    half_v = 0.5 * c->fovy_deg * PI_D / 180.0;
+    half_v = 0.5 * 30.0 * PI_D / 180.0;
     half_h = atan(tan(half_v) * width / height);
     d = r / sin(half_v < half_h ? half_v : half_h);
+    for (k = 0; k < 3; k++)
+        eye[k] = ctr[k] + d * dir[k];
+    /* every value stored must be a finite float (huge meshes overflow) */
+    if (!(d + 2.0 * r <= FLT_MAX) || !(0.5 * (d - r) > 0.0) ||
+        !(fabs(eye[0]) <= FLT_MAX && fabs(eye[1]) <= FLT_MAX && fabs(eye[2]) <= FLT_MAX))
+        return -1;
+    c->fovy_deg = 30.0f;
     for (k = 0; k < 3; k++) {
         c->center[k] = (float)ctr[k];
-        c->eye[k] = (float)(ctr[k] + d * dir[k]);
+        c->eye[k] = (float)eye[k];
     }
     c->znear = (float)(0.5 * (d - r));
     c->zfar = (float)(d + 2.0 * r);
+    return 0;
 }
 
 void fp_scene_view_matrix(const fp_scene_camera *c, float m[16])
@@ -664,4 +676,201 @@ void fp_scene_draw(fp_context *ctx, const fp_scene *s)
 {
     fp_draw_elements(ctx, FP_TRIANGLES, s->nvertices, s->positions,
                      s->normals, NULL, 3 * s->ntriangles, s->indices);
+}
+
+/* ---- checks and mesh operations ------------------------------------------ */
+
+static int check_fail(char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    if (err && errlen) {
+        va_start(ap, fmt);
+        vsnprintf(err, errlen, fmt, ap);
+        va_end(ap);
+    }
+    return -1;
+}
+
+static int finite3(const float v[3])
+{
+    return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+int fp_scene_check(const fp_scene *s, int width, int height, char *err,
+                   size_t errlen)
+{
+    const fp_scene_camera *c = &s->camera;
+    double f[3], up[3], side[3], lf, lu, ls, h, lo[3], hi[3], bound = 0.0;
+    float view[16];
+    int i, k;
+
+    if (err && errlen)
+        err[0] = '\0';
+    if (width <= 0 || height <= 0)
+        return check_fail(err, errlen, "image size %dx%d", width, height);
+    if (s->nvertices <= 0 || s->ntriangles <= 0 || !s->positions || !s->indices)
+        return check_fail(err, errlen, "no triangles");
+    for (i = 0; i < 3 * s->ntriangles; i++)
+        if (s->indices[i] >= (unsigned)s->nvertices)
+            return check_fail(err, errlen, "triangle %d refers to vertex %u of %d",
+                              i / 3, s->indices[i], s->nvertices);
+    for (i = 0; i < s->nvertices; i++) {
+        if (!finite3(s->positions + 3 * i))
+            return check_fail(err, errlen, "vertex %d is not finite", i);
+        if (s->normals && !finite3(s->normals + 3 * i))
+            return check_fail(err, errlen, "the normal of vertex %d is not finite", i);
+    }
+    if (!finite3(c->eye) || !finite3(c->center) || !finite3(c->up))
+        return check_fail(err, errlen, "camera eye, center or up is not finite");
+    for (k = 0; k < 3; k++) {
+        f[k] = (double)c->center[k] - c->eye[k];
+        up[k] = c->up[k];
+    }
+    lf = sqrt(dot3(f, f));
+    lu = sqrt(dot3(up, up));
+    if (!(lf > 0.0))
+        return check_fail(err, errlen, "camera eye and center coincide");
+    if (!(lu > 0.0))
+        return check_fail(err, errlen, "camera up vector is zero");
+    cross3(f, up, side);
+    ls = sqrt(dot3(side, side));
+    /* sin of the angle between up and the view direction */
+    if (!(ls > 1e-6 * lf * lu))
+        return check_fail(err, errlen, "camera up vector (%g %g %g) is parallel "
+                          "to the view direction", up[0], up[1], up[2]);
+    if (!(c->fovy_deg > 0.0f && c->fovy_deg < 180.0f))
+        return check_fail(err, errlen, "fovy %g is not in (0, 180)", c->fovy_deg);
+    if (!(c->znear > 0.0f) || !(c->zfar > c->znear) || !isfinite(c->zfar))
+        return check_fail(err, errlen, "near %g and far %g: want 0 < near < far",
+                          c->znear, c->zfar);
+    /* fp_perspective's matrix in double: each entry must be a float */
+    h = c->znear * tan(c->fovy_deg * PI_D / 360.0);
+    {
+        double n = c->znear, fa = c->zfar, a = (double)width / height;
+        double e[4] = { n / (h * a), n / h, (fa + n) / (fa - n), 2.0 * fa * n / (fa - n) };
+        for (k = 0; k < 4; k++)
+            if (!(fabs(e[k]) <= FLT_MAX))
+                return check_fail(err, errlen, "the projection (near %g, far %g, "
+                                  "fovy %g) overflows float", n, fa, c->fovy_deg);
+    }
+    fp_scene_view_matrix(c, view);
+    for (k = 0; k < 16; k++)
+        if (!isfinite(view[k]))
+            return check_fail(err, errlen, "the view matrix is not finite");
+    /* the mesh's bounding box in eye space: each eye coordinate is linear,
+     * so its largest magnitude is at a corner */
+    for (k = 0; k < 3; k++)
+        lo[k] = hi[k] = s->positions[k];
+    for (i = 1; i < s->nvertices; i++)
+        for (k = 0; k < 3; k++) {
+            double v = s->positions[3 * i + k];
+            if (v < lo[k]) lo[k] = v;
+            if (v > hi[k]) hi[k] = v;
+        }
+    for (i = 0; i < 8; i++) {
+        double p[3];
+        int r;
+        p[0] = i & 1 ? hi[0] : lo[0];
+        p[1] = i & 2 ? hi[1] : lo[1];
+        p[2] = i & 4 ? hi[2] : lo[2];
+        for (r = 0; r < 3; r++) {
+            double e = view[r] * p[0] + view[4 + r] * p[1] + view[8 + r] * p[2] +
+                       view[12 + r];
+            if (!isfinite(e))
+                bound = HUGE_VAL;
+            else if (fabs(e) > bound)
+                bound = fabs(e);
+        }
+    }
+    for (k = 0; k < 3; k++)
+        if (fabs((double)c->eye[k]) > bound)
+            bound = fabs((double)c->eye[k]);
+    if (!(bound <= FP_SCENE_MAX_COORD))
+        return check_fail(err, errlen, "coordinates too large: the mesh reaches "
+                          "%g in eye space (at most %g)", bound, FP_SCENE_MAX_COORD);
+    return 0;
+}
+
+static const char *const mesh_exts[] = { "obj", "ply", "stl", "vtp", "vtk" };
+
+int fp_mesh_format_from_path(const char *path)
+{
+    const char *dot, *slash;
+    size_t i;
+    if (!path)
+        return FP_MESH_UNKNOWN;
+    dot = strrchr(path, '.');
+    slash = strrchr(path, '/');
+    if (!dot || (slash && dot < slash) || strlen(dot + 1) != 3)
+        return FP_MESH_UNKNOWN;
+    for (i = 0; i < sizeof mesh_exts / sizeof *mesh_exts; i++) {
+        int k, same = 1;
+        for (k = 0; k < 3; k++)
+            same = same && tolower((unsigned char)dot[1 + k]) == mesh_exts[i][k];
+        if (same)
+            return (int)i;
+    }
+    return FP_MESH_UNKNOWN;
+}
+
+const char *fp_mesh_format_list(void)
+{
+    return ".obj, .ply, .stl, .vtp, .vtk";
+}
+
+void fp_mesh_flip(fp_scene *s)
+{
+    int i;
+    for (i = 0; i < s->ntriangles; i++) {
+        unsigned t = s->indices[3 * i + 1];
+        s->indices[3 * i + 1] = s->indices[3 * i + 2];
+        s->indices[3 * i + 2] = t;
+    }
+    if (s->normals)
+        for (i = 0; i < 3 * s->nvertices; i++)
+            s->normals[i] = -s->normals[i];
+}
+
+int fp_mesh_facet(fp_scene *s)
+{
+    size_t nv;
+    float *p, *n;
+    unsigned *ix;
+    int t, k, c;
+    if (s->ntriangles <= 0 || s->ntriangles > 0x7fffffff / 9)
+        return s->ntriangles <= 0 ? 0 : -1;
+    nv = (size_t)s->ntriangles * 3;
+    p = (float *)malloc(nv * 3 * sizeof(float));
+    n = (float *)malloc(nv * 3 * sizeof(float));
+    ix = (unsigned *)malloc(nv * sizeof(unsigned));
+    if (!p || !n || !ix) {
+        free(p); free(n); free(ix);
+        return -1;
+    }
+    for (t = 0; t < s->ntriangles; t++) {
+        const unsigned *tri = s->indices + 3 * t;
+        double e1[3], e2[3], fn[3];
+        for (c = 0; c < 3; c++)
+            for (k = 0; k < 3; k++)
+                p[9 * t + 3 * c + k] = s->positions[3 * tri[c] + k];
+        for (k = 0; k < 3; k++) {
+            e1[k] = (double)p[9 * t + 3 + k] - p[9 * t + k];
+            e2[k] = (double)p[9 * t + 6 + k] - p[9 * t + k];
+        }
+        cross3(e1, e2, fn);
+        normalize3(fn);
+        for (c = 0; c < 3; c++) {
+            for (k = 0; k < 3; k++)
+                n[9 * t + 3 * c + k] = (float)fn[k];
+            ix[3 * t + c] = (unsigned)(3 * t + c);
+        }
+    }
+    free(s->positions);
+    free(s->normals);
+    free(s->indices);
+    s->positions = p;
+    s->normals = n;
+    s->indices = ix;
+    s->nvertices = (int)nv;
+    return 0;
 }

@@ -23,6 +23,8 @@
 
 #include "fastphong.h"
 
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -136,8 +138,48 @@ int fp_mesh_compute_normals(fp_scene *s);
  * box, radius to the farthest vertex) from its current viewing direction
  * (+z if eye == center) with fovy 30 degrees, at the distance where the
  * sphere fits both the width and the height of a width x height image.
- * Near and far planes enclose the sphere with margin.                     */
-void fp_scene_frame_mesh(fp_scene *s, int width, int height);
+ * Near and far planes enclose the sphere with margin.  Returns 0, or -1
+ * (camera unchanged) when the mesh is empty, a size is not positive, or
+ * the framed camera would not be finite in float.                         */
+int fp_scene_frame_mesh(fp_scene *s, int width, int height);
+
+/* Largest coordinate magnitude fp_scene_check() accepts in eye space (and
+ * for the camera): squared distances, which lighting computes, then stay
+ * within float range.                                                      */
+#define FP_SCENE_MAX_COORD 1e18
+
+/* Checks that s can be drawn as a w x h image by libfastphong or GL:
+ * a mesh (arrays present, every index < nvertices, positions and normals
+ * finite), a camera that defines a view (finite eye, center and up; eye !=
+ * center; up neither zero nor parallel to the view direction; fovy in
+ * (0, 180); 0 < near < far; finite view and projection matrices) and the
+ * mesh's bounding box within FP_SCENE_MAX_COORD in eye space.  Returns 0,
+ * or -1 with the reason in err (errlen bytes; may be NULL/0).              */
+int fp_scene_check(const fp_scene *s, int width, int height, char *err,
+                   size_t errlen);
+
+/* How a mesh file's normals are used (fp_scene_load_mesh, mesh_vtk.h). */
+typedef struct fp_mesh_options {
+    int flip_normals;   /* turn the mesh inside out: every triangle's
+                         * winding reversed and every normal negated       */
+    int faceted;        /* ignore the file's normals: each triangle gets its
+                         * own three vertices carrying its face normal     */
+} fp_mesh_options;
+
+/* Mesh file formats, chosen by the (case-insensitive) extension. */
+enum {
+    FP_MESH_UNKNOWN = -1,
+    FP_MESH_OBJ, FP_MESH_PLY, FP_MESH_STL, FP_MESH_VTP, FP_MESH_VTK
+};
+int fp_mesh_format_from_path(const char *path);
+/* ".obj, .ply, .stl, .vtp, .vtk" (for messages). */
+const char *fp_mesh_format_list(void);
+
+/* The two operations of fp_mesh_options on a loaded mesh.  fp_mesh_flip
+ * cannot fail; fp_mesh_facet returns -1 when memory runs out or the mesh
+ * is too large (the mesh is then unchanged).                              */
+void fp_mesh_flip(fp_scene *s);
+int fp_mesh_facet(fp_scene *s);
 
 /* The camera's view matrix (gluLookAt), column-major. */
 void fp_scene_view_matrix(const fp_scene_camera *c, float m[16]);

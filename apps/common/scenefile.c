@@ -6,9 +6,11 @@
 #ifdef FASTPHONG_HAVE_VTK
 #include "mesh_vtk.h"
 #endif
+#include "opts.h"
 
 #include <ctype.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -65,6 +67,8 @@ typedef struct parser {
     int have_mesh;                 /* a mesh/procedural line was seen     */
     int missing;                   /* an OBJ file does not exist          */
     int state_seen;                /* a directive other than root/name    */
+    int camera_line;               /* last eye/center/up line (0: none)   */
+    int up_line;                   /* the 'up' line (0: the default up)   */
     char name[FP_SCENE_NAME_MAX];
 } parser;
 
@@ -99,8 +103,16 @@ static int parse_num(parser *p, const char *tok, double *v)
     char *end;
     errno = 0;
     *v = strtod(tok, &end);
-    if (end == tok || *end != '\0' || errno == ERANGE || !isfinite(*v))
+    if (end == tok || *end != '\0' || !isfinite(*v) ||
+        (errno == ERANGE && fabs(*v) > 1.0))
         return fail(p, "'%s' is not a finite number", tok);
+    /* the scene holds floats: no overflow, no non-zero value that
+     * becomes 0 */
+    if (fabs(*v) > FLT_MAX)
+        return fail(p, "'%s' is too large for a float (at most %g)", tok, FLT_MAX);
+    if (*v != 0.0 && fabs(*v) < FLT_MIN)
+        return fail(p, "'%s' is too small for a float (use 0 or at least %g)",
+                    tok, FLT_MIN);
     return 0;
 }
 
@@ -187,12 +199,12 @@ static int do_mesh(parser *p, char **tok, int n)
         return fail(p, "'mesh' must come first (only 'root' and 'name' "
                        "may precede it)");
     if (n != 2)
-        return fail(p, "'mesh' takes 'builtin NAME' or 'obj PATH'");
+        return fail(p, "'mesh' takes 'builtin NAME', 'obj PATH' or 'file PATH'");
     fp_scene_free(s);
     if (strcmp(tok[0], "builtin") == 0) {
         if (fp_scene_builtin(tok[1], s) != 0)
             return fail(p, "unknown built-in scene '%s'", tok[1]);
-    } else if (strcmp(tok[0], "obj") == 0) {
+    } else if (strcmp(tok[0], "obj") == 0 || strcmp(tok[0], "file") == 0) {
         char full[FP_SCENE_PATH_MAX];
         FILE *f;
         if (join_path(full, sizeof full, p->root, tok[1]))
@@ -201,18 +213,30 @@ static int do_mesh(parser *p, char **tok, int n)
             snprintf(p->info->mesh_path, sizeof p->info->mesh_path, "%s", full);
         f = fopen(full, "rb");
         if (!f) {
-            p->missing = 1;
+            p->missing = errno == ENOENT || errno == ENOTDIR;
             return fail(p, "mesh '%s' not found (%s)", full, strerror(errno));
         }
         fclose(f);
+        if (tok[0][0] == 'o' && fp_mesh_format_from_path(full) != FP_MESH_OBJ)
+            return fail(p, "'mesh obj' needs a .obj file; use 'mesh file PATH' "
+                           "for %s", fp_mesh_format_list());
+        if (fp_mesh_format_from_path(full) == FP_MESH_UNKNOWN)
+            return fail(p, "mesh '%s': unknown format (known: %s)", full,
+                        fp_mesh_format_list());
 #ifdef FASTPHONG_HAVE_VTK
-        if (fp_scene_load_obj(full, s) != 0)
-            return fail(p, "cannot read mesh '%s'", full);
+        {
+            char merr[FP_SCENE_PATH_MAX + 256];
+            int mrc = fp_scene_load_mesh(full, NULL, s, merr, sizeof merr);
+            if (mrc != 0) {
+                p->missing = mrc == -2;
+                return fail(p, "%s", merr);
+            }
+        }
 #else
-        return fail(p, "'mesh obj' needs VTK, and this build has no VTK");
+        return fail(p, "'mesh %s' needs VTK, and this build has no VTK", tok[0]);
 #endif
     } else {
-        return fail(p, "'mesh' takes 'builtin NAME' or 'obj PATH'");
+        return fail(p, "'mesh' takes 'builtin NAME', 'obj PATH' or 'file PATH'");
     }
     p->rig_lights = 1;
     p->have_mesh = 1;
@@ -409,12 +433,14 @@ static int do_line(parser *p, char **tok, int n)
         p->sec = SEC_MATERIAL;
         return 0;
     }
-    if (strcmp(key, "eye") == 0)
-        return parse_vec3(p, key, tok, n, c->eye);
-    if (strcmp(key, "center") == 0)
-        return parse_vec3(p, key, tok, n, c->center);
-    if (strcmp(key, "up") == 0)
-        return parse_vec3(p, key, tok, n, c->up);
+    if (strcmp(key, "eye") == 0 || strcmp(key, "center") == 0 ||
+        strcmp(key, "up") == 0) {
+        p->camera_line = p->line;
+        if (key[0] == 'u')
+            p->up_line = p->line;
+        return parse_vec3(p, key, tok, n, key[0] == 'e' ? c->eye
+                                          : key[0] == 'c' ? c->center : c->up);
+    }
     if (strcmp(key, "fovy") == 0 || strcmp(key, "near") == 0 ||
         strcmp(key, "far") == 0) {
         if (want(p, key, n, 1, 1) || parse_nums(p, tok, 1, v))
@@ -566,11 +592,27 @@ int fp_scene_load_file(const char *path, fp_scene *out,
         double d[3] = { (double)c->eye[0] - c->center[0],
                         (double)c->eye[1] - c->center[1],
                         (double)c->eye[2] - c->center[2] };
+        double u[3] = { c->up[0], c->up[1], c->up[2] }, x[3], lx, ld, lu;
+        x[0] = d[1] * u[2] - d[2] * u[1];
+        x[1] = d[2] * u[0] - d[0] * u[2];
+        x[2] = d[0] * u[1] - d[1] * u[0];
+        lx = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+        ld = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        lu = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
         if (!(c->zfar > c->znear))
             rc = fail(&p, "far (%g) must be greater than near (%g)",
                       c->zfar, c->znear);
-        else if (d[0] == 0 && d[1] == 0 && d[2] == 0)
+        else if (!(ld > 0.0) || !isfinite(ld)) {
+            p.line = p.camera_line;
             rc = fail(&p, "eye and center coincide");
+        } else if (!(lu > 0.0)) {
+            p.line = p.up_line;
+            rc = fail(&p, "'up' is the zero vector");
+        } else if (!(lx > 1e-6 * ld * lu)) {
+            p.line = p.up_line ? p.up_line : p.camera_line;
+            rc = fail(&p, "'up' (%g %g %g) is parallel to the view direction "
+                      "(eye to center)", u[0], u[1], u[2]);
+        }
     }
     if (rc == 0 && p.name[0])
         snprintf(out->name, sizeof out->name, "%s", p.name);
@@ -587,53 +629,157 @@ int fp_scene_load_file(const char *path, fp_scene *out,
     return 0;
 }
 
-int fp_scene_load_source(const char *tool, const char *builtin,
-                         const char *file, const char *mesh, int width,
-                         int height, fp_scene *out, fp_scene_file_info *info)
+/* ---- the tools' scene options ---------------------------------------------- */
+
+const fp_opt *fp_scene_options(fp_scene_args *a)
 {
+    static fp_opt table[6];
+    fp_opt t[6] = {
+        { "--scene", FP_OPT_PATH, &a->scene, "NAME",
+          "built-in scene: default (the default), sphere or torus",
+          0, 0, NULL, &a->scene_given },
+        { "--scene-file", FP_OPT_PATH, &a->scene_file, "FILE",
+          "a scene description file (data/scenes/README.md)",
+          0, 0, NULL, &a->scene_file_given },
+        { "--mesh", FP_OPT_PATH, &a->mesh, "FILE",
+          "a mesh file: .obj, .ply, .stl, .vtp or .vtk (VTK's readers)",
+          0, 0, NULL, &a->mesh_given },
+        { "--flip-normals", FP_OPT_FLAG, &a->flip_normals, NULL,
+          "--mesh: turn the mesh inside out (winding and normals)",
+          0, 0, NULL, NULL },
+        { "--no-normals", FP_OPT_FLAG, &a->no_normals, NULL,
+          "--mesh: ignore the file's normals, faceted normals instead",
+          0, 0, NULL, NULL },
+        { NULL, FP_OPT_FLAG, NULL, NULL, NULL, 0, 0, NULL, NULL },
+    };
+    memcpy(table, t, sizeof table);
+    return table;
+}
+
+int fp_scene_args_check(const fp_scene_args *a)
+{
+    int sources = (a->scene_given || (a->scene && *a->scene)) +
+                  (a->scene_file_given || (a->scene_file && *a->scene_file)) +
+                  (a->mesh_given || (a->mesh && *a->mesh));
+    if (sources > 1) {
+        fp_cli_error("give one of --scene, --scene-file and --mesh");
+        return FP_EXIT_USAGE;
+    }
+    if ((a->flip_normals || a->no_normals) && !(a->mesh && *a->mesh)) {
+        fp_cli_error("--flip-normals and --no-normals need --mesh");
+        return FP_EXIT_USAGE;
+    }
+    if (a->mesh && *a->mesh && fp_mesh_format_from_path(a->mesh) == FP_MESH_UNKNOWN) {
+        fp_cli_error("%s: unknown mesh format (known: %s)", a->mesh,
+                     fp_mesh_format_list());
+        return FP_EXIT_USAGE;
+    }
+    return -1;
+}
+
+static int load_source(const char *tool, const fp_scene_args *a, int width,
+                       int height, fp_scene *out, fp_scene_file_info *info)
+{
+    char err[2 * FP_SCENE_PATH_MAX];
+    const char *what;
     fp_scene_file_info local;
     if (!info)
         info = &local;
     memset(info, 0, sizeof *info);
     info->shading = FP_FASTPHONG;
-    if (file && *file) {
-        char err[2 * FP_SCENE_PATH_MAX];
-        int rc = fp_scene_load_file(file, out, info, err, sizeof err);
+    fp_scene_init(out);
+    if (a->scene_file && *a->scene_file) {
+        int rc = fp_scene_load_file(a->scene_file, out, info, err, sizeof err);
+        what = a->scene_file;
         if (rc != 0) {
             fprintf(stderr, "%s: %s\n", tool, err);
             return rc;
         }
-        if (info->frame)
-            fp_scene_frame_mesh(out, width, height);
-        return 0;
-    }
-    if (mesh && *mesh) {
-        FILE *f = fopen(mesh, "rb");
-        fp_scene_init(out);
-        if (!f) {
-            fprintf(stderr, "%s: mesh '%s' not found (%s)\n", tool, mesh,
-                    strerror(errno));
-            return -2;
-        }
-        fclose(f);
-        snprintf(info->mesh_path, sizeof info->mesh_path, "%s", mesh);
-#ifdef FASTPHONG_HAVE_VTK
-        if (fp_scene_load_obj(mesh, out) != 0)
+        if (info->frame && fp_scene_frame_mesh(out, width, height) != 0) {
+            fprintf(stderr, "%s: %s: coordinates too large: a camera framing the "
+                            "mesh overflows float\n", tool, what);
+            fp_scene_free(out);
             return -1;
+        }
+    } else if (a->mesh && *a->mesh) {
+        fp_mesh_options opt;
+        what = a->mesh;
+        opt.flip_normals = a->flip_normals;
+        opt.faceted = a->no_normals;
+        snprintf(info->mesh_path, sizeof info->mesh_path, "%s", a->mesh);
+#ifdef FASTPHONG_HAVE_VTK
+        {
+            int rc = fp_scene_load_mesh(a->mesh, &opt, out, err, sizeof err);
+            if (rc != 0) {
+                fprintf(stderr, "%s: %s\n", tool, err);
+                return rc;
+            }
+        }
 #else
+        (void)opt;
+        {
+            FILE *f = fopen(a->mesh, "rb");
+            if (!f) {
+                fprintf(stderr, "%s: %s: cannot open: %s\n", tool, a->mesh,
+                        strerror(errno));
+                return errno == ENOENT ? -2 : -1;
+            }
+            fclose(f);
+        }
         fprintf(stderr, "%s: --mesh needs VTK, and this build has no VTK "
                         "(meson option 'vtk')\n", tool);
         return -1;
 #endif
+        info->frame = 1;
+        if (fp_scene_frame_mesh(out, width, height) != 0) {
+            fprintf(stderr, "%s: %s: coordinates too large: a camera framing the "
+                            "mesh overflows float\n", tool, what);
+            fp_scene_free(out);
+            return -1;
+        }
     } else {
-        const char *name = builtin && *builtin ? builtin : "default";
+        const char *name = a->scene && *a->scene ? a->scene : "default";
+        what = name;
         if (fp_scene_builtin(name, out) != 0) {
             fprintf(stderr, "%s: unknown scene '%s' (or out of memory); see "
                             "--help\n", tool, name);
             return -1;
         }
+        info->frame = 1;
+        fp_scene_frame_mesh(out, width, height);
     }
-    info->frame = 1;
-    fp_scene_frame_mesh(out, width, height);
+    if (fp_scene_check(out, width, height, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: %s: %s\n", tool, what, err);
+        fp_scene_free(out);
+        return -1;
+    }
     return 0;
+}
+
+int fp_scene_args_load(const fp_scene_args *a, int width, int height,
+                       fp_scene *out, fp_scene_file_info *info)
+{
+    int rc = fp_scene_args_check(a);
+    if (rc >= 0) {
+        fp_scene_init(out);
+        return rc;
+    }
+    rc = load_source(fp_cli_tool(), a, width, height, out, info);
+    return rc == 0 ? FP_EXIT_OK : rc == -2 ? FP_EXIT_NOINPUT : FP_EXIT_FAILURE;
+}
+
+int fp_scene_load_source(const char *tool, const char *builtin,
+                         const char *file, const char *mesh, int width,
+                         int height, fp_scene *out, fp_scene_file_info *info)
+{
+    fp_scene_args a;
+    memset(&a, 0, sizeof a);
+    a.scene = builtin;
+    a.scene_file = file;
+    a.mesh = mesh;
+    if (file && *file)
+        a.scene = NULL, a.mesh = NULL;
+    else if (mesh && *mesh)
+        a.scene = NULL;
+    return load_source(tool, &a, width, height, out, info);
 }

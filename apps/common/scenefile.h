@@ -29,6 +29,7 @@
 #define FASTPHONG_APPS_SCENEFILE_H
 
 #include "scene.h"
+#include "opts.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -56,12 +57,40 @@ int fp_scene_load_file(const char *path, fp_scene *out,
 int fp_scene_shading_from_name(const char *name, fp_enum *out);
 const char *fp_scene_shading_name(fp_enum shading);
 
+/* The scene options every rendering tool shares: --scene NAME,
+ * --scene-file FILE, --mesh FILE, --flip-normals, --no-normals.  The
+ * values land in *a (zero it first).                                      */
+typedef struct fp_scene_args {
+    const char *scene, *scene_file, *mesh;
+    int scene_given, scene_file_given, mesh_given;
+    int flip_normals, no_normals;
+} fp_scene_args;
+
+/* An option table (opts.h) that fills *a; one table per program (it is
+ * static storage).                                                        */
+const fp_opt *fp_scene_options(fp_scene_args *a);
+
+/* Usage errors among the scene options (more than one source, mesh
+ * options without --mesh, an unknown mesh extension): message through
+ * fp_cli_error and FP_EXIT_USAGE; -1 when there is none.                  */
+int fp_scene_args_check(const fp_scene_args *a);
+
+/* fp_scene_args_check(), then loads the scene a asks for (the built-in
+ * "default" when it asks for none), frames it for width x height where the
+ * source asks for it, and runs fp_scene_check().  Returns the exit status:
+ * FP_EXIT_OK, FP_EXIT_USAGE, FP_EXIT_NOINPUT (a file does not exist) or
+ * FP_EXIT_FAILURE (any other error); messages through fp_cli_error's tool
+ * name, naming the file (and line) and what is wrong.                     */
+int fp_scene_args_load(const fp_scene_args *a, int width, int height,
+                       fp_scene *out, fp_scene_file_info *info);
+
 /* The one way both renderers get their scene: exactly one of builtin,
  * file and mesh is non-NULL/non-empty (builtin "default" when all are
  * empty).  Loads it and frames the camera for width x height where the
  * source asks for it (built-in scenes and OBJ meshes always; scene files
- * when they say `frame`).  Returns 0, -1 on error (message on stderr,
- * prefixed by tool), or -2 when an OBJ file does not exist.              */
+ * when they say `frame`), then runs fp_scene_check().  Returns 0, -1 on
+ * error (message on stderr, prefixed by tool), or -2 when a mesh file
+ * does not exist.  (fp_scene_args_load is the same with exit statuses.)   */
 int fp_scene_load_source(const char *tool, const char *builtin,
                          const char *file, const char *mesh, int width,
                          int height, fp_scene *out, fp_scene_file_info *info);
