@@ -35,6 +35,7 @@
  */
 
 #include "fastphong.h"
+#include "opts.h"
 #include "scene.h"
 #include "scenefile.h"
 #ifdef FASTPHONG_HAVE_OIIO
@@ -238,16 +239,27 @@ int main(int argc, char **argv)
     char notes[MAX_SCENES][256];
     int nnotes = 0;
 
-    for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--size") && i + 1 < argc) size = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--frames") && i + 1 < argc) frames = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--csv") && i + 1 < argc) csv_path = argv[++i];
-        else if (!strcmp(argv[i], "--md") && i + 1 < argc) md_path = argv[++i];
-        else if (!strcmp(argv[i], "--png") && i + 1 < argc) png_path = argv[++i];
-        else if (!strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
-        else if (!strcmp(argv[i], "--scenes") && i + 1 < argc) only = argv[++i];
-        else if (!strcmp(argv[i], "--ref-tool") && i + 1 < argc) ref_tool = argv[++i];
-        else { fprintf(stderr, "usage: accuracy [--size N] [--frames N] [--csv F] [--md F] [--png F] [--data DIR] [--scenes a,b] [--ref-tool PATH]\n"); return 2; }
+    {
+        const fp_opt opts[] = {
+            { "--size", FP_OPT_INT, &size, "N", "image size N x N (default 1024)", 16, 4096, NULL, NULL },
+            { "--frames", FP_OPT_INT, &frames, "N", "frames per median (default 3)", 1, 1000000, NULL, NULL },
+            { "--csv", FP_OPT_PATH, &csv_path, "F", "CSV output (default accuracy.csv)", 0, 0, NULL, NULL },
+            { "--md", FP_OPT_PATH, &md_path, "F", "Markdown output (default accuracy.md)", 0, 0, NULL, NULL },
+            { "--png", FP_OPT_PATH, &png_path, "F", "chart (needs OpenImageIO)", 0, 0, NULL, NULL },
+            { "--data", FP_OPT_PATH, &data, "DIR", "the shared meshes (default $FASTPHONG_SHARED_DATA)", 0, 0, NULL, NULL },
+            { "--scenes", FP_OPT_PATH, &only, "a,b", "only these scenes", 0, 0, NULL, NULL },
+            { "--ref-tool", FP_OPT_PATH, &ref_tool, "PATH", "fastphong-ref, for the OSMesa row", 0, 0, NULL, NULL },
+            { NULL, FP_OPT_FLAG, NULL, NULL, NULL, 0, 0, NULL, NULL },
+        };
+        const fp_opt *tables[] = { opts, NULL };
+        fp_cli cli;
+        int rc;
+        memset(&cli, 0, sizeof cli);
+        cli.tool = "accuracy";
+        cli.about = "Run time against error for every shading mode (bench/).";
+        cli.tables = tables;
+        if ((rc = fp_cli_parse(&cli, argc, argv)) >= 0)
+            return rc;
     }
     if (size < 16 || size > 4096 || frames < 1) { fprintf(stderr, "accuracy: bad size/frames\n"); return 2; }
     if (ref_tool && access(ref_tool, X_OK) != 0) {

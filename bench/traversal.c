@@ -29,6 +29,7 @@
  */
 
 #include "fastphong.h"
+#include "opts.h"
 #include "scene.h"
 #ifdef FASTPHONG_HAVE_VTK
 #include "mesh_vtk.h"
@@ -194,27 +195,31 @@ int main(int argc, char **argv)
     double t_start = now_ms();
     int loaded[NMESH];
 
-    for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--sizes") && i + 1 < argc) {
-            char *p = argv[++i];
-            nsizes = 0;
-            while (*p && nsizes < 8) {
-                sizes[nsizes++] = (int)strtol(p, &p, 10);
-                if (*p == ',') p++;
-                else if (*p) break;
-            }
-        } else if (!strcmp(argv[i], "--count") && i + 1 < argc) count = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--random-size") && i + 1 < argc) rsize = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
-        else if (!strcmp(argv[i], "--inputs") && i + 1 < argc) only = argv[++i];
-        else if (!strcmp(argv[i], "--csv") && i + 1 < argc) csv_path = argv[++i];
-        else if (!strcmp(argv[i], "--md") && i + 1 < argc) md_path = argv[++i];
-        else if (!strcmp(argv[i], "--png") && i + 1 < argc) png_path = argv[++i];
-        else {
-            fprintf(stderr, "usage: traversal [--sizes 512,1024,2048] [--count N] "
-                            "[--random-size N] [--data DIR] [--inputs a,b] [--csv F] "
-                            "[--md F] [--png F]\n");
-            return 2;
+    {
+        const char *sizes_arg = NULL;
+        const fp_opt opts[] = {
+            { "--sizes", FP_OPT_STRING, &sizes_arg, "A,B,..", "image sizes (default 512,1024,2048; 16..8192, at most 8)", 0, 0, NULL, NULL },
+            { "--count", FP_OPT_INT, &count, "N", "random triangles per size (default 2000)", 1, 100000000, NULL, NULL },
+            { "--random-size", FP_OPT_INT, &rsize, "N", "image size of the random inputs (default 1024)", 300, 8192, NULL, NULL },
+            { "--data", FP_OPT_PATH, &data, "DIR", "the shared meshes (default $FASTPHONG_SHARED_DATA)", 0, 0, NULL, NULL },
+            { "--inputs", FP_OPT_PATH, &only, "a,b", "only these inputs", 0, 0, NULL, NULL },
+            { "--csv", FP_OPT_PATH, &csv_path, "F", "CSV output (default traversal.csv)", 0, 0, NULL, NULL },
+            { "--md", FP_OPT_PATH, &md_path, "F", "Markdown output (default traversal.md)", 0, 0, NULL, NULL },
+            { "--png", FP_OPT_PATH, &png_path, "F", "chart (default traversal.png)", 0, 0, NULL, NULL },
+            { NULL, FP_OPT_FLAG, NULL, NULL, NULL, 0, 0, NULL, NULL },
+        };
+        const fp_opt *tables[] = { opts, NULL };
+        fp_cli cli;
+        int rc;
+        memset(&cli, 0, sizeof cli);
+        cli.tool = "traversal";
+        cli.about = "Traversal efficiency on the cycle model (bench/).";
+        cli.tables = tables;
+        if ((rc = fp_cli_parse(&cli, argc, argv)) >= 0)
+            return rc;
+        if (sizes_arg && fp_cli_parse_int_list(sizes_arg, 16, 8192, sizes, 8, &nsizes) != 0) {
+            fp_cli_error("bad value '%s' for --sizes: want up to 8 integers in 16..8192, comma-separated", sizes_arg);
+            return FP_EXIT_USAGE;
         }
     }
     if (nsizes == 0) { sizes[0] = 512; sizes[1] = 1024; sizes[2] = 2048; nsizes = 3; }

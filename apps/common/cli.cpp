@@ -129,6 +129,27 @@ bool check_image_path(const char *tool, const std::string &path)
 bool write_image(const char *tool, const std::string &path, const uint8_t *pixels,
                  int width, int height, int stride)
 {
+    auto probe = OIIO::ImageOutput::create(path);
+    if (!probe) {
+        std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), OIIO::geterror().c_str());
+        return false;
+    }
+    int channels = probe->supports("alpha") ? 4 : 3;
+    probe.reset();
+    std::vector<uint8_t> rows(static_cast<size_t>(width) * height * channels);
+    for (int y = 0; y < height; y++) {
+        const uint8_t *src = pixels + static_cast<size_t>(height - 1 - y) * stride;
+        uint8_t *dst = rows.data() + static_cast<size_t>(y) * width * channels;
+        for (int x = 0; x < width; x++)
+            for (int c = 0; c < channels; c++)
+                dst[x * channels + c] = src[4 * x + c];
+    }
+    return write_image_rows(tool, path, rows.data(), width, height, channels);
+}
+
+bool write_image_rows(const char *tool, const std::string &path, const uint8_t *rows,
+                      int width, int height, int channels)
+{
     auto out = OIIO::ImageOutput::create(path);
     if (!out) {
         std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), OIIO::geterror().c_str());
@@ -143,19 +164,10 @@ bool write_image(const char *tool, const std::string &path, const uint8_t *pixel
     }
     close(fd);
 
-    int channels = out->supports("alpha") ? 4 : 3;
-    std::vector<uint8_t> rows(static_cast<size_t>(width) * height * channels);
-    for (int y = 0; y < height; y++) {
-        const uint8_t *src = pixels + static_cast<size_t>(height - 1 - y) * stride;
-        uint8_t *dst = rows.data() + static_cast<size_t>(y) * width * channels;
-        for (int x = 0; x < width; x++)
-            for (int c = 0; c < channels; c++)
-                dst[x * channels + c] = src[4 * x + c];
-    }
     OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
     std::string why;
     if (!out->open(tmp, spec) ||
-        !out->write_image(OIIO::TypeDesc::UINT8, rows.data()) ||
+        !out->write_image(OIIO::TypeDesc::UINT8, rows) ||
         !out->close()) {
         why = out->geterror();
         if (why.empty())

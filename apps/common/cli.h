@@ -36,6 +36,10 @@ bool check_image_path(const char *tool, const std::string &path);
  * path is left as it was, and the reason goes to stderr prefixed by tool. */
 bool write_image(const char *tool, const std::string &path, const uint8_t *pixels,
                  int width, int height, int stride);
+/* The same for top-down rows of `channels` 8-bit channels, tightly packed
+ * (the file gets those channels).                                        */
+bool write_image_rows(const char *tool, const std::string &path, const uint8_t *rows,
+                      int width, int height, int channels);
 
 /* A text output written the same way: open() creates the temporary file,
  * commit() flushes, syncs and renames it onto the path, and the destructor

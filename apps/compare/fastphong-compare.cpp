@@ -28,6 +28,10 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
+#include "cli.h"
+
+#include <sys/stat.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -74,16 +78,7 @@ bool load(const std::string &path, image *img)
 
 bool write_rgb(const std::string &path, int w, int h, const std::vector<uint8_t> &rgb)
 {
-    OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-    OIIO::ImageBuf buf(spec);
-    buf.set_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 3), OIIO::TypeDesc::UINT8,
-                   rgb.data());
-    if (!buf.write(path)) {
-        std::fprintf(stderr, "fastphong-compare: %s: %s\n", path.c_str(),
-                     buf.geterror().c_str());
-        return false;
-    }
-    return true;
+    return fpcli::write_image_rows("fastphong-compare", path, rgb.data(), w, h, 3);
 }
 
 struct stats {
@@ -136,71 +131,69 @@ struct stats {
     }
 };
 
-void usage(std::FILE *to)
+/* FP_EXIT_NOINPUT when path does not exist (message printed), else -1. */
+int exists(const char *path)
 {
-    std::fprintf(to,
-        "usage: fastphong-compare [options] A B\n"
-        "  --mask-a FILE, --mask-b FILE  coverage masks (alpha > 127)\n"
-        "  --alpha-masks                 take coverage from A's and B's alpha\n"
-        "  --diff FILE                   write |A-B| * scale\n"
-        "  --diff-scale S                (default 16)\n"
-        "  --coverage-diff FILE          red: only A covers, green: only B\n"
-        "  --label TEXT                  copied into the JSON\n"
-        "Prints one JSON line of statistics (see the source's header).\n");
+    struct stat st;
+    if (path && stat(path, &st) != 0) {
+        fp_cli_error("%s: cannot open: %s", path, std::strerror(errno));
+        return errno == ENOENT || errno == ENOTDIR ? FP_EXIT_NOINPUT : FP_EXIT_FAILURE;
+    }
+    return -1;
 }
 
 } // namespace
 
 int main(int argc, char **argv)
 {
-    std::string a_path, b_path, ma_path, mb_path, diff_path, cov_path, label;
-    bool alpha_masks = false;
-    int scale = 16;
-    for (int i = 1; i < argc; i++) {
-        std::string a = argv[i];
-        auto value = [&](std::string *dst) {
-            if (i + 1 >= argc) {
-                std::fprintf(stderr, "fastphong-compare: %s needs a value\n", a.c_str());
-                std::exit(2);
-            }
-            *dst = argv[++i];
-        };
-        if (a == "--help" || a == "-h") {
-            usage(stdout);
-            return 0;
-        } else if (a == "--mask-a") {
-            value(&ma_path);
-        } else if (a == "--mask-b") {
-            value(&mb_path);
-        } else if (a == "--alpha-masks") {
-            alpha_masks = true;
-        } else if (a == "--diff") {
-            value(&diff_path);
-        } else if (a == "--coverage-diff") {
-            value(&cov_path);
-        } else if (a == "--label") {
-            value(&label);
-        } else if (a == "--diff-scale") {
-            std::string v;
-            value(&v);
-            scale = std::atoi(v.c_str());
-            if (scale < 1) scale = 1;
-        } else if (!a.empty() && a[0] == '-') {
-            std::fprintf(stderr, "fastphong-compare: unknown option '%s'\n", a.c_str());
-            return 2;
-        } else if (a_path.empty()) {
-            a_path = a;
-        } else if (b_path.empty()) {
-            b_path = a;
-        } else {
-            usage(stderr);
-            return 2;
-        }
+    const char *ma = nullptr, *mb = nullptr, *diff_c = nullptr, *covd = nullptr,
+               *lab_c = nullptr;
+    int alpha_masks = 0, scale = 16, npos = 0;
+    const char *pos[2] = { nullptr, nullptr };
+    const fp_opt opts[] = {
+        { "--mask-a", FP_OPT_PATH, &ma, "FILE", "coverage mask of A (alpha > 127)",
+          0, 0, nullptr, nullptr },
+        { "--mask-b", FP_OPT_PATH, &mb, "FILE", "coverage mask of B", 0, 0, nullptr, nullptr },
+        { "--alpha-masks", FP_OPT_FLAG, &alpha_masks, nullptr,
+          "take coverage from A's and B's alpha", 0, 0, nullptr, nullptr },
+        { "--diff", FP_OPT_PATH, &diff_c, "FILE", "write |A-B| * scale", 0, 0, nullptr, nullptr },
+        { "--diff-scale", FP_OPT_INT, &scale, "S", "(default 16)", 1, 255, nullptr, nullptr },
+        { "--coverage-diff", FP_OPT_PATH, &covd, "FILE",
+          "red: only A covers, green: only B", 0, 0, nullptr, nullptr },
+        { "--label", FP_OPT_STRING, &lab_c, "TEXT", "copied into the JSON", 0, 0,
+          nullptr, nullptr },
+        { nullptr, FP_OPT_FLAG, nullptr, nullptr, nullptr, 0, 0, nullptr, nullptr },
+    };
+    const fp_opt *tables[] = { opts, nullptr };
+    fp_cli cli{};
+    cli.tool = "fastphong-compare";
+    cli.synopsis = "[options] A B";
+    cli.about = "Difference statistics between two images of the same size.";
+    cli.epilog = "Prints one JSON line of statistics (see the source's header).";
+    cli.tables = tables;
+    cli.positional = pos;
+    cli.max_positional = 2;
+    cli.npositional = &npos;
+    int rc = fp_cli_parse(&cli, argc, argv);
+    if (rc >= 0)
+        return rc;
+    if (npos != 2) {
+        fp_cli_error("give two images A and B (see --help)");
+        return FP_EXIT_USAGE;
     }
-    if (a_path.empty() || b_path.empty() || (ma_path.empty() != mb_path.empty())) {
-        usage(stderr);
-        return 2;
+    if (!ma != !mb) {
+        fp_cli_error("give both --mask-a and --mask-b, or neither");
+        return FP_EXIT_USAGE;
     }
+    if ((diff_c && !fpcli::check_image_path("fastphong-compare", diff_c)) ||
+        (covd && !fpcli::check_image_path("fastphong-compare", covd)))
+        return FP_EXIT_USAGE;
+    for (const char *p : { pos[0], pos[1], ma, mb })
+        if ((rc = exists(p)) >= 0)
+            return rc;
+    std::string a_path = pos[0], b_path = pos[1], ma_path = ma ? ma : "",
+                mb_path = mb ? mb : "", diff_path = diff_c ? diff_c : "",
+                cov_path = covd ? covd : "", label = lab_c ? lab_c : "";
 
     image A, B, MA, MB;
     if (!load(a_path, &A) || !load(b_path, &B))
@@ -274,12 +267,8 @@ int main(int argc, char **argv)
         return 1;
 
     double p = 100.0 / static_cast<double>(n);
-    std::string lab;
-    for (char c : label)
-        if (c != '"' && c != '\\')
-            lab += c;
-    std::printf("{\"label\":\"%s\", \"width\":%d, \"height\":%d, \"all\":%s",
-                lab.c_str(), w, h, all.json().c_str());
+    std::printf("{\"label\":%s, \"width\":%d, \"height\":%d, \"all\":%s",
+                fpcli::json_string(label).c_str(), w, h, all.json().c_str());
     if (masks)
         std::printf(", \"both\":%s, \"interior\":%s, \"covered_a\":%llu, "
                     "\"covered_b\":%llu, \"only_a\":%llu, \"only_b\":%llu, "

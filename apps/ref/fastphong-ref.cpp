@@ -67,103 +67,54 @@ using fpref::G;
 
 /* ---- options --------------------------------------------------------------- */
 
+const char *const backend_names[] = { "osmesa", "egl", nullptr };
+const char *const shading_names[] = { "flat", "gouraud", "phong", "fastphong", nullptr };
+const fp_enum shading_values[] = { FP_FLAT, FP_SMOOTH, FP_PHONG, FP_FASTPHONG };
+
 struct options {
-    std::string scene = "default";
-    std::string scene_file;
-    std::string mesh;
-    std::string out;
-    std::string backend = "osmesa";
-    fp_enum shading = FP_FASTPHONG;
-    bool shading_given = false;
-    int width = 1024;
-    int height = 1024;
+    fp_scene_args src{};
+    const char *out = nullptr;
+    int backend = 0;
+    int shading = 3;
+    int shading_given = 0;
+    int size[2] = { 1024, 1024 };
     int frames = 1;
-    float clear_alpha = -1.0f;
+    double clear_alpha = -1.0;
 };
 
-void usage(std::FILE *to)
-{
-    std::fprintf(to,
-        "usage: fastphong-ref [options]\n"
-        "  --backend B         osmesa (default) | egl; built here:%s\n"
-        "  --scene NAME        built-in scene (default \"default\"):",
-        fpref::backends_built());
-    for (const char *const *n = fp_scene_builtin_names(); *n; n++)
-        std::fprintf(to, " %s", *n);
-    std::fprintf(to,
-        "\n"
-        "  --scene-file FILE   render a scene description file instead\n"
-        "  --mesh FILE         render a Wavefront OBJ mesh instead\n"
-        "  --shading MODE      flat | gouraud (fixed function) | phong |\n"
-        "                      fastphong (both GLSL per-fragment Phong);\n"
-        "                      default: the scene file's, else fastphong\n"
-        "  --size WxH          image size (default 1024x1024)\n"
-        "  --frames N          render N times, report the median (default 1)\n"
-        "  --clear-alpha A     clear alpha instead of the scene's (0 gives a\n"
-        "                      coverage mask in the alpha channel)\n"
-        "  --out FILE          write the image through OpenImageIO\n"
-        "  --help              this text\n"
-        "Prints one JSON line: ms_per_frame (median of clear + draw +\n"
-        "glFinish), GL_RENDERER, GL_VERSION, depth bits, ...  Exit status:\n"
-        "0 success, 1 error, 2 usage error, 3 the mesh file does not exist,\n"
-        "4 the backend is not available (not built, or no context).\n");
-}
-
+/* Returns -1 to go on, else the exit status. */
 int parse_args(int argc, char **argv, options *o)
 {
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 1;
-        }
-        static const char *const with_value[] = {
-            "--scene", "--scene-file", "--mesh", "--shading", "--size",
-            "--frames", "--out", "--backend", "--clear-alpha",
-        };
-        bool known = false;
-        for (const char *opt : with_value)
-            known = known || std::strcmp(a, opt) == 0;
-        if (!known) {
-            std::fprintf(stderr, "fastphong-ref: unknown option '%s'\n", a);
-            return 2;
-        }
-        if (i + 1 >= argc) {
-            std::fprintf(stderr, "fastphong-ref: %s needs a value\n", a);
-            return 2;
-        }
-        const char *v = argv[++i];
-        bool ok = true;
-        if (std::strcmp(a, "--scene") == 0) {
-            o->scene = v;
-        } else if (std::strcmp(a, "--scene-file") == 0) {
-            o->scene_file = v;
-        } else if (std::strcmp(a, "--mesh") == 0) {
-            o->mesh = v;
-        } else if (std::strcmp(a, "--out") == 0) {
-            o->out = v;
-        } else if (std::strcmp(a, "--backend") == 0) {
-            o->backend = v;
-            ok = o->backend == "osmesa" || o->backend == "egl";
-        } else if (std::strcmp(a, "--shading") == 0) {
-            ok = fp_scene_shading_from_name(v, &o->shading) == 0;
-            o->shading_given = true;
-        } else if (std::strcmp(a, "--size") == 0) {
-            ok = fpcli::parse_size(v, &o->width, &o->height);
-        } else if (std::strcmp(a, "--clear-alpha") == 0) {
-            char *end;
-            double al = std::strtod(v, &end);
-            ok = end != v && *end == '\0' && al >= 0.0 && al <= 1.0;
-            o->clear_alpha = static_cast<float>(al);
-        } else { /* --frames */
-            ok = fpcli::parse_int(v, 1, 1000000, &o->frames);
-        }
-        if (!ok) {
-            std::fprintf(stderr, "fastphong-ref: bad value '%s' for %s\n", v, a);
-            return 2;
-        }
-    }
-    return 0;
+    static char backend_help[128];
+    std::snprintf(backend_help, sizeof backend_help,
+                  "GL back end (default osmesa); built here:%s", fpref::backends_built());
+    const fp_opt tool_opts[] = {
+        { "--backend", FP_OPT_CHOICE, &o->backend, "B", backend_help, 0, 0,
+          backend_names, nullptr },
+        { "--shading", FP_OPT_CHOICE, &o->shading, "MODE",
+          "flat, gouraud: fixed function; phong, fastphong:\n"
+          "GLSL per-fragment Phong (default: the scene file's,\n"
+          "else fastphong)", 0, 0, shading_names, &o->shading_given },
+        { "--size", FP_OPT_SIZE, o->size, "WxH", "image size (default 1024x1024)",
+          1, FP_MAX_SIZE, nullptr, nullptr },
+        { "--frames", FP_OPT_INT, &o->frames, "N",
+          "render N times, report the median (default 1)", 1, 1000000, nullptr, nullptr },
+        { "--clear-alpha", FP_OPT_NUMBER, &o->clear_alpha, "A",
+          "clear alpha instead of the scene's (0 gives a\n"
+          "coverage mask in the alpha channel)", 0, 1, nullptr, nullptr },
+        { "--out", FP_OPT_PATH, &o->out, "FILE", "write the image through OpenImageIO",
+          0, 0, nullptr, nullptr },
+        { nullptr, FP_OPT_FLAG, nullptr, nullptr, nullptr, 0, 0, nullptr, nullptr },
+    };
+    const fp_opt *tables[] = { fp_scene_options(&o->src), tool_opts, nullptr };
+    fp_cli cli{};
+    cli.tool = "fastphong-ref";
+    cli.about = "Renders the scenes fastphong-render renders, on real Mesa.";
+    cli.epilog = "Prints one JSON line: ms_per_frame (median of clear + draw +\n"
+                 "glFinish), GL_RENDERER, GL_VERSION, depth bits, ...  Exit status 4:\n"
+                 "the back end is not available (not built, or no context).";
+    cli.tables = tables;
+    return fp_cli_parse(&cli, argc, argv);
 }
 
 /* ---- GLSL Phong -------------------------------------------------------------- */
@@ -396,40 +347,40 @@ int main(int argc, char **argv)
 {
     options o;
     int rc = parse_args(argc, argv, &o);
-    if (rc != 0)
-        return rc == 1 ? 0 : 2;
-    if (!o.scene_file.empty() && !o.mesh.empty()) {
-        std::fprintf(stderr, "fastphong-ref: give at most one of --scene-file "
-                             "and --mesh\n");
-        return 2;
-    }
+    if (rc >= 0)
+        return rc;
+    rc = fp_scene_args_check(&o.src);
+    if (rc >= 0)
+        return rc;
+    if (o.out && !fpcli::check_image_path("fastphong-ref", o.out))
+        return FP_EXIT_USAGE;
+    const std::string backend = backend_names[o.backend];
+    fp_enum shading = shading_values[o.shading];
 
     fp_scene scene;
     fp_scene_file_info info;
-    rc = fp_scene_load_source("fastphong-ref", o.scene.c_str(),
-                              o.scene_file.c_str(), o.mesh.c_str(), o.width,
-                              o.height, &scene, &info);
+    rc = fp_scene_args_load(&o.src, o.size[0], o.size[1], &scene, &info);
     if (rc != 0)
-        return rc == -2 ? 3 : 1;
+        return rc;
     if (!o.shading_given && info.has_shading)
-        o.shading = info.shading;
-    if (o.clear_alpha >= 0.0f)
-        scene.clear_color[3] = o.clear_alpha;
+        shading = info.shading;
+    if (o.clear_alpha >= 0.0)
+        scene.clear_color[3] = static_cast<float>(o.clear_alpha);
     if (!scene.normals && fp_mesh_compute_normals(&scene) != 0) {
-        std::fprintf(stderr, "fastphong-ref: cannot compute normals\n");
+        fp_cli_error("cannot compute normals");
         fp_scene_free(&scene);
         return 1;
     }
 
     int status = 0;
     std::unique_ptr<fpref::backend> be =
-        fpref::open_backend(o.backend, o.width, o.height, &status);
+        fpref::open_backend(backend, o.size[0], o.size[1], &status);
     if (!be) {
         fp_scene_free(&scene);
         return status;
     }
 
-    const bool glsl = o.shading == FP_PHONG || o.shading == FP_FASTPHONG;
+    const bool glsl = shading == FP_PHONG || shading == FP_FASTPHONG;
     GLuint prog = 0;
     if (glsl) {
         prog = phong_program(scene);
@@ -438,7 +389,7 @@ int main(int argc, char **argv)
             return 1;
         }
     }
-    apply_scene(scene, o.width, o.height, o.shading);
+    apply_scene(scene, o.size[0], o.size[1], shading);
     G.glUseProgram(prog);
     if (gl_error("setting up the scene"))
         rc = 1;
@@ -456,17 +407,17 @@ int main(int argc, char **argv)
             rc = 1;
     }
 
-    std::vector<uint8_t> pixels(static_cast<size_t>(o.width) * o.height * 4);
+    const int W = o.size[0], H = o.size[1];
+    std::vector<uint8_t> pixels(static_cast<size_t>(W) * H * 4);
     if (rc == 0) {
         G.glPixelStorei(GL_PACK_ALIGNMENT, 1);
-        G.glReadPixels(0, 0, o.width, o.height, GL_RGBA, GL_UNSIGNED_BYTE,
+        G.glReadPixels(0, 0, W, H, GL_RGBA, GL_UNSIGNED_BYTE,
                        pixels.data());
         if (gl_error("reading pixels"))
             rc = 1;
     }
-    if (rc == 0 && !o.out.empty() &&
-        !fpcli::write_image("fastphong-ref", o.out, pixels.data(), o.width, o.height,
-                            4 * o.width))
+    if (rc == 0 && o.out &&
+        !fpcli::write_image("fastphong-ref", o.out, pixels.data(), W, H, 4 * W))
         rc = 1;
 
     if (rc == 0) {
@@ -474,17 +425,17 @@ int main(int argc, char **argv)
         std::sort(ms.begin(), ms.end());
         size_t n = ms.size();
         double median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
-        std::string name = !o.mesh.empty() ? o.mesh
-                         : !o.scene_file.empty() ? o.scene_file : o.scene;
+        std::string name = o.src.mesh ? o.src.mesh
+                         : o.src.scene_file ? o.src.scene_file
+                         : o.src.scene ? o.src.scene : "default";
         const char *drv = std::getenv("GALLIUM_DRIVER");
         std::printf("{\"ms_per_frame\":%.4f, \"triangles\":%d, "
                     "\"shading\":\"%s\", \"pipeline\":\"%s\", "
                     "\"backend\":\"%s\", \"width\":%d, \"height\":%d, "
                     "\"scene\":%s, \"depth_bits\":%d, \"gallium_driver\":%s, "
                     "\"gl_renderer\":%s, \"gl_version\":%s, \"gl_vendor\":%s}\n",
-                    median, scene.ntriangles, fp_scene_shading_name(o.shading),
-                    glsl ? "glsl-phong" : "fixed-function", o.backend.c_str(),
-                    o.width, o.height, fpcli::json_string(name.c_str()).c_str(),
+                    median, scene.ntriangles, fp_scene_shading_name(shading),
+                    glsl ? "glsl-phong" : "fixed-function", backend.c_str(), W, H, fpcli::json_string(name.c_str()).c_str(),
                     depth_bits, fpcli::json_string(drv ? drv : "").c_str(),
                     fpcli::json_string(reinterpret_cast<const char *>(
                         G.glGetString(GL_RENDERER))).c_str(),
