@@ -13,7 +13,10 @@
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
+#include <vtkLogger.h>
 #include <vtkOBJReader.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPLYReader.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -26,6 +29,8 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cfloat>
@@ -36,6 +41,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -65,6 +71,38 @@ public:
     }
     bool failed = false;
     std::string message;
+};
+
+/* VTK's output window, replaced while a file is read: messages that the
+ * readers' helpers send there (PLY, STL) are kept for the error text
+ * instead of printed. */
+class capture_window : public vtkOutputWindow {
+public:
+    static capture_window *New() { return new capture_window; }
+    void DisplayText(const char *t) override { keep(t); }
+    void DisplayErrorText(const char *t) override { keep(t); }
+    void DisplayWarningText(const char *t) override { keep(t); }
+    void DisplayGenericWarningText(const char *t) override { keep(t); }
+    void DisplayDebugText(const char *) override {}
+    std::string first;
+private:
+    void keep(const char *t)
+    {
+        if (!first.empty() || !t)
+            return;
+        std::string m = t;
+        size_t p = m.find("): ");
+        if (p != std::string::npos)
+            m = m.substr(p + 3);
+        else if ((p = m.find("\n")) != std::string::npos && m.compare(0, 6, "ERROR:") == 0)
+            m = m.substr(p + 1);
+        while (!m.empty() && (m.back() == '\n' || m.back() == ' '))
+            m.pop_back();
+        for (char &c : m)
+            if (c == '\n')
+                c = ' ';
+        first = m;
+    }
 };
 
 int fail(char *err, size_t errlen, const char *path, const char *fmt, ...)
@@ -309,7 +347,9 @@ int load(const char *path, const fp_mesh_options *opt, fp_scene *out, char *err,
         return -1;
 
     /* VTK prints errors through its output window; collect them instead. */
-    vtkObject::GlobalWarningDisplayOff();
+    vtkNew<capture_window> window;
+    vtkOutputWindow::SetInstance(window);
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     vtkNew<error_catcher> catcher;
     vtkSmartPointer<vtkAlgorithm> reader = make_reader(format, path);
     reader->AddObserver(vtkCommand::ErrorEvent, catcher);
@@ -322,7 +362,14 @@ int load(const char *path, const fp_mesh_options *opt, fp_scene *out, char *err,
     vtkPolyData *raw = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
     if (catcher->failed || !raw)
         return fail(err, errlen, path, "cannot read %s: %s", format_name(format),
-                    catcher->message.empty() ? "the reader failed" : catcher->message.c_str());
+                    !catcher->message.empty() ? catcher->message.c_str()
+                    : !window->first.empty() ? window->first.c_str() : "the reader failed");
+    if (raw->GetNumberOfCells() == 0 && !window->first.empty())
+        return fail(err, errlen, path, "cannot read %s: %s", format_name(format),
+                    window->first.c_str());
+    if (raw->GetNumberOfCells() == 0)
+        return fail(err, errlen, path, "no triangles in the file (VTK's %s reader "
+                    "found no cells)", format_name(format));
     if (check_poly(raw, path, err, errlen) != 0)
         return -1;
     bool has_normals = raw->GetPointData()->GetNormals() != nullptr &&
@@ -361,12 +408,136 @@ int load(const char *path, const fp_mesh_options *opt, fp_scene *out, char *err,
     if (opt && opt->flip_normals)
         fp_mesh_flip(out);
 
-    const char *base = std::strrchr(path, '/');
-    std::snprintf(out->name, sizeof out->name, "%s", base ? base + 1 : path);
-    if (set_mesh_rig(out) != 0)
-        return fail(err, errlen, path, "coordinates too large: a camera framing "
-                    "the mesh overflows float");
     return 0;
+}
+
+/* ---- the reader in a child process ---------------------------------------- */
+
+/* VTK's readers trust their input (vtkPLYReader dereferences past the end
+ * of a truncated ASCII file, for one), so each file is read in a forked
+ * child; the parent gets the checked triangles through a pipe, or the
+ * child's error text, or learns that the reader crashed. */
+struct wire_header {
+    int rc;
+    int nvertices, ntriangles, has_normals;
+    int errlen;
+};
+
+bool write_all(int fd, const void *p, size_t n)
+{
+    const char *c = static_cast<const char *>(p);
+    while (n > 0) {
+        ssize_t k = ::write(fd, c, n);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k <= 0)
+            return false;
+        c += k;
+        n -= static_cast<size_t>(k);
+    }
+    return true;
+}
+
+bool read_all(int fd, void *p, size_t n)
+{
+    char *c = static_cast<char *>(p);
+    while (n > 0) {
+        ssize_t k = ::read(fd, c, n);
+        if (k < 0 && errno == EINTR)
+            continue;
+        if (k <= 0)
+            return false;
+        c += k;
+        n -= static_cast<size_t>(k);
+    }
+    return true;
+}
+
+[[noreturn]] void child_main(int fd, const char *path, const fp_mesh_options *opt)
+{
+    fp_scene s;
+    char err[2048] = "";
+    fp_scene_init(&s);
+    wire_header h{};
+    h.rc = load(path, opt, &s, err, sizeof err);
+    if (h.rc == 0) {
+        h.nvertices = s.nvertices;
+        h.ntriangles = s.ntriangles;
+        h.has_normals = s.normals != nullptr;
+    }
+    h.errlen = static_cast<int>(std::strlen(err));
+    bool ok = write_all(fd, &h, sizeof h) && write_all(fd, err, static_cast<size_t>(h.errlen));
+    if (ok && h.rc == 0) {
+        size_t nv = static_cast<size_t>(s.nvertices) * 3, nt = static_cast<size_t>(s.ntriangles) * 3;
+        ok = write_all(fd, s.positions, nv * sizeof(float)) &&
+             (!h.has_normals || write_all(fd, s.normals, nv * sizeof(float))) &&
+             write_all(fd, s.indices, nt * sizeof(unsigned));
+    }
+    ::close(fd);
+    _exit(ok ? 0 : 1);
+}
+
+int load_isolated(const char *path, const fp_mesh_options *opt, fp_scene *out, char *err,
+                  size_t errlen)
+{
+    int fds[2];
+    if (pipe(fds) != 0)
+        return load(path, opt, out, err, errlen);
+    std::fflush(nullptr);
+    pid_t pid = fork();
+    if (pid < 0) {
+        ::close(fds[0]);
+        ::close(fds[1]);
+        return load(path, opt, out, err, errlen);
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        child_main(fds[1], path, opt);
+    }
+    ::close(fds[1]);
+    wire_header h{};
+    int rc = -1;
+    bool got = read_all(fds[0], &h, sizeof h) && h.errlen >= 0 && h.errlen < 4096;
+    std::string text;
+    if (got) {
+        text.resize(static_cast<size_t>(h.errlen));
+        got = read_all(fds[0], &text[0], text.size());
+    }
+    if (got && h.rc == 0) {
+        got = h.nvertices > 0 && h.ntriangles > 0 && h.nvertices <= INT_MAX / 3 &&
+              h.ntriangles <= INT_MAX / 3;
+        size_t nv = static_cast<size_t>(h.nvertices) * 3, nt = static_cast<size_t>(h.ntriangles) * 3;
+        if (got) {
+            out->positions = static_cast<float *>(std::malloc(nv * sizeof(float)));
+            out->normals = h.has_normals ? static_cast<float *>(std::malloc(nv * sizeof(float)))
+                                         : nullptr;
+            out->indices = static_cast<unsigned *>(std::malloc(nt * sizeof(unsigned)));
+            out->nvertices = h.nvertices;
+            out->ntriangles = h.ntriangles;
+            got = out->positions && out->indices && (!h.has_normals || out->normals) &&
+                  read_all(fds[0], out->positions, nv * sizeof(float)) &&
+                  (!h.has_normals || read_all(fds[0], out->normals, nv * sizeof(float))) &&
+                  read_all(fds[0], out->indices, nt * sizeof(unsigned));
+        }
+        rc = got ? 0 : -1;
+    } else if (got) {
+        rc = h.rc == -2 ? -2 : -1;
+        std::snprintf(err, errlen, "%s", text.c_str());
+    }
+    ::close(fds[0]);
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (WIFSIGNALED(status) || !got) {
+        fp_scene_free(out);
+        int format = fp_mesh_format_from_path(path);
+        if (WIFSIGNALED(status))
+            return fail(err, errlen, path, "VTK's %s reader crashed on this file (signal "
+                        "%d): the file is broken", format_name(format), WTERMSIG(status));
+        return fail(err, errlen, path, "VTK's %s reader failed on this file (exit status %d)",
+                    format_name(format), WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    }
+    return rc;
 }
 
 } // namespace
@@ -381,7 +552,14 @@ extern "C" int fp_scene_load_mesh(const char *path, const fp_mesh_options *opt,
         fail(err, errlen, "(mesh)", "empty path");
         return -1;
     }
-    int rc = load(path, opt, out, err, errlen);
+    int rc = load_isolated(path, opt, out, err, errlen);
+    if (rc == 0) {
+        const char *base = std::strrchr(path, '/');
+        std::snprintf(out->name, sizeof out->name, "%s", base ? base + 1 : path);
+        if (set_mesh_rig(out) != 0)
+            rc = fail(err, errlen, path, "coordinates too large: a camera framing "
+                      "the mesh overflows float");
+    }
     if (rc != 0)
         fp_scene_free(out);
     return rc;

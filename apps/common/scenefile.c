@@ -16,6 +16,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #define LINE_MAX_LEN 1024
 #define MAX_TOKENS   16
@@ -553,10 +554,21 @@ int fp_scene_load_file(const char *path, fp_scene *out,
         snprintf(p.dir, sizeof p.dir, "/");
     snprintf(p.root, sizeof p.root, "%s", p.dir);
 
+    {
+        struct stat st;
+        if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+            if (err && errlen)
+                snprintf(err, errlen, "%s: %s", path, S_ISDIR(st.st_mode)
+                         ? "is a directory, not a scene file" : "not a regular file");
+            return -1;
+        }
+    }
     f = fopen(path, "r");
     if (!f) {
-        fail(&p, "cannot open: %s", strerror(errno));
-        return -1;
+        int e = errno;
+        if (err && errlen)
+            snprintf(err, errlen, "%s: cannot open: %s", path, strerror(e));
+        return e == ENOENT || e == ENOTDIR ? -2 : -1;
     }
     while (rc == 0 && fgets(line, sizeof line, f)) {
         int n;

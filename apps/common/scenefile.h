@@ -47,8 +47,8 @@ typedef struct fp_scene_file_info {
 /* Parses the scene file at path into *out (and *info, which may be NULL).
  * Returns 0 on success.  On failure writes "file:line: reason" into err
  * (errlen bytes, may be NULL/0), leaves *out empty and returns -1; a
- * missing OBJ file returns -2 (so callers can skip when shared meshes are
- * absent) with the same message.                                          */
+ * missing scene file or mesh file returns -2 (so callers can skip when
+ * shared meshes are absent) with the same message.                                          */
 int fp_scene_load_file(const char *path, fp_scene *out,
                        fp_scene_file_info *info, char *err, size_t errlen);
 

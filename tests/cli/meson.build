@@ -1,0 +1,41 @@
+# CLI suite: `meson test --suite cli`.  The tools under the bad inputs of
+# corpus/ (cases.txt: exit status, message, no file left behind), their
+# conventions (--help, --version, a full disk), every mesh format against
+# its OBJ (good/), and the viewer's keys under xvfb-run.  run_cli.py runs
+# them; images are 64x64 (the viewer 160x120) so the suite takes seconds.
+if not have_oiio
+  message('cli suite disabled: needs OpenImageIO (fastphong-render)')
+  subdir_done()
+endif
+cli_python = import('python').find_installation('python3')
+cli_args = [files('run_cli.py'),
+            '--corpus', meson.current_source_dir() / 'corpus',
+            '--good', meson.current_source_dir() / 'good',
+            '--cases', files('cases.txt'),
+            '--vtk', have_vtk ? '1' : '0',
+            '--render', fastphong_render,
+            # bench/ is configured after tests/: its programs by path
+            '--accuracy', meson.project_build_root() / 'bench' / 'accuracy',
+            '--traversal', meson.project_build_root() / 'bench' / 'traversal']
+cli_deps = [fastphong_render]
+if have_fastphong_ref
+  cli_args += ['--ref', fastphong_ref]
+  cli_deps += fastphong_ref
+endif
+if have_fastphong_compare
+  cli_args += ['--compare', fastphong_compare]
+  cli_deps += fastphong_compare
+endif
+if is_variable('fastphong_viewer')
+  cli_args += ['--viewer', fastphong_viewer]
+  cli_deps += fastphong_viewer
+  if xvfb_run.found()
+    cli_args += ['--xvfb-run', xvfb_run.full_path()]
+  endif
+endif
+cli_env = environment()
+cli_env.set('PYTHONDONTWRITEBYTECODE', '1')
+foreach what : ['bad', 'conventions', 'formats', 'viewer']
+  test('cli-' + what, cli_python, args : cli_args + [what], depends : cli_deps,
+       env : cli_env, suite : 'cli', timeout : 300)
+endforeach
