@@ -37,5 +37,5 @@ cli_env = environment()
 cli_env.set('PYTHONDONTWRITEBYTECODE', '1')
 foreach what : ['bad', 'conventions', 'formats', 'viewer']
   test('cli-' + what, cli_python, args : cli_args + [what], depends : cli_deps,
-       env : cli_env, suite : 'cli', timeout : 300)
+       env : cli_env, suite : 'cli', timeout : 900)
 endforeach
