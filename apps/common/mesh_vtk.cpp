@@ -280,34 +280,22 @@ int set_mesh_rig(fp_scene *s)
     return 0;
 }
 
+template <class R>
+vtkSmartPointer<vtkAlgorithm> reader_for(const char *path)
+{
+    auto r = vtkSmartPointer<R>::New();
+    r->SetFileName(path);
+    return r;
+}
+
 vtkSmartPointer<vtkAlgorithm> make_reader(int format, const char *path)
 {
     switch (format) {
-    case FP_MESH_OBJ: {
-        auto r = vtkSmartPointer<vtkOBJReader>::New();
-        r->SetFileName(path);
-        return r;
-    }
-    case FP_MESH_PLY: {
-        auto r = vtkSmartPointer<vtkPLYReader>::New();
-        r->SetFileName(path);
-        return r;
-    }
-    case FP_MESH_STL: {
-        auto r = vtkSmartPointer<vtkSTLReader>::New();
-        r->SetFileName(path);
-        return r;
-    }
-    case FP_MESH_VTP: {
-        auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-        r->SetFileName(path);
-        return r;
-    }
-    case FP_MESH_VTK: {
-        auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-        r->SetFileName(path);
-        return r;
-    }
+    case FP_MESH_OBJ: return reader_for<vtkOBJReader>(path);
+    case FP_MESH_PLY: return reader_for<vtkPLYReader>(path);
+    case FP_MESH_STL: return reader_for<vtkSTLReader>(path);
+    case FP_MESH_VTP: return reader_for<vtkXMLPolyDataReader>(path);
+    case FP_MESH_VTK: return reader_for<vtkPolyDataReader>(path);
     }
     return nullptr;
 }
