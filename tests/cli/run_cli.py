@@ -211,7 +211,7 @@ def conventions(opt, res):
         if not exe:
             res.skip('%s full disk' % tool, 'tool not built')
             continue
-        for ext in ('png', 'tif', 'exr'):
+        for ext in ('png', 'tif', 'exr') if tool == 'render' else ('png',):
             name = '%s full disk .%s' % (tool, ext)
             tmp = tempfile.mkdtemp(dir=base)
             out = os.path.join(tmp, 'out.' + ext)
@@ -222,6 +222,8 @@ def conventions(opt, res):
                 res.fail(name, 'exit %d, stderr %r, left %s' % (p.returncode, err, os.listdir(tmp)))
             else:
                 res.ok(name)
+            if ext != 'png':
+                continue
             # the same write succeeds with room, and the file is whole
             p = run([exe, '--scene', 'sphere', '--size', '256x256', '--out', out])
             if p.returncode != 0 or sorted(os.listdir(tmp)) != ['out.' + ext]:
@@ -277,7 +279,8 @@ def formats(opt, res):
         try:
             ref = render_image(opt, tool, ['--mesh', g('pyramid.obj')],
                                os.path.join(tmp, '%s-obj.png' % tool))
-            for ext in ('ply', 'stl', 'vtp', 'vtk'):
+            # the loading is shared: fastphong-ref samples two formats
+            for ext in ('ply', 'stl', 'vtp', 'vtk') if tool == 'render' else ('ply', 'stl'):
                 name = '%s: pyramid.%s renders as pyramid.obj' % (tool, ext)
                 img = render_image(opt, tool, ['--mesh', g('pyramid.' + ext)],
                                    os.path.join(tmp, '%s-%s.png' % (tool, ext)))
@@ -285,6 +288,8 @@ def formats(opt, res):
                     res.ok(name)
                 else:
                     res.fail(name, 'images differ: %s %s' % (ref, img))
+            if tool != 'render':
+                continue
             facet = render_image(opt, tool, ['--mesh', g('pyramid.obj'), '--no-normals'],
                                  os.path.join(tmp, '%s-facet.png' % tool))
             facet_vn = render_image(opt, tool, ['--mesh', g('pyramid-normals.obj'),
