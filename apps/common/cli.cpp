@@ -102,16 +102,8 @@ bool sync_file(const std::string &path)
 
 } // namespace
 
-bool check_image_path(const char *tool, const std::string &path)
+bool check_output_dir(const char *tool, const std::string &path)
 {
-    std::string fmt = path;
-    auto out = OIIO::ImageOutput::create(fmt);
-    if (!out) {
-        std::string e = OIIO::geterror();
-        std::fprintf(stderr, "%s: %s: no image format for this name%s%s\n", tool,
-                     path.c_str(), e.empty() ? "" : ": ", e.c_str());
-        return false;
-    }
     struct stat st;
     std::string dir = dir_of(path);
     if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
@@ -124,6 +116,19 @@ bool check_image_path(const char *tool, const std::string &path)
         return false;
     }
     return true;
+}
+
+bool check_image_path(const char *tool, const std::string &path)
+{
+    std::string fmt = path;
+    auto out = OIIO::ImageOutput::create(fmt);
+    if (!out) {
+        std::string e = OIIO::geterror();
+        std::fprintf(stderr, "%s: %s: no image format for this name%s%s\n", tool,
+                     path.c_str(), e.empty() ? "" : ": ", e.c_str());
+        return false;
+    }
+    return check_output_dir(tool, path);
 }
 
 bool write_image(const char *tool, const std::string &path, const uint8_t *pixels,

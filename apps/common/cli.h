@@ -26,6 +26,8 @@ std::string json_string(const char *s);
  * extension OpenImageIO writes, and an existing directory.  Errors go to
  * stderr as "tool: path: reason".                                        */
 bool check_image_path(const char *tool, const std::string &path);
+/* The directory part of check_image_path, for any output file. */
+bool check_output_dir(const char *tool, const std::string &path);
 
 /* Writes a bottom-up RGBA8 buffer (row 0 at the bottom, as GL) through
  * OpenImageIO, format from the extension; alpha is dropped for formats

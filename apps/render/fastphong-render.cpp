@@ -126,7 +126,8 @@ int main(int argc, char **argv)
     if (rc >= 0)
         return rc;
     /* everything the command line says is checked before any work */
-    if (o.out && !fpcli::check_image_path("fastphong-render", o.out))
+    if ((o.out && !fpcli::check_image_path("fastphong-render", o.out)) ||
+        (o.stats && !fpcli::check_output_dir("fastphong-render", o.stats)))
         return FP_EXIT_USAGE;
     const int W = o.size[0], H = o.size[1];
     fp_scene scene;
