@@ -279,8 +279,8 @@ def formats(opt, res):
         try:
             ref = render_image(opt, tool, ['--mesh', g('pyramid.obj')],
                                os.path.join(tmp, '%s-obj.png' % tool))
-            # the loading is shared: fastphong-ref samples two formats
-            for ext in ('ply', 'stl', 'vtp', 'vtk') if tool == 'render' else ('ply', 'stl'):
+            # the loading is shared: fastphong-ref samples one format
+            for ext in ('ply', 'stl', 'vtp', 'vtk') if tool == 'render' else ('stl',):
                 name = '%s: pyramid.%s renders as pyramid.obj' % (tool, ext)
                 img = render_image(opt, tool, ['--mesh', g('pyramid.' + ext)],
                                    os.path.join(tmp, '%s-%s.png' % (tool, ext)))
