@@ -363,8 +363,16 @@ def main():
     ap.add_argument('what', choices=['bad', 'conventions', 'formats', 'viewer'])
     opt = ap.parse_args()
     res = Results()
-    {'bad': bad_inputs, 'conventions': conventions, 'formats': formats,
-     'viewer': viewer}[opt.what](opt, res)
+    # every temporary directory below one, removed at the end
+    import shutil
+    top = tempfile.mkdtemp(prefix='fp-cli-run-')
+    tempfile.tempdir = top
+    try:
+        {'bad': bad_inputs, 'conventions': conventions, 'formats': formats,
+         'viewer': viewer}[opt.what](opt, res)
+    finally:
+        tempfile.tempdir = None
+        shutil.rmtree(top, ignore_errors=True)
     return res.close()
 
 
