@@ -218,8 +218,8 @@ static void to_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w)
     double y = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
     double z = ctx->depth_near +
                ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
-    w->x = (int32_t)lrint(x * 256.0);
-    w->y = (int32_t)lrint(y * 256.0);
+    w->x = (int32_t)fp_rint(x * 256.0);   /* within +-2^24: clipped */
+    w->y = (int32_t)fp_rint(y * 256.0);
     w->z = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
     w->invw = iw;
     w->v = v;
@@ -264,7 +264,7 @@ static void clip_and_draw(fp_context *ctx, const fp_vertex *a,
             to_window(ctx, in[i], &w[i]);
         }
         for (i = 1; i + 1 < n; i++)
-            fp_setup_triangle(ctx, &w[0], &w[i], &w[i + 1], prov);
+            ctx->derived.raster(ctx, &w[0], &w[i], &w[i + 1], prov);
     }
 }
 
@@ -287,7 +287,7 @@ void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
         to_window(ctx, a, &w[0]);
         to_window(ctx, b, &w[1]);
         to_window(ctx, c, &w[2]);
-        fp_setup_triangle(ctx, &w[0], &w[1], &w[2], prov);
+        ctx->derived.raster(ctx, &w[0], &w[1], &w[2], prov);
         return;
     }
     ctx->stats.triangles_clipped++;
