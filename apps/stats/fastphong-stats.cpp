@@ -81,18 +81,17 @@ const named_enum speculars[] = {
     { "quadratic", FP_SPECULAR_QUADRATIC },
 };
 
-const named_enum *find_enum(const named_enum *t, size_t n, const char *name)
-{
-    for (size_t i = 0; i < n; i++)
-        if (std::strcmp(t[i].name, name) == 0)
-            return &t[i];
-    return nullptr;
-}
+/* The --help names of the tables above, in the same order. */
+const char *const traversal_names[] = { "cwh", "pineda", "bbox", nullptr };
+const char *const quadratic_names[] = { "taylor-centroid", "taylor-vertex", "fit6", nullptr };
+const char *const specular_names[] = { "table", "quadratic", nullptr };
+const char *const shading_names[] = { "flat", "gouraud", "phong", "fastphong", nullptr };
+const fp_enum shading_values[] = { FP_FLAT, FP_GOURAUD, FP_PHONG, FP_FASTPHONG };
+const char *const backend_names[] = { "osmesa", "egl", nullptr };
 
 struct options {
-    std::string scene = "default";
-    std::string scene_file;
-    std::string mesh;
+    fp_scene_args src{};
+    std::string scene = "default";   /* the source's name, for the JSON line */
     std::string out = "fastphong-stats";
     std::string backend = "osmesa";
     fp_enum shading = FP_FASTPHONG;
@@ -106,113 +105,72 @@ struct options {
     int height = 1024;
 };
 
-void usage(std::FILE *to)
-{
-    std::fprintf(to,
-        "usage: fastphong-stats [options]\n"
-        "Per-triangle statistics of libfastphong (visits and cycles of each\n"
-        "traversal, through the cycle model of the paper's pipeline) beside\n"
-        "per-triangle figures measured on real Mesa (visible pixels, colour\n"
-        "error), written onto the mesh.\n"
-        "  --scene NAME        built-in scene (default \"default\"):");
-    for (const char *const *n = fp_scene_builtin_names(); *n; n++)
-        std::fprintf(to, " %s", *n);
-    std::fprintf(to,
-        "\n"
-        "  --scene-file FILE   a scene description file instead\n"
-        "  --mesh FILE         a Wavefront OBJ mesh instead\n"
-        "  --shading MODE      flat | gouraud | phong | fastphong (default: the\n"
-        "                      scene file's, else fastphong); Mesa draws flat and\n"
-        "                      gouraud with fixed function, phong and fastphong\n"
-        "                      with GLSL per-fragment Phong\n"
-        "  --size WxH          image size, 1..%d each (default 1024x1024)\n"
-        "  --traversal T       traversal of the main columns: cwh (default) |\n"
-        "                      pineda | bbox (all three are run for the visits)\n"
-        "  --quadratic Q       fast Phong: taylor-centroid (default) | taylor-vertex | fit6\n"
-        "  --specular S        fast Phong specular: table (default) | quadratic\n"
-        "  --tolerance T       fast Phong error bound in 1/255 units (0: off)\n"
-        "  --overlap           also count cycles with consecutive triangles\n"
-        "                      sharing the pipeline (columns cycles_overlapped*)\n"
-        "  --backend B         Mesa through osmesa (default) | egl; built here:%s\n"
-        "  --out PREFIX        output prefix (default fastphong-stats): PREFIX.vtp,\n"
-        "                      PREFIX.csv, PREFIX-{visits,cycles,error,mismatch,chart}.png\n"
-        "  --help              this text\n"
-        "Prints one JSON line with the totals and the coverage agreement with\n"
-        "Mesa.  Columns: README.md, section fastphong-stats.  Exit\n"
-        "status: 0 success, 1 error, 2 usage error, 3 the mesh file does not\n"
-        "exist, 4 Mesa (the backend) is not available.\n",
-        FP_MAX_SIZE, fpref::backends_built());
-}
-
+/* Returns -1 to go on, else the exit status. */
 int parse_args(int argc, char **argv, options *o)
 {
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {
-            usage(stdout);
-            return 1;
-        }
-        if (std::strcmp(a, "--overlap") == 0) {
-            o->overlap = true;
-            continue;
-        }
-        static const char *const with_value[] = {
-            "--scene", "--scene-file", "--mesh", "--shading", "--size", "--traversal",
-            "--quadratic", "--specular", "--tolerance", "--backend", "--out",
-        };
-        bool known = false;
-        for (const char *opt : with_value)
-            known = known || std::strcmp(a, opt) == 0;
-        if (!known) {
-            std::fprintf(stderr, "fastphong-stats: unknown option '%s' (see --help)\n", a);
-            return 2;
-        }
-        if (i + 1 >= argc) {
-            std::fprintf(stderr, "fastphong-stats: %s needs a value\n", a);
-            return 2;
-        }
-        const char *v = argv[++i];
-        bool ok = true;
-        const char *why = "";
-        if (std::strcmp(a, "--scene") == 0) {
-            o->scene = v;
-        } else if (std::strcmp(a, "--scene-file") == 0) {
-            o->scene_file = v;
-        } else if (std::strcmp(a, "--mesh") == 0) {
-            o->mesh = v;
-        } else if (std::strcmp(a, "--out") == 0) {
-            o->out = v;
-            ok = !o->out.empty();
-        } else if (std::strcmp(a, "--backend") == 0) {
-            o->backend = v;
-            ok = o->backend == "osmesa" || o->backend == "egl";
-        } else if (std::strcmp(a, "--shading") == 0) {
-            ok = fp_scene_shading_from_name(v, &o->shading) == 0;
-            o->shading_given = true;
-        } else if (std::strcmp(a, "--traversal") == 0) {
-            const named_enum *t = find_enum(traversals, ntrav, v);
-            ok = t != nullptr;
-            o->traversal = t ? static_cast<int>(t - traversals) : 0;
-        } else if (std::strcmp(a, "--quadratic") == 0) {
-            o->quadratic = find_enum(quadratics, 3, v);
-            ok = o->quadratic != nullptr;
-        } else if (std::strcmp(a, "--specular") == 0) {
-            o->specular = find_enum(speculars, 2, v);
-            ok = o->specular != nullptr;
-        } else if (std::strcmp(a, "--tolerance") == 0) {
-            char *end = nullptr;
-            o->tolerance = std::strtod(v, &end);
-            ok = end != v && *end == '\0' && o->tolerance >= 0.0 && o->tolerance < 1e6;
-        } else { /* --size */
-            ok = fpcli::parse_size(v, &o->width, &o->height);
-            why = " (WxH, each 1..16384)";
-        }
-        if (!ok) {
-            std::fprintf(stderr, "fastphong-stats: bad value '%s' for %s%s\n", v, a, why);
-            return 2;
-        }
-    }
-    return 0;
+    const char *out = "fastphong-stats";
+    int backend = 0, shading = 3, shading_given = 0, quadratic = 0, specular = 0;
+    int overlap = 0;
+    int size[2] = { 1024, 1024 };
+    static char backend_help[160];
+    std::snprintf(backend_help, sizeof backend_help,
+                  "Mesa through osmesa (default) or egl; built here:%s",
+                  fpref::backends_built());
+    const fp_opt tool_opts[] = {
+        { "--shading", FP_OPT_CHOICE, &shading, "MODE",
+          "flat, gouraud: Mesa draws with fixed function;\n"
+          "phong, fastphong: Mesa draws with GLSL per-fragment\n"
+          "Phong (default: the scene file's, else fastphong)",
+          0, 0, shading_names, &shading_given },
+        { "--size", FP_OPT_SIZE, size, "WxH", "image size (default 1024x1024)",
+          1, FP_MAX_SIZE, nullptr, nullptr },
+        { "--traversal", FP_OPT_CHOICE, &o->traversal, "T",
+          "traversal of the main columns (default cwh; all\n"
+          "three are run for the visits)", 0, 0, traversal_names, nullptr },
+        { "--quadratic", FP_OPT_CHOICE, &quadratic, "Q",
+          "fast Phong quadratics (default taylor-centroid)", 0, 0, quadratic_names, nullptr },
+        { "--specular", FP_OPT_CHOICE, &specular, "S",
+          "fast Phong specular (default table)", 0, 0, specular_names, nullptr },
+        { "--tolerance", FP_OPT_NUMBER, &o->tolerance, "T",
+          "fast Phong error bound in 1/255 units (0: off)", 0, 1e6, nullptr, nullptr },
+        { "--overlap", FP_OPT_FLAG, &overlap, nullptr,
+          "also count cycles with consecutive triangles sharing\n"
+          "the pipeline (columns cycles_overlapped*)", 0, 0, nullptr, nullptr },
+        { "--backend", FP_OPT_CHOICE, &backend, "B", backend_help, 0, 0, backend_names,
+          nullptr },
+        { "--out", FP_OPT_PATH, &out, "PREFIX",
+          "output prefix (default fastphong-stats): PREFIX.vtp,\n"
+          "PREFIX.csv, PREFIX-{visits,cycles,error,mismatch,chart}.png",
+          0, 0, nullptr, nullptr },
+        { nullptr, FP_OPT_FLAG, nullptr, nullptr, nullptr, 0, 0, nullptr, nullptr },
+    };
+    const fp_opt *tables[] = { fp_scene_options(&o->src), tool_opts, nullptr };
+    fp_cli cli{};
+    cli.tool = "fastphong-stats";
+    cli.synopsis = "[options]";
+    cli.about = "Per-triangle statistics of libfastphong (visits and cycles of each\n"
+                "traversal, through the cycle model of the paper's pipeline) beside\n"
+                "per-triangle figures measured on real Mesa (visible pixels, colour\n"
+                "error), written onto the mesh.";
+    cli.epilog = "Prints one JSON line with the totals and the coverage agreement with\n"
+                 "Mesa.  Columns: README.md, section fastphong-stats.  Exit status 4:\n"
+                 "Mesa (the back end) is not available.";
+    cli.tables = tables;
+    int rc = fp_cli_parse(&cli, argc, argv);
+    if (rc >= 0)
+        return rc;
+    const fp_scene_args &a = o->src;
+    o->scene = a.mesh ? a.mesh : a.scene_file ? a.scene_file : a.scene ? a.scene : "default";
+    o->out = out;
+    o->backend = backend_names[backend];
+    o->shading = shading_values[shading];
+    o->shading_given = shading_given != 0;
+    o->quadratic = &quadratics[quadratic];
+    o->specular = &speculars[specular];
+    o->overlap = overlap != 0;
+    o->width = size[0];
+    o->height = size[1];
+    return -1;
 }
 
 /* ---- fastphong side ----------------------------------------------------------- */
@@ -660,12 +618,11 @@ int main(int argc, char **argv)
 {
     options o;
     int rc = parse_args(argc, argv, &o);
-    if (rc != 0)
-        return rc == 1 ? 0 : 2;
-    if (!o.scene_file.empty() && !o.mesh.empty()) {
-        std::fprintf(stderr, "fastphong-stats: give at most one of --scene-file and --mesh\n");
-        return 2;
-    }
+    if (rc >= 0)
+        return rc;
+    rc = fp_scene_args_check(&o.src);
+    if (rc >= 0)
+        return rc;
 
     /* Can the outputs be written?  Asked before the long part. */
     {
@@ -682,10 +639,9 @@ int main(int argc, char **argv)
 
     fp_scene scene;
     fp_scene_file_info info;
-    rc = fp_scene_load_source("fastphong-stats", o.scene.c_str(), o.scene_file.c_str(),
-                              o.mesh.c_str(), o.width, o.height, &scene, &info);
+    rc = fp_scene_args_load(&o.src, o.width, o.height, &scene, &info);
     if (rc != 0)
-        return rc == -2 ? 3 : 1;
+        return rc;
     if (!o.shading_given && info.has_shading)
         o.shading = info.shading;
     if (scene.ntriangles <= 0) {
@@ -1033,7 +989,7 @@ int main(int argc, char **argv)
     };
     std::string js = "{";
     char buf[256];
-    std::string sname = !o.mesh.empty() ? o.mesh : !o.scene_file.empty() ? o.scene_file : o.scene;
+    const std::string &sname = o.scene;
     js += "\"scene\":" + fpcli::json_string(sname) + ", ";
     std::snprintf(buf, sizeof buf, "\"triangles\":%zu, \"width\":%d, \"height\":%d, "
                   "\"shading\":\"%s\", \"traversal\":\"%s\", \"overlap\":%s, ",
