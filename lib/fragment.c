@@ -83,6 +83,7 @@ void fp_fragment_update(fp_context *ctx)
     f->alpha = (ctx->enables & FP_EN_ALPHA_TEST) != 0;
     f->masked = !(f->mask[0] && f->mask[1] && f->mask[2] && f->mask[3]);
     ctx->fb.frag = (f->blend || f->alpha || f->masked) ? f : NULL;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* validate picks the span and the entry */
     if (ctx->fb.frag && (!f->scratch || f->scratch_n != (size_t)ctx->width * ctx->height)) {
         free(f->scratch);
         f->scratch_n = (size_t)ctx->width * ctx->height;

@@ -108,7 +108,6 @@ void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     if (r == FP_SETUP_REJECT) return;
     if (r == FP_SETUP_DRAW) {
         fp_funit_setup(ctx, &t, w, front, provoking, &ctx->stats);
-        if (ctx->fb.frag) t.span = fp_fragment_span;   /* blend, alpha test, mask */
         if (ctx->pm) {   /* the model's accessor follows the context's state */
             ctx->pm->fb.depth_func = ctx->fb.depth_func;
             ctx->pm->fb.depth_mask = ctx->fb.depth_mask;
@@ -414,11 +413,6 @@ void fp_raster_queue(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     struct fp_raster *r = ctx->raster;
     fp_qtri *q;
     int k;
-    if (ctx->fb.frag) {   /* per-fragment operations (fragment.c) draw serially */
-        fp_raster_flush(ctx);
-        fp_raster_now(ctx, a, b, c, provoking);
-        return;
-    }
     if (r && r->flushing) {   /* drawn from a statistics callback */
         fp_raster_now(ctx, a, b, c, provoking);
         return;

@@ -137,11 +137,18 @@ void fp_validate(fp_context *ctx)
                 d->span[p][s] = fp_choose_span(d->kind, p, d->dm, s, ctx->fast_paths);
             d->span_fallback[p] = fp_choose_span(FP_SK_PHONG, p, d->dm, 0, ctx->fast_paths);
         }
+        if (ctx->fb.frag) {   /* blending, alpha test or colour mask: fragment.c's span */
+            static const fp_span_entry fragment = { -1, -1, -1, -1, fp_fragment_span, "fragment" };
+            for (p = 0; p < 2; p++)
+                d->span[p][0] = d->span[p][1] = d->span_fallback[p] = &fragment;
+        }
         d->traverse = ctx->traversal == FP_TRAVERSAL_BBOX ? fp_traverse_bbox
                     : ctx->traversal == FP_TRAVERSAL_PINEDA ? fp_traverse_pineda
                     : fp_traverse_cwh;
         /* threads rasterize binned tiles; the cycle model follows one
-         * traversal on the calling thread */
-        d->raster = ctx->nthreads > 1 && !ctx->pm ? fp_raster_queue : fp_raster_now;
+         * traversal on the calling thread; per-fragment operations
+         * (fragment.c) draw serially */
+        d->raster = ctx->nthreads > 1 && !ctx->pm && !ctx->fb.frag ? fp_raster_queue
+                                                                   : fp_raster_now;
     }
 }
