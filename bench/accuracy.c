@@ -261,7 +261,6 @@ int main(int argc, char **argv)
         if ((rc = fp_cli_parse(&cli, argc, argv)) >= 0)
             return rc;
     }
-    if (size < 16 || size > 4096 || frames < 1) { fprintf(stderr, "accuracy: bad size/frames\n"); return 2; }
     if (ref_tool && access(ref_tool, X_OK) != 0) {
         fprintf(stderr, "accuracy: %s not executable: no %s rows\n", ref_tool, OSMESA_NAME);
         ref_tool = NULL;

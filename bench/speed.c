@@ -26,6 +26,7 @@
  * --quick: default and stanford-bunny at 512^2, one frame each, the flat
  * row at 1024^2 (under a minute here).  Progress on stderr.
  */
+#include "opts.h"
 #include "speed_common.h"
 #ifdef FASTPHONG_HAVE_OIIO
 #include "traversal_chart.h"
@@ -118,24 +119,30 @@ int main(int argc, char **argv)
     FILE *csv, *md;
     double t_start = speed_now_ms();
 
-    for (i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--quick")) quick = 1;
-        else if (!strcmp(argv[i], "--size") && i + 1 < argc) size = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--frames") && i + 1 < argc) frames = atoi(argv[++i]);
-        else if (!strcmp(argv[i], "--csv") && i + 1 < argc) csv_path = argv[++i];
-        else if (!strcmp(argv[i], "--md") && i + 1 < argc) md_path = argv[++i];
-        else if (!strcmp(argv[i], "--png") && i + 1 < argc) png_path = argv[++i];
-        else if (!strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
-        else if (!strcmp(argv[i], "--ref-tool") && i + 1 < argc) ref_tool = argv[++i];
-        else if (!strcmp(argv[i], "--scenes") && i + 1 < argc) only = argv[++i];
-        else {
-            fprintf(stderr, "usage: speed [--quick] [--size N] [--frames N] [--data DIR] "
-                            "[--ref-tool PATH] [--csv F] [--md F] [--png F] [--scenes a,b]\n");
-            return 2;
-        }
+    {
+        const fp_opt opts[] = {
+            { "--quick", FP_OPT_FLAG, &quick, NULL, "512x512, one frame (under a minute)", 0, 0, NULL, NULL },
+            { "--size", FP_OPT_INT, &size, "N", "image size N x N (default 1024)", 16, 4096, NULL, NULL },
+            { "--frames", FP_OPT_INT, &frames, "N", "frames per median (default 5)", 1, 1000000, NULL, NULL },
+            { "--csv", FP_OPT_PATH, &csv_path, "F", "CSV output (default speed.csv)", 0, 0, NULL, NULL },
+            { "--md", FP_OPT_PATH, &md_path, "F", "Markdown output (default speed.md)", 0, 0, NULL, NULL },
+            { "--png", FP_OPT_PATH, &png_path, "F", "chart (needs OpenImageIO)", 0, 0, NULL, NULL },
+            { "--data", FP_OPT_PATH, &data, "DIR", "the shared meshes (default $FASTPHONG_SHARED_DATA)", 0, 0, NULL, NULL },
+            { "--ref-tool", FP_OPT_PATH, &ref_tool, "PATH", "fastphong-ref, for the llvmpipe rows", 0, 0, NULL, NULL },
+            { "--scenes", FP_OPT_PATH, &only, "a,b", "only these scenes", 0, 0, NULL, NULL },
+            { NULL, FP_OPT_FLAG, NULL, NULL, NULL, 0, 0, NULL, NULL },
+        };
+        const fp_opt *tables[] = { opts, NULL };
+        fp_cli cli;
+        int rc;
+        memset(&cli, 0, sizeof cli);
+        cli.tool = "speed";
+        cli.about = "The speed goals as ratios against llvmpipe in one run (bench/).";
+        cli.tables = tables;
+        if ((rc = fp_cli_parse(&cli, argc, argv)) >= 0)
+            return rc;
     }
     if (quick) { size = 512; frames = 1; }
-    if (size < 16 || size > 4096 || frames < 1) { fprintf(stderr, "speed: bad size/frames\n"); return 2; }
     if (ref_tool && access(ref_tool, X_OK) != 0) {
         fprintf(stderr, "speed: %s not executable: no ratios\n", ref_tool);
         ref_tool = NULL;

@@ -223,9 +223,6 @@ int main(int argc, char **argv)
         }
     }
     if (nsizes == 0) { sizes[0] = 512; sizes[1] = 1024; sizes[2] = 2048; nsizes = 3; }
-    for (si = 0; si < nsizes; si++)
-        if (sizes[si] < 16 || sizes[si] > 8192) { fprintf(stderr, "traversal: bad size\n"); return 2; }
-    if (count < 1 || rsize < 300 || rsize > 8192) { fprintf(stderr, "traversal: bad count/random-size\n"); return 2; }
 
     /* which inputs */
     total = 0;
