@@ -152,4 +152,90 @@ static inline void fp_quad_at(const fp_quadreg *q, int64_t u, int64_t v,
     *fy = q->fy + vv * q->fyy + uu * q->fxy;
 }
 
+/* ---- Stepping: the one vocabulary for moving registers ------------------
+ *
+ * The traversal (traverse.c), the cycle model (pipeline.c) and the span
+ * functions move registers only through these.  They work on any register
+ * format above (the fraction only scales the value: Z in FP_ZFRAC, linear
+ * attributes in FP_LFRAC, quadratics in FP_QFRAC, edge functions as plain
+ * integers) because a step is an integer addition modulo 2^64.  dir is +1 or
+ * -1; k and n are any pixel counts (negative: backwards).  Exact: k steps of
+ * one pixel equal one move by k, whatever the path.
+ *
+ * Linear register X (value at the current position), increment dX:
+ *   fp_lin_step   X = X +- dX: a scanline step (dX_x) or a vertical move (dX_y)
+ *   fp_lin_move   X = X + k dX: k steps at once (a horizontal move)
+ * Quadratic registers F, dF_x, dF_y at the current position (fp_quadreg
+ * holds the constants Fxx, Fxy, Fyy):
+ *   fp_quad_step_x  one pixel in x: eq. (4) with (5), or its exact inverse
+ *   fp_quad_step_y  one pixel in y, likewise
+ *   fp_quad_move_x  k pixels in x at once
+ * Along a span (fp_span, tri.h) the direction is folded in: a linear
+ * register steps by +dX_x or -dX_x (fp_lin_dir) and a quadratic is a 1-D
+ * forward difference, value f, difference d towards the next pixel in dir
+ * (fp_quad_span_d), constant dd = Fxx in both directions:
+ *   fp_quad_span_step  one pixel along the span
+ *   fp_quad_span_move  n pixels along the span at once (pieces of a span,
+ *                      or lane i of a SIMD block: n = i)
+ */
+
+static inline void fp_lin_step(fp_reg *x, fp_reg d, int dir)
+{
+    if (dir > 0) *x += d; else *x -= d;
+}
+
+static inline void fp_lin_move(fp_reg *x, fp_reg d, int64_t k)
+{
+    *x += (fp_reg)k * d;
+}
+
+static inline void fp_quad_step_x(fp_reg *f, fp_reg *fx, fp_reg *fy,
+                                  const fp_quadreg *q, int dir)
+{
+    if (dir > 0) { *f += *fx; *fx += q->fxx; *fy += q->fxy; }
+    else         { *fx -= q->fxx; *fy -= q->fxy; *f -= *fx; }
+}
+
+static inline void fp_quad_step_y(fp_reg *f, fp_reg *fx, fp_reg *fy,
+                                  const fp_quadreg *q, int dir)
+{
+    if (dir > 0) { *f += *fy; *fy += q->fyy; *fx += q->fxy; }
+    else         { *fx -= q->fxy; *fy -= q->fyy; *f -= *fy; }
+}
+
+static inline void fp_quad_move_x(fp_reg *f, fp_reg *fx, fp_reg *fy,
+                                  const fp_quadreg *q, int64_t k)
+{
+    fp_reg kk = (fp_reg)k, tk = (fp_reg)((k * (k - 1)) / 2);
+    *f += kk * *fx + tk * q->fxx;
+    *fx += kk * q->fxx;
+    *fy += kk * q->fxy;
+}
+
+/* The increment of a linear register along a span in direction dir. */
+static inline fp_reg fp_lin_dir(fp_reg d, int dir)
+{
+    return dir > 0 ? d : (fp_reg)0 - d;
+}
+
+/* A quadratic's difference towards the next pixel in dir, from dF_x at the
+ * span's first pixel: +x: dF_x; -x: -(dF_x at x-1) = Fxx - dF_x. */
+static inline fp_reg fp_quad_span_d(fp_reg fx, const fp_quadreg *q, int dir)
+{
+    return dir > 0 ? fx : q->fxx - fx;
+}
+
+static inline void fp_quad_span_step(fp_reg *f, fp_reg *d, fp_reg dd)
+{
+    *f += *d;
+    *d += dd;
+}
+
+static inline void fp_quad_span_move(fp_reg *f, fp_reg *d, fp_reg dd, int64_t n)
+{
+    fp_reg m = (fp_reg)n, tn = (fp_reg)((n * (n - 1)) / 2);
+    *f += m * *d + tn * dd;
+    *d += m * dd;
+}
+
 #endif

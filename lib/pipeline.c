@@ -215,23 +215,10 @@ static void step_x(fp_pipeline *pm, int dir)
 {
     const fp_tri *t = pm->t;
     int k;
-    if (dir > 0) {
-        pm->z.x += t->z.dx;
-        for (k = 0; k < t->nlin; k++) pm->lin[k].x += t->lin[k].dx;
-        for (k = 0; k < t->nquad; k++) {
-            pm->f[k].x += pm->fx[k].x;
-            pm->fx[k].x += t->quad[k].fxx;
-            pm->fy[k].x += t->quad[k].fxy;
-        }
-    } else {
-        pm->z.x -= t->z.dx;
-        for (k = 0; k < t->nlin; k++) pm->lin[k].x -= t->lin[k].dx;
-        for (k = 0; k < t->nquad; k++) {
-            pm->fx[k].x -= t->quad[k].fxx;
-            pm->fy[k].x -= t->quad[k].fxy;
-            pm->f[k].x -= pm->fx[k].x;
-        }
-    }
+    fp_lin_step(&pm->z.x, t->z.dx, dir);
+    for (k = 0; k < t->nlin; k++) fp_lin_step(&pm->lin[k].x, t->lin[k].dx, dir);
+    for (k = 0; k < t->nquad; k++)
+        fp_quad_step_x(&pm->f[k].x, &pm->fx[k].x, &pm->fy[k].x, &t->quad[k], dir);
     pm->x += dir;
 }
 
@@ -279,23 +266,10 @@ void fp_pm_vmove(fp_pipeline *pm, int dy)
 {
     const fp_tri *t = pm->t;
     int k;
-    if (dy > 0) {
-        pm->z.ref += t->z.dy;
-        for (k = 0; k < t->nlin; k++) pm->lin[k].ref += t->lin[k].dy;
-        for (k = 0; k < t->nquad; k++) {
-            pm->f[k].ref += pm->fy[k].ref;
-            pm->fy[k].ref += t->quad[k].fyy;
-            pm->fx[k].ref += t->quad[k].fxy;
-        }
-    } else {
-        pm->z.ref -= t->z.dy;
-        for (k = 0; k < t->nlin; k++) pm->lin[k].ref -= t->lin[k].dy;
-        for (k = 0; k < t->nquad; k++) {
-            pm->fx[k].ref -= t->quad[k].fxy;
-            pm->fy[k].ref -= t->quad[k].fyy;
-            pm->f[k].ref -= pm->fy[k].ref;
-        }
-    }
+    fp_lin_step(&pm->z.ref, t->z.dy, dy);
+    for (k = 0; k < t->nlin; k++) fp_lin_step(&pm->lin[k].ref, t->lin[k].dy, dy);
+    for (k = 0; k < t->nquad; k++)
+        fp_quad_step_y(&pm->f[k].ref, &pm->fx[k].ref, &pm->fy[k].ref, &t->quad[k], dy);
     pm->y += dy;
     item(pm, pm->cfg.vmove_cycles, pm->cfg.vmove_cycles, 0);
 }

@@ -62,7 +62,10 @@
  * for the next row, then the scanline, first away from the side the
  * determinator chose and then towards it, so that X ends next to the pixel
  * the horizontal move makes the new X_ref (the register-level model,
- * pipeline.c, repeats exactly these operations).
+ * pipeline.c, repeats exactly these operations on the paper's X_ref and X
+ * registers; here only the edge functions follow the reference, and each
+ * row's covered run goes to the span function as one span in +x, with the
+ * attribute registers moved to its first pixel: see fp_walk).
  *
  * Positions known to be outside are not evaluated twice: a candidate that
  * failed bounds the scan of the next row, and a walk bounds the scan behind
@@ -75,105 +78,124 @@
  * positions in between outside the triangle.
  */
 #include "context.h"
-#include "setup.h"
 #include "traverse.h"
 #include "boundary.h"
 #include "pipeline.h"
 
 #define FP_CWH_EXCEPTION_MIN_ROWS 8
 
-/* Registers at the reference point: E1..E3, Z, linear attributes and the
- * quadratics' F, dF_x, dF_y (paper Fig. 5, X_ref of each interpolator). */
-typedef struct fp_regs {
-    fp_edges E;
-    fp_reg z;
-    fp_reg lin[FP_MAX_LIN];
+/* The traversal's state.  The boundary checking unit's registers E1..E3
+ * are at the reference (xr, y) and move as the paper's X_ref does.  The
+ * attribute registers (Z, linear, quadratic F, dF_x, dF_y) are kept at the
+ * row's anchor, column ox (u = 0), and move only with the vertical moves;
+ * each run of covered pixels gets them moved to its first pixel in closed
+ * form (fp_lin_move, fp_quad_move_x), which is the value the paper's
+ * scanline steps reach there, bit for bit (interp.h).  The cycle model
+ * (pipeline.c) keeps the paper's full X_ref and X register set. */
+typedef struct fp_walk {
+    fp_context *ctx;
+    fp_tri *t;
+    fp_triangle_stats *st;
+    fp_pipeline *pm;
+    fp_edges E;                /* at (xr, y) */
+    int xr, y, dy;
+    int lim_lo, lim_hi;        /* known-outside bounds of the row */
+    fp_reg z, lin[FP_MAX_LIN];
     fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];
-} fp_regs;
+} fp_walk;
 
-/* Load the register block at pixel (x, y) (the geometry engine's start
- * values, in closed form). */
-static void regs_at(const fp_tri *t, int x, int y, fp_regs *r)
+/* The start: edge functions at (xr, y), attribute registers at (ox, y). */
+static void walk_init(fp_walk *w, fp_context *ctx, fp_tri *t, int xr, int y, int dy)
 {
-    int64_t u = x - t->ox, v = y - t->oy;
+    int64_t u = xr - t->ox, v = y - t->oy;
     int k;
-    for (k = 0; k < 3; k++) r->E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
-    r->z = fp_lin_at(&t->z, u, v);
-    for (k = 0; k < t->nlin; k++) r->lin[k] = fp_lin_at(&t->lin[k], u, v);
-    for (k = 0; k < t->nquad; k++) fp_quad_at(&t->quad[k], u, v, &r->qf[k], &r->qx[k], &r->qy[k]);
+    w->ctx = ctx; w->t = t; w->st = &t->st; w->pm = ctx->pm;
+    w->xr = xr; w->y = y; w->dy = dy;
+    w->lim_lo = t->x0 - 1;
+    w->lim_hi = t->x1 + 1;
+    for (k = 0; k < 3; k++) w->E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
+    w->z = fp_lin_at(&t->z, 0, v);
+    for (k = 0; k < t->nlin; k++) w->lin[k] = fp_lin_at(&t->lin[k], 0, v);
+    for (k = 0; k < t->nquad; k++)
+        fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
+    if (w->pm) fp_pm_begin(w->pm, t, xr, y);
 }
 
-/* Horizontal move by k pixels: X_ref = X of the pixel k steps away.  The
- * closed form equals k scanline steps exactly (integer registers). */
-static void regs_move_x(const fp_tri *t, fp_regs *r, int64_t k)
+/* The boundary check of one position, counted as a visit. */
+static int visit(fp_walk *w, const fp_edges *E)
 {
-    int i;
-    fp_reg kk = (fp_reg)k, tk = (fp_reg)((k * (k - 1)) / 2);
-    fp_bc_step_x(&r->E, t->ex, k);
-    r->z += kk * t->z.dx;
-    for (i = 0; i < t->nlin; i++) r->lin[i] += kk * t->lin[i].dx;
-    for (i = 0; i < t->nquad; i++) {
-        const fp_quadreg *q = &t->quad[i];
-        r->qf[i] += kk * r->qx[i] + tk * q->fxx;
-        r->qx[i] += kk * q->fxx;
-        r->qy[i] += kk * q->fxy;
-    }
+    int in = fp_bc_inside(E);
+    w->st->visited++;
+    if (!in) w->st->visited_outside++;
+    return in;
 }
 
-/* Vertical move: X_ref = X_ref +- dX_y (eq. 4/5 in y). */
-static void regs_move_y(const fp_tri *t, fp_regs *r, int dir)
+/* Scanline step: X = X +- dX_x, and its boundary check. */
+static int step_visit(fp_walk *w, fp_edges *E, int dir)
 {
-    int i;
-    if (dir > 0) {
-        fp_bc_step_y(&r->E, t->ey, 1);
-        r->z += t->z.dy;
-        for (i = 0; i < t->nlin; i++) r->lin[i] += t->lin[i].dy;
-        for (i = 0; i < t->nquad; i++) {
-            r->qf[i] += r->qy[i];
-            r->qy[i] += t->quad[i].fyy;
-            r->qx[i] += t->quad[i].fxy;
-        }
-    } else {
-        fp_bc_step_y(&r->E, t->ey, -1);
-        r->z -= t->z.dy;
-        for (i = 0; i < t->nlin; i++) r->lin[i] -= t->lin[i].dy;
-        for (i = 0; i < t->nquad; i++) {
-            r->qx[i] -= t->quad[i].fxy;
-            r->qy[i] -= t->quad[i].fyy;
-            r->qf[i] -= r->qy[i];
-        }
-    }
+    int in;
+    fp_bc_step_x(E, w->t->ex, dir);
+    in = visit(w, E);
+    if (w->pm) fp_pm_step(w->pm, dir, in);
+    return in;
 }
 
-/* Scanline interpolation of n pixels from the reference in direction dir:
- * X = X_ref (skip = 0) or X = X_ref +- dX_x (skip = 1), then X = X +- dX_x. */
-static void emit_span(fp_context *ctx, fp_tri *t, const fp_regs *r, int x,
-                      int y, int dir, int n, int skip)
+/* Horizontal move: X_ref = X of the pixel at x. */
+static void hmove(fp_walk *w, int x)
 {
+    fp_bc_step_x(&w->E, w->t->ex, x - w->xr);
+    w->xr = x;
+    w->st->horizontal_moves++;
+    if (w->pm) fp_pm_hmove(w->pm, x);
+}
+
+/* Vertical move: X_ref = X_ref +- dX_y (eq. 4/5 in y).  vmove_dir is
+ * inlined with a constant dy, so its loops carry no branch. */
+static inline void vmove_dir(fp_walk *w, int dy)
+{
+    const fp_tri *t = w->t;
+    int k;
+    fp_bc_step_y(&w->E, t->ey, dy);
+    fp_lin_step(&w->z, t->z.dy, dy);
+    for (k = 0; k < t->nlin; k++) fp_lin_step(&w->lin[k], t->lin[k].dy, dy);
+    for (k = 0; k < t->nquad; k++)
+        fp_quad_step_y(&w->qf[k], &w->qx[k], &w->qy[k], &t->quad[k], dy);
+    w->y += dy;
+    w->st->vertical_moves++;
+    if (w->pm) fp_pm_vmove(w->pm, dy);
+}
+
+static void vmove(fp_walk *w)
+{
+    if (w->dy > 0) vmove_dir(w, 1); else vmove_dir(w, -1);
+}
+
+/* Hand the n covered pixels of the row from x on (in +x) to the span
+ * function, with the registers moved from the anchor to x. */
+static void emit_span(fp_walk *w, int x, int n)
+{
+    fp_tri *t = w->t;
+    int64_t u = x - t->ox;
     fp_span s;
     int k;
-    if (n <= 0) return;
-    s.x = x; s.y = y; s.dir = dir; s.n = n;
-    s.z = r->z;
-    s.dz = dir > 0 ? t->z.dx : (fp_reg)0 - t->z.dx;
+    w->st->covered += (uint32_t)n;
+    s.x = x; s.y = w->y; s.dir = 1; s.n = n;
+    s.z = w->z;
+    fp_lin_move(&s.z, t->z.dx, u);
+    s.dz = t->z.dx;
     for (k = 0; k < t->nlin; k++) {
-        s.lin[k] = r->lin[k];
-        s.dlin[k] = dir > 0 ? t->lin[k].dx : (fp_reg)0 - t->lin[k].dx;
+        s.lin[k] = w->lin[k];
+        fp_lin_move(&s.lin[k], t->lin[k].dx, u);
+        s.dlin[k] = t->lin[k].dx;
     }
     for (k = 0; k < t->nquad; k++) {
-        /* difference towards the next pixel in dir: +x: dF_x; -x: -(dF_x
-         * at x-1) = Fxx - dF_x.  Both then grow by Fxx per step. */
-        s.qf[k] = r->qf[k];
-        s.qd[k] = dir > 0 ? r->qx[k] : t->quad[k].fxx - r->qx[k];
+        fp_reg f = w->qf[k], fx = w->qx[k], fy = w->qy[k];
+        fp_quad_move_x(&f, &fx, &fy, &t->quad[k], u);
+        s.qf[k] = f;
+        s.qd[k] = fp_quad_span_d(fx, &t->quad[k], 1);
         s.qdd[k] = t->quad[k].fxx;
     }
-    if (skip) {
-        s.x += dir;
-        s.z += s.dz;
-        for (k = 0; k < t->nlin; k++) s.lin[k] += s.dlin[k];
-        for (k = 0; k < t->nquad; k++) { s.qf[k] += s.qd[k]; s.qd[k] += s.qdd[k]; }
-    }
-    t->span(&ctx->fb, t, &s);
+    t->span(&w->ctx->fb, t, &s);
 }
 
 /* Direction determinator (paper Fig. 6), for a traversal moving dy. */
@@ -198,162 +220,118 @@ static int determinator(const fp_tri *t, const fp_edges *E, int dy)
     return d;
 }
 
-static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
+/* Reference outside: walk along the row with the determinator.  Returns 1
+ * when a centre inside was found (the new reference), 0 when the row is
+ * empty, -1 when the traversal has passed the end. */
+static int walk_row(fp_walk *w)
 {
-    fp_triangle_stats *st = &t->st;
-    fp_pipeline *pm = ctx->pm;
-    fp_regs R;
-    int top = 0, bot = 0, start, dy, y, yend, xr, k;
-    int have_span = 0, sl = 0, sr = 0;
-    int known = 0, known_in = 0;           /* ref already evaluated? */
-    int lim_lo, lim_hi;                    /* known-outside bounds of the row */
+    const fp_tri *t = w->t;
+    int x = w->xr, dw = determinator(t, &w->E, w->dy), row = 0;
+    fp_edges E = w->E;
+    w->st->ref_outside++;
+    if (dw == DIR_END) return -1;
+    while (dw != DIR_NONE) {
+        int d2;
+        if (x + dw <= w->lim_lo || x + dw >= w->lim_hi) break;   /* known outside */
+        x += dw;
+        if (step_visit(w, &E, dw)) { row = 1; break; }
+        d2 = determinator(t, &E, w->dy);
+        if (d2 == DIR_END) return -1;
+        if (d2 != dw) break;
+    }
+    if (row) {
+        if (dw > 0) w->lim_lo = x - 1; else w->lim_hi = x + 1;
+    }
+    /* the reference follows the walk (the staircase along the edge), also
+     * when the row proved empty */
+    if (x != w->xr) hmove(w, x);
+    return row;
+}
 
+/* Scanline interpolation from the reference in dir up to the row's
+ * known-outside bound: X = X_ref, then X = X +- dX_x while inside.
+ * Returns the last pixel inside. */
+static int scan(fp_walk *w, int dir)
+{
+    fp_edges E = w->E;
+    int x = w->xr;
+    if (w->pm) fp_pm_scan(w->pm);
+    while ((dir > 0 ? x + 1 < w->lim_hi : x - 1 > w->lim_lo) && step_visit(w, &E, dir))
+        x += dir;
+    return x;
+}
+
+/* The start-vertex rule (see the top of this file): the reference column
+ * and the direction; the first row is the box's top or bottom. */
+static int start_column(const fp_tri *t, int paper, int *dy)
+{
+    int top = 0, bot = 0, start, k, xr;
     for (k = 1; k < 3; k++) {
         if (t->vy[k] > t->vy[top]) top = k;
         if (t->vy[k] < t->vy[bot]) bot = k;
     }
-    start = top; dy = -1;
-    if (paper) {
+    start = top; *dy = -1;
+    if (paper && t->y1 - t->y0 + 1 >= FP_CWH_EXCEPTION_MIN_ROWS) {
         int o1 = (bot + 1) % 3, o2 = (bot + 2) % 3;
         int32_t xb = t->vx[bot], xa = t->vx[o1], xc = t->vx[o2];
         int unique = t->vy[o1] != t->vy[bot] && t->vy[o2] != t->vy[bot];
-        if (unique && t->y1 - t->y0 + 1 >= FP_CWH_EXCEPTION_MIN_ROWS &&
-            ((xa < xb && xb < xc) || (xc < xb && xb < xa))) { start = bot; dy = 1; }
+        if (unique && ((xa < xb && xb < xc) || (xc < xb && xb < xa))) { start = bot; *dy = 1; }
     }
-    y = dy < 0 ? t->y1 : t->y0;
-    yend = dy < 0 ? t->y0 : t->y1;
     xr = (int)fp_floor_div256(t->vx[start]);
     if (xr < t->x0) xr = t->x0;
     if (xr > t->x1) xr = t->x1;
-    regs_at(t, xr, y, &R);
-    if (pm) fp_pm_begin(pm, t, xr, y);
-    lim_lo = t->x0 - 1;
-    lim_hi = t->x1 + 1;
+    return xr;
+}
 
+static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
+{
+    fp_walk w;
+    int dy, xr = start_column(t, paper, &dy), yend = dy < 0 ? t->y0 : t->y1;
+    int known = 0, known_in = 0;           /* reference already checked? */
+
+    walk_init(&w, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy);
     for (;;) {
-        int in, row = 1, next = y != yend, cand_in = 0, d = DIR_NONE;
-        st->rows++;
-        if (pm) fp_pm_row(pm);
-        if (known) {
-            in = known_in;
-        } else {
-            in = fp_bc_inside(&R.E);
-            st->visited++;
-            if (!in) st->visited_outside++;
-        }
-        if (pm) fp_pm_ref(pm, in, !known);
-        if (!in) {
-            /* reference outside: walk along the row with the determinator */
-            int x = xr, dw = determinator(t, &R.E, dy);
-            fp_edges E = R.E;
-            st->ref_outside++;
-            if (dw == DIR_END) break;
-            row = 0;
-            while (dw != DIR_NONE) {
-                int inside;
-                if (x + dw <= lim_lo || x + dw >= lim_hi) break;  /* known outside */
-                x += dw;
-                fp_bc_step_x(&E, t->ex, dw);
-                st->visited++;
-                inside = fp_bc_inside(&E);
-                if (pm) fp_pm_step(pm, dw, inside);
-                if (inside) { row = 1; break; }
-                st->visited_outside++;
-                {
-                    int d2 = determinator(t, &E, dy);
-                    if (d2 == DIR_END) goto done;
-                    if (d2 != dw) break;
-                }
-            }
-            if (row) {
-                if (dw > 0) lim_lo = x - 1; else lim_hi = x + 1;
-            }
-            if (x != xr) {
-                /* the reference follows the walk (the staircase along the
-                 * edge), also when the row proved empty */
-                regs_move_x(t, &R, x - xr);
-                xr = x;
-                st->horizontal_moves++;
-                if (pm) fp_pm_hmove(pm, x);
-            }
-        }
+        int in, row = 1, next = w.y != yend, cand_in = 0, d = DIR_NONE, sl = 0, sr = 0;
+        w.st->rows++;
+        if (w.pm) fp_pm_row(w.pm);
+        in = known ? known_in : visit(&w, &w.E);
+        if (w.pm) fp_pm_ref(w.pm, in, !known);
+        if (!in && (row = walk_row(&w)) < 0) break;
         if (next) {
             /* candidate for the next row, checked before the scanline so
              * that the scan ends on the side the reference will move to */
-            fp_edges C = R.E;
+            fp_edges C = w.E;
             fp_bc_step_y(&C, t->ey, dy);
-            st->visited++;
-            cand_in = fp_bc_inside(&C);
-            if (pm) fp_pm_candidate(pm);
-            if (!cand_in) {
-                st->visited_outside++;
-                d = determinator(t, &C, dy);
-            }
+            cand_in = visit(&w, &C);
+            if (w.pm) fp_pm_candidate(w.pm);
+            if (!cand_in) d = determinator(t, &C, dy);
         }
         if (row) {
-            int xrt = xr, xlt = xr, side;
-            for (side = 0; side < 2; side++) {
-                /* scan away from the move direction first */
+            int side;
+            for (side = 0; side < 2; side++) {   /* away from the move first */
                 int dir = (side == 0) == (d > 0) ? -1 : 1;
-                fp_edges E = R.E;
-                if (pm) fp_pm_scan(pm);
-                if (dir > 0) {
-                    while (xrt + 1 < lim_hi) {
-                        int inside;
-                        fp_bc_step_x(&E, t->ex, 1);
-                        st->visited++;
-                        inside = fp_bc_inside(&E);
-                        if (pm) fp_pm_step(pm, 1, inside);
-                        if (!inside) { st->visited_outside++; break; }
-                        xrt++;
-                    }
-                } else {
-                    while (xlt - 1 > lim_lo) {
-                        int inside;
-                        fp_bc_step_x(&E, t->ex, -1);
-                        st->visited++;
-                        inside = fp_bc_inside(&E);
-                        if (pm) fp_pm_step(pm, -1, inside);
-                        if (!inside) { st->visited_outside++; break; }
-                        xlt--;
-                    }
-                }
+                if (dir > 0) sr = scan(&w, 1); else sl = scan(&w, -1);
             }
-            st->covered += (uint32_t)(xrt - xlt + 1);
-            emit_span(ctx, t, &R, xr, y, 1, xrt - xr + 1, 0);
-            emit_span(ctx, t, &R, xr, y, -1, xr - xlt, 1);
-            have_span = 1; sl = xlt; sr = xrt;
-        } else {
-            have_span = 0;
+            emit_span(&w, sl, sr - sl + 1);
         }
         if (!next) break;
 
         /* horizontal move (the paper's traversal only), vertical move */
-        lim_lo = t->x0 - 1;
-        lim_hi = t->x1 + 1;
-        known = 0;
-        if (cand_in) {
-            known = 1; known_in = 1;
-        } else {
+        w.lim_lo = t->x0 - 1;
+        w.lim_hi = t->x1 + 1;
+        known = 1; known_in = cand_in;
+        if (!cand_in) {
+            int target = d > 0 ? sr : sl;
             if (d == DIR_END) break;
-            if (paper && have_span && d != DIR_NONE && (d > 0 ? sr : sl) != xr) {
-                int target = d > 0 ? sr : sl;
-                if (d > 0) lim_lo = xr; else lim_hi = xr;
-                regs_move_x(t, &R, target - xr);
-                xr = target;
-                st->horizontal_moves++;
-                if (pm) fp_pm_hmove(pm, target);
-            } else {
-                known = 1; known_in = 0;
+            if (paper && row && d != DIR_NONE && target != w.xr) {
+                if (d > 0) w.lim_lo = w.xr; else w.lim_hi = w.xr;
+                hmove(&w, target);
+                known = 0;
             }
         }
-        regs_move_y(t, &R, dy);
-        st->vertical_moves++;
-        if (pm) fp_pm_vmove(pm, dy);
-        y += dy;
+        vmove(&w);
     }
-done:
-    if (pm) fp_pm_end(pm, st);
+    if (w.pm) fp_pm_end(w.pm, w.st);
 }
 
 void fp_traverse_cwh(fp_context *ctx, fp_tri *t)
@@ -368,43 +346,31 @@ void fp_traverse_pineda(fp_context *ctx, fp_tri *t)
 
 void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
 {
-    fp_triangle_stats *st = &t->st;
-    fp_pipeline *pm = ctx->pm;
-    int x, y;
-    if (pm) fp_pm_begin(pm, t, t->x0, t->y0);
-    for (y = t->y0; y <= t->y1; y++) {
-        fp_edges E;
-        int run = 0, in_run = 0;
-        int64_t u = t->x0 - t->ox, v = y - t->oy;   /* the box may be a tile's */
-        int k;
-        st->rows++;
-        if (pm) fp_pm_row(pm);
-        for (k = 0; k < 3; k++) E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
+    fp_walk w;
+    walk_init(&w, ctx, t, t->x0, t->y0, 1);   /* the box may be a tile's */
+    while (w.y <= t->y1) {
+        fp_edges E = w.E;
+        int x, run = 0, in_run = 0;
+        w.st->rows++;
+        if (w.pm) fp_pm_row(w.pm);
         for (x = t->x0; x <= t->x1 + 1; x++) {
             int in = 0;
             if (x <= t->x1) {
-                in = fp_bc_inside(&E);
-                st->visited++;
-                if (!in) st->visited_outside++;
-                if (pm) {
-                    if (x == t->x0) fp_pm_ref(pm, in, 1);
-                    else fp_pm_step(pm, 1, in);
+                in = visit(&w, &E);
+                if (w.pm) {
+                    if (x == t->x0) fp_pm_ref(w.pm, in, 1);
+                    else fp_pm_step(w.pm, 1, in);
                 }
                 fp_bc_step_x(&E, t->ex, 1);
             }
             if (in && !in_run) { run = x; in_run = 1; }
             if (!in && in_run) {
-                fp_regs R;
-                regs_at(t, run, y, &R);
-                st->covered += (uint32_t)(x - run);
-                emit_span(ctx, t, &R, run, y, 1, x - run, 0);
+                emit_span(&w, run, x - run);
                 in_run = 0;
             }
         }
-        if (y < t->y1) {
-            st->vertical_moves++;
-            if (pm) fp_pm_vmove(pm, 1);
-        }
+        if (w.y == t->y1) break;
+        vmove(&w);
     }
-    if (pm) fp_pm_end(pm, st);
+    if (w.pm) fp_pm_end(w.pm, w.st);
 }
