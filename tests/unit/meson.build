@@ -41,6 +41,12 @@ exe = executable('test_traversal_props', 'test_traversal_props.c',
 test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 120,
      priority : 10)
 
+# Visit statistics and spans of the traversals on hand-worked triangles.
+exe = executable('test_visit_counts', 'test_visit_counts.c',
+                 dependencies : fastphong_core_dep,
+                 include_directories : fpt_inc)
+test('visit_counts', exe, suite : 'unit', env : test_env, timeout : 30)
+
 # Threads: byte-identical images and exact per-triangle statistics for
 # 1, 2, 3 and 8 threads; suite 'thread' is the ThreadSanitizer stage's
 # (.ci/run, with FPT_QUICK=1).
