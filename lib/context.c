@@ -1,56 +1,16 @@
 /*
- * context.c - context creation, buffers, errors, frame operations and the
- * state setters.  Setters validate their arguments with GL semantics, store
- * the state and mark dirty bits; nothing is derived here.
+ * context.c - context creation, buffers, frame operations and the state
+ * setters, the cycle model's switch among them.  Setters validate their
+ * arguments with GL semantics, store the state and mark dirty bits;
+ * nothing is derived here.  Errors are recorded by error.c.
  */
 #include "context.h"
 #include "pipeline.h"
-#include <stdarg.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>
 
 static const float ident[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
-
-const char *fp_error_string(fp_enum code)
-{
-    switch (code) {
-    case FP_NO_ERROR:          return "no error";
-    case FP_INVALID_ENUM:      return "invalid enum";
-    case FP_INVALID_VALUE:     return "invalid value";
-    case FP_INVALID_OPERATION: return "invalid operation";
-    case FP_STACK_OVERFLOW:    return "stack overflow";
-    case FP_STACK_UNDERFLOW:   return "stack underflow";
-    case FP_OUT_OF_MEMORY:     return "out of memory";
-    default:                   return "unknown error";
-    }
-}
-
-void fp_set_error(fp_context *ctx, fp_enum code, const char *fmt, ...)
-{
-    va_list ap;
-    if (ctx->error != FP_NO_ERROR) return;   /* first error sticks (GL) */
-    ctx->error = code;
-    va_start(ap, fmt);
-    vsnprintf(ctx->errmsg, sizeof ctx->errmsg, fmt, ap);
-    va_end(ap);
-}
-
-fp_enum fp_get_error(fp_context *ctx)
-{
-    fp_enum e;
-    if (!ctx) return FP_INVALID_OPERATION;
-    e = ctx->error;
-    ctx->error = FP_NO_ERROR;
-    return e;
-}
-
-const char *fp_get_error_message(const fp_context *ctx)
-{
-    if (!ctx) return "NULL context";
-    return ctx->error == FP_NO_ERROR ? "no error" : ctx->errmsg;
-}
 
 static void default_material(fp_material *m)
 {
@@ -477,4 +437,58 @@ int fp_get_threads(fp_context *ctx)
 void fp_finish(fp_context *ctx)
 {
     OUTSIDE_BEGIN(ctx, "fp_finish");   /* which draws the queue */
+}
+
+/* Scissor box (scissor.c) and polygon offset (offset.c). */
+void fp_scissor(fp_context *ctx, int x, int y, int width, int height)
+{
+    OUTSIDE_BEGIN(ctx, "fp_scissor");
+    if (width < 0 || height < 0) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_scissor: negative size %dx%d", width, height);
+        return;
+    }
+    ctx->sc_x = x; ctx->sc_y = y; ctx->sc_w = width; ctx->sc_h = height;
+    ctx->sc_set = 1;
+}
+
+void fp_polygon_offset(fp_context *ctx, float factor, float units)
+{
+    OUTSIDE_BEGIN(ctx, "fp_polygon_offset");
+    if (!isfinite(factor) || !isfinite(units)) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_polygon_offset: non-finite argument");
+        return;
+    }
+    ctx->offset_factor = factor;
+    ctx->offset_units = units;
+}
+
+/* ---- the cycle model (pipeline.c): on, off, its buffers ------------------------ */
+
+void fp_pipeline_model(fp_context *ctx, const fp_pipeline_config *cfg)
+{
+    OUTSIDE_BEGIN(ctx, "fp_pipeline_model");
+    ctx->dirty |= FP_DIRTY_RASTER;   /* the model draws on the calling thread */
+    fp_pm_destroy(ctx->pm);
+    ctx->pm = NULL;
+    if (!cfg) return;
+    if (cfg->bc_cycles > 1000 || cfg->fp_cycles > 1000 || cfg->fb_cycles > 1000 ||
+        cfg->vmove_cycles > 1000 || cfg->hmove_cycles > 1000 || cfg->row_cycles > 1000 ||
+        cfg->triangle_cycles > 1000000) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_pipeline_model: cycle count out of range");
+        return;
+    }
+    ctx->pm = fp_pm_create(ctx->width, ctx->height, cfg);
+    if (ctx->pm) ctx->pm->fs = &ctx->stats;
+    if (!ctx->pm)
+        fp_set_error(ctx, FP_OUT_OF_MEMORY, "fp_pipeline_model: no memory for its buffers");
+}
+
+const uint8_t *fp_pipeline_color(fp_context *ctx)
+{
+    return ctx && ctx->pm ? ctx->pm->color : NULL;
+}
+
+const uint32_t *fp_pipeline_depth(fp_context *ctx)
+{
+    return ctx && ctx->pm ? ctx->pm->depth : NULL;
 }

@@ -372,10 +372,3 @@ const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int lights,
     }
     return &span_table[n - 1];
 }
-
-const char *fp_current_span_name(fp_context *ctx)
-{
-    if (!ctx) return "";
-    fp_validate(ctx);
-    return ctx->derived.span[1][ctx->derived.kind == FP_SK_FASTPHONG]->name;
-}

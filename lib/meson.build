@@ -1,7 +1,8 @@
 # libfastphong: C99, needs only libc and libm.  One source file per stage
-# of the pipeline; see README.md for the map.
+# of the pipeline; see README.md for the map, lib/README.md for who calls whom.
 fp_sources = files(
-  'context.c',     # context, buffers, errors, state setters
+  'context.c',     # context, buffers, state setters
+  'error.c',       # the error record (a leaf: called by all, calls none)
   'matrix.c',      # MODELVIEW / PROJECTION stacks
   'lights.c',      # light, light model and material setters
   'immediate.c',   # begin/end, vertex attributes, bulk draw

@@ -6,21 +6,11 @@
  * depth buffer's resolution 1/(2^32-1).  The depth register's plane is
  * shifted by o in its own units (z*(2^32-1), FP_ZFRAC fraction bits) and
  * the triangle's depth range [zlo, zhi] with it, clamped to [0, 1].
+ * The setter, fp_polygon_offset, is with the others in context.c.
  */
 #include "context.h"
 #include "setup.h"
 #include <math.h>
-
-void fp_polygon_offset(fp_context *ctx, float factor, float units)
-{
-    OUTSIDE_BEGIN(ctx, "fp_polygon_offset");
-    if (!isfinite(factor) || !isfinite(units)) {
-        fp_set_error(ctx, FP_INVALID_VALUE, "fp_polygon_offset: non-finite argument");
-        return;
-    }
-    ctx->offset_factor = factor;
-    ctx->offset_units = units;
-}
 
 void fp_offset_triangle(const fp_context *ctx, fp_tri *t)
 {

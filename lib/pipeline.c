@@ -53,8 +53,7 @@
  * empty when the model is turned on and after fp_reset_stats(): the frame
  * total of cycles is then lower than the chain expects.
  */
-#include "context.h"
-#include "setup.h"
+#include "tri.h"
 #include "pipeline.h"
 #include <stdlib.h>
 #include <string.h>
@@ -283,35 +282,4 @@ void fp_pm_end(fp_pipeline *pm, fp_triangle_stats *st)
         pm->ovl_expect += st->cycles;
     }
     pm->t = NULL;
-}
-
-/* ---- public API -------------------------------------------------------------- */
-
-void fp_pipeline_model(fp_context *ctx, const fp_pipeline_config *cfg)
-{
-    OUTSIDE_BEGIN(ctx, "fp_pipeline_model");
-    ctx->dirty |= FP_DIRTY_RASTER;   /* the model draws on the calling thread */
-    fp_pm_destroy(ctx->pm);
-    ctx->pm = NULL;
-    if (!cfg) return;
-    if (cfg->bc_cycles > 1000 || cfg->fp_cycles > 1000 || cfg->fb_cycles > 1000 ||
-        cfg->vmove_cycles > 1000 || cfg->hmove_cycles > 1000 || cfg->row_cycles > 1000 ||
-        cfg->triangle_cycles > 1000000) {
-        fp_set_error(ctx, FP_INVALID_VALUE, "fp_pipeline_model: cycle count out of range");
-        return;
-    }
-    ctx->pm = fp_pm_create(ctx->width, ctx->height, cfg);
-    if (ctx->pm) ctx->pm->fs = &ctx->stats;
-    if (!ctx->pm)
-        fp_set_error(ctx, FP_OUT_OF_MEMORY, "fp_pipeline_model: no memory for its buffers");
-}
-
-const uint8_t *fp_pipeline_color(fp_context *ctx)
-{
-    return ctx && ctx->pm ? ctx->pm->color : NULL;
-}
-
-const uint32_t *fp_pipeline_depth(fp_context *ctx)
-{
-    return ctx && ctx->pm ? ctx->pm->depth : NULL;
 }

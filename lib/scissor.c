@@ -3,22 +3,12 @@
  * a clamp of every primitive's pixel box (setup.c, lines.c) and of the
  * cleared area: the span functions never see it, and scissored pixels are
  * never visited.  fp_context_create leaves the box at (0, 0, width,
- * height); the test is off until FP_SCISSOR_TEST is enabled.
+ * height); the test is off until FP_SCISSOR_TEST is enabled.  The
+ * setter, fp_scissor, is with the others in context.c.
  */
 #include "context.h"
 #include "pipeline.h"
 #include <string.h>
-
-void fp_scissor(fp_context *ctx, int x, int y, int width, int height)
-{
-    OUTSIDE_BEGIN(ctx, "fp_scissor");
-    if (width < 0 || height < 0) {
-        fp_set_error(ctx, FP_INVALID_VALUE, "fp_scissor: negative size %dx%d", width, height);
-        return;
-    }
-    ctx->sc_x = x; ctx->sc_y = y; ctx->sc_w = width; ctx->sc_h = height;
-    ctx->sc_set = 1;
-}
 
 /* [x0, x1) x [y0, y1) half-open here, as setup.c holds its box. */
 void fp_scissor_clamp(const fp_context *ctx, int *x0, int *y0, int *x1, int *y1)

@@ -152,3 +152,11 @@ void fp_validate(fp_context *ctx)
                                                                    : fp_raster_now;
     }
 }
+
+/* The span function validate chose for the current state (tests, tools). */
+const char *fp_current_span_name(fp_context *ctx)
+{
+    if (!ctx) return "";
+    fp_validate(ctx);
+    return ctx->derived.span[1][ctx->derived.kind == FP_SK_FASTPHONG]->name;
+}
