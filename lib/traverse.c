@@ -86,12 +86,14 @@
 
 /* The traversal's state.  The boundary checking unit's registers E1..E3
  * are at the reference (xr, y) and move as the paper's X_ref does.  The
- * attribute registers (Z, linear, quadratic F, dF_x, dF_y) are kept at the
- * row's anchor, column ox (u = 0), and move only with the vertical moves;
- * each run of covered pixels gets them moved to its first pixel in closed
- * form (fp_lin_move, fp_quad_move_x), which is the value the paper's
- * scanline steps reach there, bit for bit (interp.h).  The cycle model
- * (pipeline.c) keeps the paper's full X_ref and X register set. */
+ * attribute registers of a run of covered pixels are made at its first
+ * pixel, equal bit for bit to what the paper's scanline steps reach there
+ * (interp.h): linear ones (Z, colours, normals, ...) in closed form from
+ * the local origin (fp_lin_at: two products, cheaper than keeping them
+ * stepped), the quadratics' F, dF_x, dF_y from the row's anchor at column
+ * ox (u = 0), which moves only with the vertical moves (fp_quad_step_y),
+ * by fp_quad_move_x.  The cycle model (pipeline.c) keeps the paper's full
+ * X_ref and X register set. */
 typedef struct fp_walk {
     fp_context *ctx;
     fp_tri *t;
@@ -100,11 +102,10 @@ typedef struct fp_walk {
     fp_edges E;                /* at (xr, y) */
     int xr, y, dy;
     int lim_lo, lim_hi;        /* known-outside bounds of the row */
-    fp_reg z, lin[FP_MAX_LIN];
-    fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];
+    fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];   /* at (ox, y) */
 } fp_walk;
 
-/* The start: edge functions at (xr, y), attribute registers at (ox, y). */
+/* The start: edge functions at (xr, y), quadratics at (ox, y). */
 static void walk_init(fp_walk *w, fp_context *ctx, fp_tri *t, int xr, int y, int dy)
 {
     int64_t u = xr - t->ox, v = y - t->oy;
@@ -114,8 +115,6 @@ static void walk_init(fp_walk *w, fp_context *ctx, fp_tri *t, int xr, int y, int
     w->lim_lo = t->x0 - 1;
     w->lim_hi = t->x1 + 1;
     for (k = 0; k < 3; k++) w->E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
-    w->z = fp_lin_at(&t->z, 0, v);
-    for (k = 0; k < t->nlin; k++) w->lin[k] = fp_lin_at(&t->lin[k], 0, v);
     for (k = 0; k < t->nquad; k++)
         fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
     if (w->pm) fp_pm_begin(w->pm, t, xr, y);
@@ -156,8 +155,6 @@ static inline void vmove_dir(fp_walk *w, int dy)
     const fp_tri *t = w->t;
     int k;
     fp_bc_step_y(&w->E, t->ey, dy);
-    fp_lin_step(&w->z, t->z.dy, dy);
-    for (k = 0; k < t->nlin; k++) fp_lin_step(&w->lin[k], t->lin[k].dy, dy);
     for (k = 0; k < t->nquad; k++)
         fp_quad_step_y(&w->qf[k], &w->qx[k], &w->qy[k], &t->quad[k], dy);
     w->y += dy;
@@ -171,21 +168,19 @@ static void vmove(fp_walk *w)
 }
 
 /* Hand the n covered pixels of the row from x on (in +x) to the span
- * function, with the registers moved from the anchor to x. */
+ * function, with the registers at x. */
 static void emit_span(fp_walk *w, int x, int n)
 {
     fp_tri *t = w->t;
-    int64_t u = x - t->ox;
+    int64_t u = x - t->ox, v = w->y - t->oy;
     fp_span s;
     int k;
     w->st->covered += (uint32_t)n;
     s.x = x; s.y = w->y; s.dir = 1; s.n = n;
-    s.z = w->z;
-    fp_lin_move(&s.z, t->z.dx, u);
+    s.z = fp_lin_at(&t->z, u, v);
     s.dz = t->z.dx;
     for (k = 0; k < t->nlin; k++) {
-        s.lin[k] = w->lin[k];
-        fp_lin_move(&s.lin[k], t->lin[k].dx, u);
+        s.lin[k] = fp_lin_at(&t->lin[k], u, v);
         s.dlin[k] = t->lin[k].dx;
     }
     for (k = 0; k < t->nquad; k++) {
