@@ -154,11 +154,15 @@ static inline void fp_quad_at(const fp_quadreg *q, int64_t u, int64_t v,
 
 /* ---- Stepping: the one vocabulary for moving registers ------------------
  *
- * The traversal (traverse.c), the cycle model (pipeline.c) and the span
- * functions move registers only through these.  They work on any register
+ * The cycle model (pipeline.c) steps the paper's registers with these; the
+ * traversal (traverse.c) moves its quadratics with them and makes linear
+ * registers with fp_lin_at; the span forms at the end are the per-pixel
+ * and n-pixel steps of an fp_span for the span functions (funit.c,
+ * fragment.c, SIMD lanes).  They work on any register
  * format above (the fraction only scales the value: Z in FP_ZFRAC, linear
- * attributes in FP_LFRAC, quadratics in FP_QFRAC, edge functions as plain
- * integers) because a step is an integer addition modulo 2^64.  dir is +1 or
+ * attributes in FP_LFRAC, quadratics in FP_QFRAC; the edge functions, plain
+ * int64_t, step in boundary.h) because a step is an integer addition
+ * modulo 2^64.  dir is +1 or
  * -1; k and n are any pixel counts (negative: backwards).  Exact: k steps of
  * one pixel equal one move by k, whatever the path.
  *
