@@ -128,6 +128,26 @@ static void box(const char *name, const fp_tri *t, int x0, int y0, int x1, int y
               t->y0, t->y1, x0, x1, y0, y1);
 }
 
+/* The three traversals on one triangle whose box is [0,bx1] x [0,by1]:
+ * statistics e[cwh, pineda, bbox]; spans sp (cwh and Pineda's), spb the
+ * bounding box's (NULL: not checked). */
+static void three(fp_context *ctx, const char *name, const int32_t px[3], const int32_t py[3],
+                  int bx1, int by1, const expect e[3], const span_rec *sp, int nsp,
+                  const span_rec *spb)
+{
+    static const char *const names[3] = { "cwh", "pineda", "bbox" };
+    const fp_traverse_fn fn[3] = { fp_traverse_cwh, fp_traverse_pineda, fp_traverse_bbox };
+    fp_tri t;
+    int i;
+    for (i = 0; i < 3; i++) {
+        FPT_CHECK(run(ctx, fn[i], px, py, &t), "%s: empty box", name);
+        if (i == 0) box(name, &t, 0, 0, bx1, by1);
+        check(name, names[i], &t, &e[i]);
+        if (i < 2) check_spans(name, names[i], sp, nsp);
+        else if (spb) check_spans(name, names[i], spb, nsp);
+    }
+}
+
 int main(void)
 {
     fp_enum err = 0;
@@ -136,37 +156,21 @@ int main(void)
     FPT_CHECK(ctx != NULL, "fp_context_create failed: 0x%x", err);
     if (!ctx) return fpt_finish("test_visit_counts");
 
-    {   /* A */
+    {   /* A: the bounding box delivers its rows bottom-up */
         static const int32_t px[3] = { 0, 4, 0 }, py[3] = { 0, 0, 4 };
-        static const expect e = { 10, 4, 6, 4, 3, 0, 1 }, eb = { 16, 10, 6, 4, 3, 0, 0 };
+        static const expect e[3] = { { 10, 4, 6, 4, 3, 0, 1 }, { 10, 4, 6, 4, 3, 0, 1 },
+                                     { 16, 10, 6, 4, 3, 0, 0 } };
         static const span_rec sp[] = { { 0, 2, 1 }, { 0, 1, 2 }, { 0, 0, 3 } };
         static const span_rec spb[] = { { 0, 0, 3 }, { 0, 1, 2 }, { 0, 2, 1 } };
-        FPT_CHECK(run(ctx, fp_traverse_cwh, px, py, &t), "A: empty box");
-        box("A", &t, 0, 0, 3, 3);
-        check("A", "cwh", &t, &e);
-        check_spans("A", "cwh", sp, 3);
-        run(ctx, fp_traverse_pineda, px, py, &t);
-        check("A", "pineda", &t, &e);
-        check_spans("A", "pineda", sp, 3);
-        run(ctx, fp_traverse_bbox, px, py, &t);
-        check("A", "bbox", &t, &eb);
-        check_spans("A", "bbox", spb, 3);
+        three(ctx, "A", px, py, 3, 3, e, sp, 3, spb);
     }
     {   /* B */
         static const int32_t px[3] = { 0, 2, 6 }, py[3] = { 6, 0, 0 };
-        static const expect ec = { 20, 10, 10, 6, 5, 2, 2 }, ep = { 20, 10, 10, 6, 5, 2, 3 },
-                            eb = { 36, 26, 10, 6, 5, 0, 0 };
+        static const expect e[3] = { { 20, 10, 10, 6, 5, 2, 2 }, { 20, 10, 10, 6, 5, 2, 3 },
+                                     { 36, 26, 10, 6, 5, 0, 0 } };
         static const span_rec sp[] = { { 0, 4, 1 }, { 1, 3, 1 }, { 1, 2, 2 }, { 1, 1, 3 },
                                        { 2, 0, 3 } };
-        FPT_CHECK(run(ctx, fp_traverse_cwh, px, py, &t), "B: empty box");
-        box("B", &t, 0, 0, 5, 5);
-        check("B", "cwh", &t, &ec);
-        check_spans("B", "cwh", sp, 5);
-        run(ctx, fp_traverse_pineda, px, py, &t);
-        check("B", "pineda", &t, &ep);
-        check_spans("B", "pineda", sp, 5);
-        run(ctx, fp_traverse_bbox, px, py, &t);
-        check("B", "bbox", &t, &eb);
+        three(ctx, "B", px, py, 5, 5, e, sp, 5, NULL);
     }
     {   /* C */
         static const int32_t px[3] = { 4, 9, 0 }, py[3] = { 0, 10, 10 };
