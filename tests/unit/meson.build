@@ -47,6 +47,12 @@ exe = executable('test_visit_counts', 'test_visit_counts.c',
                  include_directories : fpt_inc)
 test('visit_counts', exe, suite : 'unit', env : test_env, timeout : 30)
 
+# The stepping vocabulary of interp.h against direct evaluation.
+exe = executable('test_stepping', 'test_stepping.c',
+                 dependencies : fastphong_core_dep,
+                 include_directories : fpt_inc)
+test('stepping', exe, suite : 'unit', env : test_env, timeout : 30)
+
 # Threads: byte-identical images and exact per-triangle statistics for
 # 1, 2, 3 and 8 threads; suite 'thread' is the ThreadSanitizer stage's
 # (.ci/run, with FPT_QUICK=1).
