@@ -12,6 +12,8 @@ unit_tests = {
   'lighting' : ['test_lighting.c', 30, 0],
   'fastpath' : ['test_fastpath.c', 120, 10],
   'stress' : ['test_stress.c', 240, 20],
+  'visit_counts' : ['test_visit_counts.c', 30, 0],   # hand-worked triangles
+  'stepping' : ['test_stepping.c', 30, 0],           # interp.h's vocabulary
 }
 foreach name, t : unit_tests
   exe = executable('test_' + name, t[0],
@@ -40,18 +42,6 @@ exe = executable('test_traversal_props', 'test_traversal_props.c',
                  include_directories : fpt_inc)
 test('traversal_props', exe, suite : 'unit', env : test_env, timeout : 120,
      priority : 10)
-
-# Visit statistics and spans of the traversals on hand-worked triangles.
-exe = executable('test_visit_counts', 'test_visit_counts.c',
-                 dependencies : fastphong_core_dep,
-                 include_directories : fpt_inc)
-test('visit_counts', exe, suite : 'unit', env : test_env, timeout : 30)
-
-# The stepping vocabulary of interp.h against direct evaluation.
-exe = executable('test_stepping', 'test_stepping.c',
-                 dependencies : fastphong_core_dep,
-                 include_directories : fpt_inc)
-test('stepping', exe, suite : 'unit', env : test_env, timeout : 30)
 
 # Threads: byte-identical images and exact per-triangle statistics for
 # 1, 2, 3 and 8 threads; suite 'thread' is the ThreadSanitizer stage's
