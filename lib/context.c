@@ -6,6 +6,8 @@
  */
 #include "context.h"
 #include "pipeline.h"
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <math.h>

@@ -7,13 +7,13 @@
 # Priorities: the longest tests start first, so that they do not run alone
 # at the end of `meson test` (higher starts earlier; default 0).
 unit_tests = {
+  'visit_counts' : ['test_visit_counts.c', 30, 0],   # hand-worked triangles
+  'stepping' : ['test_stepping.c', 30, 0],           # interp.h's vocabulary
   'forward_diff' : ['test_forward_diff.c', 480, 30],
   'taylor' : ['test_taylor.c', 30, 0],
   'lighting' : ['test_lighting.c', 30, 0],
   'fastpath' : ['test_fastpath.c', 120, 10],
   'stress' : ['test_stress.c', 240, 20],
-  'visit_counts' : ['test_visit_counts.c', 30, 0],   # hand-worked triangles
-  'stepping' : ['test_stepping.c', 30, 0],           # interp.h's vocabulary
 }
 foreach name, t : unit_tests
   exe = executable('test_' + name, t[0],
