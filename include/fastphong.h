@@ -428,6 +428,27 @@ FP_API void fp_finish(fp_context *ctx);
 /* Name of the span function the current state selects (for tests/tools). */
 FP_API const char *fp_current_span_name(fp_context *ctx);
 
+/* ---- SIMD span functions --------------------------------------------------
+ * The span functions (the per-pixel loop: depth test, shading, colour and
+ * depth writes) exist in scalar C and, on x86-64, with SSE2 (4 pixels per
+ * step) and AVX2 (8 pixels per step).  Every level gives identical bytes.
+ * The default is the best level the CPU supports (AVX2 where the CPU and
+ * the OS support it), or the value of FASTPHONG_SIMD=scalar|sse2|avx2 when
+ * set at context creation; a level the CPU or the build does not support
+ * falls back to the best supported one below it (FASTPHONG_SIMD says so on
+ * stderr).  fp_set_simd(ctx, FP_SIMD_AUTO) picks the best level; other
+ * values than these four: FP_INVALID_ENUM.  SIMD applies to the fast-path
+ * spans only (fp_set_fast_paths(ctx, 0) uses the scalar generic span).   */
+#define FP_SIMD_AUTO   0x8F50
+#define FP_SIMD_SCALAR 0x8F51
+#define FP_SIMD_SSE2   0x8F52
+#define FP_SIMD_AVX2   0x8F53
+FP_API void fp_set_simd(fp_context *ctx, fp_enum level);
+/* The level in use (FP_SIMD_SCALAR, _SSE2 or _AVX2) and its name
+ * ("scalar", "sse2", "avx2"). */
+FP_API fp_enum fp_get_simd(fp_context *ctx);
+FP_API const char *fp_simd_name(fp_context *ctx);
+
 #ifdef __cplusplus
 }
 #endif

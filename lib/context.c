@@ -5,6 +5,7 @@
  */
 #include "context.h"
 #include "pipeline.h"
+#include "simd.h"
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -127,6 +128,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->specular_mode = FP_SPECULAR_POWER_TABLE;
     env = getenv("FASTPHONG_NO_FASTPATH");
     ctx->fast_paths = !(env && env[0] && strcmp(env, "0") != 0);
+    ctx->simd = fp_simd_default();
     ctx->nthreads = fp_raster_default_threads();
     ctx->matrix_mode = FP_MODELVIEW;
     memcpy(ctx->modelview[0], ident, sizeof ident);

@@ -113,6 +113,7 @@ struct fp_context {
     fp_enum specular_mode;
     float tolerance;
     int fast_paths;
+    int simd;               /* FP_SIMD_* level of the span functions (simd.c) */
     int nthreads;           /* rasterizer threads (raster.c) */
     struct fp_raster *raster; /* queue and thread pool, NULL until needed */
 

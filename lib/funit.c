@@ -42,6 +42,8 @@
 #include "context.h"
 #include "setup.h"
 #include "fbaccess.h"
+#include "fpmath.h"
+#include "simd.h"
 #include <math.h>
 #include <string.h>
 
@@ -214,14 +216,15 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
 
 #define KEY(c, rt) ((c) < 0 ? (rt) : (c))
 
+/* Registers to float through double (fpmath.h), as the SIMD spans do. */
 static FP_ALWAYS_INLINE float lin_f(fp_reg r)
 {
-    return (float)(int64_t)r * (1.0f / 4294967296.0f);   /* 2^-FP_LFRAC */
+    return fp_reg_fs(r, 1.0 / 4294967296.0);      /* 2^-FP_LFRAC */
 }
 
 static FP_ALWAYS_INLINE float quad_f(fp_reg r)
 {
-    return (float)(int64_t)r * (1.0f / 1099511627776.0f); /* 2^-FP_QFRAC */
+    return fp_reg_fs(r, 1.0 / 1099511627776.0);   /* 2^-FP_QFRAC */
 }
 
 /* Attribute k of n at the pixel: a*q / q, or a. */
@@ -230,8 +233,8 @@ static FP_ALWAYS_INLINE void attr(const fp_reg *lin, int first, int n, int qreg,
 {
     int k;
     if (persp && qreg >= 0) {
-        float inv = 1.0f / (float)(int64_t)lin[qreg];
-        for (k = 0; k < n; k++) out[k] = (float)(int64_t)lin[first + k] * inv;
+        float inv = 1.0f / fp_reg_f(lin[qreg]);
+        for (k = 0; k < n; k++) out[k] = fp_reg_f(lin[first + k]) * inv;
     } else {
         for (k = 0; k < n; k++) out[k] = lin_f(lin[first + k]);
     }
@@ -241,9 +244,9 @@ static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
                                          int persp, float rgba[4])
 {
     float n[3], p[3] = { 0, 0, 0 }, l2;
-    n[0] = (float)(int64_t)lin[sh->lin_n];
-    n[1] = (float)(int64_t)lin[sh->lin_n + 1];
-    n[2] = (float)(int64_t)lin[sh->lin_n + 2];
+    n[0] = fp_reg_f(lin[sh->lin_n]);
+    n[1] = fp_reg_f(lin[sh->lin_n + 1]);
+    n[2] = fp_reg_f(lin[sh->lin_n + 2]);
     l2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
     if (l2 > 0.0f) {
         float s = 1.0f / sqrtf(l2);
@@ -344,6 +347,11 @@ SPAN(span_phong_zless,         FP_SK_PHONG,    -1, FP_DM_LESS, 0)
 SPAN(span_fast_folded_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, 3)
 SPAN(span_fast_lights_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, -1)
 SPAN(span_generic,             -1,             -1, -1,        -1)
+
+void fp_span_generic(const fp_fb *fb, fp_tri *t, fp_span *s)
+{
+    span_generic(fb, t, s);
+}
 
 static const fp_span_entry span_table[] = {
     { FP_SK_FLAT,      -1, FP_DM_LESS, -1, span_flat_zless,          "flat_zless" },

@@ -62,6 +62,7 @@ static inline float fp_pow_lookup(const float *tab, float s)
     if (s >= 1.0f) return tab[FP_POW_TABLE_SIZE];
     f = s * FP_POW_TABLE_SIZE;
     i = (int)f;
+    if (i > FP_POW_TABLE_SIZE - 1) i = FP_POW_TABLE_SIZE - 1;   /* s*N rounded up to N */
     f -= (float)i;
     return tab[i] + f * (tab[i + 1] - tab[i]);
 }

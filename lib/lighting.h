@@ -9,6 +9,7 @@
 #define FP_LIGHTING_H
 
 #include <math.h>
+#include "fpmath.h"
 
 typedef struct fp_material {
     float ambient[4], diffuse[4], specular[4], emission[4];
@@ -131,7 +132,7 @@ static inline void fp_light_eval_inline(const fp_lightset *ls, const fp_material
             r += att * nl * m->diffuse[0] * l->diffuse[0];
             g += att * nl * m->diffuse[1] * l->diffuse[1];
             b += att * nl * m->diffuse[2] * l->diffuse[2];
-            s = nh > 0.0f ? powf(nh, m->shininess) : 0.0f;
+            s = nh > 0.0f ? fp_powf(nh, m->shininess) : 0.0f;   /* fpmath.h */
             if (s > 0.0f) {
                 r += att * s * m->specular[0] * l->specular[0];
                 g += att * s * m->specular[1] * l->specular[1];

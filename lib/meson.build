@@ -19,15 +19,30 @@ fp_sources = files(
   'scissor.c',     # scissor test: box clamp and scissored clear
   'fragment.c',    # per-fragment operations: alpha test, blending, colour mask
   'offset.c',      # polygon offset of filled triangles' depth
+  'simd.c',        # SIMD level of the span functions: CPU detection, FASTPHONG_SIMD
+  'span_sse2.c',   # span functions with SSE2 (x86-64 only; empty elsewhere)
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']
 threads_dep = dependency('threads')
 
+# The AVX2 span functions: their own flags (AVX2, no FMA contraction, so
+# every lane rounds as the scalar code); chosen at run time (simd.c).
+fp_avx2_args = []
+if host_machine.cpu_family() == 'x86_64' and cc.has_multi_arguments('-mavx2', '-ffp-contract=off')
+  fp_avx2_args = ['-mavx2', '-ffp-contract=off']
+endif
+fp_avx2 = static_library('fastphong_avx2', 'span_avx2.c',
+  include_directories : fp_inc,
+  c_args : fp_c_args + fp_avx2_args,
+  gnu_symbol_visibility : 'hidden',
+  pic : true)
+
 # Everything, with internal symbols reachable: tests of single stages link it.
 fp_core = static_library('fastphong_core', fp_sources,
   include_directories : fp_inc,
   c_args : fp_c_args,
+  objects : fp_avx2.extract_all_objects(recursive : false),
   dependencies : [m_dep, threads_dep],
   gnu_symbol_visibility : 'hidden',
   pic : true)

@@ -7,6 +7,7 @@
  *   RASTER    shading kind, depth mode and the span functions of the table
  */
 #include "context.h"
+#include "simd.h"
 #include <math.h>
 #include <string.h>
 
@@ -134,8 +135,10 @@ void fp_validate(fp_context *ctx)
         else d->dm = FP_DM_GENERIC;
         for (p = 0; p < 2; p++) {
             for (s = 0; s < 2; s++)
-                d->span[p][s] = fp_choose_span(d->kind, p, d->dm, s, ctx->fast_paths);
-            d->span_fallback[p] = fp_choose_span(FP_SK_PHONG, p, d->dm, 0, ctx->fast_paths);
+                d->span[p][s] = fp_simd_span(fp_choose_span(d->kind, p, d->dm, s,
+                                                            ctx->fast_paths), ctx->simd);
+            d->span_fallback[p] = fp_simd_span(fp_choose_span(FP_SK_PHONG, p, d->dm, 0,
+                                                              ctx->fast_paths), ctx->simd);
         }
         if (ctx->fb.frag) {   /* blending, alpha test or colour mask: fragment.c's span */
             static const fp_span_entry fragment = { -1, -1, -1, -1, fp_fragment_span, "fragment" };

@@ -1,0 +1,45 @@
+/*
+ * simd.h - SIMD span functions: which instruction set the span functions
+ * use, detected at run time, and the SIMD twins of the scalar spans.
+ *
+ * Levels: FP_SIMD_SCALAR (funit.c, every build), FP_SIMD_SSE2 (x86-64
+ * baseline, span_sse2.c, 4 pixels per step) and FP_SIMD_AVX2 (span_avx2.c,
+ * compiled with -mavx2 and no FMA contraction, 8 pixels per step, used when
+ * the CPU and OS support AVX2).  Every level gives identical bytes: the
+ * per-pixel arithmetic is one sequence of IEEE operations (fpmath.h) that
+ * each vector lane repeats, and the registers each lane starts from are the
+ * integers the scalar span would reach at that pixel.
+ *
+ * The SIMD spans cover flat (depth LESS, no depth), linear (Gouraud or
+ * unlit smooth, affine and perspective, LESS and no depth), exact Phong
+ * (LESS) and fast Phong (folded and per-pixel lights, LESS).  They hand a
+ * span to the scalar generic function (same pixels) when the state needs
+ * what they leave out: the statistics write counter, colour material,
+ * spot lights or a local viewer (exact Phong).  Per-fragment operations
+ * (fragment.c) and other depth functions stay scalar.
+ */
+#ifndef FP_SIMD_H
+#define FP_SIMD_H
+
+#include "funit.h"
+
+/* Best level this CPU supports. */
+int fp_simd_best(void);
+/* Level for a new context: FASTPHONG_SIMD=scalar|sse2|avx2 when set (an
+ * unsupported or unknown value falls back to the best supported level
+ * below it, with a message on stderr), else fp_simd_best(). */
+int fp_simd_default(void);
+/* The SIMD twin of a scalar span entry at level (or e itself). */
+const fp_span_entry *fp_simd_span(const fp_span_entry *e, int level);
+
+/* The scalar generic span (funit.c): the SIMD spans' fallback. */
+void fp_span_generic(const struct fp_fb *fb, struct fp_tri *t, fp_span *s);
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define FP_HAVE_SIMD 1
+extern const fp_span_entry fp_span_table_sse2[];
+extern const fp_span_entry fp_span_table_avx2[];
+extern const int fp_span_table_sse2_n, fp_span_table_avx2_n;
+#endif
+
+#endif

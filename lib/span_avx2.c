@@ -1,0 +1,131 @@
+/*
+ * span_avx2.c - the SIMD span functions with AVX2, 8 pixels per step,
+ * compiled with -mavx2 and -ffp-contract=off (lib/meson.build): no FMA, so
+ * every lane rounds exactly as the scalar code.  Called only when the CPU
+ * supports AVX2 (simd.c).  The spans themselves are in span_simd.h.
+ */
+#include "context.h"
+#include "simd.h"
+#include "fbaccess.h"
+#include "fpmath.h"
+
+#if defined(FP_HAVE_SIMD) && defined(__AVX2__)
+#include <immintrin.h>
+#include <string.h>
+
+#define W 8
+#define FP_SIMD_LOG2W 3
+#define FP_SIMD_SFX avx2
+#define FP_SIMD_INLINE inline __attribute__((always_inline))
+
+typedef __m256 VF;
+typedef __m256i VI;
+typedef struct { __m256i a, b; } VQ;   /* lanes 0-3, 4-7 */
+
+static inline VF vf1(float x) { return _mm256_set1_ps(x); }
+static inline VF vadd(VF a, VF b) { return _mm256_add_ps(a, b); }
+static inline VF vsub(VF a, VF b) { return _mm256_sub_ps(a, b); }
+static inline VF vmul(VF a, VF b) { return _mm256_mul_ps(a, b); }
+static inline VF vdiv(VF a, VF b) { return _mm256_div_ps(a, b); }
+static inline VF vsqrt(VF a) { return _mm256_sqrt_ps(a); }
+static inline VF vmin(VF a, VF b) { return _mm256_min_ps(a, b); }
+static inline VF vgt(VF a, VF b) { return _mm256_cmp_ps(a, b, _CMP_GT_OQ); }
+static inline VF vneq(VF a, VF b) { return _mm256_cmp_ps(a, b, _CMP_NEQ_UQ); }
+static inline VF vand(VF a, VF b) { return _mm256_and_ps(a, b); }
+static inline VF vsel(VF m, VF a, VF b) { return _mm256_blendv_ps(b, a, m); }
+static inline int vmovemask(VF m) { return _mm256_movemask_ps(m); }
+
+static inline VI vi1(int32_t x) { return _mm256_set1_epi32(x); }
+static inline VI viload(const int32_t *p) { return _mm256_loadu_si256((const __m256i *)(const void *)p); }
+static inline void vistore(int32_t *p, VI v) { _mm256_storeu_si256((__m256i *)(void *)p, v); }
+static inline VI viadd(VI a, VI b) { return _mm256_add_epi32(a, b); }
+static inline VI visub(VI a, VI b) { return _mm256_sub_epi32(a, b); }
+static inline VI viand(VI a, VI b) { return _mm256_and_si256(a, b); }
+static inline VI vior(VI a, VI b) { return _mm256_or_si256(a, b); }
+static inline VI vixor(VI a, VI b) { return _mm256_xor_si256(a, b); }
+#define vislli(a, n) _mm256_slli_epi32((a), (n))
+#define visrai(a, n) _mm256_srai_epi32((a), (n))
+static inline VI vigt(VI a, VI b) { return _mm256_cmpgt_epi32(a, b); }
+static inline VI vcvtt(VF a) { return _mm256_cvttps_epi32(a); }
+static inline VF vtof(VI a) { return _mm256_cvtepi32_ps(a); }
+static inline VF vasf(VI a) { return _mm256_castsi256_ps(a); }
+static inline VI vasi(VF a) { return _mm256_castps_si256(a); }
+
+static inline VF vgather(const float *tab, VI i) { return _mm256_i32gather_ps(tab, i, 4); }
+
+static inline VQ vqload(const int64_t *p)
+{
+    VQ q;
+    q.a = _mm256_loadu_si256((const __m256i *)(const void *)p);
+    q.b = _mm256_loadu_si256((const __m256i *)(const void *)(p + 4));
+    return q;
+}
+static inline void vqstore(int64_t *p, VQ q)
+{
+    _mm256_storeu_si256((__m256i *)(void *)p, q.a);
+    _mm256_storeu_si256((__m256i *)(void *)(p + 4), q.b);
+}
+static inline VQ vqadd(VQ q, uint64_t c)
+{
+    __m256i v = _mm256_set1_epi64x((long long)c);
+    q.a = _mm256_add_epi64(q.a, v);
+    q.b = _mm256_add_epi64(q.b, v);
+    return q;
+}
+static inline VQ vqaddv(VQ q, VQ r)
+{
+    q.a = _mm256_add_epi64(q.a, r.a);
+    q.b = _mm256_add_epi64(q.b, r.b);
+    return q;
+}
+#define vqshl(q, n) vqshl_((q), (n))
+static inline VQ vqshl_(VQ q, int n)
+{
+    q.a = _mm256_sll_epi64(q.a, _mm_cvtsi32_si128(n));
+    q.b = _mm256_sll_epi64(q.b, _mm_cvtsi32_si128(n));
+    return q;
+}
+
+/* The 4 even (lo) or odd (hi) dwords of 4 int64 lanes, in lane order. */
+static inline __m128i dwords(__m256i v, int odd)
+{
+    __m256i s = odd ? _mm256_shuffle_epi32(v, _MM_SHUFFLE(3, 1, 3, 1))
+                    : _mm256_shuffle_epi32(v, _MM_SHUFFLE(2, 0, 2, 0));
+    return _mm256_castsi256_si128(_mm256_permute4x64_epi64(s, _MM_SHUFFLE(3, 1, 2, 0)));
+}
+
+/* Four int64 lanes -> double, exactly rounded: hi * 2^32 + (unsigned) lo. */
+static inline __m256d q2d(__m256i v)
+{
+    __m128i hi = dwords(v, 1);
+    __m128i lo = _mm_xor_si128(dwords(v, 0), _mm_set1_epi32((int32_t)0x80000000));
+    __m256d dh = _mm256_mul_pd(_mm256_cvtepi32_pd(hi), _mm256_set1_pd(4294967296.0));
+    __m256d dl = _mm256_add_pd(_mm256_cvtepi32_pd(lo), _mm256_set1_pd(2147483648.0));
+    return _mm256_add_pd(dh, dl);
+}
+
+static inline VF vq2f(VQ q, double scale)
+{
+    __m256d a = q2d(q.a), b = q2d(q.b);
+    if (scale != 0) {
+        a = _mm256_mul_pd(a, _mm256_set1_pd(scale));
+        b = _mm256_mul_pd(b, _mm256_set1_pd(scale));
+    }
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(a)),
+                                _mm256_cvtpd_ps(b), 1);
+}
+
+static inline VI vqdepth(VQ q)
+{
+    __m128i a = dwords(_mm256_srli_epi64(q.a, FP_ZFRAC), 0);
+    __m128i b = dwords(_mm256_srli_epi64(q.b, FP_ZFRAC), 0);
+    return _mm256_inserti128_si256(_mm256_castsi128_si256(a), b, 1);
+}
+
+#include "span_simd.h"
+
+#elif defined(FP_HAVE_SIMD)
+/* built without -mavx2: no AVX2 spans (simd.c then never picks them) */
+const fp_span_entry fp_span_table_avx2[1] = { { -2, -2, -2, -2, 0, "" } };
+const int fp_span_table_avx2_n = 0;
+#endif

@@ -1,0 +1,455 @@
+/*
+ * span_simd.h - the SIMD span functions, written once against a small
+ * vector vocabulary that span_sse2.c (W = 4) and span_avx2.c (W = 8)
+ * define before including this file:
+ *
+ *   VF   W floats        vf1 vfload vfstore vadd vsub vmul vdiv vsqrt vmin
+ *                        vgt (a > b) vneq (a != b, true for NaN) vand vor
+ *                        vsel(m, a, b) = m ? a : b, vmovemask
+ *   VI   W int32 lanes   vi1 viload vistore viadd visub viand vior vislli
+ *                        visrai vixor vigt (signed a > b) vcvtt vtof
+ *                        vasf vasi
+ *   VQ   W int64 lanes   vqload vqstore vqadd (+ a constant) vqaddv vqshl;
+ *                        vq2f (int64 -> double -> float,
+ *                        times an exact power of two), vqdepth (bits 16..47
+ *                        of lanes in [0, 2^48))
+ *   vgather(tab, VI)     tab[i] per lane
+ *
+ * Each lane performs exactly the operations of the scalar span (funit.c,
+ * fpmath.h, lighting.h, funit.h's fp_fast_colour) in the same order;
+ * conditionals become selects that pick what the scalar branch would have
+ * kept, so the bytes are the same.  Pixel j of a span sits in lane j
+ * (dir > 0) or W-1-j (dir < 0), so that lane k of a step always covers the
+ * k-th lowest address; its registers start at the integers j scalar steps
+ * would reach, and a step adds W increments (quadratics: F += W dF +
+ * W(W-1)/2 dF2, dF += W dF2, modulo 2^64 as the scalar registers).
+ */
+
+#define NAME_(a, b) a##_##b
+#define NAME(a, b) NAME_(a, b)
+#define SPAN_NAME(n) NAME(n, FP_SIMD_SFX)
+
+#define LIN_SCALE 2.3283064365386963e-10   /* 2^-FP_LFRAC */
+#define QUAD_SCALE 9.094947017729282e-13   /* 2^-FP_QFRAC */
+
+/* Unsigned 32-bit a < b. */
+static inline VI vult(VI a, VI b)
+{
+    const VI s = vi1((int32_t)0x80000000);
+    return vigt(vixor(b, s), vixor(a, s));
+}
+
+static inline VI viselect(VI m, VI a, VI b)
+{
+    return vasi(vsel(vasf(m), vasf(a), vasf(b)));
+}
+
+/* fp_fb_unorm8 per lane, as an int32 in 0..255. */
+static inline VI vunorm8(VF c)
+{
+    VF big = vsub(vadd(vmul(c, vf1(255.0f)), vf1(8388608.0f)), vf1(8388608.0f));
+    big = vsel(vgt(c, vf1(0.0f)), vmin(big, vf1(255.0f)), vf1(0.0f));
+    return vcvtt(big);
+}
+
+static inline VI vpack(VF r, VF g, VF b, VF a)
+{
+    return vior(vior(vunorm8(r), vislli(vunorm8(g), 8)),
+                vior(vislli(vunorm8(b), 16), vislli(vunorm8(a), 24)));
+}
+
+static inline VF vclamp01(VF x)
+{
+    return vsel(vgt(x, vf1(1.0f)), vf1(1.0f), vsel(vgt(x, vf1(0.0f)), x, vf1(0.0f)));
+}
+
+/* fp_powf per lane (fpmath.h), for lanes with x > 0. */
+static inline VF vpowf(VF x, VF p)
+{
+    VI bits = vasi(x), e, k, mk;
+    VF m, t, t2, l, y, f, q;
+    e = visub(visrai(bits, 23), vi1(127));
+    m = vasf(vior(viand(bits, vi1(0x007fffff)), vi1(0x3f800000)));
+    mk = vasi(vgt(m, vf1(1.41421356f)));
+    m = vsel(vasf(mk), vmul(m, vf1(0.5f)), m);
+    e = visub(e, mk);                                  /* mk = -1: e + 1 */
+    t = vdiv(vsub(m, vf1(1.0f)), vadd(m, vf1(1.0f)));
+    t2 = vmul(t, t);
+    l = vadd(vf1(FP_LOG2_C5), vmul(t2, vf1(FP_LOG2_C7)));
+    l = vadd(vf1(FP_LOG2_C3), vmul(t2, l));
+    l = vadd(vf1(FP_LOG2_C1), vmul(t2, l));
+    l = vadd(vtof(e), vmul(t, l));
+    y = vmul(p, l);
+    y = vsel(vgt(vf1(-125.0f), y), vf1(-125.0f), y);
+    y = vsel(vgt(y, vf1(125.0f)), vf1(125.0f), y);
+    f = vadd(y, vf1(0.5f));
+    k = vcvtt(f);
+    k = viadd(k, vasi(vgt(vtof(k), f)));               /* -1 where trunc > f */
+    f = vsub(y, vtof(k));
+    q = vadd(vf1(FP_EXP2_C6), vmul(f, vf1(FP_EXP2_C7)));
+    q = vadd(vf1(FP_EXP2_C5), vmul(f, q));
+    q = vadd(vf1(FP_EXP2_C4), vmul(f, q));
+    q = vadd(vf1(FP_EXP2_C3), vmul(f, q));
+    q = vadd(vf1(FP_EXP2_C2), vmul(f, q));
+    q = vadd(vf1(FP_EXP2_C1), vmul(f, q));
+    q = vadd(vf1(1.0f), vmul(f, q));
+    return vmul(q, vasf(vislli(viadd(k, vi1(127)), 23)));
+}
+
+/* fp_pow_lookup per lane (funit.h). */
+static inline VF vpow_lookup(const float *tab, VF s)
+{
+    VI pos = vasi(vgt(s, vf1(0.0f)));
+    VI inner = viand(pos, vasi(vgt(vf1(1.0f), s)));
+    VF f = vmul(vsel(vasf(inner), s, vf1(0.0f)), vf1((float)FP_POW_TABLE_SIZE));
+    VI i = vcvtt(f), i1;
+    VF a, b, v;
+    i = viselect(vigt(i, vi1(FP_POW_TABLE_SIZE - 1)), vi1(FP_POW_TABLE_SIZE - 1), i);
+    f = vsub(f, vtof(i));
+    i1 = viadd(i, vi1(1));
+    a = vgather(tab, i);
+    b = vgather(tab, i1);
+    v = vadd(a, vmul(f, vsub(b, a)));
+    return vsel(vasf(inner), v,
+                vsel(vasf(pos), vf1(tab[FP_POW_TABLE_SIZE]), vf1(0.0f)));
+}
+
+/* Lane registers of one span: value at the lane's pixel, and for
+ * quadratics the difference towards the next pixel. */
+typedef struct lanes {
+    int64_t z[W];
+    int64_t lin[FP_MAX_LIN][W];
+    int64_t qf[FP_MAX_QUAD][W], qd[FP_MAX_QUAD][W];
+    uint64_t zstep, linstep[FP_MAX_LIN], qfstep[FP_MAX_QUAD], qdstep[FP_MAX_QUAD];
+} lanes;
+
+static inline int lane_of(int j, int dir) { return dir > 0 ? j : W - 1 - j; }
+
+/* Attribute k of the linear registers: a*q/q or a (funit.c attr()). */
+static inline VF vattr(const lanes *L, int reg, int qreg, int persp, VF inv)
+{
+    VQ r = vqload(L->lin[reg]);
+    if (persp && qreg >= 0) return vmul(vq2f(r, 0), inv);
+    return vq2f(r, LIN_SCALE);
+}
+
+static inline VF vinv_q(const lanes *L, int qreg, int persp)
+{
+    if (persp && qreg >= 0) return vdiv(vf1(1.0f), vq2f(vqload(L->lin[qreg]), 0));
+    return vf1(0.0f);
+}
+
+/* Exact Phong (lighting.h's fp_light_eval_inline without spots, local
+ * viewer and colour material: the span checks those). */
+static inline VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
+{
+    const fp_lightset *ls = sh->ls;
+    const fp_material *m = &sh->mat;
+    VF n0 = vq2f(vqload(L->lin[sh->lin_n]), 0);
+    VF n1 = vq2f(vqload(L->lin[sh->lin_n + 1]), 0);
+    VF n2 = vq2f(vqload(L->lin[sh->lin_n + 2]), 0);
+    VF l2 = vadd(vadd(vmul(n0, n0), vmul(n1, n1)), vmul(n2, n2));
+    VF p0 = vf1(0.0f), p1 = vf1(0.0f), p2 = vf1(0.0f);
+    VF r, g, b, shin = vf1(m->shininess);
+    VF nz = vgt(l2, vf1(0.0f));
+    VF s = vdiv(vf1(1.0f), vsqrt(l2));
+    int i;
+    n0 = vsel(nz, vmul(n0, s), n0);
+    n1 = vsel(nz, vmul(n1, s), n1);
+    n2 = vsel(nz, vmul(n2, s), n2);
+    if (sh->lin_p >= 0) {
+        VF inv = vinv_q(L, sh->lin_q, persp);
+        p0 = vattr(L, sh->lin_p, sh->lin_q, persp, inv);
+        p1 = vattr(L, sh->lin_p + 1, sh->lin_q, persp, inv);
+        p2 = vattr(L, sh->lin_p + 2, sh->lin_q, persp, inv);
+    }
+    r = vf1(m->emission[0] + m->ambient[0] * ls->global_ambient[0]);
+    g = vf1(m->emission[1] + m->ambient[1] * ls->global_ambient[1]);
+    b = vf1(m->emission[2] + m->ambient[2] * ls->global_ambient[2]);
+    for (i = 0; i < ls->n; i++) {
+        const fp_light_eye *l = &ls->l[i];
+        VF L0, L1, L2, H0, H1, H2, att = vf1(1.0f), on, nl, nh, dif, sp, spon;
+        if (l->positional) {
+            VF d2, d, dpos, hl2, hs, hnz;
+            L0 = vsub(vf1(l->pos[0]), p0);
+            L1 = vsub(vf1(l->pos[1]), p1);
+            L2 = vsub(vf1(l->pos[2]), p2);
+            d2 = vadd(vadd(vmul(L0, L0), vmul(L1, L1)), vmul(L2, L2));
+            d = vsqrt(d2);
+            dpos = vgt(d, vf1(0.0f));
+            L0 = vsel(dpos, vdiv(L0, d), L0);
+            L1 = vsel(dpos, vdiv(L1, d), L1);
+            L2 = vsel(dpos, vdiv(L2, d), L2);
+            if (l->attenuated) {
+                VF den = vadd(vadd(vf1(l->k0), vmul(vf1(l->k1), d)), vmul(vf1(l->k2), d2));
+                att = vsel(vgt(den, vf1(0.0f)), vdiv(vf1(1.0f), den), vf1(0.0f));
+            }
+            H0 = L0; H1 = L1; H2 = vadd(L2, vf1(1.0f));
+            hl2 = vadd(vadd(vmul(H0, H0), vmul(H1, H1)), vmul(H2, H2));
+            hnz = vgt(hl2, vf1(0.0f));
+            hs = vdiv(vf1(1.0f), vsqrt(hl2));
+            H0 = vsel(hnz, vmul(H0, hs), H0);
+            H1 = vsel(hnz, vmul(H1, hs), H1);
+            H2 = vsel(hnz, vmul(H2, hs), H2);
+        } else {
+            L0 = vf1(l->pos[0]); L1 = vf1(l->pos[1]); L2 = vf1(l->pos[2]);
+            H0 = vf1(l->halfway[0]); H1 = vf1(l->halfway[1]); H2 = vf1(l->halfway[2]);
+        }
+        on = vneq(att, vf1(0.0f));
+        if (!vmovemask(on)) continue;
+        nl = vadd(vadd(vmul(n0, L0), vmul(n1, L1)), vmul(n2, L2));
+        r = vsel(on, vadd(r, vmul(vmul(att, vf1(m->ambient[0])), vf1(l->ambient[0]))), r);
+        g = vsel(on, vadd(g, vmul(vmul(att, vf1(m->ambient[1])), vf1(l->ambient[1]))), g);
+        b = vsel(on, vadd(b, vmul(vmul(att, vf1(m->ambient[2])), vf1(l->ambient[2]))), b);
+        dif = vand(on, vgt(nl, vf1(0.0f)));
+        if (!vmovemask(dif)) continue;
+        nh = vadd(vadd(vmul(n0, H0), vmul(n1, H1)), vmul(n2, H2));
+        {
+            VF an = vmul(att, nl);
+            r = vsel(dif, vadd(r, vmul(vmul(an, vf1(m->diffuse[0])), vf1(l->diffuse[0]))), r);
+            g = vsel(dif, vadd(g, vmul(vmul(an, vf1(m->diffuse[1])), vf1(l->diffuse[1]))), g);
+            b = vsel(dif, vadd(b, vmul(vmul(an, vf1(m->diffuse[2])), vf1(l->diffuse[2]))), b);
+        }
+        spon = vand(dif, vgt(nh, vf1(0.0f)));
+        if (!vmovemask(spon)) continue;
+        sp = vsel(spon, vpowf(nh, shin), vf1(0.0f));
+        spon = vand(spon, vgt(sp, vf1(0.0f)));
+        {
+            VF as = vmul(att, sp);
+            r = vsel(spon, vadd(r, vmul(vmul(as, vf1(m->specular[0])), vf1(l->specular[0]))), r);
+            g = vsel(spon, vadd(g, vmul(vmul(as, vf1(m->specular[1])), vf1(l->specular[1]))), g);
+            b = vsel(spon, vadd(b, vmul(vmul(as, vf1(m->specular[2])), vf1(l->specular[2]))), b);
+        }
+    }
+    return vpack(vclamp01(r), vclamp01(g), vclamp01(b), vf1(fp_clamp01(m->diffuse[3])));
+}
+
+/* Fast Phong (funit.h's fp_fast_colour without colour material). */
+static inline VI vshade_fast(const fp_shade *sh, const lanes *L, int nquad)
+{
+    VF qv[FP_MAX_QUAD];
+    VF dr = vf1(0.0f), dg = dr, db = dr, sr = dr, sg = dr, sb = dr;
+    int i;
+    for (i = 0; i < nquad; i++) qv[i] = vq2f(vqload(L->qf[i]), QUAD_SCALE);
+    for (i = 0; i < sh->nl; i++) {
+        const fp_fast_light *l = &sh->fl[i];
+        VF dv = l->qd >= 0 ? qv[l->qd] : vf1(1.0f);
+        VF on = vgt(dv, vf1(0.0f));
+        if (!vmovemask(on)) continue;
+        if (l->qd >= 0) {
+            dr = vsel(on, vadd(dr, vmul(vf1(l->dcol[0]), dv)), dr);
+            dg = vsel(on, vadd(dg, vmul(vf1(l->dcol[1]), dv)), dg);
+            db = vsel(on, vadd(db, vmul(vf1(l->dcol[2]), dv)), db);
+        }
+        if (l->qs >= 0) {
+            VF sv = qv[l->qs], sp;
+            if (sh->spec_quadratic)
+                sp = vsel(vgt(sv, vf1(0.0f)), vsel(vgt(vf1(1.0f), sv), sv, vf1(1.0f)),
+                          vf1(0.0f));
+            else
+                sp = vpow_lookup(sh->powtab, sv);
+            sr = vsel(on, vadd(sr, vmul(vf1(l->scol[0]), sp)), sr);
+            sg = vsel(on, vadd(sg, vmul(vf1(l->scol[1]), sp)), sg);
+            sb = vsel(on, vadd(sb, vmul(vf1(l->scol[2]), sp)), sb);
+        }
+    }
+    return vpack(vadd(qv[0], vadd(dr, sr)), vadd(qv[1], vadd(dg, sg)),
+                 vadd(qv[2], vadd(db, sb)), vf1(sh->alpha));
+}
+
+/* What the SIMD spans leave to the scalar generic one. */
+static inline int simd_can(const fp_fb *fb, const fp_shade *sh, int kind)
+{
+    int i;
+    if (fb->counter) return 0;
+    if (kind == FP_SK_PHONG) {
+        if (sh->cm || sh->ls->local_viewer) return 0;
+        for (i = 0; i < sh->ls->n; i++)
+            if (sh->ls->l[i].spot) return 0;
+    }
+    if (kind == FP_SK_FASTPHONG && sh->cm) return 0;
+    return 1;
+}
+
+static inline void lanes_init_lin(lanes *L, const fp_span *s, int k, int dir)
+{
+    uint64_t v = s->lin[k];
+    int j;
+    for (j = 0; j < W; j++) { L->lin[k][lane_of(j, dir)] = (int64_t)v; v += s->dlin[k]; }
+    L->linstep[k] = s->dlin[k] * (uint64_t)W;
+}
+
+static inline void lanes_step_lin(lanes *L, int k)
+{
+    vqstore(L->lin[k], vqadd(vqload(L->lin[k]), L->linstep[k]));
+}
+
+static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
+                                     const int kind, const int persp_c, const int dm,
+                                     const int nquad_c)
+{
+    const fp_shade *sh = &t->sh;
+    const int persp = persp_c < 0 ? sh->persp : persp_c;
+    const int nquad = nquad_c < 0 ? t->nquad : nquad_c;
+    const int n = s->n, dir = s->dir;
+    int lin_regs[FP_MAX_LIN], nlr = 0;
+    int i, j, k, zfast;
+    uint64_t zlast;
+    uint32_t written = 0, visited = 0, flat = 0;
+    uint8_t *row = fb->color + (size_t)s->y * fb->stride;
+    uint32_t *zrow = fb->depth + (size_t)s->y * fb->dstride;
+    lanes L;
+
+    if (!simd_can(fb, sh, kind)) { fp_span_generic(fb, t, s); return; }
+
+    /* the registers this kind reads, at each lane's first pixel */
+    {
+        uint64_t z = s->z;
+        for (j = 0; j < W; j++) { L.z[lane_of(j, dir)] = (int64_t)z; z += s->dz; }
+        L.zstep = s->dz * (uint64_t)W;
+    }
+    if (kind == FP_SK_FLAT) {
+        memcpy(&flat, sh->flat_rgba, 4);
+    } else if (kind == FP_SK_LINEAR) {
+        for (k = 0; k < 4; k++) lin_regs[nlr++] = sh->lin_c + k;
+        if (persp && sh->lin_q >= 0) lin_regs[nlr++] = sh->lin_q;
+    } else if (kind == FP_SK_PHONG) {
+        for (k = 0; k < 3; k++) lin_regs[nlr++] = sh->lin_n + k;
+        if (sh->lin_p >= 0) {
+            for (k = 0; k < 3; k++) lin_regs[nlr++] = sh->lin_p + k;
+            if (persp && sh->lin_q >= 0) lin_regs[nlr++] = sh->lin_q;
+        }
+    } else {
+        for (k = 0; k < nquad; k++) {
+            uint64_t f = s->qf[k], d = s->qd[k], dd = s->qdd[k];
+            for (j = 0; j < W; j++) {
+                L.qf[k][lane_of(j, dir)] = (int64_t)f;
+                L.qd[k][lane_of(j, dir)] = (int64_t)d;
+                f += d; d += dd;
+            }
+            L.qfstep[k] = dd * (uint64_t)(W * (W - 1) / 2);
+            L.qdstep[k] = dd * (uint64_t)W;
+        }
+    }
+    for (k = 0; k < nlr; k++) lanes_init_lin(&L, s, lin_regs[k], dir);
+
+    /* depth in vector form when every pixel's register lies in [0, 2^48):
+     * then (bits 16..47) is the scalar s >> FP_ZFRAC before clamping */
+    zlast = s->z + s->dz * (uint64_t)(n - 1);
+    zfast = (int64_t)s->z >= 0 && (int64_t)s->z < ((int64_t)1 << 48) &&
+            (int64_t)zlast >= 0 && (int64_t)zlast < ((int64_t)1 << 48) &&
+            (int64_t)s->dz > -((int64_t)1 << 47) && (int64_t)s->dz < ((int64_t)1 << 47) &&
+            n < (1 << 15);
+
+    for (i = 0; i < n; i += W) {
+        const int m = n - i < W ? n - i : W;
+        const int lo = dir > 0 ? s->x + i : s->x - i - (W - 1);
+        const int klo = dir > 0 ? 0 : W - m;               /* valid lanes klo..klo+m-1 */
+        uint32_t ctmp[W], ztmp[W];
+        uint8_t *cp;
+        uint32_t *zp;
+        VI d, pass, valid;
+        int bits;
+        if (m == W) {
+            cp = row + 4 * (size_t)lo;
+            zp = zrow + lo;
+            valid = vi1(-1);
+        } else {
+            int32_t vl[W];
+            for (k = 0; k < W; k++) {
+                vl[k] = k >= klo && k < klo + m ? -1 : 0;
+                ctmp[k] = ztmp[k] = 0;
+            }
+            memcpy(ctmp + klo, row + 4 * (size_t)(lo + klo), 4 * (size_t)m);
+            memcpy(ztmp + klo, zrow + lo + klo, 4 * (size_t)m);
+            cp = (uint8_t *)ctmp;
+            zp = ztmp;
+            valid = viload(vl);
+        }
+        if (zfast) {
+            VI dd = vqdepth(vqload(L.z));
+            VI zlo = vi1((int32_t)t->zlo), zhi = vi1((int32_t)t->zhi);
+            d = viselect(vult(dd, zlo), zlo, viselect(vult(zhi, dd), zhi, dd));
+        } else {
+            int32_t dv[W];
+            for (k = 0; k < W; k++) dv[k] = (int32_t)fp_fb_depth((fp_reg)L.z[k], t->zlo, t->zhi);
+            d = viload(dv);
+        }
+        if (dm == FP_DM_OFF) pass = valid;
+        else pass = viand(valid, vult(d, viload((const int32_t *)zp)));
+        bits = vmovemask(vasf(pass));
+        visited += (uint32_t)m;
+        if (bits) {
+            VI col;
+            if (kind == FP_SK_FLAT) {
+                col = vi1((int32_t)flat);
+            } else if (kind == FP_SK_LINEAR) {
+                VF inv = vinv_q(&L, sh->lin_q, persp);
+                col = vpack(vattr(&L, sh->lin_c, sh->lin_q, persp, inv),
+                            vattr(&L, sh->lin_c + 1, sh->lin_q, persp, inv),
+                            vattr(&L, sh->lin_c + 2, sh->lin_q, persp, inv),
+                            vattr(&L, sh->lin_c + 3, sh->lin_q, persp, inv));
+            } else if (kind == FP_SK_PHONG) {
+                col = vshade_phong(sh, &L, persp);
+            } else {
+                col = vshade_fast(sh, &L, nquad);
+            }
+            vistore((int32_t *)cp, viselect(pass, col, viload((const int32_t *)cp)));
+            if (dm == FP_DM_LESS)
+                vistore((int32_t *)zp, viselect(pass, d, viload((const int32_t *)zp)));
+            written += (uint32_t)__builtin_popcount((unsigned)bits);
+        }
+        if (m < W) {
+            memcpy(row + 4 * (size_t)(lo + klo), ctmp + klo, 4 * (size_t)m);
+            memcpy(zrow + lo + klo, ztmp + klo, 4 * (size_t)m);
+            break;
+        }
+        /* step every lane W pixels */
+        vqstore(L.z, vqadd(vqload(L.z), L.zstep));
+        for (k = 0; k < nlr; k++) lanes_step_lin(&L, lin_regs[k]);
+        if (kind == FP_SK_FASTPHONG)
+            for (k = 0; k < nquad; k++) {
+                VQ qd = vqload(L.qd[k]);
+                VQ qw = vqshl(qd, FP_SIMD_LOG2W);           /* W dF */
+                vqstore(L.qf[k], vqadd(vqaddv(vqload(L.qf[k]), qw), L.qfstep[k]));
+                vqstore(L.qd[k], vqadd(qd, L.qdstep[k]));
+            }
+    }
+    t->st.depth_rejected += visited - written;
+    t->st.written += written;
+}
+
+#define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
+    static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
+    {                                                                         \
+        simd_body(fb, t, s, kind, persp, dm, nquad);                          \
+    }
+
+SIMD_SPAN(span_flat_zless,          FP_SK_FLAT,      0, FP_DM_LESS, 0)
+SIMD_SPAN(span_flat_noz,            FP_SK_FLAT,      0, FP_DM_OFF,  0)
+SIMD_SPAN(span_linear_affine_zless, FP_SK_LINEAR,    0, FP_DM_LESS, 0)
+SIMD_SPAN(span_linear_persp_zless,  FP_SK_LINEAR,    1, FP_DM_LESS, 0)
+SIMD_SPAN(span_linear_affine_noz,   FP_SK_LINEAR,    0, FP_DM_OFF,  0)
+SIMD_SPAN(span_linear_persp_noz,    FP_SK_LINEAR,    1, FP_DM_OFF,  0)
+SIMD_SPAN(span_phong_zless,         FP_SK_PHONG,    -1, FP_DM_LESS, 0)
+SIMD_SPAN(span_fast_folded_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, 3)
+SIMD_SPAN(span_fast_lights_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, -1)
+
+#define STR_(x) #x
+#define STR(x) STR_(x)
+#define ENTRY(kind, persp, dm, lights, fn, name) \
+    { kind, persp, dm, lights, SPAN_NAME(fn), name "/" STR(FP_SIMD_SFX) }
+
+const fp_span_entry NAME(fp_span_table, FP_SIMD_SFX)[] = {
+    ENTRY(FP_SK_FLAT,      -1, FP_DM_LESS, -1, span_flat_zless,          "flat_zless"),
+    ENTRY(FP_SK_FLAT,      -1, FP_DM_OFF,  -1, span_flat_noz,            "flat_noz"),
+    ENTRY(FP_SK_LINEAR,     0, FP_DM_LESS, -1, span_linear_affine_zless, "linear_affine_zless"),
+    ENTRY(FP_SK_LINEAR,     1, FP_DM_LESS, -1, span_linear_persp_zless,  "linear_persp_zless"),
+    ENTRY(FP_SK_LINEAR,     0, FP_DM_OFF,  -1, span_linear_affine_noz,   "linear_affine_noz"),
+    ENTRY(FP_SK_LINEAR,     1, FP_DM_OFF,  -1, span_linear_persp_noz,    "linear_persp_noz"),
+    ENTRY(FP_SK_PHONG,     -1, FP_DM_LESS, -1, span_phong_zless,         "phong_zless"),
+    ENTRY(FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, span_fast_folded_zless,   "fastphong_folded_zless"),
+    ENTRY(FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, span_fast_lights_zless,   "fastphong_lights_zless"),
+};
+const int NAME(NAME(fp_span_table, FP_SIMD_SFX), n) =
+    (int)(sizeof NAME(fp_span_table, FP_SIMD_SFX) / sizeof NAME(fp_span_table, FP_SIMD_SFX)[0]);
