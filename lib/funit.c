@@ -332,7 +332,7 @@ static FP_ALWAYS_INLINE void span_body(const fp_fb *fb, fp_tri *t, fp_span *s,
 }
 
 #define SPAN(name, kind, persp, dm, nquad)                                    \
-    static void name(const fp_fb *fb, fp_tri *t, fp_span *s)                  \
+    void fp_##name(const fp_fb *fb, fp_tri *t, fp_span *s)                    \
     {                                                                         \
         span_body(fb, t, s, kind, persp, dm, nquad);                          \
     }
@@ -348,22 +348,18 @@ SPAN(span_fast_folded_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, 3)
 SPAN(span_fast_lights_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, -1)
 SPAN(span_generic,             -1,             -1, -1,        -1)
 
-void fp_span_generic(const fp_fb *fb, fp_tri *t, fp_span *s)
-{
-    span_generic(fb, t, s);
-}
 
 static const fp_span_entry span_table[] = {
-    { FP_SK_FLAT,      -1, FP_DM_LESS, -1, span_flat_zless,          "flat_zless" },
-    { FP_SK_FLAT,      -1, FP_DM_OFF,  -1, span_flat_noz,            "flat_noz" },
-    { FP_SK_LINEAR,     0, FP_DM_LESS, -1, span_linear_affine_zless, "linear_affine_zless" },
-    { FP_SK_LINEAR,     1, FP_DM_LESS, -1, span_linear_persp_zless,  "linear_persp_zless" },
-    { FP_SK_LINEAR,     0, FP_DM_OFF,  -1, span_linear_affine_noz,   "linear_affine_noz" },
-    { FP_SK_LINEAR,     1, FP_DM_OFF,  -1, span_linear_persp_noz,    "linear_persp_noz" },
-    { FP_SK_PHONG,     -1, FP_DM_LESS, -1, span_phong_zless,         "phong_zless" },
-    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, span_fast_folded_zless,   "fastphong_folded_zless" },
-    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, span_fast_lights_zless,   "fastphong_lights_zless" },
-    { -1,              -1, -1,         -1, span_generic,             "generic" }
+    { FP_SK_FLAT,      -1, FP_DM_LESS, -1, fp_span_flat_zless,          "flat_zless" },
+    { FP_SK_FLAT,      -1, FP_DM_OFF,  -1, fp_span_flat_noz,            "flat_noz" },
+    { FP_SK_LINEAR,     0, FP_DM_LESS, -1, fp_span_linear_affine_zless, "linear_affine_zless" },
+    { FP_SK_LINEAR,     1, FP_DM_LESS, -1, fp_span_linear_persp_zless,  "linear_persp_zless" },
+    { FP_SK_LINEAR,     0, FP_DM_OFF,  -1, fp_span_linear_affine_noz,   "linear_affine_noz" },
+    { FP_SK_LINEAR,     1, FP_DM_OFF,  -1, fp_span_linear_persp_noz,    "linear_persp_noz" },
+    { FP_SK_PHONG,     -1, FP_DM_LESS, -1, fp_span_phong_zless,         "phong_zless" },
+    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, fp_span_fast_folded_zless,   "fastphong_folded_zless" },
+    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, fp_span_fast_lights_zless,   "fastphong_lights_zless" },
+    { -1,              -1, -1,         -1, fp_span_generic,             "generic" }
 };
 
 const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int lights,

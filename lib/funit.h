@@ -104,6 +104,23 @@ static inline void fp_fast_colour(const fp_shade *sh, const float *qv,
     rgba[0] += dr + sr; rgba[1] += dg + sg; rgba[2] += db + sb;
 }
 
+/* The scalar span functions of the table (funit.c); the SIMD spans
+ * (simd.h) hand them what they leave out, and spans too short to fill a
+ * vector. */
+#define FP_SCALAR_SPAN(name) \
+    void fp_##name(const struct fp_fb *fb, struct fp_tri *t, fp_span *s);
+FP_SCALAR_SPAN(span_flat_zless)
+FP_SCALAR_SPAN(span_flat_noz)
+FP_SCALAR_SPAN(span_linear_affine_zless)
+FP_SCALAR_SPAN(span_linear_persp_zless)
+FP_SCALAR_SPAN(span_linear_affine_noz)
+FP_SCALAR_SPAN(span_linear_persp_noz)
+FP_SCALAR_SPAN(span_phong_zless)
+FP_SCALAR_SPAN(span_fast_folded_zless)
+FP_SCALAR_SPAN(span_fast_lights_zless)
+FP_SCALAR_SPAN(span_generic)
+#undef FP_SCALAR_SPAN
+
 /* Choose the span function for a triangle's key (fast paths first unless
  * disabled, the generic function last). */
 const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int lights,

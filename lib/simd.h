@@ -32,9 +32,6 @@ int fp_simd_default(void);
 /* The SIMD twin of a scalar span entry at level (or e itself). */
 const fp_span_entry *fp_simd_span(const fp_span_entry *e, int level);
 
-/* The scalar generic span (funit.c): the SIMD spans' fallback. */
-void fp_span_generic(const struct fp_fb *fb, struct fp_tri *t, fp_span *s);
-
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define FP_HAVE_SIMD 1
 extern const fp_span_entry fp_span_table_sse2[];

@@ -122,6 +122,62 @@ static inline VI vqdepth(VQ q)
     return _mm256_inserti128_si256(_mm256_castsi128_si256(a), b, 1);
 }
 
+static inline __m256i mul64s(__m256i d, __m256i j)
+{
+    __m256i lo = _mm256_mul_epu32(d, j);
+    __m256i hi = _mm256_slli_epi64(_mm256_mul_epu32(_mm256_srli_epi64(d, 32), j), 32);
+    return _mm256_add_epi64(lo, hi);
+}
+/* Lanes v + d*j modulo 2^64, j the lane's pixel index (span_sse2.c). */
+static inline VQ vqiota(uint64_t v, uint64_t d, VQ j)
+{
+    __m256i vv = _mm256_set1_epi64x((long long)v), dd = _mm256_set1_epi64x((long long)d);
+    VQ q;
+    q.a = _mm256_add_epi64(vv, mul64s(dd, j.a));
+    q.b = _mm256_add_epi64(vv, mul64s(dd, j.b));
+    return q;
+}
+static inline VQ vqlanes(int dir)
+{
+    VQ q;
+    q.a = dir > 0 ? _mm256_set_epi64x(3, 2, 1, 0) : _mm256_set_epi64x(4, 5, 6, 7);
+    q.b = dir > 0 ? _mm256_set_epi64x(7, 6, 5, 4) : _mm256_set_epi64x(0, 1, 2, 3);
+    return q;
+}
+static inline VQ vqtri(int dir)   /* j(j-1)/2 */
+{
+    VQ q;
+    q.a = dir > 0 ? _mm256_set_epi64x(3, 1, 0, 0) : _mm256_set_epi64x(6, 10, 15, 21);
+    q.b = dir > 0 ? _mm256_set_epi64x(21, 15, 10, 6) : _mm256_set_epi64x(0, 0, 1, 3);
+    return q;
+}
+
+/* Tails: masked loads and stores touch only lanes klo..klo+m-1. */
+static inline VI vivalid(int klo, int m)
+{
+    __m256i k = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+    return _mm256_andnot_si256(_mm256_cmpgt_epi32(_mm256_set1_epi32(klo), k),
+                               _mm256_cmpgt_epi32(_mm256_set1_epi32(klo + m), k));
+}
+static inline VI viload_part(const int32_t *p, VI valid, int klo, int m)
+{
+    (void)klo; (void)m;
+    return _mm256_maskload_epi32((const int *)p, valid);
+}
+static inline void vistore_part(int32_t *p, VI x, VI valid, int klo, int m)
+{
+    (void)klo; (void)m;
+    _mm256_maskstore_epi32((int *)p, valid, x);
+}
+
+/* Unsigned clamp of each lane to [lo, hi], lo <= hi. */
+static inline VI vuclamp(VI d, VI lo, VI hi)
+{
+    return _mm256_min_epu32(_mm256_max_epu32(d, lo), hi);
+}
+
+#define FP_SIMD_MIN_SPAN 3
+
 #include "span_simd.h"
 
 #elif defined(FP_HAVE_SIMD)

@@ -123,8 +123,6 @@ typedef struct lanes {
     uint64_t zstep, linstep[FP_MAX_LIN], qfstep[FP_MAX_QUAD], qdstep[FP_MAX_QUAD];
 } lanes;
 
-static inline int lane_of(int j, int dir) { return dir > 0 ? j : W - 1 - j; }
-
 /* Attribute k of the linear registers: a*q/q or a (funit.c attr()). */
 static inline VF vattr(const lanes *L, int reg, int qreg, int persp, VF inv)
 {
@@ -271,17 +269,78 @@ static inline int simd_can(const fp_fb *fb, const fp_shade *sh, int kind)
     return 1;
 }
 
-static inline void lanes_init_lin(lanes *L, const fp_span *s, int k, int dir)
+static inline void lanes_init_lin(lanes *L, const fp_span *s, int k, VQ iota)
 {
-    uint64_t v = s->lin[k];
-    int j;
-    for (j = 0; j < W; j++) { L->lin[k][lane_of(j, dir)] = (int64_t)v; v += s->dlin[k]; }
+    vqstore(L->lin[k], vqiota(s->lin[k], s->dlin[k], iota));
     L->linstep[k] = s->dlin[k] * (uint64_t)W;
 }
 
 static inline void lanes_step_lin(lanes *L, int k)
 {
     vqstore(L->lin[k], vqadd(vqload(L->lin[k]), L->linstep[k]));
+}
+
+/* One step: the W pixels from address lo (lanes klo..klo+m-1 of them
+ * when partial).  Returns the lanes written, as movemask bits. */
+static FP_SIMD_INLINE int simd_group(const fp_tri *t, const lanes *L, uint8_t *row,
+                                     uint32_t *zrow, int lo, const int partial, int klo,
+                                     int m, int zfast, uint32_t flat, const int kind,
+                                     const int persp, const int dm, const int nquad)
+{
+    const fp_shade *sh = &t->sh;
+    uint8_t *cp = row + 4 * (ptrdiff_t)lo;
+    uint32_t *zp = zrow + lo;
+    VI d, pass, valid, cur, zcur;
+    int bits, k;
+    if (!partial) {
+        valid = vi1(-1);
+        zcur = viload((const int32_t *)zp);
+    } else {
+        valid = vivalid(klo, m);
+        zcur = viload_part((const int32_t *)zp, valid, klo, m);
+    }
+    if (zfast) {
+        d = vuclamp(vqdepth(vqload(L->z)), vi1((int32_t)t->zlo), vi1((int32_t)t->zhi));
+    } else {
+        int32_t dv[W];
+        for (k = 0; k < W; k++) dv[k] = (int32_t)fp_fb_depth((fp_reg)L->z[k], t->zlo, t->zhi);
+        d = viload(dv);
+    }
+    if (dm == FP_DM_OFF) pass = valid;
+    else pass = viand(valid, vult(d, zcur));
+    bits = vmovemask(vasf(pass));
+    if (bits) {
+        VI col;
+        if (kind == FP_SK_FLAT) {
+            col = vi1((int32_t)flat);
+        } else if (kind == FP_SK_LINEAR) {
+            VF inv = vinv_q(L, sh->lin_q, persp);
+            col = vpack(vattr(L, sh->lin_c, sh->lin_q, persp, inv),
+                        vattr(L, sh->lin_c + 1, sh->lin_q, persp, inv),
+                        vattr(L, sh->lin_c + 2, sh->lin_q, persp, inv),
+                        vattr(L, sh->lin_c + 3, sh->lin_q, persp, inv));
+        } else if (kind == FP_SK_PHONG) {
+            col = vshade_phong(sh, L, persp);
+        } else {
+            col = vshade_fast(sh, L, nquad);
+        }
+        if (!partial) {
+            if (bits == (1 << W) - 1) {
+                vistore((int32_t *)(void *)cp, col);
+                if (dm == FP_DM_LESS) vistore((int32_t *)zp, d);
+            } else {
+                vistore((int32_t *)(void *)cp,
+                        viselect(pass, col, viload((const int32_t *)(void *)cp)));
+                if (dm == FP_DM_LESS) vistore((int32_t *)zp, viselect(pass, d, zcur));
+            }
+        } else {
+            cur = viload_part((const int32_t *)(void *)cp, valid, klo, m);
+            vistore_part((int32_t *)(void *)cp, viselect(pass, col, cur), valid, klo, m);
+            if (dm == FP_DM_LESS)
+                vistore_part((int32_t *)zp, viselect(pass, d, zcur), valid, klo, m);
+        }
+    }
+    return bits;
 }
 
 static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
@@ -292,22 +351,21 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     const int persp = persp_c < 0 ? sh->persp : persp_c;
     const int nquad = nquad_c < 0 ? t->nquad : nquad_c;
     const int n = s->n, dir = s->dir;
+    const int full = n / W, m = n - full * W;
+    const int gstep = dir > 0 ? W : -W;
     int lin_regs[FP_MAX_LIN], nlr = 0;
-    int i, j, k, zfast;
+    int g, k, zfast, lo;
     uint64_t zlast;
-    uint32_t written = 0, visited = 0, flat = 0;
+    uint32_t written = 0, flat = 0;
     uint8_t *row = fb->color + (size_t)s->y * fb->stride;
     uint32_t *zrow = fb->depth + (size_t)s->y * fb->dstride;
     lanes L;
-
-    if (!simd_can(fb, sh, kind)) { fp_span_generic(fb, t, s); return; }
+    VQ iota;
 
     /* the registers this kind reads, at each lane's first pixel */
-    {
-        uint64_t z = s->z;
-        for (j = 0; j < W; j++) { L.z[lane_of(j, dir)] = (int64_t)z; z += s->dz; }
-        L.zstep = s->dz * (uint64_t)W;
-    }
+    iota = vqlanes(dir);
+    vqstore(L.z, vqiota(s->z, s->dz, iota));
+    L.zstep = s->dz * (uint64_t)W;
     if (kind == FP_SK_FLAT) {
         memcpy(&flat, sh->flat_rgba, 4);
     } else if (kind == FP_SK_LINEAR) {
@@ -320,90 +378,31 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
             if (persp && sh->lin_q >= 0) lin_regs[nlr++] = sh->lin_q;
         }
     } else {
+        VQ tri = vqtri(dir);
         for (k = 0; k < nquad; k++) {
-            uint64_t f = s->qf[k], d = s->qd[k], dd = s->qdd[k];
-            for (j = 0; j < W; j++) {
-                L.qf[k][lane_of(j, dir)] = (int64_t)f;
-                L.qd[k][lane_of(j, dir)] = (int64_t)d;
-                f += d; d += dd;
-            }
+            uint64_t dd = s->qdd[k];
+            /* pixel j: F + j dF + j(j-1)/2 dF2, dF + j dF2 */
+            vqstore(L.qf[k], vqaddv(vqiota(s->qf[k], s->qd[k], iota), vqiota(0, dd, tri)));
+            vqstore(L.qd[k], vqiota(s->qd[k], dd, iota));
             L.qfstep[k] = dd * (uint64_t)(W * (W - 1) / 2);
             L.qdstep[k] = dd * (uint64_t)W;
         }
     }
-    for (k = 0; k < nlr; k++) lanes_init_lin(&L, s, lin_regs[k], dir);
+    for (k = 0; k < nlr; k++) lanes_init_lin(&L, s, lin_regs[k], iota);
 
     /* depth in vector form when every pixel's register lies in [0, 2^48):
-     * then (bits 16..47) is the scalar s >> FP_ZFRAC before clamping */
+     * then bits 16..47 are the scalar s >> FP_ZFRAC before clamping */
     zlast = s->z + s->dz * (uint64_t)(n - 1);
     zfast = (int64_t)s->z >= 0 && (int64_t)s->z < ((int64_t)1 << 48) &&
             (int64_t)zlast >= 0 && (int64_t)zlast < ((int64_t)1 << 48) &&
             (int64_t)s->dz > -((int64_t)1 << 47) && (int64_t)s->dz < ((int64_t)1 << 47) &&
-            n < (1 << 15);
+            n < (1 << 15) && t->zlo <= t->zhi;
 
-    for (i = 0; i < n; i += W) {
-        const int m = n - i < W ? n - i : W;
-        const int lo = dir > 0 ? s->x + i : s->x - i - (W - 1);
-        const int klo = dir > 0 ? 0 : W - m;               /* valid lanes klo..klo+m-1 */
-        uint32_t ctmp[W], ztmp[W];
-        uint8_t *cp;
-        uint32_t *zp;
-        VI d, pass, valid;
-        int bits;
-        if (m == W) {
-            cp = row + 4 * (size_t)lo;
-            zp = zrow + lo;
-            valid = vi1(-1);
-        } else {
-            int32_t vl[W];
-            for (k = 0; k < W; k++) {
-                vl[k] = k >= klo && k < klo + m ? -1 : 0;
-                ctmp[k] = ztmp[k] = 0;
-            }
-            memcpy(ctmp + klo, row + 4 * (size_t)(lo + klo), 4 * (size_t)m);
-            memcpy(ztmp + klo, zrow + lo + klo, 4 * (size_t)m);
-            cp = (uint8_t *)ctmp;
-            zp = ztmp;
-            valid = viload(vl);
-        }
-        if (zfast) {
-            VI dd = vqdepth(vqload(L.z));
-            VI zlo = vi1((int32_t)t->zlo), zhi = vi1((int32_t)t->zhi);
-            d = viselect(vult(dd, zlo), zlo, viselect(vult(zhi, dd), zhi, dd));
-        } else {
-            int32_t dv[W];
-            for (k = 0; k < W; k++) dv[k] = (int32_t)fp_fb_depth((fp_reg)L.z[k], t->zlo, t->zhi);
-            d = viload(dv);
-        }
-        if (dm == FP_DM_OFF) pass = valid;
-        else pass = viand(valid, vult(d, viload((const int32_t *)zp)));
-        bits = vmovemask(vasf(pass));
-        visited += (uint32_t)m;
-        if (bits) {
-            VI col;
-            if (kind == FP_SK_FLAT) {
-                col = vi1((int32_t)flat);
-            } else if (kind == FP_SK_LINEAR) {
-                VF inv = vinv_q(&L, sh->lin_q, persp);
-                col = vpack(vattr(&L, sh->lin_c, sh->lin_q, persp, inv),
-                            vattr(&L, sh->lin_c + 1, sh->lin_q, persp, inv),
-                            vattr(&L, sh->lin_c + 2, sh->lin_q, persp, inv),
-                            vattr(&L, sh->lin_c + 3, sh->lin_q, persp, inv));
-            } else if (kind == FP_SK_PHONG) {
-                col = vshade_phong(sh, &L, persp);
-            } else {
-                col = vshade_fast(sh, &L, nquad);
-            }
-            vistore((int32_t *)cp, viselect(pass, col, viload((const int32_t *)cp)));
-            if (dm == FP_DM_LESS)
-                vistore((int32_t *)zp, viselect(pass, d, viload((const int32_t *)zp)));
-            written += (uint32_t)__builtin_popcount((unsigned)bits);
-        }
-        if (m < W) {
-            memcpy(row + 4 * (size_t)(lo + klo), ctmp + klo, 4 * (size_t)m);
-            memcpy(zrow + lo + klo, ztmp + klo, 4 * (size_t)m);
-            break;
-        }
+    lo = dir > 0 ? s->x : s->x - (W - 1);
+    for (g = 0; g < full; g++, lo += gstep) {
+        int bits = simd_group(t, &L, row, zrow, lo, 0, 0, W, zfast, flat, kind, persp,
+                              dm, nquad);
+        written += (uint32_t)__builtin_popcount((unsigned)bits);
         /* step every lane W pixels */
         vqstore(L.z, vqadd(vqload(L.z), L.zstep));
         for (k = 0; k < nlr; k++) lanes_step_lin(&L, lin_regs[k]);
@@ -415,14 +414,22 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
                 vqstore(L.qd[k], vqadd(qd, L.qdstep[k]));
             }
     }
-    t->st.depth_rejected += visited - written;
+    if (m) {
+        int bits = simd_group(t, &L, row, zrow, lo, 1, dir > 0 ? 0 : W - m, m, zfast, flat,
+                              kind, persp, dm, nquad);
+        written += (uint32_t)__builtin_popcount((unsigned)bits);
+    }
+    t->st.depth_rejected += (uint32_t)n - written;
     t->st.written += written;
 }
 
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
-        simd_body(fb, t, s, kind, persp, dm, nquad);                          \
+        if (s->n < FP_SIMD_MIN_SPAN || !simd_can(fb, &t->sh, kind))           \
+            fp_##name(fb, t, s);                                              \
+        else                                                                  \
+            simd_body(fb, t, s, kind, persp, dm, nquad);                      \
     }
 
 SIMD_SPAN(span_flat_zless,          FP_SK_FLAT,      0, FP_DM_LESS, 0)

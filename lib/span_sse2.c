@@ -119,6 +119,79 @@ static inline VI vqdepth(VQ q)
     return _mm_unpacklo_epi64(a, b);
 }
 
+/* Lanes v + d*j, j the lane's pixel index (iota), modulo 2^64: the low
+ * and high halves of d times j (j < 2^32) with the 32x32->64 multiply. */
+static inline __m128i mul64s(__m128i d, __m128i j)
+{
+    __m128i lo = _mm_mul_epu32(d, j);
+    __m128i hi = _mm_slli_epi64(_mm_mul_epu32(_mm_srli_epi64(d, 32), j), 32);
+    return _mm_add_epi64(lo, hi);
+}
+static inline VQ vqiota(uint64_t v, uint64_t d, VQ j)
+{
+    __m128i vv = _mm_set1_epi64x((long long)v), dd = _mm_set1_epi64x((long long)d);
+    VQ q;
+    q.a = _mm_add_epi64(vv, mul64s(dd, j.a));
+    q.b = _mm_add_epi64(vv, mul64s(dd, j.b));
+    return q;
+}
+/* Pixel index of each lane (pixel j in lane j, or W-1-j when dir < 0) and
+ * j(j-1)/2 of it. */
+static inline VQ vqlanes(int dir)
+{
+    VQ q;
+    q.a = dir > 0 ? _mm_set_epi64x(1, 0) : _mm_set_epi64x(2, 3);
+    q.b = dir > 0 ? _mm_set_epi64x(3, 2) : _mm_set_epi64x(0, 1);
+    return q;
+}
+static inline VQ vqtri(int dir)
+{
+    VQ q;
+    q.a = dir > 0 ? _mm_set_epi64x(0, 0) : _mm_set_epi64x(1, 3);
+    q.b = dir > 0 ? _mm_set_epi64x(3, 1) : _mm_set_epi64x(0, 0);
+    return q;
+}
+
+/* Tails: lanes klo..klo+m-1 of W consecutive values from p (the lanes
+ * outside are neither read nor written). */
+static inline VI vivalid(int klo, int m)
+{
+    int32_t v[4];
+    int k;
+    for (k = 0; k < 4; k++) v[k] = k >= klo && k < klo + m ? -1 : 0;
+    return viload(v);
+}
+static inline VI viload_part(const int32_t *p, VI valid, int klo, int m)
+{
+    int32_t v[4] = { 0, 0, 0, 0 };
+    int k;
+    (void)valid;
+    for (k = klo; k < klo + m; k++) v[k] = p[k];
+    return viload(v);
+}
+static inline void vistore_part(int32_t *p, VI x, VI valid, int klo, int m)
+{
+    int32_t v[4];
+    int k;
+    (void)valid;
+    vistore(v, x);
+    for (k = klo; k < klo + m; k++) p[k] = v[k];
+}
+
+/* Unsigned clamp of each lane to [lo, hi], lo <= hi. */
+static inline VI vuclamp(VI d, VI lo, VI hi)
+{
+    const VI s = _mm_set1_epi32((int32_t)0x80000000);
+    VI ds = _mm_xor_si128(d, s), los = _mm_xor_si128(lo, s), his = _mm_xor_si128(hi, s);
+    VI m = _mm_cmpgt_epi32(los, ds);
+    ds = _mm_or_si128(_mm_and_si128(m, los), _mm_andnot_si128(m, ds));
+    m = _mm_cmpgt_epi32(ds, his);
+    ds = _mm_or_si128(_mm_and_si128(m, his), _mm_andnot_si128(m, ds));
+    return _mm_xor_si128(ds, s);
+}
+
+#define FP_SIMD_MIN_SPAN 2
+
 #include "span_simd.h"
 
 #endif
