@@ -227,12 +227,14 @@ int main(int argc, char **argv)
                     "\"traversal\":\"%s\", \"quadratic\":\"%s\", "
                     "\"specular\":\"%s\", \"tolerance\":%g, "
                     "\"fastphong_fallbacks\":%" PRIu64 ", \"fastphong_small\":%" PRIu64 ", "
-                    "\"cycles\":%" PRIu64 ", \"cycles_unpipelined\":%" PRIu64 "}\n",
+                    "\"cycles\":%" PRIu64 ", \"cycles_unpipelined\":%" PRIu64 ", "
+                    "\"simd\":\"%s\", \"span\":\"%s\"}\n",
                     median, scene.ntriangles, st.pixels_written, st.covered,
                     st.visited, shading_names[o.shading], W, H,
                     fpcli::json_string(name).c_str(), traversal_names[o.traversal],
                     quadratic_names[o.quadratic], specular_names[o.specular], o.tolerance, st.fastphong_fallbacks,
-                    st.fastphong_small, model.cycles, model.cycles_unpipelined);
+                    st.fastphong_small, model.cycles, model.cycles_unpipelined,
+                    fp_simd_name(ctx), fp_current_span_name(ctx));
     }
 
     fp_context_destroy(ctx);

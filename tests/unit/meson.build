@@ -49,3 +49,9 @@ exe = executable('test_threads', 'test_threads.c',
                  include_directories : fpt_inc)
 test('threads', exe, suite : ['unit', 'thread'], env : test_env, timeout : 300,
      priority : 5)
+
+# SIMD span functions: every level the CPU supports gives the scalar bytes.
+exe = executable('test_simd', 'test_simd.c',
+                 dependencies : fp_scene_lib_dep,
+                 include_directories : fpt_inc)
+test('simd', exe, suite : 'unit', env : test_env, timeout : 300, priority : 5)
