@@ -444,9 +444,13 @@ FP_API const char *fp_current_span_name(fp_context *ctx);
 #define FP_SIMD_SSE2   0x8F52
 #define FP_SIMD_AVX2   0x8F53
 FP_API void fp_set_simd(fp_context *ctx, fp_enum level);
-/* The level in use (FP_SIMD_SCALAR, _SSE2 or _AVX2) and its name
- * ("scalar", "sse2", "avx2"). */
+/* The level set (FP_SIMD_SCALAR, _SSE2 or _AVX2, after any fall-back). */
 FP_API fp_enum fp_get_simd(fp_context *ctx);
+/* The level of the span function the current state selects ("scalar",
+ * "sse2", "avx2"): "scalar" where the state has no SIMD span (fast paths
+ * off, per-fragment operations, depth functions other than LESS) or the
+ * level is scalar.  fp_current_span_name names the function (SIMD spans
+ * carry their scalar twin's name). */
 FP_API const char *fp_simd_name(fp_context *ctx);
 
 #ifdef __cplusplus

@@ -86,7 +86,24 @@ fp_enum fp_get_simd(fp_context *ctx)
     return ctx ? (fp_enum)ctx->simd : FP_SIMD_SCALAR;
 }
 
+/* The level of a span entry: a SIMD table's, or scalar. */
+static int entry_level(const fp_span_entry *e)
+{
+#ifdef FP_HAVE_SIMD
+    int i;
+    for (i = 0; i < fp_span_table_avx2_n; i++)
+        if (e == &fp_span_table_avx2[i]) return FP_SIMD_AVX2;
+    for (i = 0; i < fp_span_table_sse2_n; i++)
+        if (e == &fp_span_table_sse2[i]) return FP_SIMD_SSE2;
+#else
+    (void)e;
+#endif
+    return FP_SIMD_SCALAR;
+}
+
 const char *fp_simd_name(fp_context *ctx)
 {
-    return level_name(ctx ? ctx->simd : FP_SIMD_SCALAR);
+    if (!ctx) return level_name(FP_SIMD_SCALAR);
+    fp_validate(ctx);
+    return level_name(entry_level(ctx->derived.span[1][ctx->derived.kind == FP_SK_FASTPHONG]));
 }

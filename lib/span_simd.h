@@ -442,10 +442,8 @@ SIMD_SPAN(span_phong_zless,         FP_SK_PHONG,    -1, FP_DM_LESS, 0)
 SIMD_SPAN(span_fast_folded_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, 3)
 SIMD_SPAN(span_fast_lights_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, -1)
 
-#define STR_(x) #x
-#define STR(x) STR_(x)
 #define ENTRY(kind, persp, dm, lights, fn, name) \
-    { kind, persp, dm, lights, SPAN_NAME(fn), name "/" STR(FP_SIMD_SFX) }
+    { kind, persp, dm, lights, SPAN_NAME(fn), name }   /* the scalar twin's name */
 
 const fp_span_entry NAME(fp_span_table, FP_SIMD_SFX)[] = {
     ENTRY(FP_SK_FLAT,      -1, FP_DM_LESS, -1, span_flat_zless,          "flat_zless"),

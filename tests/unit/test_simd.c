@@ -12,8 +12,8 @@
  * through the scene's perspective camera and an orthographic one (affine
  * spans), on 1 and 2 threads; and asserts byte-identical colour and depth
  * buffers and identical frame statistics against the scalar level.  It
- * checks that the SIMD level is really in use (the span name carries its
- * suffix wherever the state has a SIMD span) and the API: fp_set_simd with a bad enum is FP_INVALID_ENUM, an
+ * checks that the SIMD level is really in use (fp_simd_name names it
+ * wherever the state has a SIMD span) and the API: fp_set_simd with a bad enum is FP_INVALID_ENUM, an
  * unsupported level falls back to a supported one, FP_SIMD_AUTO picks the
  * best, fp_simd_name names the level.
  */
@@ -39,7 +39,7 @@ typedef struct image {
     unsigned char *color;
     uint32_t *depth;
     fp_frame_stats st;
-    char span[64];
+    char span[64], simd[16];
 } image;
 
 typedef struct variant {
@@ -72,6 +72,7 @@ static void render(const fp_scene *sc, int w, int h, const variant *v, fp_enum s
         fp_matrix_mode(ctx, FP_MODELVIEW);
     }
     snprintf(out->span, sizeof out->span, "%s", fp_current_span_name(ctx));
+    snprintf(out->simd, sizeof out->simd, "%s", fp_simd_name(ctx));
     fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
     fp_scene_draw(ctx, sc);
     fp_finish(ctx);
@@ -140,9 +141,13 @@ static void scene_case(const char *name, const fp_scene *sc, int w, int h)
                                  v.threads > 1 ? "s" : "", level_names[l]);
                         render(sc, w, h, &v, levels[l], &im);
                         FPT_CHECK(strcmp(ref.span, "generic") == 0 ||
-                                  strstr(im.span, level_names[l]) != NULL,
-                                  "%s: span %s is not the %s one", what, im.span,
+                                  strcmp(im.simd, level_names[l]) == 0,
+                                  "%s: span %s is %s, not %s", what, im.span, im.simd,
                                   level_names[l]);
+                        FPT_CHECK(strcmp(ref.span, im.span) == 0 &&
+                                  strcmp(ref.simd, "scalar") == 0,
+                                  "%s: span %s (%s) against scalar %s (%s)", what, im.span,
+                                  im.simd, ref.span, ref.simd);
                         compare(what, &ref, &im, w, h);
                         image_free(&im);
                     }
@@ -170,9 +175,15 @@ static void api_checks(void)
     fp_set_simd(ctx, FP_SIMD_AVX2);   /* falls back where unsupported */
     FPT_CHECK(fp_get_simd(ctx) <= best && fp_get_simd(ctx) >= FP_SIMD_SCALAR,
               "avx2 request gave 0x%X (best 0x%X)", fp_get_simd(ctx), best);
+    /* the default state (smooth, depth off) has a SIMD span */
     FPT_CHECK(strcmp(fp_simd_name(ctx), fp_get_simd(ctx) == FP_SIMD_AVX2 ? "avx2"
                      : fp_get_simd(ctx) == FP_SIMD_SSE2 ? "sse2" : "scalar") == 0,
               "fp_simd_name %s for 0x%X", fp_simd_name(ctx), fp_get_simd(ctx));
+    fp_set_fast_paths(ctx, 0);
+    FPT_CHECK(strcmp(fp_simd_name(ctx), "scalar") == 0 &&
+              strcmp(fp_current_span_name(ctx), "generic") == 0,
+              "fast paths off: %s %s", fp_simd_name(ctx), fp_current_span_name(ctx));
+    fp_set_fast_paths(ctx, 1);
     FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "fp_set_simd: %s", fp_get_error_message(ctx));
     fp_begin(ctx, FP_TRIANGLES);
     fp_set_simd(ctx, FP_SIMD_SCALAR);
