@@ -176,6 +176,10 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
     return _mm256_min_epu32(_mm256_max_epu32(d, lo), hi);
 }
 
+/* Shorter spans go to the scalar twin (fewer instructions there, by
+ * callgrind on the default scene and the bunny at 1024^2): flat and
+ * linear spans under 4 pixels, shaded ones under 3. */
+#define FP_SIMD_MIN_SPAN_LINEAR 4
 #define FP_SIMD_MIN_SPAN 3
 
 #include "span_simd.h"

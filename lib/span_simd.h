@@ -426,7 +426,9 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
-        if (s->n < FP_SIMD_MIN_SPAN || !simd_can(fb, &t->sh, kind))           \
+        if (s->n < (kind == FP_SK_FLAT || kind == FP_SK_LINEAR                \
+                    ? FP_SIMD_MIN_SPAN_LINEAR : FP_SIMD_MIN_SPAN) ||          \
+            !simd_can(fb, &t->sh, kind))                                      \
             fp_##name(fb, t, s);                                              \
         else                                                                  \
             simd_body(fb, t, s, kind, persp, dm, nquad);                      \

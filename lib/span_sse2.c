@@ -190,6 +190,10 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
     return _mm_xor_si128(ds, s);
 }
 
+/* Shorter spans go to the scalar twin (fewer instructions there, by
+ * callgrind on the default scene and the bunny at 1024^2): flat and
+ * linear spans under 4 pixels, shaded ones under 2. */
+#define FP_SIMD_MIN_SPAN_LINEAR 4
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"
