@@ -14,6 +14,7 @@ unit_tests = {
   'lighting' : ['test_lighting.c', 30, 0],
   'fastpath' : ['test_fastpath.c', 120, 10],
   'stress' : ['test_stress.c', 240, 20],
+  'simd_spans' : ['test_simd_spans.c', 60, 0],
 }
 foreach name, t : unit_tests
   exe = executable('test_' + name, t[0],
@@ -51,3 +52,9 @@ exe = executable('test_threads', 'test_threads.c',
                  include_directories : fpt_inc)
 test('threads', exe, suite : ['unit', 'thread'], env : test_env, timeout : 300,
      priority : 5)
+
+# SIMD span functions: every level the CPU supports gives the scalar bytes.
+exe = executable('test_simd', 'test_simd.c',
+                 dependencies : fp_scene_lib_dep,
+                 include_directories : fpt_inc)
+test('simd', exe, suite : 'unit', env : test_env, timeout : 300, priority : 5)
