@@ -84,6 +84,19 @@ typedef unsigned int fp_enum;
 #define FP_BLEND          0x0BE2
 #define FP_ALPHA_TEST     0x0BC0
 #define FP_POLYGON_OFFSET_FILL 0x8037
+#define FP_FOG            0x0B60
+#define FP_CLIP_PLANE0    0x3000   /* FP_CLIP_PLANE0 + i, i < FP_MAX_CLIP_PLANES */
+#define FP_MAX_CLIP_PLANES 8
+
+/* ---- fog (GL values) ----------------------------------------------------- */
+#define FP_FOG_DENSITY 0x0B62
+#define FP_FOG_START   0x0B63
+#define FP_FOG_END     0x0B64
+#define FP_FOG_MODE    0x0B65
+#define FP_FOG_COLOR   0x0B66
+#define FP_LINEAR      0x2601
+#define FP_EXP         0x0800
+#define FP_EXP2        0x0801
 
 /* ---- blend factors (GL values) ------------------------------------------ */
 #define FP_FACTOR_ZERO         0   /* GL_ZERO (FP_ZERO belongs to math.h) */
@@ -228,6 +241,25 @@ FP_API void fp_scissor(fp_context *ctx, int x, int y, int width, int height);
  * depth buffer's step 1/(2^32-1) (lib/offset.c).  Non-finite:
  * FP_INVALID_VALUE.                                                       */
 FP_API void fp_polygon_offset(fp_context *ctx, float factor, float units);
+/* Fog (GL 1.1 sec. 3.9; lib/fragment.c).  With FP_FOG enabled every
+ * fragment's colour (not its alpha) becomes f*C + (1-f)*Cfog, f clamped
+ * to [0,1] from the fog coordinate c = |z_eye| of the vertices,
+ * interpolated perspective-correctly across triangles (linearly along
+ * lines) as Mesa does:
+ *   FP_LINEAR  f = (end - c) / (end - start)   (end == start: f = c - end,
+ *              clamped, as Mesa)
+ *   FP_EXP     f = exp(-density * c)
+ *   FP_EXP2    f = exp(-(density * c)^2)
+ * fp_fogf takes FP_FOG_MODE (the mode's value as a float), FP_FOG_DENSITY,
+ * FP_FOG_START and FP_FOG_END; fp_fogfv also FP_FOG_COLOR (RGBA, clamped
+ * to [0,1]).  Defaults: FP_EXP, density 1, start 0, end 1, colour 0.
+ * Unknown pname or mode: FP_INVALID_ENUM; negative density or a
+ * non-finite value: FP_INVALID_VALUE.  fp_get_fogfv reads them back (4
+ * values for the colour, else 1).  Fogged spans go through the generic
+ * span function and fragment.c, on the calling thread.                 */
+FP_API void fp_fogf(fp_context *ctx, fp_enum pname, float param);
+FP_API void fp_fogfv(fp_context *ctx, fp_enum pname, const float *params);
+FP_API void fp_get_fogfv(fp_context *ctx, fp_enum pname, float *params);
 FP_API void fp_blend_func(fp_context *ctx, fp_enum sfactor, fp_enum dfactor);
 FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
 FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);
@@ -268,6 +300,19 @@ FP_API void fp_ortho(fp_context *ctx, double l, double r, double b, double t,
 FP_API void fp_perspective(fp_context *ctx, double fovy_deg, double aspect,
                            double znear, double zfar);
 FP_API void fp_get_matrixf(fp_context *ctx, fp_enum mode, float m[16]);
+
+/* User clip planes (GL 1.1 sec. 2.11): fp_clip_plane stores eq (a plane
+ * in object coordinates) transformed to eye space by the inverse of the
+ * current modelview matrix, as GL does; with FP_CLIP_PLANE0+i enabled only
+ * points whose eye coordinates p satisfy eq_eye . p >= 0 are drawn
+ * (triangles and lines are clipped against it in the geometry stage, with
+ * the view volume).  Initially every plane is 0,0,0,0 and disabled.  A
+ * plane outside 0..FP_MAX_CLIP_PLANES-1: FP_INVALID_ENUM; eq NULL or not
+ * finite: FP_INVALID_VALUE.  With a singular modelview the plane is
+ * stored as given (Mesa's choice; GL leaves it undefined).
+ * fp_get_clip_plane returns the eye-space equation.                      */
+FP_API void fp_clip_plane(fp_context *ctx, fp_enum plane, const double eq[4]);
+FP_API void fp_get_clip_plane(fp_context *ctx, fp_enum plane, double eq[4]);
 
 /* ---- immediate mode ---------------------------------------------------------
  * fp_begin/fp_end bracket vertices as glBegin/glEnd.  Between them only

@@ -270,7 +270,11 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_BLEND:        *bit = FP_EN_BLEND; return 1;
     case FP_ALPHA_TEST:   *bit = FP_EN_ALPHA_TEST; return 1;
     case FP_POLYGON_OFFSET_FILL: *bit = FP_EN_POLYGON_OFFSET_FILL; return 1;
+    case FP_FOG:          *bit = FP_EN_FOG; return 1;
     default:
+        if (cap >= FP_CLIP_PLANE0 && cap < FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES) {
+            *bit = FP_EN_CLIP_PLANE0 << (cap - FP_CLIP_PLANE0); return 1;
+        }
         if (cap >= FP_LIGHT0 && cap < FP_LIGHT0 + FP_MAX_LIGHTS) {
             *bit = 0; *light = (int)(cap - FP_LIGHT0); return 1;
         }
@@ -299,7 +303,7 @@ static void set_cap(fp_context *ctx, fp_enum cap, int on, const char *name)
         ctx->enables &= ~bit;
     }
     ctx->dirty |= FP_DIRTY_LIGHT | FP_DIRTY_MATERIAL | FP_DIRTY_RASTER;
-    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST)) fp_fragment_update(ctx);
+    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST | FP_EN_FOG)) fp_fragment_update(ctx);
 }
 
 void fp_enable(fp_context *ctx, fp_enum cap)  { set_cap(ctx, cap, 1, "fp_enable"); }

@@ -48,7 +48,10 @@ enum {
     FP_EN_SCISSOR    = 1u << 5,
     FP_EN_BLEND      = 1u << 6,
     FP_EN_ALPHA_TEST = 1u << 7,
-    FP_EN_POLYGON_OFFSET_FILL = 1u << 8
+    FP_EN_POLYGON_OFFSET_FILL = 1u << 8,
+    FP_EN_FOG        = 1u << 9,
+    FP_EN_CLIP_PLANE0 = 1u << 10,  /* .. 1u << (10 + FP_MAX_CLIP_PLANES - 1) */
+    FP_EN_CLIP_USER  = ((1u << FP_MAX_CLIP_PLANES) - 1) << 10
 };
 
 /* Per-fragment operations state (fragment.c). */
@@ -57,7 +60,11 @@ typedef struct fp_fragment {
     fp_enum alpha_func;
     float alpha_ref;
     int mask[4];                /* colour mask R, G, B, A */
-    int blend, alpha, masked;   /* derived: which operations are on */
+    fp_enum fog_mode;           /* FP_LINEAR, FP_EXP, FP_EXP2 */
+    float fog_density, fog_start, fog_end, fog_color[4];
+    float fog_k[4];             /* derived: linear scale and offset,
+                                   density/ln 2, density/sqrt(ln 2) */
+    int blend, alpha, masked, fog;   /* derived: which operations are on */
     uint32_t *scratch;          /* write counter of the span being drawn */
     size_t scratch_n;
 } fp_fragment;
@@ -97,6 +104,9 @@ struct fp_context {
 
     /* per-fragment operations (fragment.c) */
     fp_fragment frag;
+
+    /* user clip planes (geometry.c): eye space, as GL stores them */
+    double clip_plane[FP_MAX_CLIP_PLANES][4];
 
     /* polygon offset (offset.c) */
     float offset_factor, offset_units;
@@ -192,7 +202,11 @@ struct fp_span;
 void fp_fragment_defaults(fp_fragment *f);
 void fp_fragment_update(fp_context *ctx);
 void fp_fragment_span(const fp_fb *fb, struct fp_tri *t, struct fp_span *s);
-int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4]);
+int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4], float fogc);
+/* Fog (fragment.c): the fog coordinate's planes of a set-up triangle, for
+ * fp_fragment_span; a no-op while fog is off. */
+struct fp_wvert;
+void fp_fragment_setup(const fp_context *ctx, struct fp_tri *t, const struct fp_wvert *w[3]);
 
 /* Polygon offset of one set-up triangle's depth (offset.c). */
 void fp_offset_triangle(const fp_context *ctx, struct fp_tri *t);

@@ -1,7 +1,8 @@
 /*
  * fragment.c - the frame-buffer accessor's per-fragment operations beyond
  * the depth test (GL 1.1 sec. 4.1): alpha test, blending (the GL 1.1
- * factors, GL_FUNC_ADD) and the colour mask.
+ * factors, GL_FUNC_ADD) and the colour mask; and fog (sec. 3.9), which GL
+ * applies to the fragment's colour just before them.
  *
  * Used only while one of them is on (fp_fragment_update sets fb.frag), so
  * the fast paths stay as they are.  The span of a triangle is then drawn
@@ -10,17 +11,31 @@
  * depth of the span are saved first, and every pixel the span wrote (the
  * accessor's write counter, on a scratch array) is
  *   - restored (colour and depth) when the alpha test fails,
+ *   - fogged: Cs = f*Cs + (1-f)*Cfog for R, G, B in float, f from the
+ *     fog coordinate at the pixel (below),
  *   - else blended: C = Cs*S + Cd*D per channel in float, Cs the written
  *     8-bit colour, Cd the saved one, clamped and rounded as fp_fb_unorm8,
  *   - and masked: channels off in the colour mask keep Cd.
  * Points and lines (lines.c) pass their fragments through fp_fragment_pixel.
  * The arithmetic is per pixel and independent of the traversal.
+ * Fog coordinate: c = |z_eye| per vertex (Mesa's default,
+ * GL_EYE_PLANE_ABSOLUTE_NV), interpolated as the function unit does its
+ * colours: fp_fragment_setup appends the planes of c*q and, unless the
+ * triangle has one already, of q (q = (1/w)/max(1/w), funit.c) to the
+ * triangle's linear registers, so the span function steps them with the
+ * others (FP_LFRAC fixed point, interp.h), and the pixel's c is
+ * (c*q)/q.  The fog factor follows Mesa's (prog_statevars.c):
+ *   LINEAR f = c * (-1/(end-start)) + end/(end-start),
+ *   EXP    f = 2^-(c * density/ln 2),  EXP2 f = 2^-((c * density/sqrt(ln 2))^2),
+ * clamped to [0,1], in float.
  * Numerics: the source is the 8-bit colour (llvmpipe also blends 8-bit
  * values); results may differ from Mesa by 1/255 where its fixed-point
- * blend rounds differently.
+ * blend rounds differently, and by 1/255 where fog of the already rounded
+ * 8-bit colour rounds differently from fog of the float colour.
  */
 #include "context.h"
 #include "setup.h"
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -67,6 +82,94 @@ void fp_color_mask(fp_context *ctx, int r, int g, int b, int a)
     fp_fragment_update(ctx);
 }
 
+/* Mesa's fog parameters (STATE_FOG_PARAMS_OPTIMIZED). */
+static void fog_derive(fp_fragment *f)
+{
+    f->fog_k[0] = f->fog_end == f->fog_start ? 1.0f : -1.0f / (f->fog_end - f->fog_start);
+    f->fog_k[1] = f->fog_end * -f->fog_k[0];
+    f->fog_k[2] = (float)(f->fog_density * 1.44269504088896340736);   /* log2(e) */
+    f->fog_k[3] = (float)(f->fog_density * 1.20112240878645137);      /* 1/sqrt(ln 2) */
+}
+
+void fp_fogfv(fp_context *ctx, fp_enum pname, const float *params)
+{
+    fp_fragment *f;
+    int k, n;
+    OUTSIDE_BEGIN(ctx, "fp_fogfv");
+    f = &ctx->frag;
+    n = pname == FP_FOG_COLOR ? 4 : 1;
+    if (pname != FP_FOG_COLOR && pname != FP_FOG_MODE && pname != FP_FOG_DENSITY &&
+        pname != FP_FOG_START && pname != FP_FOG_END) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_fogfv: unknown parameter 0x%04x", pname);
+        return;
+    }
+    if (!params) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_fogfv: NULL parameters");
+        return;
+    }
+    for (k = 0; k < n; k++)
+        if (!isfinite(params[k])) {
+            fp_set_error(ctx, FP_INVALID_VALUE, "fp_fogfv: non-finite value");
+            return;
+        }
+    switch (pname) {
+    case FP_FOG_MODE: {
+        fp_enum m = (fp_enum)params[0];
+        if ((float)m != params[0] || (m != FP_LINEAR && m != FP_EXP && m != FP_EXP2)) {
+            fp_set_error(ctx, FP_INVALID_ENUM, "fp_fogfv: bad fog mode %g", params[0]);
+            return;
+        }
+        f->fog_mode = m;
+        break;
+    }
+    case FP_FOG_DENSITY:
+        if (params[0] < 0.0f) {
+            fp_set_error(ctx, FP_INVALID_VALUE, "fp_fogfv: negative density %g", params[0]);
+            return;
+        }
+        f->fog_density = params[0];
+        break;
+    case FP_FOG_START: f->fog_start = params[0]; break;
+    case FP_FOG_END: f->fog_end = params[0]; break;
+    default:
+        for (k = 0; k < 4; k++)
+            f->fog_color[k] = params[k] > 1.0f ? 1.0f : (params[k] > 0.0f ? params[k] : 0.0f);
+        break;
+    }
+    fog_derive(f);
+}
+
+void fp_fogf(fp_context *ctx, fp_enum pname, float param)
+{
+    if (ctx && pname == FP_FOG_COLOR) {
+        OUTSIDE_BEGIN(ctx, "fp_fogf");
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_fogf: FP_FOG_COLOR needs fp_fogfv");
+        return;
+    }
+    fp_fogfv(ctx, pname, &param);
+}
+
+void fp_get_fogfv(fp_context *ctx, fp_enum pname, float *params)
+{
+    const fp_fragment *f;
+    if (!ctx) return;
+    f = &ctx->frag;
+    if (!params) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_get_fogfv: NULL parameters");
+        return;
+    }
+    switch (pname) {
+    case FP_FOG_MODE: params[0] = (float)f->fog_mode; break;
+    case FP_FOG_DENSITY: params[0] = f->fog_density; break;
+    case FP_FOG_START: params[0] = f->fog_start; break;
+    case FP_FOG_END: params[0] = f->fog_end; break;
+    case FP_FOG_COLOR: memcpy(params, f->fog_color, sizeof f->fog_color); break;
+    default:
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_get_fogfv: unknown parameter 0x%04x", pname);
+        break;
+    }
+}
+
 void fp_fragment_defaults(fp_fragment *f)
 {
     memset(f, 0, sizeof *f);
@@ -74,6 +177,10 @@ void fp_fragment_defaults(fp_fragment *f)
     f->dfactor = FP_FACTOR_ZERO;
     f->alpha_func = FP_ALWAYS;
     f->mask[0] = f->mask[1] = f->mask[2] = f->mask[3] = 1;
+    f->fog_mode = FP_EXP;
+    f->fog_density = 1.0f;
+    f->fog_end = 1.0f;
+    fog_derive(f);
 }
 
 void fp_fragment_update(fp_context *ctx)
@@ -82,7 +189,8 @@ void fp_fragment_update(fp_context *ctx)
     f->blend = (ctx->enables & FP_EN_BLEND) != 0;
     f->alpha = (ctx->enables & FP_EN_ALPHA_TEST) != 0;
     f->masked = !(f->mask[0] && f->mask[1] && f->mask[2] && f->mask[3]);
-    ctx->fb.frag = (f->blend || f->alpha || f->masked) ? f : NULL;
+    f->fog = (ctx->enables & FP_EN_FOG) != 0;
+    ctx->fb.frag = (f->blend || f->alpha || f->masked || f->fog) ? f : NULL;
     ctx->dirty |= FP_DIRTY_RASTER;   /* validate picks the span and the entry */
     if (ctx->fb.frag && (!f->scratch || f->scratch_n != (size_t)ctx->width * ctx->height)) {
         free(f->scratch);
@@ -115,13 +223,33 @@ static float factor(fp_enum f, const float s[4], const float d[4], int k)
     }
 }
 
-/* Combine a written colour px (8-bit) with the saved destination dst.
+/* Fog factor of fog coordinate c (Mesa's formulas, header). */
+static float fog_factor(const fp_fragment *f, float c)
+{
+    float v, t;
+    switch (f->fog_mode) {
+    case FP_LINEAR: v = c * f->fog_k[0] + f->fog_k[1]; break;
+    case FP_EXP: v = exp2f(-(c * f->fog_k[2])); break;
+    default: t = c * f->fog_k[3]; v = exp2f(-(t * t)); break;
+    }
+    return v > 1.0f ? 1.0f : (v > 0.0f ? v : 0.0f);
+}
+
+/* Combine a written colour px (8-bit) with the saved destination dst,
+ * fogging it first with fog coordinate fogc when fog is on.
  * Returns 0 when the alpha test rejects the fragment. */
-static int combine(const fp_fragment *f, uint8_t px[4], const uint8_t dst[4])
+static int combine(const fp_fragment *f, uint8_t px[4], const uint8_t dst[4], float fogc)
 {
     float s[4], d[4];
     int k;
     for (k = 0; k < 4; k++) { s[k] = px[k] / 255.0f; d[k] = dst[k] / 255.0f; }
+    if (f->fog) {
+        float ff = fog_factor(f, fogc);
+        for (k = 0; k < 3; k++) {
+            s[k] = ff * s[k] + (1.0f - ff) * f->fog_color[k];
+            px[k] = fp_fb_unorm8(s[k]);
+        }
+    }
     if (f->alpha) {
         /* the reference in the buffer's precision, as an 8-bit target does */
         uint8_t ref = fp_fb_unorm8(f->alpha_ref);
@@ -136,18 +264,56 @@ static int combine(const fp_fragment *f, uint8_t px[4], const uint8_t dst[4])
     return 1;
 }
 
-int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4])
+int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4], float fogc)
 {
     uint8_t dst[4], src[4];
     memcpy(dst, px, 4);
     src[0] = fp_fb_unorm8(c[0]); src[1] = fp_fb_unorm8(c[1]);
     src[2] = fp_fb_unorm8(c[2]); src[3] = fp_fb_unorm8(c[3]);
-    if (!combine(f, src, dst)) return 0;
+    if (!combine(f, src, dst, fogc)) return 0;
     memcpy(px, src, 4);
     return 1;
 }
 
 #define FP_FRAG_SPAN_MAX 256   /* spans are done in pieces of this many */
+
+/* The fog registers of a triangle (fp_fragment_setup's layout): c*q is
+ * appended, then q unless the function unit has one (lin_q). */
+static void fog_regs(const fp_tri *t, int *kc, int *kq)
+{
+    int own_q = t->sh.persp && t->sh.lin_q < 0;
+    *kc = t->nlin - 1 - own_q;
+    *kq = !t->sh.persp ? -1 : own_q ? t->nlin - 1 : t->sh.lin_q;
+}
+
+void fp_fragment_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3])
+{
+    double q[3], qmax = w[0]->invw, c[3];
+    int k;
+    if (!ctx->frag.fog || t->nlin + 2 > FP_MAX_LIN) return;   /* cannot happen: below */
+    if (w[1]->invw > qmax) qmax = w[1]->invw;
+    if (w[2]->invw > qmax) qmax = w[2]->invw;
+    for (k = 0; k < 3; k++) {
+        q[k] = t->sh.persp ? w[k]->invw / qmax : 1.0;
+        c[k] = fabs((double)w[k]->v->a[FP_VA_EYE + 2]);
+    }
+    /* at most 11 registers before (exact Phong: normal, eye position,
+     * colour and q; then only c*q is added), 5 otherwise */
+    t->lin[t->nlin++] = fp_setup_plane(t, c[0] * q[0], c[1] * q[1], c[2] * q[2], FP_LFRAC);
+    if (t->sh.persp && t->sh.lin_q < 0)
+        t->lin[t->nlin++] = fp_setup_plane(t, q[0], q[1], q[2], FP_LFRAC);
+}
+
+/* Fog coordinate at pixel i of the span piece p (registers at its start). */
+static float fog_coord(const fp_span *p, int kc, int kq, int i)
+{
+    fp_reg a = p->lin[kc] + (fp_reg)i * p->dlin[kc];
+    if (kq >= 0) {
+        fp_reg b = p->lin[kq] + (fp_reg)i * p->dlin[kq];
+        return (float)(int64_t)a / (float)(int64_t)b;
+    }
+    return (float)(int64_t)a * (1.0f / 4294967296.0f);   /* 2^-FP_LFRAC */
+}
 
 /* Advance a span's registers by n pixels (exact integer steps: linear
  * registers by n increments, quadratics by n forward differences). */
@@ -170,8 +336,9 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
     const fp_fragment *f = fb->frag;
     fp_fb tmp;
     fp_span cur;
-    int done = 0;
+    int done = 0, kc = 0, kq = -1;
     if (!f) { inner(fb, t, s); return; }
+    if (f->fog) fog_regs(t, &kc, &kq);
     tmp = *fb;
     tmp.counter = f->scratch;
     cur = *s;
@@ -194,7 +361,7 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
             uint8_t *px = fb->color + (size_t)cur.y * fb->stride + 4 * x;
             if (!f->scratch[row + x]) continue;
             f->scratch[row + x] = 0;
-            if (!combine(f, px, col[i])) {
+            if (!combine(f, px, col[i], f->fog ? fog_coord(&cur, kc, kq, i) : 0.0f)) {
                 memcpy(px, col[i], 4);
                 fb->depth[row + x] = dep[i];
                 rejected++;

@@ -6,7 +6,10 @@
  *              per-vertex lighting when flat or Gouraud shading needs it.
  *   assembly:  GL's rules for each primitive mode and its provoking vertex.
  *   clipping:  Sutherland-Hodgman in homogeneous space against the six
- *              planes -w <= x,y,z <= w.  Every output vertex has w > 0, so
+ *              planes -w <= x,y,z <= w, then the enabled user clip planes
+ *              (eye space: plane . (x_e, y_e, z_e, 1) >= 0, clip mask bit
+ *              7 + i for plane i; the eye position is an attribute, so
+ *              its distance is linear along an edge as the others).  Every output vertex has w > 0, so
  *              nothing that crosses w <= 0 reaches the rasterizer.  The
  *              intersection on an edge is always computed from its inside
  *              end, so two triangles sharing a clipped edge get the same
@@ -43,6 +46,24 @@ static unsigned clip_mask(const float c[4])
     /* w <= 0 (also NaN-free zero vectors, which satisfy every plane): the
      * clipper's output check drops what remains of such a triangle */
     if (!(c[3] > 0.0f)) m |= 64;
+    return m;
+}
+
+/* Signed distance of a vertex to user clip plane i (eye space). */
+static double user_dist(const fp_context *ctx, const fp_vertex *v, int i)
+{
+    const double *p = ctx->clip_plane[i];
+    return p[0] * v->a[FP_VA_EYE] + p[1] * v->a[FP_VA_EYE + 1] +
+           p[2] * v->a[FP_VA_EYE + 2] + p[3];
+}
+
+/* Clip mask bits 7.. of the enabled user clip planes. */
+static unsigned user_clip_mask(const fp_context *ctx, const fp_vertex *v)
+{
+    unsigned m = 0, en = (ctx->enables / FP_EN_CLIP_PLANE0) & ((1u << FP_MAX_CLIP_PLANES) - 1);
+    int i;
+    for (i = 0; en; i++, en >>= 1)
+        if ((en & 1) && !(user_dist(ctx, v, i) >= 0.0)) m |= 1u << (FP_CLIP_USER_BIT + i);
     return m;
 }
 
@@ -114,6 +135,7 @@ void fp_geom_vertex(fp_context *ctx, const float obj[4], const float normal[3],
         memcpy(&out->a[FP_VA_LIT1], &out->a[FP_VA_COLOR], 4 * sizeof(float));
     }
     out->clipmask = clip_mask(&out->a[FP_VA_CLIP]);
+    if (ctx->enables & FP_EN_CLIP_USER) out->clipmask |= user_clip_mask(ctx, out);
 }
 
 /* ---- primitive assembly -------------------------------------------------- */
@@ -159,8 +181,9 @@ void fp_assemble(fp_context *ctx, fp_enum mode, const fp_vertex *v)
         if (k % 4 == 3) {
             const fp_vertex *q0 = vtx(as, k - 3), *q1 = vtx(as, k - 2),
                             *q2 = vtx(as, k - 1);
-            fp_geom_triangle(ctx, q0, q1, q2, v);
-            fp_geom_triangle(ctx, q0, q2, v, v);
+            /* split along the 1-3 diagonal, as Mesa's draw module */
+            fp_geom_triangle(ctx, q0, q1, v, v);
+            fp_geom_triangle(ctx, q1, q2, v, v);
         }
         break;
     case FP_QUAD_STRIP:
@@ -196,12 +219,13 @@ void fp_assemble_close(fp_context *ctx)
 
 /* ---- clipping and viewport ------------------------------------------------ */
 
-#define FP_CLIP_MAX 24   /* 3 vertices + at most 2 per plane, with margin */
+#define FP_CLIP_MAX 32   /* 3 vertices + at most 2 per plane (6 + 8 user) */
 
-static double plane_dist(const fp_vertex *v, int plane)
+double fp_geom_plane_dist(const fp_context *ctx, const fp_vertex *v, int plane)
 {
     const double c[4] = { v->a[FP_VA_CLIP], v->a[FP_VA_CLIP + 1],
                           v->a[FP_VA_CLIP + 2], v->a[FP_VA_CLIP + 3] };
+    if (plane >= FP_CLIP_USER_BIT) return user_dist(ctx, v, plane - FP_CLIP_USER_BIT);
     switch (plane) {
     case 0:  return c[3] + c[0];
     case 1:  return c[3] - c[0];
@@ -223,7 +247,7 @@ static void clip_lerp(const fp_vertex *in, const fp_vertex *out, double din,
     int k;
     for (k = 0; k < FP_VA_COUNT; k++)
         r->a[k] = (float)(in->a[k] + t * ((double)out->a[k] - in->a[k]));
-    c[plane >> 1] = (plane & 1) ? c[3] : -c[3];
+    if (plane < 6) c[plane >> 1] = (plane & 1) ? c[3] : -c[3];
     r->bad = 0;
     r->clipmask = 0;
 }
@@ -254,12 +278,12 @@ static void clip_and_draw(fp_context *ctx, const fp_vertex *a,
     unsigned all = a->clipmask | b->clipmask | c->clipmask;
 
     in[0] = a; in[1] = b; in[2] = c;
-    for (plane = 0; plane < 6; plane++) {
+    for (plane = 0; plane < FP_CLIP_USER_BIT + FP_MAX_CLIP_PLANES; plane++) {
         int m = 0;
-        if (!(all & (1u << plane))) continue;
+        if (plane == 6 || !(all & (1u << plane))) continue;   /* 6: w <= 0 */
         for (i = 0; i < n; i++) {
             const fp_vertex *p = in[i], *q = in[(i + 1) % n];
-            double dp = plane_dist(p, plane), dq = plane_dist(q, plane);
+            double dp = fp_geom_plane_dist(ctx, p, plane), dq = fp_geom_plane_dist(ctx, q, plane);
             int pin = dp >= 0.0, qin = dq >= 0.0;
             if (pin) out[m++] = p;
             if (pin != qin && ntmp < FP_CLIP_MAX && m < FP_CLIP_MAX) {

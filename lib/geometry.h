@@ -21,9 +21,12 @@ enum {
     FP_VA_COUNT  = 22
 };
 
+#define FP_CLIP_USER_BIT 7   /* clip mask bit of user clip plane 0 */
+
 typedef struct fp_vertex {
     float a[FP_VA_COUNT];
-    unsigned clipmask;     /* bit k: outside clip plane k */
+    unsigned clipmask;     /* bit k: outside clip plane k (0..5 the view
+                              volume, 6 w <= 0, 7 + i user plane i) */
     int bad;               /* a coordinate or attribute was not finite */
 } fp_vertex;
 
@@ -53,6 +56,9 @@ void fp_assemble(struct fp_context *ctx, fp_enum mode, const fp_vertex *v);
 void fp_geom_triangle(struct fp_context *ctx, const fp_vertex *a,
                       const fp_vertex *b, const fp_vertex *c,
                       const fp_vertex *provoking);
+
+/* Signed distance of v to clip plane k of the clip mask (inside >= 0). */
+double fp_geom_plane_dist(const struct fp_context *ctx, const fp_vertex *v, int plane);
 
 /* Points and lines (lines.c); GL_LINE_LOOP's closing line at fp_end. */
 void fp_geom_point(struct fp_context *ctx, const fp_vertex *v);

@@ -3,8 +3,9 @@
  * GL_LINE_LOOP) at width 1, aliased, as GL 1.1 sec. 3.3-3.4 specifies.
  *
  *   clipping:  a point is kept when its clip coordinates lie inside the
- *              view volume; a line is clipped against the six planes in
- *              homogeneous space (Liang-Barsky), attributes interpolated.
+ *              view volume and the enabled user clip planes; a line is
+ *              clipped against the six planes in homogeneous space and the
+ *              user planes (Liang-Barsky), attributes interpolated.
  *   points:    the fragment at (floor(xw), floor(yw)) of the window
  *              position (GL: the pixel whose square holds the point).
  *   lines:     the diamond-exit rule for x- or y-major lines: for every
@@ -13,9 +14,10 @@
  *              centre is nearest to the line (ties go down/left), so a
  *              strip's shared end point is drawn once.
  *   colours:   the lit vertex colours (flat: the provoking, i.e. second,
- *              vertex's; smooth: interpolated linearly in window space),
- *              depth interpolated the same way; both go through the
- *              frame-buffer accessor's depth test and write (fbaccess.h).
+ *              vertex's; smooth: interpolated perspective-correctly, as
+ *              Mesa does), the fog coordinate likewise, depth linearly in
+ *              window space; all go through the frame-buffer accessor's
+ *              depth test and write (fbaccess.h).
  *              Per-pixel (Phong) shading is for polygons only: points and
  *              lines use the per-vertex colours in every shading mode.
  * Every pixel written lies inside the viewport and the buffer.
@@ -45,7 +47,7 @@ static int draw_box(const fp_context *ctx, box *b)
 }
 
 /* One fragment through the accessor: depth test, colour and depth write. */
-static void fragment(fp_context *ctx, int x, int y, double z, const float c[4])
+static void fragment(fp_context *ctx, int x, int y, double z, const float c[4], float fogc)
 {
     fp_fb *fb = &ctx->fb;
     uint32_t *zb = fb->depth + (size_t)y * fb->dstride + (size_t)x;
@@ -57,7 +59,7 @@ static void fragment(fp_context *ctx, int x, int y, double z, const float c[4])
         return;
     }
     if (fb->frag) {
-        if (!fp_fragment_pixel(fb->frag, fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c))
+        if (!fp_fragment_pixel(fb->frag, fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c, fogc))
             return;   /* alpha test: no colour, no depth */
     } else {
         fp_fb_write(fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c[0], c[1], c[2], c[3]);
@@ -70,6 +72,12 @@ static void fragment(fp_context *ctx, int x, int y, double z, const float c[4])
 static const float *lit(const fp_vertex *v)
 {
     return &v->a[FP_VA_LIT0];
+}
+
+/* The fog coordinate of a vertex: |z_eye| (fragment.c). */
+static double fog_coord(const fp_vertex *v)
+{
+    return fabs((double)v->a[FP_VA_EYE + 2]);
 }
 
 void fp_geom_point(fp_context *ctx, const fp_vertex *v)
@@ -87,20 +95,23 @@ void fp_geom_point(fp_context *ctx, const fp_vertex *v)
     x = floor(w.x / 256.0);
     y = floor(w.y / 256.0);
     if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) return;
-    fragment(ctx, (int)x, (int)y, w.z, lit(v));
+    fragment(ctx, (int)x, (int)y, w.z, lit(v), fog_coord(v));
 }
 
-/* Clip the segment a-b to the view volume: parameters t0 < t1 on it. */
-static int clip_segment(const fp_vertex *a, const fp_vertex *b, double *t0, double *t1)
+/* Clip the segment a-b to the view volume and the enabled user clip
+ * planes: parameters t0 < t1 on it. */
+static int clip_segment(const fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                        double *t0, double *t1)
 {
-    const float *p = &a->a[FP_VA_CLIP], *q = &b->a[FP_VA_CLIP];
+    unsigned both = a->clipmask | b->clipmask;
     int k;
     *t0 = 0.0;
     *t1 = 1.0;
-    for (k = 0; k < 6; k++) {
-        int axis = k >> 1;
-        double s = (k & 1) ? -1.0 : 1.0;   /* w + x >= 0, w - x >= 0 ... */
-        double dp = (double)p[3] + s * p[axis], dq = (double)q[3] + s * q[axis];
+    for (k = 0; k < FP_CLIP_USER_BIT + FP_MAX_CLIP_PLANES; k++) {
+        double dp, dq;
+        if (k == 6 || (k > 6 && !(both & (1u << k)))) continue;   /* 6: w <= 0 */
+        dp = fp_geom_plane_dist(ctx, a, k);
+        dq = fp_geom_plane_dist(ctx, b, k);
         if (dp < 0.0 && dq < 0.0) return 0;
         if (dp < 0.0) { double t = dp / (dp - dq); if (t > *t0) *t0 = t; }
         else if (dq < 0.0) { double t = dp / (dp - dq); if (t < *t1) *t1 = t; }
@@ -132,7 +143,7 @@ void fp_geom_line(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
     }
     if ((a->clipmask & b->clipmask) || !draw_box(ctx, &bx)) return;
     if (a->clipmask | b->clipmask) {
-        if (!clip_segment(a, b, &t0, &t1)) return;
+        if (!clip_segment(ctx, a, b, &t0, &t1)) return;
         lerp_vertex(a, b, t0, &ca);
         lerp_vertex(a, b, t1, &cb);
         a = &ca;
@@ -146,6 +157,7 @@ void fp_geom_line(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
     if (dx == 0.0 && dy == 0.0) return;
     xmajor = fabs(dx) >= fabs(dy);
     {
+        double foga = fog_coord(a), fogb = fog_coord(b);
         /* major axis u, minor v, in pixels */
         double ua = (xmajor ? wa.x : wa.y) / 256.0, ub = (xmajor ? wb.x : wb.y) / 256.0;
         double va = (xmajor ? wa.y : wa.x) / 256.0, vb = (xmajor ? wb.y : wb.x) / 256.0;
@@ -160,15 +172,21 @@ void fp_geom_line(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
             int ina = fabs(ua - cu) + fabs(va - rc) < 0.5, inb = fabs(ub - cu) + fabs(vb - rc) < 0.5;
             long x = xmajor ? c : r, y = xmajor ? r : c;
             float col[4];
+            double den, tp;
             /* diamond exit: the segment meets the diamond and leaves it */
             if (inb || !(crossed || ina)) continue;
             if (t < 0.0) t = 0.0;
             if (t > 1.0) t = 1.0;
             if (x < bx.x0 || x > bx.x1 || y < bx.y0 || y > bx.y1) continue;
+            /* attributes perspective-correctly: parameter tp along the
+             * segment in clip space for window parameter t */
+            den = (1.0 - t) * wa.invw + t * wb.invw;
+            tp = den > 0.0 ? t * wb.invw / den : t;
             for (k = 0; k < 4; k++)
                 col[k] = flat ? lit(provoking)[k]
-                              : (float)(lit(a)[k] + t * ((double)lit(b)[k] - lit(a)[k]));
-            fragment(ctx, (int)x, (int)y, wa.z + t * (wb.z - wa.z), col);
+                              : (float)(lit(a)[k] + tp * ((double)lit(b)[k] - lit(a)[k]));
+            fragment(ctx, (int)x, (int)y, wa.z + t * (wb.z - wa.z), col,
+                     (float)(foga + tp * (fogb - foga)));
         }
     }
 }

@@ -19,6 +19,7 @@ fp_sources = files(
   'scissor.c',     # scissor test: box clamp and scissored clear
   'fragment.c',    # per-fragment operations: alpha test, blending, colour mask
   'offset.c',      # polygon offset of filled triangles' depth
+  'clipplane.c',   # user clip planes (the clipper is in geometry.c)
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']

@@ -108,6 +108,7 @@ void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     if (r == FP_SETUP_REJECT) return;
     if (r == FP_SETUP_DRAW) {
         fp_funit_setup(ctx, &t, w, front, provoking, &ctx->stats);
+        if (ctx->fb.frag) fp_fragment_setup(ctx, &t, w);   /* fog coordinate */
         if (ctx->pm) {   /* the model's accessor follows the context's state */
             ctx->pm->fb.depth_func = ctx->fb.depth_func;
             ctx->pm->fb.depth_mask = ctx->fb.depth_mask;

@@ -95,6 +95,7 @@ typedef struct fpgl_ctx {
     int mv_depth, proj_depth;
     GLenum hint_phong;
     GLenum hint[5];              /* perspective, point, line, polygon, fog */
+    float fog_index;             /* GL_FOG_INDEX (colour index mode only) */
 
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
@@ -161,6 +162,9 @@ void fpgl_attr_normal(float x, float y, float z);
 void fpgl_attr_color(float r, float g, float b, float a);
 void fpgl_attr_texcoord(GLenum unit, float s, float t, float r, float q);
 void fpgl_rect(float x1, float y1, float x2, float y2);
+
+/* glGet* of the fog state (glfog.c): count of values, 0 if not fog's. */
+int fpgl_fog_values(fpgl_ctx *c, GLenum p, double *v);
 
 /* Copy the fp colour buffer into the user's image (formats, Y_UP). */
 void fpgl_flush_to_user(fpgl_ctx *c);

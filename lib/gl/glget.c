@@ -48,6 +48,11 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_MAX_MODELVIEW_STACK_DEPTH: v[0] = FP_MAX_MODELVIEW_DEPTH; return 1;
     case GL_MAX_PROJECTION_STACK_DEPTH: v[0] = FP_MAX_PROJECTION_DEPTH; return 1;
     case GL_MAX_LIGHTS: v[0] = 8; return 1;
+    case GL_MAX_CLIP_PLANES: v[0] = FP_MAX_CLIP_PLANES; return 1;
+    case GL_FOG_COLOR: *kind = COLOR; return fpgl_fog_values(c, p, v);
+    case GL_FOG_MODE: case GL_FOG_DENSITY: case GL_FOG_START: case GL_FOG_END:
+    case GL_FOG_INDEX:
+        return fpgl_fog_values(c, p, v);
     case GL_MAX_LIST_NESTING: v[0] = FPGL_MAX_LIST_NESTING; return 1;
     case GL_MAX_VIEWPORT_DIMS: v[0] = v[1] = 16384; return 2;
     case GL_MODELVIEW_MATRIX: case GL_PROJECTION_MATRIX:
@@ -108,7 +113,11 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
         v[0] = fpgl_cap_enabled(c, p);
         return 1;
     default:
-        if (p >= GL_LIGHT0 && p < GL_LIGHT0 + 8) { v[0] = fpgl_cap_enabled(c, p); return 1; }
+        if ((p >= GL_LIGHT0 && p < GL_LIGHT0 + 8) ||
+            (p >= GL_CLIP_PLANE0 && p < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES)) {
+            v[0] = fpgl_cap_enabled(c, p);
+            return 1;
+        }
         return 0;
     }
 }

@@ -97,9 +97,7 @@ static int accepted_cap(GLenum cap)
 {
     switch (cap) {
     case GL_AUTO_NORMAL:
-    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
-    case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
-    case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_FOG: case GL_INDEX_LOGIC_OP:
+    case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_INDEX_LOGIC_OP:
     case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
     case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
@@ -125,7 +123,8 @@ static int core_cap(GLenum cap)
     return cap == GL_CULL_FACE || cap == GL_LIGHTING || cap == GL_DEPTH_TEST ||
            cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL || cap == GL_SCISSOR_TEST ||
            cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_POLYGON_OFFSET_FILL ||
-           (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8);
+           cap == GL_FOG || (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
+           (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES);
 }
 
 static int extra_index(const fpgl_ctx *c, GLenum cap)

@@ -55,6 +55,15 @@ gl_tests = {
   'gl_fragment' : ['--fail', '2.5', '--failpercent', '0'],
   # Polygon offset: decals and a plane pushed back, see the measured figure.
   'gl_offset' : ['--fail', '1.5', '--failpercent', '0'],
+  # Fog (linear, EXP, EXP2 on lit spheres, a perspective ground quad,
+  # flat triangles, lines, points): measured within 1/255 everywhere; 18-25%
+  # of pixels differ by 1/255, as many as with the fog factor forced to 1
+  # (23%: Gouraud rounding on the large perspective quad and the spheres)
+  # plus fog of the rounded 8-bit colour.  Fog then blending: 15 pixels
+  # (0.09%) by 2/255 (both roundings).
+  'gl_fog' : ['--fail', '1.5', '--failpercent', '0', '--image', 'blend=2.5:0'],
+  # User clip planes: see the measured figures.
+  'gl_clip' : ['--fail', '1.5', '--failpercent', '0'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }
