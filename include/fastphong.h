@@ -113,6 +113,11 @@ typedef unsigned int fp_enum;
 #define FP_LIGHT0     0x4000   /* FP_LIGHT0 + i, i < FP_MAX_LIGHTS */
 #define FP_MAX_LIGHTS 8
 
+/* ---- polygon modes (GL values) ----------------------------------------- */
+#define FP_POINT 0x1B00
+#define FP_LINE  0x1B01
+#define FP_FILL  0x1B02
+
 /* ---- faces, winding, depth funcs --------------------------------------- */
 #define FP_FRONT          0x0404
 #define FP_BACK           0x0405
@@ -271,6 +276,12 @@ FP_API int  fp_is_enabled(fp_context *ctx, fp_enum cap);
 FP_API void fp_depth_func(fp_context *ctx, fp_enum func);
 FP_API void fp_depth_mask(fp_context *ctx, int write);
 FP_API void fp_cull_face(fp_context *ctx, fp_enum face);
+/* Polygon mode per face (GL): FP_FILL (default), FP_LINE (the polygon's
+ * edges as lines, a quad's diagonal and a polygon's inner edges left out)
+ * or FP_POINT (its vertices as points); points and lines as in fp_begin,
+ * after face culling (lib/polymode.c).  face FP_FRONT, FP_BACK or
+ * FP_FRONT_AND_BACK; anything else, or another mode: FP_INVALID_ENUM.   */
+FP_API void fp_polygon_mode(fp_context *ctx, fp_enum face, fp_enum mode);
 FP_API void fp_front_face(fp_context *ctx, fp_enum winding);
 FP_API void fp_shade_model(fp_context *ctx, fp_enum model);
 FP_API void fp_traversal(fp_context *ctx, fp_enum traversal);

@@ -122,6 +122,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->cull_mode = FP_BACK;
     ctx->front_face = FP_CCW;
     ctx->shade_model = FP_SMOOTH;
+    ctx->poly_mode[0] = ctx->poly_mode[1] = FP_FILL;
     ctx->traversal = FP_TRAVERSAL_CWH;
     ctx->quadratic = FP_QUADRATIC_TAYLOR_CENTROID;
     ctx->specular_mode = FP_SPECULAR_POWER_TABLE;

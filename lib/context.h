@@ -108,6 +108,10 @@ struct fp_context {
     /* user clip planes (geometry.c): eye space, as GL stores them */
     double clip_plane[FP_MAX_CLIP_PLANES][4];
 
+    /* polygon modes (polymode.c): [0] front, [1] back */
+    fp_enum poly_mode[2];
+    int poly_unfilled;      /* a mode is not FP_FILL */
+
     /* polygon offset (offset.c) */
     float offset_factor, offset_units;
 
@@ -207,6 +211,11 @@ int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4], float
  * fp_fragment_span; a no-op while fog is off. */
 struct fp_wvert;
 void fp_fragment_setup(const fp_context *ctx, struct fp_tri *t, const struct fp_wvert *w[3]);
+
+/* Polygon modes (polymode.c): vertex k of a polygon primitive while a
+ * mode is not FP_FILL (from fp_assemble), and the end of a primitive. */
+void fp_assemble_unfilled(fp_context *ctx, fp_enum mode, long k);
+void fp_assemble_unfilled_close(fp_context *ctx, fp_enum mode);
 
 /* Polygon offset of one set-up triangle's depth (offset.c). */
 void fp_offset_triangle(const fp_context *ctx, struct fp_tri *t);

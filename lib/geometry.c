@@ -157,6 +157,10 @@ void fp_assemble(fp_context *ctx, fp_enum mode, const fp_vertex *v)
     long k = as->count++;
     as->ring[k & 3] = v;
     if (k == 0) as->first = v;
+    if (ctx->poly_unfilled && mode >= FP_TRIANGLES) {   /* polymode.c */
+        fp_assemble_unfilled(ctx, mode, k);
+        return;
+    }
 
     switch (mode) {
     case FP_TRIANGLES:

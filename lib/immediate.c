@@ -38,6 +38,7 @@ void fp_end(fp_context *ctx)
     }
     ctx->in_begin = 0;
     if (ctx->prim_mode == FP_LINE_LOOP) fp_assemble_close(ctx);
+    if (ctx->poly_unfilled) fp_assemble_unfilled_close(ctx, ctx->prim_mode);
     fp_raster_flush(ctx);   /* the call returns with its pixels drawn */
 }
 
@@ -159,6 +160,8 @@ void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
     fp_assembler_reset(&ctx->asm_state);
     for (i = 0; i < count; i++)
         fp_assemble(ctx, mode, &vb[indices ? indices[i] : (unsigned)i]);
+    if (mode == FP_LINE_LOOP) fp_assemble_close(ctx);
+    if (ctx->poly_unfilled) fp_assemble_unfilled_close(ctx, mode);
     free(vb);
     fp_raster_flush(ctx);   /* the call returns with its pixels drawn */
 }

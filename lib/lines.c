@@ -166,7 +166,8 @@ void fp_geom_line(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
         long c, c0 = (long)floor(lo) - 1, c1 = (long)floor(hi) + 1;
         for (c = c0; c <= c1; c++) {
             double cu = c + 0.5, vv = va + slope * (cu - ua), t = (cu - ua) / du;
-            long r = (long)floor(vv);   /* the row whose square the line crosses */
+            long r = (long)ceil(vv) - 1;   /* the row whose square the line crosses;
+                                              on a pixel border the lower one */
             double rc = r + 0.5;
             int crossed = cu >= lo && cu <= hi;
             int ina = fabs(ua - cu) + fabs(va - rc) < 0.5, inb = fabs(ub - cu) + fabs(vb - rc) < 0.5;

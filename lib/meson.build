@@ -20,6 +20,7 @@ fp_sources = files(
   'fragment.c',    # per-fragment operations: alpha test, blending, colour mask
   'offset.c',      # polygon offset of filled triangles' depth
   'clipplane.c',   # user clip planes (the clipper is in geometry.c)
+  'polymode.c',    # polygon modes LINE and POINT
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']

@@ -96,6 +96,12 @@ typedef struct fpgl_ctx {
     GLenum hint_phong;
     GLenum hint[5];              /* perspective, point, line, polygon, fog */
     float fog_index;             /* GL_FOG_INDEX (colour index mode only) */
+    GLenum poly_mode[2];         /* glPolygonMode: front, back */
+
+    /* attribute stacks (glattrib.c), allocated at the first push */
+    struct fpgl_attrib *attrib;
+    struct fpgl_client_attrib *client_attrib;
+    int attrib_depth, client_depth;
 
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
@@ -162,6 +168,9 @@ void fpgl_attr_normal(float x, float y, float z);
 void fpgl_attr_color(float r, float g, float b, float a);
 void fpgl_attr_texcoord(GLenum unit, float s, float t, float r, float q);
 void fpgl_rect(float x1, float y1, float x2, float y2);
+
+/* Free the attribute stacks (glattrib.c). */
+void fpgl_attrib_free(fpgl_ctx *c);
 
 /* glGet* of the fog state (glfog.c): count of values, 0 if not fog's. */
 int fpgl_fog_values(fpgl_ctx *c, GLenum p, double *v);

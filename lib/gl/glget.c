@@ -49,6 +49,11 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_MAX_PROJECTION_STACK_DEPTH: v[0] = FP_MAX_PROJECTION_DEPTH; return 1;
     case GL_MAX_LIGHTS: v[0] = 8; return 1;
     case GL_MAX_CLIP_PLANES: v[0] = FP_MAX_CLIP_PLANES; return 1;
+    case GL_POLYGON_MODE: v[0] = c->poly_mode[0]; v[1] = c->poly_mode[1]; return 2;
+    case GL_ATTRIB_STACK_DEPTH: v[0] = c->attrib_depth; return 1;
+    case GL_CLIENT_ATTRIB_STACK_DEPTH: v[0] = c->client_depth; return 1;
+    case GL_MAX_ATTRIB_STACK_DEPTH: case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH:
+        v[0] = FPGL_MAX_ATTRIB_DEPTH; return 1;
     case GL_FOG_COLOR: *kind = COLOR; return fpgl_fog_values(c, p, v);
     case GL_FOG_MODE: case GL_FOG_DENSITY: case GL_FOG_START: case GL_FOG_END:
     case GL_FOG_INDEX:

@@ -30,6 +30,7 @@ void fpgl_init_state(fpgl_ctx *c)
     c->cull_face = GL_BACK;
     c->front_face = GL_CCW;
     c->shade_model = GL_SMOOTH;
+    c->poly_mode[0] = c->poly_mode[1] = GL_FILL;
     c->matrix_mode = GL_MODELVIEW;
     c->mv_depth = c->proj_depth = 1;
     c->cm_face = GL_FRONT_AND_BACK;
@@ -273,6 +274,16 @@ void fpgl_glPolygonOffset(GLfloat factor, GLfloat units)
     fp_polygon_offset(fp, factor, units * (float)ldexp(1.0, 32 - bits));
     c->offset[0] = factor;
     c->offset[1] = units;
+}
+
+void fpgl_glPolygonMode(GLenum face, GLenum mode)
+{
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_polygon_mode(fp, face, mode);
+    if (fpgl_take(fp)) return;
+    if (face != GL_BACK) c->poly_mode[0] = mode;
+    if (face != GL_FRONT) c->poly_mode[1] = mode;
 }
 
 void fpgl_glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)

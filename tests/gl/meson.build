@@ -64,6 +64,14 @@ gl_tests = {
   'gl_fog' : ['--fail', '1.5', '--failpercent', '0', '--image', 'blend=2.5:0'],
   # User clip planes: see the measured figures.
   'gl_clip' : ['--fail', '1.5', '--failpercent', '0'],
+  # Polygon modes LINE and POINT: flat edges and points bit-exact; smooth
+  # edges: 12 pixels (0.07%) by 1/255, 1 pixel by 2/255 (line ends, see
+  # gl_points_lines).  The lit sphere as lines with depth test: 26 pixels
+  # (0.16%) on silhouette edges, which a front and a back triangle both
+  # draw in their own colours at equal depth; which wins the tie follows
+  # each library's line depth rounding.  Fail: > 1.5/255 on > 0.05%, on
+  # > 0.3% for the sphere.
+  'gl_polymode' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'sphere=1.5:0.3'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }

@@ -1,0 +1,166 @@
+/*
+ * polymode.c - polygon modes (GL 1.1 sec. 3.5.4): polygons drawn as their
+ * edges (FP_LINE) or their vertices (FP_POINT), per face.
+ *
+ * While a face's mode is not FP_FILL, primitive assembly (geometry.c)
+ * hands polygon vertices here instead of emitting filled triangles.  The
+ * triangles are those of fp_assemble with GL's edge flags: a quad's
+ * diagonal and a polygon's inner fan edges are not edges.  Per triangle:
+ *   facing  the sign of the homogeneous determinant of the clip (x, y, w)
+ *           of its vertices, which equals the window-space orientation's
+ *           when every w > 0 and stays defined when the triangle crosses
+ *           w = 0; fp_front_face flips it.  Zero area: dropped.
+ *   culling as for filled triangles (fp_cull_face), before the mode.
+ *   drawing FP_FILL: the filled triangle (geometry, setup as usual);
+ *           FP_LINE: each edge as a line (lines.c: clipped, width 1), in
+ *           Mesa's order (c-a, a-b, b-c) and direction; FP_POINT: the
+ *           first vertex of each edge as a point.  Flat shading gives
+ *           every line and point the polygon's provoking vertex's colour
+ *           (GL, and Mesa), a back face with two-sided lighting its back
+ *           colours.
+ * Polygon offset applies to filled triangles only (GL's
+ * POLYGON_OFFSET_LINE/POINT are not implemented).
+ */
+#include "context.h"
+#include <string.h>
+
+static int valid_mode(fp_enum m)
+{
+    return m == FP_POINT || m == FP_LINE || m == FP_FILL;
+}
+
+void fp_polygon_mode(fp_context *ctx, fp_enum face, fp_enum mode)
+{
+    OUTSIDE_BEGIN(ctx, "fp_polygon_mode");
+    if (face != FP_FRONT && face != FP_BACK && face != FP_FRONT_AND_BACK) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_polygon_mode: bad face 0x%04x", face);
+        return;
+    }
+    if (!valid_mode(mode)) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_polygon_mode: bad mode 0x%04x", mode);
+        return;
+    }
+    if (face != FP_BACK) ctx->poly_mode[0] = mode;
+    if (face != FP_FRONT) ctx->poly_mode[1] = mode;
+    ctx->poly_unfilled = ctx->poly_mode[0] != FP_FILL || ctx->poly_mode[1] != FP_FILL;
+}
+
+/* Edge flags of a triangle a, b, c: bit 0 edge a-b, 1 b-c, 2 c-a;
+ * E_ONLY: edges only, never the filled triangle (a polygon's closing
+ * edge, whose triangle was drawn already). */
+enum { E_AB = 1, E_BC = 2, E_CA = 4, E_ALL = 7, E_ONLY = 8 };
+
+static void unfilled_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                              const fp_vertex *c, const fp_vertex *prov, unsigned edges)
+{
+    const float *pa = &a->a[FP_VA_CLIP], *pb = &b->a[FP_VA_CLIP], *pc = &c->a[FP_VA_CLIP];
+    double det;
+    int front, face;
+    fp_enum mode;
+    fp_vertex back[3];
+    const fp_vertex *v[3], *pv;
+    ctx->stats.triangles_in += !(edges & E_ONLY);
+    if (a->bad || b->bad || c->bad) {
+        ctx->stats.triangles_dropped++;
+        fp_set_error(ctx, FP_INVALID_VALUE,
+                     "non-finite vertex coordinate or attribute: triangle dropped");
+        return;
+    }
+    /* det [x y w] of the three clip vertices (rows a, b, c) */
+    det = (double)pa[0] * ((double)pb[1] * pc[3] - (double)pc[1] * pb[3]) -
+          (double)pa[1] * ((double)pb[0] * pc[3] - (double)pc[0] * pb[3]) +
+          (double)pa[3] * ((double)pb[0] * pc[1] - (double)pc[0] * pb[1]);
+    if (det == 0.0 || det != det) { ctx->stats.triangles_degenerate++; return; }
+    front = (det > 0.0) == (ctx->front_face == FP_CCW);
+    if ((ctx->enables & FP_EN_CULL) &&
+        (ctx->cull_mode == FP_FRONT_AND_BACK || (ctx->cull_mode == FP_FRONT) == front)) {
+        ctx->stats.triangles_culled++;
+        return;
+    }
+    face = !front;
+    mode = ctx->poly_mode[face];
+    if (mode == FP_FILL) {
+        ctx->stats.triangles_in--;   /* counted again there */
+        if (edges & E_ONLY) return;
+        fp_geom_triangle(ctx, a, b, c, prov);
+        return;
+    }
+    v[0] = a; v[1] = b; v[2] = c;
+    pv = prov;
+    if ((face && ctx->derived.two_side) || ctx->shade_model == FP_FLAT) {
+        /* lines and points draw LIT0: give them the back colours, and
+         * in flat shading every point the provoking vertex's */
+        int li = face && ctx->derived.two_side ? FP_VA_LIT1 : FP_VA_LIT0, k;
+        for (k = 0; k < 3; k++) {
+            back[k] = *v[k];
+            memcpy(&back[k].a[FP_VA_LIT0],
+                   &(ctx->shade_model == FP_FLAT ? prov : v[k])->a[li], 4 * sizeof(float));
+            v[k] = &back[k];
+        }
+        pv = v[0];   /* flat: all three carry the provoking colour */
+    }
+    if (mode == FP_LINE) {
+        if (edges & E_CA) fp_geom_line(ctx, v[2], v[0], pv);
+        if (edges & E_AB) fp_geom_line(ctx, v[0], v[1], pv);
+        if (edges & E_BC) fp_geom_line(ctx, v[1], v[2], pv);
+    } else {
+        if (edges & E_AB) fp_geom_point(ctx, v[0]);
+        if (edges & E_BC) fp_geom_point(ctx, v[1]);
+        if (edges & E_CA) fp_geom_point(ctx, v[2]);
+    }
+}
+
+static const fp_vertex *vtx(const fp_assembler *as, long k)
+{
+    return k == 0 ? as->first : as->ring[k & 3];
+}
+
+void fp_assemble_unfilled(fp_context *ctx, fp_enum mode, long k)
+{
+    const fp_assembler *as = &ctx->asm_state;
+    const fp_vertex *v = vtx(as, k);
+    switch (mode) {
+    case FP_TRIANGLES:
+        if (k % 3 == 2) unfilled_triangle(ctx, vtx(as, k - 2), vtx(as, k - 1), v, v, E_ALL);
+        break;
+    case FP_TRIANGLE_STRIP:
+        if (k >= 2) {
+            if ((k & 1) == 0) unfilled_triangle(ctx, vtx(as, k - 2), vtx(as, k - 1), v, v, E_ALL);
+            else unfilled_triangle(ctx, vtx(as, k - 1), vtx(as, k - 2), v, v, E_ALL);
+        }
+        break;
+    case FP_TRIANGLE_FAN:
+        if (k >= 2) unfilled_triangle(ctx, as->first, vtx(as, k - 1), v, v, E_ALL);
+        break;
+    case FP_POLYGON:
+        /* edges first-second, then each new one; the closing edge at the
+         * end (fp_assemble_unfilled_close) */
+        if (k >= 2)
+            unfilled_triangle(ctx, as->first, vtx(as, k - 1), v, as->first,
+                              E_BC | (k == 2 ? E_AB : 0));
+        break;
+    case FP_QUADS:
+        if (k % 4 == 3) {   /* the triangles of geometry.c, without the diagonal */
+            unfilled_triangle(ctx, vtx(as, k - 3), vtx(as, k - 2), v, v, E_AB | E_CA);
+            unfilled_triangle(ctx, vtx(as, k - 2), vtx(as, k - 1), v, v, E_AB | E_BC);
+        }
+        break;
+    case FP_QUAD_STRIP:
+        if (k >= 3 && (k & 1)) {   /* q0 q1 v q3: edges q0-q1, q1-v, v-q3, q3-q0 */
+            const fp_vertex *q0 = vtx(as, k - 3), *q1 = vtx(as, k - 2), *q3 = vtx(as, k - 1);
+            unfilled_triangle(ctx, q0, q1, v, v, E_AB | E_BC);
+            unfilled_triangle(ctx, q0, v, q3, v, E_BC | E_CA);
+        }
+        break;
+    default:
+        break;
+    }
+}
+
+void fp_assemble_unfilled_close(fp_context *ctx, fp_enum mode)
+{
+    const fp_assembler *as = &ctx->asm_state;
+    if (mode == FP_POLYGON && as->count >= 3)
+        unfilled_triangle(ctx, as->first, vtx(as, as->count - 2), vtx(as, as->count - 1),
+                          as->first, E_CA | E_ONLY);
+}
