@@ -6,6 +6,14 @@
 # (LD_LIBRARY_PATH) and compares what it prints exactly and its images
 # with idiff.  A failing comparison leaves both images and the difference
 # in BUILD/meson-logs/gl/NAME/.
+# Without Mesa or images: the layer linked straight to our libOSMesa, so
+# that the sanitizer build runs it too (.ci/run runs the suite 'gl' there,
+# where only this test exists).
+if have_gl and cc.has_header('GL/osmesa.h')
+  gl_sanitize = executable('gl_sanitize', 'gl_sanitize.c', link_with : libosmesa)
+  test('gl_sanitize', gl_sanitize, suite : 'gl', timeout : 30)
+endif
+
 osmesa_sys = dependency('osmesa', required : false)
 glu_sys = dependency('glu', required : false)
 gl_idiff = find_program('idiff', required : false)

@@ -1,0 +1,159 @@
+/* gl_sanitize: the GL layer exercised without Mesa or image files, so it
+ * also runs in the ASan+UBSan build (.ci/run): linked straight to
+ * fastphong's libOSMesa.so.8.  A representative walk through the layer
+ * (formats, immediate mode and arrays, lists, lighting, fog, clip planes,
+ * polygon modes, blending, the attribute stacks, queries, bad input and a
+ * stack overflow) with its pixels checked against hand-worked values. */
+#include <GL/osmesa.h>
+#include <GL/gl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define W 32
+#define H 32
+
+static int failures;
+
+#define CHECK(cond, ...)                                                      \
+    do {                                                                      \
+        if (!(cond)) { printf("FAIL %s:%d: ", __FILE__, __LINE__);            \
+                       printf(__VA_ARGS__); printf("\n"); failures++; }       \
+    } while (0)
+
+static const unsigned char *px(const unsigned char *buf, int x, int y)
+{
+    return buf + 4 * ((size_t)y * W + x);
+}
+
+static void quad(float x0, float y0, float x1, float y1, float z)
+{
+    glBegin(GL_QUADS);
+    glVertex3f(x0, y0, z); glVertex3f(x1, y0, z); glVertex3f(x1, y1, z); glVertex3f(x0, y1, z);
+    glEnd();
+}
+
+int main(void)
+{
+    static const GLfloat tri[9] = { -1, -1, 0, 1, -1, 0, 0, 1, 0 };
+    static const GLfloat fogc[4] = { 0, 0, 1, 1 };
+    static const GLdouble plane[4] = { 1, 0, 0, 0 };   /* keep x >= 0 */
+    unsigned char *buf = (unsigned char *)calloc(W * H, 4), rgb[W * H * 3];
+    const unsigned char *p;
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL), c2;
+    GLint iv[4];
+    GLuint list;
+    int i;
+    if (!ctx || !buf || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) {
+        printf("FAIL: no context\n");
+        return 1;
+    }
+    /* a red quad over the whole view: every pixel red */
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glColor3f(1, 0, 0);
+    quad(-1, -1, 1, 1, 0);
+    glFinish();
+    p = px(buf, 16, 16);
+    CHECK(p[0] == 255 && p[1] == 0 && p[2] == 0 && p[3] == 255, "red quad %d %d %d %d", p[0], p[1], p[2], p[3]);
+
+    /* clip plane x >= 0 (eye space): green only on the right half */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glClipPlane(GL_CLIP_PLANE0, plane);
+    glEnable(GL_CLIP_PLANE0);
+    glColor3f(0, 1, 0);
+    quad(-1, -1, 1, 1, 0);
+    glDisable(GL_CLIP_PLANE0);
+    glFinish();
+    CHECK(px(buf, 4, 16)[1] == 0 && px(buf, 28, 16)[1] == 255, "clip plane %d %d",
+          px(buf, 4, 16)[1], px(buf, 28, 16)[1]);
+
+    /* linear fog, start 0, end 2, eye z = -1 under an identity
+     * modelview: f = 1/2, colour = (0.5 white + 0.5 blue) */
+    glEnable(GL_FOG);
+    glFogi(GL_FOG_MODE, GL_LINEAR);
+    glFogf(GL_FOG_START, 0);
+    glFogf(GL_FOG_END, 2);
+    glFogfv(GL_FOG_COLOR, fogc);
+    glColor3f(1, 1, 1);
+    quad(-1, -1, 1, 1, -1);
+    glDisable(GL_FOG);
+    glFinish();
+    p = px(buf, 16, 16);
+    CHECK(p[0] >= 127 && p[0] <= 128 && p[2] == 255, "fog %d %d %d", p[0], p[1], p[2]);
+
+    /* blending 50% black over it: halves red */
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glColor4f(0, 0, 0, 0.5f);
+    quad(-1, -1, 1, 1, 0);
+    glDisable(GL_BLEND);
+    glFinish();
+    CHECK(px(buf, 16, 16)[0] >= 63 && px(buf, 16, 16)[0] <= 64, "blend %d", px(buf, 16, 16)[0]);
+
+    /* polygon mode LINE: the quad's outline only, centre untouched */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPushAttrib(GL_POLYGON_BIT);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glColor3f(1, 1, 1);
+    quad(-0.45f, -0.45f, 0.45f, 0.45f, 0);   /* edges at 8.8 and 23.2 */
+    glPopAttrib();
+    glGetIntegerv(GL_POLYGON_MODE, iv);
+    glFinish();
+    CHECK(iv[0] == GL_FILL && iv[1] == GL_FILL, "polygon mode after pop %x %x", iv[0], iv[1]);
+    CHECK(px(buf, 16, 16)[0] == 0 && px(buf, 16, 8)[0] == 255, "outline %d %d",
+          px(buf, 16, 16)[0], px(buf, 16, 8)[0]);
+
+    /* lists, arrays, lighting */
+    list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(3, GL_FLOAT, 0, tri);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEndList();
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glNormal3f(0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glCallList(list);
+    glDisable(GL_LIGHTING);
+    glDeleteLists(list, 1);
+    glDisableClientState(GL_VERTEX_ARRAY);
+    glFinish();
+    /* default light and material: 0.2*0.2 + 0.8 = 0.84 -> 214 */
+    p = px(buf, 16, 8);
+    CHECK(p[0] == 214 && p[1] == 214 && p[2] == 214, "lit triangle %d %d %d", p[0], p[1], p[2]);
+
+    /* bad input: GL errors, no crash */
+    glBegin(GL_TRIANGLES);
+    glEnable(GL_LIGHTING);
+    glEnd();
+    CHECK(glGetError() == GL_INVALID_OPERATION, "enable inside begin");
+    glFogf(GL_FOG_DENSITY, -1);
+    CHECK(glGetError() == GL_INVALID_VALUE, "negative density");
+    glClipPlane(GL_CLIP_PLANE0 + 8, plane);
+    CHECK(glGetError() == GL_INVALID_ENUM, "bad plane");
+    glPolygonMode(GL_FRONT, GL_TRIANGLES);
+    CHECK(glGetError() == GL_INVALID_ENUM, "bad polygon mode");
+    for (i = 0; i < 17; i++) glPushAttrib(GL_ALL_ATTRIB_BITS);
+    CHECK(glGetError() == GL_STACK_OVERFLOW, "attrib overflow");
+    for (i = 0; i < 17; i++) glPopAttrib();
+    CHECK(glGetError() == GL_STACK_UNDERFLOW, "attrib underflow");
+    glBegin(GL_TRIANGLES);
+    glVertex3f(1e30f, 0, 0); glVertex3f(0, 1e30f, 0); glVertex3f(0, 0, 0);
+    glEnd();
+    glGetError();
+
+    /* a second context in RGB, made current and destroyed */
+    c2 = OSMesaCreateContextExt(OSMESA_RGB, 16, 0, 0, NULL);
+    CHECK(c2 && OSMesaMakeCurrent(c2, rgb, GL_UNSIGNED_BYTE, W, H), "RGB context");
+    glClearColor(0, 1, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+    CHECK(rgb[0] == 0 && rgb[1] == 255 && rgb[2] == 0, "RGB clear %d %d %d", rgb[0], rgb[1], rgb[2]);
+    OSMesaDestroyContext(c2);
+    OSMesaDestroyContext(ctx);
+    free(buf);
+    printf("%s\n", failures ? "FAILED" : "ok");
+    return failures != 0;
+}
