@@ -9,8 +9,9 @@
  *              planes -w <= x,y,z <= w, then the enabled user clip planes
  *              (eye space: plane . (x_e, y_e, z_e, 1) >= 0, clip mask bit
  *              7 + i for plane i; the eye position is an attribute, so
- *              its distance is linear along an edge as the others).  Every output vertex has w > 0, so
- *              nothing that crosses w <= 0 reaches the rasterizer.  The
+ *              its distance is linear along an edge as the others).
+ *              Every output vertex has w > 0, so nothing that crosses
+ *              w <= 0 reaches the rasterizer.  The
  *              intersection on an edge is always computed from its inside
  *              end, so two triangles sharing a clipped edge get the same
  *              new vertex (watertight).
