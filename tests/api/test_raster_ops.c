@@ -2,9 +2,10 @@
  * public API: points and lines (pixel positions by GL's rules, colours,
  * depth test, clipping, the strip's shared end drawn once), the scissor
  * test (draws and clears), alpha test, blending and colour mask (values),
- * polygon offset (depth moves by units * 2^-32 steps), fp_resize, and their
- * bad arguments.  Reference values are worked out by hand from the GL
- * rules stated in lib/lines.c, fragment.c, scissor.c and offset.c. */
+ * polygon offset (depth moves by units * 2^-32 steps), fog, user clip
+ * planes, polygon modes, fp_resize, and their bad arguments.  Reference values are worked out by hand from the GL
+ * rules stated in lib/lines.c, fragment.c, scissor.c, offset.c,
+ * clipplane.c and polymode.c. */
 #include "fastphong.h"
 #include <stdio.h>
 #include <string.h>
@@ -154,6 +155,106 @@ int main(void)
     fp_polygon_offset(c, 0.0f / 0.0f, 1);
     CHECK(fp_get_error(c) == FP_INVALID_VALUE);
 
+    /* fog: the coordinate is |z_eye| (identity modelview: -z of the
+     * vertex); linear start 0, end 2 at z = -1: f = 1/2, white over black
+     * fog 0.5 -> 127.5 -> 128 (ties to even); EXP density 1 at z = -0.5:
+     * e^-0.5 = 0.6065 -> 154.7 -> 155 */
+    fp_clear_color(c, 0, 0, 0, 0);
+    fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    fp_enable(c, FP_FOG);
+    fp_fogf(c, FP_FOG_MODE, (float)FP_LINEAR);
+    fp_fogf(c, FP_FOG_START, 0);
+    fp_fogf(c, FP_FOG_END, 2);
+    fp_begin(c, FP_TRIANGLES);
+    fp_color4f(c, 1, 1, 1, 1);
+    fp_vertex3f(c, 0, 0, -1); fp_vertex3f(c, 32, 0, -1); fp_vertex3f(c, 0, 32, -1);
+    fp_end(c);
+    CHECK(px(c, 3, 3)[0] == 128 && px(c, 3, 3)[2] == 128 && px(c, 3, 3)[3] == 255);
+    fp_fogf(c, FP_FOG_MODE, (float)FP_EXP);
+    fp_begin(c, FP_POINTS);
+    fp_vertex3f(c, 20.5f, 20.5f, -0.5f);
+    fp_end(c);
+    CHECK(px(c, 20, 20)[1] == 155);
+    {
+        float v[4];
+        fp_get_fogfv(c, FP_FOG_END, v);
+        CHECK(v[0] == 2.0f);
+        fp_get_fogfv(c, FP_FOG_MODE, v);
+        CHECK(v[0] == (float)FP_EXP);
+    }
+    fp_fogf(c, FP_FOG_MODE, 5);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_fogf(c, FP_FOG_DENSITY, -1);
+    CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+    fp_fogf(c, FP_FOG_COLOR, 1);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_fogfv(c, FP_FOG_COLOR, NULL);
+    CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+    fp_fogf(c, FP_FOG_START, 1.0f / 0.0f);
+    CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+    fp_disable(c, FP_FOG);
+
+    /* user clip plane x >= 16: columns 16..31 of a full-view triangle pair */
+    {
+        static const double half[4] = { 1, 0, 0, -16 };
+        double e[4];
+        fp_clear(c, FP_COLOR_BUFFER_BIT);
+        fp_clip_plane(c, FP_CLIP_PLANE0, half);
+        fp_enable(c, FP_CLIP_PLANE0);
+        fp_begin(c, FP_QUADS);
+        fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 32, 0, 0);
+        fp_vertex3f(c, 32, 32, 0); fp_vertex3f(c, 0, 32, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 32, 32) == 16 * 32 && px(c, 16, 7)[0] && !px(c, 15, 7)[0]);
+        /* stored in eye space: under a translation by 8 the plane moves */
+        fp_translatef(c, 8, 0, 0);
+        fp_clip_plane(c, FP_CLIP_PLANE0, half);
+        fp_load_identity(c);
+        fp_get_clip_plane(c, FP_CLIP_PLANE0, e);
+        CHECK(e[0] == 1 && e[1] == 0 && e[2] == 0 && e[3] == -24);
+        fp_disable(c, FP_CLIP_PLANE0);
+        fp_clip_plane(c, FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES, half);
+        CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+        e[0] = 0.0 / 0.0;
+        fp_clip_plane(c, FP_CLIP_PLANE0, e);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_clip_plane(c, FP_CLIP_PLANE0, NULL);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+    }
+
+    /* polygon modes: a quad from 4.3 to 12.3 as lines (the bottom edge on
+     * row 4, columns 4..11, the top on row 12, the left in column 4; the
+     * inside empty) and as points (its four
+     * vertices once each); culled as a back face */
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_LINE);
+    fp_begin(c, FP_QUADS);
+    fp_vertex3f(c, 4.3f, 4.3f, 0); fp_vertex3f(c, 12.3f, 4.3f, 0);
+    fp_vertex3f(c, 12.3f, 12.3f, 0); fp_vertex3f(c, 4.3f, 12.3f, 0);
+    fp_end(c);
+    CHECK(px(c, 4, 4)[0] && px(c, 11, 4)[0] && px(c, 8, 12)[0] && px(c, 4, 8)[0] &&
+          !px(c, 8, 8)[0] && !px(c, 8, 5)[0]);
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_POINT);
+    fp_begin(c, FP_QUADS);
+    fp_vertex3f(c, 4.3f, 4.3f, 0); fp_vertex3f(c, 12.3f, 4.3f, 0);
+    fp_vertex3f(c, 12.3f, 12.3f, 0); fp_vertex3f(c, 4.3f, 12.3f, 0);
+    fp_end(c);
+    CHECK(count_lit(c, 32, 32) == 4 && px(c, 12, 12)[0]);
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_enable(c, FP_CULL_FACE);
+    fp_begin(c, FP_QUADS);   /* clockwise: back */
+    fp_vertex3f(c, 4.3f, 4.3f, 0); fp_vertex3f(c, 4.3f, 12.3f, 0);
+    fp_vertex3f(c, 12.3f, 12.3f, 0); fp_vertex3f(c, 12.3f, 4.3f, 0);
+    fp_end(c);
+    CHECK(count_lit(c, 32, 32) == 0);
+    fp_disable(c, FP_CULL_FACE);
+    fp_polygon_mode(c, FP_FRONT, 0x1234);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_polygon_mode(c, 0x1234, FP_LINE);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_FILL);
+
     /* fp_resize keeps state, gives cleared buffers, rejects bad sizes */
     fp_resize(c, 64, 48);
     CHECK(fp_get_error(c) == FP_NO_ERROR);
@@ -184,6 +285,10 @@ int main(void)
     fp_resize(NULL, 8, 8);
     fp_scissor(NULL, 0, 0, 1, 1);
     fp_blend_func(NULL, FP_FACTOR_ONE, FP_FACTOR_ZERO);
+    fp_fogf(NULL, FP_FOG_END, 1);
+    fp_clip_plane(NULL, FP_CLIP_PLANE0, NULL);
+    fp_get_clip_plane(NULL, FP_CLIP_PLANE0, NULL);
+    fp_polygon_mode(NULL, FP_FRONT, FP_LINE);
     printf("%d failures\n", fails);
     return fails ? 1 : 0;
 }
