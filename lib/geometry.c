@@ -186,9 +186,17 @@ void fp_assemble(fp_context *ctx, fp_enum mode, const fp_vertex *v)
         if (k % 4 == 3) {
             const fp_vertex *q0 = vtx(as, k - 3), *q1 = vtx(as, k - 2),
                             *q2 = vtx(as, k - 1);
-            /* split along the 1-3 diagonal, as Mesa's draw module */
-            fp_geom_triangle(ctx, q0, q1, v, v);
-            fp_geom_triangle(ctx, q1, q2, v, v);
+            /* the diagonal Mesa (llvmpipe's draw module) takes: 0-2 for
+             * a quad inside the view volume, 1-3 for one that needs
+             * clipping (its clipping path decomposes quads that way);
+             * measured by tests/gl (gl_primitives, gl_fog) */
+            if (q0->clipmask | q1->clipmask | q2->clipmask | v->clipmask) {
+                fp_geom_triangle(ctx, q0, q1, v, v);
+                fp_geom_triangle(ctx, q1, q2, v, v);
+            } else {
+                fp_geom_triangle(ctx, q0, q1, q2, v);
+                fp_geom_triangle(ctx, q0, q2, v, v);
+            }
         }
         break;
     case FP_QUAD_STRIP:
