@@ -85,6 +85,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->cull_mode = FP_BACK;
     ctx->front_face = FP_CCW;
     ctx->shade_model = FP_SMOOTH;
+    ctx->poly_mode[0] = ctx->poly_mode[1] = FP_FILL;
     ctx->traversal = FP_TRAVERSAL_CWH;
     ctx->quadratic = FP_QUADRATIC_TAYLOR_CENTROID;
     ctx->specular_mode = FP_SPECULAR_POWER_TABLE;
@@ -234,7 +235,11 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_BLEND:        *bit = FP_EN_BLEND; return 1;
     case FP_ALPHA_TEST:   *bit = FP_EN_ALPHA_TEST; return 1;
     case FP_POLYGON_OFFSET_FILL: *bit = FP_EN_POLYGON_OFFSET_FILL; return 1;
+    case FP_FOG:          *bit = FP_EN_FOG; return 1;
     default:
+        if (cap >= FP_CLIP_PLANE0 && cap < FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES) {
+            *bit = FP_EN_CLIP_PLANE0 << (cap - FP_CLIP_PLANE0); return 1;
+        }
         if (cap >= FP_LIGHT0 && cap < FP_LIGHT0 + FP_MAX_LIGHTS) {
             *bit = 0; *light = (int)(cap - FP_LIGHT0); return 1;
         }
@@ -263,7 +268,7 @@ static void set_cap(fp_context *ctx, fp_enum cap, int on, const char *name)
         ctx->enables &= ~bit;
     }
     ctx->dirty |= FP_DIRTY_LIGHT | FP_DIRTY_MATERIAL | FP_DIRTY_RASTER;
-    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST)) fp_fragment_update(ctx);
+    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST | FP_EN_FOG)) fp_fragment_update(ctx);
 }
 
 void fp_enable(fp_context *ctx, fp_enum cap)  { set_cap(ctx, cap, 1, "fp_enable"); }

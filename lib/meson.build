@@ -22,6 +22,8 @@ fp_sources = files(
   'offset.c',      # polygon offset of filled triangles' depth
   'simd.c',        # SIMD level of the span functions: CPU detection, FASTPHONG_SIMD
   'span_sse2.c',   # span functions with SSE2 (x86-64 only; empty elsewhere)
+  'clipplane.c',   # user clip planes (the clipper is in geometry.c)
+  'polymode.c',    # polygon modes LINE and POINT
 )
 
 fp_c_args = ['-DFP_BUILDING_LIBRARY']

@@ -30,6 +30,7 @@ void fpgl_init_state(fpgl_ctx *c)
     c->cull_face = GL_BACK;
     c->front_face = GL_CCW;
     c->shade_model = GL_SMOOTH;
+    c->poly_mode[0] = c->poly_mode[1] = GL_FILL;
     c->matrix_mode = GL_MODELVIEW;
     c->mv_depth = c->proj_depth = 1;
     c->cm_face = GL_FRONT_AND_BACK;
@@ -97,9 +98,7 @@ static int accepted_cap(GLenum cap)
 {
     switch (cap) {
     case GL_AUTO_NORMAL:
-    case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2:
-    case GL_CLIP_PLANE3: case GL_CLIP_PLANE4: case GL_CLIP_PLANE5:
-    case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_FOG: case GL_INDEX_LOGIC_OP:
+    case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_INDEX_LOGIC_OP:
     case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
     case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
@@ -125,7 +124,8 @@ static int core_cap(GLenum cap)
     return cap == GL_CULL_FACE || cap == GL_LIGHTING || cap == GL_DEPTH_TEST ||
            cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL || cap == GL_SCISSOR_TEST ||
            cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_POLYGON_OFFSET_FILL ||
-           (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8);
+           cap == GL_FOG || (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
+           (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES);
 }
 
 static int extra_index(const fpgl_ctx *c, GLenum cap)
@@ -274,6 +274,16 @@ void fpgl_glPolygonOffset(GLfloat factor, GLfloat units)
     fp_polygon_offset(fp, factor, units * (float)ldexp(1.0, 32 - bits));
     c->offset[0] = factor;
     c->offset[1] = units;
+}
+
+void fpgl_glPolygonMode(GLenum face, GLenum mode)
+{
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_polygon_mode(fp, face, mode);
+    if (fpgl_take(fp)) return;
+    if (face != GL_BACK) c->poly_mode[0] = mode;
+    if (face != GL_FRONT) c->poly_mode[1] = mode;
 }
 
 void fpgl_glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)

@@ -6,6 +6,14 @@
 # (LD_LIBRARY_PATH) and compares what it prints exactly and its images
 # with idiff.  A failing comparison leaves both images and the difference
 # in BUILD/meson-logs/gl/NAME/.
+# Without Mesa or images: the layer linked straight to our libOSMesa, so
+# that the sanitizer build runs it too (.ci/run runs the suite 'gl' there,
+# where only this test exists).
+if have_gl and cc.has_header('GL/osmesa.h')
+  gl_sanitize = executable('gl_sanitize', 'gl_sanitize.c', link_with : libosmesa)
+  test('gl_sanitize', gl_sanitize, suite : 'gl', timeout : 30)
+endif
+
 osmesa_sys = dependency('osmesa', required : false)
 glu_sys = dependency('glu', required : false)
 gl_idiff = find_program('idiff', required : false)
@@ -55,6 +63,26 @@ gl_tests = {
   'gl_fragment' : ['--fail', '2.5', '--failpercent', '0'],
   # Polygon offset: decals and a plane pushed back, see the measured figure.
   'gl_offset' : ['--fail', '1.5', '--failpercent', '0'],
+  # Fog (linear, EXP, EXP2 on lit spheres, a perspective ground quad,
+  # flat triangles, lines, points): measured within 1/255 everywhere; 18-25%
+  # of pixels differ by 1/255, as many as with the fog factor forced to 1
+  # (23%: Gouraud rounding on the large perspective quad and the spheres)
+  # plus fog of the rounded 8-bit colour.  Fog then blending: 15 pixels
+  # (0.09%) by 2/255 (both roundings).
+  'gl_fog' : ['--fail', '1.5', '--failpercent', '0', '--image', 'blend=2.5:0'],
+  # User clip planes: see the measured figures.
+  'gl_clip' : ['--fail', '1.5', '--failpercent', '0'],
+  # Polygon modes LINE and POINT: flat edges and points bit-exact; smooth
+  # edges: 12 pixels (0.07%) by 1/255, 1 pixel by 2/255 (line ends, see
+  # gl_points_lines).  The lit sphere as lines with depth test: 26 pixels
+  # (0.16%) on silhouette edges, which a front and a back triangle both
+  # draw in their own colours at equal depth; which wins the tie follows
+  # each library's line depth rounding.  Fail: > 1.5/255 on > 0.05%, on
+  # > 0.3% for the sphere.
+  'gl_polymode' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'sphere=1.5:0.3'],
+  # Attribute stacks: the glGet* values must equal Mesa's; the pictures
+  # are lit flat triangles with depth (Gouraud rounding as gl_lighting).
+  'gl_attrib' : ['--fail', '1.5', '--failpercent', '0'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }
