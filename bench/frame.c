@@ -48,9 +48,10 @@ int main(int argc, char **argv)
             }
             ms = speed_render(&sc, &speed_modes[i], size, frames, threads, NULL, &st);
             printf("{\"scene\":\"%s\", \"mode\":\"%s\", \"ms_per_frame\":%.4f, \"covered\":%llu, "
-                   "\"exact\":%llu, \"threads\":%d}\n", name, mode, ms,
-                   (unsigned long long)st.covered,
-                   (unsigned long long)(st.fastphong_fallbacks + st.fastphong_small), threads);
+                   "\"exact_small\":%llu, \"exact_fallback\":%llu, \"threads\":%d}\n",
+                   name, mode, ms, (unsigned long long)st.covered,
+                   (unsigned long long)st.fastphong_small,
+                   (unsigned long long)st.fastphong_fallbacks, threads);
             fp_scene_free(&sc);
             return 0;
         }

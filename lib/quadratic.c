@@ -31,17 +31,31 @@
  *   cross the terminator keep their own D (clamped per pixel) and S or G.
  *   With colour material the material varies per pixel: nothing folds.
  * Error-bounded mode (fp_tolerance(), in 1/255 units, > 0):
- *   triangles smaller than FP_FAST_MIN_AREA pixels are shaded exactly (the
- *   estimate would cost more than exact shading), others are estimated: the
- *   fast colour and the exact per-pixel Phong colour are compared at the 45
- *   points of the order-8 barycentric lattice plus the interior critical
- *   point of every quadratic (where a highlight peaks or a terminator bends)
- *   and the triangle is shaded exactly when the largest channel difference
- *   exceeds the tolerance, or when a light with a specular term has its
- *   terminator inside the triangle (GL's N.L > 0 gate is a step there).  This is an estimate from samples, not a proof:
- *   the error between samples is bounded only by the smoothness of the
- *   shading over the lattice spacing (tests and bench/accuracy measure the
- *   result).
+ *   triangles smaller than FP_FAST_MIN_AREA pixels are shaded exactly (a
+ *   quadratic's set-up costs more than exact shading), and so are those
+ *   with a light whose specular term has its terminator inside the
+ *   triangle (GL's N.L > 0 gate is a step there).  The others are checked
+ *   in two steps:
+ *   1. the a-priori bound (light_bound, quadratic.h), O(1): the 6-point
+ *      fit's error from the vertex normals' rate of turn, the light
+ *      direction's (positional lights) and the triangle's size; the
+ *      highlight's from the shininess and the fit's range, or, for a
+ *      positional light, from the cones that hold N and H.  It applies to
+ *      the 6-point fit with an infinite viewer, no colour material and
+ *      lights without spot or attenuation, and adds the registers'
+ *      rounding and the power table's error.  A proof: a triangle it
+ *      admits is within the tolerance at every pixel (up to the float
+ *      arithmetic of both colours, 1e-5).
+ *   2. where the bound does not admit the triangle: below
+ *      FP_ESTIMATE_MIN_AREA pixels it is shaded exactly; larger ones are
+ *      estimated by samples: the fast colour and the exact per-pixel Phong
+ *      colour are compared at the 45 points of the order-8 barycentric
+ *      lattice plus the interior critical point of every quadratic (where
+ *      a highlight peaks or a terminator bends), and the triangle is shaded
+ *      exactly when the largest channel difference exceeds the tolerance.
+ *      This is an estimate, not a proof: the error between samples is
+ *      bounded only by the smoothness of the shading over the lattice
+ *      spacing (tests and bench/accuracy measure the result).
  */
 #include "context.h"
 #include "setup.h"
@@ -50,6 +64,13 @@
 #include <string.h>
 
 #define FP_FAST_MIN_AREA 24.0   /* pixels: below, exact shading is cheaper */
+/* pixels: below, a triangle the a-priori bound does not admit is shaded
+ * exactly instead of estimated by samples (45 samples of both colours cost
+ * more than exact shading of that many pixels).  Measured by instruction
+ * count, bunny 2048^2, tolerance 1, one frame: 0 px (every triangle the
+ * bound leaves is sampled) 1.85 G, 64 px 1.56 G, 96 px 1.42 G, 128 px and
+ * 160 px 1.42 G. */
+#define FP_ESTIMATE_MIN_AREA 128.0
 /* Error estimate: the barycentric lattice of this order (45 points).
  * Measured at 1024^2 with tolerance 1: order 4 (15 points) let 3/255
  * through on the teapot with the 6-point fit and 7/255 with Taylor; order 6
@@ -132,12 +153,11 @@ static void barycentric_forms(const double U[3], const double V[3], affine l[3])
     }
 }
 
-void fp_quad_fit6(const double f[6], const double U[3], const double V[3],
-                  fp_quad *out)
+/* fp_quad_fit6 with the barycentric forms given */
+static void fit6_forms(const double f[6], const affine l[3], fp_quad *out)
 {
-    affine l[3], one = { 0, 0, 1 };
+    affine one = { 0, 0, 1 };
     int i;
-    barycentric_forms(U, V, l);
     memset(out, 0, sizeof *out);
     for (i = 0; i < 3; i++) {
         int j = (i + 1) % 3;
@@ -146,6 +166,95 @@ void fp_quad_fit6(const double f[6], const double U[3], const double V[3],
         quad_add_product(out, -f[i], l[i], one);
         quad_add_product(out, 4.0 * f[3 + i], l[i], l[j]);
     }
+}
+
+void fp_quad_fit6(const double f[6], const double U[3], const double V[3],
+                  fp_quad *out)
+{
+    affine l[3];
+    barycentric_forms(U, V, l);
+    fit6_forms(f, l, out);
+}
+
+#define FP_LEBESGUE_FIT6 (5.0 / 3.0)
+
+int fp_dir_bound(const double U[3], const double V[3], const double M[3][3],
+                 double *kappa, double d[3], double *cosr)
+{
+    affine l[3];
+    double A[3] = { 0, 0, 0 }, B[3] = { 0, 0, 0 }, len[3], dl, mmin = INFINITY, cmin = INFINITY, G2;
+    int i, k;
+    barycentric_forms(U, V, l);
+    d[0] = d[1] = d[2] = 0.0;
+    for (i = 0; i < 3; i++) {
+        len[i] = sqrt(M[i][0] * M[i][0] + M[i][1] * M[i][1] + M[i][2] * M[i][2]);
+        if (!(len[i] > 0.0)) return 0;
+        for (k = 0; k < 3; k++) {
+            A[k] += l[i].a * M[i][k];
+            B[k] += l[i].b * M[i][k];
+            d[k] += M[i][k] / len[i];
+        }
+    }
+    dl = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(dl > 0.0)) return 0;
+    for (k = 0; k < 3; k++) d[k] /= dl;
+    for (i = 0; i < 3; i++) {
+        double md = M[i][0] * d[0] + M[i][1] * d[1] + M[i][2] * d[2];
+        if (md < mmin) mmin = md;
+        if (md / len[i] < cmin) cmin = md / len[i];
+    }
+    if (!(mmin > 0.0) || !(cmin > 0.0)) return 0;
+    {   /* G: the largest singular value of [A B] */
+        double aa = A[0] * A[0] + A[1] * A[1] + A[2] * A[2];
+        double ab = A[0] * B[0] + A[1] * B[1] + A[2] * B[2];
+        double bb = B[0] * B[0] + B[1] * B[1] + B[2] * B[2];
+        double h = 0.5 * (aa - bb);
+        G2 = 0.5 * (aa + bb) + sqrt(h * h + ab * ab);
+    }
+    *kappa = sqrt(G2) / mmin;
+    *cosr = cmin > 1.0 ? 1.0 : cmin;
+    return *kappa < INFINITY;   /* NaN, overflow: no bound */
+}
+
+double fp_enclosing_radius(const double U[3], const double V[3], double c[2])
+{
+    /* longest edge i -> i+1; the triangle is obtuse or right at the
+     * opposite vertex when the angle there is >= 90 degrees */
+    double e2[3], best = 0.0;
+    int i, j = 0;
+    for (i = 0; i < 3; i++) {
+        int n = (i + 1) % 3;
+        e2[i] = (U[n] - U[i]) * (U[n] - U[i]) + (V[n] - V[i]) * (V[n] - V[i]);
+        if (e2[i] > e2[j]) j = i;
+    }
+    if (e2[j] >= e2[(j + 1) % 3] + e2[(j + 2) % 3]) {
+        c[0] = 0.5 * (U[j] + U[(j + 1) % 3]);
+        c[1] = 0.5 * (V[j] + V[(j + 1) % 3]);
+    } else {   /* acute: the circumcentre */
+        double bx = U[1] - U[0], by = V[1] - V[0], cx = U[2] - U[0], cy = V[2] - V[0];
+        double d = 2.0 * (bx * cy - by * cx), b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+        c[0] = U[0] + (cy * b2 - by * c2) / d;
+        c[1] = V[0] + (bx * c2 - cx * b2) / d;
+    }
+    for (i = 0; i < 3; i++) {
+        double r2 = (U[i] - c[0]) * (U[i] - c[0]) + (V[i] - c[1]) * (V[i] - c[1]);
+        if (r2 > best) best = r2;
+    }
+    return sqrt(best);
+}
+
+double fp_fit6_dot_bound(double kn, double kl, double R)
+{
+    /* (1 + Lambda) / sqrt(3) (x)^3: quadratic.h */
+    double x = (kn + kl) * R, e = (1.0 + FP_LEBESGUE_FIT6) * 0.57735026918962584 * x * x * x;
+    return e < INFINITY ? e : INFINITY;
+}
+
+static int sampling = 1;
+
+void fp_quadratic_sampling(int on)
+{
+    sampling = on;
 }
 
 int fp_bw_taylor(const double A[3], const double B[3], const double C[3],
@@ -241,17 +350,80 @@ static void sample_inputs(const sampler *s, double u, double v, float n[3],
         }
 }
 
-/* Exact N.L, N.H and the specular power at (u,v) for light l. */
-static void sample_light(const sampler *s, const fp_lightset *ls,
-                         const fp_light_eye *l, double u, double v, double p,
-                         double *D, double *S, double *G)
+/* Exact N.L, N.H and the specular power for light l at a point with
+ * normal n and eye position pos (sample_inputs). */
+static void sample_light(const fp_lightset *ls, const fp_light_eye *l, const float n[3],
+                         const float pos[3], double p, double *D, double *S, double *G)
 {
-    float n[3], pos[3], L[3], H[3], att;
-    sample_inputs(s, u, v, n, pos, NULL);
-    fp_light_vectors(ls, l, pos, L, H, &att);
+    float L[3], H[3], att;
+    fp_light_vectors_inline(ls, l, pos, L, H, &att);
     *D = fp_dot3(n, L);
     *S = fp_dot3(n, H);
     if (G) *G = *S > 0.0 ? pow(*S, p) : 0.0;   /* only for QUADRATIC specular */
+}
+
+/* ---- the a-priori bound, per light (quadratic.h) ------------------------ */
+
+static double clamp1(double x)
+{
+    return x > 1.0 ? 1.0 : (x < -1.0 ? -1.0 : x);
+}
+
+/* Adds light l's share of the bound to berr[3], per channel: dcol E for
+ * the diffuse term, E = fp_fit6_dot_bound(kn, kl, R) plus the register
+ * rounding.  The highlight: with H constant (directional light), p
+ * s^(p-1) E with s at most the fit's maximum plus E, plus the power
+ * table's error, and the N.L > 0 gate must agree with the exact one
+ * (D's range mn, mx clear of 0 by E); with H varying (positional light),
+ * only the bound on both sides' highlight values: the exact N.H is at
+ * most cos(angle(d, Hc) - rn - rH) (the normals' cap of radius rn about d,
+ * H within rH of Hc = H(dL): dH = (I - HH^T) dL / |L + z| and |L + z| =
+ * 2 cos(alpha/2), alpha the angle between L and the viewer's +z), the
+ * fast one at most the table at the fit's maximum.  Returns 0 when there
+ * is no bound. */
+static int light_bound(const fp_light_eye *l, const fp_wvert *const *w, const double q[3],
+                       const double U[3], const double V[3], double kn, const double dn[3],
+                       double cosn, double R, double qround, double shin, int has_s,
+                       double mn, double mx, const fp_quad *Sq, const float dcol[3],
+                       const float scol[3], double berr[3])
+{
+    double kl = 0.0, dl[3] = { 0, 0, 0 }, cosl = 1.0, E, es = 0.0, smn, smx;
+    double tab = shin >= 2.0 ? shin * (shin - 1.0) / (8.0 * FP_POW_TABLE_SIZE * FP_POW_TABLE_SIZE)
+                             : 0.0;
+    int i, k;
+    if (l->positional) {
+        double ML[3][3];
+        for (i = 0; i < 3; i++)
+            for (k = 0; k < 3; k++) ML[i][k] = q[i] * (l->pos[k] - w[i]->v->a[FP_VA_EYE + k]);
+        if (!fp_dir_bound(U, V, ML, &kl, dl, &cosl)) return 0;
+    }
+    E = fp_fit6_dot_bound(kn, kl, R) + qround;
+    if (!(E < 1.0)) return 0;
+    if (has_s) {
+        fp_quad_range(Sq, U, V, &smn, &smx);
+        if (!l->positional) {
+            double smax = clamp1(smx + E);
+            if (mn > 0.0 ? !(mn - E > 0.0) : !(mx + E < 0.0)) return 0;
+            if (smax < 0.0) smax = 0.0;
+            es = shin * (shin == 1.0 ? 1.0 : pow(smax, shin - 1.0)) * E + tab;
+        } else {
+            double rn = acos(cosn), rl = acos(cosl), amax = acos(clamp1(dl[2])) + rl;
+            double hc[3], hl, th, shi = 1.0, sf = clamp1(smx + qround);
+            if (amax < 3.0) {
+                hc[0] = dl[0]; hc[1] = dl[1]; hc[2] = dl[2] + 1.0;
+                hl = sqrt(hc[0] * hc[0] + hc[1] * hc[1] + hc[2] * hc[2]);
+                th = acos(clamp1((dn[0] * hc[0] + dn[1] * hc[1] + dn[2] * hc[2]) / hl)) - rn -
+                     rl / (2.0 * cos(0.5 * amax));
+                if (th > 0.0) shi = cos(th);
+            }
+            if (sf < 0.0) sf = 0.0;
+            es = pow(shi, shin);
+            if (pow(sf, shin) + tab > es) es = pow(sf, shin) + tab;
+        }
+        es += 1e-6;
+    }
+    for (k = 0; k < 3; k++) berr[k] += dcol[k] * E + scol[k] * es;
+    return 1;
 }
 
 /* ---- set-up ---------------------------------------------------------------- */
@@ -279,17 +451,40 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
     int has_s[FP_MAX_LIGHTS], fold[FP_MAX_LIGHTS];
     float dcol[FP_MAX_LIGHTS][3], scol[FP_MAX_LIGHTS][3];
     fp_quad loaded[FP_MAX_QUAD];
+    float sn[6][3], sp[6][3];
     sampler smp;
-    int i, k, n = 0;
+    int i, k, n = 0, bounded;
+    double kn = 0.0, dn[3] = { 0, 0, 1 }, cosn = 1.0, R = 0.0, qround, berr[3] = { 0, 0, 0 };
 
     for (i = 0; i < 3; i++) {
         U[i] = t->vx[i] / 256.0 - (t->ox + 0.5);
         V[i] = t->vy[i] / 256.0 - (t->oy + 0.5);
     }
     area = 0.5 * ((U[1] - U[0]) * (V[2] - V[0]) - (U[2] - U[0]) * (V[1] - V[0]));
+    smp.t = t; smp.w = w; smp.q = q; smp.sign = face ? -1.0 : 1.0;
     if (ctx->tolerance > 0.0f && area < FP_FAST_MIN_AREA) { *why = FP_FALLBACK_SMALL; return 0; }
 
-    smp.t = t; smp.w = w; smp.q = q; smp.sign = face ? -1.0 : 1.0;
+    /* Error-bounded mode: the a-priori bound (quadratic.h) where it
+     * applies: the 6-point fit, no colour material, an infinite viewer,
+     * lights without spot or attenuation, the specular power from the
+     * table with p = 1 or p >= 2 (the table's error is bounded there). */
+    bounded = ctx->tolerance > 0.0f && fit && !spec_quad && !sh->cm && !ls->local_viewer &&
+              (!sh->any_spec || shin == 1.0 || shin >= 2.0);
+    for (i = 0; bounded && i < ls->n; i++)
+        if (ls->l[i].spot || ls->l[i].attenuated) bounded = 0;
+    if (bounded) {
+        double M[3][3], cc[2];
+        for (i = 0; i < 3; i++)
+            for (k = 0; k < 3; k++) M[i][k] = smp.sign * q[i] * w[i]->v->a[FP_VA_NORMAL + k];
+        bounded = fp_dir_bound(U, V, M, &kn, dn, &cosn);
+        R = fp_enclosing_radius(U, V, cc);
+    }
+    {
+        /* register rounding of a quadratic (interp.h) over the bounding
+         * box, and the float conversion of its value */
+        double bu = t->x1 - t->x0 + 1, bv = t->y1 - t->y0 + 1;
+        qround = (1.0 + bu + bv + bu * bv + bu * bu + bv * bv) * (1.0 / 2199023255552.0) + 1e-6;
+    }
     barycentric_forms(U, V, smp.l);
 
     /* expansion point (Taylor) and the point where L, H, att are taken */
@@ -315,6 +510,16 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
         }
     }
 
+    if (fit) {
+        /* the six samples' normals and eye positions, shared by the lights */
+        static const double bu[6][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+                                         { .5, .5, 0 }, { 0, .5, .5 }, { .5, 0, .5 } };
+        for (k = 0; k < 6; k++) {
+            double u = bu[k][0] * U[0] + bu[k][1] * U[1] + bu[k][2] * U[2];
+            double v = bu[k][0] * V[0] + bu[k][1] * V[1] + bu[k][2] * V[2];
+            sample_inputs(&smp, u, v, sn[k], sp[k], NULL);
+        }
+    }
     for (k = 0; k < 3; k++) sh->amb[k] = ls->global_ambient[k];
     for (i = 0; i < ls->n; i++) {
         const fp_light_eye *l = &ls->l[i];
@@ -327,16 +532,11 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
         has_s[n] = sh->any_spec && (l->specular[0] != 0.0f || l->specular[1] != 0.0f ||
                                     l->specular[2] != 0.0f);
         if (fit) {
-            static const double bu[6][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
-                                             { .5, .5, 0 }, { 0, .5, .5 }, { .5, 0, .5 } };
             double fd[6], fs[6], fg[6];
-            for (k = 0; k < 6; k++) {
-                double u = bu[k][0] * U[0] + bu[k][1] * U[1] + bu[k][2] * U[2];
-                double v = bu[k][0] * V[0] + bu[k][1] * V[1] + bu[k][2] * V[2];
-                sample_light(&smp, ls, l, u, v, shin, &fd[k], &fs[k], spec_quad ? &fg[k] : NULL);
-            }
-            fp_quad_fit6(fd, U, V, &Dq[n]);
-            fp_quad_fit6(spec_quad ? fg : fs, U, V, &Sq[n]);
+            for (k = 0; k < 6; k++)
+                sample_light(ls, l, sn[k], sp[k], shin, &fd[k], &fs[k], spec_quad ? &fg[k] : NULL);
+            fit6_forms(fd, smp.l, &Dq[n]);
+            fit6_forms(spec_quad ? fg : fs, smp.l, &Sq[n]);
         } else {
             if (!fp_bw_taylor(A, B, Ce, L, T)) { *why = FP_FALLBACK_RANGE; return 0; }
             shift_series(T, ue, ve, &Dq[n]);
@@ -363,6 +563,8 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
          * at shininess 1 in a one-pixel band).  Shade such triangles
          * exactly. */
         if (ctx->tolerance > 0.0f && has_s[n] && mn <= 0.0 && mx > 0.0) { *why = FP_FALLBACK_TOLERANCE; return 0; }
+        if (bounded) bounded = light_bound(l, w, q, U, V, kn, dn, cosn, R, qround, shin,
+                                           has_s[n], mn, mx, &Sq[n], dcol[n], scol[n], berr);
         n++;
     }
 
@@ -398,8 +600,22 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
     sh->spec_quadratic = spec_quad;
     sh->alpha = sh->mat.diffuse[3];
 
+    if (bounded) {
+        /* the folded quadratics F carry the constant terms: one more
+         * rounding; 1e-5 for the float arithmetic of both colours */
+        double err = 0.0;
+        for (k = 0; k < 3; k++)
+            if (berr[k] + qround + 1e-5 > err) err = berr[k] + qround + 1e-5;
+        if (err * 255.0 <= ctx->tolerance) return 1;
+    }
+    /* not admitted by the bound: below FP_ESTIMATE_MIN_AREA exact shading
+     * costs less than the sampled estimate */
+    if (ctx->tolerance > 0.0f && (area < FP_ESTIMATE_MIN_AREA || !sampling)) {
+        *why = FP_FALLBACK_TOLERANCE;
+        return 0;
+    }
     if (ctx->tolerance > 0.0f) {
-        /* error estimate: order-4 lattice plus interior critical points */
+        /* error estimate: order-8 lattice plus interior critical points */
         double pts[FP_ESTIMATE_POINTS + FP_MAX_QUAD][2], err = 0.0;
         int np = 0, a, b, m;
         for (a = 0; a <= FP_ESTIMATE_ORDER; a++)
@@ -424,12 +640,12 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
                 }
             }
         }
-        for (m = 0; m < np; m++) {
+        for (m = 0; m < np && !(err * 255.0 > ctx->tolerance); m++) {   /* stop once over */
             float qv[FP_MAX_QUAD], fast[4], exact[4], n3[3], p3[3], c4[4];
             double u = pts[m][0], v = pts[m][1];
             int r;
             for (r = 0; r < t->nquad; r++) qv[r] = (float)fp_quad_eval(&loaded[r], u, v);
-            sample_inputs(&smp, u, v, n3, p3, c4);
+            sample_inputs(&smp, u, v, n3, p3, sh->cm ? c4 : NULL);
             fp_fast_colour(sh, qv, sh->cm ? c4 : NULL, fast);
             if (sh->cm) {
                 fp_material mt = sh->mat;

@@ -12,6 +12,7 @@ unit_tests = {
   'lighting' : ['test_lighting.c', 30, 0],
   'fastpath' : ['test_fastpath.c', 120, 10],
   'stress' : ['test_stress.c', 240, 20],
+  'fastphong_bound' : ['test_fastphong_bound.c', 120, 10],
 }
 foreach name, t : unit_tests
   exe = executable('test_' + name, t[0],

@@ -189,7 +189,10 @@ int main(void)
     for (i = 0; i < 3; i++) {
         fp_scene sc;
         FPT_CHECK(fp_scene_builtin(builtins[i], &sc) == 0, "scene %s", builtins[i]);
-        compare(builtins[i], &sc, 512);
+        /* the sphere at 1024^2: at 512^2 its only triangles that pass the
+         * tolerance are the two of about 50 pixels at the pole, which are
+         * shaded exactly (below FP_ESTIMATE_MIN_AREA, lib/quadratic.c) */
+        compare(builtins[i], &sc, i == 1 ? 1024 : 512);
         fp_scene_free(&sc);
     }
 #ifdef FASTPHONG_HAVE_VTK
