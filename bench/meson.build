@@ -70,6 +70,22 @@ speed_cmd = [speed,
 if have_fastphong_ref
   speed_cmd += ['--ref-tool', fastphong_ref]
 endif
+
+#   build/bench/vertex --gl-tool build/bench/vertex_gl    lit vertices per
+#   second through fp_begin..fp_end and fp_draw_elements against llvmpipe
+#   through glBegin..glEnd and glDrawElements (vertex_gl, when OSMesa is
+#   found); bench/speed runs it at the end (--vertex-tool) and appends its
+#   table to the Markdown
+vertex = executable('vertex', 'vertex.c',
+  dependencies : [fastphong_dep, m_dep],
+  c_args : ['-D_POSIX_C_SOURCE=200809L'])
+speed_cmd += ['--vertex-tool', vertex]
+if have_osmesa
+  vertex_gl = executable('vertex_gl', 'vertex_gl.c',
+    dependencies : [osmesa_dep, m_dep],
+    c_args : ['-D_POSIX_C_SOURCE=200809L'])
+  speed_cmd += ['--vertex-gl-tool', vertex_gl]
+endif
 run_target('bench-speed', command : speed_cmd)
 run_target('bench-speed-quick', command : speed_cmd + ['--quick'])
 

@@ -113,6 +113,7 @@ int main(int argc, char **argv)
     int size = 1024, frames = 5, quick = 0, i, t, s, mi;
     const char *csv_path = "speed.csv", *md_path = "speed.md", *png_path = NULL;
     const char *data = getenv("FASTPHONG_SHARED_DATA"), *ref_tool = NULL, *only = NULL;
+    const char *vertex_tool = NULL, *vertex_gl_tool = NULL;
     const char *names[8];
     int sizes[8], nscenes = 0;
     static const int thread_counts[2] = { 1, 2 };
@@ -130,6 +131,8 @@ int main(int argc, char **argv)
             { "--data", FP_OPT_PATH, &data, "DIR", "the shared meshes (default $FASTPHONG_SHARED_DATA)", 0, 0, NULL, NULL },
             { "--ref-tool", FP_OPT_PATH, &ref_tool, "PATH", "fastphong-ref, for the llvmpipe rows", 0, 0, NULL, NULL },
             { "--scenes", FP_OPT_PATH, &only, "a,b", "only these scenes", 0, 0, NULL, NULL },
+            { "--vertex-tool", FP_OPT_PATH, &vertex_tool, "PATH", "bench/vertex: the vertex-rate table, appended to the Markdown", 0, 0, NULL, NULL },
+            { "--vertex-gl-tool", FP_OPT_PATH, &vertex_gl_tool, "PATH", "bench/vertex_gl, its llvmpipe side", 0, 0, NULL, NULL },
             { NULL, FP_OPT_FLAG, NULL, NULL, NULL, 0, 0, NULL, NULL },
         };
         const fp_opt *tables[] = { opts, NULL };
@@ -259,6 +262,20 @@ int main(int argc, char **argv)
                 r->goal, r->mpix, err, r->pass ? "pass" : "**fail**");
     }
     fclose(csv);
+    if (vertex_tool && access(vertex_tool, X_OK) == 0) {
+        /* deliverable 5: lit vertices per second, its own table */
+        char cmd[8192], line[1024];
+        FILE *p;
+        fprintf(stderr, "speed: vertex rate\n");
+        snprintf(cmd, sizeof cmd, "'%s' --frames %d%s%s%s", vertex_tool, quick ? 3 : 15,
+                 vertex_gl_tool ? " --gl-tool '" : "", vertex_gl_tool ? vertex_gl_tool : "",
+                 vertex_gl_tool ? "'" : "");
+        fprintf(md, "\n");
+        if ((p = popen(cmd, "r")) != NULL) {
+            while (fgets(line, sizeof line, p)) fputs(line, md);
+            if (pclose(p) != 0) fprintf(stderr, "speed: %s failed\n", vertex_tool);
+        }
+    }
     fclose(md);
     fprintf(stderr, "speed: wrote %s and %s (%.0f s)\n", csv_path, md_path,
             (speed_now_ms() - t_start) * 1e-3);
