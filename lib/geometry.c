@@ -47,7 +47,7 @@ static unsigned clip_mask(const float c[4])
 }
 
 /* Lit colour for one face; colour material replaces the tracked fields. */
-static void light_face(fp_context *ctx, int face, fp_vertex *out)
+static void light_face(const fp_context *ctx, int face, fp_vertex *out)
 {
     const fp_derived *d = &ctx->derived;
     fp_material m = ctx->material[face];
@@ -66,6 +66,12 @@ static void light_face(fp_context *ctx, int face, fp_vertex *out)
 
 void fp_geom_vertex(fp_context *ctx, const float obj[4], const float normal[3],
                     const float color[4], fp_vertex *out)
+{
+    fp_geom_vertex_counted(ctx, obj, normal, color, out, &ctx->stats.zero_normals);
+}
+
+void fp_geom_vertex_counted(const fp_context *ctx, const float obj[4], const float normal[3],
+                            const float color[4], fp_vertex *out, uint64_t *zero_normals)
 {
     const fp_derived *d = &ctx->derived;
     const float *mv = ctx->modelview[ctx->mv_top];
@@ -89,7 +95,7 @@ void fp_geom_vertex(fp_context *ctx, const float obj[4], const float normal[3],
         /* length in double: the float square of a 1e20 normal overflows */
         double l2 = (double)nx * nx + (double)ny * ny + (double)nz * nz;
         if (l2 == 0.0) {
-            ctx->stats.zero_normals++;
+            (*zero_normals)++;
         } else if (ctx->enables & FP_EN_NORMALIZE) {
             double s = 1.0 / sqrt(l2);
             nx = (float)(nx * s); ny = (float)(ny * s); nz = (float)(nz * s);
@@ -114,6 +120,7 @@ void fp_geom_vertex(fp_context *ctx, const float obj[4], const float normal[3],
         memcpy(&out->a[FP_VA_LIT1], &out->a[FP_VA_COLOR], 4 * sizeof(float));
     }
     out->clipmask = clip_mask(&out->a[FP_VA_CLIP]);
+    out->win = 0;
 }
 
 /* ---- primitive assembly -------------------------------------------------- */
@@ -226,9 +233,10 @@ static void clip_lerp(const fp_vertex *in, const fp_vertex *out, double din,
     c[plane >> 1] = (plane & 1) ? c[3] : -c[3];
     r->bad = 0;
     r->clipmask = 0;
+    r->win = 0;
 }
 
-static void to_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w)
+static void to_window(const fp_context *ctx, const fp_vertex *v, fp_wvert *w)
 {
     const float *c = &v->a[FP_VA_CLIP];
     double iw = 1.0 / (double)c[3];
@@ -241,6 +249,27 @@ static void to_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w)
     w->z = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
     w->invw = iw;
     w->v = v;
+}
+
+void fp_geom_vertex_window(const fp_context *ctx, fp_vertex *v)
+{
+    fp_wvert w;
+    v->win = 0;
+    if (v->clipmask || v->bad) return;
+    to_window(ctx, v, &w);
+    v->wx = w.x; v->wy = w.y; v->wz = w.z; v->wiw = w.invw;
+    v->win = 1;
+}
+
+/* The window transform of an unclipped vertex: cached or computed. */
+static void window_of(const fp_context *ctx, const fp_vertex *v, fp_wvert *w)
+{
+    if (v->win) {
+        w->x = v->wx; w->y = v->wy; w->z = v->wz; w->invw = v->wiw;
+        w->v = v;
+    } else {
+        to_window(ctx, v, w);
+    }
 }
 
 static void clip_and_draw(fp_context *ctx, const fp_vertex *a,
@@ -302,9 +331,9 @@ void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
     }
     if ((a->clipmask | b->clipmask | c->clipmask) == 0) {
         fp_wvert w[3];
-        to_window(ctx, a, &w[0]);
-        to_window(ctx, b, &w[1]);
-        to_window(ctx, c, &w[2]);
+        window_of(ctx, a, &w[0]);
+        window_of(ctx, b, &w[1]);
+        window_of(ctx, c, &w[2]);
         ctx->derived.raster(ctx, &w[0], &w[1], &w[2], prov);
         return;
     }

@@ -25,6 +25,9 @@ typedef struct fp_vertex {
     float a[FP_VA_COUNT];
     unsigned clipmask;     /* bit k: outside clip plane k */
     int bad;               /* a coordinate or attribute was not finite */
+    int win;               /* wx..wiw hold the window transform (below) */
+    int32_t wx, wy;        /* fp_geom_vertex_window: fp_wvert's x, y, z, */
+    double wz, wiw;        /* invw, computed once per vertex             */
 } fp_vertex;
 
 /* Primitive assembly: vertex k of the current primitive arrives; triangles
@@ -43,6 +46,19 @@ struct fp_context;
 void fp_geom_vertex(struct fp_context *ctx, const float obj[4],
                     const float normal[3], const float color[4],
                     fp_vertex *out);
+/* The same, counting zero normals into *zero_normals instead of the
+ * context's statistics, and reading the context only: safe on several
+ * threads at once (fp_draw_elements' parallel vertex phase). */
+void fp_geom_vertex_counted(const struct fp_context *ctx, const float obj[4],
+                            const float normal[3], const float color[4],
+                            fp_vertex *out, uint64_t *zero_normals);
+
+/* Computes the window transform of an unclipped vertex (clipmask 0) once,
+ * into v->wx..wiw (v->win = 1), so that every triangle using the vertex
+ * takes it from there; a vertex with a clip bit keeps win = 0.  Reads the
+ * context only (safe on several threads).  The cache is valid for the
+ * viewport and depth range of one drawing call. */
+void fp_geom_vertex_window(const struct fp_context *ctx, fp_vertex *v);
 
 void fp_assembler_reset(fp_assembler *as);
 /* Feed vertex number as->count of the primitive (pointer must stay valid

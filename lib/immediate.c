@@ -4,6 +4,8 @@
  * assembly (geometry.c).
  */
 #include "context.h"
+#include "raster.h"
+#include <string.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -109,6 +111,31 @@ void fp_color4fv(fp_context *ctx, const float c[4])
     fp_color4f(ctx, c[0], c[1], c[2], c[3]);
 }
 
+typedef struct vertex_job {
+    const fp_context *ctx;
+    const float *positions, *normals, *colors;
+    fp_vertex *vb;
+    int nvertices;
+    uint64_t zero[FP_MAX_THREADS];   /* zero normals, per worker */
+} vertex_job;
+
+/* Worker k of n: the k-th contiguous slice of the vertices. */
+static void vertex_range(void *arg, int k, int n)
+{
+    vertex_job *j = (vertex_job *)arg;
+    const fp_context *ctx = j->ctx;
+    int lo = (int)((long)j->nvertices * k / n), hi = (int)((long)j->nvertices * (k + 1) / n), i;
+    for (i = lo; i < hi; i++) {
+        float obj[4];
+        obj[0] = j->positions[3 * i]; obj[1] = j->positions[3 * i + 1];
+        obj[2] = j->positions[3 * i + 2]; obj[3] = 1.0f;
+        fp_geom_vertex_counted(ctx, obj, j->normals ? j->normals + 3 * i : ctx->cur_normal,
+                               j->colors ? j->colors + 4 * i : ctx->cur_color, &j->vb[i],
+                               &j->zero[k]);
+        fp_geom_vertex_window(ctx, &j->vb[i]);
+    }
+}
+
 void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
                       const float *positions, const float *normals,
                       const float *colors, int count, const unsigned *indices)
@@ -149,12 +176,17 @@ void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
         return;
     }
     fp_validate(ctx);
-    for (i = 0; i < nvertices; i++) {
-        float obj[4];
-        obj[0] = positions[3 * i]; obj[1] = positions[3 * i + 1];
-        obj[2] = positions[3 * i + 2]; obj[3] = 1.0f;
-        fp_geom_vertex(ctx, obj, normals ? normals + 3 * i : ctx->cur_normal,
-                       colors ? colors + 4 * i : ctx->cur_color, &vb[i]);
+    {
+        /* each vertex transformed and lit once, in parallel on the pool
+         * when there is one (the vertices are independent) */
+        vertex_job j;
+        int k;
+        j.ctx = ctx; j.positions = positions; j.normals = normals; j.colors = colors;
+        j.vb = vb; j.nvertices = nvertices;
+        memset(j.zero, 0, sizeof j.zero);
+        if (nvertices < 256 || !fp_raster_parallel(ctx, vertex_range, &j))
+            vertex_range(&j, 0, 1);
+        for (k = 0; k < FP_MAX_THREADS; k++) ctx->stats.zero_normals += j.zero[k];
     }
     fp_assembler_reset(&ctx->asm_state);
     for (i = 0; i < count; i++)

@@ -147,6 +147,8 @@ struct fp_raster {
     unsigned gen;
     int pending, quit, job, next_tile;
 #endif
+    void (*pfn)(void *arg, int k, int n);   /* job 2: fp_raster_parallel */
+    void *parg;
 };
 
 int fp_raster_cores(void)
@@ -272,7 +274,8 @@ static void job_tiles(struct fp_raster *r, int k)
 static void run_job(struct fp_raster *r, int job, int k)
 {
     if (job == 0) job_setup(r, k);
-    else job_tiles(r, k);
+    else if (job == 1) job_tiles(r, k);
+    else r->pfn(r->parg, k, r->nthreads);
 }
 
 #ifdef FP_HAVE_THREADS
@@ -407,6 +410,33 @@ static struct fp_raster *raster_create(fp_context *ctx)
     return r;
 }
 
+/* The context's pool, made or remade for its thread count and size; NULL
+ * when there is no memory for it. */
+static struct fp_raster *pool(fp_context *ctx)
+{
+    struct fp_raster *r = ctx->raster;
+    if (r && (r->nthreads != ctx->nthreads || r->width != ctx->width ||
+              r->height != ctx->height)) {
+        fp_raster_flush(ctx);
+        fp_raster_destroy(r);
+        ctx->raster = r = NULL;
+    }
+    if (!r) r = ctx->raster = raster_create(ctx);
+    return r;
+}
+
+int fp_raster_parallel(fp_context *ctx, void (*fn)(void *arg, int k, int n), void *arg)
+{
+    struct fp_raster *r;
+    if (ctx->nthreads < 2 || ctx->derived.raster != fp_raster_queue) return 0;
+    if (ctx->raster && ctx->raster->flushing) return 0;
+    if (!(r = pool(ctx)) || r->nq != 0) return 0;
+    r->pfn = fn;
+    r->parg = arg;
+    run_parallel(r, 2);
+    return 1;
+}
+
 void fp_raster_queue(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                      const fp_wvert *c, const fp_vertex *provoking)
 {
@@ -417,18 +447,9 @@ void fp_raster_queue(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
         fp_raster_now(ctx, a, b, c, provoking);
         return;
     }
-    if (r && (r->nthreads != ctx->nthreads || r->width != ctx->width ||
-              r->height != ctx->height)) {
-        fp_raster_flush(ctx);
-        fp_raster_destroy(r);
-        ctx->raster = r = NULL;
-    }
-    if (!r) {
-        r = ctx->raster = raster_create(ctx);
-        if (!r) {   /* no memory for the queue: draw it now */
-            fp_raster_now(ctx, a, b, c, provoking);
-            return;
-        }
+    if (!(r = pool(ctx))) {   /* no memory for the queue: draw it now */
+        fp_raster_now(ctx, a, b, c, provoking);
+        return;
     }
     q = &r->q[r->nq++];
     q->w[0] = *a; q->w[1] = *b; q->w[2] = *c;

@@ -28,6 +28,12 @@ void fp_raster_queue(struct fp_context *ctx, const struct fp_wvert *a,
 /* Draws every queued triangle, in submission order per pixel; their
  * statistics are complete afterwards.  Cheap when nothing is queued. */
 void fp_raster_flush(struct fp_context *ctx);
+/* Runs fn(arg, k, n) once on each of the n workers of the context's pool
+ * (k = 0 on the calling thread) and returns 1; returns 0, running
+ * nothing, when there is no pool to use (one thread, the cycle model, a
+ * flush in progress, no memory): the caller then does the work itself.
+ * The queue must be empty (nothing is queued between drawing calls). */
+int fp_raster_parallel(struct fp_context *ctx, void (*fn)(void *arg, int k, int n), void *arg);
 /* Default thread count: FASTPHONG_THREADS, else the online cores. */
 int fp_raster_default_threads(void);
 /* Online cores (at least 1, at most FP_MAX_THREADS). */
