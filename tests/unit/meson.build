@@ -15,6 +15,7 @@ unit_tests = {
   'fastpath' : ['test_fastpath.c', 120, 10],
   'stress' : ['test_stress.c', 240, 20],
   'simd_spans' : ['test_simd_spans.c', 60, 0],
+  'fastphong_bound' : ['test_fastphong_bound.c', 120, 10],
 }
 foreach name, t : unit_tests
   exe = executable('test_' + name, t[0],
