@@ -50,12 +50,32 @@ fp_scene_lib_dep = declare_dependency(
   dependencies : fp_scene_deps)
 
 # Helpers of the command-line tools (option parsing, JSON, image output).
+# The image output calls OpenImageIO through the module fastphong-image.so
+# (common/image_module.h), dlopen()ed on first use, so that the programs
+# that only sometimes write an image do not pay OpenImageIO's start-up
+# (about 0.5 s of CPU per process) on every run:
+#   fp_cli_dep        the helpers, and OpenImageIO for programs that use it
+#                     directly too (viewer, stats, compare)
+#   fp_cli_lazy_dep   the helpers without OpenImageIO (render, ref)
+# The module is built beside the tools and installed in libdir/fastphong.
 if have_oiio
+  fp_image_module = shared_module('fastphong-image', 'common/image_module.cpp',
+                                  name_prefix : '',
+                                  dependencies : [oiio_dep],
+                                  install : true,
+                                  install_dir : get_option('libdir') / 'fastphong')
+  dl_dep = dependency('dl', required : false)
   fp_cli_lib = static_library('fpcli', 'common/cli.cpp',
-                              dependencies : [fastphong_dep, oiio_dep, fp_opt_dep])
-  fp_cli_dep = declare_dependency(link_with : fp_cli_lib,
-                                  include_directories : include_directories('common'),
-                                  dependencies : [oiio_dep, fp_opt_dep])
+    cpp_args : [
+      '-DFP_IMAGE_MODULE_BUILD="@0@"'.format(fp_image_module.full_path()),
+      '-DFP_IMAGE_MODULE_INSTALL="@0@"'.format(get_option('prefix') / get_option('libdir')
+                                               / 'fastphong' / 'fastphong-image.so'),
+      '-DFP_INSTALL_BINDIR="@0@"'.format(get_option('prefix') / get_option('bindir'))],
+    dependencies : [fastphong_dep, fp_opt_dep, dl_dep])
+  fp_cli_lazy_dep = declare_dependency(link_with : fp_cli_lib,
+                                       include_directories : include_directories('common'),
+                                       dependencies : [fp_opt_dep, dl_dep])
+  fp_cli_dep = declare_dependency(dependencies : [fp_cli_lazy_dep, oiio_dep])
 endif
 
 subdir('render')

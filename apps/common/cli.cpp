@@ -2,11 +2,13 @@
  * cli.cpp - helpers shared by the command-line tools, see cli.h.
  */
 #include "cli.h"
+#include "image_module.h"
 #include "fastphong.h"
 
-#include <OpenImageIO/imageio.h>
-
+#include <dlfcn.h>
 #include <fcntl.h>
+#include <limits.h>
+#include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -91,6 +93,44 @@ int make_temp(const std::string &path, std::string *tmp)
     return fd;
 }
 
+/* The image module (image_module.h), loaded on first use.  Its path:
+ * $FASTPHONG_IMAGE_MODULE if set; else the installed module when this
+ * program runs from the installed bindir; else the one in the build tree
+ * (FP_IMAGE_MODULE_BUILD, set by apps/meson.build). */
+const fp_image_module *image_module(const char *tool)
+{
+    static const fp_image_module *api = nullptr;
+    if (api)
+        return api;
+    std::string path;
+    const char *env = std::getenv("FASTPHONG_IMAGE_MODULE");
+    if (env && *env) {
+        path = env;
+    } else {
+        path = FP_IMAGE_MODULE_BUILD;
+        char exe[PATH_MAX];
+        if (realpath("/proc/self/exe", exe) && dir_of(exe) == FP_INSTALL_BINDIR)
+            path = FP_IMAGE_MODULE_INSTALL;
+    }
+    void *h = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    const char *why = nullptr;
+    if (!h) {
+        why = dlerror();
+    } else {
+        auto fn = reinterpret_cast<fp_image_module_fn>(dlsym(h, FP_IMAGE_MODULE_SYMBOL));
+        const fp_image_module *m = fn ? fn() : nullptr;
+        if (m && m->version == FP_IMAGE_MODULE_VERSION)
+            api = m;
+        else
+            why = fn ? "wrong module version" : "not a fastphong image module";
+    }
+    if (!api)
+        std::fprintf(stderr, "%s: cannot load the image module '%s' (image output through "
+                     "OpenImageIO): %s; FASTPHONG_IMAGE_MODULE may name its path\n",
+                     tool, path.c_str(), why ? why : "unknown error");
+    return api;
+}
+
 bool sync_file(const std::string &path)
 {
     int fd = ::open(path.c_str(), O_RDONLY);
@@ -118,29 +158,37 @@ bool check_output_dir(const char *tool, const std::string &path)
     return true;
 }
 
-bool check_image_path(const char *tool, const std::string &path)
+bool check_image_format(const char *tool, const std::string &path)
 {
-    std::string fmt = path;
-    auto out = OIIO::ImageOutput::create(fmt);
-    if (!out) {
-        std::string e = OIIO::geterror();
+    const fp_image_module *m = image_module(tool);
+    if (!m)
+        return false;
+    char e[512] = "";
+    if (!m->output_channels(path.c_str(), e, sizeof e)) {
         std::fprintf(stderr, "%s: %s: no image format for this name%s%s\n", tool,
-                     path.c_str(), e.empty() ? "" : ": ", e.c_str());
+                     path.c_str(), *e ? ": " : "", e);
         return false;
     }
-    return check_output_dir(tool, path);
+    return true;
+}
+
+bool check_image_path(const char *tool, const std::string &path)
+{
+    return check_image_format(tool, path) && check_output_dir(tool, path);
 }
 
 bool write_image(const char *tool, const std::string &path, const uint8_t *pixels,
                  int width, int height, int stride)
 {
-    auto probe = OIIO::ImageOutput::create(path);
-    if (!probe) {
-        std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), OIIO::geterror().c_str());
+    const fp_image_module *m = image_module(tool);
+    if (!m)
+        return false;
+    char e[512] = "";
+    int channels = m->output_channels(path.c_str(), e, sizeof e);
+    if (!channels) {
+        std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), e);
         return false;
     }
-    int channels = probe->supports("alpha") ? 4 : 3;
-    probe.reset();
     std::vector<uint8_t> rows(static_cast<size_t>(width) * height * channels);
     for (int y = 0; y < height; y++) {
         const uint8_t *src = pixels + static_cast<size_t>(height - 1 - y) * stride;
@@ -155,9 +203,12 @@ bool write_image(const char *tool, const std::string &path, const uint8_t *pixel
 bool write_image_rows(const char *tool, const std::string &path, const uint8_t *rows,
                       int width, int height, int channels)
 {
-    auto out = OIIO::ImageOutput::create(path);
-    if (!out) {
-        std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), OIIO::geterror().c_str());
+    const fp_image_module *m = image_module(tool);
+    if (!m)
+        return false;
+    char e[512] = "";
+    if (!m->output_channels(path.c_str(), e, sizeof e)) {
+        std::fprintf(stderr, "%s: %s: %s\n", tool, path.c_str(), e);
         return false;
     }
     std::string tmp;
@@ -169,30 +220,16 @@ bool write_image_rows(const char *tool, const std::string &path, const uint8_t *
     }
     close(fd);
 
-    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
     std::string why;
-    if (!out->open(tmp, spec) ||
-        !out->write_image(OIIO::TypeDesc::UINT8, rows) ||
-        !out->close()) {
-        why = out->geterror();
-        if (why.empty())
-            why = "write failed";
-    }
-    out.reset();
+    if (!m->write_rows(tmp.c_str(), rows, width, height, channels, e, sizeof e))
+        why = *e ? e : "write failed";
     if (why.empty() && !sync_file(tmp))
         why = std::string("cannot sync: ") + std::strerror(errno);
     if (why.empty()) {
         /* read it back: writers that ignore a failed fwrite (PNG) leave a
          * truncated file that only a reader notices */
-        auto in = OIIO::ImageInput::open(tmp);
-        std::vector<uint8_t> back(static_cast<size_t>(width) * height * channels);
-        if (!in || in->spec().width != width || in->spec().height != height ||
-            in->spec().nchannels != channels ||
-            !in->read_image(0, 0, 0, channels, OIIO::TypeDesc::UINT8, back.data()))
-            why = "the written file does not read back whole (disk full?)";
-        if (in)
-            in->close();
-        (void)OIIO::geterror();
+        if (!m->read_back(tmp.c_str(), width, height, channels, e, sizeof e))
+            why = e;
     }
     if (why.empty() && std::rename(tmp.c_str(), path.c_str()) != 0)
         why = std::string("cannot rename into place: ") + std::strerror(errno);

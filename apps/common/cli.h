@@ -1,7 +1,13 @@
 /*
- * cli.h - helpers shared by the command-line tools (C++17, OpenImageIO):
- * image output that never leaves a partial file, JSON strings.  The option
- * parser and the exit statuses are in opts.h (C, used by every tool).
+ * cli.h - helpers shared by the command-line tools (C++17): image output
+ * that never leaves a partial file, JSON strings.  The option parser and
+ * the exit statuses are in opts.h (C, used by every tool).
+ *
+ * The image functions call OpenImageIO through fastphong-image.so
+ * (image_module.h), loaded on first use: a program that links this but
+ * not OpenImageIO pays OpenImageIO's start-up only when it checks an image
+ * name or writes an image.  When the module cannot be loaded they fail
+ * with "tool: cannot load the image module 'PATH': ...".
  */
 #ifndef FASTPHONG_APPS_CLI_H
 #define FASTPHONG_APPS_CLI_H
@@ -26,6 +32,8 @@ std::string json_string(const char *s);
  * extension OpenImageIO writes, and an existing directory.  Errors go to
  * stderr as "tool: path: reason".                                        */
 bool check_image_path(const char *tool, const std::string &path);
+/* The format part of check_image_path (loads the image module). */
+bool check_image_format(const char *tool, const std::string &path);
 /* The directory part of check_image_path, for any output file. */
 bool check_output_dir(const char *tool, const std::string &path);
 

@@ -50,8 +50,6 @@
 #include "scenefile.h"
 #include "cli.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -144,7 +142,9 @@ int main(int argc, char **argv)
     rc = fp_scene_args_check(&o.src);
     if (rc >= 0)
         return rc;
-    if (o.out && !fpcli::check_image_path("fastphong-ref", o.out))
+    /* the output directory now, the image format (which loads
+     * OpenImageIO, cli.h) once the scene has loaded, before any rendering */
+    if (o.out && !fpcli::check_output_dir("fastphong-ref", o.out))
         return FP_EXIT_USAGE;
     const std::string backend = backend_names[o.backend];
     fp_enum shading = shading_values[o.shading];
@@ -162,6 +162,10 @@ int main(int argc, char **argv)
         fp_cli_error("cannot compute normals");
         fp_scene_free(&scene);
         return 1;
+    }
+    if (o.out && !fpcli::check_image_format("fastphong-ref", o.out)) {
+        fp_scene_free(&scene);
+        return FP_EXIT_USAGE;
     }
 
     int status = 0;

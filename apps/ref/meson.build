@@ -18,7 +18,7 @@ gl_headers_dep = dependency('gl', required : false)
 have_fastphong_ref = false
 if (have_osmesa or have_egl) and have_oiio
   ref_args = []
-  ref_deps = [fp_scene_lib_dep, fp_cli_dep]
+  ref_deps = [fp_scene_lib_dep, fp_cli_lazy_dep]
   if gl_headers_dep.found()
     ref_deps += gl_headers_dep.partial_dependency(compile_args : true,
                                                   includes : true)

@@ -9,8 +9,6 @@
 #include "scenefile.h"
 #include "cli.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cinttypes>
@@ -125,8 +123,11 @@ int main(int argc, char **argv)
     rc = fp_scene_args_check(&o.src);
     if (rc >= 0)
         return rc;
-    /* everything the command line says is checked before any work */
-    if ((o.out && !fpcli::check_image_path("fastphong-render", o.out)) ||
+    /* everything the command line says is checked before any rendering:
+     * the output directories now, the image format once the scene has
+     * loaded (that check loads OpenImageIO, cli.h, which a run failing on
+     * its scene or mesh never needs) */
+    if ((o.out && !fpcli::check_output_dir("fastphong-render", o.out)) ||
         (o.stats && !fpcli::check_output_dir("fastphong-render", o.stats)))
         return FP_EXIT_USAGE;
     const int W = o.size[0], H = o.size[1];
@@ -135,6 +136,10 @@ int main(int argc, char **argv)
     rc = fp_scene_args_load(&o.src, W, H, &scene, &info);
     if (rc != 0)
         return rc;
+    if (o.out && !fpcli::check_image_format("fastphong-render", o.out)) {
+        fp_scene_free(&scene);
+        return FP_EXIT_USAGE;
+    }
     if (!o.shading_given && info.has_shading) {
         for (int i = 0; i < 4; i++)
             if (shading_values[i] == info.shading)
