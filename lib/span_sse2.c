@@ -164,18 +164,17 @@ static inline VI vivalid(int klo, int m)
 static inline VI viload_part(const int32_t *p, VI valid, int klo, int m)
 {
     int32_t v[4] = { 0, 0, 0, 0 };
-    int k;
     (void)valid;
-    for (k = klo; k < klo + m; k++) v[k] = p[k];
+    /* memcpy: the colour buffer may sit at any byte address */
+    if (m > 0) memcpy(&v[klo], (const char *)p + 4 * klo, (size_t)m * sizeof v[0]);
     return viload(v);
 }
 static inline void vistore_part(int32_t *p, VI x, VI valid, int klo, int m)
 {
     int32_t v[4];
-    int k;
     (void)valid;
     vistore(v, x);
-    for (k = klo; k < klo + m; k++) p[k] = v[k];
+    if (m > 0) memcpy((char *)p + 4 * klo, &v[klo], (size_t)m * sizeof v[0]);
 }
 
 /* Unsigned clamp of each lane to [lo, hi], lo <= hi. */
