@@ -184,6 +184,8 @@ typedef struct fz_state {
     uint64_t covered_acc;  /* covered pixels over resets and contexts */
     int vertices;          /* vertices submitted, all contexts */
     int in_begin;          /* the harness's view: begin succeeded, no end yet */
+    int lines_mode;        /* the last primitive mode read is points or lines:
+                            * culling does not apply to them (GL) */
     uint64_t hash;
     /* Mirror of the state the oracles need.  Every setter involved fails
      * only between begin and end (or on an invalid enum), so it is exact. */
@@ -204,7 +206,8 @@ static int is_valid_traversal(fp_enum t)
     return t == FP_TRAVERSAL_CWH || t == FP_TRAVERSAL_BBOX || t == FP_TRAVERSAL_PINEDA;
 }
 
-static int prim_valid(fp_enum m) { return m >= FP_TRIANGLES && m <= FP_POLYGON; }
+/* every GL 1.x primitive mode, FP_POINTS (0) to FP_POLYGON (9) */
+static int prim_valid(fp_enum m) { return m <= FP_POLYGON; }
 
 static void check_canary(const fz_state *s)
 {
@@ -393,7 +396,7 @@ static void draw_post(fz_state *s)
                  "depth buffer changed with depth test or depth mask off",
                  s->m_depth_test, s->m_depth_mask);
     if ((s->m_depth_test && s->m_depth_func == FP_NEVER) ||
-        (s->m_cull && s->m_cull_mode == FP_FRONT_AND_BACK))
+        (s->m_cull && s->m_cull_mode == FP_FRONT_AND_BACK && !s->lines_mode))
         FZ_CHECK(memcmp(s->m_color_before, s->color, nc) == 0,
                  "colour buffer changed with depth func NEVER or culling FRONT_AND_BACK",
                  s->m_depth_func, s->m_cull_mode);
@@ -641,6 +644,7 @@ static void op_draw_elements(fz_state *s)
     fz_reader *r = &s->r;
     fp_enum mode = rd_enum(r, fz_prims);
     int nv = rd_u8(r) % (FZ_MAX_DRAW_VERTICES + 1);
+    if (!s->in_begin) s->lines_mode = mode <= FP_LINE_STRIP;
     int count = rd_u8(r) % (FZ_MAX_DRAW_COUNT + 1);
     uint8_t fl = rd_u8(r);
     float *pos, *nrm = NULL, *col = NULL;
@@ -683,6 +687,7 @@ static void op_quick_tri(fz_state *s)
     uint32_t x = 0x12345678u ^ ((uint32_t)rd_u8(&s->r) * 0x01000193u);
     fp_enum mode = rd_enum(&s->r, fz_prims);
     int n = 3 + (int)(lcg(&x) % 6), i;
+    if (!s->in_begin && prim_valid(mode)) s->lines_mode = mode <= FP_LINE_STRIP;
     if (s->vertices + n > FZ_MAX_VERTICES) return;
     s->vertices += n;
     fp_begin(s->ctx, mode);
@@ -905,7 +910,10 @@ static int step(fz_state *s)
     case OP_BEGIN: {
         fp_enum mode = rd_enum(r, fz_prims);
         fp_begin(c, mode);
-        if (!s->in_begin && prim_valid(mode)) s->in_begin = 1;
+        if (!s->in_begin && prim_valid(mode)) {
+            s->in_begin = 1;
+            s->lines_mode = mode <= FP_LINE_STRIP;
+        }
         break;
     }
     case OP_END: fp_end(c); s->in_begin = 0; break;
