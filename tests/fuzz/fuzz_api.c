@@ -1067,8 +1067,11 @@ static int step(fz_state *s)
     case OP_SPAN_NAME: {
         const char *n = fp_current_span_name(c);
         check_string(n, "fp_current_span_name");
+        /* per-fragment operations (fog, blending, alpha test, colour
+         * mask) have one span, fragment.c's, with or without fast paths */
         if (s->var.no_fast)
-            FZ_CHECK(strcmp(n, "generic") == 0, "fast paths off but span is not generic", 0, 0);
+            FZ_CHECK(strcmp(n, "generic") == 0 || strcmp(n, "fragment") == 0,
+                     "fast paths off but span is not generic", 0, 0);
         break;
     }
     case OP_BUFFERS: {
