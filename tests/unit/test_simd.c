@@ -19,10 +19,8 @@
  */
 #include "fastphong.h"
 #include "scene.h"
-#ifdef FASTPHONG_HAVE_VTK
-#include "mesh_vtk.h"
-#endif
 #include "fptest.h"
+#include "fptest_mesh.h"
 
 #include <stdint.h>
 #include <stdio.h>
@@ -221,18 +219,10 @@ int main(void)
     }
 #ifdef FASTPHONG_HAVE_VTK
     {
-        const char *data = fpt_shared_data();
         static const char *meshes[] = { "teapot", "stanford-bunny" };
-        if (!data) fprintf(stderr, "test_simd: no FASTPHONG_SHARED_DATA: meshes skipped\n");
-        for (i = 0; data && i < 2; i++) {
-            char path[4096];
+        for (i = 0; i < 2; i++) {
             fp_scene sc;
-            snprintf(path, sizeof path, "%s/%s.obj", data, meshes[i]);
-            if (fp_scene_load_obj(path, &sc) != 0) {
-                fprintf(stderr, "test_simd: %s not loaded: skipped\n", path);
-                continue;
-            }
-            fp_scene_frame_mesh(&sc, 512, 512);
+            if (fpt_load_shared_mesh("test_simd", meshes[i], 512, &sc) != 0) continue;
             scene_case(meshes[i], &sc, 512, 512);
             fp_scene_free(&sc);
         }
