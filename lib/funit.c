@@ -129,6 +129,9 @@ int fp_funit_load_quadratic(fp_tri *t, const double T[6], double ue, double ve)
     fp_reg t0, t1, t2, t3, t4, t5;
     if (!(bound < 2097152.0)) return -1;   /* 2^21, also catches NaN */
     if (t->nquad >= FP_MAX_QUAD) return -1;
+    /* |F| < 2^10 over the box: the register (2^40 F, plus the coefficients'
+     * rounding, far below 2^49 on any box) stays within +-2^50 */
+    if (!(bound < 1024.0)) t->wide |= FP_WIDE_QUAD;
     t0 = fp_fix(c0, FP_QFRAC);  t1 = fp_fix(cu, FP_QFRAC);
     t2 = fp_fix(cv, FP_QFRAC);  t3 = fp_fix(T[3], FP_QFRAC);
     t4 = fp_fix(T[4], FP_QFRAC); t5 = fp_fix(T[5], FP_QFRAC);
@@ -200,6 +203,19 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
         }
         break;
     }
+    }
+    /* a linear register is within +-2^50 over the box when its signed
+     * origin value and increments bound it there: then that integer
+     * polynomial, congruent to the register modulo 2^64 and below 2^63,
+     * is the register's value at every pixel of the box */
+    {
+        double U = t->x1 - t->x0, V = t->y1 - t->y0;
+        for (k = 0; k < t->nlin; k++) {
+            const fp_linreg *r = &t->lin[k];
+            double b = fabs((double)(int64_t)r->v) + fabs((double)(int64_t)r->dx) * U +
+                       fabs((double)(int64_t)r->dy) * V;
+            if (!(b < 1125899906842624.0)) t->wide |= FP_WIDE_LIN;   /* 2^50 */
+        }
     }
     /* chosen at validate: the state's span, or the exact-Phong span for a
      * fast-Phong triangle that falls back */

@@ -38,17 +38,13 @@ static int ceil_div256(int64_t v)
 void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
                        double *dadx, double *dady, double *a_origin)
 {
-    /* vertex positions in pixels relative to the origin pixel's centre */
-    double cx = t->ox + 0.5, cy = t->oy + 0.5;
-    double x0 = t->vx[0] / 256.0 - cx, y0 = t->vy[0] / 256.0 - cy;
-    double d1x = (t->vx[1] - t->vx[0]) / 256.0, d1y = (t->vy[1] - t->vy[0]) / 256.0;
-    double d2x = (t->vx[2] - t->vx[0]) / 256.0, d2y = (t->vy[2] - t->vy[0]) / 256.0;
-    double det = d1x * d2y - d2x * d1y;
-    double gx = ((a1 - a0) * d2y - (a2 - a0) * d1y) / det;
-    double gy = ((a2 - a0) * d1x - (a1 - a0) * d2x) / det;
+    /* vertex positions in pixels relative to the origin pixel's centre:
+     * shared by the planes, made once by fp_setup_edges */
+    double gx = ((a1 - a0) * t->gd2y - (a2 - a0) * t->gd1y) / t->gdet;
+    double gy = ((a2 - a0) * t->gd1x - (a1 - a0) * t->gd2x) / t->gdet;
     *dadx = gx;
     *dady = gy;
-    *a_origin = a0 - gx * x0 - gy * y0;
+    *a_origin = a0 - gx * t->gx0 - gy * t->gy0;
 }
 
 /* The value is rounded at an anchor pixel next to vertex 0, where it is of
@@ -62,16 +58,12 @@ void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
 fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2, int frac)
 {
     fp_linreg r;
-    double gx, gy, o;
-    double X0 = t->vx[0] / 256.0 - (t->ox + 0.5), Y0 = t->vy[0] / 256.0 - (t->oy + 0.5);
-    /* floor(X0 + 0.5) in integers: X0 + 0.5 = (vx - 256 ox) / 256 */
-    int64_t ua = fp_floor_div256((int64_t)t->vx[0] - 256 * (int64_t)t->ox);
-    int64_t va = fp_floor_div256((int64_t)t->vy[0] - 256 * (int64_t)t->oy);
-    fp_setup_gradient(t, a0, a1, a2, &gx, &gy, &o);
+    double gx = ((a1 - a0) * t->gd2y - (a2 - a0) * t->gd1y) / t->gdet;
+    double gy = ((a2 - a0) * t->gd1x - (a1 - a0) * t->gd2x) / t->gdet;
     r.dx = fp_fix(gx, frac);
     r.dy = fp_fix(gy, frac);
-    r.v = fp_fix(a0 + gx * ((double)ua - X0) + gy * ((double)va - Y0), frac)
-          - r.dx * (fp_reg)ua - r.dy * (fp_reg)va;
+    r.v = fp_fix(a0 + gx * ((double)t->ua - t->gx0) + gy * ((double)t->va - t->gy0), frac)
+          - r.dx * (fp_reg)t->ua - r.dy * (fp_reg)t->va;
     return r;
 }
 
@@ -113,7 +105,20 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
         t->ex[i] = 256 * A;
         t->ey[i] = 256 * B;
     }
+    {
+        /* the planes' shared geometry (fp_setup_plane, fp_setup_gradient):
+         * floor(X0 + 0.5) in integers, X0 + 0.5 = (vx - 256 ox) / 256 */
+        double cx = t->ox + 0.5, cy = t->oy + 0.5;
+        t->gx0 = vx[0] / 256.0 - cx;
+        t->gy0 = vy[0] / 256.0 - cy;
+        t->gd1x = (vx[1] - vx[0]) / 256.0; t->gd1y = (vy[1] - vy[0]) / 256.0;
+        t->gd2x = (vx[2] - vx[0]) / 256.0; t->gd2y = (vy[2] - vy[0]) / 256.0;
+        t->gdet = t->gd1x * t->gd2y - t->gd2x * t->gd1y;
+        t->ua = fp_floor_div256((int64_t)vx[0] - 256 * (int64_t)t->ox);
+        t->va = fp_floor_div256((int64_t)vy[0] - 256 * (int64_t)t->oy);
+    }
     t->nlin = t->nquad = 0;
+    t->wide = 0;
     return 1;
 }
 

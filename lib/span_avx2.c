@@ -115,6 +115,23 @@ static inline VF vq2f(VQ q, double scale)
                                 _mm256_cvtpd_ps(b), 1);
 }
 
+/* The same for lanes in [-2^51, 2^51) (span_sse2.c's q2d_near). */
+static inline __m256d q2d_near(__m256i v)
+{
+    __m256i b = _mm256_add_epi64(v, _mm256_set1_epi64x(0x4338000000000000LL));
+    return _mm256_sub_pd(_mm256_castsi256_pd(b), _mm256_set1_pd(6755399441055744.0));
+}
+static inline VF vq2f_near(VQ q, double scale)
+{
+    __m256d a = q2d_near(q.a), b = q2d_near(q.b);
+    if (scale != 0) {
+        a = _mm256_mul_pd(a, _mm256_set1_pd(scale));
+        b = _mm256_mul_pd(b, _mm256_set1_pd(scale));
+    }
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(a)),
+                                _mm256_cvtpd_ps(b), 1);
+}
+
 static inline VI vqdepth(VQ q)
 {
     __m128i a = dwords(_mm256_srli_epi64(q.a, FP_ZFRAC), 0);

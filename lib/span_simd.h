@@ -11,8 +11,9 @@
  *                        vasf vasi
  *   VQ   W int64 lanes   vqload vqstore vqadd (+ a constant) vqaddv vqshl;
  *                        vq2f (int64 -> double -> float,
- *                        times an exact power of two), vqdepth (bits 16..47
- *                        of lanes in [0, 2^48))
+ *                        times an exact power of two), vq2f_near (the same
+ *                        for lanes in [-2^51, 2^51), fewer instructions),
+ *                        vqdepth (bits 16..47 of lanes in [0, 2^48))
  *   vgather(tab, VI)     tab[i] per lane
  *
  * Each lane performs exactly the operations of the scalar span (funit.c,
@@ -121,19 +122,25 @@ typedef struct lanes {
     int64_t lin[FP_MAX_LIN][W];
     int64_t qf[FP_MAX_QUAD][W], qd[FP_MAX_QUAD][W];
     uint64_t zstep, linstep[FP_MAX_LIN], qfstep[FP_MAX_QUAD], qdstep[FP_MAX_QUAD];
+    int lin_near, quad_near;   /* registers within +-2^51: vq2f_near (tri.h) */
 } lanes;
 
-/* Attribute k of the linear registers: a*q/q or a (funit.c attr()). */
-static inline VF vattr(const lanes *L, int reg, int qreg, int persp, VF inv)
+static FP_SIMD_INLINE VF vlin2f(const lanes *L, VQ r, double scale)
 {
-    VQ r = vqload(L->lin[reg]);
-    if (persp && qreg >= 0) return vmul(vq2f(r, 0), inv);
-    return vq2f(r, LIN_SCALE);
+    return L->lin_near ? vq2f_near(r, scale) : vq2f(r, scale);
 }
 
-static inline VF vinv_q(const lanes *L, int qreg, int persp)
+/* Attribute k of the linear registers: a*q/q or a (funit.c attr()). */
+static FP_SIMD_INLINE VF vattr(const lanes *L, int reg, int qreg, int persp, VF inv)
 {
-    if (persp && qreg >= 0) return vdiv(vf1(1.0f), vq2f(vqload(L->lin[qreg]), 0));
+    VQ r = vqload(L->lin[reg]);
+    if (persp && qreg >= 0) return vmul(vlin2f(L, r, 0), inv);
+    return vlin2f(L, r, LIN_SCALE);
+}
+
+static FP_SIMD_INLINE VF vinv_q(const lanes *L, int qreg, int persp)
+{
+    if (persp && qreg >= 0) return vdiv(vf1(1.0f), vlin2f(L, vqload(L->lin[qreg]), 0));
     return vf1(0.0f);
 }
 
@@ -143,9 +150,9 @@ static inline VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
 {
     const fp_lightset *ls = sh->ls;
     const fp_material *m = &sh->mat;
-    VF n0 = vq2f(vqload(L->lin[sh->lin_n]), 0);
-    VF n1 = vq2f(vqload(L->lin[sh->lin_n + 1]), 0);
-    VF n2 = vq2f(vqload(L->lin[sh->lin_n + 2]), 0);
+    VF n0 = vlin2f(L, vqload(L->lin[sh->lin_n]), 0);
+    VF n1 = vlin2f(L, vqload(L->lin[sh->lin_n + 1]), 0);
+    VF n2 = vlin2f(L, vqload(L->lin[sh->lin_n + 2]), 0);
     VF l2 = vadd(vadd(vmul(n0, n0), vmul(n1, n1)), vmul(n2, n2));
     VF p0 = vf1(0.0f), p1 = vf1(0.0f), p2 = vf1(0.0f);
     VF r, g, b, shin = vf1(m->shininess);
@@ -228,7 +235,10 @@ static inline VI vshade_fast(const fp_shade *sh, const lanes *L, int nquad)
     VF qv[FP_MAX_QUAD];
     VF dr = vf1(0.0f), dg = dr, db = dr, sr = dr, sg = dr, sb = dr;
     int i;
-    for (i = 0; i < nquad; i++) qv[i] = vq2f(vqload(L->qf[i]), QUAD_SCALE);
+    if (L->quad_near)
+        for (i = 0; i < nquad; i++) qv[i] = vq2f_near(vqload(L->qf[i]), QUAD_SCALE);
+    else
+        for (i = 0; i < nquad; i++) qv[i] = vq2f(vqload(L->qf[i]), QUAD_SCALE);
     for (i = 0; i < sh->nl; i++) {
         const fp_fast_light *l = &sh->fl[i];
         VF dv = l->qd >= 0 ? qv[l->qd] : vf1(1.0f);
@@ -363,6 +373,8 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     VQ iota;
 
     /* the registers this kind reads, at each lane's first pixel */
+    L.lin_near = !(t->wide & FP_WIDE_LIN);
+    L.quad_near = !(t->wide & FP_WIDE_QUAD);
     iota = vqlanes(dir);
     vqstore(L.z, vqiota(s->z, s->dz, iota));
     L.zstep = s->dz * (uint64_t)W;

@@ -111,6 +111,24 @@ static inline VF vq2f(VQ q, double scale)
     return _mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b));
 }
 
+/* The same for lanes in [-2^51, 2^51): 1.5 * 2^52 + r is a double whose
+ * bits are 0x4338000000000000 + r, so one integer addition and one exact
+ * subtraction give (double) r. */
+static inline __m128d q2d_near(__m128i v)
+{
+    __m128i b = _mm_add_epi64(v, _mm_set1_epi64x(0x4338000000000000LL));
+    return _mm_sub_pd(_mm_castsi128_pd(b), _mm_set1_pd(6755399441055744.0));
+}
+static inline VF vq2f_near(VQ q, double scale)
+{
+    __m128d a = q2d_near(q.a), b = q2d_near(q.b);
+    if (scale != 0) {
+        a = _mm_mul_pd(a, _mm_set1_pd(scale));
+        b = _mm_mul_pd(b, _mm_set1_pd(scale));
+    }
+    return _mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b));
+}
+
 /* Bits 16..47 of each lane (lanes in [0, 2^48)). */
 static inline VI vqdepth(VQ q)
 {

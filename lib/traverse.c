@@ -245,15 +245,63 @@ static int walk_row(fp_walk *w)
 
 /* Scanline interpolation from the reference in dir up to the row's
  * known-outside bound: X = X_ref, then X = X +- dX_x while inside.
- * Returns the last pixel inside. */
-static int scan(fp_walk *w, int dir)
+ * Returns the last pixel inside.
+ *
+ * With the cycle model on, every step goes through step_visit, which the
+ * model follows.  Otherwise the run is measured on local registers and
+ * counted once: the positions a scan checks are the covered ones it steps
+ * onto plus, unless the known-outside bound ends it, the first one outside,
+ * so visited grows by steps + out and visited_outside by out, the counts of
+ * one visit() per position.  After fp_scan_steps steps the rest of the run
+ * is found by division instead: an edge E >= 0 that falls by -d per step
+ * stays >= 0 for exactly floor(E / -d) more steps (exact integers), so the
+ * last pixel, and the counts, are the ones stepping would reach
+ * (tests/unit/test_scan.c compares both on random triangles). */
+int fp_scan_steps = 8;
+
+#if defined(__GNUC__)
+#define FP_TRAV_INLINE inline __attribute__((always_inline))
+#else
+#define FP_TRAV_INLINE inline
+#endif
+
+static int scan_model(fp_walk *w, int dir)
 {
     fp_edges E = w->E;
     int x = w->xr;
-    if (w->pm) fp_pm_scan(w->pm);
+    fp_pm_scan(w->pm);
     while ((dir > 0 ? x + 1 < w->lim_hi : x - 1 > w->lim_lo) && step_visit(w, &E, dir))
         x += dir;
     return x;
+}
+
+static FP_TRAV_INLINE int scan(fp_walk *w, int dir)
+{
+    const int64_t *ex = w->t->ex;
+    int64_t e0 = w->E.e[0], e1 = w->E.e[1], e2 = w->E.e[2];
+    const int64_t d0 = dir > 0 ? ex[0] : -ex[0], d1 = dir > 0 ? ex[1] : -ex[1],
+                  d2 = dir > 0 ? ex[2] : -ex[2];
+    const int room = dir > 0 ? w->lim_hi - 1 - w->xr : w->xr - 1 - w->lim_lo;
+    const int steps = room < fp_scan_steps ? room : fp_scan_steps;
+    int n = 0, out = 0;
+    if (w->pm) return scan_model(w, dir);
+    while (n < steps) {
+        e0 += d0; e1 += d1; e2 += d2;
+        if ((e0 | e1 | e2) < 0) { out = 1; break; }
+        n++;
+    }
+    if (!out && n < room) {
+        /* the rest by division: room - n more steps at most */
+        int64_t m = room - n;
+        if (d0 < 0 && e0 / -d0 < m) m = e0 / -d0;
+        if (d1 < 0 && e1 / -d1 < m) m = e1 / -d1;
+        if (d2 < 0 && e2 / -d2 < m) m = e2 / -d2;
+        out = m < room - n;
+        n += (int)m;
+    }
+    w->st->visited += (uint32_t)(n + out);
+    w->st->visited_outside += (uint32_t)out;
+    return w->xr + dir * n;
 }
 
 /* The start-vertex rule (see the top of this file): the reference column

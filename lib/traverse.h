@@ -21,4 +21,9 @@ void fp_traverse_pineda(struct fp_context *ctx, struct fp_tri *t);
 /* Every position of the bounding box, row by row. */
 void fp_traverse_bbox(struct fp_context *ctx, struct fp_tri *t);
 
+/* Steps a scanline takes one pixel at a time before it measures the rest of
+ * its run by division (traverse.c; 8).  The same pixels and counts for any
+ * value >= 0: tests/unit/test_scan.c sets it to compare. */
+extern int fp_scan_steps;
+
 #endif

@@ -86,6 +86,12 @@ typedef struct fp_span {
 typedef void (*fp_span_fn)(const struct fp_fb *fb, struct fp_tri *t,
                            fp_span *s);
 
+/* fp_tri.wide: a register of the kind may lie outside +-2^50 somewhere in
+ * the box (the SIMD spans then convert registers to double in two exact
+ * parts; inside the range one integer addition does, span_simd.h). */
+#define FP_WIDE_LIN  1u   /* the linear attribute registers (funit.c) */
+#define FP_WIDE_QUAD 2u   /* the quadratics' values (fp_funit_load_quadratic) */
+
 /* The register block of one triangle.  The attribute registers come last
  * so that a copy (raster.c, a triangle clipped to a tile) takes only the
  * nlin and nquad registers in use. */
@@ -98,9 +104,15 @@ typedef struct fp_tri {
     int64_t e[3];          /* edge functions at the origin's pixel centre,
                               biased by the top-left rule: inside <=> all >= 0 */
     int64_t ex[3], ey[3];  /* per-pixel increments (exact) */
+    /* what every plane of the triangle shares (setup.c, fp_setup_edges):
+     * vertex 0 relative to the origin pixel's centre, the edge vectors
+     * from vertex 0 and their determinant, in pixels; the anchor pixel */
+    double gx0, gy0, gd1x, gd1y, gd2x, gd2y, gdet;
+    int64_t ua, va;
     fp_linreg z;           /* depth, FP_ZFRAC */
     uint32_t zlo, zhi;     /* depth range of the vertices: pixels clamp to it */
     int nlin, nquad;
+    unsigned wide;         /* FP_WIDE_*: registers that may leave +-2^50 */
     fp_span_fn span;
     fp_triangle_stats st;
     fp_shade sh;

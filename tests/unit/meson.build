@@ -8,6 +8,7 @@
 # at the end of `meson test` (higher starts earlier; default 0).
 unit_tests = {
   'visit_counts' : ['test_visit_counts.c', 30, 0],   # hand-worked triangles
+  'scan' : ['test_scan.c', 60, 0],                   # scanline runs: stepped = divided
   'stepping' : ['test_stepping.c', 30, 0],           # interp.h's vocabulary
   'forward_diff' : ['test_forward_diff.c', 480, 30],
   'taylor' : ['test_taylor.c', 30, 0],

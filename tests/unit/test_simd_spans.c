@@ -7,7 +7,9 @@
  * are negative or beyond 2^48 (the SIMD spans' per-lane scalar depth
  * path), registers near +-2^63 (int64 -> double rounding), a zero or
  * negative perspective q and zero normals (infinities and NaNs in the
- * float arithmetic), spans of 1 to 70 pixels in both directions that end
+ * float arithmetic), registers next to +-2^50 and +-2^51 with fp_tri.wide
+ * set as set-up sets it (the one-addition conversion inside, the two-part
+ * one outside), spans of 1 to 70 pixels in both directions that end
  * at the row's edges (vector tails), partly passing depth tests, and
  * exact-Phong lights that are directional or positional with attenuation.
  * For every kind of the span table (flat, linear affine and perspective,
@@ -45,6 +47,12 @@ static fp_reg fix(double v, int frac) { return (fp_reg)(int64_t)(v * ldexp(1.0, 
 static void lin(fp_span *s, int k, double v, double dv)
 {
     if (pick(16) == 0) { s->lin[k] = rnd(); s->dlin[k] = rnd() >> pick(40); return; }
+    if (pick(16) == 0) {   /* next to +-2^50 and +-2^51 (vq2f_near's range) */
+        int64_t edge = (int64_t)1 << (50 + pick(2));
+        s->lin[k] = (fp_reg)((pick(2) ? edge : -edge) + (int64_t)pick(1 << 12) - (1 << 11));
+        s->dlin[k] = (fp_reg)(int64_t)(pick(1 << 8) - (1 << 7));
+        return;
+    }
     s->lin[k] = fix(v, FP_LFRAC);
     s->dlin[k] = fix(dv, FP_LFRAC);
 }
@@ -165,6 +173,28 @@ static void run_case(int kind, int persp, int dm, int lights, fp_enum level, int
         t.sh.powtab = powtab;
         t.sh.spec_quadratic = pick(2);
         t.sh.alpha = (float)unif(0, 1);
+    }
+
+    /* fp_tri.wide as set-up would set it: a register kind that leaves
+     * +-2^50 at a pixel of the span is wide; one that stays inside is
+     * marked wide at random, so that both conversions meet every kind of
+     * value they are allowed to */
+    {
+        int j, wl = 0, wq = 0;
+        const int64_t lim = (int64_t)1 << 50;
+        for (k = 0; k < t.nlin; k++)
+            for (j = 0; j < s.n; j++) {
+                int64_t r = (int64_t)(s.lin[k] + (fp_reg)j * s.dlin[k]);
+                if (r >= lim || r <= -lim) wl = 1;
+            }
+        for (k = 0; k < t.nquad; k++) {
+            fp_reg f = s.qf[k], d = s.qd[k];
+            for (j = 0; j < s.n; j++) {
+                if ((int64_t)f >= lim || (int64_t)f <= -lim) wq = 1;
+                fp_quad_span_step(&f, &d, s.qdd[k]);
+            }
+        }
+        t.wide = (wl || pick(2) ? FP_WIDE_LIN : 0) | (wq || pick(2) ? FP_WIDE_QUAD : 0);
     }
 
     memset(&fb, 0, sizeof fb);
