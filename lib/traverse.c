@@ -102,6 +102,7 @@ typedef struct fp_walk {
     fp_edges E;                /* at (xr, y) */
     int xr, y, dy;
     int lim_lo, lim_hi;        /* known-outside bounds of the row */
+    int steps;                 /* fp_scan_steps */
     fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];   /* at (ox, y) */
 } fp_walk;
 
@@ -114,6 +115,7 @@ static void walk_init(fp_walk *w, fp_context *ctx, fp_tri *t, int xr, int y, int
     w->xr = xr; w->y = y; w->dy = dy;
     w->lim_lo = t->x0 - 1;
     w->lim_hi = t->x1 + 1;
+    w->steps = fp_scan_steps;
     for (k = 0; k < 3; k++) w->E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
     for (k = 0; k < t->nquad; k++)
         fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
@@ -282,7 +284,7 @@ static FP_TRAV_INLINE int scan(fp_walk *w, int dir)
     const int64_t d0 = dir > 0 ? ex[0] : -ex[0], d1 = dir > 0 ? ex[1] : -ex[1],
                   d2 = dir > 0 ? ex[2] : -ex[2];
     const int room = dir > 0 ? w->lim_hi - 1 - w->xr : w->xr - 1 - w->lim_lo;
-    const int steps = room < fp_scan_steps ? room : fp_scan_steps;
+    const int steps = room < w->steps ? room : w->steps;
     int n = 0, out = 0;
     if (w->pm) return scan_model(w, dir);
     while (n < steps) {
