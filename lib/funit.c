@@ -291,6 +291,53 @@ static FP_ALWAYS_INLINE void shade_fast(const fp_shade *sh, const fp_reg *lin,
     fp_fast_colour(sh, qv, sh->cm ? c : NULL, rgba);
 }
 
+/* The linear kind with constant keys: span_body's loop on the five
+ * registers it reads (colour at lin_c, q at lin_q), held in locals so that
+ * the compiler keeps them in registers across the colour stores; the same
+ * operations per pixel as span_body's. */
+static FP_ALWAYS_INLINE void span_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
+                                         const int persp, const int dm)
+{
+    const fp_shade *sh = &t->sh;
+    const int lc = sh->lin_c, lq = persp ? sh->lin_q : -1;
+    const ptrdiff_t step = s->dir;
+    uint8_t *px = fb->color + (size_t)s->y * fb->stride + 4 * (size_t)s->x;
+    uint32_t *zb = fb->depth + (size_t)s->y * fb->dstride + (size_t)s->x;
+    uint32_t *wc = fb->counter ? fb->counter + (size_t)s->y * fb->dstride + (size_t)s->x
+                               : NULL;
+    const uint32_t zlo = t->zlo, zhi = t->zhi;
+    fp_reg z = s->z, c0 = s->lin[lc], c1 = s->lin[lc + 1], c2 = s->lin[lc + 2],
+           c3 = s->lin[lc + 3], q = lq >= 0 ? s->lin[lq] : 0;
+    const fp_reg dz = s->dz, d0 = s->dlin[lc], d1 = s->dlin[lc + 1], d2 = s->dlin[lc + 2],
+                 d3 = s->dlin[lc + 3], dq = lq >= 0 ? s->dlin[lq] : 0;
+    uint32_t written = 0;
+    int i;
+
+    for (i = 0; i < s->n; i++) {
+        const uint32_t d = fp_fb_depth(z, zlo, zhi);
+        if (dm == FP_DM_OFF || d < *zb) {
+            float r, g, b, a;
+            if (lq >= 0) {
+                float inv = 1.0f / fp_reg_f(q);
+                r = fp_reg_f(c0) * inv; g = fp_reg_f(c1) * inv;
+                b = fp_reg_f(c2) * inv; a = fp_reg_f(c3) * inv;
+            } else {
+                r = lin_f(c0); g = lin_f(c1); b = lin_f(c2); a = lin_f(c3);
+            }
+            fp_fb_write(px, r, g, b, a);
+            if (dm == FP_DM_LESS) *zb = d;
+            if (wc) (*wc)++;
+            written++;
+        }
+        z += dz; c0 += d0; c1 += d1; c2 += d2; c3 += d3; q += dq;
+        px += 4 * step;
+        zb += step;
+        if (wc) wc += step;
+    }
+    t->st.depth_rejected += (uint32_t)s->n - written;
+    t->st.written += written;
+}
+
 static FP_ALWAYS_INLINE void span_body(const fp_fb *fb, fp_tri *t, fp_span *s,
                                        const int kind_c, const int persp_c,
                                        const int dm_c, const int nquad_c)
@@ -311,6 +358,10 @@ static FP_ALWAYS_INLINE void span_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     uint32_t rejected = 0, written = 0;
     int i, k;
 
+    if (kind_c == FP_SK_LINEAR && persp_c >= 0 && (dm_c == FP_DM_LESS || dm_c == FP_DM_OFF)) {
+        span_linear(fb, t, s, persp_c, dm_c);
+        return;
+    }
     for (i = 0; i < s->n; i++) {
         const uint32_t d = fp_fb_depth(z, t->zlo, t->zhi);
         int pass;
