@@ -479,6 +479,14 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
         bounded = fp_dir_bound(U, V, M, &kn, dn, &cosn);
         R = fp_enclosing_radius(U, V, cc);
     }
+    /* No bound applies and the estimate would not be sampled: the end of
+     * this function shades the triangle exactly whatever its quadratics,
+     * so they are not built.  (Building them, a quadratic out of range
+     * would have given FP_FALLBACK_RANGE; the pixels are the same.) */
+    if (!bounded && ctx->tolerance > 0.0f && (area < FP_ESTIMATE_MIN_AREA || !sampling)) {
+        *why = FP_FALLBACK_TOLERANCE;
+        return 0;
+    }
     {
         /* register rounding of a quadratic (interp.h) over the bounding
          * box, and the float conversion of its value */

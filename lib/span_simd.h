@@ -290,6 +290,29 @@ static inline void lanes_step_lin(lanes *L, int k)
     vqstore(L->lin[k], vqadd(vqload(L->lin[k]), L->linstep[k]));
 }
 
+/* The colour and depth stores of one step: the lanes in pass (movemask
+ * bits), of the valid ones when partial. */
+static FP_SIMD_INLINE void simd_store(uint8_t *cp, uint32_t *zp, VI col, VI d, VI pass,
+                                      VI zcur, VI valid, int bits, const int partial,
+                                      int klo, int m, const int dm)
+{
+    if (!partial) {
+        if (bits == (1 << W) - 1) {
+            vistore((int32_t *)(void *)cp, col);
+            if (dm == FP_DM_LESS) vistore((int32_t *)zp, d);
+        } else {
+            vistore((int32_t *)(void *)cp,
+                    viselect(pass, col, viload((const int32_t *)(void *)cp)));
+            if (dm == FP_DM_LESS) vistore((int32_t *)zp, viselect(pass, d, zcur));
+        }
+    } else {
+        VI cur = viload_part((const int32_t *)(void *)cp, valid, klo, m);
+        vistore_part((int32_t *)(void *)cp, viselect(pass, col, cur), valid, klo, m);
+        if (dm == FP_DM_LESS)
+            vistore_part((int32_t *)zp, viselect(pass, d, zcur), valid, klo, m);
+    }
+}
+
 /* One step: the W pixels from address lo (lanes klo..klo+m-1 of them
  * when partial).  Returns the lanes written, as movemask bits. */
 static FP_SIMD_INLINE int simd_group(const fp_tri *t, const lanes *L, uint8_t *row,
@@ -300,7 +323,7 @@ static FP_SIMD_INLINE int simd_group(const fp_tri *t, const lanes *L, uint8_t *r
     const fp_shade *sh = &t->sh;
     uint8_t *cp = row + 4 * (ptrdiff_t)lo;
     uint32_t *zp = zrow + lo;
-    VI d, pass, valid, cur, zcur;
+    VI d, pass, valid, zcur;
     int bits, k;
     if (!partial) {
         valid = vi1(-1);
@@ -334,21 +357,7 @@ static FP_SIMD_INLINE int simd_group(const fp_tri *t, const lanes *L, uint8_t *r
         } else {
             col = vshade_fast(sh, L, nquad);
         }
-        if (!partial) {
-            if (bits == (1 << W) - 1) {
-                vistore((int32_t *)(void *)cp, col);
-                if (dm == FP_DM_LESS) vistore((int32_t *)zp, d);
-            } else {
-                vistore((int32_t *)(void *)cp,
-                        viselect(pass, col, viload((const int32_t *)(void *)cp)));
-                if (dm == FP_DM_LESS) vistore((int32_t *)zp, viselect(pass, d, zcur));
-            }
-        } else {
-            cur = viload_part((const int32_t *)(void *)cp, valid, klo, m);
-            vistore_part((int32_t *)(void *)cp, viselect(pass, col, cur), valid, klo, m);
-            if (dm == FP_DM_LESS)
-                vistore_part((int32_t *)zp, viselect(pass, d, zcur), valid, klo, m);
-        }
+        simd_store(cp, zp, col, d, pass, zcur, valid, bits, partial, klo, m, dm);
     }
     return bits;
 }
@@ -435,6 +444,78 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     t->st.written += written;
 }
 
+/* The linear kind when its registers lie within +-2^50 (fp_tri.wide) and
+ * depth takes the vector form: simd_body's operations on the five
+ * registers held in vector locals rather than in the lanes block. */
+static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
+                                      const int persp, const int dm)
+{
+    const fp_shade *sh = &t->sh;
+    const int n = s->n, dir = s->dir, full = n / W, m = n - full * W;
+    const int lc = sh->lin_c, lq = persp ? sh->lin_q : -1;
+    const uint64_t zlast = s->z + s->dz * (uint64_t)(n - 1);
+    const VQ iota = vqlanes(dir);
+    const VI zlo = vi1((int32_t)t->zlo), zhi = vi1((int32_t)t->zhi);
+    uint8_t *row = fb->color + (size_t)s->y * fb->stride;
+    uint32_t *zrow = fb->depth + (size_t)s->y * fb->dstride;
+    uint32_t written = 0;
+    uint64_t zs, s0, s1, s2, s3, sq;
+    VQ z, c0, c1, c2, c3, q;
+    int g, lo;
+    if ((t->wide & FP_WIDE_LIN) || !((int64_t)s->z >= 0 && (int64_t)s->z < ((int64_t)1 << 48) &&
+          (int64_t)zlast >= 0 && (int64_t)zlast < ((int64_t)1 << 48) &&
+          (int64_t)s->dz > -((int64_t)1 << 47) && (int64_t)s->dz < ((int64_t)1 << 47) &&
+          n < (1 << 15) && t->zlo <= t->zhi))
+        return 0;
+    z = vqiota(s->z, s->dz, iota);        zs = s->dz * (uint64_t)W;
+    c0 = vqiota(s->lin[lc], s->dlin[lc], iota);         s0 = s->dlin[lc] * (uint64_t)W;
+    c1 = vqiota(s->lin[lc + 1], s->dlin[lc + 1], iota); s1 = s->dlin[lc + 1] * (uint64_t)W;
+    c2 = vqiota(s->lin[lc + 2], s->dlin[lc + 2], iota); s2 = s->dlin[lc + 2] * (uint64_t)W;
+    c3 = vqiota(s->lin[lc + 3], s->dlin[lc + 3], iota); s3 = s->dlin[lc + 3] * (uint64_t)W;
+    if (lq >= 0) { q = vqiota(s->lin[lq], s->dlin[lq], iota); sq = s->dlin[lq] * (uint64_t)W; }
+    else { q = c0; sq = 0; }
+    lo = dir > 0 ? s->x : s->x - (W - 1);
+    for (g = 0; g <= full; g++, lo += dir > 0 ? W : -W) {
+        const int partial = g == full, klo = !partial || dir > 0 ? 0 : W - m;
+        const int cnt = partial ? m : W;
+        uint8_t *cp = row + 4 * (ptrdiff_t)lo;
+        uint32_t *zp = zrow + lo;
+        VI valid, zcur, d, pass;
+        int bits;
+        if (partial && !m) break;
+        if (!partial) {
+            valid = vi1(-1);
+            zcur = viload((const int32_t *)zp);
+        } else {
+            valid = vivalid(klo, cnt);
+            zcur = viload_part((const int32_t *)zp, valid, klo, cnt);
+        }
+        d = vuclamp(vqdepth(z), zlo, zhi);
+        pass = dm == FP_DM_OFF ? valid : viand(valid, vult(d, zcur));
+        bits = vmovemask(vasf(pass));
+        if (bits) {
+            VI col;
+            if (lq >= 0) {
+                VF inv = vdiv(vf1(1.0f), vq2f_near(q, 0));
+                col = vpack(vmul(vq2f_near(c0, 0), inv), vmul(vq2f_near(c1, 0), inv),
+                            vmul(vq2f_near(c2, 0), inv), vmul(vq2f_near(c3, 0), inv));
+            } else {
+                col = vpack(vq2f_near(c0, LIN_SCALE), vq2f_near(c1, LIN_SCALE),
+                            vq2f_near(c2, LIN_SCALE), vq2f_near(c3, LIN_SCALE));
+            }
+            if (partial) simd_store(cp, zp, col, d, pass, zcur, valid, bits, 1, klo, cnt, dm);
+            else simd_store(cp, zp, col, d, pass, zcur, valid, bits, 0, 0, W, dm);
+            written += (uint32_t)__builtin_popcount((unsigned)bits);
+        }
+        z = vqadd(z, zs);
+        c0 = vqadd(c0, s0); c1 = vqadd(c1, s1); c2 = vqadd(c2, s2); c3 = vqadd(c3, s3);
+        if (lq >= 0) q = vqadd(q, sq);
+    }
+    t->st.depth_rejected += (uint32_t)n - written;
+    t->st.written += written;
+    return 1;
+}
+
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
@@ -442,7 +523,7 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
                     ? FP_SIMD_MIN_SPAN_LINEAR : FP_SIMD_MIN_SPAN) ||          \
             !simd_can(fb, &t->sh, kind))                                      \
             fp_##name(fb, t, s);                                              \
-        else                                                                  \
+        else if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm))  \
             simd_body(fb, t, s, kind, persp, dm, nquad);                      \
     }
 
