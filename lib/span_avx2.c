@@ -104,9 +104,9 @@ static inline __m256d q2d(__m256i v)
     return _mm256_add_pd(dh, dl);
 }
 
-static inline VF vq2f(VQ q, double scale)
+/* Two halves of doubles (times scale unless 0) -> 8 floats. */
+static inline VF d2f(__m256d a, __m256d b, double scale)
 {
-    __m256d a = q2d(q.a), b = q2d(q.b);
     if (scale != 0) {
         a = _mm256_mul_pd(a, _mm256_set1_pd(scale));
         b = _mm256_mul_pd(b, _mm256_set1_pd(scale));
@@ -114,6 +114,7 @@ static inline VF vq2f(VQ q, double scale)
     return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(a)),
                                 _mm256_cvtpd_ps(b), 1);
 }
+static inline VF vq2f(VQ q, double scale) { return d2f(q2d(q.a), q2d(q.b), scale); }
 
 /* The same for lanes in [-2^51, 2^51) (span_sse2.c's q2d_near). */
 static inline __m256d q2d_near(__m256i v)
@@ -123,13 +124,7 @@ static inline __m256d q2d_near(__m256i v)
 }
 static inline VF vq2f_near(VQ q, double scale)
 {
-    __m256d a = q2d_near(q.a), b = q2d_near(q.b);
-    if (scale != 0) {
-        a = _mm256_mul_pd(a, _mm256_set1_pd(scale));
-        b = _mm256_mul_pd(b, _mm256_set1_pd(scale));
-    }
-    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(a)),
-                                _mm256_cvtpd_ps(b), 1);
+    return d2f(q2d_near(q.a), q2d_near(q.b), scale);
 }
 
 static inline VI vqdepth(VQ q)

@@ -101,15 +101,15 @@ static inline __m128d q2d(__m128i v)
 }
 
 /* int64 -> double (-> times scale unless 0) -> float, per lane. */
-static inline VF vq2f(VQ q, double scale)
+static inline VF d2f(__m128d a, __m128d b, double scale)
 {
-    __m128d a = q2d(q.a), b = q2d(q.b);
     if (scale != 0) {
         a = _mm_mul_pd(a, _mm_set1_pd(scale));
         b = _mm_mul_pd(b, _mm_set1_pd(scale));
     }
     return _mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b));
 }
+static inline VF vq2f(VQ q, double scale) { return d2f(q2d(q.a), q2d(q.b), scale); }
 
 /* The same for lanes in [-2^51, 2^51): 1.5 * 2^52 + r is a double whose
  * bits are 0x4338000000000000 + r, so one integer addition and one exact
@@ -121,12 +121,7 @@ static inline __m128d q2d_near(__m128i v)
 }
 static inline VF vq2f_near(VQ q, double scale)
 {
-    __m128d a = q2d_near(q.a), b = q2d_near(q.b);
-    if (scale != 0) {
-        a = _mm_mul_pd(a, _mm_set1_pd(scale));
-        b = _mm_mul_pd(b, _mm_set1_pd(scale));
-    }
-    return _mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b));
+    return d2f(q2d_near(q.a), q2d_near(q.b), scale);
 }
 
 /* Bits 16..47 of each lane (lanes in [0, 2^48)). */
