@@ -190,9 +190,11 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
 
 /* Shorter spans go to the scalar twin (fewer instructions there, by
  * callgrind on the default scene and the bunny at 1024^2): flat and
- * linear spans under 4 pixels, shaded ones under 3. */
+ * linear spans under 4 pixels, shaded ones under 2 (with the one-addition
+ * conversion: bunny fast Phong 336.7 M instructions at 3, 326.0 M at 2,
+ * 343.4 M at 1). */
 #define FP_SIMD_MIN_SPAN_LINEAR 4
-#define FP_SIMD_MIN_SPAN 3
+#define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"
 
