@@ -5,7 +5,7 @@
  * steps and counts every position (scan_model).  Both must give the spans
  * and the per-triangle counts of one visit per position.
  *
- * 1. White box: random triangles, from one pixel to runs of 600 pixels,
+ * 1. White box: 6,000 random triangles (FASTPHONG_TEST_SCALE scales them), from one pixel to runs of 600 pixels,
  *    slivers, vertices on half pixels (centres exactly on an edge, where a
  *    division has no remainder) and boxes clamped to a tile, through the paper's traversal and
  *    Pineda's, with fp_scan_steps = 2^30 (every position stepped, the
@@ -87,8 +87,9 @@ static void white_box(fp_context *ctx)
     static const int steps[] = { 0, 1, 3, 8 };
     const fp_traverse_fn fn[2] = { fp_traverse_cwh, fp_traverse_pineda };
     const char *names[2] = { "cwh", "pineda" };
+    const int cases = (int)fpt_scaled(6000, 600);
     int i, f, k, long_runs = 0, tris = 0;
-    for (i = 0; i < 6000; i++) {
+    for (i = 0; i < cases; i++) {
         int32_t vx[3], vy[3];
         int scale = 1 << pick(10), cx0 = 0, cy0 = 0, cx1 = SZ - 1, cy1 = SZ - 1;
         int64_t a2;
@@ -135,8 +136,8 @@ static void white_box(fp_context *ctx)
         }
     }
     fp_scan_steps = 8;
-    FPT_CHECK(tris > 4000 && long_runs > 10000, "only %d triangles, %d runs over 16 pixels",
-              tris, long_runs);
+    FPT_CHECK(tris > cases * 2 / 3 && long_runs > cases * 2, "only %d of %d triangles, %d runs "
+              "over 16 pixels", tris, cases, long_runs);
     fprintf(stderr, "test_scan: %d triangles, %d runs over 16 pixels\n", tris, long_runs);
 }
 
