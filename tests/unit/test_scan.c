@@ -5,9 +5,10 @@
  * steps and counts every position (scan_model).  Both must give the spans
  * and the per-triangle counts of one visit per position.
  *
- * 1. White box: 6,000 random triangles (FASTPHONG_TEST_SCALE scales them), from one pixel to runs of 600 pixels,
- *    slivers, vertices on half pixels (centres exactly on an edge, where a
- *    division has no remainder) and boxes clamped to a tile, through the paper's traversal and
+ * 1. White box: 6,000 random triangles (FASTPHONG_TEST_SCALE scales them),
+ *    from one pixel to runs of 600 pixels, slivers, vertices on half pixels
+ *    (centres exactly on an edge, where a division has no remainder) and
+ *    boxes clamped to a tile, through the paper's traversal and
  *    Pineda's, with fp_scan_steps = 2^30 (every position stepped, the
  *    reference) against 0 (every run divided), 1, 3 and 8 (the default):
  *    the same spans in the same order with the same registers' positions,
