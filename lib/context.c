@@ -187,37 +187,56 @@ void fp_clear_depth(fp_context *ctx, double depth)
     ctx->clear_depth = clampd01(depth);
 }
 
+typedef struct clear_job {
+    fp_context *ctx;
+    unsigned mask;
+    uint8_t px[4];
+    uint32_t d;
+} clear_job;
+
+/* Worker k of n clears the k-th contiguous band of rows. */
+static void clear_rows(void *arg, int k, int n)
+{
+    const clear_job *j = (const clear_job *)arg;
+    fp_context *ctx = j->ctx;
+    int y0 = (int)((long)ctx->height * k / n), y1 = (int)((long)ctx->height * (k + 1) / n);
+    int x, y;
+    size_t i, n0 = (size_t)y0 * ctx->width, n1 = (size_t)y1 * ctx->width;
+    if (j->mask & FP_COLOR_BUFFER_BIT) {
+        for (y = y0; y < y1; y++) {
+            uint8_t *row = ctx->color + (size_t)y * ctx->stride;
+            for (x = 0; x < ctx->width; x++) memcpy(row + 4 * x, j->px, 4);
+        }
+        if (ctx->pm)
+            for (i = n0; i < n1; i++) memcpy(ctx->pm->color + 4 * i, j->px, 4);
+    }
+    if (j->mask & FP_DEPTH_BUFFER_BIT) {
+        for (i = n0; i < n1; i++) ctx->depth[i] = j->d;
+        if (ctx->pm)
+            for (i = n0; i < n1; i++) ctx->pm->depth[i] = j->d;
+    }
+}
+
 void fp_clear(fp_context *ctx, unsigned mask)
 {
-    int x, y;
+    clear_job j;
     OUTSIDE_BEGIN(ctx, "fp_clear");
     if (mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT)) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_clear: unknown bits in mask 0x%x", mask);
         return;
     }
     if (ctx->enables & FP_EN_SCISSOR) { fp_scissor_clear(ctx, mask); return; }
-    if (mask & FP_COLOR_BUFFER_BIT) {
-        uint8_t px[4];
-        px[0] = fp_fb_unorm8(ctx->clear_color[0]);
-        px[1] = fp_fb_unorm8(ctx->clear_color[1]);
-        px[2] = fp_fb_unorm8(ctx->clear_color[2]);
-        px[3] = fp_fb_unorm8(ctx->clear_color[3]);
-        for (y = 0; y < ctx->height; y++) {
-            uint8_t *row = ctx->color + (size_t)y * ctx->stride;
-            for (x = 0; x < ctx->width; x++) memcpy(row + 4 * x, px, 4);
-        }
-        if (ctx->pm) {
-            size_t i, n = (size_t)ctx->width * ctx->height;
-            for (i = 0; i < n; i++) memcpy(ctx->pm->color + 4 * i, px, 4);
-        }
-    }
-    if (mask & FP_DEPTH_BUFFER_BIT) {
-        uint32_t d = (uint32_t)(ctx->clear_depth * 4294967295.0);
-        size_t i, n = (size_t)ctx->width * ctx->height;
-        for (i = 0; i < n; i++) ctx->depth[i] = d;
-        if (ctx->pm)
-            for (i = 0; i < n; i++) ctx->pm->depth[i] = d;
-    }
+    j.ctx = ctx;
+    j.mask = mask;
+    j.px[0] = fp_fb_unorm8(ctx->clear_color[0]);
+    j.px[1] = fp_fb_unorm8(ctx->clear_color[1]);
+    j.px[2] = fp_fb_unorm8(ctx->clear_color[2]);
+    j.px[3] = fp_fb_unorm8(ctx->clear_color[3]);
+    j.d = (uint32_t)(ctx->clear_depth * 4294967295.0);
+    /* bands of rows on the pool when there is one (and the buffer is
+     * worth it) */
+    if ((size_t)ctx->width * ctx->height < 65536 || !fp_raster_parallel(ctx, clear_rows, &j))
+        clear_rows(&j, 0, 1);
 }
 
 /* ---- enables and raster state --------------------------------------------- */

@@ -309,9 +309,10 @@ static void window_of(const fp_context *ctx, const fp_vertex *v, fp_wvert *w)
     }
 }
 
-static void clip_and_draw(fp_context *ctx, const fp_vertex *a,
+static void clip_and_draw(const fp_context *ctx, const fp_vertex *a,
                           const fp_vertex *b, const fp_vertex *c,
-                          const fp_vertex *prov)
+                          const fp_vertex *prov, fp_frame_stats *st,
+                          fp_geom_emit_fn emit, void *arg)
 {
     fp_vertex tmp[FP_CLIP_MAX];
     const fp_vertex *buf0[FP_CLIP_MAX], *buf1[FP_CLIP_MAX];
@@ -336,46 +337,62 @@ static void clip_and_draw(fp_context *ctx, const fp_vertex *a,
         }
         { const fp_vertex **s = in; in = out; out = s; }
         n = m;
-        if (n < 3) { ctx->stats.triangles_outside++; return; }
+        if (n < 3) { st->triangles_outside++; return; }
     }
     {
         fp_wvert w[FP_CLIP_MAX];
         for (i = 0; i < n; i++) {
             if (!(in[i]->a[FP_VA_CLIP + 3] > 0.0f)) {   /* only degenerate */
-                ctx->stats.triangles_outside++;
+                st->triangles_outside++;
                 return;
             }
             to_window(ctx, in[i], &w[i]);
         }
         for (i = 1; i + 1 < n; i++)
-            ctx->derived.raster(ctx, &w[0], &w[i], &w[i + 1], prov);
+            emit(arg, &w[0], &w[i], &w[i + 1], prov);
     }
 }
 
-void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
-                      const fp_vertex *c, const fp_vertex *prov)
+int fp_geom_triangle_emit(const fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                          const fp_vertex *c, const fp_vertex *prov, fp_frame_stats *st,
+                          fp_geom_emit_fn emit, void *arg)
 {
-    ctx->stats.triangles_in++;
+    st->triangles_in++;
     if (a->bad || b->bad || c->bad) {
-        ctx->stats.triangles_dropped++;
-        fp_set_error(ctx, FP_INVALID_VALUE,
-                     "non-finite vertex coordinate or attribute: triangle dropped");
-        return;
+        st->triangles_dropped++;
+        return -1;
     }
     if (a->clipmask & b->clipmask & c->clipmask) {
-        ctx->stats.triangles_outside++;
-        return;
+        st->triangles_outside++;
+        return 0;
     }
     if ((a->clipmask | b->clipmask | c->clipmask) == 0) {
         fp_wvert w[3];
         window_of(ctx, a, &w[0]);
         window_of(ctx, b, &w[1]);
         window_of(ctx, c, &w[2]);
-        ctx->derived.raster(ctx, &w[0], &w[1], &w[2], prov);
-        return;
+        emit(arg, &w[0], &w[1], &w[2], prov);
+        return 0;
     }
-    ctx->stats.triangles_clipped++;
-    clip_and_draw(ctx, a, b, c, prov);
+    st->triangles_clipped++;
+    clip_and_draw(ctx, a, b, c, prov, st, emit, arg);
+    return 0;
+}
+
+/* fp_geom_triangle's emitter: the raster entry validate chose. */
+static void emit_raster(void *arg, const fp_wvert *a, const fp_wvert *b,
+                        const fp_wvert *c, const fp_vertex *prov)
+{
+    fp_context *ctx = (fp_context *)arg;
+    ctx->derived.raster(ctx, a, b, c, prov);
+}
+
+void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                      const fp_vertex *c, const fp_vertex *prov)
+{
+    if (fp_geom_triangle_emit(ctx, a, b, c, prov, &ctx->stats, emit_raster, ctx) != 0)
+        fp_set_error(ctx, FP_INVALID_VALUE,
+                     "non-finite vertex coordinate or attribute: triangle dropped");
 }
 
 /* The window transform, for the point and line stage (lines.c). */

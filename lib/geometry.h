@@ -73,6 +73,18 @@ void fp_geom_triangle(struct fp_context *ctx, const fp_vertex *a,
                       const fp_vertex *b, const fp_vertex *c,
                       const fp_vertex *provoking);
 
+/* The same for any thread: clips and projects the triangle and hands each
+ * window-space triangle to emit(arg, ...); counts into *st (triangles_in,
+ * _dropped, _outside, _clipped); reads the context only.  Returns -1 when
+ * a vertex is not finite (the triangle is dropped and counted; the caller
+ * reports the error), else 0. */
+struct fp_wvert;
+typedef void (*fp_geom_emit_fn)(void *arg, const struct fp_wvert *a, const struct fp_wvert *b,
+                                const struct fp_wvert *c, const fp_vertex *provoking);
+int fp_geom_triangle_emit(const struct fp_context *ctx, const fp_vertex *a,
+                          const fp_vertex *b, const fp_vertex *c, const fp_vertex *provoking,
+                          fp_frame_stats *st, fp_geom_emit_fn emit, void *arg);
+
 /* Signed distance of v to clip plane k of the clip mask (inside >= 0). */
 double fp_geom_plane_dist(const struct fp_context *ctx, const fp_vertex *v, int plane);
 

@@ -190,10 +190,14 @@ void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
         for (k = 0; k < FP_MAX_THREADS; k++) ctx->stats.zero_normals += j.zero[k];
     }
     fp_assembler_reset(&ctx->asm_state);
-    for (i = 0; i < count; i++)
-        fp_assemble(ctx, mode, &vb[indices ? indices[i] : (unsigned)i]);
-    if (mode == FP_LINE_LOOP) fp_assemble_close(ctx);
-    if (ctx->poly_unfilled) fp_assemble_unfilled_close(ctx, mode);
+    /* triangles assembled, clipped and set up on the pool when there is
+     * one; else one by one through primitive assembly */
+    if (!fp_raster_draw_indexed(ctx, mode, vb, count, indices)) {
+        for (i = 0; i < count; i++)
+            fp_assemble(ctx, mode, &vb[indices ? indices[i] : (unsigned)i]);
+        if (mode == FP_LINE_LOOP) fp_assemble_close(ctx);
+        if (ctx->poly_unfilled) fp_assemble_unfilled_close(ctx, mode);
+    }
     free(vb);
     fp_raster_flush(ctx);   /* the call returns with its pixels drawn */
 }

@@ -127,18 +127,40 @@ typedef struct fp_qtri {
 
 typedef struct fp_bin { uint32_t *idx; int n, cap; } fp_bin;
 
+/* One worker's set-up triangles of a batch, in submission order (so the
+ * outputs of workers 0..n-1 concatenated are in submission order), and
+ * what the worker counted.  Each worker writes only its own; the tile
+ * phase reads all of them.  Aligned apart: no false sharing. */
+typedef struct fp_wout {
+    fp_tri *tri;
+    unsigned char *status;          /* FP_SETUP_DRAW or FP_SETUP_EMPTY */
+    int *slot;                      /* split over tiles: its row in ws, else -1 */
+    int n, cap, nmulti, moff;
+    int bad, oom;
+    fp_frame_stats fs;              /* geometry and set-up counts */
+    fp_triangle_stats tot;          /* tile phase: this worker's traversals */
+    char pad[64];
+} fp_wout;
+
+/* An indexed drawing call's triangles (fp_raster_draw_indexed). */
+typedef struct fp_isrc {
+    const fp_vertex *vb;
+    const unsigned *idx;
+    fp_enum mode;
+    long lo, hi;                    /* the batch: triangles lo..hi-1 */
+} fp_isrc;
+
 struct fp_raster {
     int nthreads;
     fp_context *ctx;
     fp_qtri *q;
-    fp_tri *tri;
-    unsigned char *status, *multi;
     int nq;
+    fp_isrc src;
     int tiles_x, tiles_y, ntiles, width, height;
-    fp_bin *bins;                   /* [worker][tile] */
-    fp_triangle_stats *ws;          /* [worker][FP_BATCH] split triangles */
-    fp_frame_stats fs[FP_MAX_THREADS];
-    int oom;
+    fp_bin *bins;                   /* [worker][tile]: indices into out[worker] */
+    fp_wout out[FP_MAX_THREADS];
+    fp_triangle_stats *ws;          /* [worker][wscap] split triangles' counts */
+    int wscap, nmulti;
     int flushing;                   /* a statistics callback may call back */
 #ifdef FP_HAVE_THREADS
     pthread_t th[FP_MAX_THREADS];
@@ -148,9 +170,11 @@ struct fp_raster {
     unsigned gen;
     int pending, quit, job, next_tile;
 #endif
-    void (*pfn)(void *arg, int k, int n);   /* job 2: fp_raster_parallel */
+    void (*pfn)(void *arg, int k, int n);   /* JOB_CALL: fp_raster_parallel */
     void *parg;
 };
+
+enum { JOB_QUEUE, JOB_INDEXED, JOB_TILES, JOB_CALL };
 
 int fp_raster_cores(void)
 {
@@ -186,31 +210,113 @@ static int bin_push(fp_bin *b, uint32_t i)
     return 0;
 }
 
-/* Phase 1 for worker k: set up and bin its slice of the queue. */
-static void job_setup(struct fp_raster *r, int k)
+static int wout_grow(fp_wout *o)
+{
+    int cap = o->cap ? 2 * o->cap : 256;
+    fp_tri *t = (fp_tri *)realloc(o->tri, (size_t)cap * sizeof *t);
+    unsigned char *st;
+    int *sl;
+    if (!t) return -1;
+    o->tri = t;
+    if (!(st = (unsigned char *)realloc(o->status, (size_t)cap))) return -1;
+    o->status = st;
+    if (!(sl = (int *)realloc(o->slot, (size_t)cap * sizeof *sl))) return -1;
+    o->slot = sl;
+    o->cap = cap;
+    return 0;
+}
+
+/* Worker k sets up one window-space triangle and bins it into the tiles
+ * its box overlaps. */
+static void setup_one(struct fp_raster *r, int k, const fp_wvert *a, const fp_wvert *b,
+                      const fp_wvert *c, const fp_vertex *prov)
 {
     fp_context *ctx = r->ctx;
-    int lo = (int)((long)r->nq * k / r->nthreads), hi = (int)((long)r->nq * (k + 1) / r->nthreads);
+    fp_wout *o = &r->out[k];
     fp_bin *bins = r->bins + (size_t)k * r->ntiles;
-    int i, w;
-    memset(&r->fs[k], 0, sizeof r->fs[k]);
-    for (i = lo; i < hi; i++) {
-        fp_qtri *q = &r->q[i];
-        fp_tri *t = &r->tri[i];
-        const fp_wvert *wv[3];
-        int front, tx0, ty0, tx1, ty1, tx, ty;
-        int s = fp_setup_triangle(ctx, t, &q->w[0], &q->w[1], &q->w[2], wv, &front, &r->fs[k]);
-        r->status[i] = (unsigned char)s;
-        if (s != FP_SETUP_DRAW) continue;
-        fp_funit_setup(ctx, t, wv, front, &q->v[3], &r->fs[k]);
+    const fp_wvert *wv[3];
+    fp_tri *t;
+    int front, s, tx0, ty0, tx1, ty1, tx, ty, multi;
+    if (o->n == o->cap && wout_grow(o) != 0) { o->oom = 1; return; }
+    t = &o->tri[o->n];
+    s = fp_setup_triangle(ctx, t, a, b, c, wv, &front, &o->fs);
+    if (s == FP_SETUP_REJECT) return;
+    o->status[o->n] = (unsigned char)s;
+    o->slot[o->n] = -1;
+    if (s == FP_SETUP_DRAW) {
+        fp_funit_setup(ctx, t, wv, front, prov, &o->fs);
         tx0 = t->x0 / FP_TILE; tx1 = t->x1 / FP_TILE;
         ty0 = t->y0 / FP_TILE; ty1 = t->y1 / FP_TILE;
-        r->multi[i] = tx0 != tx1 || ty0 != ty1;
-        if (r->multi[i])
-            for (w = 0; w < r->nthreads; w++) clear_counts(&r->ws[(size_t)w * FP_BATCH + i]);
+        multi = tx0 != tx1 || ty0 != ty1;
+        if (multi) o->slot[o->n] = o->nmulti++;
         for (ty = ty0; ty <= ty1; ty++)
             for (tx = tx0; tx <= tx1; tx++)
-                if (bin_push(&bins[ty * r->tiles_x + tx], (uint32_t)i) != 0) r->oom = 1;
+                if (bin_push(&bins[ty * r->tiles_x + tx], (uint32_t)o->n) != 0) o->oom = 1;
+    }
+    o->n++;
+}
+
+/* Phase 1 of a flush of the queue, worker k: its contiguous slice. */
+static void job_queue(struct fp_raster *r, int k)
+{
+    int lo = (int)((long)r->nq * k / r->nthreads), hi = (int)((long)r->nq * (k + 1) / r->nthreads);
+    int i;
+    for (i = lo; i < hi; i++) {
+        fp_qtri *q = &r->q[i];
+        setup_one(r, k, &q->w[0], &q->w[1], &q->w[2], &q->v[3]);
+    }
+}
+
+typedef struct emit_arg { struct fp_raster *r; int k; } emit_arg;
+
+static void emit_setup(void *arg, const fp_wvert *a, const fp_wvert *b, const fp_wvert *c,
+                       const fp_vertex *prov)
+{
+    emit_arg *e = (emit_arg *)arg;
+    setup_one(e->r, e->k, a, b, c, prov);
+}
+
+/* Triangle j of an indexed call: its vertex numbers and the provoking
+ * one, as primitive assembly (geometry.c) makes them. */
+static void tri_of(fp_enum mode, long j, long v[4])
+{
+    long k = j + 2;
+    switch (mode) {
+    case FP_TRIANGLES:
+        v[0] = 3 * j; v[1] = 3 * j + 1; v[2] = v[3] = 3 * j + 2;
+        break;
+    case FP_TRIANGLE_STRIP:
+        if ((k & 1) == 0) { v[0] = k - 2; v[1] = k - 1; }
+        else              { v[0] = k - 1; v[1] = k - 2; }
+        v[2] = v[3] = k;
+        break;
+    case FP_TRIANGLE_FAN:
+        v[0] = 0; v[1] = k - 1; v[2] = v[3] = k;
+        break;
+    default:   /* FP_POLYGON: the first vertex provokes */
+        v[0] = v[3] = 0; v[1] = k - 1; v[2] = k;
+        break;
+    }
+}
+
+/* Phase 1 of a batch of an indexed call, worker k: assembly, clipping,
+ * the window transform and set-up of its contiguous slice. */
+static void job_indexed(struct fp_raster *r, int k)
+{
+    const fp_isrc *src = &r->src;
+    long n = src->hi - src->lo;
+    long lo = src->lo + n * k / r->nthreads, hi = src->lo + n * (k + 1) / r->nthreads, j;
+    emit_arg e;
+    fp_wout *o = &r->out[k];
+    e.r = r;
+    e.k = k;
+    for (j = lo; j < hi; j++) {
+        long v[4], i;
+        const fp_vertex *p[4];
+        tri_of(src->mode, j, v);
+        for (i = 0; i < 4; i++) p[i] = &src->vb[src->idx ? src->idx[v[i]] : (unsigned)v[i]];
+        if (fp_geom_triangle_emit(r->ctx, p[0], p[1], p[2], p[3], &o->fs, emit_setup, &e) != 0)
+            o->bad = 1;
     }
 }
 
@@ -230,19 +336,24 @@ static void copy_clipped(fp_tri *d, const fp_tri *t, int x0, int y0, int x1, int
 static void draw_tile(struct fp_raster *r, int k, int tile, fp_tri *tmp)
 {
     fp_context *ctx = r->ctx;
+    fp_triangle_stats *tot = &r->out[k].tot;
+    fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
     int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
     int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
     for (src = 0; src < r->nthreads; src++) {
         const fp_bin *b = &r->bins[(size_t)src * r->ntiles + tile];
+        const fp_wout *o = &r->out[src];
         for (j = 0; j < b->n; j++) {
             uint32_t i = b->idx[j];
-            fp_tri *t = &r->tri[i];
-            if (!r->multi[i]) {
+            fp_tri *t = &o->tri[i];
+            if (o->slot[i] < 0) {
                 ctx->derived.traverse(ctx, t);   /* only this worker touches it */
+                add_counts(tot, &t->st);
             } else {
                 copy_clipped(tmp, t, x0, y0, x1, y1);
                 ctx->derived.traverse(ctx, tmp);
-                add_counts(&r->ws[(size_t)k * FP_BATCH + i], &tmp->st);
+                add_counts(&row[o->moff + o->slot[i]], &tmp->st);
+                add_counts(tot, &tmp->st);
             }
         }
     }
@@ -262,8 +373,11 @@ static int take_tile(struct fp_raster *r)
 static void job_tiles(struct fp_raster *r, int k)
 {
     fp_tri *tmp = (fp_tri *)malloc(sizeof *tmp);
-    int tile;
-    if (!tmp) { r->oom = 1; return; }
+    fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
+    int tile, i;
+    clear_counts(&r->out[k].tot);
+    for (i = 0; i < r->nmulti; i++) clear_counts(&row[i]);   /* this worker's row */
+    if (!tmp) { r->out[k].oom = 1; return; }
 #ifdef FP_HAVE_THREADS
     while ((tile = take_tile(r)) >= 0) draw_tile(r, k, tile, tmp);
 #else
@@ -274,9 +388,12 @@ static void job_tiles(struct fp_raster *r, int k)
 
 static void run_job(struct fp_raster *r, int job, int k)
 {
-    if (job == 0) job_setup(r, k);
-    else if (job == 1) job_tiles(r, k);
-    else r->pfn(r->parg, k, r->nthreads);
+    switch (job) {
+    case JOB_QUEUE: job_queue(r, k); break;
+    case JOB_INDEXED: job_indexed(r, k); break;
+    case JOB_TILES: job_tiles(r, k); break;
+    default: r->pfn(r->parg, k, r->nthreads); break;
+    }
 }
 
 #ifdef FP_HAVE_THREADS
@@ -351,12 +468,14 @@ void fp_raster_destroy(struct fp_raster *r)
 #endif
     if (r->bins)
         for (i = 0; i < r->nthreads * r->ntiles; i++) free(r->bins[i].idx);
+    for (i = 0; i < FP_MAX_THREADS; i++) {
+        free(r->out[i].tri);
+        free(r->out[i].status);
+        free(r->out[i].slot);
+    }
     free(r->bins);
     free(r->ws);
     free(r->q);
-    free(r->tri);
-    free(r->status);
-    free(r->multi);
     free(r);
 }
 
@@ -373,17 +492,13 @@ static struct fp_raster *raster_create(fp_context *ctx)
     r->tiles_y = (ctx->height + FP_TILE - 1) / FP_TILE;
     r->ntiles = r->tiles_x * r->tiles_y;
     r->q = (fp_qtri *)malloc(FP_BATCH * sizeof *r->q);
-    r->tri = (fp_tri *)malloc(FP_BATCH * sizeof *r->tri);
-    r->status = (unsigned char *)malloc(FP_BATCH);
-    r->multi = (unsigned char *)malloc(FP_BATCH);
     r->bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof *r->bins);
-    r->ws = (fp_triangle_stats *)malloc((size_t)n * FP_BATCH * sizeof *r->ws);
 #ifdef FP_HAVE_THREADS
     pthread_mutex_init(&r->mu, NULL);
     pthread_cond_init(&r->go, NULL);
     pthread_cond_init(&r->done, NULL);
 #endif
-    if (!r->q || !r->tri || !r->status || !r->multi || !r->bins || !r->ws) {
+    if (!r->q || !r->bins) {
         fp_raster_destroy(r);
         return NULL;
     }
@@ -434,7 +549,7 @@ int fp_raster_parallel(fp_context *ctx, void (*fn)(void *arg, int k, int n), voi
     if (!(r = pool(ctx)) || r->nq != 0) return 0;
     r->pfn = fn;
     r->parg = arg;
-    run_parallel(r, 2);
+    run_parallel(r, JOB_CALL);
     return 1;
 }
 
@@ -459,26 +574,116 @@ void fp_raster_queue(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     if (r->nq == FP_BATCH) fp_raster_flush(ctx);
 }
 
+static void add_geom_counts(fp_frame_stats *d, const fp_frame_stats *s)
+{
+    d->triangles_in += s->triangles_in;
+    d->triangles_dropped += s->triangles_dropped;
+    d->triangles_outside += s->triangles_outside;
+    d->triangles_clipped += s->triangles_clipped;
+    add_setup_counts(d, s);
+}
+
+/* Phase 1 (job) has run: the tiles, then the statistics in submission
+ * order, and the pool ready for the next batch. */
+static void draw_batch(fp_context *ctx, struct fp_raster *r, int job)
+{
+    int i, k, oom = 0, bad = 0;
+    for (k = 0; k < r->nthreads; k++) {
+        fp_wout *o = &r->out[k];
+        o->n = o->nmulti = 0;
+        o->bad = o->oom = 0;
+        memset(&o->fs, 0, sizeof o->fs);
+    }
+    run_parallel(r, job);
+    for (k = 0, r->nmulti = 0; k < r->nthreads; k++) {
+        r->out[k].moff = r->nmulti;
+        r->nmulti += r->out[k].nmulti;
+    }
+    if (r->nmulti > r->wscap) {   /* rows for the split triangles' counts */
+        int cap = r->nmulti > 2 * r->wscap ? r->nmulti : 2 * r->wscap;
+        fp_triangle_stats *ws = (fp_triangle_stats *)malloc((size_t)r->nthreads * cap * sizeof *ws);
+        if (ws) {
+            free(r->ws);
+            r->ws = ws;
+            r->wscap = cap;
+        }
+    }
+    if (r->nmulti <= r->wscap) {
+        run_parallel(r, JOB_TILES);
+    } else {   /* no memory: nothing drawn, nothing counted as drawn */
+        oom = 1;
+        for (k = 0; k < r->nthreads; k++) clear_counts(&r->out[k].tot);
+        for (i = 0; i < r->nthreads * r->ntiles; i++) r->bins[i].n = 0;
+    }
+    for (k = 0; k < r->nthreads; k++) {
+        add_geom_counts(&ctx->stats, &r->out[k].fs);
+        oom |= r->out[k].oom;
+        bad |= r->out[k].bad;
+    }
+    if (bad)
+        fp_set_error(ctx, FP_INVALID_VALUE,
+                     "non-finite vertex coordinate or attribute: triangle dropped");
+    if (ctx->tri_cb) {   /* one record per triangle, its counts summed over its tiles */
+        for (k = 0; k < r->nthreads; k++) {
+            const fp_wout *o = &r->out[k];
+            for (i = 0; i < o->n; i++) {
+                fp_tri *t = &o->tri[i];
+                if (o->slot[i] >= 0) {
+                    int w;
+                    for (w = 0; w < r->nthreads; w++)
+                        add_counts(&t->st, &r->ws[(size_t)w * r->wscap + o->moff + o->slot[i]]);
+                }
+                finish_stats(ctx, &t->st);
+            }
+        }
+    } else {   /* the same sums without the records: the workers' totals */
+        fp_frame_stats *fs = &ctx->stats;
+        for (k = 0; k < r->nthreads; k++) {
+            const fp_triangle_stats *s = &r->out[k].tot;
+            fs->triangles_rasterized += (uint64_t)r->out[k].n;
+            fs->visited += s->visited;
+            fs->covered += s->covered;
+            fs->depth_rejected += s->depth_rejected;
+            fs->pixels_written += s->written;
+        }
+    }
+    for (i = 0; i < r->nthreads * r->ntiles; i++) r->bins[i].n = 0;
+    if (oom)
+        fp_set_error(ctx, FP_OUT_OF_MEMORY, "rasterizer: no memory for a tile list: triangles lost");
+}
+
 void fp_raster_flush(fp_context *ctx)
 {
     struct fp_raster *r = ctx ? ctx->raster : NULL;
-    int i, k;
     if (!r || r->nq == 0 || r->flushing) return;
     r->flushing = 1;
-    r->oom = 0;
-    run_parallel(r, 0);
-    run_parallel(r, 1);
-    for (k = 0; k < r->nthreads; k++) add_setup_counts(&ctx->stats, &r->fs[k]);
-    for (i = 0; i < r->nq; i++) {
-        fp_tri *t = &r->tri[i];
-        if (r->status[i] == FP_SETUP_REJECT) continue;
-        if (r->status[i] == FP_SETUP_DRAW && r->multi[i])
-            for (k = 0; k < r->nthreads; k++) add_counts(&t->st, &r->ws[(size_t)k * FP_BATCH + i]);
-        finish_stats(ctx, &t->st);
-    }
-    for (i = 0; i < r->nthreads * r->ntiles; i++) r->bins[i].n = 0;
+    draw_batch(ctx, r, JOB_QUEUE);
     r->nq = 0;
     r->flushing = 0;
-    if (r->oom)
-        fp_set_error(ctx, FP_OUT_OF_MEMORY, "rasterizer: no memory for a tile list: triangles lost");
+}
+
+int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, long count,
+                           const unsigned *indices)
+{
+    struct fp_raster *r;
+    long ntri, lo;
+    if (ctx->nthreads < 2 || ctx->derived.raster != fp_raster_queue || ctx->poly_unfilled) return 0;
+    if (mode != FP_TRIANGLES && mode != FP_TRIANGLE_STRIP && mode != FP_TRIANGLE_FAN &&
+        mode != FP_POLYGON)
+        return 0;
+    if (ctx->raster && ctx->raster->flushing) return 0;
+    fp_raster_flush(ctx);
+    if (!(r = pool(ctx))) return 0;
+    ntri = mode == FP_TRIANGLES ? count / 3 : (count >= 3 ? count - 2 : 0);
+    r->src.vb = vb;
+    r->src.idx = indices;
+    r->src.mode = mode;
+    r->flushing = 1;
+    for (lo = 0; lo < ntri; lo += FP_BATCH) {
+        r->src.lo = lo;
+        r->src.hi = lo + FP_BATCH < ntri ? lo + FP_BATCH : ntri;
+        draw_batch(ctx, r, JOB_INDEXED);
+    }
+    r->flushing = 0;
+    return 1;
 }

@@ -34,6 +34,16 @@ void fp_raster_flush(struct fp_context *ctx);
  * flush in progress, no memory): the caller then does the work itself.
  * The queue must be empty (nothing is queued between drawing calls). */
 int fp_raster_parallel(struct fp_context *ctx, void (*fn)(void *arg, int k, int n), void *arg);
+/* Draws count vertices of an indexed call (vb: the call's vertices, each
+ * transformed, lit and given its window position; indices: NULL for
+ * 0..count-1) as mode's triangles on the pool: assembly, clipping, set-up
+ * and binning in parallel per batch of triangles, then the tiles; counts
+ * and errors as fp_assemble would give.  Returns 0, doing nothing, when
+ * the pool is not used (one thread, the cycle model, fragment
+ * operations, unfilled polygons, a mode other than triangles, strips,
+ * fans and polygons, a flush in progress, no memory). */
+int fp_raster_draw_indexed(struct fp_context *ctx, unsigned mode, const struct fp_vertex *vb,
+                           long count, const unsigned *indices);
 /* Default thread count: FASTPHONG_THREADS, else the online cores. */
 int fp_raster_default_threads(void);
 /* Online cores (at least 1, at most FP_MAX_THREADS). */
