@@ -14,6 +14,13 @@
  * checks the API: fp_threads(ctx, -1) is FP_INVALID_VALUE,
  * fp_threads(ctx, 0) picks at least one, and queued triangles are drawn by
  * fp_color_buffer, fp_depth_buffer and fp_get_stats.
+ * Indexed calls (fp_draw_elements, whose triangles are assembled,
+ * clipped and set up on the pool): a triangle strip, a fan, a polygon
+ * and indexed triangles with culling, each of several batches, crossing
+ * every side of the view volume, with and without a NaN vertex: the same
+ * images, frame statistics (geometry counts included), records and error
+ * as on one thread, and without a per-triangle callback the same frame
+ * statistics, visits included, as with one.
  * FPT_QUICK=1 (the ThreadSanitizer build in .ci/run) keeps two modes,
  * Gouraud and error-bounded fast Phong.
  */
@@ -26,6 +33,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <math.h>
 
 typedef struct rec {
     uint32_t covered, written, rejected, exact, quads;
@@ -168,6 +176,175 @@ static void scene_case(const char *name, const fp_scene *sc, int w, int h, int a
             }
 }
 
+/* ---- indexed calls: strips, fans, polygons, clipping, a bad vertex ---- */
+
+/* Many triangles (several batches), overlapping in depth, crossing the
+ * view volume's sides and its near and far planes, with per-vertex
+ * colours; bad: one position is NaN (its triangles are dropped). */
+typedef struct ix_mesh {
+    fp_enum mode;
+    int nv, count, cull;
+    float *pos, *col;
+    unsigned *idx;
+} ix_mesh;
+
+static unsigned ix_rand(unsigned *s)
+{
+    *s = *s * 1103515245u + 12345u;
+    return (*s >> 8) & 0xffffu;
+}
+
+static void ix_make(ix_mesh *m, fp_enum mode, int bad)
+{
+    unsigned seed = 7u + (unsigned)mode;
+    int i;
+    m->mode = mode;
+    m->cull = mode == FP_TRIANGLES;
+    m->nv = mode == FP_POLYGON ? 2000 : (mode == FP_TRIANGLES ? 2000 : 9000);
+    m->count = mode == FP_TRIANGLES ? 3 * 3000 : m->nv;
+    m->pos = (float *)malloc(sizeof(float) * 3 * (size_t)m->nv);
+    m->col = (float *)malloc(sizeof(float) * 4 * (size_t)m->nv);
+    m->idx = mode == FP_TRIANGLES ? (unsigned *)malloc(sizeof(unsigned) * (size_t)m->count) : NULL;
+    for (i = 0; i < m->nv; i++) {
+        float *p = m->pos + 3 * i, *c = m->col + 4 * i;
+        double a, r;
+        switch (mode) {
+        case FP_TRIANGLE_STRIP:   /* a spiral band, 14 turns */
+            a = i * 0.01; r = (i & 1) ? 1.3 : 0.3;
+            p[0] = (float)(r * cos(a)); p[1] = (float)(r * sin(a));
+            p[2] = (float)(1.2 * sin(i * 0.013));
+            break;
+        case FP_TRIANGLE_FAN:     /* 7 turns around an off-centre point */
+            if (i == 0) { p[0] = 0.1f; p[1] = 0.05f; p[2] = 0.0f; break; }
+            a = i * 0.005; r = 1.2 + 0.3 * sin(i * 0.05);
+            p[0] = (float)(r * cos(a)); p[1] = (float)(r * sin(a));
+            p[2] = (float)(1.1 * sin(i * 0.02));
+            break;
+        case FP_POLYGON:          /* a convex ring, tilted in depth */
+            a = i * 6.283185307179586 / m->nv;
+            p[0] = (float)(1.1 * cos(a)); p[1] = (float)(1.1 * sin(a));
+            p[2] = (float)(1.3 * cos(a));
+            break;
+        default:                  /* random triangles, many over several tiles */
+            p[0] = (float)(ix_rand(&seed) / 65535.0 * 2.6 - 1.3);
+            p[1] = (float)(ix_rand(&seed) / 65535.0 * 2.6 - 1.3);
+            p[2] = (float)(ix_rand(&seed) / 65535.0 * 2.4 - 1.2);
+            break;
+        }
+        c[0] = (float)(ix_rand(&seed) / 65535.0); c[1] = (float)(ix_rand(&seed) / 65535.0);
+        c[2] = (float)(ix_rand(&seed) / 65535.0); c[3] = 1.0f;
+    }
+    if (m->idx) {
+        for (i = 0; i < m->count; i++) {
+            /* mostly near neighbours (small triangles), some far apart */
+            unsigned base = (unsigned)(i / 3) % (unsigned)m->nv;
+            unsigned off = ix_rand(&seed) % 16u == 0 ? ix_rand(&seed) : ix_rand(&seed) % 5u;
+            m->idx[i] = (base + off) % (unsigned)m->nv;
+        }
+    }
+    if (bad) m->pos[3 * (m->nv / 2) + 1] = NAN;
+}
+
+static void ix_free(ix_mesh *m)
+{
+    free(m->pos);
+    free(m->col);
+    free(m->idx);
+}
+
+static void ix_render(const ix_mesh *m, int threads, int with_log, int w, int h, image *out,
+                      fp_enum *err)
+{
+    fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
+    memset(out, 0, sizeof *out);
+    fp_threads(ctx, threads);
+    fp_viewport(ctx, 0, 0, w, h);
+    fp_matrix_mode(ctx, FP_PROJECTION);
+    fp_load_identity(ctx);
+    fp_ortho(ctx, -1, 1, -1, 1, -1, 1);
+    fp_matrix_mode(ctx, FP_MODELVIEW);
+    fp_load_identity(ctx);
+    fp_enable(ctx, FP_DEPTH_TEST);
+    if (m->cull) fp_enable(ctx, FP_CULL_FACE);
+    fp_shade_model(ctx, FP_SMOOTH);
+    if (with_log) fp_set_triangle_stats_callback(ctx, on_tri, &out->log);
+    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    fp_reset_stats(ctx);
+    fp_draw_elements(ctx, m->mode, m->nv, m->pos, NULL, m->col, m->count, m->idx);
+    out->color = (unsigned char *)malloc((size_t)w * h * 4);
+    out->depth = (uint32_t *)malloc((size_t)w * h * 4);
+    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
+    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
+    fp_get_stats(ctx, &out->st);
+    *err = fp_get_error(ctx);
+    fp_context_destroy(ctx);
+}
+
+static void indexed_cases(void)
+{
+    static const fp_enum modes[4] = { FP_TRIANGLE_STRIP, FP_TRIANGLE_FAN, FP_POLYGON,
+                                      FP_TRIANGLES };
+    static const char *const mode_names[4] = { "strip", "fan", "polygon", "triangles" };
+    static const int counts[3] = { 2, 3, 8 };
+    const int w = 300, h = 200;
+    int mi, bad, k;
+    for (mi = 0; mi < 4; mi++)
+        for (bad = 0; bad < 2; bad++) {
+            ix_mesh m;
+            image one, many, nolog;
+            fp_enum e1, en, e0;
+            ix_make(&m, modes[mi], bad);
+            ix_render(&m, 1, 1, w, h, &one, &e1);
+            FPT_CHECK(one.st.covered > 1000 && one.st.triangles_clipped > 0 &&
+                      (modes[mi] == FP_TRIANGLE_FAN || one.st.triangles_outside > 0),
+                      "indexed %s: covered %llu, clipped %llu, outside %llu", mode_names[mi],
+                      (unsigned long long)one.st.covered,
+                      (unsigned long long)one.st.triangles_clipped,
+                      (unsigned long long)one.st.triangles_outside);
+            FPT_CHECK(e1 == (bad ? FP_INVALID_VALUE : FP_NO_ERROR), "indexed %s%s: error 0x%x",
+                      mode_names[mi], bad ? " with a NaN" : "", e1);
+            FPT_CHECK(!bad || one.st.triangles_dropped > 0, "indexed %s: nothing dropped",
+                      mode_names[mi]);
+            for (k = 0; k < 3; k++) {
+                char what[160];
+                snprintf(what, sizeof what, "indexed %s%s, %d threads", mode_names[mi],
+                         bad ? " with a NaN" : "", counts[k]);
+                ix_render(&m, counts[k], 1, w, h, &many, &en);
+                compare(what, &one, &many, w, h);
+                FPT_CHECK(en == e1, "%s: error 0x%x, 1 thread 0x%x", what, en, e1);
+                FPT_CHECK(many.st.triangles_in == one.st.triangles_in &&
+                          many.st.triangles_clipped == one.st.triangles_clipped &&
+                          many.st.triangles_outside == one.st.triangles_outside &&
+                          many.st.triangles_dropped == one.st.triangles_dropped,
+                          "%s: geometry counts differ (in %llu/%llu clipped %llu/%llu "
+                          "outside %llu/%llu dropped %llu/%llu)", what,
+                          (unsigned long long)many.st.triangles_in,
+                          (unsigned long long)one.st.triangles_in,
+                          (unsigned long long)many.st.triangles_clipped,
+                          (unsigned long long)one.st.triangles_clipped,
+                          (unsigned long long)many.st.triangles_outside,
+                          (unsigned long long)one.st.triangles_outside,
+                          (unsigned long long)many.st.triangles_dropped,
+                          (unsigned long long)one.st.triangles_dropped);
+                /* without a per-triangle callback the frame statistics are
+                 * the workers' totals: the same figures, visits included */
+                ix_render(&m, counts[k], 0, w, h, &nolog, &e0);
+                FPT_CHECK(memcmp(&nolog.st, &many.st, sizeof nolog.st) == 0 && e0 == en,
+                          "%s: frame statistics without a callback differ (visited %llu/%llu, "
+                          "written %llu/%llu)", what, (unsigned long long)nolog.st.visited,
+                          (unsigned long long)many.st.visited,
+                          (unsigned long long)nolog.st.pixels_written,
+                          (unsigned long long)many.st.pixels_written);
+                FPT_CHECK(memcmp(nolog.color, many.color, (size_t)w * h * 4) == 0,
+                          "%s: colour differs without a callback", what);
+                image_free(&many);
+                image_free(&nolog);
+            }
+            image_free(&one);
+            ix_free(&m);
+        }
+}
+
 static void api_checks(void)
 {
     fp_context *ctx = fp_context_create(NULL, 64, 64, 0, NULL);
@@ -208,6 +385,7 @@ int main(void)
     const char *const *names = fp_scene_builtin_names();
     int i;
     api_checks();
+    indexed_cases();
     for (i = 0; names[i]; i++) {
         fp_scene sc;
         if (fp_scene_builtin(names[i], &sc) != 0) continue;
