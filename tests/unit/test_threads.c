@@ -22,7 +22,8 @@
  * as on one thread, and without a per-triangle callback the same frame
  * statistics, visits included, as with one.
  * FPT_QUICK=1 (the ThreadSanitizer build in .ci/run) keeps two modes,
- * Gouraud and error-bounded fast Phong.
+ * Gouraud and error-bounded fast Phong, and of the indexed calls the ones
+ * with a NaN vertex at 2 and 3 threads.
  */
 #include "fastphong.h"
 #include "scene.h"
@@ -287,9 +288,11 @@ static void indexed_cases(void)
     static const char *const mode_names[4] = { "strip", "fan", "polygon", "triangles" };
     static const int counts[3] = { 2, 3, 8 };
     const int w = 300, h = 200;
+    const char *q = getenv("FPT_QUICK");
+    int quick = q && q[0] && strcmp(q, "0") != 0;
     int mi, bad, k;
     for (mi = 0; mi < 4; mi++)
-        for (bad = 0; bad < 2; bad++) {
+        for (bad = quick; bad < 2; bad++) {
             ix_mesh m;
             image one, many, nolog;
             fp_enum e1, en, e0;
@@ -305,7 +308,7 @@ static void indexed_cases(void)
                       mode_names[mi], bad ? " with a NaN" : "", e1);
             FPT_CHECK(!bad || one.st.triangles_dropped > 0, "indexed %s: nothing dropped",
                       mode_names[mi]);
-            for (k = 0; k < 3; k++) {
+            for (k = 0; k < (quick ? 2 : 3); k++) {
                 char what[160];
                 snprintf(what, sizeof what, "indexed %s%s, %d threads", mode_names[mi],
                          bad ? " with a NaN" : "", counts[k]);
