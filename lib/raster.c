@@ -51,6 +51,7 @@
 #endif
 
 #define FP_BATCH 2048   /* triangles queued before a flush */
+#define FP_IBATCH 4096  /* triangles of an indexed call per batch */
 #define FP_TILE  64     /* tile size in pixels */
 
 /* ---- statistics ----------------------------------------------------------- */
@@ -147,8 +148,17 @@ typedef struct fp_isrc {
     const fp_vertex *vb;
     const unsigned *idx;
     fp_enum mode;
-    long lo, hi;                    /* the batch: triangles lo..hi-1 */
 } fp_isrc;
+
+/* One batch between set-up and the tiles: the workers' outputs and their
+ * per-tile lists.  Two of them, so that the set-up of an indexed call's
+ * next batch runs in the same parallel phase as the tiles of this one. */
+typedef struct fp_batch {
+    fp_wout out[FP_MAX_THREADS];
+    fp_bin *bins;                   /* [worker][tile]: indices into out[worker] */
+    long lo, hi;                    /* an indexed call's triangles lo..hi-1 */
+    int nmulti;                     /* triangles split over tiles */
+} fp_batch;
 
 struct fp_raster {
     int nthreads;
@@ -157,10 +167,11 @@ struct fp_raster {
     int nq;
     fp_isrc src;
     int tiles_x, tiles_y, ntiles, width, height;
-    fp_bin *bins;                   /* [worker][tile]: indices into out[worker] */
-    fp_wout out[FP_MAX_THREADS];
+    fp_batch batch[2];
+    int set_up, tiled;              /* JOB_PIPE: the batches to set up and to
+                                       draw, -1 for none */
     fp_triangle_stats *ws;          /* [worker][wscap] split triangles' counts */
-    int wscap, nmulti;
+    int wscap;
     int flushing;                   /* a statistics callback may call back */
 #ifdef FP_HAVE_THREADS
     pthread_t th[FP_MAX_THREADS];
@@ -174,7 +185,7 @@ struct fp_raster {
     void *parg;
 };
 
-enum { JOB_QUEUE, JOB_INDEXED, JOB_TILES, JOB_CALL };
+enum { JOB_QUEUE, JOB_PIPE, JOB_CALL };
 
 int fp_raster_cores(void)
 {
@@ -228,12 +239,12 @@ static int wout_grow(fp_wout *o)
 
 /* Worker k sets up one window-space triangle and bins it into the tiles
  * its box overlaps. */
-static void setup_one(struct fp_raster *r, int k, const fp_wvert *a, const fp_wvert *b,
-                      const fp_wvert *c, const fp_vertex *prov)
+static void setup_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
+                      const fp_wvert *b, const fp_wvert *c, const fp_vertex *prov)
 {
     fp_context *ctx = r->ctx;
-    fp_wout *o = &r->out[k];
-    fp_bin *bins = r->bins + (size_t)k * r->ntiles;
+    fp_wout *o = &bt->out[k];
+    fp_bin *bins = bt->bins + (size_t)k * r->ntiles;
     const fp_wvert *wv[3];
     fp_tri *t;
     int front, s, tx0, ty0, tx1, ty1, tx, ty, multi;
@@ -263,17 +274,17 @@ static void job_queue(struct fp_raster *r, int k)
     int i;
     for (i = lo; i < hi; i++) {
         fp_qtri *q = &r->q[i];
-        setup_one(r, k, &q->w[0], &q->w[1], &q->w[2], &q->v[3]);
+        setup_one(r, &r->batch[0], k, &q->w[0], &q->w[1], &q->w[2], &q->v[3]);
     }
 }
 
-typedef struct emit_arg { struct fp_raster *r; int k; } emit_arg;
+typedef struct emit_arg { struct fp_raster *r; fp_batch *bt; int k; } emit_arg;
 
 static void emit_setup(void *arg, const fp_wvert *a, const fp_wvert *b, const fp_wvert *c,
                        const fp_vertex *prov)
 {
     emit_arg *e = (emit_arg *)arg;
-    setup_one(e->r, e->k, a, b, c, prov);
+    setup_one(e->r, e->bt, e->k, a, b, c, prov);
 }
 
 /* Triangle j of an indexed call: its vertex numbers and the provoking
@@ -301,14 +312,15 @@ static void tri_of(fp_enum mode, long j, long v[4])
 
 /* Phase 1 of a batch of an indexed call, worker k: assembly, clipping,
  * the window transform and set-up of its contiguous slice. */
-static void job_indexed(struct fp_raster *r, int k)
+static void job_indexed(struct fp_raster *r, fp_batch *bt, int k)
 {
     const fp_isrc *src = &r->src;
-    long n = src->hi - src->lo;
-    long lo = src->lo + n * k / r->nthreads, hi = src->lo + n * (k + 1) / r->nthreads, j;
+    long n = bt->hi - bt->lo;
+    long lo = bt->lo + n * k / r->nthreads, hi = bt->lo + n * (k + 1) / r->nthreads, j;
     emit_arg e;
-    fp_wout *o = &r->out[k];
+    fp_wout *o = &bt->out[k];
     e.r = r;
+    e.bt = bt;
     e.k = k;
     for (j = lo; j < hi; j++) {
         long v[4], i;
@@ -333,16 +345,16 @@ static void copy_clipped(fp_tri *d, const fp_tri *t, int x0, int y0, int x1, int
     clear_counts(&d->st);
 }
 
-static void draw_tile(struct fp_raster *r, int k, int tile, fp_tri *tmp)
+static void draw_tile(struct fp_raster *r, const fp_batch *bt, int k, int tile, fp_tri *tmp)
 {
     fp_context *ctx = r->ctx;
-    fp_triangle_stats *tot = &r->out[k].tot;
+    fp_triangle_stats *tot = (fp_triangle_stats *)&bt->out[k].tot;
     fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
     int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
     int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
     for (src = 0; src < r->nthreads; src++) {
-        const fp_bin *b = &r->bins[(size_t)src * r->ntiles + tile];
-        const fp_wout *o = &r->out[src];
+        const fp_bin *b = &bt->bins[(size_t)src * r->ntiles + tile];
+        const fp_wout *o = &bt->out[src];
         for (j = 0; j < b->n; j++) {
             uint32_t i = b->idx[j];
             fp_tri *t = &o->tri[i];
@@ -370,28 +382,35 @@ static int take_tile(struct fp_raster *r)
 }
 #endif
 
-static void job_tiles(struct fp_raster *r, int k)
+static void job_tiles(struct fp_raster *r, fp_batch *bt, int k)
 {
     fp_tri *tmp = (fp_tri *)malloc(sizeof *tmp);
     fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
     int tile, i;
-    clear_counts(&r->out[k].tot);
-    for (i = 0; i < r->nmulti; i++) clear_counts(&row[i]);   /* this worker's row */
-    if (!tmp) { r->out[k].oom = 1; return; }
+    clear_counts(&bt->out[k].tot);
+    for (i = 0; i < bt->nmulti; i++) clear_counts(&row[i]);   /* this worker's row */
+    if (!tmp) { bt->out[k].oom = 1; return; }
 #ifdef FP_HAVE_THREADS
-    while ((tile = take_tile(r)) >= 0) draw_tile(r, k, tile, tmp);
+    while ((tile = take_tile(r)) >= 0) draw_tile(r, bt, k, tile, tmp);
 #else
-    for (tile = 0; tile < r->ntiles; tile++) draw_tile(r, k, tile, tmp);
+    for (tile = 0; tile < r->ntiles; tile++) draw_tile(r, bt, k, tile, tmp);
 #endif
     free(tmp);
+}
+
+/* One phase: set up a batch (its slice for worker k), then take tiles of
+ * the other.  The two batches share nothing, so no barrier between. */
+static void job_pipe(struct fp_raster *r, int k)
+{
+    if (r->set_up >= 0) job_indexed(r, &r->batch[r->set_up], k);
+    if (r->tiled >= 0) job_tiles(r, &r->batch[r->tiled], k);
 }
 
 static void run_job(struct fp_raster *r, int job, int k)
 {
     switch (job) {
     case JOB_QUEUE: job_queue(r, k); break;
-    case JOB_INDEXED: job_indexed(r, k); break;
-    case JOB_TILES: job_tiles(r, k); break;
+    case JOB_PIPE: job_pipe(r, k); break;
     default: r->pfn(r->parg, k, r->nthreads); break;
     }
 }
@@ -452,7 +471,7 @@ static void run_parallel(struct fp_raster *r, int job)
 
 void fp_raster_destroy(struct fp_raster *r)
 {
-    int i;
+    int i, b;
     if (!r) return;
 #ifdef FP_HAVE_THREADS
     if (r->started) {
@@ -466,14 +485,17 @@ void fp_raster_destroy(struct fp_raster *r)
     pthread_cond_destroy(&r->go);
     pthread_cond_destroy(&r->done);
 #endif
-    if (r->bins)
-        for (i = 0; i < r->nthreads * r->ntiles; i++) free(r->bins[i].idx);
-    for (i = 0; i < FP_MAX_THREADS; i++) {
-        free(r->out[i].tri);
-        free(r->out[i].status);
-        free(r->out[i].slot);
+    for (b = 0; b < 2; b++) {
+        fp_batch *bt = &r->batch[b];
+        if (bt->bins)
+            for (i = 0; i < r->nthreads * r->ntiles; i++) free(bt->bins[i].idx);
+        for (i = 0; i < FP_MAX_THREADS; i++) {
+            free(bt->out[i].tri);
+            free(bt->out[i].status);
+            free(bt->out[i].slot);
+        }
+        free(bt->bins);
     }
-    free(r->bins);
     free(r->ws);
     free(r->q);
     free(r);
@@ -492,13 +514,14 @@ static struct fp_raster *raster_create(fp_context *ctx)
     r->tiles_y = (ctx->height + FP_TILE - 1) / FP_TILE;
     r->ntiles = r->tiles_x * r->tiles_y;
     r->q = (fp_qtri *)malloc(FP_BATCH * sizeof *r->q);
-    r->bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof *r->bins);
+    r->batch[0].bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof(fp_bin));
+    r->batch[1].bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof(fp_bin));
 #ifdef FP_HAVE_THREADS
     pthread_mutex_init(&r->mu, NULL);
     pthread_cond_init(&r->go, NULL);
     pthread_cond_init(&r->done, NULL);
 #endif
-    if (!r->q || !r->bins) {
+    if (!r->q || !r->batch[0].bins || !r->batch[1].bins) {
         fp_raster_destroy(r);
         return NULL;
     }
@@ -583,24 +606,31 @@ static void add_geom_counts(fp_frame_stats *d, const fp_frame_stats *s)
     add_setup_counts(d, s);
 }
 
-/* Phase 1 (job) has run: the tiles, then the statistics in submission
- * order, and the pool ready for the next batch. */
-static void draw_batch(fp_context *ctx, struct fp_raster *r, int job)
+static void batch_reset(struct fp_raster *r, fp_batch *bt)
 {
-    int i, k, oom = 0, bad = 0;
+    int k, i;
     for (k = 0; k < r->nthreads; k++) {
-        fp_wout *o = &r->out[k];
+        fp_wout *o = &bt->out[k];
         o->n = o->nmulti = 0;
         o->bad = o->oom = 0;
         memset(&o->fs, 0, sizeof o->fs);
     }
-    run_parallel(r, job);
-    for (k = 0, r->nmulti = 0; k < r->nthreads; k++) {
-        r->out[k].moff = r->nmulti;
-        r->nmulti += r->out[k].nmulti;
+    for (i = 0; i < r->nthreads * r->ntiles; i++) bt->bins[i].n = 0;
+}
+
+/* A batch is set up: its split triangles numbered, rows for their counts.
+ * Returns 0, or -1 when there is no memory for the rows (the batch is then
+ * dropped: nothing drawn, nothing counted as drawn). */
+static int batch_ready(struct fp_raster *r, fp_batch *bt)
+{
+    int k, i;
+    for (k = 0, bt->nmulti = 0; k < r->nthreads; k++) {
+        bt->out[k].moff = bt->nmulti;
+        bt->nmulti += bt->out[k].nmulti;
+        clear_counts(&bt->out[k].tot);
     }
-    if (r->nmulti > r->wscap) {   /* rows for the split triangles' counts */
-        int cap = r->nmulti > 2 * r->wscap ? r->nmulti : 2 * r->wscap;
+    if (bt->nmulti > r->wscap) {
+        int cap = bt->nmulti > 2 * r->wscap ? bt->nmulti : 2 * r->wscap;
         fp_triangle_stats *ws = (fp_triangle_stats *)malloc((size_t)r->nthreads * cap * sizeof *ws);
         if (ws) {
             free(r->ws);
@@ -608,24 +638,30 @@ static void draw_batch(fp_context *ctx, struct fp_raster *r, int job)
             r->wscap = cap;
         }
     }
-    if (r->nmulti <= r->wscap) {
-        run_parallel(r, JOB_TILES);
-    } else {   /* no memory: nothing drawn, nothing counted as drawn */
-        oom = 1;
-        for (k = 0; k < r->nthreads; k++) clear_counts(&r->out[k].tot);
-        for (i = 0; i < r->nthreads * r->ntiles; i++) r->bins[i].n = 0;
-    }
+    if (bt->nmulti <= r->wscap) return 0;
+    for (k = 0; k < r->nthreads; k++) bt->out[k].n = 0;
+    for (i = 0; i < r->nthreads * r->ntiles; i++) bt->bins[i].n = 0;
+    bt->nmulti = 0;
+    bt->out[0].oom = 1;
+    return -1;
+}
+
+/* A batch is drawn: its counts and errors to the context, the statistics
+ * in submission order, and the batch ready for the next. */
+static void batch_deliver(fp_context *ctx, struct fp_raster *r, fp_batch *bt)
+{
+    int i, k, oom = 0, bad = 0;
     for (k = 0; k < r->nthreads; k++) {
-        add_geom_counts(&ctx->stats, &r->out[k].fs);
-        oom |= r->out[k].oom;
-        bad |= r->out[k].bad;
+        add_geom_counts(&ctx->stats, &bt->out[k].fs);
+        oom |= bt->out[k].oom;
+        bad |= bt->out[k].bad;
     }
     if (bad)
         fp_set_error(ctx, FP_INVALID_VALUE,
                      "non-finite vertex coordinate or attribute: triangle dropped");
     if (ctx->tri_cb) {   /* one record per triangle, its counts summed over its tiles */
         for (k = 0; k < r->nthreads; k++) {
-            const fp_wout *o = &r->out[k];
+            const fp_wout *o = &bt->out[k];
             for (i = 0; i < o->n; i++) {
                 fp_tri *t = &o->tri[i];
                 if (o->slot[i] >= 0) {
@@ -639,15 +675,15 @@ static void draw_batch(fp_context *ctx, struct fp_raster *r, int job)
     } else {   /* the same sums without the records: the workers' totals */
         fp_frame_stats *fs = &ctx->stats;
         for (k = 0; k < r->nthreads; k++) {
-            const fp_triangle_stats *s = &r->out[k].tot;
-            fs->triangles_rasterized += (uint64_t)r->out[k].n;
+            const fp_triangle_stats *s = &bt->out[k].tot;
+            fs->triangles_rasterized += (uint64_t)bt->out[k].n;
             fs->visited += s->visited;
             fs->covered += s->covered;
             fs->depth_rejected += s->depth_rejected;
             fs->pixels_written += s->written;
         }
     }
-    for (i = 0; i < r->nthreads * r->ntiles; i++) r->bins[i].n = 0;
+    batch_reset(r, bt);
     if (oom)
         fp_set_error(ctx, FP_OUT_OF_MEMORY, "rasterizer: no memory for a tile list: triangles lost");
 }
@@ -655,9 +691,18 @@ static void draw_batch(fp_context *ctx, struct fp_raster *r, int job)
 void fp_raster_flush(fp_context *ctx)
 {
     struct fp_raster *r = ctx ? ctx->raster : NULL;
+    fp_batch *bt;
     if (!r || r->nq == 0 || r->flushing) return;
     r->flushing = 1;
-    draw_batch(ctx, r, JOB_QUEUE);
+    bt = &r->batch[0];
+    batch_reset(r, bt);
+    run_parallel(r, JOB_QUEUE);
+    if (batch_ready(r, bt) == 0) {
+        r->set_up = -1;
+        r->tiled = 0;
+        run_parallel(r, JOB_PIPE);
+    }
+    batch_deliver(ctx, r, bt);
     r->nq = 0;
     r->flushing = 0;
 }
@@ -667,6 +712,7 @@ int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, l
 {
     struct fp_raster *r;
     long ntri, lo;
+    int cur;
     if (ctx->nthreads < 2 || ctx->derived.raster != fp_raster_queue || ctx->poly_unfilled) return 0;
     if (mode != FP_TRIANGLES && mode != FP_TRIANGLE_STRIP && mode != FP_TRIANGLE_FAN &&
         mode != FP_POLYGON)
@@ -675,14 +721,27 @@ int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, l
     fp_raster_flush(ctx);
     if (!(r = pool(ctx))) return 0;
     ntri = mode == FP_TRIANGLES ? count / 3 : (count >= 3 ? count - 2 : 0);
+    if (ntri == 0) return 1;
     r->src.vb = vb;
     r->src.idx = indices;
     r->src.mode = mode;
     r->flushing = 1;
-    for (lo = 0; lo < ntri; lo += FP_BATCH) {
-        r->src.lo = lo;
-        r->src.hi = lo + FP_BATCH < ntri ? lo + FP_BATCH : ntri;
-        draw_batch(ctx, r, JOB_INDEXED);
+    batch_reset(r, &r->batch[0]);
+    batch_reset(r, &r->batch[1]);
+    /* phase i sets up batch i and draws the tiles of batch i - 1 */
+    for (lo = 0, cur = 0; ; lo += FP_IBATCH, cur ^= 1) {
+        fp_batch *next = lo < ntri ? &r->batch[cur] : NULL;
+        fp_batch *prev = lo > 0 ? &r->batch[cur ^ 1] : NULL;
+        if (next) {
+            next->lo = lo;
+            next->hi = lo + FP_IBATCH < ntri ? lo + FP_IBATCH : ntri;
+        }
+        r->set_up = next ? cur : -1;
+        r->tiled = prev && prev->nmulti >= 0 ? cur ^ 1 : -1;
+        run_parallel(r, JOB_PIPE);
+        if (prev) batch_deliver(ctx, r, prev);
+        if (!next) break;
+        if (batch_ready(r, next) != 0) next->nmulti = -1;   /* dropped, not drawn */
     }
     r->flushing = 0;
     return 1;
