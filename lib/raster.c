@@ -49,8 +49,23 @@
 #include <unistd.h>
 #define FP_HAVE_THREADS 1
 #endif
+/* GCC and Clang: the hand-off counters are read without the lock (a
+ * worker spins a little before it sleeps) and tiles are taken by an atomic
+ * add; elsewhere every access goes through the mutex and nobody spins. */
+#if defined(FP_HAVE_THREADS) && defined(__GNUC__)
+#define FP_ATOMICS 1
+#define fp_load(p) __atomic_load_n((p), __ATOMIC_ACQUIRE)
+#define fp_store(p, v) __atomic_store_n((p), (v), __ATOMIC_RELEASE)
+#if defined(__x86_64__) || defined(__i386__)
+#define fp_pause() __builtin_ia32_pause()
+#else
+#define fp_pause() ((void)0)
+#endif
+#endif
 
 #define FP_BATCH 2048   /* triangles queued before a flush */
+#define FP_SPIN 1000    /* pauses (about 60 us) a worker waits awake for the
+                           next hand-off before it sleeps */
 #define FP_IBATCH 4096  /* triangles of an indexed call per batch */
 #define FP_TILE  64     /* tile size in pixels */
 
@@ -158,6 +173,7 @@ typedef struct fp_batch {
     fp_bin *bins;                   /* [worker][tile]: indices into out[worker] */
     long lo, hi;                    /* an indexed call's triangles lo..hi-1 */
     int nmulti;                     /* triangles split over tiles */
+    int *tiles, ntl;                /* the tiles with triangles, in order */
 } fp_batch;
 
 struct fp_raster {
@@ -372,13 +388,17 @@ static void draw_tile(struct fp_raster *r, const fp_batch *bt, int k, int tile, 
 }
 
 #ifdef FP_HAVE_THREADS
-static int take_tile(struct fp_raster *r)
+static int take_tile(struct fp_raster *r, const fp_batch *bt)
 {
     int t;
+#ifdef FP_ATOMICS
+    t = __atomic_fetch_add(&r->next_tile, 1, __ATOMIC_RELAXED);
+#else
     pthread_mutex_lock(&r->mu);
-    t = r->next_tile < r->ntiles ? r->next_tile++ : -1;
+    t = r->next_tile < bt->ntl ? r->next_tile++ : bt->ntl;
     pthread_mutex_unlock(&r->mu);
-    return t;
+#endif
+    return t < bt->ntl ? bt->tiles[t] : -1;
 }
 #endif
 
@@ -391,9 +411,9 @@ static void job_tiles(struct fp_raster *r, fp_batch *bt, int k)
     for (i = 0; i < bt->nmulti; i++) clear_counts(&row[i]);   /* this worker's row */
     if (!tmp) { bt->out[k].oom = 1; return; }
 #ifdef FP_HAVE_THREADS
-    while ((tile = take_tile(r)) >= 0) draw_tile(r, bt, k, tile, tmp);
+    while ((tile = take_tile(r, bt)) >= 0) draw_tile(r, bt, k, tile, tmp);
 #else
-    for (tile = 0; tile < r->ntiles; tile++) draw_tile(r, bt, k, tile, tmp);
+    for (i = 0; i < bt->ntl; i++) draw_tile(r, bt, k, bt->tiles[i], tmp);
 #endif
     free(tmp);
 }
@@ -424,9 +444,13 @@ static void *worker(void *arg)
     int k = ((worker_arg *)arg)->k;
     unsigned seen = 0;   /* the pool starts at generation 0, before any job */
     free(arg);
-    pthread_mutex_lock(&r->mu);
     for (;;) {
         int job;
+#ifdef FP_ATOMICS
+        int i;   /* the next hand-off often comes within microseconds */
+        for (i = 0; i < FP_SPIN && fp_load(&r->gen) == seen && !fp_load(&r->quit); i++) fp_pause();
+#endif
+        pthread_mutex_lock(&r->mu);
         while (r->gen == seen && !r->quit) pthread_cond_wait(&r->go, &r->mu);
         if (r->quit) break;
         seen = r->gen;
@@ -434,7 +458,13 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&r->mu);
         run_job(r, job, k);
         pthread_mutex_lock(&r->mu);
-        if (--r->pending == 0) pthread_cond_signal(&r->done);
+#ifdef FP_ATOMICS
+        if (__atomic_sub_fetch(&r->pending, 1, __ATOMIC_ACQ_REL) == 0)
+#else
+        if (--r->pending == 0)
+#endif
+            pthread_cond_signal(&r->done);
+        pthread_mutex_unlock(&r->mu);
     }
     pthread_mutex_unlock(&r->mu);
     return NULL;
@@ -448,12 +478,24 @@ static void run_parallel(struct fp_raster *r, int job)
     if (r->started) {
         pthread_mutex_lock(&r->mu);
         r->job = job;
+#ifdef FP_ATOMICS
+        fp_store(&r->next_tile, 0);
+        fp_store(&r->pending, r->nthreads - 1);
+        fp_store(&r->gen, r->gen + 1);
+#else
         r->next_tile = 0;
         r->pending = r->nthreads - 1;
         r->gen++;
+#endif
         pthread_cond_broadcast(&r->go);
         pthread_mutex_unlock(&r->mu);
         run_job(r, job, 0);
+#ifdef FP_ATOMICS
+        {
+            int i;
+            for (i = 0; i < FP_SPIN && fp_load(&r->pending) > 0; i++) fp_pause();
+        }
+#endif
         pthread_mutex_lock(&r->mu);
         while (r->pending > 0) pthread_cond_wait(&r->done, &r->mu);
         pthread_mutex_unlock(&r->mu);
@@ -476,7 +518,11 @@ void fp_raster_destroy(struct fp_raster *r)
 #ifdef FP_HAVE_THREADS
     if (r->started) {
         pthread_mutex_lock(&r->mu);
+#ifdef FP_ATOMICS
+        fp_store(&r->quit, 1);
+#else
         r->quit = 1;
+#endif
         pthread_cond_broadcast(&r->go);
         pthread_mutex_unlock(&r->mu);
         for (i = 1; i < r->nthreads; i++) pthread_join(r->th[i], NULL);
@@ -495,6 +541,7 @@ void fp_raster_destroy(struct fp_raster *r)
             free(bt->out[i].slot);
         }
         free(bt->bins);
+        free(bt->tiles);
     }
     free(r->ws);
     free(r->q);
@@ -516,12 +563,15 @@ static struct fp_raster *raster_create(fp_context *ctx)
     r->q = (fp_qtri *)malloc(FP_BATCH * sizeof *r->q);
     r->batch[0].bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof(fp_bin));
     r->batch[1].bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof(fp_bin));
+    r->batch[0].tiles = (int *)malloc((size_t)r->ntiles * sizeof(int));
+    r->batch[1].tiles = (int *)malloc((size_t)r->ntiles * sizeof(int));
 #ifdef FP_HAVE_THREADS
     pthread_mutex_init(&r->mu, NULL);
     pthread_cond_init(&r->go, NULL);
     pthread_cond_init(&r->done, NULL);
 #endif
-    if (!r->q || !r->batch[0].bins || !r->batch[1].bins) {
+    if (!r->q || !r->batch[0].bins || !r->batch[1].bins || !r->batch[0].tiles ||
+        !r->batch[1].tiles) {
         fp_raster_destroy(r);
         return NULL;
     }
@@ -534,7 +584,11 @@ static struct fp_raster *raster_create(fp_context *ctx)
             /* no more threads: the ones started exit, the calling thread
              * does every worker's share */
             pthread_mutex_lock(&r->mu);
+#ifdef FP_ATOMICS
+            fp_store(&r->quit, 1);
+#else
             r->quit = 1;
+#endif
             pthread_cond_broadcast(&r->go);
             pthread_mutex_unlock(&r->mu);
             while (--i >= 1) pthread_join(r->th[i], NULL);
@@ -638,7 +692,17 @@ static int batch_ready(struct fp_raster *r, fp_batch *bt)
             r->wscap = cap;
         }
     }
-    if (bt->nmulti <= r->wscap) return 0;
+    bt->ntl = 0;
+    if (bt->nmulti <= r->wscap) {
+        int tile;
+        for (tile = 0; tile < r->ntiles; tile++)
+            for (k = 0; k < r->nthreads; k++)
+                if (bt->bins[(size_t)k * r->ntiles + tile].n) {
+                    bt->tiles[bt->ntl++] = tile;
+                    break;
+                }
+        return 0;
+    }
     for (k = 0; k < r->nthreads; k++) bt->out[k].n = 0;
     for (i = 0; i < r->nthreads * r->ntiles; i++) bt->bins[i].n = 0;
     bt->nmulti = 0;
