@@ -12,20 +12,44 @@
  * One thread (or the cycle model on, which runs on the calling thread):
  * every triangle is drawn as it arrives.
  *
- * n threads: triangles are queued with copies of their vertices, up to
- * FP_BATCH.  A flush (fp_finish, reading a buffer, fp_clear, statistics,
- * a state change the queued triangles depend on, or a full queue) runs
- * two parallel phases on the pool (the calling thread is worker 0):
- *   1. set-up: worker k sets up the k-th contiguous slice of the queue
- *      and bins each triangle into the FP_TILE x FP_TILE tiles its box
- *      overlaps, in its own per-tile lists (so the lists of workers
- *      0..n-1 concatenated are in submission order);
- *   2. tiles: workers take tiles from a shared counter and traverse every
- *      triangle of the tile in order on its box clipped to the tile.  A
- *      triangle inside one tile is traversed in place; others on a copy
- *      whose counts go to the worker's row of per-triangle counters.
- * Then the calling thread delivers the statistics in submission order:
- * one record per triangle, its counts summed over its tiles.
+ * n threads, two ways in, the same two parallel steps after (the calling
+ * thread is worker 0 of the pool):
+ *   a. fp_draw_elements (fp_raster_draw_indexed): its vertices are
+ *      already transformed and lit on the pool (immediate.c); triangles
+ *      go in batches of FP_IBATCH.  Worker k takes the k-th contiguous
+ *      slice of a batch and does assembly (the mode's vertex numbers),
+ *      clipping and the window transform (fp_geom_triangle_emit), then
+ *      set-up and binning (below).  Batches are pipelined: one parallel
+ *      phase sets up batch i into one of two batch buffers and then takes
+ *      tiles of batch i-1 from the other, so a call of B batches costs
+ *      B + 1 hand-offs, and the static slices' imbalance is absorbed by
+ *      the tiles taken after them.
+ *   b. every other triangle (fp_begin/fp_end, fp_draw_elements with
+ *      quads or quad strips): the geometry stage calls
+ *      fp_raster_queue, which copies the vertices into a queue of up to
+ *      FP_BATCH.  A flush (fp_finish, reading a buffer, fp_clear,
+ *      statistics, a state change the queued triangles depend on, or a
+ *      full queue) sets up the k-th slice on worker k, then the tiles.
+ * The two steps:
+ *   1. set-up: each triangle is set up and binned into the FP_TILE x
+ *      FP_TILE tiles its box overlaps, in the worker's own output and
+ *      per-tile lists (so the lists of workers 0..n-1 concatenated are in
+ *      submission order);
+ *   2. tiles: workers take tiles that hold triangles (an atomic counter)
+ *      and traverse every triangle of the tile in order on its box
+ *      clipped to the tile.  A triangle inside one tile is traversed in
+ *      place; others on a copy whose counts go to the worker's row of
+ *      per-triangle counters.  Each worker also sums what it drew.
+ * Then the calling thread delivers the statistics: with a per-triangle
+ * callback, one record per triangle in submission order, its counts
+ * summed over its tiles; without one, the workers' sums (the same frame
+ * statistics, without a pass over the triangles).
+ *
+ * Hand-offs: a condition variable, but a worker (and the calling thread
+ * waiting for the workers) first waits awake for about FP_SPIN pauses,
+ * since the next phase usually comes within microseconds and a sleep and
+ * wake-up cost far more (with GCC or Clang atomics; elsewhere the mutex
+ * alone).
  *
  * Why the images are byte-identical for every thread count: registers are
  * exact integers at each position whatever the path (interp.h), so a
