@@ -645,7 +645,7 @@ static struct fp_raster *pool(fp_context *ctx)
 int fp_raster_parallel(fp_context *ctx, void (*fn)(void *arg, int k, int n), void *arg)
 {
     struct fp_raster *r;
-    if (ctx->nthreads < 2 || ctx->derived.raster != fp_raster_queue) return 0;
+    if (ctx->nthreads < 2 || ctx->pm) return 0;   /* not derived.raster: may be stale */
     if (ctx->raster && ctx->raster->flushing) return 0;
     if (!(r = pool(ctx)) || r->nq != 0) return 0;
     r->pfn = fn;
