@@ -200,20 +200,28 @@ static void clear_rows(void *arg, int k, int n)
     const clear_job *j = (const clear_job *)arg;
     fp_context *ctx = j->ctx;
     int y0 = (int)((long)ctx->height * k / n), y1 = (int)((long)ctx->height * (k + 1) / n);
-    int x, y;
-    size_t i, n0 = (size_t)y0 * ctx->width, n1 = (size_t)y1 * ctx->width;
+    int x, y, w = ctx->width;
+    size_t i, n0 = (size_t)y0 * w, n1 = (size_t)y1 * w;
+    uint32_t d = j->d;   /* locals: the byte stores below could alias j */
+    uint8_t px[4];
+    memcpy(px, j->px, 4);
     if (j->mask & FP_COLOR_BUFFER_BIT) {
         for (y = y0; y < y1; y++) {
             uint8_t *row = ctx->color + (size_t)y * ctx->stride;
-            for (x = 0; x < ctx->width; x++) memcpy(row + 4 * x, j->px, 4);
+            for (x = 0; x < w; x++) memcpy(row + 4 * x, px, 4);
         }
-        if (ctx->pm)
-            for (i = n0; i < n1; i++) memcpy(ctx->pm->color + 4 * i, j->px, 4);
+        if (ctx->pm) {
+            uint8_t *c = ctx->pm->color;
+            for (i = n0; i < n1; i++) memcpy(c + 4 * i, px, 4);
+        }
     }
     if (j->mask & FP_DEPTH_BUFFER_BIT) {
-        for (i = n0; i < n1; i++) ctx->depth[i] = j->d;
-        if (ctx->pm)
-            for (i = n0; i < n1; i++) ctx->pm->depth[i] = j->d;
+        uint32_t *z = ctx->depth;
+        for (i = n0; i < n1; i++) z[i] = d;
+        if (ctx->pm) {
+            z = ctx->pm->depth;
+            for (i = n0; i < n1; i++) z[i] = d;
+        }
     }
 }
 

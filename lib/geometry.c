@@ -353,9 +353,11 @@ static void clip_and_draw(const fp_context *ctx, const fp_vertex *a,
     }
 }
 
-int fp_geom_triangle_emit(const fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
-                          const fp_vertex *c, const fp_vertex *prov, fp_frame_stats *st,
-                          fp_geom_emit_fn emit, void *arg)
+/* Inlined into both entries below, so that the one-thread path calls its
+ * raster entry directly. */
+static inline int triangle(const fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                           const fp_vertex *c, const fp_vertex *prov, fp_frame_stats *st,
+                           fp_geom_emit_fn emit, void *arg)
 {
     st->triangles_in++;
     if (a->bad || b->bad || c->bad) {
@@ -379,6 +381,13 @@ int fp_geom_triangle_emit(const fp_context *ctx, const fp_vertex *a, const fp_ve
     return 0;
 }
 
+int fp_geom_triangle_emit(const fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                          const fp_vertex *c, const fp_vertex *prov, fp_frame_stats *st,
+                          fp_geom_emit_fn emit, void *arg)
+{
+    return triangle(ctx, a, b, c, prov, st, emit, arg);
+}
+
 /* fp_geom_triangle's emitter: the raster entry validate chose. */
 static void emit_raster(void *arg, const fp_wvert *a, const fp_wvert *b,
                         const fp_wvert *c, const fp_vertex *prov)
@@ -390,7 +399,7 @@ static void emit_raster(void *arg, const fp_wvert *a, const fp_wvert *b,
 void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
                       const fp_vertex *c, const fp_vertex *prov)
 {
-    if (fp_geom_triangle_emit(ctx, a, b, c, prov, &ctx->stats, emit_raster, ctx) != 0)
+    if (triangle(ctx, a, b, c, prov, &ctx->stats, emit_raster, ctx) != 0)
         fp_set_error(ctx, FP_INVALID_VALUE,
                      "non-finite vertex coordinate or attribute: triangle dropped");
 }
