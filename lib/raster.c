@@ -430,7 +430,10 @@ static void job_tiles(struct fp_raster *r, fp_batch *bt, int k)
 {
     fp_tri *tmp = (fp_tri *)malloc(sizeof *tmp);
     fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
-    int tile, i;
+    int i;
+#ifdef FP_HAVE_THREADS
+    int tile;
+#endif
     clear_counts(&bt->out[k].tot);
     for (i = 0; i < bt->nmulti; i++) clear_counts(&row[i]);   /* this worker's row */
     if (!tmp) { bt->out[k].oom = 1; return; }
