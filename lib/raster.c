@@ -12,20 +12,44 @@
  * One thread (or the cycle model on, which runs on the calling thread):
  * every triangle is drawn as it arrives.
  *
- * n threads: triangles are queued with copies of their vertices, up to
- * FP_BATCH.  A flush (fp_finish, reading a buffer, fp_clear, statistics,
- * a state change the queued triangles depend on, or a full queue) runs
- * two parallel phases on the pool (the calling thread is worker 0):
- *   1. set-up: worker k sets up the k-th contiguous slice of the queue
- *      and bins each triangle into the FP_TILE x FP_TILE tiles its box
- *      overlaps, in its own per-tile lists (so the lists of workers
- *      0..n-1 concatenated are in submission order);
- *   2. tiles: workers take tiles from a shared counter and traverse every
- *      triangle of the tile in order on its box clipped to the tile.  A
- *      triangle inside one tile is traversed in place; others on a copy
- *      whose counts go to the worker's row of per-triangle counters.
- * Then the calling thread delivers the statistics in submission order:
- * one record per triangle, its counts summed over its tiles.
+ * n threads, two ways in, the same two parallel steps after (the calling
+ * thread is worker 0 of the pool):
+ *   a. fp_draw_elements (fp_raster_draw_indexed): its vertices are
+ *      already transformed and lit on the pool (immediate.c); triangles
+ *      go in batches of FP_IBATCH.  Worker k takes the k-th contiguous
+ *      slice of a batch and does assembly (the mode's vertex numbers),
+ *      clipping and the window transform (fp_geom_triangle_emit), then
+ *      set-up and binning (below).  Batches are pipelined: one parallel
+ *      phase sets up batch i into one of two batch buffers and then takes
+ *      tiles of batch i-1 from the other, so a call of B batches costs
+ *      B + 1 hand-offs, and the static slices' imbalance is absorbed by
+ *      the tiles taken after them.
+ *   b. every other triangle (fp_begin/fp_end, fp_draw_elements with
+ *      quads or quad strips): the geometry stage calls
+ *      fp_raster_queue, which copies the vertices into a queue of up to
+ *      FP_BATCH.  A flush (fp_finish, reading a buffer, fp_clear,
+ *      statistics, a state change the queued triangles depend on, or a
+ *      full queue) sets up the k-th slice on worker k, then the tiles.
+ * The two steps:
+ *   1. set-up: each triangle is set up and binned into the FP_TILE x
+ *      FP_TILE tiles its box overlaps, in the worker's own output and
+ *      per-tile lists (so the lists of workers 0..n-1 concatenated are in
+ *      submission order);
+ *   2. tiles: workers take tiles that hold triangles (an atomic counter)
+ *      and traverse every triangle of the tile in order on its box
+ *      clipped to the tile.  A triangle inside one tile is traversed in
+ *      place; others on a copy whose counts go to the worker's row of
+ *      per-triangle counters.  Each worker also sums what it drew.
+ * Then the calling thread delivers the statistics: with a per-triangle
+ * callback, one record per triangle in submission order, its counts
+ * summed over its tiles; without one, the workers' sums (the same frame
+ * statistics, without a pass over the triangles).
+ *
+ * Hand-offs: a condition variable, but a worker (and the calling thread
+ * waiting for the workers) first waits awake for about FP_SPIN pauses,
+ * since the next phase usually comes within microseconds and a sleep and
+ * wake-up cost far more (with GCC or Clang atomics; elsewhere the mutex
+ * alone).
  *
  * Why the images are byte-identical for every thread count: registers are
  * exact integers at each position whatever the path (interp.h), so a
@@ -49,8 +73,24 @@
 #include <unistd.h>
 #define FP_HAVE_THREADS 1
 #endif
+/* GCC and Clang: the hand-off counters are read without the lock (a
+ * worker spins a little before it sleeps) and tiles are taken by an atomic
+ * add; elsewhere every access goes through the mutex and nobody spins. */
+#if defined(FP_HAVE_THREADS) && defined(__GNUC__)
+#define FP_ATOMICS 1
+#define fp_load(p) __atomic_load_n((p), __ATOMIC_ACQUIRE)
+#define fp_store(p, v) __atomic_store_n((p), (v), __ATOMIC_RELEASE)
+#if defined(__x86_64__) || defined(__i386__)
+#define fp_pause() __builtin_ia32_pause()
+#else
+#define fp_pause() ((void)0)
+#endif
+#endif
 
 #define FP_BATCH 2048   /* triangles queued before a flush */
+#define FP_SPIN 1000    /* pauses (about 60 us) a worker waits awake for the
+                           next hand-off before it sleeps */
+#define FP_IBATCH 4096  /* triangles of an indexed call per batch */
 #define FP_TILE  64     /* tile size in pixels */
 
 /* ---- statistics ----------------------------------------------------------- */
@@ -127,18 +167,51 @@ typedef struct fp_qtri {
 
 typedef struct fp_bin { uint32_t *idx; int n, cap; } fp_bin;
 
+/* One worker's set-up triangles of a batch, in submission order (so the
+ * outputs of workers 0..n-1 concatenated are in submission order), and
+ * what the worker counted.  Each worker writes only its own; the tile
+ * phase reads all of them.  Aligned apart: no false sharing. */
+typedef struct fp_wout {
+    fp_tri *tri;
+    unsigned char *status;          /* FP_SETUP_DRAW or FP_SETUP_EMPTY */
+    int *slot;                      /* split over tiles: its row in ws, else -1 */
+    int n, cap, nmulti, moff;
+    int bad, oom;
+    fp_frame_stats fs;              /* geometry and set-up counts */
+    fp_triangle_stats tot;          /* tile phase: this worker's traversals */
+    char pad[64];
+} fp_wout;
+
+/* An indexed drawing call's triangles (fp_raster_draw_indexed). */
+typedef struct fp_isrc {
+    const fp_vertex *vb;
+    const unsigned *idx;
+    fp_enum mode;
+} fp_isrc;
+
+/* One batch between set-up and the tiles: the workers' outputs and their
+ * per-tile lists.  Two of them, so that the set-up of an indexed call's
+ * next batch runs in the same parallel phase as the tiles of this one. */
+typedef struct fp_batch {
+    fp_wout out[FP_MAX_THREADS];
+    fp_bin *bins;                   /* [worker][tile]: indices into out[worker] */
+    long lo, hi;                    /* an indexed call's triangles lo..hi-1 */
+    int nmulti;                     /* triangles split over tiles */
+    int *tiles, ntl;                /* the tiles with triangles, in order */
+} fp_batch;
+
 struct fp_raster {
     int nthreads;
     fp_context *ctx;
     fp_qtri *q;
-    fp_tri *tri;
-    unsigned char *status, *multi;
     int nq;
+    fp_isrc src;
     int tiles_x, tiles_y, ntiles, width, height;
-    fp_bin *bins;                   /* [worker][tile] */
-    fp_triangle_stats *ws;          /* [worker][FP_BATCH] split triangles */
-    fp_frame_stats fs[FP_MAX_THREADS];
-    int oom;
+    fp_batch batch[2];
+    int set_up, tiled;              /* JOB_PIPE: the batches to set up and to
+                                       draw, -1 for none */
+    fp_triangle_stats *ws;          /* [worker][wscap] split triangles' counts */
+    int wscap;
     int flushing;                   /* a statistics callback may call back */
 #ifdef FP_HAVE_THREADS
     pthread_t th[FP_MAX_THREADS];
@@ -148,9 +221,11 @@ struct fp_raster {
     unsigned gen;
     int pending, quit, job, next_tile;
 #endif
-    void (*pfn)(void *arg, int k, int n);   /* job 2: fp_raster_parallel */
+    void (*pfn)(void *arg, int k, int n);   /* JOB_CALL: fp_raster_parallel */
     void *parg;
 };
+
+enum { JOB_QUEUE, JOB_PIPE, JOB_CALL };
 
 int fp_raster_cores(void)
 {
@@ -186,31 +261,114 @@ static int bin_push(fp_bin *b, uint32_t i)
     return 0;
 }
 
-/* Phase 1 for worker k: set up and bin its slice of the queue. */
-static void job_setup(struct fp_raster *r, int k)
+static int wout_grow(fp_wout *o)
+{
+    int cap = o->cap ? 2 * o->cap : 256;
+    fp_tri *t = (fp_tri *)realloc(o->tri, (size_t)cap * sizeof *t);
+    unsigned char *st;
+    int *sl;
+    if (!t) return -1;
+    o->tri = t;
+    if (!(st = (unsigned char *)realloc(o->status, (size_t)cap))) return -1;
+    o->status = st;
+    if (!(sl = (int *)realloc(o->slot, (size_t)cap * sizeof *sl))) return -1;
+    o->slot = sl;
+    o->cap = cap;
+    return 0;
+}
+
+/* Worker k sets up one window-space triangle and bins it into the tiles
+ * its box overlaps. */
+static void setup_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
+                      const fp_wvert *b, const fp_wvert *c, const fp_vertex *prov)
 {
     fp_context *ctx = r->ctx;
-    int lo = (int)((long)r->nq * k / r->nthreads), hi = (int)((long)r->nq * (k + 1) / r->nthreads);
-    fp_bin *bins = r->bins + (size_t)k * r->ntiles;
-    int i, w;
-    memset(&r->fs[k], 0, sizeof r->fs[k]);
-    for (i = lo; i < hi; i++) {
-        fp_qtri *q = &r->q[i];
-        fp_tri *t = &r->tri[i];
-        const fp_wvert *wv[3];
-        int front, tx0, ty0, tx1, ty1, tx, ty;
-        int s = fp_setup_triangle(ctx, t, &q->w[0], &q->w[1], &q->w[2], wv, &front, &r->fs[k]);
-        r->status[i] = (unsigned char)s;
-        if (s != FP_SETUP_DRAW) continue;
-        fp_funit_setup(ctx, t, wv, front, &q->v[3], &r->fs[k]);
+    fp_wout *o = &bt->out[k];
+    fp_bin *bins = bt->bins + (size_t)k * r->ntiles;
+    const fp_wvert *wv[3];
+    fp_tri *t;
+    int front, s, tx0, ty0, tx1, ty1, tx, ty, multi;
+    if (o->n == o->cap && wout_grow(o) != 0) { o->oom = 1; return; }
+    t = &o->tri[o->n];
+    s = fp_setup_triangle(ctx, t, a, b, c, wv, &front, &o->fs);
+    if (s == FP_SETUP_REJECT) return;
+    o->status[o->n] = (unsigned char)s;
+    o->slot[o->n] = -1;
+    if (s == FP_SETUP_DRAW) {
+        fp_funit_setup(ctx, t, wv, front, prov, &o->fs);
         tx0 = t->x0 / FP_TILE; tx1 = t->x1 / FP_TILE;
         ty0 = t->y0 / FP_TILE; ty1 = t->y1 / FP_TILE;
-        r->multi[i] = tx0 != tx1 || ty0 != ty1;
-        if (r->multi[i])
-            for (w = 0; w < r->nthreads; w++) clear_counts(&r->ws[(size_t)w * FP_BATCH + i]);
+        multi = tx0 != tx1 || ty0 != ty1;
+        if (multi) o->slot[o->n] = o->nmulti++;
         for (ty = ty0; ty <= ty1; ty++)
             for (tx = tx0; tx <= tx1; tx++)
-                if (bin_push(&bins[ty * r->tiles_x + tx], (uint32_t)i) != 0) r->oom = 1;
+                if (bin_push(&bins[ty * r->tiles_x + tx], (uint32_t)o->n) != 0) o->oom = 1;
+    }
+    o->n++;
+}
+
+/* Phase 1 of a flush of the queue, worker k: its contiguous slice. */
+static void job_queue(struct fp_raster *r, int k)
+{
+    int lo = (int)((long)r->nq * k / r->nthreads), hi = (int)((long)r->nq * (k + 1) / r->nthreads);
+    int i;
+    for (i = lo; i < hi; i++) {
+        fp_qtri *q = &r->q[i];
+        setup_one(r, &r->batch[0], k, &q->w[0], &q->w[1], &q->w[2], &q->v[3]);
+    }
+}
+
+typedef struct emit_arg { struct fp_raster *r; fp_batch *bt; int k; } emit_arg;
+
+static void emit_setup(void *arg, const fp_wvert *a, const fp_wvert *b, const fp_wvert *c,
+                       const fp_vertex *prov)
+{
+    emit_arg *e = (emit_arg *)arg;
+    setup_one(e->r, e->bt, e->k, a, b, c, prov);
+}
+
+/* Triangle j of an indexed call: its vertex numbers and the provoking
+ * one, as primitive assembly (geometry.c) makes them. */
+static void tri_of(fp_enum mode, long j, long v[4])
+{
+    long k = j + 2;
+    switch (mode) {
+    case FP_TRIANGLES:
+        v[0] = 3 * j; v[1] = 3 * j + 1; v[2] = v[3] = 3 * j + 2;
+        break;
+    case FP_TRIANGLE_STRIP:
+        if ((k & 1) == 0) { v[0] = k - 2; v[1] = k - 1; }
+        else              { v[0] = k - 1; v[1] = k - 2; }
+        v[2] = v[3] = k;
+        break;
+    case FP_TRIANGLE_FAN:
+        v[0] = 0; v[1] = k - 1; v[2] = v[3] = k;
+        break;
+    default:   /* FP_POLYGON: the first vertex provokes */
+        v[0] = v[3] = 0; v[1] = k - 1; v[2] = k;
+        break;
+    }
+}
+
+/* Phase 1 of a batch of an indexed call, worker k: assembly, clipping,
+ * the window transform and set-up of its contiguous slice. */
+static void job_indexed(struct fp_raster *r, fp_batch *bt, int k)
+{
+    const fp_isrc *src = &r->src;
+    long n = bt->hi - bt->lo;
+    long lo = bt->lo + n * k / r->nthreads, hi = bt->lo + n * (k + 1) / r->nthreads, j;
+    emit_arg e;
+    fp_wout *o = &bt->out[k];
+    e.r = r;
+    e.bt = bt;
+    e.k = k;
+    for (j = lo; j < hi; j++) {
+        long v[4], i;
+        const fp_vertex *p[4];
+        tri_of(src->mode, j, v);
+        for (i = 0; i < 4; i++) p[i] = &src->vb[src->idx ? src->idx[v[i]] : (unsigned)v[i]];
+        if (fp_geom_triangle_emit(r->ctx, p[0], p[1], p[2], p[3], &o->fs, emit_setup, &e) != 0)
+            o->bad = 1;
     }
 }
 
@@ -227,56 +385,81 @@ static void copy_clipped(fp_tri *d, const fp_tri *t, int x0, int y0, int x1, int
     clear_counts(&d->st);
 }
 
-static void draw_tile(struct fp_raster *r, int k, int tile, fp_tri *tmp)
+static void draw_tile(struct fp_raster *r, const fp_batch *bt, int k, int tile, fp_tri *tmp)
 {
     fp_context *ctx = r->ctx;
+    fp_triangle_stats *tot = (fp_triangle_stats *)&bt->out[k].tot;
+    fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
     int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
     int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
     for (src = 0; src < r->nthreads; src++) {
-        const fp_bin *b = &r->bins[(size_t)src * r->ntiles + tile];
+        const fp_bin *b = &bt->bins[(size_t)src * r->ntiles + tile];
+        const fp_wout *o = &bt->out[src];
         for (j = 0; j < b->n; j++) {
             uint32_t i = b->idx[j];
-            fp_tri *t = &r->tri[i];
-            if (!r->multi[i]) {
+            fp_tri *t = &o->tri[i];
+            if (o->slot[i] < 0) {
                 ctx->derived.traverse(ctx, t);   /* only this worker touches it */
+                add_counts(tot, &t->st);
             } else {
                 copy_clipped(tmp, t, x0, y0, x1, y1);
                 ctx->derived.traverse(ctx, tmp);
-                add_counts(&r->ws[(size_t)k * FP_BATCH + i], &tmp->st);
+                add_counts(&row[o->moff + o->slot[i]], &tmp->st);
+                add_counts(tot, &tmp->st);
             }
         }
     }
 }
 
 #ifdef FP_HAVE_THREADS
-static int take_tile(struct fp_raster *r)
+static int take_tile(struct fp_raster *r, const fp_batch *bt)
 {
     int t;
+#ifdef FP_ATOMICS
+    t = __atomic_fetch_add(&r->next_tile, 1, __ATOMIC_RELAXED);
+#else
     pthread_mutex_lock(&r->mu);
-    t = r->next_tile < r->ntiles ? r->next_tile++ : -1;
+    t = r->next_tile < bt->ntl ? r->next_tile++ : bt->ntl;
     pthread_mutex_unlock(&r->mu);
-    return t;
+#endif
+    return t < bt->ntl ? bt->tiles[t] : -1;
 }
 #endif
 
-static void job_tiles(struct fp_raster *r, int k)
+static void job_tiles(struct fp_raster *r, fp_batch *bt, int k)
 {
     fp_tri *tmp = (fp_tri *)malloc(sizeof *tmp);
-    int tile;
-    if (!tmp) { r->oom = 1; return; }
+    fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
+    int i;
 #ifdef FP_HAVE_THREADS
-    while ((tile = take_tile(r)) >= 0) draw_tile(r, k, tile, tmp);
+    int tile;
+#endif
+    clear_counts(&bt->out[k].tot);
+    for (i = 0; i < bt->nmulti; i++) clear_counts(&row[i]);   /* this worker's row */
+    if (!tmp) { bt->out[k].oom = 1; return; }
+#ifdef FP_HAVE_THREADS
+    while ((tile = take_tile(r, bt)) >= 0) draw_tile(r, bt, k, tile, tmp);
 #else
-    for (tile = 0; tile < r->ntiles; tile++) draw_tile(r, k, tile, tmp);
+    for (i = 0; i < bt->ntl; i++) draw_tile(r, bt, k, bt->tiles[i], tmp);
 #endif
     free(tmp);
 }
 
+/* One phase: set up a batch (its slice for worker k), then take tiles of
+ * the other.  The two batches share nothing, so no barrier between. */
+static void job_pipe(struct fp_raster *r, int k)
+{
+    if (r->set_up >= 0) job_indexed(r, &r->batch[r->set_up], k);
+    if (r->tiled >= 0) job_tiles(r, &r->batch[r->tiled], k);
+}
+
 static void run_job(struct fp_raster *r, int job, int k)
 {
-    if (job == 0) job_setup(r, k);
-    else if (job == 1) job_tiles(r, k);
-    else r->pfn(r->parg, k, r->nthreads);
+    switch (job) {
+    case JOB_QUEUE: job_queue(r, k); break;
+    case JOB_PIPE: job_pipe(r, k); break;
+    default: r->pfn(r->parg, k, r->nthreads); break;
+    }
 }
 
 #ifdef FP_HAVE_THREADS
@@ -288,9 +471,13 @@ static void *worker(void *arg)
     int k = ((worker_arg *)arg)->k;
     unsigned seen = 0;   /* the pool starts at generation 0, before any job */
     free(arg);
-    pthread_mutex_lock(&r->mu);
     for (;;) {
         int job;
+#ifdef FP_ATOMICS
+        int i;   /* the next hand-off often comes within microseconds */
+        for (i = 0; i < FP_SPIN && fp_load(&r->gen) == seen && !fp_load(&r->quit); i++) fp_pause();
+#endif
+        pthread_mutex_lock(&r->mu);
         while (r->gen == seen && !r->quit) pthread_cond_wait(&r->go, &r->mu);
         if (r->quit) break;
         seen = r->gen;
@@ -298,7 +485,13 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&r->mu);
         run_job(r, job, k);
         pthread_mutex_lock(&r->mu);
-        if (--r->pending == 0) pthread_cond_signal(&r->done);
+#ifdef FP_ATOMICS
+        if (__atomic_sub_fetch(&r->pending, 1, __ATOMIC_ACQ_REL) == 0)
+#else
+        if (--r->pending == 0)
+#endif
+            pthread_cond_signal(&r->done);
+        pthread_mutex_unlock(&r->mu);
     }
     pthread_mutex_unlock(&r->mu);
     return NULL;
@@ -312,12 +505,24 @@ static void run_parallel(struct fp_raster *r, int job)
     if (r->started) {
         pthread_mutex_lock(&r->mu);
         r->job = job;
+#ifdef FP_ATOMICS
+        fp_store(&r->next_tile, 0);
+        fp_store(&r->pending, r->nthreads - 1);
+        fp_store(&r->gen, r->gen + 1);
+#else
         r->next_tile = 0;
         r->pending = r->nthreads - 1;
         r->gen++;
+#endif
         pthread_cond_broadcast(&r->go);
         pthread_mutex_unlock(&r->mu);
         run_job(r, job, 0);
+#ifdef FP_ATOMICS
+        {
+            int i;
+            for (i = 0; i < FP_SPIN && fp_load(&r->pending) > 0; i++) fp_pause();
+        }
+#endif
         pthread_mutex_lock(&r->mu);
         while (r->pending > 0) pthread_cond_wait(&r->done, &r->mu);
         pthread_mutex_unlock(&r->mu);
@@ -335,12 +540,16 @@ static void run_parallel(struct fp_raster *r, int job)
 
 void fp_raster_destroy(struct fp_raster *r)
 {
-    int i;
+    int i, b;
     if (!r) return;
 #ifdef FP_HAVE_THREADS
     if (r->started) {
         pthread_mutex_lock(&r->mu);
+#ifdef FP_ATOMICS
+        fp_store(&r->quit, 1);
+#else
         r->quit = 1;
+#endif
         pthread_cond_broadcast(&r->go);
         pthread_mutex_unlock(&r->mu);
         for (i = 1; i < r->nthreads; i++) pthread_join(r->th[i], NULL);
@@ -349,14 +558,20 @@ void fp_raster_destroy(struct fp_raster *r)
     pthread_cond_destroy(&r->go);
     pthread_cond_destroy(&r->done);
 #endif
-    if (r->bins)
-        for (i = 0; i < r->nthreads * r->ntiles; i++) free(r->bins[i].idx);
-    free(r->bins);
+    for (b = 0; b < 2; b++) {
+        fp_batch *bt = &r->batch[b];
+        if (bt->bins)
+            for (i = 0; i < r->nthreads * r->ntiles; i++) free(bt->bins[i].idx);
+        for (i = 0; i < FP_MAX_THREADS; i++) {
+            free(bt->out[i].tri);
+            free(bt->out[i].status);
+            free(bt->out[i].slot);
+        }
+        free(bt->bins);
+        free(bt->tiles);
+    }
     free(r->ws);
     free(r->q);
-    free(r->tri);
-    free(r->status);
-    free(r->multi);
     free(r);
 }
 
@@ -373,17 +588,17 @@ static struct fp_raster *raster_create(fp_context *ctx)
     r->tiles_y = (ctx->height + FP_TILE - 1) / FP_TILE;
     r->ntiles = r->tiles_x * r->tiles_y;
     r->q = (fp_qtri *)malloc(FP_BATCH * sizeof *r->q);
-    r->tri = (fp_tri *)malloc(FP_BATCH * sizeof *r->tri);
-    r->status = (unsigned char *)malloc(FP_BATCH);
-    r->multi = (unsigned char *)malloc(FP_BATCH);
-    r->bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof *r->bins);
-    r->ws = (fp_triangle_stats *)malloc((size_t)n * FP_BATCH * sizeof *r->ws);
+    r->batch[0].bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof(fp_bin));
+    r->batch[1].bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof(fp_bin));
+    r->batch[0].tiles = (int *)malloc((size_t)r->ntiles * sizeof(int));
+    r->batch[1].tiles = (int *)malloc((size_t)r->ntiles * sizeof(int));
 #ifdef FP_HAVE_THREADS
     pthread_mutex_init(&r->mu, NULL);
     pthread_cond_init(&r->go, NULL);
     pthread_cond_init(&r->done, NULL);
 #endif
-    if (!r->q || !r->tri || !r->status || !r->multi || !r->bins || !r->ws) {
+    if (!r->q || !r->batch[0].bins || !r->batch[1].bins || !r->batch[0].tiles ||
+        !r->batch[1].tiles) {
         fp_raster_destroy(r);
         return NULL;
     }
@@ -396,7 +611,11 @@ static struct fp_raster *raster_create(fp_context *ctx)
             /* no more threads: the ones started exit, the calling thread
              * does every worker's share */
             pthread_mutex_lock(&r->mu);
+#ifdef FP_ATOMICS
+            fp_store(&r->quit, 1);
+#else
             r->quit = 1;
+#endif
             pthread_cond_broadcast(&r->go);
             pthread_mutex_unlock(&r->mu);
             while (--i >= 1) pthread_join(r->th[i], NULL);
@@ -429,12 +648,12 @@ static struct fp_raster *pool(fp_context *ctx)
 int fp_raster_parallel(fp_context *ctx, void (*fn)(void *arg, int k, int n), void *arg)
 {
     struct fp_raster *r;
-    if (ctx->nthreads < 2 || ctx->derived.raster != fp_raster_queue) return 0;
+    if (ctx->nthreads < 2 || ctx->pm) return 0;   /* not derived.raster: may be stale */
     if (ctx->raster && ctx->raster->flushing) return 0;
     if (!(r = pool(ctx)) || r->nq != 0) return 0;
     r->pfn = fn;
     r->parg = arg;
-    run_parallel(r, 2);
+    run_parallel(r, JOB_CALL);
     return 1;
 }
 
@@ -459,26 +678,162 @@ void fp_raster_queue(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     if (r->nq == FP_BATCH) fp_raster_flush(ctx);
 }
 
+static void add_geom_counts(fp_frame_stats *d, const fp_frame_stats *s)
+{
+    d->triangles_in += s->triangles_in;
+    d->triangles_dropped += s->triangles_dropped;
+    d->triangles_outside += s->triangles_outside;
+    d->triangles_clipped += s->triangles_clipped;
+    add_setup_counts(d, s);
+}
+
+static void batch_reset(struct fp_raster *r, fp_batch *bt)
+{
+    int k, i;
+    for (k = 0; k < r->nthreads; k++) {
+        fp_wout *o = &bt->out[k];
+        o->n = o->nmulti = 0;
+        o->bad = o->oom = 0;
+        memset(&o->fs, 0, sizeof o->fs);
+    }
+    for (i = 0; i < r->nthreads * r->ntiles; i++) bt->bins[i].n = 0;
+}
+
+/* A batch is set up: its split triangles numbered, rows for their counts.
+ * Returns 0, or -1 when there is no memory for the rows (the batch is then
+ * dropped: nothing drawn, nothing counted as drawn). */
+static int batch_ready(struct fp_raster *r, fp_batch *bt)
+{
+    int k, i;
+    for (k = 0, bt->nmulti = 0; k < r->nthreads; k++) {
+        bt->out[k].moff = bt->nmulti;
+        bt->nmulti += bt->out[k].nmulti;
+        clear_counts(&bt->out[k].tot);
+    }
+    if (bt->nmulti > r->wscap) {
+        int cap = bt->nmulti > 2 * r->wscap ? bt->nmulti : 2 * r->wscap;
+        fp_triangle_stats *ws = (fp_triangle_stats *)malloc((size_t)r->nthreads * cap * sizeof *ws);
+        if (ws) {
+            free(r->ws);
+            r->ws = ws;
+            r->wscap = cap;
+        }
+    }
+    bt->ntl = 0;
+    if (bt->nmulti <= r->wscap) {
+        int tile;
+        for (tile = 0; tile < r->ntiles; tile++)
+            for (k = 0; k < r->nthreads; k++)
+                if (bt->bins[(size_t)k * r->ntiles + tile].n) {
+                    bt->tiles[bt->ntl++] = tile;
+                    break;
+                }
+        return 0;
+    }
+    for (k = 0; k < r->nthreads; k++) bt->out[k].n = 0;
+    for (i = 0; i < r->nthreads * r->ntiles; i++) bt->bins[i].n = 0;
+    bt->nmulti = 0;
+    bt->out[0].oom = 1;
+    return -1;
+}
+
+/* A batch is drawn: its counts and errors to the context, the statistics
+ * in submission order, and the batch ready for the next. */
+static void batch_deliver(fp_context *ctx, struct fp_raster *r, fp_batch *bt)
+{
+    int i, k, oom = 0, bad = 0;
+    for (k = 0; k < r->nthreads; k++) {
+        add_geom_counts(&ctx->stats, &bt->out[k].fs);
+        oom |= bt->out[k].oom;
+        bad |= bt->out[k].bad;
+    }
+    if (bad)
+        fp_set_error(ctx, FP_INVALID_VALUE,
+                     "non-finite vertex coordinate or attribute: triangle dropped");
+    if (ctx->tri_cb) {   /* one record per triangle, its counts summed over its tiles */
+        for (k = 0; k < r->nthreads; k++) {
+            const fp_wout *o = &bt->out[k];
+            for (i = 0; i < o->n; i++) {
+                fp_tri *t = &o->tri[i];
+                if (o->slot[i] >= 0) {
+                    int w;
+                    for (w = 0; w < r->nthreads; w++)
+                        add_counts(&t->st, &r->ws[(size_t)w * r->wscap + o->moff + o->slot[i]]);
+                }
+                finish_stats(ctx, &t->st);
+            }
+        }
+    } else {   /* the same sums without the records: the workers' totals */
+        fp_frame_stats *fs = &ctx->stats;
+        for (k = 0; k < r->nthreads; k++) {
+            const fp_triangle_stats *s = &bt->out[k].tot;
+            fs->triangles_rasterized += (uint64_t)bt->out[k].n;
+            fs->visited += s->visited;
+            fs->covered += s->covered;
+            fs->depth_rejected += s->depth_rejected;
+            fs->pixels_written += s->written;
+        }
+    }
+    batch_reset(r, bt);
+    if (oom)
+        fp_set_error(ctx, FP_OUT_OF_MEMORY, "rasterizer: no memory for a tile list: triangles lost");
+}
+
 void fp_raster_flush(fp_context *ctx)
 {
     struct fp_raster *r = ctx ? ctx->raster : NULL;
-    int i, k;
+    fp_batch *bt;
     if (!r || r->nq == 0 || r->flushing) return;
     r->flushing = 1;
-    r->oom = 0;
-    run_parallel(r, 0);
-    run_parallel(r, 1);
-    for (k = 0; k < r->nthreads; k++) add_setup_counts(&ctx->stats, &r->fs[k]);
-    for (i = 0; i < r->nq; i++) {
-        fp_tri *t = &r->tri[i];
-        if (r->status[i] == FP_SETUP_REJECT) continue;
-        if (r->status[i] == FP_SETUP_DRAW && r->multi[i])
-            for (k = 0; k < r->nthreads; k++) add_counts(&t->st, &r->ws[(size_t)k * FP_BATCH + i]);
-        finish_stats(ctx, &t->st);
+    bt = &r->batch[0];
+    batch_reset(r, bt);
+    run_parallel(r, JOB_QUEUE);
+    if (batch_ready(r, bt) == 0) {
+        r->set_up = -1;
+        r->tiled = 0;
+        run_parallel(r, JOB_PIPE);
     }
-    for (i = 0; i < r->nthreads * r->ntiles; i++) r->bins[i].n = 0;
+    batch_deliver(ctx, r, bt);
     r->nq = 0;
     r->flushing = 0;
-    if (r->oom)
-        fp_set_error(ctx, FP_OUT_OF_MEMORY, "rasterizer: no memory for a tile list: triangles lost");
+}
+
+int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, long count,
+                           const unsigned *indices)
+{
+    struct fp_raster *r;
+    long ntri, lo;
+    int cur;
+    if (ctx->nthreads < 2 || ctx->derived.raster != fp_raster_queue || ctx->poly_unfilled) return 0;
+    if (mode != FP_TRIANGLES && mode != FP_TRIANGLE_STRIP && mode != FP_TRIANGLE_FAN &&
+        mode != FP_POLYGON)
+        return 0;
+    if (ctx->raster && ctx->raster->flushing) return 0;
+    fp_raster_flush(ctx);
+    if (!(r = pool(ctx))) return 0;
+    ntri = mode == FP_TRIANGLES ? count / 3 : (count >= 3 ? count - 2 : 0);
+    if (ntri == 0) return 1;
+    r->src.vb = vb;
+    r->src.idx = indices;
+    r->src.mode = mode;
+    r->flushing = 1;
+    batch_reset(r, &r->batch[0]);
+    batch_reset(r, &r->batch[1]);
+    /* phase i sets up batch i and draws the tiles of batch i - 1 */
+    for (lo = 0, cur = 0; ; lo += FP_IBATCH, cur ^= 1) {
+        fp_batch *next = lo < ntri ? &r->batch[cur] : NULL;
+        fp_batch *prev = lo > 0 ? &r->batch[cur ^ 1] : NULL;
+        if (next) {
+            next->lo = lo;
+            next->hi = lo + FP_IBATCH < ntri ? lo + FP_IBATCH : ntri;
+        }
+        r->set_up = next ? cur : -1;
+        r->tiled = prev && prev->nmulti >= 0 ? cur ^ 1 : -1;
+        run_parallel(r, JOB_PIPE);
+        if (prev) batch_deliver(ctx, r, prev);
+        if (!next) break;
+        if (batch_ready(r, next) != 0) next->nmulti = -1;   /* dropped, not drawn */
+    }
+    r->flushing = 0;
+    return 1;
 }
