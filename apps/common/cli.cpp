@@ -158,23 +158,74 @@ bool check_output_dir(const char *tool, const std::string &path)
     return true;
 }
 
-bool check_image_format(const char *tool, const std::string &path)
+int check_image_format(const char *tool, const std::string &path)
 {
     const fp_image_module *m = image_module(tool);
     if (!m)
-        return false;
+        return FP_EXIT_FAILURE;
     char e[512] = "";
     if (!m->output_channels(path.c_str(), e, sizeof e)) {
         std::fprintf(stderr, "%s: %s: no image format for this name%s%s\n", tool,
                      path.c_str(), *e ? ": " : "", e);
-        return false;
+        return FP_EXIT_USAGE;
     }
-    return true;
+    return FP_EXIT_OK;
 }
 
-bool check_image_path(const char *tool, const std::string &path)
+int check_image_path(const char *tool, const std::string &path)
 {
-    return check_image_format(tool, path) && check_output_dir(tool, path);
+    int rc = check_image_format(tool, path);
+    if (rc == FP_EXIT_OK && !check_output_dir(tool, path))
+        rc = FP_EXIT_USAGE;
+    return rc;
+}
+
+int run_batch(int argc, char **argv, int (*run)(int argc, char **argv))
+{
+    if (argc < 2 || std::strcmp(argv[1], "--batch") != 0)
+        return -1;
+    if (argc != 3) {
+        fp_cli_error("--batch takes one file and nothing else");
+        return FP_EXIT_USAGE;
+    }
+    std::FILE *f = std::fopen(argv[2], "r");
+    if (!f) {
+        fp_cli_error("%s: cannot open: %s", argv[2], std::strerror(errno));
+        return FP_EXIT_NOINPUT;
+    }
+    int status = FP_EXIT_OK;
+    std::string line;
+    int lineno = 0;
+    for (int c = 0; c != EOF;) {
+        line.clear();
+        while ((c = std::fgetc(f)) != EOF && c != '\n')
+            line += static_cast<char>(c);
+        if (c == EOF && line.empty())
+            break;
+        lineno++;
+        if (line.empty() || line[0] == '#')
+            continue;
+        /* argv for this run: the tool's name, then the tab-separated fields */
+        std::vector<std::string> words;
+        size_t start = 0;
+        for (size_t tab; (tab = line.find('\t', start)) != std::string::npos; start = tab + 1)
+            words.push_back(line.substr(start, tab - start));
+        words.push_back(line.substr(start));
+        std::vector<char *> args;
+        args.push_back(argv[0]);
+        for (std::string &w : words)
+            args.push_back(&w[0]);
+        args.push_back(nullptr);
+        int rc = run(static_cast<int>(args.size()) - 1, args.data());
+        if (rc != 0) {
+            std::printf("{\"batch_line\":%d, \"exit\":%d}\n", lineno, rc);
+            status = FP_EXIT_FAILURE;
+        }
+        std::fflush(stdout);
+        std::fflush(stderr);
+    }
+    std::fclose(f);
+    return status;
 }
 
 bool write_image(const char *tool, const std::string &path, const uint8_t *pixels,

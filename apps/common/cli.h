@@ -30,11 +30,15 @@ std::string json_string(const char *s);
 
 /* Checks, before any work, that an image can be written to path: an
  * extension OpenImageIO writes, and an existing directory.  Errors go to
- * stderr as "tool: path: reason".                                        */
-bool check_image_path(const char *tool, const std::string &path);
+ * stderr as "tool: path: reason".  Returns the exit status to give up
+ * with, or FP_EXIT_OK (0) when the path is fine: FP_EXIT_USAGE for a bad
+ * name (no such format, no such directory), FP_EXIT_FAILURE when the image
+ * module cannot be loaded (a broken installation, not a bad command line). */
+int check_image_path(const char *tool, const std::string &path);
 /* The format part of check_image_path (loads the image module). */
-bool check_image_format(const char *tool, const std::string &path);
-/* The directory part of check_image_path, for any output file. */
+int check_image_format(const char *tool, const std::string &path);
+/* The directory part of check_image_path, for any output file (true: fine;
+ * a bad directory is a usage error). */
 bool check_output_dir(const char *tool, const std::string &path);
 
 /* Writes a bottom-up RGBA8 buffer (row 0 at the bottom, as GL) through
@@ -50,6 +54,20 @@ bool write_image(const char *tool, const std::string &path, const uint8_t *pixel
  * (the file gets those channels).                                        */
 bool write_image_rows(const char *tool, const std::string &path, const uint8_t *rows,
                       int width, int height, int channels);
+
+/* Batch mode: `tool --batch FILE` runs the tool once per line of FILE in
+ * this one process, so that a caller with many runs pays the process and
+ * library start-up (OpenImageIO, Mesa) once.  A line holds one run's
+ * arguments separated by tab characters; empty lines and lines starting
+ * with '#' are skipped.  Every run prints what it would print alone (one
+ * JSON line on stdout after a success); a run that fails prints
+ * {"batch_line":N,"exit":STATUS} on stdout instead, so stdout has exactly
+ * one line per run, in order.  run(argc, argv) is the tool's main without
+ * batch mode; argv[0] is the tool's argv[0].
+ * Returns -1 when argv is not `--batch FILE` (the caller goes on), else
+ * the exit status: 0 when every run succeeded, FP_EXIT_FAILURE when one
+ * failed, FP_EXIT_NOINPUT when FILE cannot be read.                       */
+int run_batch(int argc, char **argv, int (*run)(int argc, char **argv));
 
 /* A text output written the same way: open() creates the temporary file,
  * commit() flushes, syncs and renames it onto the path, and the destructor

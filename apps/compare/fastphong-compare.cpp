@@ -185,9 +185,9 @@ int main(int argc, char **argv)
         fp_cli_error("give both --mask-a and --mask-b, or neither");
         return FP_EXIT_USAGE;
     }
-    if ((diff_c && !fpcli::check_image_path("fastphong-compare", diff_c)) ||
-        (covd && !fpcli::check_image_path("fastphong-compare", covd)))
-        return FP_EXIT_USAGE;
+    if ((diff_c && (rc = fpcli::check_image_path("fastphong-compare", diff_c)) != 0) ||
+        (covd && (rc = fpcli::check_image_path("fastphong-compare", covd)) != 0))
+        return rc;
     for (const char *p : { pos[0], pos[1], ma, mb })
         if ((rc = exists(p)) >= 0)
             return rc;

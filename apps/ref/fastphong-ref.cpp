@@ -113,7 +113,10 @@ int parse_args(int argc, char **argv, options *o)
     cli.about = "Renders the scenes fastphong-render renders, on real Mesa.";
     cli.epilog = "Prints one JSON line: ms_per_frame (median of clear + draw +\n"
                  "glFinish), GL_RENDERER, GL_VERSION, depth bits, ...  Exit status 4:\n"
-                 "the back end is not available (not built, or no context).";
+                 "the back end is not available (not built, or no context).\n"
+                 "fastphong-ref --batch FILE: one run per line of FILE (arguments\n"
+                 "separated by tabs), one JSON line each ({\"batch_line\":N, \"exit\":S}\n"
+                 "for a run that failed).";
     cli.tables = tables;
     return fp_cli_parse(&cli, argc, argv);
 }
@@ -133,7 +136,7 @@ bool gl_error(const char *when)
 
 } // namespace
 
-int main(int argc, char **argv)
+static int ref_main(int argc, char **argv)
 {
     options o;
     int rc = parse_args(argc, argv, &o);
@@ -163,9 +166,9 @@ int main(int argc, char **argv)
         fp_scene_free(&scene);
         return 1;
     }
-    if (o.out && !fpcli::check_image_format("fastphong-ref", o.out)) {
+    if (o.out && (rc = fpcli::check_image_format("fastphong-ref", o.out)) != 0) {
         fp_scene_free(&scene);
-        return FP_EXIT_USAGE;
+        return rc;
     }
 
     int status = 0;
@@ -246,4 +249,13 @@ int main(int argc, char **argv)
     be.reset();
     fp_scene_free(&scene);
     return rc;
+}
+
+/* `fastphong-ref --batch FILE`: one render per line (cli.h), e.g. the
+ * references of the regression suite in one process. */
+int main(int argc, char **argv)
+{
+    fp_cli_set_tool("fastphong-ref");
+    int rc = fpcli::run_batch(argc, argv, ref_main);
+    return rc >= 0 ? rc : ref_main(argc, argv);
 }

@@ -84,7 +84,10 @@ int parse_args(int argc, char **argv, options *o)
     cli.synopsis = "[options]";
     cli.about = "Renders a built-in scene, a scene file or a mesh with libfastphong.";
     cli.epilog = "Prints one JSON line: ms_per_frame (median time of clear + draw) and\n"
-                 "the frame counters of the last frame.";
+                 "the frame counters of the last frame.\n"
+                 "fastphong-render --batch FILE: one run per line of FILE (arguments\n"
+                 "separated by tabs), one JSON line each ({\"batch_line\":N, \"exit\":S}\n"
+                 "for a run that failed).";
     cli.tables = tables;
     return fp_cli_parse(&cli, argc, argv);
 }
@@ -114,7 +117,7 @@ bool report_error(fp_context *ctx, const char *when)
 
 } // namespace
 
-int main(int argc, char **argv)
+static int render_main(int argc, char **argv)
 {
     options o;
     int rc = parse_args(argc, argv, &o);
@@ -136,9 +139,9 @@ int main(int argc, char **argv)
     rc = fp_scene_args_load(&o.src, W, H, &scene, &info);
     if (rc != 0)
         return rc;
-    if (o.out && !fpcli::check_image_format("fastphong-render", o.out)) {
+    if (o.out && (rc = fpcli::check_image_format("fastphong-render", o.out)) != 0) {
         fp_scene_free(&scene);
-        return FP_EXIT_USAGE;
+        return rc;
     }
     if (!o.shading_given && info.has_shading) {
         for (int i = 0; i < 4; i++)
@@ -245,4 +248,13 @@ int main(int argc, char **argv)
     fp_context_destroy(ctx);
     fp_scene_free(&scene);
     return rc;
+}
+
+/* `fastphong-render --batch FILE`: one render per line (cli.h), e.g. the
+ * regression suite's cases in one process. */
+int main(int argc, char **argv)
+{
+    fp_cli_set_tool("fastphong-render");
+    int rc = fpcli::run_batch(argc, argv, render_main);
+    return rc >= 0 ? rc : render_main(argc, argv);
 }

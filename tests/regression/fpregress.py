@@ -1,10 +1,13 @@
-"""Shared helpers of the regression scripts (update_refs.py, run_case.py,
-measure.py): the case list (cases.txt) and running the renderers."""
+"""Shared helpers of the regression scripts (update_refs.py, run_scene.py,
+measure.py): the case list (cases.txt), running the renderers (one image
+per process, or many in one process with the tools' --batch mode) and the
+batch image comparison (regress_compare)."""
 
 import json
 import os
 import subprocess
 import sys
+import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SOURCE_ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -91,3 +94,63 @@ def render(tool, case, mode, size, out, clear_alpha=None, extra=(), env=None):
     if rc != 0:
         raise RuntimeError('%s failed (exit %d)' % (' '.join(cmd), rc))
     return data
+
+
+def render_args(case, mode, size, out, clear_alpha=None, extra=()):
+    """The arguments of one render of case in mode (both renderers)."""
+    args = case.source_args() + ['--shading', mode, '--size', size, '--out', out] + list(extra)
+    if clear_alpha is not None:
+        args += ['--clear-alpha', str(clear_alpha)]
+    return args
+
+
+def render_batch(tool, runs, env=None):
+    """Renders many images in one process of fastphong-render or
+    fastphong-ref (--batch: one line of tab-separated arguments per run).
+    runs: a list of argument lists (render_args).  Returns a list with,
+    per run, its JSON dict, or None when it failed (its messages are on
+    stderr)."""
+    with tempfile.NamedTemporaryFile('w', suffix='.batch', delete=False) as f:
+        for args in runs:
+            if any('\t' in a or '\n' in a for a in args):
+                raise RuntimeError('argument with a tab or newline: %r' % args)
+            f.write('\t'.join(args) + '\n')
+        batch = f.name
+    try:
+        p = subprocess.run([tool, '--batch', batch], stdout=subprocess.PIPE,
+                           stderr=subprocess.PIPE, universal_newlines=True, env=env)
+    finally:
+        os.remove(batch)
+    if p.stderr:
+        sys.stderr.write(p.stderr)
+    lines = [json.loads(l) for l in p.stdout.splitlines() if l.strip().startswith('{')]
+    if len(lines) != len(runs):
+        raise RuntimeError('%s --batch: %d result lines for %d runs (exit %d)'
+                           % (tool, len(lines), len(runs), p.returncode))
+    return [None if 'batch_line' in d else d for d in lines]
+
+
+def compare_batch(tool, pairs):
+    """Compares image pairs in one regress_compare process (OpenImageIO's
+    ImageBufAlgo::compare, as idiff).  pairs: tuples (name, image, reference,
+    fail, failpercent, warn, warnpercent, diff path or '-', diff scale), the
+    thresholds in idiff's units.  Prints the reports; returns {name:
+    'PASS' | 'WARNING' | 'FAILURE...'} (a pair without a result line is
+    missing)."""
+    with tempfile.NamedTemporaryFile('w', suffix='.jobs', delete=False) as f:
+        for p in pairs:
+            f.write('\t'.join('%.6g' % x if isinstance(x, float) else str(x) for x in p) + '\n')
+        jobs = f.name
+    try:
+        p = subprocess.run([tool, jobs], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                           universal_newlines=True)
+    finally:
+        os.remove(jobs)
+    results = {}
+    names = {x[0] for x in pairs}
+    for line in p.stdout.splitlines():
+        print(line)
+        head, sep, rest = line.partition(': ')
+        if sep and head in names and rest.split(':')[0] in ('PASS', 'WARNING', 'FAILURE'):
+            results[head] = rest
+    return results

@@ -2,7 +2,8 @@
 #
 # Every test renders a scene with fastphong-render and compares it with a
 # reference that real Mesa made (data/ref/, `ninja update-refs`; never our
-# own output) using OpenImageIO's idiff.  Cases: cases.txt, one scene per
+# own output) with OpenImageIO's ImageBufAlgo::compare, the comparison of
+# idiff (regress_compare, many pairs per process).  Cases: cases.txt, one scene per
 # line with the modes that have references; each scene is tested in those
 # modes and, where it has a phong reference, in fastphong mode against it:
 #   flat      vs Mesa fixed-function GL_FLAT
@@ -20,10 +21,9 @@
 
 fs = import('fs')
 python = import('python').find_installation('python3')
-idiff = find_program('idiff', required : false)
 
-if not (have_oiio and idiff.found())
-  message('regression suite disabled: needs OpenImageIO (fastphong-render) and idiff (openimageio-tools)')
+if not have_oiio
+  message('regression suite disabled: needs OpenImageIO (fastphong-render, regress_compare)')
   subdir_done()
 endif
 
@@ -84,14 +84,19 @@ fastphong_thresholds = {
   'bunny'       : ['16', '0.015', '4', '0.08'],
 }
 
+regress_compare = executable('regress_compare', 'regress_compare.cpp',
+                             dependencies : oiio_dep)
+
 # cases.txt: `id source modes... [live]`, `size WxH`, comments with '#'.
+# One test per scene (run_scene.py): its modes rendered in one
+# fastphong-render process and compared in one regress_compare process, a
+# pass/fail line per case (ID-MODE) in the test's log.
 foreach line : fs.read('cases.txt').split('\n')
   words = line.strip().split()
   if words.length() < 3 or words[0].startswith('#') or words[0] == 'size'
     continue
   endif
   id = words[0]
-  live = words[-1] == 'live'
   modes = []
   foreach w : words
     if w in ['flat', 'gouraud', 'phong']
@@ -101,30 +106,29 @@ foreach line : fs.read('cases.txt').split('\n')
   if 'phong' in modes
     modes += 'fastphong'
   endif
+  threshold_args = []
   foreach mode : modes
     t = mode == 'fastphong' ? fastphong_thresholds[id] : thresholds[mode]
-    test('@0@-@1@'.format(id, mode), python,
-         args : [files('run_case.py'), '--render', fastphong_render,
-                 '--idiff', idiff.full_path(), '--case', id, '--mode', mode,
-                 '--log-dir', regress_log_dir,
-                 '--fail', t[0], '--failpercent', t[1],
-                 '--warn', t[2], '--warnpercent', t[3]]
-                + ref_tool_args,
-         depends : ref_deps,
-         env : regress_env,
-         suite : 'regression',
-         timeout : 150)
+    threshold_args += ['--thresholds', '@0@=@1@'.format(mode, ','.join(t))]
   endforeach
+  test(id, python,
+       args : [files('run_scene.py'), '--render', fastphong_render,
+               '--compare', regress_compare, '--case', id,
+               '--log-dir', regress_log_dir] + threshold_args + ref_tool_args,
+       depends : ref_deps + [fastphong_render, regress_compare],
+       env : regress_env,
+       suite : 'regression',
+       timeout : 150)
 endforeach
 
 # The stored references are still what the installed Mesa renders (within
 # 1/255 on 99.9% of pixels, Mesa-against-Mesa noise): notices Mesa or driver
 # changes that would make the refs stale.
 test('refs-current', python,
-     args : [files('update_refs.py'), '--check', '--idiff', idiff.full_path(),
+     args : [files('update_refs.py'), '--check', '--compare', regress_compare,
              '--log-dir', regress_log_dir / 'refs-current',
              '--ref', ref_path],
-     depends : ref_deps,
+     depends : ref_deps + [regress_compare],
      env : regress_env,
      suite : 'regression',
      # timeout: 9x the 84 s measured on the shared development machine

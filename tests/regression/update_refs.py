@@ -2,7 +2,7 @@
 """Regenerates the golden references in data/ref/ with real Mesa.
 
   update_refs.py --ref fastphong-ref [--out DIR] [--backend osmesa]
-  update_refs.py --ref fastphong-ref --check --idiff idiff --log-dir D
+  update_refs.py --ref fastphong-ref --check --compare regress_compare --log-dir D
 
 For every case of cases.txt that is not `live` and every mode it lists,
 renders DIR/ID-MODE.png with fastphong-ref (OSMesa, llvmpipe unless
@@ -11,17 +11,19 @@ GL_RENDERER, GL_VERSION, depth bits, image size and one line per image.
 Called by `ninja update-refs` (meson run target).
 
 --check renders the same images into D instead and compares each with the
-stored one with idiff (more than 0.1% of pixels off by over 1/255 fails;
+stored one as idiff does (regress_compare, OpenImageIO's
+ImageBufAlgo::compare; more than 0.1% of pixels off by over 1/255 fails;
 the exact match is reported): the regression test
 `refs-current`, which notices when the installed Mesa no longer makes the
 stored references.  Exit 77 when fastphong-ref cannot run OSMesa.
+All images are rendered in one fastphong-ref process (--batch) and, with
+--check, compared in one regress_compare process.
 """
 
 import argparse
 import datetime
 import hashlib
 import os
-import subprocess
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -50,7 +52,7 @@ def main():
     ap.add_argument('--out', default=fr.REF_DIR)
     ap.add_argument('--backend', default='osmesa')
     ap.add_argument('--check', action='store_true')
-    ap.add_argument('--idiff', default='idiff')
+    ap.add_argument('--compare', default='')
     ap.add_argument('--log-dir', default='.')
     args = ap.parse_args()
 
@@ -64,41 +66,52 @@ def main():
     lines = []
     info = None
     failed = []
-    for case, mode in jobs:
+    paths = [os.path.join(out_dir, ('live-' if args.check else '') + '%s-%s.png' % (c.id, m))
+             for c, m in jobs]
+    try:
+        infos = fr.render_batch(args.ref, [
+            fr.render_args(c, m, size, p, extra=['--backend', args.backend])
+            for (c, m), p in zip(jobs, paths)])
+    except RuntimeError as e:
+        infos = [None] * len(jobs)
+        print(e)
+    if None in infos:
+        if args.check and infos[0] is None:
+            print('SKIP: fastphong-ref cannot render with %s (messages above)' % args.backend)
+            return 77
+        print('FAIL: fastphong-ref failed on %s' % ', '.join(
+            '%s-%s' % (c.id, m) for (c, m), i in zip(jobs, infos) if i is None))
+        return 1
+    info = infos[-1]
+    pairs = []
+    for (case, mode), path, i in zip(jobs, paths, infos):
         name = '%s-%s.png' % (case.id, mode)
-        path = os.path.join(out_dir, name if not args.check else 'live-' + name)
-        try:
-            info = fr.render(args.ref, case, mode, size, path,
-                             extra=['--backend', args.backend])
-        except RuntimeError as e:
-            if args.check and not lines:
-                print('SKIP: fastphong-ref cannot render with %s: %s' % (args.backend, e))
-                return 77
-            raise
         src = ' '.join(case.source_args()).replace(fr.SOURCE_ROOT + '/', '')
         lines.append('  %-24s %s  %s --shading %s  (%s)' % (
-            name, sha256(path)[:16], src, mode, info['pipeline']))
+            name, sha256(path)[:16], src, mode, i['pipeline']))
         if args.check:
-            stored = os.path.join(args.out, name)
-            diff = os.path.join(out_dir, 'live-' + name.replace('.png', '-diff.png'))
             # Within 1/255 on all but 0.1% of the pixels: Mesa against Mesa
             # (EGL FBO against OSMesa) differs by 1 on up to 0.017%, which a
             # CPU-feature change of llvmpipe's code generation can also cause
             # on another machine; a change in what Mesa renders is larger.
-            p = subprocess.run([args.idiff, '-fail', '0.004', '-failpercent', '0.1',
-                                '-warn', '0', '-abs',
-                                '-scale', '16', '-od', '-o', diff, path, stored],
-                               stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                               universal_newlines=True)
-            status = 'same' if p.returncode == 0 else 'DIFFERENT (idiff exit %d)' % p.returncode
-            print('%s: %s' % (name, status))
-            if p.returncode != 0:
-                print(p.stdout)
-                failed.append(name)
-            else:
-                os.remove(path)
+            # As `idiff -fail 0.004 -failpercent 0.1 -warn 0 -abs -scale 16
+            # -od` with only its exit 0 accepted: warn 0 makes any differing
+            # pixel a warning, so what passes is an exact match.
+            diff = os.path.join(out_dir, 'live-' + name.replace('.png', '-diff.png'))
+            pairs.append((name, path, os.path.join(args.out, name), 0.004, 0.1, 0.0, 0.0,
+                          diff, 16))
         else:
             print('wrote %s' % path)
+    if args.check:
+        results = fr.compare_batch(args.compare, pairs)
+        for (name, path, *_rest) in pairs:
+            r = results.get(name, 'FAILURE: no result from regress_compare')
+            same = r == 'PASS'
+            print('%s: %s' % (name, 'same' if same else 'DIFFERENT (%s)' % r))
+            if same:
+                os.remove(path)
+            else:
+                failed.append(name)
 
     if args.check:
         stored = read_manifest(os.path.join(args.out, 'MANIFEST'))
