@@ -60,14 +60,16 @@ def tool_env():
     return env
 
 
-def run(cmd, cwd=None, limit_fsize=None, timeout=120):
+def run(cmd, cwd=None, limit_fsize=None, timeout=120, env_extra=None):
     def pre():
         if limit_fsize is not None:
             # a full disk: writes past the limit fail with EFBIG
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
             resource.setrlimit(resource.RLIMIT_FSIZE, (limit_fsize, limit_fsize))
+    env = tool_env()
+    env.update(env_extra or {})
     return subprocess.run(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                          stdin=subprocess.DEVNULL, timeout=timeout, env=tool_env(),
+                          stdin=subprocess.DEVNULL, timeout=timeout, env=env,
                           preexec_fn=pre if limit_fsize is not None else None)
 
 
@@ -230,6 +232,31 @@ def conventions(opt, res):
                 res.fail(name + ' (with room)', 'exit %d, files %s' % (p.returncode, os.listdir(tmp)))
             else:
                 res.ok(name + ' (with room)')
+    # a missing image module (fastphong-image.so, apps/common/cli.h) is a
+    # broken installation, a runtime failure (1), not a usage error (2)
+    missing = {'FASTPHONG_IMAGE_MODULE': os.path.join(base, 'no-such-module.so')}
+    for tool, args in (('render', ['--scene', 'sphere', '--size', '16x16', '--out', 'out.png']),
+                       ('ref', ['--scene', 'sphere', '--size', '16x16', '--out', 'out.png']),
+                       ('compare', ['--diff', 'd.png', 'a.png', 'b.png'])):
+        name = '%s without the image module' % tool
+        if not getattr(opt, tool):
+            res.skip(name, 'tool not built')
+            continue
+        tmp = tempfile.mkdtemp(dir=base)
+        for n in ('a.png', 'b.png') if tool == 'compare' else ():
+            with open(os.path.join(tmp, n), 'wb') as f:
+                f.write(b'not a png')
+        before = sorted(os.listdir(tmp))
+        p = run([os.path.abspath(getattr(opt, tool))] + args, cwd=tmp, env_extra=missing)
+        err = p.stderr.decode()
+        if (p.returncode != 1 or "cannot load the image module '%s'" % missing[
+                'FASTPHONG_IMAGE_MODULE'] not in err or check_stderr(tool, err)
+                or sorted(os.listdir(tmp)) != before):
+            res.fail(name, 'exit %d (want 1), stderr %r, files %s'
+                     % (p.returncode, err, os.listdir(tmp)))
+        else:
+            res.ok(name)
+
     if opt.render:
         tmp = tempfile.mkdtemp(dir=base)
         csv = os.path.join(tmp, 'stats.csv')
