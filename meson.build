@@ -16,3 +16,6 @@ subdir('lib')
 subdir('apps')
 subdir('tests')
 subdir('bench')
+# the CLI cases of the bench programs: after bench/, whose programs they run
+# (suites cli and bench; `bash quickstart.sh test` runs all but bench)
+subdir('tests/cli/bench')

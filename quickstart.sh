@@ -2,7 +2,8 @@
 # quickstart.sh - the two Quick start commands of README.md.
 #   bash quickstart.sh render [DIR]  render the built-in default scene in
 #                                    every shading mode into DIR (out/default)
-#   bash quickstart.sh test          build and run the full test suite
+#   bash quickstart.sh test          build what the tests need and run the
+#                                    test suite (all but the suite bench)
 # Each installs missing Debian packages (apt-get, as root), configures and
 # builds in build/, then runs.  Safe to run again.
 # FP_WERROR=1 builds with -Werror (CI).  FP_BUILD_DIR overrides build/.
@@ -31,7 +32,7 @@ install_deps() {
     fi
 }
 
-build() {
+configure() {
     local opts=(-Dbuildtype=debugoptimized)
     [ "${FP_WERROR:-0}" = 1 ] && opts+=(-Dwerror=true)
     if [ -f "$BUILD/build.ninja" ]; then
@@ -39,6 +40,10 @@ build() {
     else
         meson setup "$BUILD" "${opts[@]}" >/dev/null
     fi
+}
+
+build() {
+    configure
     ninja -C "$BUILD" | tail -n 3
 }
 
@@ -56,8 +61,12 @@ render)
     ;;
 test)
     install_deps
-    build
-    meson test -C "$BUILD" --print-errorlogs --num-processes 2
+    configure
+    # meson test builds only what the tests depend on; the suite bench (the
+    # bench programs' CLI cases) is left out, so bench/ is not built here
+    # (the render command builds everything; CI builds and tests bench/ in
+    # its sanitizer stages, .ci/run)
+    meson test -C "$BUILD" --print-errorlogs --num-processes 2 --no-suite bench
     ;;
 *)
     echo "usage: bash quickstart.sh render [DIR] | test" >&2

@@ -72,7 +72,18 @@ if have_oiio
                                                / 'fastphong' / 'fastphong-image.so'),
       '-DFP_INSTALL_BINDIR="@0@"'.format(get_option('prefix') / get_option('bindir'))],
     dependencies : [fastphong_dep, fp_opt_dep, dl_dep])
+  # Every program using the helpers needs the module at run time, though it
+  # does not link it: a generated (empty) header that depends on the module
+  # is in the dependency's sources, so building any of the programs builds
+  # the module first (`meson test` builds only what its tests depend on).
+  fp_image_module_stamp = custom_target('fp-image-module-stamp',
+    output : 'fp_image_module_built.h',
+    command : [import('python').find_installation(), '-c',
+               'import sys; open(sys.argv[1], "w").write("/* fastphong-image.so is built */\\n")',
+               '@OUTPUT@'],
+    depends : fp_image_module)
   fp_cli_lazy_dep = declare_dependency(link_with : fp_cli_lib,
+                                       sources : fp_image_module_stamp,
                                        include_directories : include_directories('common'),
                                        dependencies : [fp_opt_dep, dl_dep])
   fp_cli_dep = declare_dependency(dependencies : [fp_cli_lazy_dep, oiio_dep])

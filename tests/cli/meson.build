@@ -13,10 +13,13 @@ cli_args = [files('run_cli.py'),
             '--good', meson.current_source_dir() / 'good',
             '--cases', files('cases.txt'),
             '--vtk', have_vtk ? '1' : '0',
-            '--render', fastphong_render,
-            # bench/ is configured after tests/: its programs by path
-            '--accuracy', meson.project_build_root() / 'bench' / 'accuracy',
-            '--traversal', meson.project_build_root() / 'bench' / 'traversal']
+            '--render', fastphong_render]
+# The bench programs' cases (accuracy, traversal): tests/cli/bench, wired
+# in the top-level meson.build after bench/ (the test 'cli-bench', suites
+# cli and bench), so that a run without the suite bench builds no bench
+# program.
+cli_bench_args = cli_args + ['--tools', 'accuracy,traversal', 'bad', 'conventions']
+cli_args += ['--tools', 'render,ref,viewer,compare']
 cli_deps = [fastphong_render]
 if have_fastphong_ref
   cli_args += ['--ref', fastphong_ref]

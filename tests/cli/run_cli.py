@@ -6,6 +6,11 @@
     run_cli.py [tool paths] formats     every mesh format renders as its OBJ
     run_cli.py [tool paths] viewer      the viewer's keys under xvfb-run
 
+--tools a,b restricts bad and conventions to those tools (the bench
+programs' cases run as their own test, tests/cli/bench).  With
+FASTPHONG_CLI_SUBSET=asan in the environment, bad runs only the cases
+marked [asan] in cases.txt (CI's sanitizer stage).
+
 Each prints one line per check and a closing 'N passed, N failed' line;
 exits 0 when all passed, 1 otherwise, 77 when nothing could run.
 """
@@ -92,7 +97,9 @@ def new_tmp(base):
     return d
 
 
-def parse_cases(path):
+def parse_cases(path, subset=False):
+    """The cases of cases.txt: (lineno, tools, exit, args, fragment).  With
+    subset, only the lines marked '[asan]' (the sanitizer stage's sample)."""
     cases = []
     with open(path) as f:
         for lineno, line in enumerate(f, 1):
@@ -102,6 +109,11 @@ def parse_cases(path):
             parts = [p.strip() for p in line.split('|', 3)]
             if len(parts) != 4:
                 raise SystemExit('%s:%d: want TOOLS | EXIT | ARGS | FRAGMENT' % (path, lineno))
+            marked = parts[0].startswith('[asan]')
+            if marked:
+                parts[0] = parts[0][len('[asan]'):].strip()
+            if subset and not marked:
+                continue
             tools = []
             for t in parts[0].split(','):
                 t = t.strip()
@@ -168,8 +180,14 @@ def run_case(opt, base, lineno, tool, code, args, frag):
 def bad_inputs(opt, res):
     import concurrent.futures
     base = tempfile.mkdtemp(prefix='fp-cli-')
+    subset = os.environ.get('FASTPHONG_CLI_SUBSET', '') == 'asan'
     jobs = [(lineno, tool, code, args, frag)
-            for lineno, tools, code, args, frag in parse_cases(opt.cases) for tool in tools]
+            for lineno, tools, code, args, frag in parse_cases(opt.cases, subset)
+            for tool in tools if tool in opt.tools]
+    if subset:
+        print('FASTPHONG_CLI_SUBSET=asan: the %d runs of the cases marked [asan] '
+              '(of %d runs in all)' % (len(jobs), sum(
+                  1 for c in parse_cases(opt.cases) for t in c[1] if t in opt.tools)))
     # two at a time: the machine has two cores, and each tool start is
     # mostly its shared libraries' start-up
     with concurrent.futures.ThreadPoolExecutor(max_workers=2) as ex:
@@ -184,7 +202,7 @@ def bad_inputs(opt, res):
 
 def conventions(opt, res):
     import re
-    for tool in TOOLS:
+    for tool in opt.tools:
         exe = getattr(opt, tool)
         if not exe:
             res.skip('%s --help' % tool, 'tool not built')
@@ -208,7 +226,7 @@ def conventions(opt, res):
     # a full disk (item 3): image writers and --stats report it, and no
     # partial file is left, neither at the path nor as a temporary file
     base = tempfile.mkdtemp(prefix='fp-cli-disk-')
-    for tool in ('render', 'ref'):
+    for tool in [t for t in ('render', 'ref') if t in opt.tools]:
         exe = getattr(opt, tool)
         if not exe:
             res.skip('%s full disk' % tool, 'tool not built')
@@ -238,6 +256,8 @@ def conventions(opt, res):
     for tool, args in (('render', ['--scene', 'sphere', '--size', '16x16', '--out', 'out.png']),
                        ('ref', ['--scene', 'sphere', '--size', '16x16', '--out', 'out.png']),
                        ('compare', ['--diff', 'd.png', 'a.png', 'b.png'])):
+        if tool not in opt.tools:
+            continue
         name = '%s without the image module' % tool
         if not getattr(opt, tool):
             res.skip(name, 'tool not built')
@@ -257,7 +277,7 @@ def conventions(opt, res):
         else:
             res.ok(name)
 
-    if opt.render:
+    if opt.render and 'render' in opt.tools:
         tmp = tempfile.mkdtemp(dir=base)
         csv = os.path.join(tmp, 'stats.csv')
         p = run([opt.render, '--scene', 'default', '--size', '128x128', '--stats', csv],
@@ -277,13 +297,21 @@ def conventions(opt, res):
             res.ok('render checks --out first')
 
 
-def render_image(opt, tool, args, out):
-    exe = getattr(opt, tool)
-    p = run([exe] + args + ['--size', '64x64', '--out', out])
-    if p.returncode != 0:
-        raise RuntimeError('%s %s: exit %d: %s' % (tool, ' '.join(args), p.returncode,
-                                                   p.stderr.decode().strip()))
-    return out
+def render_images(opt, tool, runs, tmp):
+    """Renders [(args, out)] at 64x64 in one process of the tool (--batch,
+    one line of tab-separated arguments per run): the images of 'formats'
+    pay the tool's start-up once.  Returns the outputs."""
+    batch = os.path.join(tmp, '%s.batch' % tool)
+    with open(batch, 'w') as f:
+        for args, out in runs:
+            f.write('\t'.join(args + ['--size', '64x64', '--out', out]) + '\n')
+    p = run([getattr(opt, tool), '--batch', batch])
+    lines = p.stdout.decode().splitlines()
+    if p.returncode != 0 or len(lines) != len(runs):
+        raise RuntimeError('%s --batch: exit %d, %d result lines for %d runs: %s'
+                           % (tool, p.returncode, len(lines), len(runs),
+                              p.stderr.decode().strip()))
+    return [out for _, out in runs]
 
 
 def same_image(opt, a, b):
@@ -303,36 +331,37 @@ def formats(opt, res):
         if not getattr(opt, tool):
             res.skip('%s formats' % tool, 'tool not built')
             continue
+        # the loading is shared: fastphong-ref samples one format
+        exts = ('ply', 'stl', 'vtp', 'vtk') if tool == 'render' else ('stl',)
+        out = lambda n: os.path.join(tmp, '%s-%s.png' % (tool, n))
+        runs = [(['--mesh', g('pyramid.obj')], out('obj'))]
+        runs += [(['--mesh', g('pyramid.' + ext)], out(ext)) for ext in exts]
+        if tool == 'render':
+            runs += [(['--mesh', g('pyramid.obj'), '--no-normals'], out('facet')),
+                     (['--mesh', g('pyramid-normals.obj'), '--no-normals'], out('facet-vn')),
+                     (['--mesh', g('pyramid.obj'), '--flip-normals'], out('flip'))]
         try:
-            ref = render_image(opt, tool, ['--mesh', g('pyramid.obj')],
-                               os.path.join(tmp, '%s-obj.png' % tool))
-            # the loading is shared: fastphong-ref samples one format
-            for ext in ('ply', 'stl', 'vtp', 'vtk') if tool == 'render' else ('stl',):
-                name = '%s: pyramid.%s renders as pyramid.obj' % (tool, ext)
-                img = render_image(opt, tool, ['--mesh', g('pyramid.' + ext)],
-                                   os.path.join(tmp, '%s-%s.png' % (tool, ext)))
-                if same_image(opt, ref, img):
-                    res.ok(name)
-                else:
-                    res.fail(name, 'images differ: %s %s' % (ref, img))
-            if tool != 'render':
-                continue
-            facet = render_image(opt, tool, ['--mesh', g('pyramid.obj'), '--no-normals'],
-                                 os.path.join(tmp, '%s-facet.png' % tool))
-            facet_vn = render_image(opt, tool, ['--mesh', g('pyramid-normals.obj'),
-                                                '--no-normals'],
-                                    os.path.join(tmp, '%s-facet-vn.png' % tool))
-            flip = render_image(opt, tool, ['--mesh', g('pyramid.obj'), '--flip-normals'],
-                                os.path.join(tmp, '%s-flip.png' % tool))
-            checks = [
-                ('--no-normals differs from smooth normals', not same_image(opt, ref, facet)),
-                ('--no-normals ignores the file\'s normals', same_image(opt, facet, facet_vn)),
-                ('--flip-normals shows the inside', not same_image(opt, ref, flip)),
-            ]
-            for n, good in checks:
-                (res.ok if good else lambda x: res.fail(x, 'images'))('%s: %s' % (tool, n))
+            render_images(opt, tool, runs, tmp)
         except RuntimeError as e:
             res.fail('%s formats' % tool, str(e))
+            continue
+        ref = out('obj')
+        for ext in exts:
+            name = '%s: pyramid.%s renders as pyramid.obj' % (tool, ext)
+            if same_image(opt, ref, out(ext)):
+                res.ok(name)
+            else:
+                res.fail(name, 'images differ: %s %s' % (ref, out(ext)))
+        if tool != 'render':
+            continue
+        checks = [
+            ('--no-normals differs from smooth normals', not same_image(opt, ref, out('facet'))),
+            ('--no-normals ignores the file\'s normals',
+             same_image(opt, out('facet'), out('facet-vn'))),
+            ('--flip-normals shows the inside', not same_image(opt, ref, out('flip'))),
+        ]
+        for n, good in checks:
+            (res.ok if good else lambda x: res.fail(x, 'images'))('%s: %s' % (tool, n))
 
 
 def viewer(opt, res):
@@ -387,16 +416,23 @@ def main():
     ap.add_argument('--corpus', required=True)
     ap.add_argument('--good', required=True)
     ap.add_argument('--cases', required=True)
-    ap.add_argument('what', choices=['bad', 'conventions', 'formats', 'viewer'])
+    ap.add_argument('--tools', default=','.join(TOOLS),
+                    help='the tools whose cases run (bad, conventions)')
+    ap.add_argument('what', nargs='+', choices=['bad', 'conventions', 'formats', 'viewer'])
     opt = ap.parse_args()
+    opt.tools = [t for t in opt.tools.split(',') if t]
+    for t in opt.tools:
+        if t not in TOOLS:
+            ap.error('unknown tool %s' % t)
     res = Results()
     # every temporary directory below one, removed at the end
     import shutil
     top = tempfile.mkdtemp(prefix='fp-cli-run-')
     tempfile.tempdir = top
     try:
-        {'bad': bad_inputs, 'conventions': conventions, 'formats': formats,
-         'viewer': viewer}[opt.what](opt, res)
+        for what in opt.what:
+            {'bad': bad_inputs, 'conventions': conventions, 'formats': formats,
+             'viewer': viewer}[what](opt, res)
     finally:
         tempfile.tempdir = None
         shutil.rmtree(top, ignore_errors=True)
