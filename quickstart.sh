@@ -33,7 +33,10 @@ install_deps() {
 }
 
 configure() {
-    local opts=(-Dbuildtype=debugoptimized)
+    # -O2 without debug info (asserts stay on): the C++ tools and tests
+    # compile ~25% faster without it, and neither command needs a debugger
+    # (a developer's own `meson setup build` keeps debugoptimized's -g)
+    local opts=(-Doptimization=2 -Ddebug=false -Db_ndebug=false)
     [ "${FP_WERROR:-0}" = 1 ] && opts+=(-Dwerror=true)
     if [ -f "$BUILD/build.ninja" ]; then
         meson configure "$BUILD" "${opts[@]}" >/dev/null

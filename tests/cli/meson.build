@@ -36,7 +36,13 @@ if is_variable('fastphong_viewer')
     cli_args += ['--xvfb-run', xvfb_run.full_path()]
   endif
 endif
+# MALLOC_PERTURB_=0: meson sets a random MALLOC_PERTURB_ by default, which
+# makes glibc fill every allocation and every freed block; the tool
+# processes these tests start are mostly OpenImageIO, VTK and Mesa (LLVM)
+# start-up and allocation, and the filling more than doubled their CPU time
+# (tests/README.md).  The library's own tests (unit, api, fuzz) keep it.
 cli_env = environment()
+cli_env.set('MALLOC_PERTURB_', '0')
 cli_env.set('PYTHONDONTWRITEBYTECODE', '1')
 foreach what : ['bad', 'conventions', 'formats', 'viewer']
   test('cli-' + what, cli_python, args : cli_args + [what], depends : cli_deps,

@@ -27,7 +27,13 @@ if not have_oiio
   subdir_done()
 endif
 
+# MALLOC_PERTURB_=0: meson sets a random MALLOC_PERTURB_ by default, which
+# makes glibc fill every allocation and every freed block; the tool
+# processes these tests start are mostly OpenImageIO, VTK and Mesa (LLVM)
+# start-up and allocation, and the filling more than doubled their CPU time
+# (tests/README.md).  The library's own tests (unit, api, fuzz) keep it.
 regress_env = environment()
+regress_env.set('MALLOC_PERTURB_', '0')
 regress_env.set('PYTHONDONTWRITEBYTECODE', '1')
 regress_env.set('FASTPHONG_REGRESS_VTK', have_vtk ? '1' : '0')
 regress_log_dir = meson.project_build_root() / 'meson-logs' / 'regression'

@@ -12,6 +12,12 @@ if not have_fastphong_stats
   subdir_done()
 endif
 
+# MALLOC_PERTURB_=0: meson sets a random MALLOC_PERTURB_ by default, which
+# makes glibc fill every allocation and every freed block; the tool
+# processes these tests start are mostly OpenImageIO, VTK and Mesa (LLVM)
+# start-up and allocation, and the filling more than doubled their CPU time
+# (tests/README.md).  The library's own tests (unit, api, fuzz, and overlap here) keep it.
+stats_env = environment({'FASTPHONG_SHARED_DATA' : shared_data, 'MALLOC_PERTURB_' : '0'})
 test_stats = executable('test_stats', 'test_stats.cpp',
                         dependencies : [vtk_stats_dep, oiio_dep])
 stats_work = meson.current_build_dir() / 'work'
@@ -28,15 +34,15 @@ foreach name, args : coverage_cases
   test('coverage-' + name, test_stats,
        args : [fastphong_stats, stats_work / 'coverage-' + name, 'coverage', name,
                '--size', '512x512', '--shading', 'flat'] + args,
-       depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 90)
+       depends : fastphong_stats, suite : 'stats', env : stats_env, timeout : 90)
 endforeach
 test('consistency', test_stats,
      args : [fastphong_stats, stats_work / 'consistency', 'consistency',
              '--scene', 'default', '--size', '256x256'],
-     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 150)
+     depends : fastphong_stats, suite : 'stats', env : stats_env, timeout : 150)
 test('single-triangle', test_stats,
      args : [fastphong_stats, stats_work / 'single', 'single', src / 'one-triangle.obj'],
-     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 60)
+     depends : fastphong_stats, suite : 'stats', env : stats_env, timeout : 60)
 test('bad-input', test_stats,
      args : [fastphong_stats, stats_work / 'bad-input', 'bad-input', src],
-     depends : fastphong_stats, suite : 'stats', env : test_env, timeout : 240)
+     depends : fastphong_stats, suite : 'stats', env : stats_env, timeout : 240)
