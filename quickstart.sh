@@ -2,7 +2,8 @@
 # quickstart.sh - the two Quick start commands of README.md.
 #   bash quickstart.sh render [DIR]  render the built-in default scene in
 #                                    every shading mode into DIR (out/default)
-#   bash quickstart.sh test          build and run the full test suite
+#   bash quickstart.sh test          build what the tests need and run the
+#                                    test suite (all but the suite bench)
 # Each installs missing Debian packages (apt-get, as root), configures and
 # builds in build/, then runs.  Safe to run again.
 # FP_WERROR=1 builds with -Werror (CI).  FP_BUILD_DIR overrides build/.
@@ -31,14 +32,21 @@ install_deps() {
     fi
 }
 
-build() {
-    local opts=(-Dbuildtype=debugoptimized)
+configure() {
+    # -O2 without debug info (asserts stay on): the C++ tools and tests
+    # compile ~25% faster without it, and neither command needs a debugger
+    # (a developer's own `meson setup build` keeps debugoptimized's -g)
+    local opts=(-Doptimization=2 -Ddebug=false -Db_ndebug=false)
     [ "${FP_WERROR:-0}" = 1 ] && opts+=(-Dwerror=true)
     if [ -f "$BUILD/build.ninja" ]; then
         meson configure "$BUILD" "${opts[@]}" >/dev/null
     else
         meson setup "$BUILD" "${opts[@]}" >/dev/null
     fi
+}
+
+build() {
+    configure
     ninja -C "$BUILD" | tail -n 3
 }
 
@@ -56,8 +64,12 @@ render)
     ;;
 test)
     install_deps
-    build
-    meson test -C "$BUILD" --print-errorlogs --num-processes 2
+    configure
+    # meson test builds only what the tests depend on; the suite bench (the
+    # bench programs' CLI cases) is left out, so bench/ is not built here
+    # (the render command builds everything; CI builds and tests bench/ in
+    # its sanitizer stages, .ci/run)
+    meson test -C "$BUILD" --print-errorlogs --num-processes 2 --no-suite bench
     ;;
 *)
     echo "usage: bash quickstart.sh render [DIR] | test" >&2
