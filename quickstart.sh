@@ -65,11 +65,9 @@ render)
 test)
     install_deps
     configure
-    # meson test builds only what the tests depend on; the suite bench (the
-    # bench programs' CLI cases) is left out, so bench/ is not built here
-    # (the render command builds everything; CI builds and tests bench/ in
-    # its sanitizer stages, .ci/run)
-    meson test -C "$BUILD" --print-errorlogs --num-processes 2 --no-suite bench
+    # meson test builds what the tests depend on, bench/ included (the
+    # test cli-bench runs the bench programs' command lines)
+    meson test -C "$BUILD" --print-errorlogs --num-processes 2
     ;;
 *)
     echo "usage: bash quickstart.sh render [DIR] | test" >&2
