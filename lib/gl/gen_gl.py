@@ -57,6 +57,10 @@ NOT_LISTED = {
 # size depends on other state: arrays, list names).
 SELF_COMPILED = {'glCallLists', 'glDrawArrays', 'glDrawElements', 'glArrayElement'}
 # GL 1.1 sec. 2.6.3: the only commands allowed between glBegin and glEnd.
+# Commands that do not draw the immediate-mode batch first (glbatch.c):
+# the vertex attributes (generated variants), glBegin/glEnd (they decide
+# themselves) and glArrayElement (it calls the attribute entry points).
+NO_SYNC = {'glBegin', 'glEnd', 'glArrayElement', 'glEdgeFlag', 'glEdgeFlagv'}
 INSIDE_BEGIN = re.compile(r'^gl(Vertex|Color|Index|Normal|TexCoord|MultiTexCoord|'
                           r'EvalCoord|EvalPoint|ArrayElement|Material|EdgeFlag|'
                           r'CallList|End$)')
@@ -218,6 +222,8 @@ def main():
             c.append('        fpgl_error(GL_INVALID_OPERATION, "%s between glBegin and glEnd");' % n)
             c.append('        %s' % ret0)
             c.append('    }')
+        if n not in NO_SYNC and not (n in gen_attr and not n.startswith('glRect')):
+            c.append('    FPGL_SYNC(fpgl_cur);')
         c.append('    %sfpgl_%s(%s);' % ('' if voidret else 'return ', n, cmd.args()))
         c.append('}')
         listed = (n not in NOT_LISTED and n not in SELF_COMPILED and

@@ -52,6 +52,20 @@ typedef struct fpgl_light_shadow {
     float spot_exponent, spot_cutoff, k[3];
 } fpgl_light_shadow;
 
+/* Immediate-mode vertices not yet drawn (glbatch.c): the stored vertices
+ * (position, normal, colour) and the index of each vertex given. */
+typedef struct fpgl_batch {
+    float *pos, *nrm, *col;
+    int nv, capv;
+    uint32_t *idx;
+    int ni, capi;
+    uint32_t *hash;              /* open addressing: vertex + 1, 0 empty */
+    int hmask, hshift, hused;      /* size - 1, 64 - log2(size), entries */
+    int dedupe, hits;            /* repeats looked up / found */
+    GLenum mode;                 /* of every pair in the batch */
+    int pair_start;              /* first index of the open pair */
+} fpgl_batch;
+
 /* An OSMesa context with its GL state. */
 typedef struct fpgl_ctx {
     fp_context *fp;              /* NULL until the first MakeCurrent */
@@ -105,6 +119,11 @@ typedef struct fpgl_ctx {
 
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
+
+    /* immediate-mode batching (glbatch.c) */
+    fpgl_batch batch;
+    int batch_pending;           /* vertices stored or attributes not given to fp */
+    int batch_direct;            /* the open pair runs in the core's immediate mode */
 
     /* pixel store */
     GLint pack_alignment, unpack_alignment;
@@ -168,6 +187,20 @@ void fpgl_attr_normal(float x, float y, float z);
 void fpgl_attr_color(float r, float g, float b, float a);
 void fpgl_attr_texcoord(GLenum unit, float s, float t, float r, float q);
 void fpgl_rect(float x1, float y1, float x2, float y2);
+
+/* Immediate-mode batching (glbatch.c). */
+void fpgl_batch_begin(fpgl_ctx *c, GLenum mode);
+void fpgl_batch_end(fpgl_ctx *c);
+void fpgl_batch_vertex(fpgl_ctx *c, float x, float y, float z);
+/* Draw what is stored (inside glBegin/glEnd: the open pair continues in
+ * the core's immediate mode).  Called by every command but the vertex
+ * attributes before it runs. */
+void fpgl_batch_flush(fpgl_ctx *c);
+void fpgl_batch_free(fpgl_ctx *c);
+#define FPGL_SYNC(c)                                                         \
+    do {                                                                     \
+        if ((c) && (c)->batch_pending) fpgl_batch_flush(c);                  \
+    } while (0)
 
 /* Free the attribute stacks (glattrib.c). */
 void fpgl_attrib_free(fpgl_ctx *c);

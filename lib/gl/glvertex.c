@@ -2,27 +2,18 @@
  * glvertex.c - glBegin/glEnd, current attributes, glRect and the client
  * vertex arrays.  The attribute variants (glVertex2s ... glColor4uiv) are
  * generated from gl.xml and convert to float before reaching the sinks
- * here.  Every primitive mode goes to the core's immediate mode (points
- * and lines: lib/lines.c).
+ * here.  Vertices between glBegin and glEnd are batched (glbatch.c).
  */
 #include "glcontext.h"
 #include <string.h>
 
-static int triangle_mode(GLenum m)
-{
-    return m <= GL_POLYGON;   /* every mode reaches the core */
-}
-
 void fpgl_glBegin(GLenum mode)
 {
     FPGL_FP(fp);
+    (void)fp;
     if (c->in_begin) { fpgl_error(GL_INVALID_OPERATION, "glBegin inside glBegin/glEnd"); return; }
     if (mode > GL_POLYGON) { fpgl_error(GL_INVALID_ENUM, "glBegin: bad mode %s", fpgl_enum_str(mode)); return; }
-    if (triangle_mode(mode)) {
-        fpgl_take(fp);
-        fp_begin(fp, mode);
-        if (fpgl_take(fp)) return;
-    }
+    fpgl_batch_begin(c, mode);   /* every mode reaches the core (lines: lib/lines.c) */
     c->in_begin = 1;
     c->prim = mode;
 }
@@ -30,8 +21,9 @@ void fpgl_glBegin(GLenum mode)
 void fpgl_glEnd(void)
 {
     FPGL_FP(fp);
+    (void)fp;
     if (!c->in_begin) { fpgl_error(GL_INVALID_OPERATION, "glEnd without glBegin"); return; }
-    if (triangle_mode(c->prim)) fp_end(fp);
+    fpgl_batch_end(c);
     c->in_begin = 0;
 }
 
@@ -39,22 +31,26 @@ void fpgl_attr_vertex(float x, float y, float z, float w)
 {
     FPGL_FP(fp);
     /* GL leaves a vertex outside glBegin/glEnd undefined: ignored, no error */
-    if (!c->in_begin || !triangle_mode(c->prim)) return;
-    fp_vertex4f(fp, x, y, z, w);
+    if (!c->in_begin) return;
+    if (!c->batch_direct && w != 1.0f) fpgl_batch_flush(c);   /* the pair goes direct */
+    if (c->batch_direct) fp_vertex4f(fp, x, y, z, w);
+    else fpgl_batch_vertex(c, x, y, z);
 }
 
 void fpgl_attr_normal(float x, float y, float z)
 {
     FPGL_FP(fp);
     c->cur_normal[0] = x; c->cur_normal[1] = y; c->cur_normal[2] = z;
-    fp_normal3f(fp, x, y, z);
+    if (c->batch_direct) fp_normal3f(fp, x, y, z);
+    else c->batch_pending = 1;
 }
 
 void fpgl_attr_color(float r, float g, float b, float a)
 {
     FPGL_FP(fp);
     c->cur_color[0] = r; c->cur_color[1] = g; c->cur_color[2] = b; c->cur_color[3] = a;
-    fp_color4f(fp, r, g, b, a);
+    if (c->batch_direct) fp_color4f(fp, r, g, b, a);
+    else c->batch_pending = 1;
     if (c->enables_bits & 2u) {   /* GL_COLOR_MATERIAL */
         extern void fpgl_mat_shadow(fpgl_ctx *, GLenum, GLenum, const float *);
         fpgl_mat_shadow(c, c->cm_face, c->cm_mode, c->cur_color);

@@ -104,6 +104,7 @@ FPGL_API void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
 {
     if (!c) return;
     if (fpgl_cur == c) fpgl_cur = NULL;
+    fpgl_batch_free(c);
     fpgl_lists_free(c);
     fpgl_attrib_free(c);
     fp_context_destroy(c->fp);
@@ -224,6 +225,7 @@ FPGL_API GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width
     }
     if (width) *width = c->width;
     if (height) *height = c->height;
+    FPGL_SYNC(c);
     if (bytesPerValue) *bytesPerValue = 4;   /* window z * (2^32-1), rows bottom-up */
     if (buffer) *buffer = (void *)(uintptr_t)fp_depth_buffer(c->fp);
     return GL_TRUE;
@@ -298,6 +300,7 @@ void fpgl_flush_to_user(fpgl_ctx *c)
     const uint8_t *src;
     size_t bpp, ustride;
     if (!c || !c->fp || !c->buffer) return;
+    FPGL_SYNC(c);
     src = fp_color_buffer(c->fp, &w, &h, &stride);
     if (!src) return;
     bpp = bytes_per_pixel(c->format);
