@@ -1,16 +1,17 @@
 #!/usr/bin/env python3
 """difftest.py - run one GL program on Mesa and through fastphong, compare.
 
-  difftest.py --prog P --lib DIR --idiff I --log-dir D
+  difftest.py --prog P --lib DIR --compare C --log-dir D
               [--fail F --failpercent Q] [--image NAME=F:Q ...]
               [--ours-env K=V ...] [--mesa-env K=V ...]
 
 The program (tests/gl/*.c, linked with -lOSMesa) runs twice: with the
 system's libOSMesa (Mesa) and with LD_LIBRARY_PATH=DIR (fastphong).  Its
 standard output (glGetError codes, glGet values) must be identical.  Every
-image it wrote into its output directory is compared with idiff: a pixel
-fails when a channel differs by more than F/255; more than Q percent of
-failing pixels fail the test.  On a failure both images and idiff's
+image it dumped into its output directory (gltest.h) is compared by one
+run of glcompare (C, OpenImageIO's ImageBufAlgo::compare): a pixel fails
+when a channel differs by more than F/255; more than Q percent of failing
+pixels fail the image.  On a failure both images (PNG) and their
 |difference| x16 stay in D/NAME/; on success the directory is removed.
 Exit: 0 pass, 1 fail.
 """
@@ -29,19 +30,18 @@ def run(prog, outdir, env, extra):
     return p.returncode, p.stdout, p.stderr
 
 
-def compare(args, img, ours, ref, f, q, diff):
-    cmd = [args.idiff, '-v', '-fail', '%.6g' % (f / 255.0), '-failpercent', '%g' % q,
-           '-abs', '-scale', '16', '-o', diff, ours, ref]
+def compare(args, work, cases):
+    """cases: (name, ours, ref, fail, percent); one glcompare run for all."""
+    if not cases:
+        print('no images')
+        return True
+    cmd = [args.compare, '--keep', work] + ['%s=%s,%s,%.6g,%.6g' % c for c in cases]
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                        universal_newlines=True)
-    summary = ' '.join(l.strip() for l in p.stdout.splitlines()
-                       if 'Mean error' in l or 'Max error' in l or 'over' in l)
-    if p.returncode in (0, 1):
-        print('image %s vs %s: pass (fail > %g/255 on > %g%%) %s' % (img, ref, f, q, summary))
-        return True
-    print('FAIL image %s (idiff exit %d): %s\n  kept %s, %s and |difference| x16 %s'
-          % (img, p.returncode, p.stdout, ref, ours, diff))
-    return False
+    print(p.stdout, end='')
+    if p.returncode not in (0, 1):
+        print('FAIL: %s exits %d' % (args.compare, p.returncode))
+    return p.returncode == 0
 
 
 def finish_refs(args, work, rc_o, out_o, err_o):
@@ -59,12 +59,12 @@ def finish_refs(args, work, rc_o, out_o, err_o):
             ok = False
     print(out_o, end='')
     outdir = os.path.join(work, 'fastphong')
-    images = sorted(f for f in os.listdir(outdir) if f.endswith('.png'))
+    images = sorted(f for f in os.listdir(outdir) if f.endswith('.pix'))
+    cases = []
     for s in args.ref:
         n, path = s.split('=', 1)
-        f, q = (args.fail, args.failpercent)
-        ok = compare(args, n, os.path.join(outdir, n + '.png'), path, f, q,
-                     os.path.join(work, 'diff-ref-' + n + '.png')) and ok
+        cases.append((n + '-vs-ref', os.path.join(outdir, n + '.pix'), path,
+                      args.fail, args.failpercent))
     if args.render:
         out = os.path.join(work, 'render.png')
         cmd = [args.render] + args.render_arg + ['--out', out]
@@ -75,8 +75,8 @@ def finish_refs(args, work, rc_o, out_o, err_o):
             ok = False
         else:
             f, q = (float(x) for x in args.render_threshold.split(':'))
-            ok = compare(args, images[0], os.path.join(outdir, images[0]), out, f, q,
-                         os.path.join(work, 'diff-render.png')) and ok
+            cases.append((images[0][:-4] + '-vs-render', os.path.join(outdir, images[0]), out, f, q))
+    ok = compare(args, work, cases) and ok
     if ok:
         shutil.rmtree(work, ignore_errors=True)
         return 0
@@ -87,7 +87,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument('--prog', required=True)
     ap.add_argument('--lib', required=True)
-    ap.add_argument('--idiff', required=True)
+    ap.add_argument('--compare', required=True, help='glcompare')
     ap.add_argument('--log-dir', required=True)
     ap.add_argument('--fail', type=float, default=0.5)
     ap.add_argument('--failpercent', type=float, default=0.0)
@@ -157,7 +157,8 @@ def main():
         n, fq = s.split('=', 1)
         f, q = fq.split(':')
         thresholds[n] = (float(f), float(q))
-    images = sorted(f for f in os.listdir(os.path.join(work, 'mesa')) if f.endswith('.png'))
+    images = sorted(f for f in os.listdir(os.path.join(work, 'mesa')) if f.endswith('.pix'))
+    cases = []
     for img in images:
         a = os.path.join(work, 'mesa', img)
         b = os.path.join(work, 'fastphong', img)
@@ -166,10 +167,8 @@ def main():
             ok = False
             continue
         f, q = thresholds.get(img[:-4], (args.fail, args.failpercent))
-        diff = os.path.join(work, 'diff-' + img)
-        ok = compare(args, img, b, a, f, q, diff) and ok
-    if not images:
-        print('no images')
+        cases.append((img[:-4], b, a, f, q))
+    ok = compare(args, work, cases) and ok
     if ok:
         shutil.rmtree(work, ignore_errors=True)
         return 0

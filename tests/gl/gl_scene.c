@@ -4,7 +4,7 @@
  *
  *   gl_scene OUTDIR SOURCE WxH [FRAMES]
  *
- * SOURCE is builtin:NAME or a .scene file.  Writes OUTDIR/NAME.png; with
+ * SOURCE is builtin:NAME or a .scene file.  Writes OUTDIR/NAME.pix (gltest.h); with
  * FRAMES > 0 renders that many frames first and prints the median time of
  * one (clear, draw, glFinish) to stderr as "ms_per_frame: T" (bench/).
  * The scene library only describes the scene; every pixel comes from the

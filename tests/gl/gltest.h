@@ -8,7 +8,7 @@
  * it saves (idiff, per-test thresholds).  Programs print only what both
  * libraries must agree on.
  *
- *   PROGRAM OUTDIR     images go to OUTDIR/NAME.png
+ *   PROGRAM OUTDIR     images go to OUTDIR/NAME.pix (pixel dumps)
  */
 #ifndef GLTEST_H
 #define GLTEST_H
@@ -19,17 +19,25 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifdef __cplusplus
-extern "C" {
-#endif
-/* Write an 8-bit image of w x h pixels with nchan channels, rows
- * bottom-up when bottom_up (flipped so the file shows GL's picture),
- * stride bytes apart (gltest_image.cpp, OpenImageIO). */
-int gt_write_image(const char *path, const unsigned char *px, int w, int h, int nchan,
-                   size_t stride, int bottom_up);
-#ifdef __cplusplus
+/* Write the pixels of an 8-bit image of w x h pixels with nchan channels,
+ * rows bottom-up when bottom_up (flipped so that the dump shows GL's
+ * picture), stride bytes apart: a line "fpgl-pixels W H C", then the rows
+ * top-down.  The program only dumps what it rendered; glcompare
+ * (OpenImageIO) reads the dumps of both runs, compares them and writes
+ * PNG images when they differ. */
+static inline int gt_write_image(const char *path, const unsigned char *px, int w, int h,
+                                 int nchan, size_t stride, int bottom_up)
+{
+    FILE *f = fopen(path, "wb");
+    int y, ok;
+    if (!f) return 0;
+    ok = fprintf(f, "fpgl-pixels %d %d %d\n", w, h, nchan) > 0;
+    for (y = 0; y < h && ok; y++) {
+        const unsigned char *row = px + (size_t)(bottom_up ? h - 1 - y : y) * stride;
+        ok = fwrite(row, 1, (size_t)w * nchan, f) == (size_t)w * nchan;
+    }
+    return fclose(f) == 0 && ok;
 }
-#endif
 
 static const char *gt_outdir = ".";
 
@@ -81,7 +89,7 @@ static inline void gt_save_read(const char *name, int w, int h)
     char path[1024];
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    snprintf(path, sizeof path, "%s/%s.png", gt_outdir, name);
+    snprintf(path, sizeof path, "%s/%s.pix", gt_outdir, name);
     gt_write_image(path, px, w, h, 4, (size_t)w * 4, 1);
     free(px);
 }
@@ -91,7 +99,7 @@ static inline void gt_save_buffer(const char *name, const unsigned char *px, int
                            size_t stride, int bottom_up)
 {
     char path[1024];
-    snprintf(path, sizeof path, "%s/%s.png", gt_outdir, name);
+    snprintf(path, sizeof path, "%s/%s.pix", gt_outdir, name);
     gt_write_image(path, px, w, h, nchan, stride, bottom_up);
 }
 

@@ -3,9 +3,12 @@
 # Each program here is an ordinary OSMesa program, compiled once against
 # the system's GL headers and linked with -lOSMesa (and -lGLU).
 # difftest.py runs it on Mesa and through fastphong's libOSMesa.so.8
-# (LD_LIBRARY_PATH) and compares what it prints exactly and its images
-# with idiff.  A failing comparison leaves both images and the difference
-# in BUILD/meson-logs/gl/NAME/.
+# (LD_LIBRARY_PATH) and compares what it prints exactly and the images it
+# dumps (gltest.h) in one run of glcompare (OpenImageIO's
+# ImageBufAlgo::compare; idiff's thresholds).  The programs link no image
+# library, so that each run costs little more than its rendering.  A
+# failing comparison leaves both images and the difference (PNG) in
+# BUILD/meson-logs/gl/NAME/.
 # Without Mesa or images: the layer linked straight to our libOSMesa, so
 # that the sanitizer build runs it too (.ci/run runs the suite 'gl' there,
 # where only this test exists).
@@ -16,16 +19,15 @@ endif
 
 osmesa_sys = dependency('osmesa', required : false)
 glu_sys = dependency('glu', required : false)
-gl_idiff = find_program('idiff', required : false)
-if not (have_gl and osmesa_sys.found() and glu_sys.found() and have_oiio and gl_idiff.found())
-  message('gl suite disabled: needs the GL layer, Mesa OSMesa and GLU, OpenImageIO and idiff')
+if not (have_gl and osmesa_sys.found() and glu_sys.found() and have_oiio)
+  message('gl suite disabled: needs the GL layer, Mesa OSMesa and GLU, and OpenImageIO')
   subdir_done()
 endif
 
 gl_log_dir = meson.project_build_root() / 'meson-logs' / 'gl'
 difftest = files('difftest.py')
 gl_python = import('python').find_installation('python3')
-gltest_image = static_library('gltest_image', 'gltest_image.cpp', dependencies : oiio_dep)
+glcompare = executable('glcompare', 'glcompare.cpp', dependencies : oiio_dep)
 
 # name : [extra difftest arguments]; thresholds are justified in README.md
 # of this directory... see the comments at each entry.
@@ -88,13 +90,10 @@ gl_tests = {
 }
 
 foreach name, extra : gl_tests
-  exe = executable(name, name + '.c',
-    dependencies : [osmesa_sys, glu_sys],
-    link_with : gltest_image,
-    link_language : 'cpp')
+  exe = executable(name, name + '.c', dependencies : [osmesa_sys, glu_sys, m_dep])
   test(name, gl_python, args : [difftest, '--prog', exe, '--lib', libosmesa_dir,
-                             '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir] + extra,
-       depends : [libosmesa], suite : 'gl', timeout : 300)
+                             '--compare', glcompare, '--log-dir', gl_log_dir] + extra,
+       depends : [libosmesa, glcompare], suite : 'gl', timeout : 300)
 endforeach
 
 # A scene drawn as GL programs draw lit meshes (glBegin/glNormal3fv/
@@ -105,9 +104,7 @@ endforeach
 # thresholds: > 2/255 on at most 0.01%) and fastphong-render --shading
 # phong of the same scene (the same core; bit-identical).
 gl_scene = executable('gl_scene', 'gl_scene.c',
-  dependencies : [osmesa_sys, fp_scene_lib_dep],
-  link_with : gltest_image,
-  link_language : 'cpp')
+  dependencies : [osmesa_sys, fp_scene_lib_dep])
 # (data/scenes/spots.scene passes as well, within the same thresholds; it
 # is left out to keep the suite within its time budget, tests/README.md.)
 gl_scene_sources = {
@@ -116,9 +113,9 @@ gl_scene_sources = {
 foreach name, src : gl_scene_sources
   test('gl_scene_' + name, gl_python,
        args : [difftest, '--prog', gl_scene, '--lib', libosmesa_dir,
-               '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir, '--name', 'gl_scene_' + name,
+               '--compare', glcompare, '--log-dir', gl_log_dir, '--name', 'gl_scene_' + name,
                '--arg', src, '--arg', '128x128', '--fail', '1.5', '--failpercent', '0.01'],
-       depends : [libosmesa], suite : 'gl', timeout : 300)
+       depends : [libosmesa, glcompare], suite : 'gl', timeout : 300)
   render_src = src.startswith('builtin:') ? ['--scene', name] : ['--scene-file', src]
   render_args = []
   foreach a : render_src + ['--shading', 'phong', '--size', '256x256']
@@ -126,29 +123,29 @@ foreach name, src : gl_scene_sources
   endforeach
   test('gl_phong_' + name, gl_python,
        args : [difftest, '--prog', gl_scene, '--lib', libosmesa_dir,
-               '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir, '--name', 'gl_phong_' + name,
+               '--compare', glcompare, '--log-dir', gl_log_dir, '--name', 'gl_phong_' + name,
                '--arg', src, '--arg', '256x256', '--no-mesa',
                '--ours-env', 'FASTPHONG_SHADING=phong',
                '--ref', name + '=' + (meson.project_source_root() / 'data' / 'ref' / name + '-phong.png'),
                '--fail', '2.5', '--failpercent', '0.01',
                '--render', fastphong_render.full_path(), '--render-threshold', '0.5:0']
               + render_args,
-       depends : [libosmesa, fastphong_render], suite : 'gl', timeout : 300)
+       depends : [libosmesa, glcompare, fastphong_render], suite : 'gl', timeout : 300)
 endforeach
 
 # fastphong only: checks of its own (see the program's header); the
 # unimplemented entry point names itself once on stderr, not at all under
 # FASTPHONG_QUIET=1.
 gl_only = executable('gl_fastphong_only', 'gl_fastphong_only.c',
-  dependencies : [osmesa_sys], link_with : gltest_image, link_language : 'cpp')
+  dependencies : [osmesa_sys])
 foreach quiet : ['0', '1']
   test('gl_fastphong_only' + (quiet == '1' ? '_quiet' : ''), gl_python,
        args : [difftest, '--prog', gl_only, '--lib', libosmesa_dir,
-               '--idiff', gl_idiff.full_path(), '--log-dir', gl_log_dir,
+               '--compare', glcompare, '--log-dir', gl_log_dir,
                '--name', 'gl_fastphong_only' + quiet, '--no-mesa',
                '--stderr-once', 'glStencilFunc is not implemented',
                '--ours-env', 'FASTPHONG_QUIET=' + quiet],
-       depends : [libosmesa], suite : 'gl', timeout : 60)
+       depends : [libosmesa, glcompare], suite : 'gl', timeout : 60)
 endforeach
 
 # Symbol coverage: exactly the gl.xml list (all of GL/gl.h) and OSMesa.
