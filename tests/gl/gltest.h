@@ -5,7 +5,7 @@
  * system's GL/gl.h, GL/osmesa.h and GL/glu.h and linked with -lOSMesa.
  * difftest.py runs it twice, on Mesa and through fastphong
  * (LD_LIBRARY_PATH), and compares what it prints (exactly) and the images
- * it saves (idiff, per-test thresholds).  Programs print only what both
+ * it dumps (glcompare, per-test thresholds).  Programs print only what both
  * libraries must agree on.
  *
  *   PROGRAM OUTDIR     images go to OUTDIR/NAME.pix (pixel dumps)

@@ -85,6 +85,9 @@ gl_tests = {
   # Attribute stacks: the glGet* values must equal Mesa's; the pictures
   # are lit flat triangles with depth (Gouraud rounding as gl_lighting).
   'gl_attrib' : ['--fail', '1.5', '--failpercent', '0'],
+  # Immediate-mode batching (lib/gl/glbatch.c): smooth colours and
+  # lighting as gl_primitives and gl_lighting.
+  'gl_batch' : ['--fail', '1.5', '--failpercent', '0'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }
