@@ -37,6 +37,7 @@
 #define BATCH_MAX (1 << 18)    /* indices: a batch of independent primitives
                                 * is drawn at a primitive boundary past this */
 #define DEDUPE_PROBE 4096      /* vertices before the repeat rate is judged */
+#define VW 10                  /* floats of a stored vertex: x y z, nx ny nz, r g b a */
 
 /* Vertices per primitive of the modes whose pairs can share a batch, or 0. */
 static int independent(GLenum mode)
@@ -53,9 +54,8 @@ static int independent(GLenum mode)
 void fpgl_batch_free(fpgl_ctx *c)
 {
     fpgl_batch *b = &c->batch;
-    free(b->pos);
-    free(b->nrm);
-    free(b->col);
+    free(b->vtx);
+    free(b->soa);
     free(b->idx);
     free(b->hash);
     memset(b, 0, sizeof *b);
@@ -77,20 +77,64 @@ static void sync_attribs(fpgl_ctx *c)
     fp_color4f(c->fp, c->cur_color[0], c->cur_color[1], c->cur_color[2], c->cur_color[3]);
 }
 
-/* Draw indices [0, n) of the batch. */
-static void draw(fpgl_ctx *c, int n)
+/* The core's immediate mode for this pair: its stored vertices first. */
+static void replay(fpgl_ctx *c, int from)
 {
     fpgl_batch *b = &c->batch;
-    if (n <= 0) return;
-    fp_draw_elements(c->fp, b->mode, b->nv, b->pos, b->nrm, b->col, n, b->idx);
+    fp_context *fp = c->fp;
+    int k;
+    fp_begin(fp, c->prim);
+    for (k = from; k < b->ni; k++) {
+        const float *v = b->vtx + (size_t)b->idx[k] * VW;
+        fp_normal3fv(fp, v + 3);
+        fp_color4fv(fp, v + 6);
+        fp_vertex3fv(fp, v);
+    }
 }
 
-/* Draw everything stored (outside glBegin/glEnd). */
+/* Draw indices [0, n) of the batch; 0 when out of memory. */
+static int draw(fpgl_ctx *c, int n)
+{
+    fpgl_batch *b = &c->batch;
+    float *pos, *nrm, *col;
+    int i;
+    if (n <= 0) return 1;
+    if (b->capsoa < b->nv) {
+        float *p = (float *)realloc(b->soa, (size_t)b->capv * VW * sizeof(float));
+        if (!p) return 0;
+        b->soa = p;
+        b->capsoa = b->capv;
+    }
+    /* the core takes positions, normals and colours as separate arrays */
+    pos = b->soa;
+    nrm = pos + 3 * (size_t)b->nv;
+    col = nrm + 3 * (size_t)b->nv;
+    for (i = 0; i < b->nv; i++) {
+        const float *v = b->vtx + (size_t)i * VW;
+        memcpy(pos + 3 * (size_t)i, v, 12);
+        memcpy(nrm + 3 * (size_t)i, v + 3, 12);
+        memcpy(col + 4 * (size_t)i, v + 6, 16);
+    }
+    fp_draw_elements(c->fp, b->mode, b->nv, pos, nrm, col, n, b->idx);
+    return 1;
+}
+
+/* Draw everything stored (outside glBegin/glEnd, or at a primitive
+ * boundary of a long pair of independent primitives). */
 static void draw_all(fpgl_ctx *c)
 {
     fpgl_batch *b = &c->batch;
     sync_attribs(c);
-    draw(c, b->ni);
+    if (!draw(c, b->ni)) {
+        /* no memory for the core's arrays: the batch's vertices go through
+         * the core's immediate mode as one pair of the batch's mode */
+        GLenum prim = c->prim;
+        c->prim = b->mode;
+        replay(c, 0);
+        fp_end(c->fp);
+        c->prim = prim;
+        sync_attribs(c);
+    }
     reset(b);
     c->batch_pending = 0;
 }
@@ -99,22 +143,22 @@ static void draw_all(fpgl_ctx *c)
 static void go_direct(fpgl_ctx *c)
 {
     fpgl_batch *b = &c->batch;
-    fp_context *fp = c->fp;
-    int k;
-    draw(c, b->pair_start);   /* earlier pairs (colour material is off) */
-    fp_begin(fp, c->prim);
-    for (k = b->pair_start; k < b->ni; k++) {
-        size_t i = b->idx[k];
-        fp_normal3fv(fp, b->nrm + 3 * i);
-        fp_color4fv(fp, b->col + 4 * i);
-        fp_vertex3fv(fp, b->pos + 3 * i);
+    if (!draw(c, b->pair_start)) {   /* earlier pairs (colour material is off) */
+        GLenum prim = c->prim;
+        int ni = b->ni;
+        c->prim = b->mode;
+        b->ni = b->pair_start;
+        replay(c, 0);
+        fp_end(c->fp);
+        b->ni = ni;
+        c->prim = prim;
     }
+    replay(c, b->pair_start);
     sync_attribs(c);
     reset(b);
     c->batch_pending = 0;
     c->batch_direct = 1;
 }
-
 void fpgl_batch_flush(fpgl_ctx *c)
 {
     if (!c->fp) { c->batch_pending = 0; return; }
@@ -159,44 +203,25 @@ static int grow(void **p, int *cap, int need, size_t elem)
     return 1;
 }
 
-/* A vertex as the words of its position, normal and colour. */
-typedef struct key { uint32_t w[10]; } key;
-
-static void make_key(key *k, const float *p, const float *n, const float *col)
-{
-    memcpy(k->w, p, 12);
-    memcpy(k->w + 3, n, 12);
-    memcpy(k->w + 6, col, 16);
-}
-
 static uint64_t load64(const void *p) { uint64_t v; memcpy(&v, p, 8); return v; }
-static uint64_t load32(const void *p) { uint32_t v; memcpy(&v, p, 4); return v; }
 
-/* Slot of a key: a multiplicative hash, its top bits. */
-static uint32_t hash_key(const fpgl_batch *b, const key *k)
+/* Slot of a vertex of VW words: a multiplicative hash, its top bits. */
+static inline uint32_t hash_vertex(const fpgl_batch *b, const float *v)
 {
-    const uint32_t *w = k->w;
-    uint64_t h = ((uint64_t)w[0] | (uint64_t)w[1] << 32) * 0x9e3779b97f4a7c15ull;
-    h = (h ^ (h >> 29) ^ ((uint64_t)w[2] | (uint64_t)w[3] << 32)) * 0xc2b2ae3d27d4eb4full;
-    h = (h ^ (h >> 29) ^ ((uint64_t)w[4] | (uint64_t)w[5] << 32)) * 0x165667b19e3779f9ull;
-    h = (h ^ (h >> 29) ^ ((uint64_t)w[6] | (uint64_t)w[7] << 32)) * 0x27d4eb2f165667c5ull;
-    h = (h ^ (h >> 29) ^ ((uint64_t)w[8] | (uint64_t)w[9] << 32)) * 0x94d049bb133111ebull;
+    uint64_t h = load64(v) * 0x9e3779b97f4a7c15ull;
+    h = (h ^ (h >> 29) ^ load64(v + 2)) * 0xc2b2ae3d27d4eb4full;
+    h = (h ^ (h >> 29) ^ load64(v + 4)) * 0x165667b19e3779f9ull;
+    h = (h ^ (h >> 29) ^ load64(v + 6)) * 0x27d4eb2f165667c5ull;
+    h = (h ^ (h >> 29) ^ load64(v + 8)) * 0x94d049bb133111ebull;
     return (uint32_t)(h >> b->hshift);
 }
 
-/* Stored vertex i has the bits of key k. */
-static int same(const fpgl_batch *b, uint32_t i, const key *k)
+/* Two vertices with the same bits. */
+static inline int same(const float *a, const float *v)
 {
-    const float *p = b->pos + 3 * (size_t)i, *n = b->nrm + 3 * (size_t)i,
-                *c = b->col + 4 * (size_t)i;
-    const uint32_t *w = k->w;
-    uint64_t d = (load64(p) ^ ((uint64_t)w[0] | (uint64_t)w[1] << 32)) |
-                 (load32(p + 2) ^ w[2]) |
-                 (load64(n) ^ ((uint64_t)w[3] | (uint64_t)w[4] << 32)) |
-                 (load32(n + 2) ^ w[5]) |
-                 (load64(c) ^ ((uint64_t)w[6] | (uint64_t)w[7] << 32)) |
-                 (load64(c + 2) ^ ((uint64_t)w[8] | (uint64_t)w[9] << 32));
-    return d == 0;
+    return ((load64(a) ^ load64(v)) | (load64(a + 2) ^ load64(v + 2)) |
+            (load64(a + 4) ^ load64(v + 4)) | (load64(a + 6) ^ load64(v + 6)) |
+            (load64(a + 8) ^ load64(v + 8))) == 0;
 }
 
 /* A hash table of at least 2n slots holding the vertices stored so far. */
@@ -213,28 +238,11 @@ static int rehash(fpgl_batch *b, int n)
     b->hshift = 64 - bits;
     b->hused = 0;
     for (i = 0; i < b->nv; i++) {
-        key k;
-        uint32_t h;
-        make_key(&k, b->pos + 3 * (size_t)i, b->nrm + 3 * (size_t)i, b->col + 4 * (size_t)i);
-        h = hash_key(b, &k);
+        uint32_t h = hash_vertex(b, b->vtx + (size_t)i * VW);
         while (t[h]) h = (h + 1) & (uint32_t)b->hmask;
         t[h] = (uint32_t)i + 1;
         b->hused++;
     }
-    return 1;
-}
-
-/* Room for one more stored vertex. */
-static int room(fpgl_batch *b)
-{
-    int cap = b->capv;
-    if (b->nv < cap) return 1;
-    if (!grow((void **)&b->pos, &cap, b->nv + 1, 3 * sizeof(float))) return 0;
-    cap = b->capv;
-    if (!grow((void **)&b->nrm, &cap, b->nv + 1, 3 * sizeof(float))) return 0;
-    cap = b->capv;
-    if (!grow((void **)&b->col, &cap, b->nv + 1, 4 * sizeof(float))) return 0;
-    b->capv = cap;
     return 1;
 }
 
@@ -248,46 +256,42 @@ static void direct_vertex(fpgl_ctx *c, float x, float y, float z)
 void fpgl_batch_vertex(fpgl_ctx *c, float x, float y, float z)
 {
     fpgl_batch *b = &c->batch;
-    const float *n = c->cur_normal, *col = c->cur_color;
-    float p[3];
-    key k;
-    uint32_t h = 0, id = 0;
-    int found = 0;
-    p[0] = x; p[1] = y; p[2] = z;
-    if (b->ni == b->capi && !grow((void **)&b->idx, &b->capi, b->ni + 1, sizeof *b->idx)) {
+    float v[VW];
+    uint32_t h = 0, id;
+    v[0] = x; v[1] = y; v[2] = z;
+    memcpy(v + 3, c->cur_normal, 12);
+    memcpy(v + 6, c->cur_color, 16);
+    if ((b->ni == b->capi && !grow((void **)&b->idx, &b->capi, b->ni + 1, sizeof *b->idx)) ||
+        (b->nv == b->capv && !grow((void **)&b->vtx, &b->capv, b->nv + 1, VW * sizeof(float)))) {
         direct_vertex(c, x, y, z);
         return;
     }
-    if (b->dedupe && b->nv == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 8) b->dedupe = 0;
-    if (b->dedupe && 2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1))
-        b->dedupe = 0;
     if (b->dedupe) {
-        make_key(&k, p, n, col);
-        h = hash_key(b, &k);
-        while ((id = b->hash[h]) != 0) {
-            if (same(b, id - 1, &k)) { found = 1; break; }
-            h = (h + 1) & (uint32_t)b->hmask;
+        if (b->nv == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 8) {
+            b->dedupe = 0;   /* few repeats: not worth the look-ups */
+        } else if (2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1)) {
+            b->dedupe = 0;
+        } else {
+            h = hash_vertex(b, v);
+            while ((id = b->hash[h]) != 0) {
+                if (same(b->vtx + (size_t)(id - 1) * VW, v)) {
+                    b->idx[b->ni++] = id - 1;
+                    b->hits++;
+                    goto stored;
+                }
+                h = (h + 1) & (uint32_t)b->hmask;
+            }
+            b->hash[h] = (uint32_t)b->nv + 1;
+            b->hused++;
         }
     }
-    if (found) {
-        b->idx[b->ni++] = id - 1;
-        b->hits++;
-    } else {
-        if (!room(b)) { direct_vertex(c, x, y, z); return; }
-        if (b->dedupe) { b->hash[h] = (uint32_t)b->nv + 1; b->hused++; }
-        memcpy(b->pos + 3 * (size_t)b->nv, p, 12);
-        memcpy(b->nrm + 3 * (size_t)b->nv, n, 12);
-        memcpy(b->col + 4 * (size_t)b->nv, col, 16);
-        b->idx[b->ni++] = (uint32_t)b->nv++;
-    }
+    memcpy(b->vtx + (size_t)b->nv * VW, v, sizeof v);
+    b->idx[b->ni++] = (uint32_t)b->nv++;
+stored:
     c->batch_pending = 1;
     if (b->ni >= BATCH_MAX) {
         int per = independent(b->mode);
         /* a long pair of independent primitives: draw the complete ones */
-        if (per && (b->ni - b->pair_start) % per == 0) {
-            sync_attribs(c);
-            draw(c, b->ni);
-            reset(b);
-        }
+        if (per && (b->ni - b->pair_start) % per == 0) draw_all(c);
     }
 }

@@ -55,8 +55,10 @@ typedef struct fpgl_light_shadow {
 /* Immediate-mode vertices not yet drawn (glbatch.c): the stored vertices
  * (position, normal, colour) and the index of each vertex given. */
 typedef struct fpgl_batch {
-    float *pos, *nrm, *col;
+    float *vtx;                  /* nv vertices: x y z, nx ny nz, r g b a */
     int nv, capv;
+    float *soa;                  /* the same as the core's three arrays */
+    int capsoa;
     uint32_t *idx;
     int ni, capi;
     uint32_t *hash;              /* open addressing: vertex + 1, 0 empty */
