@@ -100,7 +100,9 @@ int main(int argc, char **argv)
 
     glFogi(GL_FOG_MODE, GL_EXP);
     glFogf(GL_FOG_DENSITY, 0.15f);
+    glHint(GL_FOG_HINT, GL_NICEST);   /* accepted: fog is per pixel anyway */
     scene();
+    gt_geti("fog hint nicest", GL_FOG_HINT, 1);
     gt_geti("fog mode exp", GL_FOG_MODE, 1);
     gt_getf("fog density", GL_FOG_DENSITY, 1);
     gt_err("exp");
@@ -109,7 +111,10 @@ int main(int argc, char **argv)
     glFogf(GL_FOG_MODE, (float)GL_EXP2);
     glFogiv(GL_FOG_COLOR, fogci);
     glFogf(GL_FOG_DENSITY, 0.12f);
+    glHint(GL_FOG_HINT, GL_FASTEST);
     scene();
+    gt_geti("fog hint fastest", GL_FOG_HINT, 1);
+    glHint(GL_FOG_HINT, GL_DONT_CARE);
     gt_geti("fog mode exp2", GL_FOG_MODE, 1);
     gt_getf("fog color from ints", GL_FOG_COLOR, 4);
     gt_err("exp2");
