@@ -55,12 +55,16 @@ NOT_LISTED = {
 }
 # Compiled by their implementation (they dereference client memory whose
 # size depends on other state: arrays, list names).
-SELF_COMPILED = {'glCallLists', 'glDrawArrays', 'glDrawElements', 'glArrayElement'}
+SELF_COMPILED = {'glCallLists', 'glDrawArrays', 'glDrawElements', 'glArrayElement',
+                 'glMap1f', 'glMap1d', 'glMap2f', 'glMap2d'}
 # GL 1.1 sec. 2.6.3: the only commands allowed between glBegin and glEnd.
 # Commands that do not draw the immediate-mode batch first (glbatch.c):
 # the vertex attributes (generated variants), glBegin/glEnd (they decide
-# themselves) and glArrayElement (it calls the attribute entry points).
-NO_SYNC = {'glBegin', 'glEnd', 'glArrayElement', 'glEdgeFlag', 'glEdgeFlagv'}
+# themselves), glArrayElement, glEvalCoord and glEvalPoint (they give
+# attributes through the same sinks).
+NO_SYNC = {'glBegin', 'glEnd', 'glArrayElement', 'glEdgeFlag', 'glEdgeFlagv',
+           'glEvalPoint1', 'glEvalPoint2'} | set(
+    'glEvalCoord%d%s' % (n, t) for n in (1, 2) for t in ('f', 'd', 'fv', 'dv'))
 INSIDE_BEGIN = re.compile(r'^gl(Vertex|Color|Index|Normal|TexCoord|MultiTexCoord|'
                           r'EvalCoord|EvalPoint|ArrayElement|Material|EdgeFlag|'
                           r'CallList|End$)')

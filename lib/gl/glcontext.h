@@ -17,6 +17,7 @@
 
 #define FPGL_MAX_LIST_NESTING 64
 #define FPGL_MAX_ATTRIB_DEPTH 16
+#define FPGL_MAX_EVAL_ORDER 30   /* GL_MAX_EVAL_ORDER, Mesa's value */
 
 /* One argument of a compiled command. */
 typedef union fpgl_slot {
@@ -122,6 +123,9 @@ typedef struct fpgl_ctx {
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
 
+    /* evaluators (gleval.c), allocated at first use */
+    struct fpgl_eval *eval;
+
     /* immediate-mode batching (glbatch.c) */
     fpgl_batch batch;
     int batch_pending;           /* vertices stored or attributes not given to fp */
@@ -206,6 +210,10 @@ void fpgl_batch_free(fpgl_ctx *c);
 
 /* Free the attribute stacks (glattrib.c). */
 void fpgl_attrib_free(fpgl_ctx *c);
+
+/* Evaluators (gleval.c): glGet* of the grids (count, 0 if not theirs). */
+int fpgl_eval_values(fpgl_ctx *c, GLenum p, double *v);
+void fpgl_eval_free(fpgl_ctx *c);
 
 /* glGet* of the fog state (glfog.c): count of values, 0 if not fog's. */
 int fpgl_fog_values(fpgl_ctx *c, GLenum p, double *v);

@@ -58,6 +58,9 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_FOG_MODE: case GL_FOG_DENSITY: case GL_FOG_START: case GL_FOG_END:
     case GL_FOG_INDEX:
         return fpgl_fog_values(c, p, v);
+    case GL_MAP1_GRID_DOMAIN: case GL_MAP1_GRID_SEGMENTS: case GL_MAP2_GRID_DOMAIN:
+    case GL_MAP2_GRID_SEGMENTS: case GL_MAX_EVAL_ORDER:
+        return fpgl_eval_values(c, p, v);
     case GL_MAX_LIST_NESTING: v[0] = FPGL_MAX_LIST_NESTING; return 1;
     case GL_MAX_VIEWPORT_DIMS: v[0] = v[1] = 16384; return 2;
     case GL_MODELVIEW_MATRIX: case GL_PROJECTION_MATRIX:
@@ -119,7 +122,9 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
         return 1;
     default:
         if ((p >= GL_LIGHT0 && p < GL_LIGHT0 + 8) ||
-            (p >= GL_CLIP_PLANE0 && p < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES)) {
+            (p >= GL_CLIP_PLANE0 && p < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES) ||
+            p == GL_AUTO_NORMAL || (p >= GL_MAP1_COLOR_4 && p <= GL_MAP1_VERTEX_4) ||
+            (p >= GL_MAP2_COLOR_4 && p <= GL_MAP2_VERTEX_4)) {
             v[0] = fpgl_cap_enabled(c, p);
             return 1;
         }

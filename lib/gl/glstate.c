@@ -119,6 +119,13 @@ static int accepted_cap(GLenum cap)
     }
 }
 
+/* Evaluator maps and GL_AUTO_NORMAL: kept here, applied by gleval.c. */
+static int evaluator_cap(GLenum cap)
+{
+    return cap == GL_AUTO_NORMAL || (cap >= GL_MAP1_COLOR_4 && cap <= GL_MAP1_VERTEX_4) ||
+           (cap >= GL_MAP2_COLOR_4 && cap <= GL_MAP2_VERTEX_4);
+}
+
 static int core_cap(GLenum cap)
 {
     return cap == GL_CULL_FACE || cap == GL_LIGHTING || cap == GL_DEPTH_TEST ||
@@ -190,7 +197,7 @@ static void enable(GLenum cap, int on, const char *who)
     if (accepted_cap(cap)) {
         set_extra(c, cap, on);
         if (cap == GL_RESCALE_NORMAL) normalize_state(c);
-        else if (on && cap != GL_DITHER && cap != GL_MULTISAMPLE)
+        else if (on && cap != GL_DITHER && cap != GL_MULTISAMPLE && !evaluator_cap(cap))
             fpgl_note_once(fpgl_enum_str(cap), "%s(%s): accepted, not applied", who, fpgl_enum_str(cap));
         return;
     }

@@ -105,6 +105,7 @@ FPGL_API void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
     if (!c) return;
     if (fpgl_cur == c) fpgl_cur = NULL;
     fpgl_batch_free(c);
+    fpgl_eval_free(c);
     fpgl_lists_free(c);
     fpgl_attrib_free(c);
     fp_context_destroy(c->fp);

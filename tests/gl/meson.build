@@ -88,6 +88,8 @@ gl_tests = {
   # Immediate-mode batching (lib/gl/glbatch.c): smooth colours and
   # lighting as gl_primitives and gl_lighting.
   'gl_batch' : ['--fail', '1.5', '--failpercent', '0'],
+  # Evaluators and GLU NURBS: see the measured figures.
+  'gl_eval' : ['--fail', '1.5', '--failpercent', '0'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
 }
