@@ -10,8 +10,9 @@
  * bits; a mesh drawn as GL_TRIANGLES repeats each vertex about six times)
  * becomes an index of the first: the core lights it once.  Its result is
  * a function of those inputs and of the state, which is fixed during a
- * batch, so the pixels are those of drawing vertex by vertex.  When few
- * vertices repeat (strips, fans), the look-up stops for that batch.
+ * batch, so the pixels are those of drawing vertex by vertex.  When fewer
+ * than a quarter of a batch's first 65536 vertices repeat (strips, fans),
+ * the look-up stops for that batch.
  *
  * Consecutive glBegin/glEnd pairs of the same independent mode (points,
  * lines, triangles, quads) share a batch; each pair's incomplete last
@@ -36,7 +37,9 @@
 
 #define BATCH_MAX (1 << 18)    /* indices: a batch of independent primitives
                                 * is drawn at a primitive boundary past this */
-#define DEDUPE_PROBE 4096      /* vertices before the repeat rate is judged */
+#define DEDUPE_PROBE 65536     /* vertices given before the repeat rate is judged:
+                                * a mesh in an order of its own (the bunny)
+                                * repeats few vertices in its first thousands */
 #define VW 10                  /* floats of a stored vertex: x y z, nx ny nz, r g b a */
 
 /* Vertices per primitive of the modes whose pairs can share a batch, or 0. */
@@ -267,7 +270,7 @@ void fpgl_batch_vertex(fpgl_ctx *c, float x, float y, float z)
         return;
     }
     if (b->dedupe) {
-        if (b->nv == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 8) {
+        if (b->ni == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 4) {
             b->dedupe = 0;   /* few repeats: not worth the look-ups */
         } else if (2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1)) {
             b->dedupe = 0;

@@ -5,7 +5,8 @@
  * back; glReadPixels and OSMesaGetDepthBuffer right after glEnd (no
  * glFinish); display lists of pairs; colour material with a colour per
  * vertex; repeated positions with other colours; a pair longer than one
- * batch; a strip too long to look its vertices up; errors inside a pair. */
+ * batch; a strip long enough to stop looking its vertices up (few repeat);
+ * errors inside a pair. */
 #include "gltest.h"
 #include <math.h>
 
@@ -209,8 +210,8 @@ static void repeats(void)
             }
     glEnd();
     glBegin(GL_TRIANGLE_STRIP);
-    for (i = 0; i < 6000; i++) {
-        float t = (float)i / 6000.0f;
+    for (i = 0; i < 70000; i++) {
+        float t = (float)i / 70000.0f;
         glColor3f(t, 0.5f, 1.0f - t);
         glVertex2f(0.3f + 0.6f * t, (i & 1) ? 0.9f : 0.5f + 0.1f * sinf(40.0f * t));
     }
