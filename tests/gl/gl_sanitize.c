@@ -3,7 +3,9 @@
  * fastphong's libOSMesa.so.8.  A representative walk through the layer
  * (formats, immediate mode and arrays, lists, lighting, fog, clip planes,
  * polygon modes, blending, the attribute stacks, queries, bad input and a
- * stack overflow) with its pixels checked against hand-worked values. */
+ * stack overflow; immediate-mode batches with repeats, a material change
+ * and w != 1 inside a pair; evaluators) with its pixels checked against
+ * hand-worked values. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <stdio.h>
@@ -123,6 +125,72 @@ int main(void)
     /* default light and material: 0.2*0.2 + 0.8 = 0.84 -> 214 */
     p = px(buf, 16, 8);
     CHECK(p[0] == 214 && p[1] == 214 && p[2] == 214, "lit triangle %d %d %d", p[0], p[1], p[2]);
+
+    /* immediate-mode batching: 40 pairs of a 32 x 32 grid of cells (each
+     * vertex given 6 times; the hash table grows), then a lit pair with a
+     * material change and a w = 2 vertex inside it */
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    {
+        int k, a, b;
+        for (k = 0; k < 40; k++) {
+            glBegin(GL_TRIANGLES);
+            glColor3f(1, 1, k == 39 ? 0.0f : 1.0f);
+            for (b = 0; b < 32; b++)
+                for (a = 0; a < 32; a++) {
+                    float x0 = -1 + a / 16.0f, y0 = -1 + b / 16.0f, x1 = x0 + 1 / 16.0f, y1 = y0 + 1 / 16.0f;
+                    glVertex2f(x0, y0); glVertex2f(x1, y0); glVertex2f(x1, y1);
+                    glVertex2f(x0, y0); glVertex2f(x1, y1); glVertex2f(x0, y1);
+                }
+            glVertex2f(0, 0);   /* incomplete: dropped */
+            glEnd();
+        }
+    }
+    glReadPixels(16, 16, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, iv);
+    p = (const unsigned char *)iv;
+    CHECK(p[0] == 255 && p[1] == 255 && p[2] == 0, "batched grid %d %d %d", p[0], p[1], p[2]);
+    {
+        static const GLfloat green[4] = { 0, 1, 0, 1 };
+        GLint dw, dh, bpv;
+        void *depth;
+        glEnable(GL_LIGHTING);
+        glEnable(GL_LIGHT0);
+        glEnable(GL_DEPTH_TEST);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        glBegin(GL_TRIANGLES);
+        glNormal3f(0, 0, 1);
+        glVertex3f(-1, -1, 0.5f); glVertex3f(0, -1, 0.5f); glVertex3f(-1, 1, 0.5f);
+        glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE, green);
+        glVertex4f(0, -2, 1, 2); glVertex3f(1, -1, 0.5f); glVertex3f(1, 1, 0.5f);
+        glEnd();
+        CHECK(OSMesaGetDepthBuffer(ctx, &dw, &dh, &bpv, &depth) && depth &&
+              ((const GLuint *)depth)[16 * W + 28] != 0xffffffffu, "depth right after glEnd");
+        glDisable(GL_LIGHTING);
+        glDisable(GL_DEPTH_TEST);
+        glFinish();
+        /* default material: 0.2*0.2 + 0.8 = 0.84; green ambient and diffuse:
+         * 0.2*1 + 1 on green (clamped), 0 on red and blue */
+        p = px(buf, 4, 16);
+        CHECK(p[0] == 214 && p[1] == 214, "lit before the material change %d %d", p[0], p[1]);
+        p = px(buf, 28, 16);
+        CHECK(p[0] == 0 && p[1] == 255 && p[2] == 0, "lit after the material change %d %d %d",
+              p[0], p[1], p[2]);
+    }
+
+    /* evaluators: a bilinear patch over the view, evaluated on a grid */
+    {
+        static const GLfloat corners[12] = { -1, -1, 0, 1, -1, 0, -1, 1, 0, 1, 1, 0 };
+        glClear(GL_COLOR_BUFFER_BIT);
+        glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 2, 0, 1, 6, 2, corners);
+        glEnable(GL_MAP2_VERTEX_3);
+        glMapGrid2f(5, 0, 1, 7, 0, 1);
+        glColor3f(0, 0, 1);
+        glEvalMesh2(GL_FILL, 0, 5, 0, 7);
+        glDisable(GL_MAP2_VERTEX_3);
+        glFinish();
+        CHECK(glGetError() == GL_NO_ERROR, "evaluators");
+        CHECK(px(buf, 1, 1)[2] == 255 && px(buf, 30, 30)[2] == 255 && px(buf, 16, 16)[2] == 255,
+              "evaluated patch %d %d %d", px(buf, 1, 1)[2], px(buf, 30, 30)[2], px(buf, 16, 16)[2]);
+    }
 
     /* bad input: GL errors, no crash */
     glBegin(GL_TRIANGLES);
