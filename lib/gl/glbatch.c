@@ -294,7 +294,9 @@ stored:
     c->batch_pending = 1;
     if (b->ni >= BATCH_MAX) {
         int per = independent(b->mode);
-        /* a long pair of independent primitives: draw the complete ones */
+        /* a long pair of independent primitives: draw the complete ones;
+         * a very long strip, fan or polygon goes on in immediate mode */
         if (per && (b->ni - b->pair_start) % per == 0) draw_all(c);
+        else if (!per && b->ni - b->pair_start >= 4 * BATCH_MAX) go_direct(c);
     }
 }

@@ -5,7 +5,8 @@
  * back; glReadPixels and OSMesaGetDepthBuffer right after glEnd (no
  * glFinish); display lists of pairs; colour material with a colour per
  * vertex; repeated positions with other colours; a pair longer than one
- * batch; a strip long enough to stop looking its vertices up (few repeat);
+ * batch; a strip long enough to stop looking its vertices up (few repeat)
+ * and one longer than a batch keeps;
  * errors inside a pair. */
 #include "gltest.h"
 #include <math.h>
@@ -216,6 +217,15 @@ static void repeats(void)
         glVertex2f(0.3f + 0.6f * t, (i & 1) ? 0.9f : 0.5f + 0.1f * sinf(40.0f * t));
     }
     glEnd();
+    /* a strip of more vertices than a batch keeps (it goes on in the
+     * core's immediate mode): 1.1M vertices on two rows, flat colour */
+    glShadeModel(GL_FLAT);
+    glColor3f(0.9f, 0.3f, 0.6f);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (i = 0; i < 1100000; i++)
+        glVertex2f(-0.95f + 0.5f * (float)(i / 2) / 550000.0f, (i & 1) ? 0.95f : 0.75f);
+    glEnd();
+    glShadeModel(GL_SMOOTH);
     gt_err("repeats");
     gt_save_read("repeats", W, H);
 }
