@@ -379,14 +379,14 @@ def attr_impls(names, cmds, gen):
                 conv.append('1.0f')
             out.append('    fpgl_attr_color(%s);' % ', '.join(conv))
         elif what == 'Normal':
-            out.append('    fpgl_attr_normal(%s);' % ', '.join(conv))
+            out.append('    fpgl_fast_normal(%s);' % ', '.join(conv))
         else:
             while len(conv) < 4:
                 conv.append('0.0f' if len(conv) < 3 else '1.0f')
             if what == 'Vertex':
                 if cnt < 4:
                     conv[3] = '1.0f'
-                out.append('    fpgl_attr_vertex(%s);' % ', '.join(conv))
+                out.append('    fpgl_fast_vertex(%s);' % ', '.join(conv))
             elif what == 'TexCoord':
                 out.append('    fpgl_attr_texcoord(GL_TEXTURE0, %s);' % ', '.join(conv))
             else:

@@ -192,12 +192,33 @@ void fpgl_attr_vertex(float x, float y, float z, float w);
 void fpgl_attr_normal(float x, float y, float z);
 void fpgl_attr_color(float r, float g, float b, float a);
 void fpgl_attr_texcoord(GLenum unit, float s, float t, float r, float q);
+
+/* The generated glVertex and glNormal variants: the batching case inline
+ * (the path of every vertex of a lit mesh), everything else through the
+ * sinks above. */
+void fpgl_batch_vertex(struct fpgl_ctx *c, float x, float y, float z);
+static inline void fpgl_fast_vertex(float x, float y, float z, float w)
+{
+    struct fpgl_ctx *c = fpgl_cur;
+    if (c && c->in_begin && !c->batch_direct && w == 1.0f) fpgl_batch_vertex(c, x, y, z);
+    else fpgl_attr_vertex(x, y, z, w);
+}
+
+static inline void fpgl_fast_normal(float x, float y, float z)
+{
+    struct fpgl_ctx *c = fpgl_cur;
+    if (c && c->fp && !c->batch_direct) {
+        c->cur_normal[0] = x; c->cur_normal[1] = y; c->cur_normal[2] = z;
+        c->batch_pending = 1;
+    } else {
+        fpgl_attr_normal(x, y, z);
+    }
+}
 void fpgl_rect(float x1, float y1, float x2, float y2);
 
 /* Immediate-mode batching (glbatch.c). */
 void fpgl_batch_begin(fpgl_ctx *c, GLenum mode);
 void fpgl_batch_end(fpgl_ctx *c);
-void fpgl_batch_vertex(fpgl_ctx *c, float x, float y, float z);
 /* Draw what is stored (inside glBegin/glEnd: the open pair continues in
  * the core's immediate mode).  Called by every command but the vertex
  * attributes before it runs. */
