@@ -144,6 +144,7 @@ FPGL_API GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, G
         return GL_FALSE;
     }
     if (fpgl_cur && (fpgl_cur != c || fpgl_cur->buffer != buffer)) fpgl_flush_to_user(fpgl_cur);
+    FPGL_SYNC(c);   /* its batch is drawn at the size it was given for */
     if (!c->fp) {
         fp_enum err;
         c->fp = fp_context_create(NULL, width, height, 0, &err);
