@@ -55,8 +55,16 @@ NOT_LISTED = {
 }
 # Compiled by their implementation (they dereference client memory whose
 # size depends on other state: arrays, list names).
-SELF_COMPILED = {'glCallLists', 'glDrawArrays', 'glDrawElements', 'glArrayElement'}
+SELF_COMPILED = {'glCallLists', 'glDrawArrays', 'glDrawElements', 'glArrayElement',
+                 'glMap1f', 'glMap1d', 'glMap2f', 'glMap2d'}
 # GL 1.1 sec. 2.6.3: the only commands allowed between glBegin and glEnd.
+# Commands that do not draw the immediate-mode batch first (glbatch.c):
+# the vertex attributes (generated variants), glBegin/glEnd (they decide
+# themselves), glArrayElement, glEvalCoord and glEvalPoint (they give
+# attributes through the same sinks).
+NO_SYNC = {'glBegin', 'glEnd', 'glArrayElement', 'glEdgeFlag', 'glEdgeFlagv',
+           'glEvalPoint1', 'glEvalPoint2'} | set(
+    'glEvalCoord%d%s' % (n, t) for n in (1, 2) for t in ('f', 'd', 'fv', 'dv'))
 INSIDE_BEGIN = re.compile(r'^gl(Vertex|Color|Index|Normal|TexCoord|MultiTexCoord|'
                           r'EvalCoord|EvalPoint|ArrayElement|Material|EdgeFlag|'
                           r'CallList|End$)')
@@ -218,6 +226,8 @@ def main():
             c.append('        fpgl_error(GL_INVALID_OPERATION, "%s between glBegin and glEnd");' % n)
             c.append('        %s' % ret0)
             c.append('    }')
+        if n not in NO_SYNC and not (n in gen_attr and not n.startswith('glRect')):
+            c.append('    FPGL_SYNC(fpgl_cur);')
         c.append('    %sfpgl_%s(%s);' % ('' if voidret else 'return ', n, cmd.args()))
         c.append('}')
         listed = (n not in NOT_LISTED and n not in SELF_COMPILED and
@@ -369,14 +379,14 @@ def attr_impls(names, cmds, gen):
                 conv.append('1.0f')
             out.append('    fpgl_attr_color(%s);' % ', '.join(conv))
         elif what == 'Normal':
-            out.append('    fpgl_attr_normal(%s);' % ', '.join(conv))
+            out.append('    fpgl_fast_normal(%s);' % ', '.join(conv))
         else:
             while len(conv) < 4:
                 conv.append('0.0f' if len(conv) < 3 else '1.0f')
             if what == 'Vertex':
                 if cnt < 4:
                     conv[3] = '1.0f'
-                out.append('    fpgl_attr_vertex(%s);' % ', '.join(conv))
+                out.append('    fpgl_fast_vertex(%s);' % ', '.join(conv))
             elif what == 'TexCoord':
                 out.append('    fpgl_attr_texcoord(GL_TEXTURE0, %s);' % ', '.join(conv))
             else:

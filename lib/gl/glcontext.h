@@ -17,6 +17,7 @@
 
 #define FPGL_MAX_LIST_NESTING 64
 #define FPGL_MAX_ATTRIB_DEPTH 16
+#define FPGL_MAX_EVAL_ORDER 30   /* GL_MAX_EVAL_ORDER, Mesa's value */
 
 /* One argument of a compiled command. */
 typedef union fpgl_slot {
@@ -51,6 +52,22 @@ typedef struct fpgl_light_shadow {
     float ambient[4], diffuse[4], specular[4], position[4], spot_dir[3];
     float spot_exponent, spot_cutoff, k[3];
 } fpgl_light_shadow;
+
+/* Immediate-mode vertices not yet drawn (glbatch.c): the stored vertices
+ * (position, normal, colour) and the index of each vertex given. */
+typedef struct fpgl_batch {
+    float *vtx;                  /* nv vertices: x y z, nx ny nz, r g b a */
+    int nv, capv;
+    float *soa;                  /* the same as the core's three arrays */
+    int capsoa;
+    uint32_t *idx;
+    int ni, capi;
+    uint32_t *hash;              /* open addressing: vertex + 1, 0 empty */
+    int hmask, hshift, hused;      /* size - 1, 64 - log2(size), entries */
+    int dedupe, hits;            /* repeats looked up / found */
+    GLenum mode;                 /* of every pair in the batch */
+    int pair_start;              /* first index of the open pair */
+} fpgl_batch;
 
 /* An OSMesa context with its GL state. */
 typedef struct fpgl_ctx {
@@ -105,6 +122,14 @@ typedef struct fpgl_ctx {
 
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
+
+    /* evaluators (gleval.c), allocated at first use */
+    struct fpgl_eval *eval;
+
+    /* immediate-mode batching (glbatch.c) */
+    fpgl_batch batch;
+    int batch_pending;           /* vertices stored or attributes not given to fp */
+    int batch_direct;            /* the open pair runs in the core's immediate mode */
 
     /* pixel store */
     GLint pack_alignment, unpack_alignment;
@@ -167,10 +192,49 @@ void fpgl_attr_vertex(float x, float y, float z, float w);
 void fpgl_attr_normal(float x, float y, float z);
 void fpgl_attr_color(float r, float g, float b, float a);
 void fpgl_attr_texcoord(GLenum unit, float s, float t, float r, float q);
+
+/* The generated glVertex and glNormal variants: the batching case inline
+ * (the path of every vertex of a lit mesh), everything else through the
+ * sinks above. */
+void fpgl_batch_vertex(struct fpgl_ctx *c, float x, float y, float z);
+static inline void fpgl_fast_vertex(float x, float y, float z, float w)
+{
+    struct fpgl_ctx *c = fpgl_cur;
+    if (c && c->in_begin && !c->batch_direct && w == 1.0f) fpgl_batch_vertex(c, x, y, z);
+    else fpgl_attr_vertex(x, y, z, w);
+}
+
+static inline void fpgl_fast_normal(float x, float y, float z)
+{
+    struct fpgl_ctx *c = fpgl_cur;
+    if (c && c->fp && !c->batch_direct) {
+        c->cur_normal[0] = x; c->cur_normal[1] = y; c->cur_normal[2] = z;
+        c->batch_pending = 1;
+    } else {
+        fpgl_attr_normal(x, y, z);
+    }
+}
 void fpgl_rect(float x1, float y1, float x2, float y2);
+
+/* Immediate-mode batching (glbatch.c). */
+void fpgl_batch_begin(fpgl_ctx *c, GLenum mode);
+void fpgl_batch_end(fpgl_ctx *c);
+/* Draw what is stored (inside glBegin/glEnd: the open pair continues in
+ * the core's immediate mode).  Called by every command but the vertex
+ * attributes before it runs. */
+void fpgl_batch_flush(fpgl_ctx *c);
+void fpgl_batch_free(fpgl_ctx *c);
+#define FPGL_SYNC(c)                                                         \
+    do {                                                                     \
+        if ((c) && (c)->batch_pending) fpgl_batch_flush(c);                  \
+    } while (0)
 
 /* Free the attribute stacks (glattrib.c). */
 void fpgl_attrib_free(fpgl_ctx *c);
+
+/* Evaluators (gleval.c): glGet* of the grids (count, 0 if not theirs). */
+int fpgl_eval_values(fpgl_ctx *c, GLenum p, double *v);
+void fpgl_eval_free(fpgl_ctx *c);
 
 /* glGet* of the fog state (glfog.c): count of values, 0 if not fog's. */
 int fpgl_fog_values(fpgl_ctx *c, GLenum p, double *v);

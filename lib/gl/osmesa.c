@@ -104,6 +104,8 @@ FPGL_API void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
 {
     if (!c) return;
     if (fpgl_cur == c) fpgl_cur = NULL;
+    fpgl_batch_free(c);
+    fpgl_eval_free(c);
     fpgl_lists_free(c);
     fpgl_attrib_free(c);
     fp_context_destroy(c->fp);
@@ -142,6 +144,7 @@ FPGL_API GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, G
         return GL_FALSE;
     }
     if (fpgl_cur && (fpgl_cur != c || fpgl_cur->buffer != buffer)) fpgl_flush_to_user(fpgl_cur);
+    FPGL_SYNC(c);   /* its batch is drawn at the size it was given for */
     if (!c->fp) {
         fp_enum err;
         c->fp = fp_context_create(NULL, width, height, 0, &err);
@@ -224,6 +227,7 @@ FPGL_API GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint *width
     }
     if (width) *width = c->width;
     if (height) *height = c->height;
+    FPGL_SYNC(c);
     if (bytesPerValue) *bytesPerValue = 4;   /* window z * (2^32-1), rows bottom-up */
     if (buffer) *buffer = (void *)(uintptr_t)fp_depth_buffer(c->fp);
     return GL_TRUE;
@@ -298,6 +302,7 @@ void fpgl_flush_to_user(fpgl_ctx *c)
     const uint8_t *src;
     size_t bpp, ustride;
     if (!c || !c->fp || !c->buffer) return;
+    FPGL_SYNC(c);
     src = fp_color_buffer(c->fp, &w, &h, &stride);
     if (!src) return;
     bpp = bytes_per_pixel(c->format);

@@ -1,0 +1,302 @@
+/*
+ * glbatch.c - immediate-mode vertex batching (as Mesa's vbo module).
+ *
+ * glVertex between glBegin and glEnd does not transform or light its
+ * vertex on the calling thread: it stores position, current normal and
+ * current colour into the context's batch, and the batch reaches the core
+ * as one fp_draw_elements call, whose vertex phase (transform, lighting,
+ * clip codes, window transform) runs on the thread pool.  A vertex that
+ * repeats one already in the batch (same position, normal and colour
+ * bits; a mesh drawn as GL_TRIANGLES repeats each vertex about six times)
+ * becomes an index of the first: the core lights it once.  Its result is
+ * a function of those inputs and of the state, which is fixed during a
+ * batch, so the pixels are those of drawing vertex by vertex.  When fewer
+ * than a quarter of a batch's first 65536 vertices repeat (strips, fans),
+ * the look-up stops for that batch.
+ *
+ * Consecutive glBegin/glEnd pairs of the same independent mode (points,
+ * lines, triangles, quads) share a batch; each pair's incomplete last
+ * primitive is dropped at glEnd, as GL does.  Every other GL command
+ * draws the batch first (the generated entry points call
+ * fpgl_batch_flush), so state changes, queries, glFlush/glFinish,
+ * glReadPixels, glGetError and the OSMesa buffer calls see every vertex
+ * drawn.  Commands allowed inside glBegin/glEnd that change state
+ * (glMaterial, glCallList) and vertices with w != 1 switch the open pair
+ * to the core's immediate mode: its stored vertices are replayed through
+ * fp_begin/fp_vertex4f and the rest of the pair follows them there.
+ *
+ * Current normal and colour: the layer keeps them (glGet reads them
+ * there) and gives them to the core (fp_normal3f / fp_color4f, which
+ * tracks the colour material) when a batch is drawn.  While colour
+ * material is on, every glEnd draws its pair, so the tracked material
+ * the core holds when a pair is drawn is the one it held before.
+ */
+#include "glcontext.h"
+#include <stdlib.h>
+#include <string.h>
+
+#define BATCH_MAX (1 << 18)    /* indices: a batch of independent primitives
+                                * is drawn at a primitive boundary past this */
+#define DEDUPE_PROBE 65536     /* vertices given before the repeat rate is judged:
+                                * a mesh in an order of its own (the bunny)
+                                * repeats few vertices in its first thousands */
+#define VW 10                  /* floats of a stored vertex: x y z, nx ny nz, r g b a */
+
+/* Vertices per primitive of the modes whose pairs can share a batch, or 0. */
+static int independent(GLenum mode)
+{
+    switch (mode) {
+    case GL_POINTS: return 1;
+    case GL_LINES: return 2;
+    case GL_TRIANGLES: return 3;
+    case GL_QUADS: return 4;
+    default: return 0;
+    }
+}
+
+void fpgl_batch_free(fpgl_ctx *c)
+{
+    fpgl_batch *b = &c->batch;
+    free(b->vtx);
+    free(b->soa);
+    free(b->idx);
+    free(b->hash);
+    memset(b, 0, sizeof *b);
+}
+
+static void reset(fpgl_batch *b)
+{
+    b->nv = b->ni = b->pair_start = 0;
+    b->hits = 0;
+    b->dedupe = 1;
+    if (b->hash && b->hused) memset(b->hash, 0, ((size_t)b->hmask + 1) * sizeof *b->hash);
+    b->hused = 0;
+}
+
+/* Give the current normal and colour to the core. */
+static void sync_attribs(fpgl_ctx *c)
+{
+    fp_normal3f(c->fp, c->cur_normal[0], c->cur_normal[1], c->cur_normal[2]);
+    fp_color4f(c->fp, c->cur_color[0], c->cur_color[1], c->cur_color[2], c->cur_color[3]);
+}
+
+/* The core's immediate mode for this pair: its stored vertices first. */
+static void replay(fpgl_ctx *c, int from)
+{
+    fpgl_batch *b = &c->batch;
+    fp_context *fp = c->fp;
+    int k;
+    fp_begin(fp, c->prim);
+    for (k = from; k < b->ni; k++) {
+        const float *v = b->vtx + (size_t)b->idx[k] * VW;
+        fp_normal3fv(fp, v + 3);
+        fp_color4fv(fp, v + 6);
+        fp_vertex3fv(fp, v);
+    }
+}
+
+/* Draw indices [0, n) of the batch; 0 when out of memory. */
+static int draw(fpgl_ctx *c, int n)
+{
+    fpgl_batch *b = &c->batch;
+    float *pos, *nrm, *col;
+    int i;
+    if (n <= 0) return 1;
+    if (b->capsoa < b->nv) {
+        float *p = (float *)realloc(b->soa, (size_t)b->capv * VW * sizeof(float));
+        if (!p) return 0;
+        b->soa = p;
+        b->capsoa = b->capv;
+    }
+    /* the core takes positions, normals and colours as separate arrays */
+    pos = b->soa;
+    nrm = pos + 3 * (size_t)b->nv;
+    col = nrm + 3 * (size_t)b->nv;
+    for (i = 0; i < b->nv; i++) {
+        const float *v = b->vtx + (size_t)i * VW;
+        memcpy(pos + 3 * (size_t)i, v, 12);
+        memcpy(nrm + 3 * (size_t)i, v + 3, 12);
+        memcpy(col + 4 * (size_t)i, v + 6, 16);
+    }
+    fp_draw_elements(c->fp, b->mode, b->nv, pos, nrm, col, n, b->idx);
+    return 1;
+}
+
+/* Draw everything stored (outside glBegin/glEnd, or at a primitive
+ * boundary of a long pair of independent primitives). */
+static void draw_all(fpgl_ctx *c)
+{
+    fpgl_batch *b = &c->batch;
+    sync_attribs(c);
+    if (!draw(c, b->ni)) {
+        /* no memory for the core's arrays: the batch's vertices go through
+         * the core's immediate mode as one pair of the batch's mode */
+        GLenum prim = c->prim;
+        c->prim = b->mode;
+        replay(c, 0);
+        fp_end(c->fp);
+        c->prim = prim;
+        sync_attribs(c);
+    }
+    reset(b);
+    c->batch_pending = 0;
+}
+
+/* The open pair continues in the core's immediate mode. */
+static void go_direct(fpgl_ctx *c)
+{
+    fpgl_batch *b = &c->batch;
+    if (!draw(c, b->pair_start)) {   /* earlier pairs (colour material is off) */
+        GLenum prim = c->prim;
+        int ni = b->ni;
+        c->prim = b->mode;
+        b->ni = b->pair_start;
+        replay(c, 0);
+        fp_end(c->fp);
+        b->ni = ni;
+        c->prim = prim;
+    }
+    replay(c, b->pair_start);
+    sync_attribs(c);
+    reset(b);
+    c->batch_pending = 0;
+    c->batch_direct = 1;
+}
+void fpgl_batch_flush(fpgl_ctx *c)
+{
+    if (!c->fp) { c->batch_pending = 0; return; }
+    if (c->in_begin) {
+        if (!c->batch_direct) go_direct(c);
+    } else {
+        draw_all(c);
+    }
+}
+
+void fpgl_batch_begin(fpgl_ctx *c, GLenum mode)
+{
+    fpgl_batch *b = &c->batch;
+    if (b->ni > 0 && !(mode == b->mode && independent(mode))) draw_all(c);
+    b->mode = mode;
+    b->pair_start = b->ni;
+}
+
+void fpgl_batch_end(fpgl_ctx *c)
+{
+    fpgl_batch *b = &c->batch;
+    int per = independent(b->mode);
+    if (c->batch_direct) {
+        fp_end(c->fp);
+        c->batch_direct = 0;
+        return;
+    }
+    if (per) b->ni -= (b->ni - b->pair_start) % per;   /* incomplete primitive */
+    if (!per || (c->enables_bits & 2u)) draw_all(c);   /* 2u: GL_COLOR_MATERIAL */
+}
+
+static int grow(void **p, int *cap, int need, size_t elem)
+{
+    int n = *cap ? *cap : 1024;
+    void *q;
+    while (n < need) n *= 2;
+    if (n == *cap) return 1;
+    q = realloc(*p, (size_t)n * elem);
+    if (!q) return 0;
+    *p = q;
+    *cap = n;
+    return 1;
+}
+
+static uint64_t load64(const void *p) { uint64_t v; memcpy(&v, p, 8); return v; }
+
+/* Slot of a vertex of VW words: a multiplicative hash, its top bits. */
+static inline uint32_t hash_vertex(const fpgl_batch *b, const float *v)
+{
+    uint64_t h = load64(v) * 0x9e3779b97f4a7c15ull;
+    h = (h ^ (h >> 29) ^ load64(v + 2)) * 0xc2b2ae3d27d4eb4full;
+    h = (h ^ (h >> 29) ^ load64(v + 4)) * 0x165667b19e3779f9ull;
+    h = (h ^ (h >> 29) ^ load64(v + 6)) * 0x27d4eb2f165667c5ull;
+    h = (h ^ (h >> 29) ^ load64(v + 8)) * 0x94d049bb133111ebull;
+    return (uint32_t)(h >> b->hshift);
+}
+
+/* Two vertices with the same bits. */
+static inline int same(const float *a, const float *v)
+{
+    return ((load64(a) ^ load64(v)) | (load64(a + 2) ^ load64(v + 2)) |
+            (load64(a + 4) ^ load64(v + 4)) | (load64(a + 6) ^ load64(v + 6)) |
+            (load64(a + 8) ^ load64(v + 8))) == 0;
+}
+
+/* A hash table of at least 2n slots holding the vertices stored so far. */
+static int rehash(fpgl_batch *b, int n)
+{
+    int size = 1024, bits = 10, i;
+    uint32_t *t;
+    while (size < 2 * n) { size *= 2; bits++; }
+    t = (uint32_t *)calloc((size_t)size, sizeof *t);
+    if (!t) return 0;
+    free(b->hash);
+    b->hash = t;
+    b->hmask = size - 1;
+    b->hshift = 64 - bits;
+    b->hused = 0;
+    for (i = 0; i < b->nv; i++) {
+        uint32_t h = hash_vertex(b, b->vtx + (size_t)i * VW);
+        while (t[h]) h = (h + 1) & (uint32_t)b->hmask;
+        t[h] = (uint32_t)i + 1;
+        b->hused++;
+    }
+    return 1;
+}
+
+/* Out of memory: the pair goes on in immediate mode, this vertex first. */
+static void direct_vertex(fpgl_ctx *c, float x, float y, float z)
+{
+    go_direct(c);
+    fp_vertex4f(c->fp, x, y, z, 1.0f);
+}
+
+void fpgl_batch_vertex(fpgl_ctx *c, float x, float y, float z)
+{
+    fpgl_batch *b = &c->batch;
+    float v[VW];
+    uint32_t h = 0, id;
+    v[0] = x; v[1] = y; v[2] = z;
+    memcpy(v + 3, c->cur_normal, 12);
+    memcpy(v + 6, c->cur_color, 16);
+    if ((b->ni == b->capi && !grow((void **)&b->idx, &b->capi, b->ni + 1, sizeof *b->idx)) ||
+        (b->nv == b->capv && !grow((void **)&b->vtx, &b->capv, b->nv + 1, VW * sizeof(float)))) {
+        direct_vertex(c, x, y, z);
+        return;
+    }
+    if (b->dedupe) {
+        if (b->ni == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 4) {
+            b->dedupe = 0;   /* few repeats: not worth the look-ups */
+        } else if (2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1)) {
+            b->dedupe = 0;
+        } else {
+            h = hash_vertex(b, v);
+            while ((id = b->hash[h]) != 0) {
+                if (same(b->vtx + (size_t)(id - 1) * VW, v)) {
+                    b->idx[b->ni++] = id - 1;
+                    b->hits++;
+                    goto stored;
+                }
+                h = (h + 1) & (uint32_t)b->hmask;
+            }
+            b->hash[h] = (uint32_t)b->nv + 1;
+            b->hused++;
+        }
+    }
+    memcpy(b->vtx + (size_t)b->nv * VW, v, sizeof v);
+    b->idx[b->ni++] = (uint32_t)b->nv++;
+stored:
+    c->batch_pending = 1;
+    if (b->ni >= BATCH_MAX) {
+        int per = independent(b->mode);
+        /* a long pair of independent primitives: draw the complete ones;
+         * a very long strip, fan or polygon goes on in immediate mode */
+        if (per && (b->ni - b->pair_start) % per == 0) draw_all(c);
+        else if (!per && b->ni - b->pair_start >= 4 * BATCH_MAX) go_direct(c);
+    }
+}
