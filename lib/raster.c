@@ -385,11 +385,18 @@ static void copy_clipped(fp_tri *d, const fp_tri *t, int x0, int y0, int x1, int
     clear_counts(&d->st);
 }
 
+/* Worker k's row of split-triangle counts; NULL while none is allocated
+ * (no batch has had a triangle split over tiles yet, and wscap is 0). */
+static fp_triangle_stats *worker_row(struct fp_raster *r, int k)
+{
+    return r->ws ? r->ws + (size_t)k * r->wscap : NULL;
+}
+
 static void draw_tile(struct fp_raster *r, const fp_batch *bt, int k, int tile, fp_tri *tmp)
 {
     fp_context *ctx = r->ctx;
     fp_triangle_stats *tot = (fp_triangle_stats *)&bt->out[k].tot;
-    fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
+    fp_triangle_stats *row = worker_row(r, k);
     int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
     int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
     for (src = 0; src < r->nthreads; src++) {
@@ -429,7 +436,7 @@ static int take_tile(struct fp_raster *r, const fp_batch *bt)
 static void job_tiles(struct fp_raster *r, fp_batch *bt, int k)
 {
     fp_tri *tmp = (fp_tri *)malloc(sizeof *tmp);
-    fp_triangle_stats *row = r->ws + (size_t)k * r->wscap;
+    fp_triangle_stats *row = worker_row(r, k);
     int i;
 #ifdef FP_HAVE_THREADS
     int tile;
