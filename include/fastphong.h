@@ -84,6 +84,8 @@ typedef unsigned int fp_enum;
 #define FP_BLEND          0x0BE2
 #define FP_ALPHA_TEST     0x0BC0
 #define FP_POLYGON_OFFSET_FILL 0x8037
+#define FP_POLYGON_OFFSET_POINT 0x2A01   /* polygons drawn as points (fp_polygon_mode) */
+#define FP_POLYGON_OFFSET_LINE  0x2A02   /* polygons drawn as lines */
 #define FP_FOG            0x0B60
 #define FP_CLIP_PLANE0    0x3000   /* FP_CLIP_PLANE0 + i, i < FP_MAX_CLIP_PLANES */
 #define FP_MAX_CLIP_PLANES 8
@@ -243,8 +245,11 @@ FP_API void fp_scissor(fp_context *ctx, int x, int y, int width, int height);
  * function and fragment.c.                                              */
 /* Polygon offset (GL): with FP_POLYGON_OFFSET_FILL enabled each
  * triangle's depth moves by factor * max|dz/dx|,|dz/dy| + units * r, r the
- * depth buffer's step 1/(2^32-1) (lib/offset.c).  Non-finite:
- * FP_INVALID_VALUE.                                                       */
+ * depth buffer's step 1/(2^32-1) (lib/offset.c).  FP_POLYGON_OFFSET_LINE
+ * and FP_POLYGON_OFFSET_POINT do the same for the edges and vertices of
+ * polygons drawn in FP_LINE and FP_POINT mode, with the slope of the
+ * polygon's plane (lib/polymode.c); lines and points drawn as such are
+ * never offset.  Non-finite: FP_INVALID_VALUE.                            */
 FP_API void fp_polygon_offset(fp_context *ctx, float factor, float units);
 /* Fog (GL 1.1 sec. 3.9; lib/fragment.c).  With FP_FOG enabled every
  * fragment's colour (not its alpha) becomes f*C + (1-f)*Cfog, f clamped

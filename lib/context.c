@@ -262,6 +262,8 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_BLEND:        *bit = FP_EN_BLEND; return 1;
     case FP_ALPHA_TEST:   *bit = FP_EN_ALPHA_TEST; return 1;
     case FP_POLYGON_OFFSET_FILL: *bit = FP_EN_POLYGON_OFFSET_FILL; return 1;
+    case FP_POLYGON_OFFSET_LINE: *bit = FP_EN_POLYGON_OFFSET_LINE; return 1;
+    case FP_POLYGON_OFFSET_POINT: *bit = FP_EN_POLYGON_OFFSET_POINT; return 1;
     case FP_FOG:          *bit = FP_EN_FOG; return 1;
     default:
         if (cap >= FP_CLIP_PLANE0 && cap < FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES) {

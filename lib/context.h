@@ -51,7 +51,9 @@ enum {
     FP_EN_POLYGON_OFFSET_FILL = 1u << 8,
     FP_EN_FOG        = 1u << 9,
     FP_EN_CLIP_PLANE0 = 1u << 10,  /* .. 1u << (10 + FP_MAX_CLIP_PLANES - 1) */
-    FP_EN_CLIP_USER  = ((1u << FP_MAX_CLIP_PLANES) - 1) << 10
+    FP_EN_CLIP_USER  = ((1u << FP_MAX_CLIP_PLANES) - 1) << 10,
+    FP_EN_POLYGON_OFFSET_LINE = 1u << (10 + FP_MAX_CLIP_PLANES),
+    FP_EN_POLYGON_OFFSET_POINT = 1u << (11 + FP_MAX_CLIP_PLANES)
 };
 
 /* Per-fragment operations state (fragment.c). */

@@ -88,10 +88,20 @@ int fp_geom_triangle_emit(const struct fp_context *ctx, const fp_vertex *a,
 /* Signed distance of v to clip plane k of the clip mask (inside >= 0). */
 double fp_geom_plane_dist(const struct fp_context *ctx, const fp_vertex *v, int plane);
 
+/* The window transform of a vertex with w > 0 (lines, points, polygon
+ * offset of unfilled polygons). */
+void fp_geom_window(struct fp_context *ctx, const fp_vertex *v, struct fp_wvert *w);
+
 /* Points and lines (lines.c); GL_LINE_LOOP's closing line at fp_end. */
 void fp_geom_point(struct fp_context *ctx, const fp_vertex *v);
 void fp_geom_line(struct fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
                   const fp_vertex *provoking);
+/* The same with every fragment's window depth moved by zoff (before the
+ * clamp to [0,1]): a polygon's edges and vertices under polygon offset
+ * (polymode.c). */
+void fp_geom_point_offset(struct fp_context *ctx, const fp_vertex *v, double zoff);
+void fp_geom_line_offset(struct fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                         const fp_vertex *provoking, double zoff);
 void fp_assemble_close(struct fp_context *ctx);
 
 #endif

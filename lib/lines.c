@@ -27,9 +27,6 @@
 #include <math.h>
 #include <string.h>
 
-/* The window transform of geometry.c. */
-void fp_geom_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w);
-
 typedef struct box { int x0, y0, x1, y1; } box;   /* pixels, inclusive */
 
 static int draw_box(const fp_context *ctx, box *b)
@@ -82,6 +79,11 @@ static double fog_coord(const fp_vertex *v)
 
 void fp_geom_point(fp_context *ctx, const fp_vertex *v)
 {
+    fp_geom_point_offset(ctx, v, 0.0);
+}
+
+void fp_geom_point_offset(fp_context *ctx, const fp_vertex *v, double zoff)
+{
     fp_wvert w;
     box b;
     double x, y;
@@ -95,7 +97,7 @@ void fp_geom_point(fp_context *ctx, const fp_vertex *v)
     x = floor(w.x / 256.0);
     y = floor(w.y / 256.0);
     if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) return;
-    fragment(ctx, (int)x, (int)y, w.z, lit(v), fog_coord(v));
+    fragment(ctx, (int)x, (int)y, w.z + zoff, lit(v), fog_coord(v));
 }
 
 /* Clip the segment a-b to the view volume and the enabled user clip
@@ -130,6 +132,12 @@ static void lerp_vertex(const fp_vertex *a, const fp_vertex *b, double t, fp_ver
 
 void fp_geom_line(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
                   const fp_vertex *provoking)
+{
+    fp_geom_line_offset(ctx, a, b, provoking, 0.0);
+}
+
+void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                         const fp_vertex *provoking, double zoff)
 {
     fp_vertex ca, cb;
     fp_wvert wa, wb;
@@ -186,7 +194,7 @@ void fp_geom_line(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
             for (k = 0; k < 4; k++)
                 col[k] = flat ? lit(provoking)[k]
                               : (float)(lit(a)[k] + tp * ((double)lit(b)[k] - lit(a)[k]));
-            fragment(ctx, (int)x, (int)y, wa.z + t * (wb.z - wa.z), col,
+            fragment(ctx, (int)x, (int)y, wa.z + t * (wb.z - wa.z) + zoff, col,
                      (float)(foga + tp * (fogb - foga)));
         }
     }

@@ -18,11 +18,44 @@
  *           every line and point the polygon's provoking vertex's colour
  *           (GL, and Mesa), a back face with two-sided lighting its back
  *           colours.
- * Polygon offset applies to filled triangles only (GL's
- * POLYGON_OFFSET_LINE/POINT are not implemented).
+ * Polygon offset: with FP_POLYGON_OFFSET_LINE (POINT) enabled, a face
+ * drawn as lines (points) has every fragment's window depth moved by
+ *   o = factor * max(|dz/dx|, |dz/dy|) + units * r
+ * as offset.c moves a filled triangle's, dz/dx and dz/dy the gradient of
+ * the triangle's plane in window space (window x, y in pixels, z in
+ * [0,1]), r = 1/(2^32-1), each edge of a polygon taking the offset of the
+ * triangle it is drawn for (Mesa: the same, before its unfilled stage).
+ * The gradient is taken from the window positions of the three vertices,
+ * so it needs every w > 0; a triangle with a vertex at or behind the eye
+ * gets the units term only.  FP_POLYGON_OFFSET_FILL does not move them.
  */
 #include "context.h"
+#include <math.h>
 #include <string.h>
+
+/* The polygon offset of triangle a, b, c in window depth ([0,1]) units. */
+static double unfilled_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
+                              const fp_vertex *c)
+{
+    const double r = 1.0 / 4294967295.0;
+    double m = 0.0;
+    if (a->a[FP_VA_CLIP + 3] > 0.0f && b->a[FP_VA_CLIP + 3] > 0.0f &&
+        c->a[FP_VA_CLIP + 3] > 0.0f) {
+        fp_wvert w0, w1, w2;
+        double x1, y1, z1, x2, y2, z2, det;
+        fp_geom_window(ctx, a, &w0);
+        fp_geom_window(ctx, b, &w1);
+        fp_geom_window(ctx, c, &w2);
+        x1 = (w1.x - w0.x) / 256.0; y1 = (w1.y - w0.y) / 256.0; z1 = w1.z - w0.z;
+        x2 = (w2.x - w0.x) / 256.0; y2 = (w2.y - w0.y) / 256.0; z2 = w2.z - w0.z;
+        det = x1 * y2 - x2 * y1;
+        if (det != 0.0) {
+            double gx = fabs((z1 * y2 - z2 * y1) / det), gy = fabs((x1 * z2 - x2 * z1) / det);
+            m = gx > gy ? gx : gy;
+        }
+    }
+    return ctx->offset_factor * m + ctx->offset_units * r;
+}
 
 static int valid_mode(fp_enum m)
 {
@@ -54,7 +87,7 @@ static void unfilled_triangle(fp_context *ctx, const fp_vertex *a, const fp_vert
                               const fp_vertex *c, const fp_vertex *prov, unsigned edges)
 {
     const float *pa = &a->a[FP_VA_CLIP], *pb = &b->a[FP_VA_CLIP], *pc = &c->a[FP_VA_CLIP];
-    double det;
+    double det, zoff;
     int front, face;
     fp_enum mode;
     fp_vertex back[3];
@@ -99,14 +132,17 @@ static void unfilled_triangle(fp_context *ctx, const fp_vertex *a, const fp_vert
         }
         pv = v[0];   /* flat: all three carry the provoking colour */
     }
+    zoff = (ctx->enables & (mode == FP_LINE ? FP_EN_POLYGON_OFFSET_LINE
+                                            : FP_EN_POLYGON_OFFSET_POINT))
+               ? unfilled_offset(ctx, a, b, c) : 0.0;
     if (mode == FP_LINE) {
-        if (edges & E_CA) fp_geom_line(ctx, v[2], v[0], pv);
-        if (edges & E_AB) fp_geom_line(ctx, v[0], v[1], pv);
-        if (edges & E_BC) fp_geom_line(ctx, v[1], v[2], pv);
+        if (edges & E_CA) fp_geom_line_offset(ctx, v[2], v[0], pv, zoff);
+        if (edges & E_AB) fp_geom_line_offset(ctx, v[0], v[1], pv, zoff);
+        if (edges & E_BC) fp_geom_line_offset(ctx, v[1], v[2], pv, zoff);
     } else {
-        if (edges & E_AB) fp_geom_point(ctx, v[0]);
-        if (edges & E_BC) fp_geom_point(ctx, v[1]);
-        if (edges & E_CA) fp_geom_point(ctx, v[2]);
+        if (edges & E_AB) fp_geom_point_offset(ctx, v[0], zoff);
+        if (edges & E_BC) fp_geom_point_offset(ctx, v[1], zoff);
+        if (edges & E_CA) fp_geom_point_offset(ctx, v[2], zoff);
     }
 }
 

@@ -115,6 +115,7 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_COLOR_MATERIAL: case GL_RESCALE_NORMAL: case GL_BLEND: case GL_FOG:
     case GL_ALPHA_TEST: case GL_SCISSOR_TEST: case GL_STENCIL_TEST: case GL_DITHER:
     case GL_TEXTURE_2D: case GL_TEXTURE_1D: case GL_POLYGON_OFFSET_FILL:
+    case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
     case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_MULTISAMPLE:

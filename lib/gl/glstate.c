@@ -100,7 +100,6 @@ static int accepted_cap(GLenum cap)
     case GL_AUTO_NORMAL:
     case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_INDEX_LOGIC_OP:
     case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
-    case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
     case GL_STENCIL_TEST: case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
     case GL_TEXTURE_CUBE_MAP: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
@@ -131,6 +130,7 @@ static int core_cap(GLenum cap)
     return cap == GL_CULL_FACE || cap == GL_LIGHTING || cap == GL_DEPTH_TEST ||
            cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL || cap == GL_SCISSOR_TEST ||
            cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_POLYGON_OFFSET_FILL ||
+           cap == GL_POLYGON_OFFSET_LINE || cap == GL_POLYGON_OFFSET_POINT ||
            cap == GL_FOG || (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
            (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES);
 }
