@@ -65,8 +65,8 @@ render)
 test)
     install_deps
     configure
-    # meson test builds what the tests depend on, bench/ included (the
-    # test cli-bench runs the bench programs' command lines)
+    # meson test builds what the tests depend on: of bench/, the programs
+    # the test cli-bench runs (CI's sanitizer stages compile the rest)
     meson test -C "$BUILD" --print-errorlogs --num-processes 2
     ;;
 *)
