@@ -346,6 +346,15 @@ FP_API void fp_normal3fv(fp_context *ctx, const float n[3]);
 FP_API void fp_color3f(fp_context *ctx, float r, float g, float b);
 FP_API void fp_color4f(fp_context *ctx, float r, float g, float b, float a);
 FP_API void fp_color4fv(fp_context *ctx, const float c[4]);
+/* The current edge flag (GL 1.1 sec. 2.6.2): nonzero (initial) marks the
+ * polygon edge that starts at each following vertex as a boundary edge,
+ * zero as an inner one.  Only polygons drawn as lines or points
+ * (fp_polygon_mode) use it: an edge (FP_LINE) or its first vertex
+ * (FP_POINT) is drawn only when its flag is set.  It applies to
+ * FP_TRIANGLES, FP_QUADS and FP_POLYGON; strips and fans ignore it, as
+ * GL says.  Allowed inside fp_begin/fp_end; fp_edge_flag_value reads it. */
+FP_API void fp_edge_flag(fp_context *ctx, int flag);
+FP_API int  fp_edge_flag_value(fp_context *ctx);
 
 /* Bulk draw of an indexed mesh: mode is any primitive mode; positions are
  * xyz triples, normals xyz triples or NULL (current normal), colors rgba
@@ -357,6 +366,14 @@ FP_API void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
                              const float *positions, const float *normals,
                              const float *colors, int count,
                              const unsigned *indices);
+/* The same with a per-vertex edge flag (fp_edge_flag): edge_flags holds
+ * nvertices bytes, nonzero for a boundary edge starting at that vertex,
+ * or is NULL (every vertex takes the current edge flag, as
+ * fp_draw_elements does).                                                  */
+FP_API void fp_draw_elements_edges(fp_context *ctx, fp_enum mode, int nvertices,
+                                   const float *positions, const float *normals,
+                                   const float *colors, const unsigned char *edge_flags,
+                                   int count, const unsigned *indices);
 
 /* ---- lights and materials ---------------------------------------------- */
 FP_API void fp_lightfv(fp_context *ctx, fp_enum light, fp_enum pname,

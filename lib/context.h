@@ -149,6 +149,7 @@ struct fp_context {
     /* current vertex attributes */
     float cur_normal[3];
     float cur_color[4];
+    int edge_flag;                    /* fp_edge_flag: 1 boundary (initial) */
 
     /* immediate mode */
     int in_begin;

@@ -28,6 +28,8 @@ typedef struct fp_vertex {
     unsigned clipmask;     /* bit k: outside clip plane k (0..5 the view
                               volume, 6 w <= 0, 7 + i user plane i) */
     int bad;               /* a coordinate or attribute was not finite */
+    int edge;              /* GL edge flag: the polygon edge that starts at
+                              this vertex is a boundary edge (polymode.c) */
     int win;               /* wx..wiw hold the window transform (below) */
     int32_t wx, wy;        /* fp_geom_vertex_window: fp_wvert's x, y, z, */
     double wz, wiw;        /* invw, computed once per vertex             */

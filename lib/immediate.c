@@ -59,6 +59,7 @@ void fp_vertex4f(fp_context *ctx, float x, float y, float z, float w)
     as = &ctx->asm_state;
     v = as->count == 0 ? &as->first_store : &as->store[as->count & 3];
     fp_geom_vertex(ctx, obj, ctx->cur_normal, ctx->cur_color, v);
+    v->edge = ctx->edge_flag;
     fp_assemble(ctx, ctx->prim_mode, v);
 }
 
@@ -112,9 +113,21 @@ void fp_color4fv(fp_context *ctx, const float c[4])
     fp_color4f(ctx, c[0], c[1], c[2], c[3]);
 }
 
+void fp_edge_flag(fp_context *ctx, int flag)
+{
+    if (!ctx) return;
+    ctx->edge_flag = flag != 0;
+}
+
+int fp_edge_flag_value(fp_context *ctx)
+{
+    return ctx ? ctx->edge_flag : 1;
+}
+
 typedef struct vertex_job {
     const fp_context *ctx;
     const float *positions, *normals, *colors;
+    const unsigned char *edges;
     fp_vertex *vb;
     int nvertices;
     uint64_t zero[FP_MAX_THREADS];   /* zero normals, per worker */
@@ -134,12 +147,22 @@ static void vertex_range(void *arg, int k, int n)
                                j->colors ? j->colors + 4 * i : ctx->cur_color, &j->vb[i],
                                &j->zero[k]);
         fp_geom_vertex_window(ctx, &j->vb[i]);
+        j->vb[i].edge = j->edges ? j->edges[i] != 0 : ctx->edge_flag;
     }
 }
 
 void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
                       const float *positions, const float *normals,
                       const float *colors, int count, const unsigned *indices)
+{
+    fp_draw_elements_edges(ctx, mode, nvertices, positions, normals, colors, NULL, count,
+                           indices);
+}
+
+void fp_draw_elements_edges(fp_context *ctx, fp_enum mode, int nvertices,
+                            const float *positions, const float *normals,
+                            const float *colors, const unsigned char *edge_flags,
+                            int count, const unsigned *indices)
 {
     fp_vertex *vb;
     int i;
@@ -183,6 +206,7 @@ void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
         vertex_job j;
         int k;
         j.ctx = ctx; j.positions = positions; j.normals = normals; j.colors = colors;
+        j.edges = edge_flags;
         j.vb = vb; j.nvertices = nvertices;
         memset(j.zero, 0, sizeof j.zero);
         if (nvertices < 256 || !fp_raster_parallel(ctx, vertex_range, &j))

@@ -11,6 +11,12 @@
  *           when every w > 0 and stays defined when the triangle crosses
  *           w = 0; fp_front_face flips it.  Zero area: dropped.
  *   culling as for filled triangles (fp_cull_face), before the mode.
+ *   edges   a triangle's edges are those of its primitive (above); of
+ *           FP_TRIANGLES, FP_QUADS and FP_POLYGON only those whose first
+ *           vertex (in the order given) carries the edge flag
+ *           (fp_edge_flag; GL 1.1 sec. 2.6.2; strips and fans ignore it).
+ *           Each edge is clipped as a line: an edge the clipping of the
+ *           polygon would create is never drawn.
  *   drawing FP_FILL: the filled triangle (geometry, setup as usual);
  *           FP_LINE: each edge as a line (lines.c: clipped, width 1), in
  *           Mesa's order (c-a, a-b, b-c) and direction; FP_POINT: the
@@ -151,13 +157,23 @@ static const fp_vertex *vtx(const fp_assembler *as, long k)
     return k == 0 ? as->first : as->ring[k & 3];
 }
 
+/* The edges of triangle a, b, c whose first vertex carries the edge flag
+ * (independent triangles, quads and polygons). */
+static unsigned flagged(const fp_vertex *a, const fp_vertex *b, const fp_vertex *c)
+{
+    return (a->edge ? E_AB : 0u) | (b->edge ? E_BC : 0u) | (c->edge ? E_CA : 0u) | E_ONLY;
+}
+
 void fp_assemble_unfilled(fp_context *ctx, fp_enum mode, long k)
 {
     const fp_assembler *as = &ctx->asm_state;
     const fp_vertex *v = vtx(as, k);
     switch (mode) {
     case FP_TRIANGLES:
-        if (k % 3 == 2) unfilled_triangle(ctx, vtx(as, k - 2), vtx(as, k - 1), v, v, E_ALL);
+        if (k % 3 == 2) {
+            const fp_vertex *a = vtx(as, k - 2), *b = vtx(as, k - 1);
+            unfilled_triangle(ctx, a, b, v, v, E_ALL & flagged(a, b, v));
+        }
         break;
     case FP_TRIANGLE_STRIP:
         if (k >= 2) {
@@ -171,14 +187,17 @@ void fp_assemble_unfilled(fp_context *ctx, fp_enum mode, long k)
     case FP_POLYGON:
         /* edges first-second, then each new one; the closing edge at the
          * end (fp_assemble_unfilled_close) */
-        if (k >= 2)
-            unfilled_triangle(ctx, as->first, vtx(as, k - 1), v, as->first,
-                              E_BC | (k == 2 ? E_AB : 0));
+        if (k >= 2) {
+            const fp_vertex *b = vtx(as, k - 1);
+            unfilled_triangle(ctx, as->first, b, v, as->first,
+                              (E_BC | (k == 2 ? E_AB : 0)) & flagged(as->first, b, v));
+        }
         break;
     case FP_QUADS:
         if (k % 4 == 3) {   /* the triangles of geometry.c, without the diagonal */
-            unfilled_triangle(ctx, vtx(as, k - 3), vtx(as, k - 2), v, v, E_AB | E_CA);
-            unfilled_triangle(ctx, vtx(as, k - 2), vtx(as, k - 1), v, v, E_AB | E_BC);
+            const fp_vertex *q0 = vtx(as, k - 3), *q1 = vtx(as, k - 2), *q2 = vtx(as, k - 1);
+            unfilled_triangle(ctx, q0, q1, v, v, (E_AB | E_CA) & flagged(q0, q1, v));
+            unfilled_triangle(ctx, q1, q2, v, v, (E_AB | E_BC) & flagged(q1, q2, v));
         }
         break;
     case FP_QUAD_STRIP:
@@ -196,7 +215,9 @@ void fp_assemble_unfilled(fp_context *ctx, fp_enum mode, long k)
 void fp_assemble_unfilled_close(fp_context *ctx, fp_enum mode)
 {
     const fp_assembler *as = &ctx->asm_state;
-    if (mode == FP_POLYGON && as->count >= 3)
-        unfilled_triangle(ctx, as->first, vtx(as, as->count - 2), vtx(as, as->count - 1),
-                          as->first, E_CA | E_ONLY);
+    if (mode == FP_POLYGON && as->count >= 3) {
+        const fp_vertex *b = vtx(as, as->count - 2), *c = vtx(as, as->count - 1);
+        unfilled_triangle(ctx, as->first, b, c, as->first,
+                          (E_CA | E_ONLY) & flagged(as->first, b, c));
+    }
 }

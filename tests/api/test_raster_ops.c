@@ -249,6 +249,41 @@ int main(void)
     fp_end(c);
     CHECK(count_lit(c, 32, 32) == 0);
     fp_disable(c, FP_CULL_FACE);
+    /* edge flags: the quad's bottom edge (from vertex 0) hidden as a line,
+     * vertex 0 hidden as a point; through fp_draw_elements_edges the same;
+     * a strip ignores them */
+    CHECK(fp_edge_flag_value(c) == 1);
+    {
+        static const float q[12] = { 4.3f, 4.3f, 0, 12.3f, 4.3f, 0, 12.3f, 12.3f, 0, 4.3f, 12.3f, 0 };
+        static const unsigned char ef[4] = { 0, 1, 1, 1 };
+        int k, mode, lit[2];
+        for (mode = 0; mode < 2; mode++) {
+            fp_polygon_mode(c, FP_FRONT_AND_BACK, mode ? FP_POINT : FP_LINE);
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            fp_begin(c, FP_QUADS);
+            for (k = 0; k < 4; k++) { fp_edge_flag(c, ef[k]); fp_vertex3fv(c, q + 3 * k); }
+            fp_end(c);
+            CHECK(fp_edge_flag_value(c) == 1);
+            if (mode) CHECK(count_lit(c, 32, 32) == 3 && !px(c, 4, 4)[0] && px(c, 12, 12)[0]);
+            else CHECK(!px(c, 8, 4)[0] && px(c, 8, 12)[0] && px(c, 4, 8)[0] && px(c, 12, 8)[0]);
+            lit[mode] = count_lit(c, 32, 32);
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            fp_draw_elements_edges(c, FP_QUADS, 4, q, NULL, NULL, ef, 4, NULL);
+            CHECK(count_lit(c, 32, 32) == lit[mode] && !px(c, 8, 4)[0] && !px(c, 4, 4)[0]);
+        }
+        fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_LINE);
+        for (k = 0; k < 2; k++) {
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            fp_edge_flag(c, k);
+            fp_begin(c, FP_TRIANGLE_STRIP);
+            fp_vertex3fv(c, q); fp_vertex3fv(c, q + 3); fp_vertex3fv(c, q + 9);
+            fp_vertex3fv(c, q + 6);
+            fp_end(c);
+            lit[k] = count_lit(c, 32, 32);
+        }
+        CHECK(lit[0] == lit[1] && px(c, 8, 4)[0] && px(c, 8, 12)[0]);
+        CHECK(fp_edge_flag_value(c) == 1);
+    }
     fp_polygon_mode(c, FP_FRONT, 0x1234);
     CHECK(fp_get_error(c) == FP_INVALID_ENUM);
     fp_polygon_mode(c, 0x1234, FP_LINE);
