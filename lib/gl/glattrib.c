@@ -45,7 +45,7 @@ struct fpgl_attrib {
 struct fpgl_client_attrib {
     GLbitfield mask;
     GLint pack_alignment, unpack_alignment;
-    fpgl_array va, na, ca, ta;
+    fpgl_array va, na, ca, ta, ea;
 };
 
 static const GLenum fog_pnames[5] = { GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START,
@@ -115,7 +115,7 @@ void fpgl_glPopAttrib(void)
         fpgl_attr_color(s->cur_color[0], s->cur_color[1], s->cur_color[2], s->cur_color[3]);
         fpgl_attr_normal(s->cur_normal[0], s->cur_normal[1], s->cur_normal[2]);
         memcpy(c->cur_tex, s->cur_tex, sizeof c->cur_tex);
-        c->edge_flag = s->edge_flag;
+        fpgl_batch_edge_flag(c, s->edge_flag);
     }
     if (m & GL_POINT_BIT) {
         fpgl_glPointSize(s->point_size);
@@ -235,7 +235,7 @@ void fpgl_glPushClientAttrib(GLbitfield mask)
     a->mask = mask;
     a->pack_alignment = c->pack_alignment;
     a->unpack_alignment = c->unpack_alignment;
-    a->va = c->va; a->na = c->na; a->ca = c->ca; a->ta = c->ta;
+    a->va = c->va; a->na = c->na; a->ca = c->ca; a->ta = c->ta; a->ea = c->ea;
 }
 
 void fpgl_glPopClientAttrib(void)
@@ -253,7 +253,7 @@ void fpgl_glPopClientAttrib(void)
         c->unpack_alignment = a->unpack_alignment;
     }
     if (a->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
-        c->va = a->va; c->na = a->na; c->ca = a->ca; c->ta = a->ta;
+        c->va = a->va; c->na = a->na; c->ca = a->ca; c->ta = a->ta; c->ea = a->ea;
     }
 }
 

@@ -25,6 +25,14 @@
  * to the core's immediate mode: its stored vertices are replayed through
  * fp_begin/fp_vertex4f and the rest of the pair follows them there.
  *
+ * Edge flags (glEdgeFlag, the edge flag array): in polygon mode GL_LINE
+ * or GL_POINT, a vertex of GL_TRIANGLES, GL_QUADS or GL_POLYGON whose
+ * edge flag is GL_FALSE switches its pair to the core's immediate mode
+ * (fp_edge_flag before each vertex), as does a pair begun with the flag
+ * GL_FALSE; so every stored vertex has the flag GL_TRUE, which is the
+ * core's flag outside those pairs.  In GL_FILL the flag changes nothing
+ * drawn and the pairs stay batched.
+ *
  * Current normal and colour: the layer keeps them (glGet reads them
  * there) and gives them to the core (fp_normal3f / fp_color4f, which
  * tracks the colour material) when a batch is drawn.  While colour
@@ -172,9 +180,34 @@ void fpgl_batch_flush(fpgl_ctx *c)
     }
 }
 
+/* The edge flag matters for the primitives of this mode. */
+static int edge_flags_apply(const fpgl_ctx *c, GLenum mode)
+{
+    return (c->poly_mode[0] != GL_FILL || c->poly_mode[1] != GL_FILL) &&
+           (mode == GL_TRIANGLES || mode == GL_QUADS || mode == GL_POLYGON);
+}
+
+void fpgl_batch_edge_flag(fpgl_ctx *c, GLboolean flag)
+{
+    c->edge_flag = flag;
+    if (!c->fp) return;
+    if (c->in_begin && !c->batch_direct && !flag && edge_flags_apply(c, c->prim))
+        go_direct(c);
+    if (c->batch_direct) fp_edge_flag(c->fp, flag);
+}
+
 void fpgl_batch_begin(fpgl_ctx *c, GLenum mode)
 {
     fpgl_batch *b = &c->batch;
+    if (!c->edge_flag && edge_flags_apply(c, mode)) {
+        /* the pair runs in the core's immediate mode, flags per vertex */
+        draw_all(c);
+        b->mode = mode;
+        fp_begin(c->fp, mode);
+        fp_edge_flag(c->fp, 0);
+        c->batch_direct = 1;
+        return;
+    }
     if (b->ni > 0 && !(mode == b->mode && independent(mode))) draw_all(c);
     b->mode = mode;
     b->pair_start = b->ni;
@@ -186,6 +219,7 @@ void fpgl_batch_end(fpgl_ctx *c)
     int per = independent(b->mode);
     if (c->batch_direct) {
         fp_end(c->fp);
+        fp_edge_flag(c->fp, 1);   /* stored vertices have the flag GL_TRUE */
         c->batch_direct = 0;
         return;
     }

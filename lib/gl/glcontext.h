@@ -135,7 +135,7 @@ typedef struct fpgl_ctx {
     GLint pack_alignment, unpack_alignment;
 
     /* client arrays */
-    fpgl_array va, na, ca, ta;
+    fpgl_array va, na, ca, ta, ea;   /* ea: edge flags (GLboolean) */
 
     /* display lists */
     fpgl_list *lists;
@@ -224,6 +224,8 @@ void fpgl_batch_end(fpgl_ctx *c);
  * attributes before it runs. */
 void fpgl_batch_flush(fpgl_ctx *c);
 void fpgl_batch_free(fpgl_ctx *c);
+/* glEdgeFlag (glbatch.c). */
+void fpgl_batch_edge_flag(fpgl_ctx *c, GLboolean flag);
 #define FPGL_SYNC(c)                                                         \
     do {                                                                     \
         if ((c) && (c)->batch_pending) fpgl_batch_flush(c);                  \

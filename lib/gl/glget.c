@@ -107,6 +107,8 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_NORMAL_ARRAY: v[0] = c->na.enabled; return 1;
     case GL_COLOR_ARRAY: v[0] = c->ca.enabled; return 1;
     case GL_TEXTURE_COORD_ARRAY: v[0] = c->ta.enabled; return 1;
+    case GL_EDGE_FLAG_ARRAY: v[0] = c->ea.enabled; return 1;
+    case GL_EDGE_FLAG_ARRAY_STRIDE: v[0] = c->ea.stride; return 1;
     default: break;
     }
     /* capabilities */

@@ -218,7 +218,8 @@ GLboolean fpgl_glIsEnabled(GLenum cap)
     if (cap == GL_NORMAL_ARRAY) return (GLboolean)c->na.enabled;
     if (cap == GL_COLOR_ARRAY) return (GLboolean)c->ca.enabled;
     if (cap == GL_TEXTURE_COORD_ARRAY) return (GLboolean)c->ta.enabled;
-    if (cap == GL_INDEX_ARRAY || cap == GL_EDGE_FLAG_ARRAY) return GL_FALSE;
+    if (cap == GL_EDGE_FLAG_ARRAY) return (GLboolean)c->ea.enabled;
+    if (cap == GL_INDEX_ARRAY) return GL_FALSE;
     fpgl_error(GL_INVALID_ENUM, "glIsEnabled: bad capability %s", fpgl_enum_str(cap));
     return GL_FALSE;
 }

@@ -152,7 +152,8 @@ static fpgl_array *client_array(GLenum cap, const char *who)
     case GL_NORMAL_ARRAY: return &c->na;
     case GL_COLOR_ARRAY: return &c->ca;
     case GL_TEXTURE_COORD_ARRAY: return &c->ta;
-    case GL_INDEX_ARRAY: case GL_EDGE_FLAG_ARRAY:
+    case GL_EDGE_FLAG_ARRAY: return &c->ea;
+    case GL_INDEX_ARRAY:
         fpgl_note_once(who, "%s(%s): accepted, not applied", who, fpgl_enum_str(cap));
         return NULL;
     default:
@@ -203,6 +204,11 @@ static void fetch(const fpgl_array *a, GLint i, int normalized, float out[4])
 static void element(fpgl_ctx *c, GLint i)
 {
     float v[4];
+    if (c->ea.enabled && c->ea.ptr) {
+        const GLboolean *e = (const GLboolean *)c->ea.ptr +
+                             (size_t)i * (c->ea.stride ? (size_t)c->ea.stride : 1);
+        glEdgeFlagv(e);
+    }
     if (c->ta.enabled && c->ta.ptr) {
         v[1] = v[2] = 0.0f; v[3] = 1.0f;
         fetch(&c->ta, i, 0, v);
@@ -294,6 +300,7 @@ void fpgl_glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer
     c->ca.enabled = tab[k].c != 0;
     c->na.enabled = tab[k].n;
     c->va.enabled = 1;
+    c->ea.enabled = 0;   /* GL 1.1 sec. 2.8: no format has edge flags */
     if (tab[k].t) { set_array(&c->ta, tab[k].t, GL_FLOAT, s, p, 1, 4, T_F, "glInterleavedArrays"); off += 4 * (size_t)tab[k].t; }
     if (tab[k].c) { set_array(&c->ca, tab[k].c, tab[k].ct, s, p + off, 3, 4, 0xffu, "glInterleavedArrays"); off += csize; }
     if (tab[k].n) { set_array(&c->na, 3, GL_FLOAT, s, p + off, 3, 3, T_F, "glInterleavedArrays"); off += 12; }
@@ -320,17 +327,28 @@ void fpgl_glPointSize(GLfloat s)
     if (s != 1.0f) fpgl_note_once("glPointSize", "glPointSize(%g): points are drawn 1 pixel wide", s);
 }
 
-/* Edge flags only matter for GL_LINE/GL_POINT polygon modes, which are not
- * implemented: the flag is kept for glGet. */
+/* The edge flag reaches the core per vertex (fp_edge_flag; lib/polymode.c
+ * hides the edges it marks in GL_LINE/GL_POINT polygon mode). */
 void fpgl_glEdgeFlag(GLboolean flag)
 {
-    if (fpgl_cur) fpgl_cur->edge_flag = flag ? GL_TRUE : GL_FALSE;
+    if (fpgl_cur) fpgl_batch_edge_flag(fpgl_cur, flag ? GL_TRUE : GL_FALSE);
 }
 
 void fpgl_glEdgeFlagv(const GLboolean *flag)
 {
     if (!flag) { fpgl_error(GL_INVALID_VALUE, "glEdgeFlagv: NULL"); return; }
     fpgl_glEdgeFlag(*flag);
+}
+
+void fpgl_glEdgeFlagPointer(GLsizei stride, const void *p)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c) return;
+    if (stride < 0) { fpgl_error(GL_INVALID_VALUE, "glEdgeFlagPointer: negative stride %d", stride); return; }
+    c->ea.size = 1;
+    c->ea.type = GL_UNSIGNED_BYTE;   /* GLboolean */
+    c->ea.stride = stride;
+    c->ea.ptr = p;
 }
 
 void fpgl_glGetPointerv(GLenum pname, void **params)
@@ -342,7 +360,8 @@ void fpgl_glGetPointerv(GLenum pname, void **params)
     case GL_NORMAL_ARRAY_POINTER: *params = (void *)(uintptr_t)c->na.ptr; break;
     case GL_COLOR_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ca.ptr; break;
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ta.ptr; break;
-    case GL_INDEX_ARRAY_POINTER: case GL_EDGE_FLAG_ARRAY_POINTER:
+    case GL_EDGE_FLAG_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ea.ptr; break;
+    case GL_INDEX_ARRAY_POINTER:
     case GL_FEEDBACK_BUFFER_POINTER: case GL_SELECTION_BUFFER_POINTER:
         *params = NULL;
         break;

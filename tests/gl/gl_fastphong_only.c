@@ -3,7 +3,9 @@
  * context requests, sizes, OSMesaGetProcAddress of unknown names,
  * unimplemented entry points, the strings, GL_WIN_phong_shading, formats
  * RGB and BGR against RGBA byte for byte, a context rebound to an image of
- * another size.  Exits 1 at the first failed check. */
+ * another size, strips and fans in line mode with the edge flag off (GL
+ * ignores it there; llvmpipe hides the edges).  Exits 1 at the first
+ * failed check. */
 #include "gltest.h"
 
 #define W 40
@@ -23,6 +25,29 @@ static void draw(void)
     glEnd();
     glColor3f(1, 1, 0);
     glRectf(-1, 0.7f, -0.7f, 1);
+    glFinish();
+}
+
+/* a strip, a fan and a quad strip as lines, with the edge flag given */
+static void strips(GLboolean flag)
+{
+    int i;
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEdgeFlag(flag);
+    glBegin(GL_TRIANGLE_STRIP);
+    for (i = 0; i < 6; i++) glVertex2f(-0.9f + 0.2f * (i >> 1), (i & 1) ? -0.1f : -0.9f);
+    glEnd();
+    glBegin(GL_TRIANGLE_FAN);
+    glVertex2f(0.5f, -0.5f);
+    for (i = 0; i < 5; i++) glVertex2f(0.5f + 0.4f * (i & 1 ? 1 : 0.7f) * (i - 2) / 2, -0.1f - 0.05f * i);
+    glEnd();
+    glBegin(GL_QUAD_STRIP);
+    for (i = 0; i < 4; i++) { glVertex2f(-0.8f + 0.4f * i, 0.2f); glVertex2f(-0.8f + 0.4f * i, 0.9f); }
+    glEnd();
+    glEdgeFlag(GL_TRUE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     glFinish();
 }
 
@@ -117,6 +142,15 @@ int main(int argc, char **argv)
             break;
         }
     OSMesaDestroyContext(d);
+
+    /* edge flags: strips and fans draw every edge whatever the flag */
+    CHECK(OSMesaMakeCurrent(c, rgba, GL_UNSIGNED_BYTE, W, H));
+    strips(GL_TRUE);
+    memcpy(ref, rgba, 4 * W * H);
+    for (i = 0, v = 0; i < W * H; i++) v += rgba[4 * i] != 0;
+    CHECK(v > 50);   /* the edges are there */
+    strips(GL_FALSE);
+    CHECK(memcmp(ref, rgba, 4 * W * H) == 0);
 
     /* rebinding to a bigger image keeps the state and renders like a new
      * context of that size */
