@@ -161,3 +161,9 @@ test('gl_symbols', gl_python,
      args : [files('symbols.py'), libosmesa, gl_functions_txt,
              gl_sys_inc / 'GL' / 'gl.h', gl_sys_inc / 'GL' / 'osmesa.h'],
      suite : 'gl', timeout : 30)
+
+# The build tree's wrapper (README: "Use as libOSMesa") runs a program on
+# our library: the program checks it renders through fastphong.
+test('gl_fastphong_run', fastphong_run_build,
+     args : [gl_only, meson.current_build_dir()],
+     env : ['FASTPHONG_QUIET=1'], depends : [libosmesa], suite : 'gl', timeout : 60)
