@@ -5,7 +5,12 @@
  * (fp_color_buffer, fp_depth_buffer), so rendering still in flight is
  * finished first.  Formats: GL_RGBA, GL_RGB, GL_BGRA, GL_DEPTH_COMPONENT;
  * types GL_UNSIGNED_BYTE (colour), GL_FLOAT, GL_UNSIGNED_INT,
- * GL_UNSIGNED_SHORT (depth).  Rows are GL_PACK_ALIGNMENT aligned.
+ * GL_UNSIGNED_SHORT (colour and depth).  A colour component c of the 8-bit
+ * buffer reads as GL's conversion of c/255 (GL 1.1 table 4.7): the float
+ * c * (1/255) (Mesa's product, which differs from c/255 in the last bit
+ * for some c), c * 257 as an unsigned short, c * 16843009 as an unsigned
+ * int (both exact).  Rows are
+ * GL_PACK_ALIGNMENT aligned.
  */
 #include "glcontext.h"
 #include <string.h>
@@ -58,11 +63,13 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
         if (c->depth_bits == 0) { fpgl_error(GL_INVALID_OPERATION, "glReadPixels: no depth buffer"); return; }
         bpp = type == GL_UNSIGNED_SHORT ? 2 : 4;
     } else if (format == GL_RGBA || format == GL_BGRA || format == GL_RGB) {
-        if (type != GL_UNSIGNED_BYTE) {
+        size_t cs = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2
+                  : (type == GL_FLOAT || type == GL_UNSIGNED_INT) ? 4 : 0;
+        if (!cs) {
             fpgl_error(GL_INVALID_ENUM, "glReadPixels: colour type %s not supported", fpgl_enum_str(type));
             return;
         }
-        bpp = format == GL_RGB ? 3 : 4;
+        bpp = (format == GL_RGB ? 3 : 4) * cs;
     } else {
         fpgl_error(GL_INVALID_ENUM, "glReadPixels: format %s not supported", fpgl_enum_str(format));
         return;
@@ -85,8 +92,15 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
                 else { uint16_t s = (uint16_t)(z >> 16); memcpy(d, &s, 2); }
             } else {
                 const uint8_t *s = col + (size_t)yy * (size_t)stride + 4 * (size_t)xx;
-                if (format == GL_BGRA) { d[0] = s[2]; d[1] = s[1]; d[2] = s[0]; d[3] = s[3]; }
-                else memcpy(d, s, bpp);
+                uint8_t t[4];
+                int k, n = format == GL_RGB ? 3 : 4;
+                if (format == GL_BGRA) { t[0] = s[2]; t[1] = s[1]; t[2] = s[0]; t[3] = s[3]; s = t; }
+                if (type == GL_UNSIGNED_BYTE) { memcpy(d, s, bpp); continue; }
+                for (k = 0; k < n; k++) {
+                    if (type == GL_FLOAT) { float f = s[k] * (1.0f / 255.0f); memcpy(d + 4 * k, &f, 4); }
+                    else if (type == GL_UNSIGNED_INT) { uint32_t u = s[k] * 16843009u; memcpy(d + 4 * k, &u, 4); }
+                    else { uint16_t u = (uint16_t)(s[k] * 257u); memcpy(d + 2 * k, &u, 2); }
+                }
             }
         }
     }

@@ -145,6 +145,25 @@ int main(int argc, char **argv)
             glReadPixels(50, 40, 1, 1, GL_BGRA, GL_UNSIGNED_BYTE, px);
             printf("bgra: %d %d %d %d\n", px[0], px[1], px[2], px[3]);
             gt_geti("pack alignment", GL_PACK_ALIGNMENT, 1);
+            /* colour types: the exact conversions of the 8-bit values */
+            {
+                GLfloat fv[2 * 4 * 2];
+                GLushort us[4 * 3];
+                GLuint ui[4 * 4];
+                glPixelStorei(GL_PACK_ALIGNMENT, 4);
+                glReadPixels(49, 40, 2, 2, GL_RGBA, GL_FLOAT, fv);
+                printf("rgba float:");
+                for (i = 0; i < 16; i++) printf(" %.9g", fv[i]);
+                printf("\n");
+                glReadPixels(50, 40, 1, 3, GL_RGB, GL_UNSIGNED_SHORT, us);
+                printf("rgb ushort:");
+                for (i = 0; i < 12; i++) if (i % 4 != 3) printf(" %u", us[i]);   /* rows: 6 bytes + 2 of padding */
+                printf("\n");
+                glReadPixels(50, 40, 2, 2, GL_BGRA, GL_UNSIGNED_INT, ui);
+                printf("bgra uint:");
+                for (i = 0; i < 16; i++) printf(" %u", ui[i]);
+                printf("\n");
+            }
             glClearDepth(0.25);
             glClear(GL_DEPTH_BUFFER_BIT);
             glReadPixels(3, 3, 2, 2, GL_DEPTH_COMPONENT, GL_FLOAT, z);
