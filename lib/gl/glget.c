@@ -77,9 +77,17 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_COLOR_MATERIAL_PARAMETER: v[0] = c->cm_mode; return 1;
     case GL_PACK_ALIGNMENT: v[0] = c->pack_alignment; return 1;
     case GL_UNPACK_ALIGNMENT: v[0] = c->unpack_alignment; return 1;
+    /* the image's channel sizes, as Mesa reports them (16 and 32 for
+     * GL_UNSIGNED_SHORT and GL_FLOAT images, whose values fastphong
+     * widens from 8 bits: osmesa.c) */
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS:
-        v[0] = c->format == 0x5 ? (p == GL_GREEN_BITS ? 6 : 5) : 8; return 1;
-    case GL_ALPHA_BITS: v[0] = (c->format == GL_RGB || c->format == 0x4 || c->format == 0x5) ? 0 : 8; return 1;
+        v[0] = c->format == 0x5 ? (p == GL_GREEN_BITS ? 6 : 5)
+             : c->type == GL_FLOAT ? 32 : c->type == GL_UNSIGNED_SHORT ? 16 : 8;
+        return 1;
+    case GL_ALPHA_BITS:
+        v[0] = (c->format == GL_RGB || c->format == 0x4 || c->format == 0x5) ? 0
+             : c->type == GL_FLOAT ? 32 : c->type == GL_UNSIGNED_SHORT ? 16 : 8;
+        return 1;
     case GL_DEPTH_BITS: v[0] = c->depth_bits; return 1;
     case GL_STENCIL_BITS: case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
     case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: case GL_INDEX_BITS: v[0] = 0; return 1;

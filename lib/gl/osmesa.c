@@ -9,7 +9,12 @@
  * length and row order.  glReadPixels reads the rendering directly.
  *
  * Supported: formats OSMESA_RGBA, BGRA, ARGB, RGB, BGR with
- * GL_UNSIGNED_BYTE and OSMESA_RGB_565 with GL_UNSIGNED_SHORT_5_6_5; depth
+ * GL_UNSIGNED_BYTE, OSMESA_RGBA also with GL_UNSIGNED_SHORT and GL_FLOAT
+ * (Mesa's 16-bit and float images; fastphong renders 8 bits per channel
+ * and widens them exactly as glReadPixels does, c * 257 and c * (1/255);
+ * GL_RED_BITS etc. report 16 and 32 as Mesa's do, which programs check),
+ * and OSMESA_RGB_565 with
+ * GL_UNSIGNED_SHORT_5_6_5; depth
  * bits 0, 16, 24, 32 (the buffer is 32-bit in every case; GL_DEPTH_BITS
  * reports the request rounded up as Mesa does); compat profile 1.x.
  * Refused with a message (NULL or GL_FALSE): colour index, other types,
@@ -112,12 +117,12 @@ FPGL_API void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
     free(c);
 }
 
-static size_t bytes_per_pixel(GLenum format)
+static size_t bytes_per_pixel(GLenum format, GLenum type)
 {
     switch (format) {
     case OSMESA_RGB: case OSMESA_BGR: return 3;
     case OSMESA_RGB_565: return 2;
-    default: return 4;
+    default: return type == GL_FLOAT ? 16 : type == GL_UNSIGNED_SHORT ? 8 : 4;
     }
 }
 
@@ -137,10 +142,13 @@ FPGL_API GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, G
         return GL_FALSE;
     }
     want = c->format == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
-    if (type != want) {
+    if (type != want &&
+        !(c->format == OSMESA_RGBA && (type == GL_UNSIGNED_SHORT || type == GL_FLOAT))) {
         refuse(who, c->format == OSMESA_RGB_565
                         ? "OSMESA_RGB_565 needs GL_UNSIGNED_SHORT_5_6_5"
-                        : "only GL_UNSIGNED_BYTE images are supported");
+                        : c->format == OSMESA_RGBA
+                        ? "OSMESA_RGBA images are GL_UNSIGNED_BYTE, GL_UNSIGNED_SHORT or GL_FLOAT"
+                        : "only GL_UNSIGNED_BYTE images are supported in this format");
         return GL_FALSE;
     }
     if (fpgl_cur && (fpgl_cur != c || fpgl_cur->buffer != buffer)) fpgl_flush_to_user(fpgl_cur);
@@ -167,7 +175,6 @@ FPGL_API GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, G
     c->buffer = buffer;
     c->type = type;
     c->row_length = c->user_row_length ? c->user_row_length : width;
-    (void)bytes_per_pixel;
     fpgl_cur = c;
     return GL_TRUE;
 }
@@ -305,14 +312,26 @@ void fpgl_flush_to_user(fpgl_ctx *c)
     FPGL_SYNC(c);
     src = fp_color_buffer(c->fp, &w, &h, &stride);
     if (!src) return;
-    bpp = bytes_per_pixel(c->format);
+    bpp = bytes_per_pixel(c->format, c->type);
     ustride = (size_t)c->row_length * bpp;
     for (y = 0; y < h; y++) {
         const uint8_t *s = src + (size_t)y * (size_t)stride;
         uint8_t *d = (uint8_t *)c->buffer + (size_t)(c->y_up ? y : h - 1 - y) * ustride;
         switch (c->format) {
         case OSMESA_RGBA:
-            memcpy(d, s, 4 * (size_t)w);
+            if (c->type == GL_FLOAT) {
+                for (x = 0; x < 4 * w; x++) {
+                    float f = s[x] * (1.0f / 255.0f);
+                    memcpy(d + 4 * (size_t)x, &f, 4);
+                }
+            } else if (c->type == GL_UNSIGNED_SHORT) {
+                for (x = 0; x < 4 * w; x++) {
+                    uint16_t u = (uint16_t)(s[x] * 257u);
+                    memcpy(d + 2 * (size_t)x, &u, 2);
+                }
+            } else {
+                memcpy(d, s, 4 * (size_t)w);
+            }
             break;
         case OSMESA_BGRA:
             for (x = 0; x < w; x++, s += 4, d += 4) { d[0] = s[2]; d[1] = s[1]; d[2] = s[0]; d[3] = s[3]; }

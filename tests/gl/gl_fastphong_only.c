@@ -86,8 +86,12 @@ int main(int argc, char **argv)
     CHECK(c != NULL);
     CHECK(!OSMesaMakeCurrent(c, rgba, GL_UNSIGNED_BYTE, 1 << 20, 1 << 20));
     CHECK(!OSMesaMakeCurrent(c, rgba, GL_UNSIGNED_BYTE, -3, 5));
-    CHECK(!OSMesaMakeCurrent(c, rgba, GL_FLOAT, W, H));
+    CHECK(!OSMesaMakeCurrent(c, rgba, GL_INT, W, H));
     CHECK(OSMesaGetCurrentContext() == NULL);
+    d = OSMesaCreateContext(OSMESA_BGRA, NULL);   /* 16-bit/float: RGBA only */
+    CHECK(!OSMesaMakeCurrent(d, rgba, GL_UNSIGNED_SHORT, W / 2, H / 2));
+    CHECK(!OSMesaMakeCurrent(d, rgba, GL_FLOAT, W / 4, H / 4));
+    OSMesaDestroyContext(d);
     CHECK(OSMesaMakeCurrent(c, rgba, GL_UNSIGNED_BYTE, W, H));
     gt_geti("depth bits", GL_DEPTH_BITS, 1);
 

@@ -1,4 +1,5 @@
-/* gl_osmesa: the OSMesa API: formats RGBA, BGRA, ARGB and RGB_565, OSMESA_Y_UP and OSMESA_ROW_LENGTH, OSMesaGetIntegerv,
+/* gl_osmesa: the OSMesa API: formats RGBA, BGRA, ARGB and RGB_565, RGBA
+ * images of GL_UNSIGNED_SHORT and GL_FLOAT, OSMESA_Y_UP and OSMESA_ROW_LENGTH, OSMesaGetIntegerv,
  * OSMesaGetColorBuffer, OSMesaGetDepthBuffer, OSMesaGetProcAddress,
  * OSMesaCreateContextAttribs, two contexts switched with MakeCurrent,
  * glReadPixels formats and pack alignment, and
@@ -24,13 +25,32 @@ static void draw(float shift)
     glRectf(-1, 0.7f, -0.7f, 1);   /* marks the top-left corner */
 }
 
-static const struct { GLenum f; const char *name; int bpp; } formats[] = {
-    { OSMESA_RGBA, "rgba", 4 }, { OSMESA_BGRA, "bgra", 4 }, { OSMESA_ARGB, "argb", 4 },
+static const struct { GLenum f; const char *name; int bpp; GLenum type; } formats[] = {
+    { OSMESA_RGBA, "rgba", 4, GL_UNSIGNED_BYTE }, { OSMESA_BGRA, "bgra", 4, GL_UNSIGNED_BYTE },
+    { OSMESA_ARGB, "argb", 4, GL_UNSIGNED_BYTE },
+    /* 16-bit and float channels (saved rounded to 8 bits) */
+    { OSMESA_RGBA, "rgba16", 8, GL_UNSIGNED_SHORT }, { OSMESA_RGBA, "rgbaf", 16, GL_FLOAT },
     /* OSMESA_RGB and OSMESA_BGR: Mesa 22.3 scrambles 3-byte pixels (RGB)
      * or refuses them (BGR); gl_fastphong_only checks that fastphong's
      * equal its RGBA image byte for byte */
-    { OSMESA_RGB_565, "rgb565", 2 },
+    { OSMESA_RGB_565, "rgb565", 2, GL_UNSIGNED_SHORT_5_6_5 },
 };
+
+/* 16-bit or float RGBA rounded to 8 bits, for the image file */
+static void save_wide(const char *name, const void *p, GLenum type, int w, int h, int rowlen, int yup)
+{
+    unsigned char *o = (unsigned char *)malloc((size_t)w * h * 4);
+    size_t i, n = (size_t)w * 4;
+    int y;
+    for (y = 0; y < h; y++)
+        for (i = 0; i < n; i++) {
+            size_t k = (size_t)y * rowlen * 4 + i;
+            double v = type == GL_FLOAT ? ((const float *)p)[k] : ((const unsigned short *)p)[k] / 65535.0;
+            o[(size_t)y * n + i] = (unsigned char)(v <= 0 ? 0 : v >= 1 ? 255 : (int)(v * 255 + 0.5));
+        }
+    gt_save_buffer(name, o, w, h, 4, n, yup);
+    free(o);
+}
 
 /* RGB_565 as 3 bytes per pixel, for the image file */
 static void save_565(const char *name, const unsigned short *p, int w, int h, int rowlen)
@@ -57,8 +77,8 @@ int main(int argc, char **argv)
     for (k = 0; k < sizeof formats / sizeof formats[0]; k++) {
         int rowlen = W + 7;
         OSMesaContext c = OSMesaCreateContextExt(formats[k].f, 16, 0, 0, NULL);
-        unsigned char *b = (unsigned char *)calloc((size_t)rowlen * H, 4);
-        GLenum type = formats[k].f == OSMESA_RGB_565 ? GL_UNSIGNED_SHORT_5_6_5 : GL_UNSIGNED_BYTE;
+        unsigned char *b = (unsigned char *)calloc((size_t)rowlen * H, (size_t)formats[k].bpp);
+        GLenum type = formats[k].type;
         char name[64];
         int yup;
         printf("%s create: %d\n", formats[k].name, c != NULL);
@@ -76,6 +96,8 @@ int main(int argc, char **argv)
             snprintf(name, sizeof name, "%s_%s", formats[k].name, yup ? "yup" : "ydown_rowlen");
             if (formats[k].f == OSMESA_RGB_565)
                 save_565(name, (const unsigned short *)b, W, H, yup ? W : rowlen);
+            else if (type != GL_UNSIGNED_BYTE)
+                save_wide(name, b, type, W, H, yup ? W : rowlen, yup);
             else
                 gt_save_buffer(name, b, W, H, formats[k].bpp,
                                (size_t)(yup ? W : rowlen) * formats[k].bpp, yup);
@@ -88,6 +110,7 @@ int main(int argc, char **argv)
         OSMesaGetIntegerv(OSMESA_Y_UP, &v); printf("%s y up: %d\n", formats[k].name, v);
         gt_geti("red bits", GL_RED_BITS, 1);
         gt_geti("green bits", GL_GREEN_BITS, 1);
+        gt_geti("alpha bits", GL_ALPHA_BITS, 1);
         gt_geti("depth bits", GL_DEPTH_BITS, 1);
         gt_err(formats[k].name);
         OSMesaDestroyContext(c);

@@ -47,7 +47,10 @@ gl_tests = {
   # measured: at most 2/255 on one pixel (Gouraud rounding).  RGB_565:
   # fastphong rounds its 8-bit colours to 5/6/5 bits, llvmpipe its float
   # colours: one 5-bit step (9/255 in the image, 5 bits widened to 8 by bit
-  # replication) on ~18% of pixels.
+  # replication) on ~18% of pixels.  GL_UNSIGNED_SHORT and GL_FLOAT RGBA
+  # images (saved rounded to 8 bits): fastphong widens its 8-bit colours,
+  # llvmpipe renders 16-bit/float ones: 1/255 on ~60% of pixels (the clear
+  # colour's 0.3 * 255 = 76.5 is 76 in 8 bits), never more.
   'gl_osmesa' : ['--fail', '2.5', '--failpercent', '0',
                  '--image', 'rgb565_yup=9.5:0', '--image', 'rgb565_ydown_rowlen=9.5:0'],
   # Points and lines: points and depth-tested lines are bit-exact; of the
