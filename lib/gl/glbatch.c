@@ -72,6 +72,21 @@ void fpgl_batch_free(fpgl_ctx *c)
     memset(b, 0, sizeof *b);
 }
 
+/* The counts below which fpgl_batch_vertex stores a vertex without its
+ * slow path (batch_room): room in both arrays; while repeats are looked
+ * up, room in the hash table (at most half full: it holds every stored
+ * vertex) and the repeat rate not yet due. */
+static void set_limits(fpgl_batch *b)
+{
+    b->ni_limit = b->capi;
+    b->nv_limit = b->capv;
+    if (b->dedupe) {
+        int half = b->hash ? (b->hmask + 1) / 2 : 0;
+        if (b->ni < DEDUPE_PROBE && b->ni_limit > DEDUPE_PROBE) b->ni_limit = DEDUPE_PROBE;
+        if (b->nv_limit > half) b->nv_limit = half;
+    }
+}
+
 static void reset(fpgl_batch *b)
 {
     b->nv = b->ni = b->pair_start = 0;
@@ -79,6 +94,7 @@ static void reset(fpgl_batch *b)
     b->dedupe = 1;
     if (b->hash && b->hused) memset(b->hash, 0, ((size_t)b->hmask + 1) * sizeof *b->hash);
     b->hused = 0;
+    set_limits(b);
 }
 
 /* Give the current normal and colour to the core. */
@@ -242,14 +258,14 @@ static int grow(void **p, int *cap, int need, size_t elem)
 
 static uint64_t load64(const void *p) { uint64_t v; memcpy(&v, p, 8); return v; }
 
-/* Slot of a vertex of VW words: a multiplicative hash, its top bits. */
+/* Slot of a vertex of VW words: a multiplicative hash of its position and
+ * normal (vertices differing in colour only share a slot's probe
+ * sequence; the comparison takes every word), its top bits. */
 static inline uint32_t hash_vertex(const fpgl_batch *b, const float *v)
 {
     uint64_t h = load64(v) * 0x9e3779b97f4a7c15ull;
     h = (h ^ (h >> 29) ^ load64(v + 2)) * 0xc2b2ae3d27d4eb4full;
-    h = (h ^ (h >> 29) ^ load64(v + 4)) * 0x165667b19e3779f9ull;
-    h = (h ^ (h >> 29) ^ load64(v + 6)) * 0x27d4eb2f165667c5ull;
-    h = (h ^ (h >> 29) ^ load64(v + 8)) * 0x94d049bb133111ebull;
+    h = (h ^ (h >> 29) ^ load64(v + 4)) * 0x94d049bb133111ebull;
     return (uint32_t)(h >> b->hshift);
 }
 
@@ -290,47 +306,91 @@ static void direct_vertex(fpgl_ctx *c, float x, float y, float z)
     fp_vertex4f(c->fp, x, y, z, 1.0f);
 }
 
-void fpgl_batch_vertex(fpgl_ctx *c, float x, float y, float z)
+/* fpgl_batch_vertex's slow path, before the vertex is stored: the arrays
+ * grown, the hash table grown, or the repeat rate judged.  0 when the
+ * vertex went to the core's immediate mode instead (out of memory). */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int batch_room(fpgl_ctx *c, float x, float y, float z)
 {
     fpgl_batch *b = &c->batch;
-    float v[VW];
-    uint32_t h = 0, id;
-    v[0] = x; v[1] = y; v[2] = z;
-    memcpy(v + 3, c->cur_normal, 12);
-    memcpy(v + 6, c->cur_color, 16);
     if ((b->ni == b->capi && !grow((void **)&b->idx, &b->capi, b->ni + 1, sizeof *b->idx)) ||
         (b->nv == b->capv && !grow((void **)&b->vtx, &b->capv, b->nv + 1, VW * sizeof(float)))) {
         direct_vertex(c, x, y, z);
-        return;
+        return 0;
     }
     if (b->dedupe) {
-        if (b->ni == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 4) {
+        if (b->ni == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 4)
             b->dedupe = 0;   /* few repeats: not worth the look-ups */
-        } else if (2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1)) {
+        else if (2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1))
             b->dedupe = 0;
-        } else {
-            h = hash_vertex(b, v);
-            while ((id = b->hash[h]) != 0) {
-                if (same(b->vtx + (size_t)(id - 1) * VW, v)) {
-                    b->idx[b->ni++] = id - 1;
-                    b->hits++;
-                    goto stored;
-                }
-                h = (h + 1) & (uint32_t)b->hmask;
+    }
+    set_limits(b);
+    return 1;
+}
+
+/* A long pair: the complete primitives drawn, or a very long strip, fan
+ * or polygon on in immediate mode. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void batch_full(fpgl_ctx *c)
+{
+    fpgl_batch *b = &c->batch;
+    int per = independent(b->mode);
+    if (per && (b->ni - b->pair_start) % per == 0) draw_all(c);
+    else if (!per && b->ni - b->pair_start >= 4 * BATCH_MAX) go_direct(c);
+}
+
+/* Store a vertex (room checked): where the next vertex goes, then looked
+ * up while repeats are; found, only its index is kept. */
+static inline void store(fpgl_ctx *c, fpgl_batch *b, float x, float y, float z)
+{
+    float *v = b->vtx + (size_t)b->nv * VW;
+    v[0] = x; v[1] = y; v[2] = z;
+    memcpy(v + 3, c->cur_normal, 12);
+    memcpy(v + 6, c->cur_color, 16);
+    if (b->dedupe) {
+        uint32_t h = hash_vertex(b, v), id;
+        while ((id = b->hash[h]) != 0) {
+            if (same(b->vtx + (size_t)(id - 1) * VW, v)) {
+                b->idx[b->ni++] = id - 1;
+                b->hits++;
+                return;
             }
-            b->hash[h] = (uint32_t)b->nv + 1;
-            b->hused++;
+            h = (h + 1) & (uint32_t)b->hmask;
         }
+        b->hash[h] = (uint32_t)b->nv + 1;
+        b->hused++;
     }
-    memcpy(b->vtx + (size_t)b->nv * VW, v, sizeof v);
     b->idx[b->ni++] = (uint32_t)b->nv++;
-stored:
+}
+
+/* A vertex at a limit: room made first (batch_room). */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void slow_vertex(fpgl_ctx *c, float x, float y, float z)
+{
+    fpgl_batch *b = &c->batch;
+    if (!batch_room(c, x, y, z)) return;
+    store(c, b, x, y, z);
     c->batch_pending = 1;
-    if (b->ni >= BATCH_MAX) {
-        int per = independent(b->mode);
-        /* a long pair of independent primitives: draw the complete ones;
-         * a very long strip, fan or polygon goes on in immediate mode */
-        if (per && (b->ni - b->pair_start) % per == 0) draw_all(c);
-        else if (!per && b->ni - b->pair_start >= 4 * BATCH_MAX) go_direct(c);
+    if (b->ni >= BATCH_MAX) batch_full(c);
+}
+
+/* The path of every vertex of a lit mesh.  Below the limits nothing but
+ * the store is done, and the calls out are tail calls (no registers to
+ * save on the way). */
+void fpgl_batch_vertex(fpgl_ctx *c, float x, float y, float z)
+{
+    fpgl_batch *b = &c->batch;
+    if (b->ni >= b->ni_limit || b->nv >= b->nv_limit) {
+        slow_vertex(c, x, y, z);
+        return;
     }
+    store(c, b, x, y, z);
+    c->batch_pending = 1;
+    if (b->ni >= BATCH_MAX) batch_full(c);
 }

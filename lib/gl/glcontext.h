@@ -65,6 +65,8 @@ typedef struct fpgl_batch {
     uint32_t *hash;              /* open addressing: vertex + 1, 0 empty */
     int hmask, hshift, hused;      /* size - 1, 64 - log2(size), entries */
     int dedupe, hits;            /* repeats looked up / found */
+    int ni_limit, nv_limit;      /* below both, a vertex needs no growth,
+                                    rehash or repeat judgement (glbatch.c) */
     GLenum mode;                 /* of every pair in the batch */
     int pair_start;              /* first index of the open pair */
 } fpgl_batch;
@@ -197,14 +199,19 @@ void fpgl_attr_texcoord(GLenum unit, float s, float t, float r, float q);
  * (the path of every vertex of a lit mesh), everything else through the
  * sinks above. */
 void fpgl_batch_vertex(struct fpgl_ctx *c, float x, float y, float z);
-static inline void fpgl_fast_vertex(float x, float y, float z, float w)
+#if defined(__GNUC__)
+#define FPGL_INLINE static inline __attribute__((always_inline))
+#else
+#define FPGL_INLINE static inline
+#endif
+FPGL_INLINE void fpgl_fast_vertex(float x, float y, float z, float w)
 {
     struct fpgl_ctx *c = fpgl_cur;
     if (c && c->in_begin && !c->batch_direct && w == 1.0f) fpgl_batch_vertex(c, x, y, z);
     else fpgl_attr_vertex(x, y, z, w);
 }
 
-static inline void fpgl_fast_normal(float x, float y, float z)
+FPGL_INLINE void fpgl_fast_normal(float x, float y, float z)
 {
     struct fpgl_ctx *c = fpgl_cur;
     if (c && c->fp && !c->batch_direct) {
