@@ -284,7 +284,8 @@ FP_API void fp_cull_face(fp_context *ctx, fp_enum face);
 /* Polygon mode per face (GL): FP_FILL (default), FP_LINE (the polygon's
  * edges as lines, a quad's diagonal and a polygon's inner edges left out)
  * or FP_POINT (its vertices as points); points and lines as in fp_begin,
- * after face culling (lib/polymode.c).  face FP_FRONT, FP_BACK or
+ * after face culling; edges hidden by fp_edge_flag; a polygon cut by a
+ * user clip plane shows the edge along it (lib/polymode.c).  face FP_FRONT, FP_BACK or
  * FP_FRONT_AND_BACK; anything else, or another mode: FP_INVALID_ENUM.   */
 FP_API void fp_polygon_mode(fp_context *ctx, fp_enum face, fp_enum mode);
 FP_API void fp_front_face(fp_context *ctx, fp_enum winding);

@@ -15,8 +15,21 @@
  *           FP_TRIANGLES, FP_QUADS and FP_POLYGON only those whose first
  *           vertex (in the order given) carries the edge flag
  *           (fp_edge_flag; GL 1.1 sec. 2.6.2; strips and fans ignore it).
- *           Each edge is clipped as a line: an edge the clipping of the
- *           polygon would create is never drawn.
+ *   clipping as Mesa's (llvmpipe's draw module, which follows NVIDIA):
+ *           against the view volume each edge is clipped as a line, so
+ *           no edge along its planes is drawn.  A triangle crossing an
+ *           enabled user clip plane (FP_LINE and FP_POINT), or the near
+ *           or far plane (FP_POINT; then also the x and y planes it
+ *           crosses), is clipped as a polygon first
+ *           (Sutherland-Hodgman, planes in clip mask order), each vertex
+ *           carrying the flag of the edge that starts at it: the vertex
+ *           where the polygon leaves a user plane starts an edge along
+ *           the plane, drawn (GL 1.1 sec. 2.11: edges introduced by
+ *           clipping are boundary edges); where it leaves the near or far
+ *           plane, an edge that is not; where it comes back in, the rest
+ *           of the cut edge, with that edge's flag.  The polygon's edges
+ *           (FP_LINE, in polygon order) or flagged vertices (FP_POINT)
+ *           are then drawn as above.
  *   drawing FP_FILL: the filled triangle (geometry, setup as usual);
  *           FP_LINE: each edge as a line (lines.c: clipped, width 1), in
  *           Mesa's order (c-a, a-b, b-c) and direction; FP_POINT: the
@@ -84,6 +97,88 @@ void fp_polygon_mode(fp_context *ctx, fp_enum face, fp_enum mode)
     ctx->poly_unfilled = ctx->poly_mode[0] != FP_FILL || ctx->poly_mode[1] != FP_FILL;
 }
 
+/* The planes a triangle drawn in mode m is clipped against as a polygon:
+ * the enabled user planes, and for points the near and far planes (bits
+ * 4 and 5 of the clip mask). */
+static unsigned poly_clip_planes(fp_enum m)
+{
+    unsigned user = ((1u << FP_MAX_CLIP_PLANES) - 1) << FP_CLIP_USER_BIT;
+    return m == FP_POINT ? user | 0x30u : user;
+}
+
+#define POLY_MAX (3 + 2 * (2 + FP_MAX_CLIP_PLANES))
+
+/* The clip mask of a vertex made by clipping, against the planes in
+ * `planes` (those not yet clipped against) and the view volume's x and y
+ * planes (bits 0-3: lines.c clips against them). */
+static unsigned new_clipmask(const fp_context *ctx, const fp_vertex *v, unsigned planes)
+{
+    unsigned m = 0;
+    int k;
+    for (k = 0; k < FP_CLIP_USER_BIT + FP_MAX_CLIP_PLANES; k++) {
+        if (k == 6 || (k > 3 && !(planes & (1u << k)))) continue;
+        if (!(fp_geom_plane_dist(ctx, v, k) >= 0.0)) m |= 1u << k;
+    }
+    return m;
+}
+
+/* Draw triangle v[0..2] (flags: bit k the edge from v[k]) clipped as a
+ * polygon against the planes in mask `planes`. */
+static void clipped_unfilled(fp_context *ctx, const fp_vertex *const *v, unsigned flags,
+                             unsigned planes, fp_enum mode, double zoff)
+{
+    fp_vertex store[2 * (2 + FP_MAX_CLIP_PLANES)];
+    const fp_vertex *in[POLY_MAX + 1], *out[POLY_MAX + 1];
+    int ein[POLY_MAX + 1], eout[POLY_MAX + 1];
+    int n = 3, ns = 0, k, i;
+    unsigned left = planes;
+    for (k = 0; k < 3; k++) { in[k] = v[k]; ein[k] = (flags >> k) & 1; }
+    for (k = 0; k < FP_CLIP_USER_BIT + FP_MAX_CLIP_PLANES && n >= 3; k++) {
+        double dprev;
+        int m = 0;
+        if (!(planes & (1u << k))) continue;
+        left &= ~(1u << k);
+        in[n] = in[0];
+        ein[n] = ein[0];
+        dprev = fp_geom_plane_dist(ctx, in[0], k);
+        for (i = 1; i <= n; i++) {
+            double d = fp_geom_plane_dist(ctx, in[i], k);
+            int cross = dprev >= 0.0 ? d < 0.0 : !(d < 0.0);
+            if (dprev >= 0.0) { eout[m] = ein[i - 1]; out[m++] = in[i - 1]; }
+            if (cross && ns < (int)(sizeof store / sizeof store[0])) {
+                /* the new vertex from the inside end (as geometry.c) */
+                const fp_vertex *pin = dprev >= 0.0 ? in[i - 1] : in[i];
+                const fp_vertex *pout = dprev >= 0.0 ? in[i] : in[i - 1];
+                double din = dprev >= 0.0 ? dprev : d, dout = dprev >= 0.0 ? d : dprev;
+                double t = din / (din - dout);
+                fp_vertex *r = &store[ns++];
+                int j;
+                for (j = 0; j < FP_VA_COUNT; j++)
+                    r->a[j] = (float)(pin->a[j] + t * ((double)pout->a[j] - pin->a[j]));
+                if (k < 6) r->a[FP_VA_CLIP + (k >> 1)] =
+                               (k & 1) ? r->a[FP_VA_CLIP + 3] : -r->a[FP_VA_CLIP + 3];
+                r->bad = 0;
+                r->win = 0;
+                r->edge = 1;
+                r->clipmask = new_clipmask(ctx, r, left);
+                /* leaving: an edge along the plane (drawn for a user
+                 * plane); coming back in: the rest of the cut edge */
+                eout[m] = d < 0.0 ? (k >= FP_CLIP_USER_BIT) : ein[i - 1];
+                out[m++] = r;
+            }
+            dprev = d;
+        }
+        n = m;
+        for (i = 0; i < n; i++) { in[i] = out[i]; ein[i] = eout[i]; }
+    }
+    if (n < 3) return;
+    for (i = 0; i < n; i++) {
+        if (!ein[i]) continue;
+        if (mode == FP_LINE) fp_geom_line_offset(ctx, in[i], in[(i + 1) % n], in[0], zoff);
+        else fp_geom_point_offset(ctx, in[i], zoff);
+    }
+}
+
 /* Edge flags of a triangle a, b, c: bit 0 edge a-b, 1 b-c, 2 c-a;
  * E_ONLY: edges only, never the filled triangle (a polygon's closing
  * edge, whose triangle was drawn already). */
@@ -141,6 +236,18 @@ static void unfilled_triangle(fp_context *ctx, const fp_vertex *a, const fp_vert
     zoff = (ctx->enables & (mode == FP_LINE ? FP_EN_POLYGON_OFFSET_LINE
                                             : FP_EN_POLYGON_OFFSET_POINT))
                ? unfilled_offset(ctx, a, b, c) : 0.0;
+    {
+        unsigned any = a->clipmask | b->clipmask | c->clipmask;
+        unsigned planes = any & poly_clip_planes(mode);
+        /* a polygon clipped for those is clipped against its x and y
+         * planes too (Mesa: inside its guard band only such a polygon is):
+         * points where it comes back in */
+        if (planes && mode == FP_POINT) planes |= any & 0x0fu;
+        if (planes) {
+            clipped_unfilled(ctx, v, edges & E_ALL, planes, mode, zoff);
+            return;
+        }
+    }
     if (mode == FP_LINE) {
         if (edges & E_CA) fp_geom_line_offset(ctx, v[2], v[0], pv, zoff);
         if (edges & E_AB) fp_geom_line_offset(ctx, v[0], v[1], pv, zoff);

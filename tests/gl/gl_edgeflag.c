@@ -4,7 +4,7 @@
  * edge flag array (glEdgeFlagPointer with and without a stride, through
  * glDrawArrays, glDrawElements and glArrayElement), a display list, a GLU
  * tessellation with an edge flag callback (the outline only), polygons
- * crossing the near plane, and GL_FILL (flags change
+ * crossing the near plane and a user clip plane, and GL_FILL (flags change
  * nothing); the edge flag state read back with glGet, glIsEnabled,
  * glGetPointerv and the attribute stacks. */
 #include "gltest.h"
@@ -157,11 +157,13 @@ static void star(void)
     glEdgeFlag(GL_TRUE);
 }
 
-/* polygons crossing the near plane: the edges clipping creates are not
- * drawn (llvmpipe: along the view volume's planes; along a user clip
- * plane it draws them, which fastphong does not, lib/polymode.c) */
+/* polygons crossing the near plane and a user clip plane: the edge
+ * clipping creates along the near plane is not drawn, the one along the
+ * user plane is; as points, the vertices where a polygon comes back in
+ * (lib/polymode.c, as llvmpipe) */
 static void clipped(void)
 {
+    static const GLdouble plane[4] = { -1, -0.3, 0, 0.35 };
     glMatrixMode(GL_PROJECTION);
     glPushMatrix();
     glLoadIdentity();
@@ -180,6 +182,22 @@ static void clipped(void)
     glColor3f(1, 0, 1); glEdgeFlag(GL_FALSE); glVertex3f(1.5f, 1.0f, -0.5f);
     glColor3f(1, 1, 1); glEdgeFlag(GL_TRUE); glVertex3f(0.2f, 1.0f, -0.5f);
     glEnd();
+    glLoadIdentity();
+    glTranslatef(0, 0, -3);
+    glClipPlane(GL_CLIP_PLANE0, plane);
+    glEnable(GL_CLIP_PLANE0);
+    glBegin(GL_POLYGON);
+    glColor3f(1, 0.5f, 0); glVertex2f(-1.2f, 0.1f);
+    glColor3f(0, 1, 0.5f); glVertex2f(0.8f, 0.1f);
+    glColor3f(0.5f, 0, 1); glEdgeFlag(GL_FALSE); glVertex2f(0.8f, 1.2f);
+    glColor3f(1, 1, 1); glEdgeFlag(GL_TRUE); glVertex2f(-1.2f, 1.2f);
+    glEnd();
+    glBegin(GL_TRIANGLES);   /* with a hidden edge crossing the plane */
+    glColor3f(0, 1, 1); glEdgeFlag(GL_FALSE); glVertex2f(-0.4f, -1.3f);
+    glColor3f(1, 1, 0); glEdgeFlag(GL_TRUE); glVertex2f(1.3f, -1.0f);
+    glColor3f(1, 0, 1); glVertex2f(-0.2f, -0.3f);
+    glEnd();
+    glDisable(GL_CLIP_PLANE0);
     glPopMatrix();
     glMatrixMode(GL_PROJECTION);
     glPopMatrix();

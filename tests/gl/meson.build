@@ -85,8 +85,10 @@ gl_tests = {
   # each library's line depth rounding.  Fail: > 1.5/255 on > 0.05%, on
   # > 0.3% for the sphere.
   'gl_polymode' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'sphere=1.5:0.3'],
-  # Edge flags in polygon modes LINE and POINT: as gl_polymode.
-  'gl_edgeflag' : ['--fail', '1.5', '--failpercent', '0.05'],
+  # Edge flags in polygon modes LINE and POINT: as gl_polymode (measured:
+  # at most 2 pixels by 2/255, line ends).  The points of clipped polygons
+  # are bit-exact: there any pixel over 1.5/255 fails.
+  'gl_edgeflag' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'clip_point=1.5:0'],
   # Attribute stacks: the glGet* values must equal Mesa's; the pictures
   # are lit flat triangles with depth (Gouraud rounding as gl_lighting).
   'gl_attrib' : ['--fail', '1.5', '--failpercent', '0'],
