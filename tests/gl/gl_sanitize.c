@@ -4,7 +4,8 @@
  * (formats, immediate mode and arrays, lists, lighting, fog, clip planes,
  * polygon modes, blending, the attribute stacks, queries, bad input and a
  * stack overflow; immediate-mode batches with repeats, a material change
- * and w != 1 inside a pair; evaluators) with its pixels checked against
+ * and w != 1 inside a pair; evaluators; edge flags and clipped polygons in
+ * line and point mode; 16-bit and float images) with its pixels checked against
  * hand-worked values. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -211,6 +212,87 @@ int main(void)
     glVertex3f(1e30f, 0, 0); glVertex3f(0, 1e30f, 0); glVertex3f(0, 0, 0);
     glEnd();
     glGetError();
+
+    /* edge flags in line mode: a quad on pixel centres 8.5 .. 23.5 with
+     * its bottom edge (from vertex 0) hidden, immediate and from arrays;
+     * a user plane at window x 16.5 draws the edge it cuts along */
+    {
+        static const GLfloat q[8] = { -0.46875f, -0.46875f, 0.46875f, -0.46875f,
+                                      0.46875f, 0.46875f, -0.46875f, 0.46875f };
+        static const GLboolean ef[4] = { GL_FALSE, GL_TRUE, GL_TRUE, GL_TRUE };
+        static const GLdouble cut[4] = { -1, 0, 0, 0.03125 };   /* keep x <= 1/32 */
+        GLfloat fv[4];
+        int pass;
+        glMatrixMode(GL_PROJECTION); glLoadIdentity();
+        glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+        glDisable(GL_FOG); glDisable(GL_LIGHTING); glDisable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND); glDisable(GL_CULL_FACE); glDisable(GL_CLIP_PLANE0);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        glColor3f(1, 1, 1);
+        for (pass = 0; pass < 3; pass++) {
+            glClearColor(0, 0, 0, 1);
+            glClear(GL_COLOR_BUFFER_BIT);
+            if (pass == 2) { glClipPlane(GL_CLIP_PLANE0, cut); glEnable(GL_CLIP_PLANE0); }
+            if (pass == 1) {
+                glVertexPointer(2, GL_FLOAT, 0, q);
+                glEdgeFlagPointer(0, ef);
+                glEnableClientState(GL_VERTEX_ARRAY);
+                glEnableClientState(GL_EDGE_FLAG_ARRAY);
+                glDrawArrays(GL_QUADS, 0, 4);
+                glDisableClientState(GL_EDGE_FLAG_ARRAY);
+                glDisableClientState(GL_VERTEX_ARRAY);
+            } else {
+                glBegin(GL_QUADS);
+                for (i = 0; i < 4; i++) { glEdgeFlag(ef[i]); glVertex2fv(q + 2 * i); }
+                glEnd();
+            }
+            glDisable(GL_CLIP_PLANE0);
+            glFinish();
+            CHECK(!px(buf, 12, 8)[0] && px(buf, 12, 23)[0] && px(buf, 8, 16)[0],
+                  "edge flags, pass %d: %d %d %d", pass, px(buf, 12, 8)[0], px(buf, 12, 23)[0],
+                  px(buf, 8, 16)[0]);
+            if (pass < 2) CHECK(px(buf, 23, 16)[0] && !px(buf, 16, 16)[0], "pass %d: right edge", pass);
+            else CHECK(px(buf, 16, 16)[0] && !px(buf, 20, 23)[0] && !px(buf, 23, 16)[0],
+                       "user plane edge %d %d %d", px(buf, 16, 16)[0], px(buf, 20, 23)[0],
+                       px(buf, 23, 16)[0]);
+        }
+        glEdgeFlag(GL_TRUE);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);   /* points of a clipped polygon */
+        glClipPlane(GL_CLIP_PLANE0, cut);
+        glEnable(GL_CLIP_PLANE0);
+        glBegin(GL_POLYGON);
+        for (i = 0; i < 4; i++) glVertex2fv(q + 2 * i);
+        glEnd();
+        glDisable(GL_CLIP_PLANE0);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        CHECK(glGetError() == GL_NO_ERROR, "edge flags: no error");
+        glReadPixels(12, 23, 1, 1, GL_RGBA, GL_FLOAT, fv);
+        CHECK(fv[0] == 1.0f && fv[3] == 1.0f, "float read %g %g", fv[0], fv[3]);
+    }
+
+    /* 16-bit and float RGBA images */
+    {
+        unsigned short *b16 = (unsigned short *)calloc(W * H, 8);
+        float *bf = (float *)calloc(W * H, 16);
+        OSMesaContext c3 = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, NULL);
+        CHECK(c3 && OSMesaMakeCurrent(c3, b16, GL_UNSIGNED_SHORT, W, H), "16-bit image");
+        glGetIntegerv(GL_RED_BITS, iv);
+        CHECK(iv[0] == 16, "16-bit red bits %d", iv[0]);
+        glClearColor(1, 0.2f, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glFinish();
+        CHECK(b16[0] == 65535 && b16[1] == 13107 && b16[2] == 0 && b16[4 * W * H - 1] == 65535,
+              "16-bit clear %d %d %d", b16[0], b16[1], b16[2]);
+        CHECK(OSMesaMakeCurrent(c3, bf, GL_FLOAT, W, H), "float image");
+        glClear(GL_COLOR_BUFFER_BIT);
+        glFinish();
+        CHECK(bf[0] == 1.0f && bf[1] > 0.1999f && bf[1] < 0.2001f && bf[4 * W * H - 1] == 1.0f,
+              "float clear %g %g", bf[0], bf[1]);
+        OSMesaDestroyContext(c3);
+        free(b16);
+        free(bf);
+        CHECK(OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H), "back to RGBA");
+    }
 
     /* a second context in RGB, made current and destroyed */
     c2 = OSMesaCreateContextExt(OSMESA_RGB, 16, 0, 0, NULL);
