@@ -16,7 +16,8 @@
  * and OSMESA_RGB_565 with
  * GL_UNSIGNED_SHORT_5_6_5; depth
  * bits 0, 16, 24, 32 (the buffer is 32-bit in every case; GL_DEPTH_BITS
- * reports the request rounded up as Mesa does); compat profile 1.x.
+ * reports the request rounded up to 16, 24 or 32; Mesa 22.3 reports 0
+ * for a request of 1..15 and 24 for 32, measured); compat profile 1.x.
  * Refused with a message (NULL or GL_FALSE): colour index, other types,
  * stencil or accumulation bits (fastphong has neither buffer), core
  * profiles and versions >= 2, sizes outside 1..16384.
