@@ -288,6 +288,14 @@ FP_API void fp_cull_face(fp_context *ctx, fp_enum face);
  * user clip plane shows the edge along it (lib/polymode.c).  face FP_FRONT, FP_BACK or
  * FP_FRONT_AND_BACK; anything else, or another mode: FP_INVALID_ENUM.   */
 FP_API void fp_polygon_mode(fp_context *ctx, fp_enum face, fp_enum mode);
+/* Line width in pixels (GL's aliased lines): rounded to the nearest
+ * integer, at least 1, at most FP_MAX_LINE_WIDTH; each pixel column
+ * (x-major line) or row (y-major) the line covers gets that many pixels,
+ * centred on the line, all with the line's attributes at the column
+ * (lib/lines.c; llvmpipe's wide lines).  Lines of polygons drawn as lines
+ * too.  Not finite or <= 0: FP_INVALID_VALUE.  Initially 1.               */
+#define FP_MAX_LINE_WIDTH 255
+FP_API void fp_line_width(fp_context *ctx, float width);
 FP_API void fp_front_face(fp_context *ctx, fp_enum winding);
 FP_API void fp_shade_model(fp_context *ctx, fp_enum model);
 FP_API void fp_traversal(fp_context *ctx, fp_enum traversal);

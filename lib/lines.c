@@ -1,6 +1,7 @@
 /*
  * lines.c - points and lines (GL_POINTS, GL_LINES, GL_LINE_STRIP,
- * GL_LINE_LOOP) at width 1, aliased, as GL 1.1 sec. 3.3-3.4 specifies.
+ * GL_LINE_LOOP), aliased, as GL 1.1 sec. 3.3-3.4 specifies: points at
+ * size 1, lines at any integer width (fp_line_width).
  *
  *   clipping:  a point is kept when its clip coordinates lie inside the
  *              view volume and the enabled user clip planes; a line is
@@ -12,7 +13,12 @@
  *              pixel column (x-major) whose centre lies in [xa, xb) of the
  *              snapped window end points, the pixel in that column whose
  *              centre is nearest to the line (ties go down/left), so a
- *              strip's shared end point is drawn once.
+ *              strip's shared end point is drawn once.  Width w > 1: in
+ *              each such column the pixels whose centres lie in
+ *              [v - w/2, v + w/2) of the line's minor coordinate v at the
+ *              column's centre, with the column's attributes (GL's
+ *              aliased wide lines; llvmpipe draws the same parallelogram
+ *              and interpolates along the major axis only).
  *   colours:   the lit vertex colours (flat: the provoking, i.e. second,
  *              vertex's; smooth: interpolated perspective-correctly, as
  *              Mesa does), the fog coordinate likewise, depth linearly in
@@ -75,6 +81,17 @@ static const float *lit(const fp_vertex *v)
 static double fog_coord(const fp_vertex *v)
 {
     return fabs((double)v->a[FP_VA_EYE + 2]);
+}
+
+void fp_line_width(fp_context *ctx, float width)
+{
+    OUTSIDE_BEGIN(ctx, "fp_line_width");
+    if (!(width > 0.0f) || width != width || width > 1e30f) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_line_width: %g", (double)width);
+        return;
+    }
+    width = (float)floor(width + 0.5);
+    ctx->line_width = width < 1.0f ? 1 : width > FP_MAX_LINE_WIDTH ? FP_MAX_LINE_WIDTH : (int)width;
 }
 
 void fp_geom_point(fp_context *ctx, const fp_vertex *v)
@@ -179,14 +196,27 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
             double rc = r + 0.5;
             int crossed = cu >= lo && cu <= hi;
             int ina = fabs(ua - cu) + fabs(va - rc) < 0.5, inb = fabs(ub - cu) + fabs(vb - rc) < 0.5;
-            long x = xmajor ? c : r, y = xmajor ? r : c;
+            long x = xmajor ? c : r, y = xmajor ? r : c, r0 = r, r1 = r, rr;
             float col[4];
-            double den, tp;
+            double den, tp, z, fog;
             /* diamond exit: the segment meets the diamond and leaves it */
             if (inb || !(crossed || ina)) continue;
-            if (t < 0.0) t = 0.0;
-            if (t > 1.0) t = 1.0;
-            if (x < bx.x0 || x > bx.x1 || y < bx.y0 || y > bx.y1) continue;
+            /* width 1: the end columns take the end points' values; wider,
+             * the values extrapolated to the column's centre (llvmpipe's
+             * plane equations), colours clamped below */
+            if (ctx->line_width == 1) {
+                if (t < 0.0) t = 0.0;
+                if (t > 1.0) t = 1.0;
+            }
+            if (ctx->line_width > 1) {
+                /* rows (x-major) whose centres lie in [vv - w/2, vv + w/2) */
+                double hw = 0.5 * ctx->line_width;
+                r0 = (long)ceil(vv - hw - 0.5);
+                r1 = (long)ceil(vv + hw - 0.5) - 1;
+                if (xmajor ? (x < bx.x0 || x > bx.x1) : (y < bx.y0 || y > bx.y1)) continue;
+            } else if (x < bx.x0 || x > bx.x1 || y < bx.y0 || y > bx.y1) {
+                continue;
+            }
             /* attributes perspective-correctly: parameter tp along the
              * segment in clip space for window parameter t */
             den = (1.0 - t) * wa.invw + t * wb.invw;
@@ -194,8 +224,19 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
             for (k = 0; k < 4; k++)
                 col[k] = flat ? lit(provoking)[k]
                               : (float)(lit(a)[k] + tp * ((double)lit(b)[k] - lit(a)[k]));
-            fragment(ctx, (int)x, (int)y, wa.z + t * (wb.z - wa.z) + zoff, col,
-                     (float)(foga + tp * (fogb - foga)));
+            z = wa.z + t * (wb.z - wa.z) + zoff;
+            fog = foga + tp * (fogb - foga);
+            if (ctx->line_width > 1)
+                for (k = 0; k < 4; k++) col[k] = col[k] < 0.0f ? 0.0f : col[k] > 1.0f ? 1.0f : col[k];
+            if (r0 == r1) {
+                fragment(ctx, (int)x, (int)y, z, col, (float)fog);
+                continue;
+            }
+            for (rr = r0; rr <= r1; rr++) {
+                long px = xmajor ? c : rr, py = xmajor ? rr : c;
+                if (px < bx.x0 || px > bx.x1 || py < bx.y0 || py > bx.y1) continue;
+                fragment(ctx, (int)px, (int)py, z, col, (float)fog);
+            }
         }
     }
 }

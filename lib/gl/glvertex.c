@@ -315,7 +315,7 @@ void fpgl_glLineWidth(GLfloat w)
     if (!c) return;
     if (!(w > 0.0f)) { fpgl_error(GL_INVALID_VALUE, "glLineWidth: %g", w); return; }
     c->line_width = w;
-    if (w != 1.0f) fpgl_note_once("glLineWidth", "glLineWidth(%g): lines are drawn 1 pixel wide", w);
+    if (c->fp) fp_line_width(c->fp, w);   /* rounded to an integer width, as llvmpipe */
 }
 
 void fpgl_glPointSize(GLfloat s)

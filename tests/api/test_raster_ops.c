@@ -7,6 +7,7 @@
  * rules stated in lib/lines.c, fragment.c, scissor.c, offset.c,
  * clipplane.c and polymode.c. */
 #include "fastphong.h"
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -283,6 +284,27 @@ int main(void)
         }
         CHECK(lit[0] == lit[1] && px(c, 8, 4)[0] && px(c, 8, 12)[0]);
         CHECK(fp_edge_flag_value(c) == 1);
+    }
+    /* line width: a horizontal line on row 10 covers rows 9..11 at width 3
+     * (2.6 rounds to 3), row 10 only at width 1; bad widths refused */
+    fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_FILL);
+    {
+        int k;
+        for (k = 0; k < 2; k++) {
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            fp_line_width(c, k ? 2.6f : 1.0f);
+            fp_begin(c, FP_LINES);
+            fp_vertex3f(c, 2.5f, 10.5f, 0); fp_vertex3f(c, 12.5f, 10.5f, 0);
+            fp_end(c);
+            CHECK(px(c, 5, 10)[0] && (px(c, 5, 9)[0] != 0) == k && (px(c, 5, 11)[0] != 0) == k &&
+                  !px(c, 5, 8)[0] && !px(c, 5, 12)[0]);
+            CHECK(count_lit(c, 32, 32) == (k ? 30 : 10));
+        }
+        fp_line_width(c, 0.0f);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_line_width(c, (float)NAN);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_line_width(c, 1.0f);
     }
     fp_polygon_mode(c, FP_FRONT, 0x1234);
     CHECK(fp_get_error(c) == FP_INVALID_ENUM);

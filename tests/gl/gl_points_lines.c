@@ -1,5 +1,5 @@
 /* gl_points_lines: GL_POINTS, GL_LINES, GL_LINE_STRIP and GL_LINE_LOOP at
- * width 1: a star of lines in every octant, smooth and flat colours,
+ * width 1 and wider: a star of lines in every octant, smooth and flat colours,
  * strips and loops, lines and points clipped by the view volume, points
  * on a grid of sub-pixel offsets, depth-tested lines against a quad. */
 #include "gltest.h"
@@ -98,6 +98,43 @@ int main(int argc, char **argv)
     glDisable(GL_DEPTH_TEST);
     gt_err("depth");
     gt_save_read("linesdepth", W, H);
+
+    /* wide lines: widths 2 to 7 (and 2.4, 3.6: rounded) in every octant,
+     * smooth and flat, a strip, and a polygon drawn as lines */
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (i = 0; i < 16; i++) {
+        double a = i * 3.14159265 / 8 + 0.1;
+        static const float widths[8] = { 2, 3, 4, 5, 7, 2.4f, 3.6f, 6 };
+        glLineWidth(widths[i & 7]);
+        glShadeModel(i & 1 ? GL_FLAT : GL_SMOOTH);
+        glBegin(GL_LINES);
+        glColor3f(1, 0.2f, 0.1f);
+        glVertex2f(40 + 6 * (float)cos(a), 88 + 6 * (float)sin(a));
+        glColor3f(0.1f, 0.5f, 1);
+        glVertex2f(40 + 36 * (float)cos(a), 88 + 36 * (float)sin(a));
+        glEnd();
+    }
+    glShadeModel(GL_SMOOTH);
+    glLineWidth(3);
+    glBegin(GL_LINE_STRIP);
+    for (i = 0; i < 7; i++) {
+        glColor3f(0.15f * i, 1, 1 - 0.15f * i);
+        glVertex2f(84.3f + 6 * i, (i & 1) ? 120.2f : 84.7f);
+    }
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glLineWidth(4);
+    glBegin(GL_POLYGON);
+    glColor3f(1, 1, 0); glVertex2f(10.2f, 8.6f);
+    glColor3f(0, 1, 1); glVertex2f(60.7f, 14.1f);
+    glColor3f(1, 0, 1); glVertex2f(52.3f, 44.8f);
+    glColor3f(1, 1, 1); glVertex2f(14.9f, 38.3f);
+    glEnd();
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    gt_getf("wide line width", GL_LINE_WIDTH, 1);
+    glLineWidth(1);
+    gt_err("wide");
+    gt_save_read("lineswide", W, H);
     OSMesaDestroyContext(ctx);
     free(buf);
     return 0;

@@ -5,7 +5,7 @@
  * polygon modes, blending, the attribute stacks, queries, bad input and a
  * stack overflow; immediate-mode batches with repeats, a material change
  * and w != 1 inside a pair; evaluators; edge flags and clipped polygons in
- * line and point mode; 16-bit and float images) with its pixels checked against
+ * line and point mode; wide lines over the edges; 16-bit and float images) with its pixels checked against
  * hand-worked values. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -269,6 +269,22 @@ int main(void)
         glReadPixels(12, 23, 1, 1, GL_RGBA, GL_FLOAT, fv);
         CHECK(fv[0] == 1.0f && fv[3] == 1.0f, "float read %g %g", fv[0], fv[3]);
     }
+
+    /* wide lines across the image's edges: every pixel written inside */
+    glClear(GL_COLOR_BUFFER_BIT);
+    glLineWidth(255);
+    glBegin(GL_LINES);
+    glVertex2f(-1.5f, -0.9f); glVertex2f(1.5f, 0.9f);
+    glVertex2f(0.99f, -1.2f); glVertex2f(0.98f, 1.3f);
+    glEnd();
+    glLineWidth(1000);   /* clamped to 255 */
+    glBegin(GL_LINE_STRIP);
+    glVertex2f(-1, 1); glVertex2f(1, -1); glVertex2f(0, 0.5f);
+    glEnd();
+    glLineWidth(1);
+    glFinish();
+    CHECK(glGetError() == GL_NO_ERROR && px(buf, 0, 0)[0] == 255 && px(buf, W - 1, H - 1)[0] == 255,
+          "wide lines cover the image");
 
     /* 16-bit and float RGBA images */
     {

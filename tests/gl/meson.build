@@ -58,7 +58,9 @@ gl_tests = {
   # line ends at or grazes a pixel's diamond (llvmpipe approximates GL's
   # diamond-exit rule; lib/lines.c applies it), and smooth colours by 1/255
   # on 6 more.  Fail: > 1/255 on more than 0.05% (8 pixels).
-  'gl_points_lines' : ['--fail', '1.5', '--failpercent', '0.05'],
+  # Wide lines (widths 2-7, rounded, smooth and flat, a strip, a polygon
+  # as lines): bit-exact with llvmpipe's parallelograms; any pixel fails.
+  'gl_points_lines' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'lineswide=1.5:0'],
   # Scissor: boxes are exact; lines within the star's measured 0.05%.
   'gl_scissor' : ['--fail', '1.5', '--failpercent', '0.05'],
   # Alpha test and colour mask: bit-exact.  Blending: 10.8% of pixels
