@@ -296,6 +296,13 @@ FP_API void fp_polygon_mode(fp_context *ctx, fp_enum face, fp_enum mode);
  * too.  Not finite or <= 0: FP_INVALID_VALUE.  Initially 1.               */
 #define FP_MAX_LINE_WIDTH 255
 FP_API void fp_line_width(fp_context *ctx, float width);
+/* Point size in pixels (GL's aliased points): rounded to an integer
+ * (ties down), 1 .. FP_MAX_LINE_WIDTH; a square of that many pixels a
+ * side, centred on the pixel holding the point (odd sizes) or on the
+ * pixel corner nearest to it (even sizes), in the point's colour and
+ * depth (lib/lines.c; llvmpipe's legacy points).  Vertices of polygons
+ * drawn as points too.  Not finite or <= 0: FP_INVALID_VALUE.           */
+FP_API void fp_point_size(fp_context *ctx, float size);
 FP_API void fp_front_face(fp_context *ctx, fp_enum winding);
 FP_API void fp_shade_model(fp_context *ctx, fp_enum model);
 FP_API void fp_traversal(fp_context *ctx, fp_enum traversal);

@@ -107,6 +107,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->cur_color[0] = ctx->cur_color[1] = ctx->cur_color[2] = ctx->cur_color[3] = 1.0f;
     ctx->edge_flag = 1;
     ctx->line_width = 1;
+    ctx->point_size = 1;
     ctx->dirty = FP_DIRTY_ALL;
     fp_fragment_defaults(&ctx->frag);
     return ctx;

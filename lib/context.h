@@ -151,6 +151,7 @@ struct fp_context {
     float cur_color[4];
     int edge_flag;                    /* fp_edge_flag: 1 boundary (initial) */
     int line_width;                   /* fp_line_width, rounded: 1 .. FP_MAX_LINE_WIDTH */
+    int point_size;                   /* fp_point_size, rounded: 1 .. FP_MAX_LINE_WIDTH */
 
     /* immediate mode */
     int in_begin;

@@ -1,7 +1,7 @@
 /*
  * lines.c - points and lines (GL_POINTS, GL_LINES, GL_LINE_STRIP,
- * GL_LINE_LOOP), aliased, as GL 1.1 sec. 3.3-3.4 specifies: points at
- * size 1, lines at any integer width (fp_line_width).
+ * GL_LINE_LOOP), aliased, as GL 1.1 sec. 3.3-3.4 specifies, at any
+ * integer point size and line width (fp_point_size, fp_line_width).
  *
  *   clipping:  a point is kept when its clip coordinates lie inside the
  *              view volume and the enabled user clip planes; a line is
@@ -94,6 +94,18 @@ void fp_line_width(fp_context *ctx, float width)
     ctx->line_width = width < 1.0f ? 1 : width > FP_MAX_LINE_WIDTH ? FP_MAX_LINE_WIDTH : (int)width;
 }
 
+void fp_point_size(fp_context *ctx, float size)
+{
+    double s;
+    OUTSIDE_BEGIN(ctx, "fp_point_size");
+    if (!(size > 0.0f) || size != size || size > 1e30f) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_point_size: %g", (double)size);
+        return;
+    }
+    s = floor((floor(size * 256.0 + 0.5) + 127.0) / 256.0);   /* ties down, as llvmpipe */
+    ctx->point_size = s < 1.0 ? 1 : s > FP_MAX_LINE_WIDTH ? FP_MAX_LINE_WIDTH : (int)s;
+}
+
 void fp_geom_point(fp_context *ctx, const fp_vertex *v)
 {
     fp_geom_point_offset(ctx, v, 0.0);
@@ -113,6 +125,20 @@ void fp_geom_point_offset(fp_context *ctx, const fp_vertex *v, double zoff)
     fp_geom_window(ctx, v, &w);
     x = floor(w.x / 256.0);
     y = floor(w.y / 256.0);
+    if (ctx->point_size > 1) {
+        /* a square of s pixels: odd s centred on the pixel (x, y), even s
+         * on the pixel corner nearest to the point */
+        int s = ctx->point_size, i, j;
+        double x0 = s & 1 ? x - (s - 1) / 2 : floor(w.x / 256.0 + 0.5) - s / 2;
+        double y0 = s & 1 ? y - (s - 1) / 2 : floor(w.y / 256.0 + 0.5) - s / 2;
+        for (j = 0; j < s; j++)
+            for (i = 0; i < s; i++) {
+                double px = x0 + i, py = y0 + j;
+                if (px < b.x0 || px > b.x1 || py < b.y0 || py > b.y1) continue;
+                fragment(ctx, (int)px, (int)py, w.z + zoff, lit(v), fog_coord(v));
+            }
+        return;
+    }
     if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) return;
     fragment(ctx, (int)x, (int)y, w.z + zoff, lit(v), fog_coord(v));
 }

@@ -26,12 +26,13 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_SCISSOR_BOX: for (i = 0; i < 4; i++) v[i] = c->scissor[i]; return 4;
     case GL_BLEND_SRC: v[0] = c->blend[0]; return 1;
     case GL_LINE_WIDTH: v[0] = c->line_width; return 1;
-    /* aliased lines at integer widths 1..FP_MAX_LINE_WIDTH (Mesa's range);
-     * points at size 1 */
+    /* aliased lines and points at integer widths and sizes
+     * 1..FP_MAX_LINE_WIDTH (Mesa's range) */
     case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE:
         v[0] = 1; v[1] = FP_MAX_LINE_WIDTH; return 2;
     case GL_LINE_WIDTH_GRANULARITY: v[0] = 1; return 1;
-    case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE: v[0] = v[1] = 1; return 2;
+    case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE:
+        v[0] = 1; v[1] = FP_MAX_LINE_WIDTH; return 2;
     case GL_POINT_SIZE_GRANULARITY: v[0] = 1; return 1;
     case GL_POLYGON_OFFSET_FACTOR: v[0] = c->offset[0]; return 1;
     case GL_POLYGON_OFFSET_UNITS: v[0] = c->offset[1]; return 1;

@@ -324,7 +324,7 @@ void fpgl_glPointSize(GLfloat s)
     if (!c) return;
     if (!(s > 0.0f)) { fpgl_error(GL_INVALID_VALUE, "glPointSize: %g", s); return; }
     c->point_size = s;
-    if (s != 1.0f) fpgl_note_once("glPointSize", "glPointSize(%g): points are drawn 1 pixel wide", s);
+    if (c->fp) fp_point_size(c->fp, s);   /* rounded to an integer size, as llvmpipe */
 }
 
 /* The edge flag reaches the core per vertex (fp_edge_flag; lib/polymode.c

@@ -305,6 +305,23 @@ int main(void)
         fp_line_width(c, (float)NAN);
         CHECK(fp_get_error(c) == FP_INVALID_VALUE);
         fp_line_width(c, 1.0f);
+        /* point sizes: 3 is a 3x3 square on the point's pixel, 2.5 rounds
+         * down to a 2x2 one on the nearest pixel corner */
+        fp_clear(c, FP_COLOR_BUFFER_BIT);
+        fp_point_size(c, 3.0f);
+        fp_begin(c, FP_POINTS);
+        fp_vertex3f(c, 5.3f, 5.6f, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 32, 32) == 9 && px(c, 4, 4)[0] && px(c, 6, 6)[0] && !px(c, 7, 5)[0]);
+        fp_clear(c, FP_COLOR_BUFFER_BIT);
+        fp_point_size(c, 2.5f);
+        fp_begin(c, FP_POINTS);
+        fp_vertex3f(c, 20.3f, 20.6f, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 32, 32) == 4 && px(c, 19, 20)[0] && px(c, 20, 21)[0] && !px(c, 21, 21)[0]);
+        fp_point_size(c, -1.0f);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_point_size(c, 1.0f);
     }
     fp_polygon_mode(c, FP_FRONT, 0x1234);
     CHECK(fp_get_error(c) == FP_INVALID_ENUM);

@@ -1,5 +1,5 @@
 /* gl_points_lines: GL_POINTS, GL_LINES, GL_LINE_STRIP and GL_LINE_LOOP at
- * width 1 and wider: a star of lines in every octant, smooth and flat colours,
+ * width 1 and wider (points larger), a star of lines in every octant, smooth and flat colours,
  * strips and loops, lines and points clipped by the view volume, points
  * on a grid of sub-pixel offsets, depth-tested lines against a quad. */
 #include "gltest.h"
@@ -133,6 +133,20 @@ int main(int argc, char **argv)
     glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     gt_getf("wide line width", GL_LINE_WIDTH, 1);
     glLineWidth(1);
+    /* wide points: sizes 2 to 6 (2.5 rounds down, 2.6 up) on a grid of
+     * sub-pixel offsets */
+    for (i = 0; i < 7; i++) {
+        static const float sizes[7] = { 2, 3, 4, 5, 6, 2.5f, 2.6f };
+        glPointSize(sizes[i]);
+        glBegin(GL_POINTS);
+        for (j = 0; j < 5; j++) {
+            glColor3f(0.2f + 0.1f * i, 1 - 0.15f * j, 0.5f);
+            glVertex2f(70.0f + 8 * j + 0.23f * j, 8.0f + 9 * i + 0.19f * (4 - j));
+        }
+        glEnd();
+    }
+    gt_getf("wide point size", GL_POINT_SIZE, 1);
+    glPointSize(1);
     gt_err("wide");
     gt_save_read("lineswide", W, H);
     OSMesaDestroyContext(ctx);

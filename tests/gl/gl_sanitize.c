@@ -5,7 +5,7 @@
  * polygon modes, blending, the attribute stacks, queries, bad input and a
  * stack overflow; immediate-mode batches with repeats, a material change
  * and w != 1 inside a pair; evaluators; edge flags and clipped polygons in
- * line and point mode; wide lines over the edges; 16-bit and float images) with its pixels checked against
+ * line and point mode; wide lines and a large point over the edges; 16-bit and float images) with its pixels checked against
  * hand-worked values. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -282,6 +282,11 @@ int main(void)
     glVertex2f(-1, 1); glVertex2f(1, -1); glVertex2f(0, 0.5f);
     glEnd();
     glLineWidth(1);
+    glPointSize(200.6f);   /* 201 pixels a side, centred near a corner */
+    glBegin(GL_POINTS);
+    glVertex2f(0.95f, 0.97f);
+    glEnd();
+    glPointSize(1);
     glFinish();
     CHECK(glGetError() == GL_NO_ERROR && px(buf, 0, 0)[0] == 255 && px(buf, W - 1, H - 1)[0] == 255,
           "wide lines cover the image");
