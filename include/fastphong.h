@@ -284,9 +284,25 @@ FP_API void fp_cull_face(fp_context *ctx, fp_enum face);
 /* Polygon mode per face (GL): FP_FILL (default), FP_LINE (the polygon's
  * edges as lines, a quad's diagonal and a polygon's inner edges left out)
  * or FP_POINT (its vertices as points); points and lines as in fp_begin,
- * after face culling (lib/polymode.c).  face FP_FRONT, FP_BACK or
+ * after face culling; edges hidden by fp_edge_flag; a polygon cut by a
+ * user clip plane shows the edge along it (lib/polymode.c).  face FP_FRONT, FP_BACK or
  * FP_FRONT_AND_BACK; anything else, or another mode: FP_INVALID_ENUM.   */
 FP_API void fp_polygon_mode(fp_context *ctx, fp_enum face, fp_enum mode);
+/* Line width in pixels (GL's aliased lines): rounded to the nearest
+ * integer, at least 1, at most FP_MAX_LINE_WIDTH; each pixel column
+ * (x-major line) or row (y-major) the line covers gets that many pixels,
+ * centred on the line, all with the line's attributes at the column
+ * (lib/lines.c; llvmpipe's wide lines).  Lines of polygons drawn as lines
+ * too.  Not finite or <= 0: FP_INVALID_VALUE.  Initially 1.               */
+#define FP_MAX_LINE_WIDTH 255
+FP_API void fp_line_width(fp_context *ctx, float width);
+/* Point size in pixels (GL's aliased points): rounded to an integer
+ * (ties down), 1 .. FP_MAX_LINE_WIDTH; a square of that many pixels a
+ * side, centred on the pixel holding the point (odd sizes) or on the
+ * pixel corner nearest to it (even sizes), in the point's colour and
+ * depth (lib/lines.c; llvmpipe's legacy points).  Vertices of polygons
+ * drawn as points too.  Not finite or <= 0: FP_INVALID_VALUE.           */
+FP_API void fp_point_size(fp_context *ctx, float size);
 FP_API void fp_front_face(fp_context *ctx, fp_enum winding);
 FP_API void fp_shade_model(fp_context *ctx, fp_enum model);
 FP_API void fp_traversal(fp_context *ctx, fp_enum traversal);
@@ -346,6 +362,15 @@ FP_API void fp_normal3fv(fp_context *ctx, const float n[3]);
 FP_API void fp_color3f(fp_context *ctx, float r, float g, float b);
 FP_API void fp_color4f(fp_context *ctx, float r, float g, float b, float a);
 FP_API void fp_color4fv(fp_context *ctx, const float c[4]);
+/* The current edge flag (GL 1.1 sec. 2.6.2): nonzero (initial) marks the
+ * polygon edge that starts at each following vertex as a boundary edge,
+ * zero as an inner one.  Only polygons drawn as lines or points
+ * (fp_polygon_mode) use it: an edge (FP_LINE) or its first vertex
+ * (FP_POINT) is drawn only when its flag is set.  It applies to
+ * FP_TRIANGLES, FP_QUADS and FP_POLYGON; strips and fans ignore it, as
+ * GL says.  Allowed inside fp_begin/fp_end; fp_edge_flag_value reads it. */
+FP_API void fp_edge_flag(fp_context *ctx, int flag);
+FP_API int  fp_edge_flag_value(fp_context *ctx);
 
 /* Bulk draw of an indexed mesh: mode is any primitive mode; positions are
  * xyz triples, normals xyz triples or NULL (current normal), colors rgba
@@ -357,6 +382,14 @@ FP_API void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
                              const float *positions, const float *normals,
                              const float *colors, int count,
                              const unsigned *indices);
+/* The same with a per-vertex edge flag (fp_edge_flag): edge_flags holds
+ * nvertices bytes, nonzero for a boundary edge starting at that vertex,
+ * or is NULL (every vertex takes the current edge flag, as
+ * fp_draw_elements does).                                                  */
+FP_API void fp_draw_elements_edges(fp_context *ctx, fp_enum mode, int nvertices,
+                                   const float *positions, const float *normals,
+                                   const float *colors, const unsigned char *edge_flags,
+                                   int count, const unsigned *indices);
 
 /* ---- lights and materials ---------------------------------------------- */
 FP_API void fp_lightfv(fp_context *ctx, fp_enum light, fp_enum pname,

@@ -26,6 +26,14 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_SCISSOR_BOX: for (i = 0; i < 4; i++) v[i] = c->scissor[i]; return 4;
     case GL_BLEND_SRC: v[0] = c->blend[0]; return 1;
     case GL_LINE_WIDTH: v[0] = c->line_width; return 1;
+    /* aliased lines and points at integer widths and sizes
+     * 1..FP_MAX_LINE_WIDTH (Mesa's range) */
+    case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE:
+        v[0] = 1; v[1] = FP_MAX_LINE_WIDTH; return 2;
+    case GL_LINE_WIDTH_GRANULARITY: v[0] = 1; return 1;
+    case GL_POINT_SIZE_RANGE: case GL_ALIASED_POINT_SIZE_RANGE:
+        v[0] = 1; v[1] = FP_MAX_LINE_WIDTH; return 2;
+    case GL_POINT_SIZE_GRANULARITY: v[0] = 1; return 1;
     case GL_POLYGON_OFFSET_FACTOR: v[0] = c->offset[0]; return 1;
     case GL_POLYGON_OFFSET_UNITS: v[0] = c->offset[1]; return 1;
     case GL_POINT_SIZE: v[0] = c->point_size; return 1;
@@ -77,9 +85,17 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_COLOR_MATERIAL_PARAMETER: v[0] = c->cm_mode; return 1;
     case GL_PACK_ALIGNMENT: v[0] = c->pack_alignment; return 1;
     case GL_UNPACK_ALIGNMENT: v[0] = c->unpack_alignment; return 1;
+    /* the image's channel sizes, as Mesa reports them (16 and 32 for
+     * GL_UNSIGNED_SHORT and GL_FLOAT images, whose values fastphong
+     * widens from 8 bits: osmesa.c) */
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS:
-        v[0] = c->format == 0x5 ? (p == GL_GREEN_BITS ? 6 : 5) : 8; return 1;
-    case GL_ALPHA_BITS: v[0] = (c->format == GL_RGB || c->format == 0x4 || c->format == 0x5) ? 0 : 8; return 1;
+        v[0] = c->format == 0x5 ? (p == GL_GREEN_BITS ? 6 : 5)
+             : c->type == GL_FLOAT ? 32 : c->type == GL_UNSIGNED_SHORT ? 16 : 8;
+        return 1;
+    case GL_ALPHA_BITS:
+        v[0] = (c->format == GL_RGB || c->format == 0x4 || c->format == 0x5) ? 0
+             : c->type == GL_FLOAT ? 32 : c->type == GL_UNSIGNED_SHORT ? 16 : 8;
+        return 1;
     case GL_DEPTH_BITS: v[0] = c->depth_bits; return 1;
     case GL_STENCIL_BITS: case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
     case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: case GL_INDEX_BITS: v[0] = 0; return 1;
@@ -107,6 +123,8 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_NORMAL_ARRAY: v[0] = c->na.enabled; return 1;
     case GL_COLOR_ARRAY: v[0] = c->ca.enabled; return 1;
     case GL_TEXTURE_COORD_ARRAY: v[0] = c->ta.enabled; return 1;
+    case GL_EDGE_FLAG_ARRAY: v[0] = c->ea.enabled; return 1;
+    case GL_EDGE_FLAG_ARRAY_STRIDE: v[0] = c->ea.stride; return 1;
     default: break;
     }
     /* capabilities */

@@ -7,6 +7,7 @@
  * rules stated in lib/lines.c, fragment.c, scissor.c, offset.c,
  * clipplane.c and polymode.c. */
 #include "fastphong.h"
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -249,6 +250,79 @@ int main(void)
     fp_end(c);
     CHECK(count_lit(c, 32, 32) == 0);
     fp_disable(c, FP_CULL_FACE);
+    /* edge flags: the quad's bottom edge (from vertex 0) hidden as a line,
+     * vertex 0 hidden as a point; through fp_draw_elements_edges the same;
+     * a strip ignores them */
+    CHECK(fp_edge_flag_value(c) == 1);
+    {
+        static const float q[12] = { 4.3f, 4.3f, 0, 12.3f, 4.3f, 0, 12.3f, 12.3f, 0, 4.3f, 12.3f, 0 };
+        static const unsigned char ef[4] = { 0, 1, 1, 1 };
+        int k, mode, lit[2];
+        for (mode = 0; mode < 2; mode++) {
+            fp_polygon_mode(c, FP_FRONT_AND_BACK, mode ? FP_POINT : FP_LINE);
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            fp_begin(c, FP_QUADS);
+            for (k = 0; k < 4; k++) { fp_edge_flag(c, ef[k]); fp_vertex3fv(c, q + 3 * k); }
+            fp_end(c);
+            CHECK(fp_edge_flag_value(c) == 1);
+            if (mode) CHECK(count_lit(c, 32, 32) == 3 && !px(c, 4, 4)[0] && px(c, 12, 12)[0]);
+            else CHECK(!px(c, 8, 4)[0] && px(c, 8, 12)[0] && px(c, 4, 8)[0] && px(c, 12, 8)[0]);
+            lit[mode] = count_lit(c, 32, 32);
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            fp_draw_elements_edges(c, FP_QUADS, 4, q, NULL, NULL, ef, 4, NULL);
+            CHECK(count_lit(c, 32, 32) == lit[mode] && !px(c, 8, 4)[0] && !px(c, 4, 4)[0]);
+        }
+        fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_LINE);
+        for (k = 0; k < 2; k++) {
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            fp_edge_flag(c, k);
+            fp_begin(c, FP_TRIANGLE_STRIP);
+            fp_vertex3fv(c, q); fp_vertex3fv(c, q + 3); fp_vertex3fv(c, q + 9);
+            fp_vertex3fv(c, q + 6);
+            fp_end(c);
+            lit[k] = count_lit(c, 32, 32);
+        }
+        CHECK(lit[0] == lit[1] && px(c, 8, 4)[0] && px(c, 8, 12)[0]);
+        CHECK(fp_edge_flag_value(c) == 1);
+    }
+    /* line width: a horizontal line on row 10 covers rows 9..11 at width 3
+     * (2.6 rounds to 3), row 10 only at width 1; bad widths refused */
+    fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_FILL);
+    {
+        int k;
+        for (k = 0; k < 2; k++) {
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            fp_line_width(c, k ? 2.6f : 1.0f);
+            fp_begin(c, FP_LINES);
+            fp_vertex3f(c, 2.5f, 10.5f, 0); fp_vertex3f(c, 12.5f, 10.5f, 0);
+            fp_end(c);
+            CHECK(px(c, 5, 10)[0] && (px(c, 5, 9)[0] != 0) == k && (px(c, 5, 11)[0] != 0) == k &&
+                  !px(c, 5, 8)[0] && !px(c, 5, 12)[0]);
+            CHECK(count_lit(c, 32, 32) == (k ? 30 : 10));
+        }
+        fp_line_width(c, 0.0f);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_line_width(c, (float)NAN);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_line_width(c, 1.0f);
+        /* point sizes: 3 is a 3x3 square on the point's pixel, 2.5 rounds
+         * down to a 2x2 one on the nearest pixel corner */
+        fp_clear(c, FP_COLOR_BUFFER_BIT);
+        fp_point_size(c, 3.0f);
+        fp_begin(c, FP_POINTS);
+        fp_vertex3f(c, 5.3f, 5.6f, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 32, 32) == 9 && px(c, 4, 4)[0] && px(c, 6, 6)[0] && !px(c, 7, 5)[0]);
+        fp_clear(c, FP_COLOR_BUFFER_BIT);
+        fp_point_size(c, 2.5f);
+        fp_begin(c, FP_POINTS);
+        fp_vertex3f(c, 20.3f, 20.6f, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 32, 32) == 4 && px(c, 19, 20)[0] && px(c, 20, 21)[0] && !px(c, 21, 21)[0]);
+        fp_point_size(c, -1.0f);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_point_size(c, 1.0f);
+    }
     fp_polygon_mode(c, FP_FRONT, 0x1234);
     CHECK(fp_get_error(c) == FP_INVALID_ENUM);
     fp_polygon_mode(c, 0x1234, FP_LINE);

@@ -47,7 +47,10 @@ gl_tests = {
   # measured: at most 2/255 on one pixel (Gouraud rounding).  RGB_565:
   # fastphong rounds its 8-bit colours to 5/6/5 bits, llvmpipe its float
   # colours: one 5-bit step (9/255 in the image, 5 bits widened to 8 by bit
-  # replication) on ~18% of pixels.
+  # replication) on ~18% of pixels.  GL_UNSIGNED_SHORT and GL_FLOAT RGBA
+  # images (saved rounded to 8 bits): fastphong widens its 8-bit colours,
+  # llvmpipe renders 16-bit/float ones: 1/255 on ~60% of pixels (the clear
+  # colour's 0.3 * 255 = 76.5 is 76 in 8 bits), never more.
   'gl_osmesa' : ['--fail', '2.5', '--failpercent', '0',
                  '--image', 'rgb565_yup=9.5:0', '--image', 'rgb565_ydown_rowlen=9.5:0'],
   # Points and lines: points and depth-tested lines are bit-exact; of the
@@ -55,7 +58,9 @@ gl_tests = {
   # line ends at or grazes a pixel's diamond (llvmpipe approximates GL's
   # diamond-exit rule; lib/lines.c applies it), and smooth colours by 1/255
   # on 6 more.  Fail: > 1/255 on more than 0.05% (8 pixels).
-  'gl_points_lines' : ['--fail', '1.5', '--failpercent', '0.05'],
+  # Wide lines (widths 2-7, rounded, smooth and flat, a strip, a polygon
+  # as lines): bit-exact with llvmpipe's parallelograms; any pixel fails.
+  'gl_points_lines' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'lineswide=1.5:0'],
   # Scissor: boxes are exact; lines within the star's measured 0.05%.
   'gl_scissor' : ['--fail', '1.5', '--failpercent', '0.05'],
   # Alpha test and colour mask: bit-exact.  Blending: 10.8% of pixels
@@ -82,6 +87,10 @@ gl_tests = {
   # each library's line depth rounding.  Fail: > 1.5/255 on > 0.05%, on
   # > 0.3% for the sphere.
   'gl_polymode' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'sphere=1.5:0.3'],
+  # Edge flags in polygon modes LINE and POINT: as gl_polymode (measured:
+  # at most 2 pixels by 2/255, line ends).  The points of clipped polygons
+  # are bit-exact: there any pixel over 1.5/255 fails.
+  'gl_edgeflag' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'clip_point=1.5:0'],
   # Attribute stacks: the glGet* values must equal Mesa's; the pictures
   # are lit flat triangles with depth (Gouraud rounding as gl_lighting).
   'gl_attrib' : ['--fail', '1.5', '--failpercent', '0'],
@@ -159,3 +168,9 @@ test('gl_symbols', gl_python,
      args : [files('symbols.py'), libosmesa, gl_functions_txt,
              gl_sys_inc / 'GL' / 'gl.h', gl_sys_inc / 'GL' / 'osmesa.h'],
      suite : 'gl', timeout : 30)
+
+# The build tree's wrapper (README: "Use as libOSMesa") runs a program on
+# our library: the program checks it renders through fastphong.
+test('gl_fastphong_run', fastphong_run_build,
+     args : [gl_only, meson.current_build_dir()],
+     env : ['FASTPHONG_QUIET=1'], depends : [libosmesa], suite : 'gl', timeout : 60)
