@@ -33,6 +33,8 @@
 #define LIN_SCALE 2.3283064365386963e-10   /* 2^-FP_LFRAC */
 #define QUAD_SCALE 9.094947017729282e-13   /* 2^-FP_QFRAC */
 
+#include "span_short.h"
+
 /* Unsigned 32-bit a < b. */
 static inline VI vult(VI a, VI b)
 {
@@ -516,14 +518,18 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
     return 1;
 }
 
+/* Linear spans shorter than a vector go one pixel at a time with the
+ * channels in lanes (span_short.h), other short ones to the scalar twin. */
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
         if (s->n < (kind == FP_SK_FLAT || kind == FP_SK_LINEAR                \
                     ? FP_SIMD_MIN_SPAN_LINEAR : FP_SIMD_MIN_SPAN) ||          \
-            !simd_can(fb, &t->sh, kind))                                      \
-            fp_##name(fb, t, s);                                              \
-        else if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm))  \
+            !simd_can(fb, &t->sh, kind)) {                                    \
+            if (kind != FP_SK_LINEAR || fb->counter ||                        \
+                !short_linear(fb, t, s, persp, dm))                           \
+                fp_##name(fb, t, s);                                          \
+        } else if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm)) \
             simd_body(fb, t, s, kind, persp, dm, nquad);                      \
     }
 
