@@ -97,21 +97,38 @@
 typedef struct fp_walk {
     fp_context *ctx;
     fp_tri *t;
-    fp_triangle_stats *st;
-    fp_pipeline *pm;
+    fp_triangle_stats cnt;     /* the traversal's counts, in the walk (a local:
+                                  not reloaded around the span calls), added
+                                  to t->st at the end (walk_end) */
+    fp_pipeline *pm;           /* NULL: the cycle model is off (a constant in
+                                  traverse_ref's instantiation without it) */
     fp_edges E;                /* at (xr, y) */
     int xr, y, dy;
     int lim_lo, lim_hi;        /* known-outside bounds of the row */
     int steps;                 /* fp_scan_steps */
-    fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];   /* at (ox, y) */
+    fp_reg *qf, *qx, *qy;      /* the quadratics at (ox, y), in an fp_walkq
+                                  beside the walk, so that the walk's scalars
+                                  can live in registers */
 } fp_walk;
 
+typedef struct fp_walkq { fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD]; } fp_walkq;
+
+#if defined(__GNUC__)
+#define FP_TRAV_INLINE inline __attribute__((always_inline))
+#else
+#define FP_TRAV_INLINE inline
+#endif
+
 /* The start: edge functions at (xr, y), quadratics at (ox, y). */
-static void walk_init(fp_walk *w, fp_context *ctx, fp_tri *t, int xr, int y, int dy)
+static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, fp_tri *t,
+                                     int xr, int y, int dy, int model)
 {
     int64_t u = xr - t->ox, v = y - t->oy;
     int k;
-    w->ctx = ctx; w->t = t; w->st = &t->st; w->pm = ctx->pm;
+    w->qf = q->qf; w->qx = q->qx; w->qy = q->qy;
+    w->ctx = ctx; w->t = t; w->pm = model ? ctx->pm : NULL;
+    w->cnt.covered = w->cnt.visited = w->cnt.visited_outside = w->cnt.rows = 0;
+    w->cnt.vertical_moves = w->cnt.horizontal_moves = w->cnt.ref_outside = 0;
     w->xr = xr; w->y = y; w->dy = dy;
     w->lim_lo = t->x0 - 1;
     w->lim_hi = t->x1 + 1;
@@ -122,37 +139,51 @@ static void walk_init(fp_walk *w, fp_context *ctx, fp_tri *t, int xr, int y, int
     if (w->pm) fp_pm_begin(w->pm, t, xr, y);
 }
 
+/* The end: the counts into t->st, then the model's drain. */
+static FP_TRAV_INLINE void walk_end(fp_walk *w, const int model)
+{
+    fp_triangle_stats *st = &w->t->st;
+    st->covered += w->cnt.covered;
+    st->visited += w->cnt.visited;
+    st->visited_outside += w->cnt.visited_outside;
+    st->rows += w->cnt.rows;
+    st->vertical_moves += w->cnt.vertical_moves;
+    st->horizontal_moves += w->cnt.horizontal_moves;
+    st->ref_outside += w->cnt.ref_outside;
+    if (model && w->pm) fp_pm_end(w->pm, st);
+}
+
 /* The boundary check of one position, counted as a visit. */
-static int visit(fp_walk *w, const fp_edges *E)
+static FP_TRAV_INLINE int visit(fp_walk *w, const fp_edges *E)
 {
     int in = fp_bc_inside(E);
-    w->st->visited++;
-    if (!in) w->st->visited_outside++;
+    w->cnt.visited++;
+    if (!in) w->cnt.visited_outside++;
     return in;
 }
 
 /* Scanline step: X = X +- dX_x, and its boundary check. */
-static int step_visit(fp_walk *w, fp_edges *E, int dir)
+static FP_TRAV_INLINE int step_visit(fp_walk *w, fp_edges *E, int dir, const int model)
 {
     int in;
     fp_bc_step_x(E, w->t->ex, dir);
     in = visit(w, E);
-    if (w->pm) fp_pm_step(w->pm, dir, in);
+    if (model && w->pm) fp_pm_step(w->pm, dir, in);
     return in;
 }
 
 /* Horizontal move: X_ref = X of the pixel at x. */
-static void hmove(fp_walk *w, int x)
+static FP_TRAV_INLINE void hmove(fp_walk *w, int x, const int model)
 {
     fp_bc_step_x(&w->E, w->t->ex, x - w->xr);
     w->xr = x;
-    w->st->horizontal_moves++;
-    if (w->pm) fp_pm_hmove(w->pm, x);
+    w->cnt.horizontal_moves++;
+    if (model && w->pm) fp_pm_hmove(w->pm, x);
 }
 
 /* Vertical move: X_ref = X_ref +- dX_y (eq. 4/5 in y).  vmove_dir is
  * inlined with a constant dy, so its loops carry no branch. */
-static inline void vmove_dir(fp_walk *w, int dy)
+static FP_TRAV_INLINE void vmove_dir(fp_walk *w, int dy, const int model)
 {
     const fp_tri *t = w->t;
     int k;
@@ -160,24 +191,24 @@ static inline void vmove_dir(fp_walk *w, int dy)
     for (k = 0; k < t->nquad; k++)
         fp_quad_step_y(&w->qf[k], &w->qx[k], &w->qy[k], &t->quad[k], dy);
     w->y += dy;
-    w->st->vertical_moves++;
-    if (w->pm) fp_pm_vmove(w->pm, dy);
+    w->cnt.vertical_moves++;
+    if (model && w->pm) fp_pm_vmove(w->pm, dy);
 }
 
-static void vmove(fp_walk *w)
+static FP_TRAV_INLINE void vmove(fp_walk *w, const int model)
 {
-    if (w->dy > 0) vmove_dir(w, 1); else vmove_dir(w, -1);
+    if (w->dy > 0) vmove_dir(w, 1, model); else vmove_dir(w, -1, model);
 }
 
 /* Hand the n covered pixels of the row from x on (in +x) to the span
  * function, with the registers at x. */
-static void emit_span(fp_walk *w, int x, int n)
+static FP_TRAV_INLINE void emit_span(fp_walk *w, int x, int n)
 {
     fp_tri *t = w->t;
     int64_t u = x - t->ox, v = w->y - t->oy;
     fp_span s;
     int k;
-    w->st->covered += (uint32_t)n;
+    w->cnt.covered += (uint32_t)n;
     s.x = x; s.y = w->y; s.dir = 1; s.n = n;
     s.z = fp_lin_at(&t->z, u, v);
     s.dz = t->z.dx;
@@ -197,7 +228,7 @@ static void emit_span(fp_walk *w, int x, int n)
 
 /* Direction determinator (paper Fig. 6), for a traversal moving dy. */
 enum { DIR_NONE = 0, DIR_END = 2 };
-static int determinator(const fp_tri *t, const fp_edges *E, int dy)
+static FP_TRAV_INLINE int determinator(const fp_tri *t, const fp_edges *E, int dy)
 {
     int k, d = DIR_NONE;
     for (k = 0; k < 3; k++) {
@@ -220,18 +251,18 @@ static int determinator(const fp_tri *t, const fp_edges *E, int dy)
 /* Reference outside: walk along the row with the determinator.  Returns 1
  * when a centre inside was found (the new reference), 0 when the row is
  * empty, -1 when the traversal has passed the end. */
-static int walk_row(fp_walk *w)
+static FP_TRAV_INLINE int walk_row(fp_walk *w, const int model)
 {
     const fp_tri *t = w->t;
     int x = w->xr, dw = determinator(t, &w->E, w->dy), row = 0;
     fp_edges E = w->E;
-    w->st->ref_outside++;
+    w->cnt.ref_outside++;
     if (dw == DIR_END) return -1;
     while (dw != DIR_NONE) {
         int d2;
         if (x + dw <= w->lim_lo || x + dw >= w->lim_hi) break;   /* known outside */
         x += dw;
-        if (step_visit(w, &E, dw)) { row = 1; break; }
+        if (step_visit(w, &E, dw, model)) { row = 1; break; }
         d2 = determinator(t, &E, w->dy);
         if (d2 == DIR_END) return -1;
         if (d2 != dw) break;
@@ -241,7 +272,7 @@ static int walk_row(fp_walk *w)
     }
     /* the reference follows the walk (the staircase along the edge), also
      * when the row proved empty */
-    if (x != w->xr) hmove(w, x);
+    if (x != w->xr) hmove(w, x, model);
     return row;
 }
 
@@ -261,23 +292,17 @@ static int walk_row(fp_walk *w)
  * (tests/unit/test_scan.c compares both on random triangles). */
 int fp_scan_steps = 8;
 
-#if defined(__GNUC__)
-#define FP_TRAV_INLINE inline __attribute__((always_inline))
-#else
-#define FP_TRAV_INLINE inline
-#endif
-
 static int scan_model(fp_walk *w, int dir)
 {
     fp_edges E = w->E;
     int x = w->xr;
     fp_pm_scan(w->pm);
-    while ((dir > 0 ? x + 1 < w->lim_hi : x - 1 > w->lim_lo) && step_visit(w, &E, dir))
+    while ((dir > 0 ? x + 1 < w->lim_hi : x - 1 > w->lim_lo) && step_visit(w, &E, dir, 1))
         x += dir;
     return x;
 }
 
-static FP_TRAV_INLINE int scan(fp_walk *w, int dir)
+static FP_TRAV_INLINE int scan(fp_walk *w, int dir, const int model)
 {
     const int64_t *ex = w->t->ex;
     int64_t e0 = w->E.e[0], e1 = w->E.e[1], e2 = w->E.e[2];
@@ -286,7 +311,7 @@ static FP_TRAV_INLINE int scan(fp_walk *w, int dir)
     const int room = dir > 0 ? w->lim_hi - 1 - w->xr : w->xr - 1 - w->lim_lo;
     const int steps = room < w->steps ? room : w->steps;
     int n = 0, out = 0;
-    if (w->pm) return scan_model(w, dir);
+    if (model && w->pm) return scan_model(w, dir);
     while (n < steps) {
         e0 += d0; e1 += d1; e2 += d2;
         if ((e0 | e1 | e2) < 0) { out = 1; break; }
@@ -301,14 +326,14 @@ static FP_TRAV_INLINE int scan(fp_walk *w, int dir)
         out = m < room - n;
         n += (int)m;
     }
-    w->st->visited += (uint32_t)(n + out);
-    w->st->visited_outside += (uint32_t)out;
+    w->cnt.visited += (uint32_t)(n + out);
+    w->cnt.visited_outside += (uint32_t)out;
     return w->xr + dir * n;
 }
 
 /* The start-vertex rule (see the top of this file): the reference column
  * and the direction; the first row is the box's top or bottom. */
-static int start_column(const fp_tri *t, int paper, int *dy)
+static FP_TRAV_INLINE int start_column(const fp_tri *t, int paper, int *dy)
 {
     int top = 0, bot = 0, start, k, xr;
     for (k = 1; k < 3; k++) {
@@ -328,34 +353,36 @@ static int start_column(const fp_tri *t, int paper, int *dy)
     return xr;
 }
 
-static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
+static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int paper,
+                                        const int model)
 {
     fp_walk w;
+    fp_walkq q;
     int dy, xr = start_column(t, paper, &dy), yend = dy < 0 ? t->y0 : t->y1;
     int known = 0, known_in = 0;           /* reference already checked? */
 
-    walk_init(&w, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy);
+    walk_init(&w, &q, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy, model);
     for (;;) {
         int in, row = 1, next = w.y != yend, cand_in = 0, d = DIR_NONE, sl = 0, sr = 0;
-        w.st->rows++;
-        if (w.pm) fp_pm_row(w.pm);
+        w.cnt.rows++;
+        if (model && w.pm) fp_pm_row(w.pm);
         in = known ? known_in : visit(&w, &w.E);
-        if (w.pm) fp_pm_ref(w.pm, in, !known);
-        if (!in && (row = walk_row(&w)) < 0) break;
+        if (model && w.pm) fp_pm_ref(w.pm, in, !known);
+        if (!in && (row = walk_row(&w, model)) < 0) break;
         if (next) {
             /* candidate for the next row, checked before the scanline so
              * that the scan ends on the side the reference will move to */
             fp_edges C = w.E;
             fp_bc_step_y(&C, t->ey, dy);
             cand_in = visit(&w, &C);
-            if (w.pm) fp_pm_candidate(w.pm);
+            if (model && w.pm) fp_pm_candidate(w.pm);
             if (!cand_in) d = determinator(t, &C, dy);
         }
         if (row) {
             int side;
             for (side = 0; side < 2; side++) {   /* away from the move first */
                 int dir = (side == 0) == (d > 0) ? -1 : 1;
-                if (dir > 0) sr = scan(&w, 1); else sl = scan(&w, -1);
+                if (dir > 0) sr = scan(&w, 1, model); else sl = scan(&w, -1, model);
             }
             emit_span(&w, sl, sr - sl + 1);
         }
@@ -370,33 +397,38 @@ static void traverse_ref(fp_context *ctx, fp_tri *t, int paper)
             if (d == DIR_END) break;
             if (paper && row && d != DIR_NONE && target != w.xr) {
                 if (d > 0) w.lim_lo = w.xr; else w.lim_hi = w.xr;
-                hmove(&w, target);
+                hmove(&w, target, model);
                 known = 0;
             }
         }
-        vmove(&w);
+        vmove(&w, model);
     }
-    if (w.pm) fp_pm_end(w.pm, w.st);
+    walk_end(&w, model);
 }
 
+/* Each traversal in two instantiations: with the cycle model, and without
+ * it (no model calls, the counts in registers). */
 void fp_traverse_cwh(fp_context *ctx, fp_tri *t)
 {
-    traverse_ref(ctx, t, 1);
+    if (ctx->pm) traverse_ref(ctx, t, 1, 1);
+    else traverse_ref(ctx, t, 1, 0);
 }
 
 void fp_traverse_pineda(fp_context *ctx, fp_tri *t)
 {
-    traverse_ref(ctx, t, 0);
+    if (ctx->pm) traverse_ref(ctx, t, 0, 1);
+    else traverse_ref(ctx, t, 0, 0);
 }
 
 void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
 {
     fp_walk w;
-    walk_init(&w, ctx, t, t->x0, t->y0, 1);   /* the box may be a tile's */
+    fp_walkq q;
+    walk_init(&w, &q, ctx, t, t->x0, t->y0, 1, 1);   /* the box may be a tile's */
     while (w.y <= t->y1) {
         fp_edges E = w.E;
         int x, run = 0, in_run = 0;
-        w.st->rows++;
+        w.cnt.rows++;
         if (w.pm) fp_pm_row(w.pm);
         for (x = t->x0; x <= t->x1 + 1; x++) {
             int in = 0;
@@ -415,7 +447,7 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
             }
         }
         if (w.y == t->y1) break;
-        vmove(&w);
+        vmove(&w, 1);
     }
-    if (w.pm) fp_pm_end(w.pm, w.st);
+    walk_end(&w, 1);
 }
