@@ -75,12 +75,15 @@ static int add_attr(fp_tri *t, const fp_wvert *w[3], const double q[3],
                     int offset, int n, int face_neg)
 {
     int k, first = t->nlin;
-    for (k = 0; k < n; k++) {
-        double s = face_neg ? -1.0 : 1.0;
-        add_plane(t, s * w[0]->v->a[offset + k] * q[0],
-                  s * w[1]->v->a[offset + k] * q[1],
-                  s * w[2]->v->a[offset + k] * q[2]);
-    }
+    const float *a0 = w[0]->v->a + offset, *a1 = w[1]->v->a + offset,
+                *a2 = w[2]->v->a + offset;
+    /* (+-1) a q: the factor 1 left out, -1 a negation (both exact) */
+    if (face_neg)
+        for (k = 0; k < n; k++)
+            add_plane(t, -(double)a0[k] * q[0], -(double)a1[k] * q[1], -(double)a2[k] * q[2]);
+    else
+        for (k = 0; k < n; k++)
+            add_plane(t, a0[k] * q[0], a1[k] * q[1], a2[k] * q[2]);
     return first;
 }
 

@@ -47,26 +47,6 @@ void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
     *a_origin = a0 - gx * t->gx0 - gy * t->gy0;
 }
 
-/* The value is rounded at an anchor pixel next to vertex 0, where it is of
- * the size of the vertex values, and carried to the local origin in
- * modular integer arithmetic: the origin of a long sliver's bounding box
- * may lie far outside the triangle, where the plane's value can exceed any
- * register, yet every pixel inside gets the exact integer plane value
- * anchored there.  Only the increments are rounded (and saturate on
- * triangles whose height is a tiny fraction of a pixel; setup.c's depth
- * clamp keeps even those inside the triangle's depth range). */
-fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2, int frac)
-{
-    fp_linreg r;
-    double gx = ((a1 - a0) * t->gd2y - (a2 - a0) * t->gd1y) / t->gdet;
-    double gy = ((a2 - a0) * t->gd1x - (a1 - a0) * t->gd2x) / t->gdet;
-    r.dx = fp_fix(gx, frac);
-    r.dy = fp_fix(gy, frac);
-    r.v = fp_fix(a0 + gx * ((double)t->ua - t->gx0) + gy * ((double)t->va - t->gy0), frac)
-          - r.dx * (fp_reg)t->ua - r.dy * (fp_reg)t->va;
-    return r;
-}
-
 int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
                    int cx0, int cy0, int cx1, int cy1)
 {
@@ -116,6 +96,8 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
         t->gdet = t->gd1x * t->gd2y - t->gd2x * t->gd1y;
         t->ua = fp_floor_div256((int64_t)vx[0] - 256 * (int64_t)t->ox);
         t->va = fp_floor_div256((int64_t)vy[0] - 256 * (int64_t)t->oy);
+        t->gua = (double)t->ua - t->gx0;
+        t->gva = (double)t->va - t->gy0;
     }
     t->nlin = t->nquad = 0;
     t->wide = 0;

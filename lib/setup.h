@@ -31,9 +31,29 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
                    int cx0, int cy0, int cx1, int cy1);
 
 /* Plane through three vertex values, as a linear register in the local
- * frame of t with frac fractional bits. */
-fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2,
-                         int frac);
+ * frame of t with frac fractional bits.
+ *
+ * The value is rounded at an anchor pixel next to vertex 0, where it is of
+ * the size of the vertex values, and carried to the local origin in
+ * modular integer arithmetic: the origin of a long sliver's bounding box
+ * may lie far outside the triangle, where the plane's value can exceed any
+ * register, yet every pixel inside gets the exact integer plane value
+ * anchored there.  Only the increments are rounded (and saturate on
+ * triangles whose height is a tiny fraction of a pixel; setup.c's depth
+ * clamp keeps even those inside the triangle's depth range).  Inline: a
+ * triangle sets up several planes, and frac is a constant at each call. */
+static inline fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2,
+                                       int frac)
+{
+    fp_linreg r;
+    double gx = ((a1 - a0) * t->gd2y - (a2 - a0) * t->gd1y) / t->gdet;
+    double gy = ((a2 - a0) * t->gd1x - (a1 - a0) * t->gd2x) / t->gdet;
+    r.dx = fp_fix(gx, frac);
+    r.dy = fp_fix(gy, frac);
+    r.v = fp_fix(a0 + gx * t->gua + gy * t->gva, frac)
+          - r.dx * (fp_reg)t->ua - r.dy * (fp_reg)t->va;
+    return r;
+}
 
 /* Screen-space gradient of a vertex quantity (per pixel) and its value at
  * local (u,v) = (0,0); used by planes and by fast-Phong set-up. */

@@ -106,9 +106,11 @@ typedef struct fp_tri {
     int64_t ex[3], ey[3];  /* per-pixel increments (exact) */
     /* what every plane of the triangle shares (setup.c, fp_setup_edges):
      * vertex 0 relative to the origin pixel's centre, the edge vectors
-     * from vertex 0 and their determinant, in pixels; the anchor pixel */
+     * from vertex 0 and their determinant, in pixels; the anchor pixel
+     * (ua, va) and its offset from vertex 0 */
     double gx0, gy0, gd1x, gd1y, gd2x, gd2y, gdet;
     int64_t ua, va;
+    double gua, gva;       /* ua - gx0, va - gy0 */
     fp_linreg z;           /* depth, FP_ZFRAC */
     uint32_t zlo, zhi;     /* depth range of the vertices: pixels clamp to it */
     int nlin, nquad;
