@@ -11,8 +11,9 @@
  * not be FP_WIDE_LIN), times 2^-FP_LFRAC in double (affine) or -> float
  * times 1/q in float (perspective, 1/q from the scalar fp_reg_f), then
  * fp_fb_unorm8 as vunorm8 does it.  So the bytes are the scalar span's.
- * Measured on the bunny at 1024^2 (Gouraud, callgrind): about 45
- * instructions per pixel against 140 for the scalar loop.
+ * Measured on the bunny at 1024^2 (Gouraud, callgrind; 126 k spans of
+ * 1-3 pixels, 1.8 on average): about 100 instructions per pixel of these
+ * spans, the per-span work included, against 153 for the scalar span.
  */
 #ifndef FP_SPAN_SHORT_H
 #define FP_SPAN_SHORT_H
