@@ -35,6 +35,8 @@ typedef struct fp_lightset {
     float global_ambient[4];
     int local_viewer;
     int needs_eye_pos;     /* any positional light, spot, or local viewer */
+    int any_spot;          /* any spot light (the SIMD exact-Phong spans
+                              leave those to the scalar one) */
 } fp_lightset;
 
 /* Per-light geometric factors at an eye-space point p:

@@ -148,7 +148,7 @@ static FP_SIMD_INLINE VF vinv_q(const lanes *L, int qreg, int persp)
 
 /* Exact Phong (lighting.h's fp_light_eval_inline without spots, local
  * viewer and colour material: the span checks those). */
-static inline VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
+static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
 {
     const fp_lightset *ls = sh->ls;
     const fp_material *m = &sh->mat;
@@ -270,13 +270,8 @@ static inline VI vshade_fast(const fp_shade *sh, const lanes *L, int nquad)
 /* What the SIMD spans leave to the scalar generic one. */
 static inline int simd_can(const fp_fb *fb, const fp_shade *sh, int kind)
 {
-    int i;
     if (fb->counter) return 0;
-    if (kind == FP_SK_PHONG) {
-        if (sh->cm || sh->ls->local_viewer) return 0;
-        for (i = 0; i < sh->ls->n; i++)
-            if (sh->ls->l[i].spot) return 0;
-    }
+    if (kind == FP_SK_PHONG && (sh->cm || sh->ls->local_viewer || sh->ls->any_spot)) return 0;
     if (kind == FP_SK_FASTPHONG && sh->cm) return 0;
     return 1;
 }

@@ -49,6 +49,7 @@ static void derive_lights(fp_context *ctx)
     ls->n = 0;
     ls->local_viewer = ctx->local_viewer;
     ls->needs_eye_pos = ctx->local_viewer;
+    ls->any_spot = 0;
     memcpy(ls->global_ambient, ctx->global_ambient, sizeof ls->global_ambient);
     for (i = 0; i < FP_MAX_LIGHTS; i++) {
         const fp_light *l = &ctx->light[i];
@@ -79,6 +80,7 @@ static void derive_lights(fp_context *ctx)
         e->k0 = l->k0; e->k1 = l->k1; e->k2 = l->k2;
         e->attenuated = e->positional && !(l->k0 == 1.0f && l->k1 == 0.0f && l->k2 == 0.0f);
         if (e->positional || e->spot) ls->needs_eye_pos = 1;
+        if (e->spot) ls->any_spot = 1;
     }
 }
 
