@@ -379,10 +379,12 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
             if (!cand_in) d = determinator(t, &C, dy);
         }
         if (row) {
-            int side;
-            for (side = 0; side < 2; side++) {   /* away from the move first */
-                int dir = (side == 0) == (d > 0) ? -1 : 1;
-                if (dir > 0) sr = scan(&w, 1, model); else sl = scan(&w, -1, model);
+            if (model && w.pm) {   /* away from the move first, as the model steps */
+                if (d > 0) { sl = scan(&w, -1, model); sr = scan(&w, 1, model); }
+                else { sr = scan(&w, 1, model); sl = scan(&w, -1, model); }
+            } else {               /* the scans share nothing: any order */
+                sl = scan(&w, -1, model);
+                sr = scan(&w, 1, model);
             }
             emit_span(&w, sl, sr - sl + 1);
         }
