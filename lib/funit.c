@@ -63,28 +63,43 @@ void fp_build_pow_table(float *tab, float shininess)
 
 /* ---- set-up --------------------------------------------------------------- */
 
-static int add_plane(fp_tri *t, double a0, double a1, double a2)
+/* A triangle's attribute planes are gathered (their vertex values) and
+ * then set up together (fp_setup_planes: two at a time with SSE2).  add_*
+ * return the register each plane will have; planes_done sets them up. */
+typedef struct planes {
+    int n;
+    double a0[FP_MAX_LIN], a1[FP_MAX_LIN], a2[FP_MAX_LIN];
+} planes;
+
+static int add_plane(const fp_tri *t, planes *P, double a0, double a1, double a2)
 {
-    int k = t->nlin++;
-    t->lin[k] = fp_setup_plane(t, a0, a1, a2, FP_LFRAC);
-    return k;
+    int k = P->n++;
+    P->a0[k] = a0; P->a1[k] = a1; P->a2[k] = a2;
+    return t->nlin + k;
 }
 
 /* Planes of n consecutive attributes (times q when perspective). */
-static int add_attr(fp_tri *t, const fp_wvert *w[3], const double q[3],
+static int add_attr(const fp_tri *t, planes *P, const fp_wvert *w[3], const double q[3],
                     int offset, int n, int face_neg)
 {
-    int k, first = t->nlin;
+    int k, first = t->nlin + P->n;
     const float *a0 = w[0]->v->a + offset, *a1 = w[1]->v->a + offset,
                 *a2 = w[2]->v->a + offset;
     /* (+-1) a q: the factor 1 left out, -1 a negation (both exact) */
     if (face_neg)
         for (k = 0; k < n; k++)
-            add_plane(t, -(double)a0[k] * q[0], -(double)a1[k] * q[1], -(double)a2[k] * q[2]);
+            add_plane(t, P, -(double)a0[k] * q[0], -(double)a1[k] * q[1], -(double)a2[k] * q[2]);
     else
         for (k = 0; k < n; k++)
-            add_plane(t, a0[k] * q[0], a1[k] * q[1], a2[k] * q[2]);
+            add_plane(t, P, a0[k] * q[0], a1[k] * q[1], a2[k] * q[2]);
     return first;
+}
+
+static void planes_done(fp_tri *t, planes *P)
+{
+    fp_setup_planes(t, P->n, P->a0, P->a1, P->a2, FP_LFRAC, &t->lin[t->nlin]);
+    t->nlin += P->n;
+    P->n = 0;
 }
 
 static void setup_material(const fp_context *ctx, fp_shade *sh, int face)
@@ -106,15 +121,18 @@ static int setup_phong(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
                        const double q[3], int face)
 {
     fp_shade *sh = &t->sh;
+    planes P;
+    P.n = 0;
     setup_material(ctx, sh, face);
     sh->kind = FP_SK_PHONG;
     sh->ls = &ctx->derived.lights;
     sh->back = face;
-    sh->lin_n = add_attr(t, w, q, FP_VA_NORMAL, 3, face);
-    sh->lin_p = sh->ls->needs_eye_pos ? add_attr(t, w, q, FP_VA_EYE, 3, 0) : -1;
-    sh->lin_c = sh->cm ? add_attr(t, w, q, FP_VA_COLOR, 4, 0) : -1;
+    sh->lin_n = add_attr(t, &P, w, q, FP_VA_NORMAL, 3, face);
+    sh->lin_p = sh->ls->needs_eye_pos ? add_attr(t, &P, w, q, FP_VA_EYE, 3, 0) : -1;
+    sh->lin_c = sh->cm ? add_attr(t, &P, w, q, FP_VA_COLOR, 4, 0) : -1;
     sh->lin_q = (sh->persp && (sh->lin_p >= 0 || sh->lin_c >= 0))
-                ? add_plane(t, q[0], q[1], q[2]) : -1;
+                ? add_plane(t, &P, q[0], q[1], q[2]) : -1;
+    planes_done(t, &P);
     return 1;
 }
 
@@ -174,10 +192,14 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
         for (k = 0; k < 4; k++) sh->flat_rgba[k] = fp_fb_unorm8(c[k]);
         break;
     }
-    case FP_SK_LINEAR:
-        sh->lin_c = add_attr(t, w, q, face ? FP_VA_LIT1 : FP_VA_LIT0, 4, 0);
-        if (sh->persp) sh->lin_q = add_plane(t, q[0], q[1], q[2]);
+    case FP_SK_LINEAR: {
+        planes P;
+        P.n = 0;
+        sh->lin_c = add_attr(t, &P, w, q, face ? FP_VA_LIT1 : FP_VA_LIT0, 4, 0);
+        if (sh->persp) sh->lin_q = add_plane(t, &P, q[0], q[1], q[2]);
+        planes_done(t, &P);
         break;
+    }
     case FP_SK_PHONG:
         setup_phong(ctx, t, w, q, face);
         break;
@@ -191,8 +213,11 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
         if (fp_quadratic_setup(ctx, t, w, q, face, &why)) {
             t->st.quadratics = (uint32_t)t->nquad;
             if (sh->cm) {
-                sh->lin_c = add_attr(t, w, q, FP_VA_COLOR, 4, 0);
-                sh->lin_q = sh->persp ? add_plane(t, q[0], q[1], q[2]) : -1;
+                planes P;
+                P.n = 0;
+                sh->lin_c = add_attr(t, &P, w, q, FP_VA_COLOR, 4, 0);
+                sh->lin_q = sh->persp ? add_plane(t, &P, q[0], q[1], q[2]) : -1;
+                planes_done(t, &P);
             }
         } else {
             /* shade this one exactly (out of range, over the tolerance, or

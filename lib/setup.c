@@ -29,6 +29,10 @@
 #include "setup.h"
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__) && defined(__x86_64__)
+#define FP_SETUP_SSE2 1
+#include <emmintrin.h>
+#endif
 
 static int ceil_div256(int64_t v)
 {
@@ -45,6 +49,69 @@ void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
     *dadx = gx;
     *dady = gy;
     *a_origin = a0 - gx * t->gx0 - gy * t->gy0;
+}
+
+#ifdef FP_SETUP_SSE2
+/* Two planes of fp_setup_plane in the two lanes of SSE2 doubles: the same
+ * IEEE operations in the same order per lane, and fp_fix's rounding as
+ * fp_rint's below 2^51: s + 1.5 * 2^52 rounds s to an integer k, and that
+ * double's bits minus those of 1.5 * 2^52 are k (the reverse of the SIMD
+ * spans' int64 -> double).  A NaN gives 0, as fp_fix.  Returns 0 without
+ * writing when a value reaches 2^51 (then fp_fix's clamps and llrint
+ * decide, in the scalar code). */
+static int plane2(const fp_tri *t, const double *a0, const double *a1, const double *a2,
+                  int frac, fp_linreg *out)
+{
+    const __m128d A0 = _mm_loadu_pd(a0), A1 = _mm_loadu_pd(a1), A2 = _mm_loadu_pd(a2);
+    const __m128d d1 = _mm_sub_pd(A1, A0), d2 = _mm_sub_pd(A2, A0);
+    const __m128d det = _mm_set1_pd(t->gdet), sc = _mm_set1_pd(fp_pow2(frac));
+    const __m128d magic = _mm_set1_pd(6755399441055744.0), lim = _mm_set1_pd(2251799813685248.0);
+    const __m128d sign = _mm_set1_pd(-0.0);
+    __m128d gx = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(d1, _mm_set1_pd(t->gd2y)),
+                                       _mm_mul_pd(d2, _mm_set1_pd(t->gd1y))), det);
+    __m128d gy = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(d2, _mm_set1_pd(t->gd1x)),
+                                       _mm_mul_pd(d1, _mm_set1_pd(t->gd2x))), det);
+    __m128d val = _mm_add_pd(_mm_add_pd(A0, _mm_mul_pd(gx, _mm_set1_pd(t->gua))),
+                             _mm_mul_pd(gy, _mm_set1_pd(t->gva)));
+    const __m128d sx = _mm_mul_pd(gx, sc), sy = _mm_mul_pd(gy, sc), sv = _mm_mul_pd(val, sc);
+    const __m128d big = _mm_or_pd(_mm_or_pd(_mm_cmpge_pd(_mm_andnot_pd(sign, sx), lim),
+                                            _mm_cmpge_pd(_mm_andnot_pd(sign, sy), lim)),
+                                  _mm_cmpge_pd(_mm_andnot_pd(sign, sv), lim));
+    __m128i kx, ky, kv;
+    fp_reg dx0, dx1, dy0, dy1, v0, v1;
+    if (_mm_movemask_pd(big)) return 0;   /* |s| >= 2^51 (Inf too): the scalar path */
+    kx = _mm_and_si128(_mm_sub_epi64(_mm_castpd_si128(_mm_add_pd(sx, magic)),
+                                     _mm_castpd_si128(magic)),
+                       _mm_castpd_si128(_mm_cmpord_pd(sx, sx)));
+    ky = _mm_and_si128(_mm_sub_epi64(_mm_castpd_si128(_mm_add_pd(sy, magic)),
+                                     _mm_castpd_si128(magic)),
+                       _mm_castpd_si128(_mm_cmpord_pd(sy, sy)));
+    kv = _mm_and_si128(_mm_sub_epi64(_mm_castpd_si128(_mm_add_pd(sv, magic)),
+                                     _mm_castpd_si128(magic)),
+                       _mm_castpd_si128(_mm_cmpord_pd(sv, sv)));
+    dx0 = (fp_reg)_mm_cvtsi128_si64(kx); dx1 = (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(kx, kx));
+    dy0 = (fp_reg)_mm_cvtsi128_si64(ky); dy1 = (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(ky, ky));
+    v0 = (fp_reg)_mm_cvtsi128_si64(kv);  v1 = (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(kv, kv));
+    out[0].dx = dx0; out[0].dy = dy0;
+    out[0].v = v0 - dx0 * (fp_reg)t->ua - dy0 * (fp_reg)t->va;
+    out[1].dx = dx1; out[1].dy = dy1;
+    out[1].v = v1 - dx1 * (fp_reg)t->ua - dy1 * (fp_reg)t->va;
+    return 1;
+}
+#endif
+
+void fp_setup_planes(const fp_tri *t, int n, const double *a0, const double *a1,
+                     const double *a2, int frac, fp_linreg *out)
+{
+    int k = 0;
+#ifdef FP_SETUP_SSE2
+    for (; k + 1 < n; k += 2)
+        if (!plane2(t, a0 + k, a1 + k, a2 + k, frac, out + k)) {
+            out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac);
+            out[k + 1] = fp_setup_plane(t, a0[k + 1], a1[k + 1], a2[k + 1], frac);
+        }
+#endif
+    for (; k < n; k++) out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac);
 }
 
 int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],

@@ -42,6 +42,9 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
  * triangles whose height is a tiny fraction of a pixel; setup.c's depth
  * clamp keeps even those inside the triangle's depth range).  Inline: a
  * triangle sets up several planes, and frac is a constant at each call. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 static inline fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, double a2,
                                        int frac)
 {
@@ -54,6 +57,11 @@ static inline fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, do
           - r.dx * (fp_reg)t->ua - r.dy * (fp_reg)t->va;
     return r;
 }
+
+/* n planes at once, out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac),
+ * bit for bit: on x86-64 two at a time in SSE2 doubles (setup.c). */
+void fp_setup_planes(const fp_tri *t, int n, const double *a0, const double *a1,
+                     const double *a2, int frac, fp_linreg *out);
 
 /* Screen-space gradient of a vertex quantity (per pixel) and its value at
  * local (u,v) = (0,0); used by planes and by fast-Phong set-up. */

@@ -17,6 +17,7 @@ unit_tests = {
   'stress' : ['test_stress.c', 240, 20],
   'simd_spans' : ['test_simd_spans.c', 60, 0],
   'fastphong_bound' : ['test_fastphong_bound.c', 120, 10],
+  'planes' : ['test_planes.c', 30, 0],               # set-up's planes in bulk = one by one
 }
 foreach name, t : unit_tests
   exe = executable('test_' + name, t[0],
