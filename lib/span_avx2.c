@@ -188,12 +188,15 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
     return _mm256_min_epu32(_mm256_max_epu32(d, lo), hi);
 }
 
-/* Shorter spans go to the scalar twin (fewer instructions there, by
- * callgrind on the default scene and the bunny at 1024^2): flat and
- * linear spans under 4 pixels, shaded ones under 2 (with the one-addition
- * conversion: bunny fast Phong 336.7 M instructions at 3, 326.0 M at 2,
- * 343.4 M at 1). */
-#define FP_SIMD_MIN_SPAN_LINEAR 4
+/* Shorter spans go to the scalar twin, linear ones to span_short.h's
+ * pixel-at-a-time path (fewer instructions there, by callgrind on the
+ * default scene and the bunny at 1024^2): flat spans under 4 pixels,
+ * linear ones under 8 (Gouraud: teapot 36.1 M instructions at 4, 35.6 M at
+ * 6 and 8, 35.8 M at 12; bunny 189.0 M, 185.8 M, 185.8 M, 185.8 M), shaded
+ * ones under 2 (with the one-addition conversion: bunny fast Phong 336.7 M
+ * instructions at 3, 326.0 M at 2, 343.4 M at 1). */
+#define FP_SIMD_MIN_SPAN_FLAT 4
+#define FP_SIMD_MIN_SPAN_LINEAR 8
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"

@@ -518,8 +518,9 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
-        if (s->n < (kind == FP_SK_FLAT || kind == FP_SK_LINEAR                \
-                    ? FP_SIMD_MIN_SPAN_LINEAR : FP_SIMD_MIN_SPAN) ||          \
+        if (s->n < (kind == FP_SK_FLAT ? FP_SIMD_MIN_SPAN_FLAT                \
+                    : kind == FP_SK_LINEAR ? FP_SIMD_MIN_SPAN_LINEAR          \
+                    : FP_SIMD_MIN_SPAN) ||                                    \
             !simd_can(fb, &t->sh, kind)) {                                    \
             if (kind != FP_SK_LINEAR || fb->counter ||                        \
                 !short_linear(fb, t, s, persp, dm))                           \

@@ -202,10 +202,14 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
     return _mm_xor_si128(ds, s);
 }
 
-/* Shorter spans go to the scalar twin (fewer instructions there, by
- * callgrind on the default scene and the bunny at 1024^2): flat and
- * linear spans under 4 pixels, shaded ones under 2. */
-#define FP_SIMD_MIN_SPAN_LINEAR 4
+/* Shorter spans go to the scalar twin, linear ones to span_short.h's
+ * pixel-at-a-time path (fewer instructions there, by callgrind on the
+ * default scene and the bunny at 1024^2): flat spans under 4 pixels,
+ * linear ones under 12 (Gouraud, FASTPHONG_SIMD=sse2: teapot 49.1 M
+ * instructions at 4, 47.5 M at 6, 46.0 M at 8, 44.3 M at 12; bunny
+ * 195.7 M, 187.0 M, 186.2 M, 186.2 M), shaded ones under 2. */
+#define FP_SIMD_MIN_SPAN_FLAT 4
+#define FP_SIMD_MIN_SPAN_LINEAR 12
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"
