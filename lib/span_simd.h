@@ -33,6 +33,8 @@
 #define LIN_SCALE 2.3283064365386963e-10   /* 2^-FP_LFRAC */
 #define QUAD_SCALE 9.094947017729282e-13   /* 2^-FP_QFRAC */
 
+#include "span_short.h"
+
 /* Unsigned 32-bit a < b. */
 static inline VI vult(VI a, VI b)
 {
@@ -146,7 +148,7 @@ static FP_SIMD_INLINE VF vinv_q(const lanes *L, int qreg, int persp)
 
 /* Exact Phong (lighting.h's fp_light_eval_inline without spots, local
  * viewer and colour material: the span checks those). */
-static inline VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
+static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
 {
     const fp_lightset *ls = sh->ls;
     const fp_material *m = &sh->mat;
@@ -268,13 +270,8 @@ static inline VI vshade_fast(const fp_shade *sh, const lanes *L, int nquad)
 /* What the SIMD spans leave to the scalar generic one. */
 static inline int simd_can(const fp_fb *fb, const fp_shade *sh, int kind)
 {
-    int i;
     if (fb->counter) return 0;
-    if (kind == FP_SK_PHONG) {
-        if (sh->cm || sh->ls->local_viewer) return 0;
-        for (i = 0; i < sh->ls->n; i++)
-            if (sh->ls->l[i].spot) return 0;
-    }
+    if (kind == FP_SK_PHONG && (sh->cm || sh->ls->local_viewer || sh->ls->any_spot)) return 0;
     if (kind == FP_SK_FASTPHONG && sh->cm) return 0;
     return 1;
 }
@@ -516,14 +513,19 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
     return 1;
 }
 
+/* Linear spans shorter than a vector go one pixel at a time with the
+ * channels in lanes (span_short.h), other short ones to the scalar twin. */
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
-        if (s->n < (kind == FP_SK_FLAT || kind == FP_SK_LINEAR                \
-                    ? FP_SIMD_MIN_SPAN_LINEAR : FP_SIMD_MIN_SPAN) ||          \
-            !simd_can(fb, &t->sh, kind))                                      \
-            fp_##name(fb, t, s);                                              \
-        else if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm))  \
+        if (s->n < (kind == FP_SK_FLAT ? FP_SIMD_MIN_SPAN_FLAT                \
+                    : kind == FP_SK_LINEAR ? FP_SIMD_MIN_SPAN_LINEAR          \
+                    : FP_SIMD_MIN_SPAN) ||                                    \
+            !simd_can(fb, &t->sh, kind)) {                                    \
+            if (kind != FP_SK_LINEAR || fb->counter ||                        \
+                !short_linear(fb, t, s, persp, dm))                           \
+                fp_##name(fb, t, s);                                          \
+        } else if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm)) \
             simd_body(fb, t, s, kind, persp, dm, nquad);                      \
     }
 
