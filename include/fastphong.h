@@ -217,7 +217,8 @@ FP_API const uint32_t *fp_depth_buffer(fp_context *ctx);
 /* fp_resize: new colour and depth buffers of width x height (1..
  * FP_MAX_SIZE), cleared to 0 and to the far depth; all state is kept.
  * Only for contexts that own their colour buffer (FP_INVALID_OPERATION
- * otherwise, and while the pipeline model is on).                        */
+ * otherwise, while the pipeline model is on, and while a write counter is
+ * installed: its array has the old size; see fp_set_write_counter).     */
 FP_API void fp_resize(fp_context *ctx, int width, int height);
 
 FP_API fp_enum fp_get_error(fp_context *ctx);
@@ -426,6 +427,11 @@ typedef struct fp_frame_stats {
                                      because they are small (tolerance on)  */
     uint64_t cycles;              /* pipeline model: machine cycles         */
     uint64_t cycles_unpipelined;  /* pipeline model: without overlap        */
+    uint64_t alpha_rejected;      /* covered pixels that passed the depth
+                                     test and failed the alpha test
+                                     (FP_ALPHA_TEST): covered ==
+                                     pixels_written + depth_rejected +
+                                     alpha_rejected                         */
 } fp_frame_stats;
 
 typedef struct fp_triangle_stats {
@@ -453,6 +459,9 @@ typedef struct fp_triangle_stats {
                                     because of this triangle, when it
                                     shares the pipeline with the one
                                     before; <= cycles (lib/PIPELINE.md)   */
+    uint32_t alpha_rejected;  /* covered pixels that passed the depth test
+                                 and failed the alpha test: covered ==
+                                 written + depth_rejected + alpha_rejected */
 } fp_triangle_stats;
 
 typedef void (*fp_triangle_stats_fn)(void *user, const fp_triangle_stats *s);

@@ -370,6 +370,7 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
             if (fb->counter) fb->counter[row + x]++;
         }
         t->st.written -= rejected;
+        t->st.alpha_rejected += rejected;
         advance(t, &cur, n);
         done += n;
     }

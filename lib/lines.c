@@ -62,8 +62,10 @@ static void fragment(fp_context *ctx, int x, int y, double z, const float c[4], 
         return;
     }
     if (fb->frag) {
-        if (!fp_fragment_pixel(fb->frag, fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c, fogc))
-            return;   /* alpha test: no colour, no depth */
+        if (!fp_fragment_pixel(fb->frag, fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c, fogc)) {
+            ctx->stats.alpha_rejected++;   /* alpha test: no colour, no depth */
+            return;
+        }
     } else {
         fp_fb_write(fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c[0], c[1], c[2], c[3]);
     }

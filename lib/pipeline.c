@@ -148,6 +148,7 @@ static void pixel(fp_pipeline *pm)
     fp_tri *t = (fp_tri *)pm->t;
     fp_span s;
     uint32_t written = t->st.written, rejected = t->st.depth_rejected;
+    uint32_t arejected = t->st.alpha_rejected;
     int k;
     s.x = pm->x; s.y = pm->y; s.dir = 1; s.n = 1;
     s.z = pm->z.x; s.dz = 0;
@@ -156,6 +157,7 @@ static void pixel(fp_pipeline *pm)
     t->span(&pm->fb, t, &s);
     t->st.written = written;
     t->st.depth_rejected = rejected;
+    t->st.alpha_rejected = arejected;
     item(pm, 0, pm->cfg.fp_cycles, 1);
 }
 

@@ -25,6 +25,11 @@ void fp_resize(fp_context *ctx, int width, int height)
         fp_set_error(ctx, FP_INVALID_OPERATION, "fp_resize: turn the pipeline model off first");
         return;
     }
+    if (ctx->fb.counter) {
+        /* the caller's array holds width*height counts of the old size */
+        fp_set_error(ctx, FP_INVALID_OPERATION, "fp_resize: remove the write counter first");
+        return;
+    }
     if (width == ctx->width && height == ctx->height) return;
     n = (size_t)width * (size_t)height;
     color = (uint8_t *)calloc(n, 4);

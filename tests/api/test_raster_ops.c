@@ -124,6 +124,29 @@ int main(void)
     fp_end(c);
     CHECK(px(c, 3, 3)[0] == 51);
     CHECK(fp_depth_buffer(c)[3 * 32 + 3] == 0xffffffffu);
+    {
+        /* every covered pixel accounted for: covered == written +
+         * depth_rejected + alpha_rejected, for triangles and for lines */
+        fp_frame_stats st;
+        fp_reset_stats(c);
+        fp_begin(c, FP_TRIANGLES);
+        fp_color4f(c, 1, 0, 0, 0.25f);
+        fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 32, 0, 0); fp_vertex3f(c, 0, 32, 0);
+        fp_color4f(c, 0, 1, 0, 0.75f);   /* passes: half the square again */
+        fp_vertex3f(c, 0, 0, 0.5f); fp_vertex3f(c, 16, 0, 0.5f); fp_vertex3f(c, 0, 16, 0.5f);
+        fp_end(c);
+        fp_get_stats(c, &st);
+        CHECK(st.covered == 496 + 120);
+        CHECK(st.alpha_rejected == 496 && st.pixels_written == 120 && st.depth_rejected == 0);
+        fp_reset_stats(c);
+        fp_begin(c, FP_LINES);
+        fp_color4f(c, 1, 0, 0, 0.25f);
+        fp_vertex3f(c, 2.2f, 20.3f, 0); fp_vertex3f(c, 9.7f, 20.3f, 0);
+        fp_end(c);
+        fp_get_stats(c, &st);
+        CHECK(st.covered == 7 && st.alpha_rejected == 7 && st.pixels_written == 0);
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    }
     fp_disable(c, FP_ALPHA_TEST);
     fp_alpha_func(c, 0x1234, 0);
     CHECK(fp_get_error(c) == FP_INVALID_ENUM);
@@ -342,6 +365,17 @@ int main(void)
     CHECK(fp_get_error(c) == FP_INVALID_VALUE);
     fp_resize(c, FP_MAX_SIZE + 1, 10);
     CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+    {
+        /* not while a write counter (an array of the old size) is set */
+        static uint32_t counts[64 * 48];
+        int w, h;
+        fp_set_write_counter(c, counts);
+        fp_resize(c, 96, 96);
+        CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
+        fp_color_buffer(c, &w, &h, NULL);
+        CHECK(w == 64 && h == 48);
+        fp_set_write_counter(c, NULL);
+    }
     fp_enable(c, FP_BLEND);            /* scratch follows the new size */
     ortho(c, 64, 48);
     fp_begin(c, FP_TRIANGLES);
