@@ -7,17 +7,23 @@
  *
  *  - a caller-owned colour buffer is surrounded by canaries and has padding
  *    at the end of each row (stride > 4*width): neither may ever change;
- *  - per-triangle statistics: covered == written + depth_rejected,
+ *  - per-triangle statistics: covered == written + depth_rejected + alpha_rejected,
  *    visited_outside <= visited, a non-empty triangle's bbox lies in the
  *    buffer, indices increase;
- *  - frame statistics: covered == pixels_written + depth_rejected;
+ *  - frame statistics: covered == pixels_written + depth_rejected + alpha_rejected;
  *  - the write counter: the sum of its counts equals the pixels written
  *    while it was installed;
  *  - invalid fp_context_create arguments return NULL with FP_INVALID_VALUE;
  *  - fp_get_error_message / fp_error_string return NUL-terminated strings;
  *  - with fast paths forced off, fp_current_span_name() is "generic";
- *  - differential mode (header flag bit 0): all traversals and the generic
- *    span function give identical results (see fuzz_ops.h).
+ *  - around drawing: depth unchanged with depth test or mask off, colour
+ *    unchanged when nothing can pass or the colour mask is all off; depth
+ *    values stay clear values or inside the depth ranges in use;
+ *  - fp_resize never resizes a caller's buffer or one a write counter
+ *    covers;
+ *  - differential mode (header flag bit 0): all traversals, the generic
+ *    span function and the scalar spans (SIMD level forced to scalar) give
+ *    identical results (see fuzz_ops.h).
  * A failed check prints a message and calls abort().
  *
  * Work is capped per input: FZ_MAX_COMMANDS commands, FZ_MAX_DRAW_VERTICES
@@ -54,7 +60,10 @@ static const char *const op_names[OP_COUNT] = {
     "lightf", "light_modelfv", "light_modeli", "materialfv", "materialf",
     "color_material", "get_stats", "reset_stats", "tri_callback",
     "write_counter", "fast_paths", "get_error", "span_name", "buffers",
-    "null_ctx", "quick_tri", "specular_mode", "tolerance"
+    "null_ctx", "quick_tri", "specular_mode", "tolerance", "polygon_mode",
+    "polygon_offset", "line_width", "point_size", "edge_flag", "draw_edges",
+    "clip_plane", "scissor", "color_mask", "blend_func", "alpha_func", "fog",
+    "enable2", "disable2", "resize", "threads", "simd", "pipeline", "finish"
 };
 
 /* ---- failures ------------------------------------------------------------ */
@@ -167,6 +176,7 @@ static void hash_str(uint64_t *h, const char *s) { hash_bytes(h, s, strlen(s) + 
 typedef struct fz_variant {
     fp_enum traversal;     /* 0: as the stream says; else forced */
     int no_fast;           /* fast paths forced off */
+    int scalar;            /* SIMD level forced to FP_SIMD_SCALAR */
 } fz_variant;
 
 typedef struct fz_state {
@@ -190,6 +200,11 @@ typedef struct fz_state {
     /* Mirror of the state the oracles need.  Every setter involved fails
      * only between begin and end (or on an invalid enum), so it is exact. */
     int m_depth_test, m_depth_mask, m_cull;
+    int m_scissor;                  /* scissor test on: clears are partial */
+    int m_offset;                   /* a polygon offset was enabled: depth
+                                     * may leave the depth range (GL clamps
+                                     * it to [0,1] only) */
+    int m_cmask_zero;               /* colour mask all off */
     fp_enum m_depth_func, m_cull_mode;
     double m_near, m_far, m_clear_depth;
     double m_zlo, m_zhi;            /* depth ranges used since the last clear */
@@ -229,9 +244,9 @@ static void get_stats(fz_state *s, fp_frame_stats *st)
 {
     memset(st, 0, sizeof *st);
     fp_get_stats(s->ctx, st);
-    FZ_CHECK(st->covered == st->pixels_written + st->depth_rejected,
-             "frame stats: covered != written + depth_rejected", st->covered,
-             st->pixels_written + st->depth_rejected);
+    FZ_CHECK(st->covered == st->pixels_written + st->depth_rejected + st->alpha_rejected,
+             "frame stats: covered != written + depth_rejected + alpha_rejected", st->covered,
+             st->pixels_written + st->depth_rejected + st->alpha_rejected);
 }
 
 static void hash_stats(fz_state *s, const fp_frame_stats *st)
@@ -241,6 +256,7 @@ static void hash_stats(fz_state *s, const fp_frame_stats *st)
     fp_frame_stats c;
     memcpy(&c, st, sizeof c);
     c.visited = 0;
+    c.cycles = c.cycles_unpipelined = 0;
     hash_bytes(&s->hash, &c, sizeof c);
 }
 
@@ -285,9 +301,9 @@ static void tri_cb(void *user, const fp_triangle_stats *t)
     FZ_CHECK(s && s->ctx, "triangle callback with a bad user pointer", 0, 0);
     FZ_CHECK(s->cb_on, "triangle callback while uninstalled", 0, 0);
     FZ_CHECK(t != NULL, "triangle callback with NULL record", 0, 0);
-    FZ_CHECK(t->covered == t->written + t->depth_rejected,
-             "triangle stats: covered != written + depth_rejected", t->covered,
-             (uint64_t)t->written + t->depth_rejected);
+    FZ_CHECK(t->covered == t->written + t->depth_rejected + t->alpha_rejected,
+             "triangle stats: covered != written + depth_rejected + alpha_rejected", t->covered,
+             (uint64_t)t->written + t->depth_rejected + t->alpha_rejected);
     FZ_CHECK(t->visited_outside <= t->visited, "triangle stats: visited_outside > visited",
              t->visited_outside, t->visited);
     if (t->covered) {
@@ -321,6 +337,7 @@ static void tri_cb(void *user, const fp_triangle_stats *t)
         memcpy(&c, t, sizeof c);
         c.visited = c.visited_outside = c.rows = c.vertical_moves = 0;
         c.horizontal_moves = c.ref_outside = 0;
+        c.cycles = c.cycles_unpipelined = c.cycles_overlapped = 0;
         hash_bytes(&s->hash, &c, sizeof c);
     }
 }
@@ -337,12 +354,14 @@ static void mirror_reset(fz_state *s)
     s->m_zlo = 0.0; s->m_zhi = 1.0;
     s->m_zexact[0] = 0xffffffffu;
     s->m_nzexact = 1;
+    s->m_scissor = 0; s->m_offset = 0; s->m_cmask_zero = 0;
 }
 
 static void mirror_widen(fz_state *s)
 {
     double lo = s->m_near < s->m_far ? s->m_near : s->m_far;
     double hi = s->m_near < s->m_far ? s->m_far : s->m_near;
+    if (s->m_offset) { lo = 0.0; hi = 1.0; }
     if (lo < s->m_zlo) s->m_zlo = lo;
     if (hi > s->m_zhi) s->m_zhi = hi;
 }
@@ -354,6 +373,18 @@ static void mirror_depth_cleared(fz_state *s)
     s->m_nzexact = 1;
     s->m_zlo = 2.0; s->m_zhi = -1.0;
     mirror_widen(s);
+}
+
+/* A depth clear inside the scissor box: the clear value joins what may be
+ * in the buffer, the rest stays. */
+static void mirror_depth_partly_cleared(fz_state *s)
+{
+    uint32_t v = (uint32_t)(s->m_clear_depth * 4294967295.0);
+    int k;
+    for (k = 0; k < s->m_nzexact && k < 8; k++)
+        if (s->m_zexact[k] == v) return;
+    if (s->m_nzexact < 8) s->m_zexact[s->m_nzexact] = v;
+    s->m_nzexact++;
 }
 
 /* Every depth value is a clear value or lies in a depth range in use:
@@ -376,7 +407,7 @@ static void check_depth_range(const fz_state *s)
 
 /* Around an op that may draw: depth must not change when depth writes are
  * off; colour must not change when nothing can pass (NEVER, or culling
- * both faces). */
+ * both faces) or the colour mask is all off. */
 static void draw_pre(fz_state *s)
 {
     size_t nd = (size_t)s->w * s->h, nc = (size_t)s->stride * s->h;
@@ -384,7 +415,7 @@ static void draw_pre(fz_state *s)
         memcpy(s->m_depth_before, fp_depth_buffer(s->ctx), nd * sizeof(uint32_t));
     }
     if ((s->m_depth_test && s->m_depth_func == FP_NEVER) ||
-        (s->m_cull && s->m_cull_mode == FP_FRONT_AND_BACK))
+        (s->m_cull && s->m_cull_mode == FP_FRONT_AND_BACK) || s->m_cmask_zero)
         memcpy(s->m_color_before, s->color, nc);
 }
 
@@ -400,6 +431,9 @@ static void draw_post(fz_state *s)
         FZ_CHECK(memcmp(s->m_color_before, s->color, nc) == 0,
                  "colour buffer changed with depth func NEVER or culling FRONT_AND_BACK",
                  s->m_depth_func, s->m_cull_mode);
+    if (s->m_cmask_zero)
+        FZ_CHECK(memcmp(s->m_color_before, s->color, nc) == 0,
+                 "colour buffer changed with the colour mask all off", 0, 0);
 }
 
 /* ---- context creation ------------------------------------------------------ */
@@ -516,6 +550,7 @@ static void create_ctx(fz_state *s, uint8_t bw, uint8_t bh, uint8_t cf)
     mirror_reset(s);
     if (s->var.traversal) fp_traversal(s->ctx, s->var.traversal);
     if (s->var.no_fast) fp_set_fast_paths(s->ctx, 0);
+    if (s->var.scalar) fp_set_simd(s->ctx, FP_SIMD_SCALAR);
     s->in_begin = 0;
     s->cb_on = 0;
     s->cb_have_last = 0;
@@ -639,9 +674,13 @@ static void gen_mesh(uint8_t g, int nv, float *pos, float *nrm, float *col,
 
 /* ---- commands -------------------------------------------------------------------- */
 
-static void op_draw_elements(fz_state *s)
+/* edges: read an edge-flag pattern byte first and draw through
+ * fp_draw_elements_edges (vertex i's flag is bit i % 8; 0: NULL flags). */
+static void op_draw_elements(fz_state *s, int edges)
 {
     fz_reader *r = &s->r;
+    unsigned pattern = edges ? rd_u8(r) : 0;
+    unsigned char *ef = NULL;
     fp_enum mode = rd_enum(r, fz_prims);
     int nv = rd_u8(r) % (FZ_MAX_DRAW_VERTICES + 1);
     if (!s->in_begin) s->lines_mode = mode <= FP_LINE_STRIP;
@@ -676,10 +715,20 @@ static void op_draw_elements(fz_state *s)
             idx[i] = b == 255 ? rd_u32(r) : (unsigned)(b % (nv + 2));
         }
     }
-    fp_draw_elements(s->ctx, mode, (fl & DE_NEG_NV) ? -nv - 1 : nv,
-                     (fl & DE_NULL_POS) ? NULL : pos, nrm, col,
-                     (fl & DE_NEG_COUNT) ? -count - 1 : count, idx);
-    free(pos); free(nrm); free(col); free(idx);
+    if (edges && pattern) {
+        ef = (unsigned char *)malloc((size_t)nv + 1);
+        if (!ef) abort();
+        for (i = 0; i < nv; i++) ef[i] = (unsigned char)((pattern >> (i % 8)) & 1);
+    }
+    if (edges)
+        fp_draw_elements_edges(s->ctx, mode, (fl & DE_NEG_NV) ? -nv - 1 : nv,
+                               (fl & DE_NULL_POS) ? NULL : pos, nrm, col, ef,
+                               (fl & DE_NEG_COUNT) ? -count - 1 : count, idx);
+    else
+        fp_draw_elements(s->ctx, mode, (fl & DE_NEG_NV) ? -nv - 1 : nv,
+                         (fl & DE_NULL_POS) ? NULL : pos, nrm, col,
+                         (fl & DE_NEG_COUNT) ? -count - 1 : count, idx);
+    free(pos); free(nrm); free(col); free(idx); free(ef);
 }
 
 static void op_quick_tri(fz_state *s)
@@ -693,10 +742,16 @@ static void op_quick_tri(fz_state *s)
     fp_begin(s->ctx, mode);
     if (!s->in_begin && prim_valid(mode)) s->in_begin = 1;
     for (i = 0; i < n; i++) {
-        fp_normal3f(s->ctx, lcg_f(&x, -1, 1), lcg_f(&x, -1, 1), lcg_f(&x, 0, 1));
-        fp_color4f(s->ctx, lcg_f(&x, 0, 1), lcg_f(&x, 0, 1), lcg_f(&x, 0, 1), 1.0f);
-        fp_vertex3f(s->ctx, lcg_f(&x, -1.3f, 1.3f), lcg_f(&x, -1.3f, 1.3f),
-                    lcg_f(&x, -1.1f, 1.1f));
+        /* drawn in this order, as clang evaluates the arguments of a call
+         * (C leaves the order unspecified; GCC goes right to left), so a
+         * corpus input means the same with either compiler */
+        float nx = lcg_f(&x, -1, 1), ny = lcg_f(&x, -1, 1), nz = lcg_f(&x, 0, 1);
+        float cr = lcg_f(&x, 0, 1), cg = lcg_f(&x, 0, 1), cb = lcg_f(&x, 0, 1);
+        float px = lcg_f(&x, -1.3f, 1.3f), py = lcg_f(&x, -1.3f, 1.3f);
+        float pz = lcg_f(&x, -1.1f, 1.1f);
+        fp_normal3f(s->ctx, nx, ny, nz);
+        fp_color4f(s->ctx, cr, cg, cb, 1.0f);
+        fp_vertex3f(s->ctx, px, py, pz);
     }
     fp_end(s->ctx);
     s->in_begin = 0;
@@ -761,6 +816,172 @@ static void op_null_ctx(fz_state *s)
     }
 }
 
+/* fp_resize, and the harness's view of the buffers after it. */
+static void op_resize(fz_state *s)
+{
+    fz_reader *r = &s->r;
+    uint8_t bw = rd_u8(r), bh = rd_u8(r);
+    int w = bw == 255 ? rd_int(r) : 1 + bw % FZ_MAX_DIM;
+    int h = bh == 255 ? rd_int(r) : 1 + bh % FZ_MAX_DIM;
+    int rw = -1, rh = -1, rs = -1;
+    uint8_t *cb;
+    fp_resize(s->ctx, w, h);
+    cb = fp_color_buffer(s->ctx, &rw, &rh, &rs);
+    if (rw == s->w && rh == s->h) return;        /* refused, or the same size */
+    FZ_CHECK(!s->alloc, "fp_resize resized a caller's colour buffer", rw, rh);
+    FZ_CHECK(!s->counts, "fp_resize with a write counter installed", rw, rh);
+    FZ_CHECK(rw == w && rh == h && rs >= 4 * w && cb != NULL, "fp_resize: wrong size", rw, rh);
+    s->w = w; s->h = h; s->stride = rs; s->color = cb;
+    free(s->m_depth_before);
+    free(s->m_color_before);
+    s->m_depth_before = (uint32_t *)malloc((size_t)w * h * sizeof(uint32_t));
+    s->m_color_before = (uint8_t *)malloc((size_t)rs * h);
+    if (!s->m_depth_before || !s->m_color_before) abort();
+    /* new buffers hold the far depth everywhere */
+    s->m_zexact[0] = 0xffffffffu;
+    s->m_nzexact = 1;
+    s->m_zlo = 2.0; s->m_zhi = -1.0;
+    mirror_widen(s);
+}
+
+static void op_pipeline(fz_state *s)
+{
+    fz_reader *r = &s->r;
+    fp_pipeline_config cfg;
+    uint8_t b = rd_u8(r) % 3;
+    if (b == 0) { fp_pipeline_model(s->ctx, NULL); return; }
+    fp_pipeline_defaults(&cfg);
+    if (b == 2) {
+        cfg.bc_cycles = rd_u8(r) % 5;
+        cfg.fp_cycles = rd_u8(r) % 9;
+        cfg.fb_cycles = rd_u8(r) % 9;
+        cfg.vmove_cycles = rd_u8(r) % 4;
+        cfg.hmove_cycles = rd_u8(r) % 4;
+        cfg.row_cycles = rd_u8(r) % 4;
+        cfg.triangle_cycles = rd_u8(r) % 64;
+        {
+            uint8_t f = rd_u8(r);
+            cfg.ambient_adder = f & 1;
+            cfg.overlap = (f >> 1) & 1;
+        }
+    }
+    fp_pipeline_model(s->ctx, &cfg);
+}
+
+/* The commands added after OP_TOLERANCE: rasterization and per-fragment
+ * state, clip planes, resizing, threads, SIMD level and the cycle model. */
+static void step_raster_state(fz_state *s, int op)
+{
+    fz_reader *r = &s->r;
+    fp_context *c = s->ctx;
+    switch (op) {
+    case OP_POLYGON_MODE: {
+        fp_enum f = rd_enum(r, fz_faces), m = rd_enum(r, fz_poly_modes);
+        fp_polygon_mode(c, f, m);
+        break;
+    }
+    case OP_POLYGON_OFFSET: {
+        float f = rd_float(r), u = rd_float(r);
+        fp_polygon_offset(c, f, u);
+        break;
+    }
+    case OP_LINE_WIDTH: fp_line_width(c, rd_float(r)); break;
+    case OP_POINT_SIZE: fp_point_size(c, rd_float(r)); break;
+    case OP_EDGE_FLAG:
+        fp_edge_flag(c, (int)(int8_t)rd_u8(r));
+        hash_u64(&s->hash, (uint64_t)fp_edge_flag_value(c));
+        break;
+    case OP_CLIP_PLANE: {
+        fp_enum pl = rd_enum(r, fz_clip_planes);
+        uint8_t b = rd_u8(r);
+        double eq[4], got[4] = { 0, 0, 0, 0 };
+        int i;
+        for (i = 0; i < 4; i++) eq[i] = rd_double(r);
+        fp_clip_plane(c, pl, (b & 1) ? NULL : eq);
+        fp_get_clip_plane(c, pl, (b & 2) ? NULL : got);
+        hash_bytes(&s->hash, got, sizeof got);
+        break;
+    }
+    case OP_SCISSOR: {
+        int x = rd_int(r), y = rd_int(r), w = rd_int(r), h = rd_int(r);
+        fp_scissor(c, x, y, w, h);
+        break;
+    }
+    case OP_COLOR_MASK: {
+        uint8_t b = rd_u8(r);
+        fp_color_mask(c, b & 1, (b >> 1) & 1, (b >> 2) & 1, (b >> 3) & 1);
+        if (!s->in_begin) s->m_cmask_zero = (b & 15) == 0;
+        break;
+    }
+    case OP_BLEND_FUNC: {
+        fp_enum sf = rd_enum(r, fz_blend_factors), df = rd_enum(r, fz_blend_factors);
+        fp_blend_func(c, sf, df);
+        break;
+    }
+    case OP_ALPHA_FUNC: {
+        fp_enum f = rd_enum(r, fz_depth_funcs);
+        fp_alpha_func(c, f, rd_float(r));
+        break;
+    }
+    case OP_FOG: {
+        uint8_t how = rd_u8(r) % 4;
+        fp_enum pn = rd_enum(r, fz_fog_pnames);
+        if (how == 0) {
+            float v = pn == FP_FOG_MODE ? (float)rd_enum(r, fz_fog_modes) : rd_float(r);
+            fp_fogf(c, pn, v);
+        } else if (how == 1) {
+            float *v = rd_floats(r, pn == FP_FOG_COLOR ? 4 : 1);
+            fp_fogfv(c, pn, v);
+            free(v);
+        } else if (how == 2) {
+            float got[4] = { 0, 0, 0, 0 };
+            fp_get_fogfv(c, pn, got);
+            hash_bytes(&s->hash, got, sizeof got);
+        } else {
+            fp_fogfv(c, pn, NULL);
+        }
+        break;
+    }
+    case OP_ENABLE2: case OP_DISABLE2: {
+        fp_enum cap = rd_enum(r, fz_caps2);
+        int on = op == OP_ENABLE2;
+        if (on) fp_enable(c, cap); else fp_disable(c, cap);
+        hash_u64(&s->hash, (uint64_t)fp_is_enabled(c, cap));
+        if (!s->in_begin && cap == FP_SCISSOR_TEST) s->m_scissor = on;
+        if (!s->in_begin && on && (cap == FP_POLYGON_OFFSET_FILL ||
+                                   cap == FP_POLYGON_OFFSET_LINE ||
+                                   cap == FP_POLYGON_OFFSET_POINT)) {
+            s->m_offset = 1;
+            mirror_widen(s);
+        }
+        break;
+    }
+    case OP_RESIZE: op_resize(s); break;
+    case OP_THREADS: {
+        uint8_t b = rd_u8(r);
+        fp_threads(c, b == 255 ? rd_int(r) : b % 5);
+        FZ_CHECK(fp_get_threads(c) >= 1 && fp_get_threads(c) <= FP_MAX_THREADS,
+                 "fp_get_threads out of range", fp_get_threads(c), 0);
+        hash_u64(&s->hash, (uint64_t)fp_get_threads(c));
+        break;
+    }
+    case OP_SIMD: {
+        fp_enum l = rd_enum(r, fz_simd_levels);
+        if (s->var.scalar && (l == FP_SIMD_AUTO || l == FP_SIMD_SSE2 || l == FP_SIMD_AVX2))
+            l = FP_SIMD_SCALAR;
+        fp_set_simd(c, l);
+        check_string(fp_simd_name(c), "fp_simd_name");
+        l = fp_get_simd(c);   /* the level in use differs by variant: not hashed */
+        FZ_CHECK(l == FP_SIMD_SCALAR || l == FP_SIMD_SSE2 || l == FP_SIMD_AVX2,
+                 "fp_get_simd: not a level", l, 0);
+        break;
+    }
+    case OP_PIPELINE: op_pipeline(s); break;
+    case OP_FINISH: fp_finish(c); break;
+    default: break;
+    }
+}
+
 /* One command.  Returns 0 when the stream has ended. */
 static int step(fz_state *s)
 {
@@ -773,7 +994,7 @@ static int step(fz_state *s)
     if (fz_trace) fprintf(stderr, "  @%zu %s\n", r->i - 1, op_names[op % OP_COUNT]);
     draws = op % OP_COUNT == OP_VERTEX3 || op % OP_COUNT == OP_VERTEX4 ||
             op % OP_COUNT == OP_VERTEX3FV || op % OP_COUNT == OP_DRAW_ELEMENTS ||
-            op % OP_COUNT == OP_QUICK_TRI;
+            op % OP_COUNT == OP_QUICK_TRI || op % OP_COUNT == OP_DRAW_EDGES;
     if (draws) draw_pre(s);
     switch (op % OP_COUNT) {
     case OP_CREATE: {
@@ -790,8 +1011,10 @@ static int step(fz_state *s)
         unsigned mask = b % 6 == 5 ? rd_u32(r) : masks[b % 6];
         fp_clear(c, mask);
         if (!s->in_begin && !(mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT)) &&
-            (mask & FP_DEPTH_BUFFER_BIT))
-            mirror_depth_cleared(s);
+            (mask & FP_DEPTH_BUFFER_BIT)) {
+            if (s->m_scissor) mirror_depth_partly_cleared(s);
+            else mirror_depth_cleared(s);
+        }
         break;
     }
     case OP_CLEAR_COLOR: {
@@ -958,7 +1181,8 @@ static int step(fz_state *s)
         fp_color4f(c, x, y, z, w);
         break;
     }
-    case OP_DRAW_ELEMENTS: op_draw_elements(s); break;
+    case OP_DRAW_ELEMENTS: op_draw_elements(s, 0); break;
+    case OP_DRAW_EDGES: op_draw_elements(s, 1); break;
     case OP_LIGHTFV: {
         fp_enum l = rd_enum(r, fz_lights), p = rd_enum(r, fz_light_pnames);
         uint8_t b = rd_u8(r);
@@ -1103,7 +1327,7 @@ static int step(fz_state *s)
 #endif
         break;
     }
-    default: break;
+    default: step_raster_state(s, op % OP_COUNT); break;
     }
     if (draws) draw_post(s);
     check_canary(s);
@@ -1149,19 +1373,20 @@ static uint64_t run(const uint8_t *data, size_t size, fz_variant var)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    static const fz_variant plain = { 0, 0 };
+    static const fz_variant plain = { 0, 0, 0 };
     if (fz_trace < 0) fz_trace = getenv("FUZZ_TRACE") != NULL;
     if (size > 0 && (data[0] & 1)) {
-        static const fz_variant vars[4] = {
-            { FP_TRAVERSAL_CWH, 0 }, { FP_TRAVERSAL_BBOX, 0 },
-            { FP_TRAVERSAL_PINEDA, 0 }, { 0, 1 }
+        static const fz_variant vars[5] = {
+            { FP_TRAVERSAL_CWH, 0, 0 }, { FP_TRAVERSAL_BBOX, 0, 0 },
+            { FP_TRAVERSAL_PINEDA, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 }
         };
-        static const char *names[4] = { "CWH", "BBOX", "PINEDA", "no fast paths" };
+        static const char *names[5] = { "CWH", "BBOX", "PINEDA", "no fast paths",
+                                         "scalar spans" };
         uint64_t h0;
         int v;
         if (fz_trace) fprintf(stderr, "variant %s\n", names[0]);
         h0 = run(data, size, vars[0]);
-        for (v = 1; v < 4; v++) {
+        for (v = 1; v < 5; v++) {
             uint64_t hv;
             if (fz_trace) fprintf(stderr, "variant %s\n", names[v]);
             hv = run(data, size, vars[v]);

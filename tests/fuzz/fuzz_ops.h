@@ -7,12 +7,14 @@
  *     header:   flags  w  h  cflags        (4 bytes; missing bytes read as 0)
  *     commands: op operands... op operands...
  *
- * flags bit 0: differential mode: the whole stream is run four times, with
+ * flags bit 0: differential mode: the whole stream is run five times, with
  *   the traversal forced to CWH, BBOX and PINEDA (a valid fp_traversal in the
  *   stream is replaced by the forced one, an invalid one is passed through so
- *   errors stay the same), and once with fast paths forced off.  Images,
- *   depth, frame and per-triangle statistics (except the traversal-dependent
- *   visit counts), errors and query results must be identical in all four.
+ *   errors stay the same), once with fast paths forced off, and once with
+ *   the SIMD level forced to scalar (a valid fp_set_simd level in the stream
+ *   becomes FP_SIMD_SCALAR).  Images, depth, frame and per-triangle
+ *   statistics (except the traversal-dependent visit and cycle counts),
+ *   errors and query results must be identical in all five.
  * w, h, cflags: the first context, decoded as the operands of OP_CREATE.
  *
  * op = byte % OP_COUNT.  Operand encodings (a reader past the end of the
@@ -100,6 +102,28 @@ enum fz_op {
     OP_SPECULAR_MODE,   /* enum (fp_specular_mode; no-op where the header
                            lacks it)                                       */
     OP_TOLERANCE,       /* float (fp_tolerance; likewise)                  */
+    OP_POLYGON_MODE,    /* enum face, enum mode                            */
+    OP_POLYGON_OFFSET,  /* 2 floats                                        */
+    OP_LINE_WIDTH,      /* float                                           */
+    OP_POINT_SIZE,      /* float                                           */
+    OP_EDGE_FLAG,       /* byte (its int8 value)                           */
+    OP_DRAW_EDGES,      /* byte edge pattern, then as OP_DRAW_ELEMENTS
+                           (fp_draw_elements_edges; pattern 0: NULL)       */
+    OP_CLIP_PLANE,      /* enum plane, byte (1: NULL), 4 doubles           */
+    OP_SCISSOR,         /* 4 ints                                          */
+    OP_COLOR_MASK,      /* byte: bits 0..3 r g b a                         */
+    OP_BLEND_FUNC,      /* enum sfactor, enum dfactor                      */
+    OP_ALPHA_FUNC,      /* enum func, float ref                            */
+    OP_FOG,             /* byte (0 fogf, 1 fogfv, 2 get, 3 fogfv NULL),
+                           enum pname, float(s)                            */
+    OP_ENABLE2,         /* enum cap of fz_caps2 (per-fragment, offset, clip
+                           planes)                                         */
+    OP_DISABLE2,        /* enum cap of fz_caps2                            */
+    OP_RESIZE,          /* 2 ints (1 + byte % FZ_MAX_DIM, or raw)          */
+    OP_THREADS,         /* int                                             */
+    OP_SIMD,            /* enum level (a variant may force scalar)         */
+    OP_PIPELINE,        /* byte: 0 off, 1 defaults, 2 + 8 bytes of costs   */
+    OP_FINISH,
     OP_COUNT
 };
 
@@ -206,6 +230,38 @@ static const fp_enum fz_mat_pnames[] = {
 static const fp_enum fz_cm_modes[] = {
     FP_AMBIENT, FP_DIFFUSE, FP_SPECULAR, FP_EMISSION, FP_AMBIENT_AND_DIFFUSE,
     FP_AMBIENT_AND_DIFFUSE, FP_SHININESS, 0
+};
+
+/* Tables of the commands added after OP_TOLERANCE. */
+static const fp_enum fz_caps2[] = {
+    FP_BLEND, FP_FOG, FP_SCISSOR_TEST, FP_ALPHA_TEST, FP_POLYGON_OFFSET_FILL,
+    FP_POLYGON_OFFSET_LINE, FP_POLYGON_OFFSET_POINT, FP_CLIP_PLANE0,
+    FP_CLIP_PLANE0 + 1, FP_CLIP_PLANE0 + 5, FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES - 1,
+    FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES, FP_CLIP_PLANE0 - 1, 0x0B90 /* stencil */,
+    0x0BF2 /* logic op */, 0
+};
+static const fp_enum fz_poly_modes[] = {
+    FP_FILL, FP_LINE, FP_POINT, FP_LINE, FP_POINT, 0x1B03, 0
+};
+static const fp_enum fz_clip_planes[] = {
+    FP_CLIP_PLANE0, FP_CLIP_PLANE0 + 1, FP_CLIP_PLANE0 + 2, FP_CLIP_PLANE0 + 5,
+    FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES - 1, FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES,
+    FP_CLIP_PLANE0 - 1, 0
+};
+static const fp_enum fz_blend_factors[] = {
+    FP_FACTOR_ZERO, FP_FACTOR_ONE, FP_SRC_COLOR, FP_ONE_MINUS_SRC_COLOR,
+    FP_SRC_ALPHA, FP_ONE_MINUS_SRC_ALPHA, FP_DST_ALPHA, FP_ONE_MINUS_DST_ALPHA,
+    FP_DST_COLOR, FP_ONE_MINUS_DST_COLOR, FP_SRC_ALPHA_SATURATE, FP_SRC_ALPHA,
+    FP_ONE_MINUS_SRC_ALPHA, 0x0309, 0x8001 /* GL_CONSTANT_COLOR */
+};
+static const fp_enum fz_fog_pnames[] = {
+    FP_FOG_MODE, FP_FOG_DENSITY, FP_FOG_START, FP_FOG_END, FP_FOG_COLOR,
+    FP_FOG_MODE, 0x0B61 /* GL_FOG_INDEX */, 0
+};
+static const fp_enum fz_fog_modes[] = { FP_LINEAR, FP_EXP, FP_EXP2, 0x2600 };
+static const fp_enum fz_simd_levels[] = {
+    FP_SIMD_AUTO, FP_SIMD_SCALAR, FP_SIMD_SSE2, FP_SIMD_AVX2, FP_SIMD_SCALAR,
+    0x8F54, 0
 };
 
 #define FZ_N(a) ((int)(sizeof(a) / sizeof((a)[0])))

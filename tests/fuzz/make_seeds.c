@@ -137,6 +137,34 @@ static void draw_gen(fp_enum mode, int nv, int count, unsigned fl, unsigned gen,
     if ((fl & DE_INDICES) && count > 0) u8(extra);
 }
 
+static void enable2(fp_enum c) { op(OP_ENABLE2); EN(fz_caps2, c); }
+static void disable2(fp_enum c) { op(OP_DISABLE2); EN(fz_caps2, c); }
+static void polygon_mode(fp_enum f, fp_enum m) { op(OP_POLYGON_MODE); EN(fz_faces, f); EN(fz_poly_modes, m); }
+static void polygon_offset(float f, float u) { op(OP_POLYGON_OFFSET); f32(f); f32(u); }
+static void line_width(float w) { op(OP_LINE_WIDTH); f32(w); }
+static void point_size(float w) { op(OP_POINT_SIZE); f32(w); }
+static void edge_flag(int f) { op(OP_EDGE_FLAG); u8((unsigned)f & 255u); }
+static void draw_edges(unsigned pattern, fp_enum mode, int nv, int count, unsigned fl, unsigned gen)
+{
+    op(OP_DRAW_EDGES); u8(pattern); EN(fz_prims, mode); u8((unsigned)nv); u8((unsigned)count);
+    u8(fl | DE_GENERATE); u8(gen);
+    if ((fl & DE_INDICES) && count > 0) u8(0);
+}
+static void clip_plane(fp_enum pl, unsigned nulls, double a, double b, double c, double d)
+{ op(OP_CLIP_PLANE); EN(fz_clip_planes, pl); u8(nulls); f64(a); f64(b); f64(c); f64(d); }
+static void scissor(int x, int y, int w, int h) { op(OP_SCISSOR); i32(x); i32(y); i32(w); i32(h); }
+static void color_mask(unsigned bits) { op(OP_COLOR_MASK); u8(bits); }
+static void blend_func(fp_enum sf, fp_enum df) { op(OP_BLEND_FUNC); EN(fz_blend_factors, sf); EN(fz_blend_factors, df); }
+static void alpha_func(fp_enum f, float ref) { op(OP_ALPHA_FUNC); EN(fz_depth_funcs, f); f32(ref); }
+static void fog_mode(fp_enum m) { op(OP_FOG); u8(0); EN(fz_fog_pnames, FP_FOG_MODE); EN(fz_fog_modes, m); }
+static void fogf(fp_enum pn, float v) { op(OP_FOG); u8(0); EN(fz_fog_pnames, pn); f32(v); }
+static void fog_color(float r, float g, float b, float a)
+{ op(OP_FOG); u8(1); EN(fz_fog_pnames, FP_FOG_COLOR); f32(r); f32(g); f32(b); f32(a); }
+static void get_fog(fp_enum pn) { op(OP_FOG); u8(2); EN(fz_fog_pnames, pn); }
+static void resize(int w, int h) { op(OP_RESIZE); u8((unsigned)(w - 1)); u8((unsigned)(h - 1)); }
+static void threads(int n) { op(OP_THREADS); u8((unsigned)n); }
+static void simd(fp_enum l) { op(OP_SIMD); EN(fz_simd_levels, l); }
+
 static void tri(float x0, float y0, float z0, float x1, float y1, float z1,
                 float x2, float y2, float z2)
 {
@@ -176,6 +204,109 @@ static void lit_scene(fp_enum model)
 }
 
 /* ---- the seeds --------------------------------------------------------- */
+
+/* Polygon modes with edge flags, offsets, wide lines and points, clip
+ * planes, in differential mode. */
+static void seed_polygon_modes(void)
+{
+    begin_seed(1, 48, 40, 0);
+    tri_callback(1);
+    enable(FP_DEPTH_TEST); shade(FP_SMOOTH);
+    polygon_mode(FP_FRONT_AND_BACK, FP_LINE);
+    quick_tri(3, FP_POLYGON); quick_tri(4, FP_QUADS);
+    line_width(3.0f); point_size(4.0f);
+    begin(FP_POLYGON);
+    edge_flag(1); c3(1, 0, 0); v3(-0.9f, -0.8f, 0.1f);
+    edge_flag(0); c3(0, 1, 0); v3(0.8f, -0.9f, -0.2f);
+    edge_flag(1); c3(0, 0, 1); v3(0.7f, 0.8f, 0.3f);
+    edge_flag(-3); v3(-0.6f, 0.9f, 0);
+    end();
+    polygon_mode(FP_BACK, FP_POINT); polygon_mode(FP_FRONT, FP_POINT);
+    draw_edges(0x5a, FP_TRIANGLES, 12, 24, DE_COLORS | DE_INDICES, 4);
+    draw_edges(0, FP_QUADS, 16, 16, DE_NORMALS, 5);
+    polygon_mode(FP_FRONT_AND_BACK, FP_FILL);
+    enable2(FP_POLYGON_OFFSET_FILL); enable2(FP_POLYGON_OFFSET_LINE);
+    polygon_offset(2.0f, 4.0f);
+    draw_edges(0xff, FP_TRIANGLE_STRIP, 10, 10, DE_COLORS, 6);
+    polygon_offset(-1e20f, NAN);
+    clip_plane(FP_CLIP_PLANE0, 0, 1, 0.25, 0, 0.1);
+    clip_plane(FP_CLIP_PLANE0 + 1, 0, -0.5, 1, 0.25, 0.3);
+    enable2(FP_CLIP_PLANE0); enable2(FP_CLIP_PLANE0 + 1);
+    polygon_mode(FP_FRONT_AND_BACK, FP_LINE);
+    quick_tri(7, FP_TRIANGLE_FAN);
+    draw_edges(0x33, FP_POLYGON, 9, 9, 0, 7);
+    polygon_mode(FP_FRONT_AND_BACK, FP_POINT); point_size(255.0f);
+    quick_tri(8, FP_TRIANGLES);
+    line_width(0.0f); point_size(INFINITY); line_width(300.0f);
+    clip_plane(FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES, 0, 1, 0, 0, 0);
+    clip_plane(FP_CLIP_PLANE0, 1, 0, 0, 0, 0);
+    clip_plane(FP_CLIP_PLANE0 + 2, 2, 0, 1, 0, 0);
+    polygon_mode(0x0406, FP_LINE); polygon_mode(FP_FRONT, 0x1B03);
+    get_stats(); get_error(0);
+}
+
+/* Per-fragment state: scissor (and a scissored depth clear), colour mask,
+ * blending, alpha test and fog, in differential mode. */
+static void seed_fragment_ops(void)
+{
+    begin_seed(1, 40, 32, CF_CALLER_BUFFER | (4 << CF_STRIDE_SHIFT));
+    tri_callback(1); write_counter(1);
+    enable(FP_DEPTH_TEST); shade(FP_SMOOTH);
+    quick_tri(11, FP_TRIANGLES);
+    scissor(5, 4, 20, 17); enable2(FP_SCISSOR_TEST);
+    clear_depth(0.25); clear(2); clear(1);
+    quick_tri(12, FP_QUADS);
+    color_mask(0); quick_tri(13, FP_TRIANGLES);
+    color_mask(5); quick_tri(14, FP_TRIANGLE_STRIP);
+    color_mask(15);
+    enable2(FP_BLEND); blend_func(FP_SRC_ALPHA, FP_ONE_MINUS_SRC_ALPHA);
+    c4(0.9f, 0.2f, 0.4f, 0.5f); quick_tri(15, FP_POLYGON);
+    blend_func(FP_SRC_ALPHA_SATURATE, FP_DST_COLOR);
+    blend_func(FP_ONE_MINUS_DST_ALPHA, FP_SRC_COLOR);
+    quick_tri(16, FP_TRIANGLES);
+    enable2(FP_ALPHA_TEST); alpha_func(FP_GREATER, 0.5f); quick_tri(17, FP_TRIANGLES);
+    alpha_func(FP_NEVER, 0.0f); quick_tri(18, FP_TRIANGLES);
+    alpha_func(FP_EQUAL, NAN);
+    enable2(FP_FOG); fog_mode(FP_LINEAR); fogf(FP_FOG_START, 0.5f); fogf(FP_FOG_END, 0.5f);
+    fog_color(0.2f, 0.3f, 0.9f, 1.0f); quick_tri(19, FP_TRIANGLES);
+    fog_mode(FP_EXP2); fogf(FP_FOG_DENSITY, -1.0f); fogf(FP_FOG_DENSITY, 2.5f);
+    shade(FP_PHONG); quick_tri(20, FP_TRIANGLES);
+    get_fog(FP_FOG_COLOR); get_fog(FP_FOG_MODE); get_fog(0x0B61);
+    op(OP_FOG); u8(3); EN(fz_fog_pnames, FP_FOG_COLOR);
+    fog_mode(0x2600); scissor(0, 0, -1, 5); disable2(FP_SCISSOR_TEST);
+    enable2(0x0BF2);
+    get_stats(); get_error(0);
+}
+
+/* Resizing, thread counts, SIMD levels and the cycle model on one
+ * context, in differential mode. */
+static void seed_context_state(void)
+{
+    begin_seed(1, 24, 24, 0);
+    tri_callback(1);
+    enable(FP_DEPTH_TEST); shade(FP_FASTPHONG); enable(FP_LIGHTING); enable(FP_LIGHT0);
+    quick_tri(21, FP_TRIANGLES);
+    resize(40, 17); clear(0); quick_tri(22, FP_QUADS);
+    threads(1); quick_tri(23, FP_TRIANGLES);
+    threads(3); draw_gen(FP_TRIANGLES, 36, 96, DE_NORMALS | DE_INDICES, 1, 0);
+    op(OP_THREADS); u8(255); i32(FP_MAX_THREADS + 1);
+    simd(FP_SIMD_SSE2); quick_tri(24, FP_TRIANGLES);
+    simd(FP_SIMD_AVX2); quick_tri(25, FP_TRIANGLES);
+    simd(0x8F54); simd(FP_SIMD_AUTO);
+    op(OP_PIPELINE); u8(1); quick_tri(26, FP_TRIANGLES);
+    resize(8, 8);                                   /* refused: model on */
+    op(OP_PIPELINE); u8(2); u8(1); u8(3); u8(3); u8(1); u8(1); u8(2); u8(9); u8(3);
+    quick_tri(27, FP_TRIANGLE_STRIP);
+    op(OP_PIPELINE); u8(0);
+    op(OP_FINISH);
+    write_counter(1); resize(64, 64);               /* refused: counter */
+    write_counter(0); resize(64, 64); quick_tri(28, FP_TRIANGLES);
+    op(OP_RESIZE); u8(255); i32(0); u8(0);          /* 0 x 1: invalid */
+    op(OP_RESIZE); u8(255); i32(FP_MAX_SIZE + 1); u8(255); i32(-5);
+    create(20, 12, CF_CALLER_BUFFER); resize(30, 30); /* refused: caller's */
+    quick_tri(29, FP_TRIANGLES);
+    get_stats(); get_error(0);
+}
 
 static void seed_empty(void) { begin_seed(0, 16, 16, 0); }
 
@@ -867,6 +998,9 @@ static const struct seed seeds[] = {
     { "seed-two-side", seed_two_side },
     { "seed-depth-oracles", seed_depth_oracles },
     { "seed-fastphong-modes", seed_fastphong_modes },
+    { "seed-polygon-modes", seed_polygon_modes },
+    { "seed-fragment-ops", seed_fragment_ops },
+    { "seed-context-state", seed_context_state },
     { "bug-w0-origin-vertex-trivially-accepted", seed_w0_origin },
     { "bug-fastphong-8-tracked-specular-lights-quadratic-overflow", seed_quad_overflow },
 };
