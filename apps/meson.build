@@ -6,7 +6,9 @@
 #   fp_scene_lib_dep  the scene descriptions of apps/common (scene.h,
 #                     scenefile.h, and mesh_vtk.h when have_vtk; the
 #                     dependency then defines FASTPHONG_HAVE_VTK)
-#   vtk_dep, have_vtk, oiio_dep, have_oiio
+#   vtk_dep, have_vtk, oiio_dep, have_oiio, fp_images_dep (when have_oiio:
+#                     common/images.h, OpenImageIO's work behind a header
+#                     that does not include it)
 #   fastphong_render (when have_oiio), have_fastphong_ref, fastphong_ref,
 #   have_osmesa, have_egl, have_fastphong_compare (see ref/, compare/)
 
@@ -49,19 +51,35 @@ fp_scene_lib_dep = declare_dependency(
   compile_args : fp_scene_args,
   dependencies : fp_scene_deps)
 
+# The image work of the tools, tests and bench charts (common/images.h):
+# OpenImageIO called from one source file, whose header does not include
+# OpenImageIO's, so that those headers (about 4 s of CPU per file that
+# includes them) are compiled once per build.  Position-independent, as
+# the image module below links it too.
+#   fp_images_dep     the functions of images.h, linked with OpenImageIO
+if have_oiio
+  fp_images_lib = static_library('fpimages', 'common/images.cpp',
+                                 dependencies : [oiio_dep],
+                                 gnu_symbol_visibility : 'hidden',
+                                 pic : true)
+  fp_images_dep = declare_dependency(link_with : fp_images_lib,
+    include_directories : include_directories('common'),
+    dependencies : [oiio_dep.partial_dependency(links : true, link_args : true)])
+endif
+
 # Helpers of the command-line tools (option parsing, JSON, image output).
 # The image output calls OpenImageIO through the module fastphong-image.so
 # (common/image_module.h), dlopen()ed on first use, so that the programs
 # that only sometimes write an image do not pay OpenImageIO's start-up
 # (about 0.5 s of CPU per process) on every run:
-#   fp_cli_dep        the helpers, and OpenImageIO for programs that use it
-#                     directly too (viewer, stats, compare)
+#   fp_cli_dep        the helpers, and images.h for programs that use
+#                     OpenImageIO directly too (viewer, stats, compare)
 #   fp_cli_lazy_dep   the helpers without OpenImageIO (render, ref)
 # The module is built beside the tools and installed in libdir/fastphong.
 if have_oiio
   fp_image_module = shared_module('fastphong-image', 'common/image_module.cpp',
                                   name_prefix : '',
-                                  dependencies : [oiio_dep],
+                                  dependencies : [fp_images_dep],
                                   install : true,
                                   install_dir : get_option('libdir') / 'fastphong')
   dl_dep = dependency('dl', required : false)
@@ -86,7 +104,7 @@ if have_oiio
                                        sources : fp_image_module_stamp,
                                        include_directories : include_directories('common'),
                                        dependencies : [fp_opt_dep, dl_dep])
-  fp_cli_dep = declare_dependency(dependencies : [fp_cli_lazy_dep, oiio_dep])
+  fp_cli_dep = declare_dependency(dependencies : [fp_cli_lazy_dep, fp_images_dep])
 endif
 
 subdir('render')

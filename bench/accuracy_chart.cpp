@@ -1,9 +1,8 @@
 // accuracy_chart.cpp - image reading and the time-against-error chart of
-// bench/accuracy, drawn with OpenImageIO's ImageBufAlgo (accuracy_chart.h).
+// bench/accuracy, drawn with OpenImageIO's ImageBufAlgo (accuracy_chart.h,
+// through apps/common/images.h).
 #include "accuracy_chart.h"
 #include "chart_common.h"
-
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,29 +10,26 @@
 #include <string>
 #include <vector>
 
-using namespace OIIO;
 using namespace fpchart;
 
 extern "C" int fp_acc_read_image(const char *path, int size, unsigned char *rgba)
 {
-    auto in = ImageInput::open(path);
-    if (!in) {
-        std::fprintf(stderr, "accuracy: %s: %s\n", path, OIIO::geterror().c_str());
+    fpimg::image in;
+    if (!in.read(path, fpimg::pixels::u8)) {
+        std::fprintf(stderr, "accuracy: %s: %s\n", path, in.error().c_str());
         return -1;
     }
-    const ImageSpec &sp = in->spec();
-    if (sp.width != size || sp.height != size || sp.nchannels < 3) {
+    if (in.width() != size || in.height() != size || in.channels() < 3) {
         std::fprintf(stderr, "accuracy: %s: %dx%d with %d channels, expected %dx%d RGB(A)\n",
-                     path, sp.width, sp.height, sp.nchannels, size, size);
+                     path, in.width(), in.height(), in.channels(), size, size);
         return -1;
     }
-    int nc = sp.nchannels;
-    std::vector<unsigned char> px((size_t)size * size * nc);
-    if (!in->read_image(0, 0, 0, nc, TypeDesc::UINT8, px.data())) {
-        std::fprintf(stderr, "accuracy: %s: %s\n", path, in->geterror().c_str());
+    int nc = in.channels();
+    std::vector<unsigned char> px;
+    if (!in.get(&px)) {
+        std::fprintf(stderr, "accuracy: %s: %s\n", path, in.error().c_str());
         return -1;
     }
-    in->close();
     for (int y = 0; y < size; y++) {
         const unsigned char *src = px.data() + (size_t)(size - 1 - y) * size * nc;
         unsigned char *dst = rgba + (size_t)y * size * 4;
@@ -69,14 +65,14 @@ extern "C" int fp_acc_chart_write(const char *png, const char *legend_path, cons
         std::fprintf(stderr, "chart: nothing to draw\n");
         return -1;
     }
-    ImageBuf img(ImageSpec(W, H, 3, TypeDesc::UINT8));
-    ImageBufAlgo::fill(img, cspan<float>(kWhite, 3));
+    image img(W, H, 3, fpimg::pixels::u8);
+    img.fill(kWhite);
     Text tx = find_font();
     if (text_ok) *text_ok = tx.ok;
     tx.draw(img, 16, 26, title ? title : "", 18, kBlack);
     for (int m = 0; m < nmodes; m++) {
         int x = 16 + (m % 4) * (W - 32) / 4, y = 40 + 20 * (m / 4);
-        ImageBufAlgo::render_box(img, x, y, x + 10, y + 10, cspan<float>(series_colour(m), 3), true);
+        img.box(x, y, x + 10, y + 10, series_colour(m), true);
         tx.draw(img, x + 16, y + 10, std::string(short_names[m]) + " = " + mode_names[m], 12, kBlack);
     }
     std::vector<std::string> legend;
@@ -94,22 +90,22 @@ extern "C" int fp_acc_chart_write(const char *png, const char *legend_path, cons
         tx.draw(img, x0, y0 - 8, scene_names[s], 15, kBlack);
         for (double v = 0; v <= axis + step * 0.01; v += step) {
             int y = y1 - (int)std::lround(v / axis * ph);
-            ImageBufAlgo::render_line(img, x0, y, x1, y, cspan<float>(kGrid, 3));
-            ImageBufAlgo::render_line(img, x0 - 4, y, x0, y, cspan<float>(kBlack, 3));
-            tx.draw(img, x0 - 7, y + 4, num_label(v), 11, kBlack, ImageBufAlgo::TextAlignX::Right);
+            img.line(x0, y, x1, y, kGrid);
+            img.line(x0 - 4, y, x0, y, kBlack);
+            tx.draw(img, x0 - 7, y + 4, num_label(v), 11, kBlack, align_x::right);
         }
         const double xt[] = { 0, 1, 2, 4, 8, 16, 32, 64, 128, 255 };
         for (double e : xt) {
             int x = x0 + (int)std::lround(xpos(e) * pw);
-            ImageBufAlgo::render_line(img, x, y0, x, y1, cspan<float>(kGrid, 3));
-            ImageBufAlgo::render_line(img, x, y1, x, y1 + 4, cspan<float>(kBlack, 3));
-            tx.draw(img, x, y1 + 16, num_label(e), 11, kBlack, ImageBufAlgo::TextAlignX::Center);
+            img.line(x, y0, x, y1, kGrid);
+            img.line(x, y1, x, y1 + 4, kBlack);
+            tx.draw(img, x, y1 + 16, num_label(e), 11, kBlack, align_x::center);
         }
         // 1/255: where the error-bounded modes aim
         vline_dashed(img, x0 + (int)std::lround(xpos(1) * pw), y0, y1, kRef);
-        ImageBufAlgo::render_line(img, x0, y0, x0, y1, cspan<float>(kBlack, 3));
-        ImageBufAlgo::render_line(img, x0, y1, x1, y1, cspan<float>(kBlack, 3));
-        tx.draw(img, x1, y1 + 32, x_label ? x_label : "", 11, kBlack, ImageBufAlgo::TextAlignX::Right);
+        img.line(x0, y0, x0, y1, kBlack);
+        img.line(x0, y1, x1, y1, kBlack);
+        tx.draw(img, x1, y1 + 32, x_label ? x_label : "", 11, kBlack, align_x::right);
         tx.draw(img, x0, y1 + 32, "y: ms/frame", 11, kBlack);
         auto px = [&](const fp_acc_point &q) { return x0 + (int)std::lround(xpos(q.err) * pw); };
         auto py = [&](const fp_acc_point &q) { return y1 - (int)std::lround(q.ms / axis * ph); };
@@ -124,12 +120,10 @@ extern "C" int fp_acc_chart_write(const char *png, const char *legend_path, cons
         std::sort(front.begin(), front.end(),
                   [](const fp_acc_point &a, const fp_acc_point &b) { return a.err < b.err; });
         for (size_t i = 1; i < front.size(); i++)
-            ImageBufAlgo::render_line(img, px(front[i - 1]), py(front[i - 1]), px(front[i]),
-                                      py(front[i]), cspan<float>(kBlack, 3));
+            img.line(px(front[i - 1]), py(front[i - 1]), px(front[i]), py(front[i]), kBlack);
         for (const fp_acc_point &q : p) {
             int x = px(q), y = py(q);
-            ImageBufAlgo::render_box(img, x - 4, y - 4, x + 4, y + 4,
-                                     cspan<float>(series_colour(q.mode), 3), true);
+            img.box(x - 4, y - 4, x + 4, y + 4, series_colour(q.mode), true);
         }
         char buf[512];
         std::snprintf(buf, sizeof buf, "panel %d, %s: y 0..%g ms; Pareto front:", s + 1,
@@ -137,7 +131,7 @@ extern "C" int fp_acc_chart_write(const char *png, const char *legend_path, cons
         std::string line = buf;
         for (const fp_acc_point &q : front) {
             int x = px(q), y = py(q);
-            ImageBufAlgo::render_box(img, x - 5, y - 5, x + 5, y + 5, cspan<float>(kBlack, 3), false);
+            img.box(x - 5, y - 5, x + 5, y + 5, kBlack, false);
             tx.draw(img, x + 7, y - 6, short_names[q.mode], 11, kBlack);
             std::snprintf(buf, sizeof buf, " %s (%g, %.2f ms)", mode_names[q.mode], q.err, q.ms);
             line += buf;
@@ -145,7 +139,7 @@ extern "C" int fp_acc_chart_write(const char *png, const char *legend_path, cons
         legend.push_back(line);
     }
     if (!img.write(png)) {
-        std::fprintf(stderr, "chart: cannot write %s: %s\n", png, img.geterror().c_str());
+        std::fprintf(stderr, "chart: cannot write %s: %s\n", png, img.error().c_str());
         return -1;
     }
     if (!tx.ok && legend_path) {

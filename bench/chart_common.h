@@ -1,12 +1,12 @@
 // chart_common.h - drawing helpers shared by the bench charts
 // (traversal_chart.cpp, accuracy_chart.cpp): colours, the DejaVu Sans font
-// through OpenImageIO's text rendering, axis steps and labels, dashed lines.
-// C++ only; everything is inline so each chart file includes it directly.
+// through OpenImageIO's text rendering (apps/common/images.h), axis steps
+// and labels, dashed lines.  C++ only; everything is inline so each chart
+// file includes it directly.
 #ifndef FP_BENCH_CHART_COMMON_H
 #define FP_BENCH_CHART_COMMON_H
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "images.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,7 +15,8 @@
 
 namespace fpchart {
 
-using namespace OIIO;
+using fpimg::align_x;
+using fpimg::image;
 
 inline const float (&series_colour(int i))[3]
 {
@@ -53,15 +54,13 @@ struct Text {
     int width(const std::string &s, int size) const
     {
         if (!ok || s.empty()) return 0;
-        ROI r = ImageBufAlgo::text_size(s, size, font);
-        return r.defined() ? r.width() : 0;
+        return std::max(fpimg::text_width(s, size, font), 0);
     }
-    void draw(ImageBuf &b, int x, int y, const std::string &s, int size,
-              const float *col, ImageBufAlgo::TextAlignX ax = ImageBufAlgo::TextAlignX::Left)
+    void draw(image &b, int x, int y, const std::string &s, int size,
+              const float *col, align_x ax = align_x::left)
     {
         if (ok && !s.empty())
-            ImageBufAlgo::render_text(b, x, y, s, size, font, cspan<float>(col, 3), ax,
-                                      ImageBufAlgo::TextAlignY::Baseline);
+            b.text(x, y, s, size, font, col, ax);
     }
 };
 
@@ -69,18 +68,8 @@ struct Text {
 // Debian font packages put DejaVu Sans under /usr/share/fonts.
 inline Text find_font()
 {
-    const char *cands[] = { "DejaVuSans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                            "" };
     Text t;
-    ImageBuf probe(ImageSpec(64, 32, 3, TypeDesc::UINT8));
-    for (const char *c : cands) {
-        if (ImageBufAlgo::render_text(probe, 2, 20, "0.5", 12, c, cspan<float>(kBlack, 3))) {
-            t.font = c;
-            t.ok = true;
-            return t;
-        }
-        (void)probe.geterror();
-    }
+    t.ok = fpimg::find_font(true, &t.font);
     return t;
 }
 
@@ -99,16 +88,16 @@ inline std::string num_label(double v)
     return buf;
 }
 
-inline void hline_dashed(ImageBuf &b, int x0, int x1, int y, const float *col)
+inline void hline_dashed(image &b, int x0, int x1, int y, const float *col)
 {
     for (int x = x0; x < x1; x += 10)
-        ImageBufAlgo::render_line(b, x, y, std::min(x + 5, x1), y, cspan<float>(col, 3));
+        b.line(x, y, std::min(x + 5, x1), y, col);
 }
 
-inline void vline_dashed(ImageBuf &b, int x, int y0, int y1, const float *col)
+inline void vline_dashed(image &b, int x, int y0, int y1, const float *col)
 {
     for (int y = y0; y < y1; y += 10)
-        ImageBufAlgo::render_line(b, x, y, x, std::min(y + 5, y1), cspan<float>(col, 3));
+        b.line(x, y, x, std::min(y + 5, y1), col);
 }
 
 }  // namespace fpchart

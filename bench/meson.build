@@ -2,15 +2,19 @@
 #   build/bench/accuracy --size 1024 --frames 3     run time against error
 #   (--ref-tool: the osmesa-llvmpipe-phong row from fastphong-ref; --png:
 #   the chart, with OpenImageIO; accuracy_chart.cpp and traversal_chart.cpp
-#   share chart_common.h)
-accuracy_src = ['accuracy.c']
-accuracy_deps = [fp_scene_lib_dep]
-accuracy_args = ['-D_POSIX_C_SOURCE=200809L']
+#   share chart_common.h, and are compiled once, into the static library
+#   fpchart that accuracy, traversal and speed link)
+chart_deps = []
+chart_args = []
 if have_oiio
-  accuracy_src += 'accuracy_chart.cpp'
-  accuracy_deps += oiio_dep
-  accuracy_args += '-DFASTPHONG_HAVE_OIIO=1'
+  fp_chart_lib = static_library('fpchart', 'accuracy_chart.cpp', 'traversal_chart.cpp',
+                                dependencies : [fp_images_dep])
+  chart_deps = [declare_dependency(link_with : fp_chart_lib, dependencies : [fp_images_dep])]
+  chart_args = ['-DFASTPHONG_HAVE_OIIO=1']
 endif
+accuracy_src = ['accuracy.c']
+accuracy_deps = [fp_scene_lib_dep] + chart_deps
+accuracy_args = ['-D_POSIX_C_SOURCE=200809L'] + chart_args
 accuracy = executable('accuracy', accuracy_src,
   dependencies : accuracy_deps,
   c_args : accuracy_args)
@@ -26,13 +30,8 @@ run_target('bench-accuracy', command : accuracy_cmd)
 
 #   build/bench/traversal --sizes 512,1024,2048     traversals on the cycle model
 traversal_src = ['traversal.c']
-traversal_deps = [fp_scene_lib_dep]
-traversal_args = ['-D_POSIX_C_SOURCE=200809L']
-if have_oiio
-  traversal_src += 'traversal_chart.cpp'
-  traversal_deps += oiio_dep
-  traversal_args += '-DFASTPHONG_HAVE_OIIO=1'
-endif
+traversal_deps = [fp_scene_lib_dep] + chart_deps
+traversal_args = ['-D_POSIX_C_SOURCE=200809L'] + chart_args
 traversal = executable('traversal', traversal_src,
   dependencies : traversal_deps,
   c_args : traversal_args)
@@ -49,13 +48,8 @@ run_target('bench-traversal',
 #                                             one timed mode, no image library
 #                                             (for callgrind / perf stat)
 speed_src = ['speed.c']
-speed_deps = [fp_scene_lib_dep]
-speed_args = ['-D_POSIX_C_SOURCE=200809L']
-if have_oiio
-  speed_src += 'traversal_chart.cpp'
-  speed_deps += oiio_dep
-  speed_args += '-DFASTPHONG_HAVE_OIIO=1'
-endif
+speed_deps = [fp_scene_lib_dep] + chart_deps
+speed_args = ['-D_POSIX_C_SOURCE=200809L'] + chart_args
 speed = executable('speed', speed_src,
   dependencies : speed_deps,
   c_args : speed_args)

@@ -1,5 +1,5 @@
 // traversal_chart.cpp - grouped bar charts for bench/traversal, drawn with
-// OpenImageIO's ImageBufAlgo (see traversal_chart.h).
+// OpenImageIO's ImageBufAlgo (see traversal_chart.h; apps/common/images.h).
 #include "traversal_chart.h"
 
 #include "chart_common.h"
@@ -10,7 +10,8 @@
 #include <string>
 #include <vector>
 
-using namespace OIIO;
+using fpchart::align_x;
+using fpchart::image;
 using fpchart::kBlack;
 using fpchart::kGrid;
 using fpchart::kRef;
@@ -35,16 +36,16 @@ extern "C" int fp_chart_write(const char *png, const char *legend_path, const ch
         std::fprintf(stderr, "chart: 1..4 series and at least one group\n");
         return -1;
     }
-    ImageBuf img(ImageSpec(W, H, 3, TypeDesc::UINT8));
+    image img(W, H, 3, fpimg::pixels::u8);
     const float white[3] = { 1.0f, 1.0f, 1.0f };
-    ImageBufAlgo::fill(img, cspan<float>(white, 3));
+    img.fill(white);
     Text tx = find_font();
     if (text_ok) *text_ok = tx.ok;
 
     tx.draw(img, left, 26, title ? title : "", 18, kBlack);
     // legend of the series
     for (int s = 0, x = left; s < nseries; s++) {
-        ImageBufAlgo::render_box(img, x, 38, x + 14, 52, cspan<float>(fpchart::series_colour(s), 3), true);
+        img.box(x, 38, x + 14, 52, fpchart::series_colour(s), true);
         tx.draw(img, x + 20, 51, series_names[s], 14, kBlack);
         x += 20 + 10 * (int)std::string(series_names[s]).size() + 30;
     }
@@ -63,34 +64,32 @@ extern "C" int fp_chart_write(const char *png, const char *legend_path, const ch
         // grid and ticks
         for (double v = 0; v <= axis + step * 0.01; v += step) {
             int y = yb - (int)std::lround(v / axis * plot_h);
-            ImageBufAlgo::render_line(img, left, y, W - right, y, cspan<float>(kGrid, 3));
-            ImageBufAlgo::render_line(img, left - 5, y, left, y, cspan<float>(kBlack, 3));
-            tx.draw(img, left - 8, y + 5, num_label(v), 12, kBlack, ImageBufAlgo::TextAlignX::Right);
+            img.line(left, y, W - right, y, kGrid);
+            img.line(left - 5, y, left, y, kBlack);
+            tx.draw(img, left - 8, y + 5, num_label(v), 12, kBlack, align_x::right);
         }
-        ImageBufAlgo::render_line(img, left, y0, left, yb, cspan<float>(kBlack, 3));
-        ImageBufAlgo::render_line(img, left, yb, W - right, yb, cspan<float>(kBlack, 3));
+        img.line(left, y0, left, yb, kBlack);
+        img.line(left, yb, W - right, yb, kBlack);
         // bars
         for (int g = 0; g < ngroups; g++) {
             int gx = left + g * group_w + 7;
             if (g > 0)
-                ImageBufAlgo::render_line(img, left + g * group_w, yb, left + g * group_w,
-                                          yb + 6, cspan<float>(kBlack, 3));
+                img.line(left + g * group_w, yb, left + g * group_w, yb + 6, kBlack);
             for (int s = 0; s < nseries; s++) {
                 double v = pn.values[g * nseries + s];
                 if (!std::isfinite(v) || v <= 0) continue;
                 int h = (int)std::lround(std::min(v, axis) / axis * plot_h);
                 int x = gx + s * bar_w;
                 if (h > 0)
-                    ImageBufAlgo::render_box(img, x, yb - h, x + bar_w - 2, yb - 1,
-                                             cspan<float>(fpchart::series_colour(s), 3), true);
+                    img.box(x, yb - h, x + bar_w - 2, yb - 1, fpchart::series_colour(s), true);
             }
             // group label, up to two lines
             std::string lab = group_labels[g], l1 = lab, l2;
             size_t nl = lab.find('\n');
             if (nl != std::string::npos) { l1 = lab.substr(0, nl); l2 = lab.substr(nl + 1); }
             int cx = left + g * group_w + group_w / 2;
-            tx.draw(img, cx, yb + 18, l1, 12, kBlack, ImageBufAlgo::TextAlignX::Center);
-            tx.draw(img, cx, yb + 34, l2, 12, kBlack, ImageBufAlgo::TextAlignX::Center);
+            tx.draw(img, cx, yb + 18, l1, 12, kBlack, align_x::center);
+            tx.draw(img, cx, yb + 34, l2, 12, kBlack, align_x::center);
         }
         if (pn.ref > 0 && pn.ref <= axis) {
             int y = yb - (int)std::lround(pn.ref / axis * plot_h);
@@ -111,7 +110,7 @@ extern "C" int fp_chart_write(const char *png, const char *legend_path, const ch
         }
     }
     if (!img.write(png)) {
-        std::fprintf(stderr, "chart: cannot write %s: %s\n", png, img.geterror().c_str());
+        std::fprintf(stderr, "chart: cannot write %s: %s\n", png, img.error().c_str());
         return -1;
     }
     if (!tx.ok && legend_path) {

@@ -24,11 +24,8 @@
  * --coverage-diff FILE writes only_a in red, only_b in green, pixels both
  * cover in dark grey.  Prints one JSON line.
  */
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
-#include <OpenImageIO/imageio.h>
-
 #include "cli.h"
+#include "images.h"
 
 #include <sys/stat.h>
 
@@ -48,23 +45,16 @@ struct image {
 
 bool load(const std::string &path, image *img)
 {
-    OIIO::ImageBuf buf(path);
-    if (!buf.read(0, 0, true, OIIO::TypeDesc::UINT8)) {
+    fpimg::image buf;
+    std::vector<uint8_t> px;
+    if (!buf.read(path, fpimg::pixels::u8) || !buf.get(&px)) {
         std::fprintf(stderr, "fastphong-compare: %s: %s\n", path.c_str(),
-                     buf.geterror().c_str());
+                     buf.error().c_str());
         return false;
     }
-    const OIIO::ImageSpec &spec = buf.spec();
-    img->w = spec.width;
-    img->h = spec.height;
-    int nc = spec.nchannels;
-    std::vector<uint8_t> px(static_cast<size_t>(img->w) * img->h * nc);
-    if (!buf.get_pixels(OIIO::ROI(0, img->w, 0, img->h, 0, 1, 0, nc),
-                        OIIO::TypeDesc::UINT8, px.data())) {
-        std::fprintf(stderr, "fastphong-compare: %s: %s\n", path.c_str(),
-                     buf.geterror().c_str());
-        return false;
-    }
+    img->w = buf.width();
+    img->h = buf.height();
+    int nc = buf.channels();
     img->rgba.assign(static_cast<size_t>(img->w) * img->h * 4, 255);
     for (size_t i = 0; i < static_cast<size_t>(img->w) * img->h; i++)
         for (int c = 0; c < 4; c++) {

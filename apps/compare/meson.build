@@ -3,7 +3,7 @@
 have_fastphong_compare = false
 if have_oiio
   fastphong_compare = executable('fastphong-compare', 'fastphong-compare.cpp',
-                                 dependencies : [oiio_dep, fp_cli_dep, fastphong_dep],
+                                 dependencies : [fp_cli_dep, fastphong_dep],
                                  install : false)
   have_fastphong_compare = true
 endif

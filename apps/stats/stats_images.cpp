@@ -1,12 +1,12 @@
 /*
  * stats_images.cpp - heatmaps and the cycles-per-pixel chart of
  * fastphong-stats (stats_images.h).  Colours come from a vtkLookupTable;
- * OpenImageIO draws the text, lines and boxes and writes the PNGs.
+ * OpenImageIO draws the text, lines and boxes and writes the PNGs
+ * (images.h).
  */
 #include "stats_images.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "images.h"
 
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
@@ -17,7 +17,8 @@
 
 namespace fpstats {
 
-using namespace OIIO;
+using fpimg::align_x;
+using fpimg::image;
 
 namespace {
 
@@ -34,38 +35,29 @@ const std::string &font()
     static bool probed = false;
     if (!probed) {
         probed = true;
-        const char *cands[] = { "DejaVuSans",
-                                "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" };
-        ImageBuf probe(ImageSpec(64, 32, 3, TypeDesc::FLOAT));
-        for (const char *c : cands)
-            if (ImageBufAlgo::render_text(probe, 2, 20, "0.5", 12, c, cspan<float>(black, 3))) {
-                f = c;
-                break;
-            }
-        if (f.empty())
+        if (!fpimg::find_font(false, &f))
             std::fprintf(stderr, "fastphong-stats: no font found (fonts-dejavu-core); "
                                  "pictures without text\n");
     }
     return f;
 }
 
-void text(ImageBuf &b, int x, int y, const std::string &s, int size, const float *col,
-          ImageBufAlgo::TextAlignX ax = ImageBufAlgo::TextAlignX::Left)
+void text(image &b, int x, int y, const std::string &s, int size, const float *col,
+          align_x ax = align_x::left)
 {
     if (!font().empty() && !s.empty())
-        ImageBufAlgo::render_text(b, x, y, s, size, font(), cspan<float>(col, 3), ax,
-                                  ImageBufAlgo::TextAlignY::Baseline);
+        b.text(x, y, s, size, font(), col, ax);
 }
 
-void box(ImageBuf &b, int x0, int y0, int x1, int y1, const float *col)
+void box(image &b, int x0, int y0, int x1, int y1, const float *col)
 {
-    ImageBufAlgo::render_box(b, x0, y0, x1, y1, cspan<float>(col, 3), true);
+    b.box(x0, y0, x1, y1, col, true);
 }
 
-void line(ImageBuf &b, int x0, int y0, int x1, int y1, const float *col, int thick)
+void line(image &b, int x0, int y0, int x1, int y1, const float *col, int thick)
 {
     for (int d = 0; d < thick; d++)
-        ImageBufAlgo::render_line(b, x0, y0 + d, x1, y1 + d, cspan<float>(col, 3));
+        b.line(x0, y0 + d, x1, y1 + d, col);
 }
 
 std::string number(double v)
@@ -80,12 +72,11 @@ std::string number(double v)
     return buf;
 }
 
-bool save(ImageBuf &b, const std::string &path)
+bool save(image &b, const std::string &path)
 {
-    ImageBuf out = ImageBufAlgo::copy(b, TypeDesc::UINT8);
-    if (!out.write(path, TypeDesc::UINT8, "png")) {
+    if (!b.write(path, fpimg::pixels::u8, "png")) {
         std::fprintf(stderr, "fastphong-stats: cannot write %s: %s\n", path.c_str(),
-                     out.geterror().c_str());
+                     b.error().c_str());
         return false;
     }
     return true;
@@ -129,8 +120,8 @@ bool write_heatmap(const heatmap &m, const std::string &path)
             d[1] = static_cast<float>(c[1]);
             d[2] = static_cast<float>(c[2]);
         }
-    ImageBuf b(ImageSpec(w, h, 3, TypeDesc::FLOAT), px.data());
-    ImageBuf img = ImageBufAlgo::copy(b, TypeDesc::FLOAT);   /* own the pixels */
+    image img;
+    img.set(w, h, 3, px.data());
 
     const int fs = std::max(9, std::min(w / 34, h / 26));
     const int pad = std::max(2, fs / 2);
@@ -138,8 +129,7 @@ bool write_heatmap(const heatmap &m, const std::string &path)
     for (size_t i = 0; i + 1 < m.marks.size(); i += 2) {
         int x = m.marks[i], y = h - 1 - m.marks[i + 1];
         for (int d = 0; d < 2; d++)
-            ImageBufAlgo::render_box(img, x - r - d, y - r - d, x + r + d, y + r + d,
-                                     cspan<float>(red, 3), false);
+            img.box(x - r - d, y - r - d, x + r + d, y + r + d, red, false);
     }
     text(img, pad, pad + fs, m.title, fs, black);
     /* colour bar along the bottom */
@@ -156,7 +146,7 @@ bool write_heatmap(const heatmap &m, const std::string &path)
                                       static_cast<float>(c[2]) };
                 box(img, x0, by0, x1, by1, cf);
                 text(img, (x0 + x1) / 2, h - pad, i < static_cast<int>(m.labels.size())
-                     ? m.labels[i] : number(i), fs, black, ImageBufAlgo::TextAlignX::Center);
+                     ? m.labels[i] : number(i), fs, black, align_x::center);
             }
         } else {
             for (int x = bx0; x <= bx1; x++) {
@@ -166,13 +156,13 @@ bool write_heatmap(const heatmap &m, const std::string &path)
                                       static_cast<float>(c[2]) };
                 box(img, x, by0, x, by1, cf);
             }
-            ImageBufAlgo::render_box(img, bx0, by0, bx1, by1, cspan<float>(black, 3), false);
+            img.box(bx0, by0, bx1, by1, black, false);
             for (int i = 0; i <= 4; i++) {
                 int x = bx0 + (bx1 - bx0) * i / 4;
                 std::string s = number(m.lo + (m.hi - m.lo) * i / 4.0);
                 if (i == 4)
                     s = ">=" + s;   /* values above the range are clamped */
-                text(img, x, h - pad, s, fs, black, ImageBufAlgo::TextAlignX::Center);
+                text(img, x, h - pad, s, fs, black, align_x::center);
             }
         }
     }
@@ -182,8 +172,8 @@ bool write_heatmap(const heatmap &m, const std::string &path)
 bool write_chart(const chart &c, const std::string &path)
 {
     const int w = c.width, h = c.height;
-    ImageBuf img(ImageSpec(w, h, 3, TypeDesc::FLOAT));
-    ImageBufAlgo::fill(img, cspan<float>(background, 3));
+    image img(w, h, 3, fpimg::pixels::f32);
+    img.fill(background);
     const int fs = 14;
     const int left = 64, right = w - 170, top = 44, bottom = h - 56;
     if (c.bin_lo.empty())
@@ -207,19 +197,19 @@ bool write_chart(const chart &c, const std::string &path)
         int x = X(std::ldexp(1.0, k));
         line(img, x, top, x, bottom, light, 1);
         text(img, x, bottom + fs + 4, number(std::ldexp(1.0, k)), fs - 2, black,
-             ImageBufAlgo::TextAlignX::Center);
+             align_x::center);
     }
     double ystep = ymax > 12 ? 4 : ymax > 6 ? 2 : 1;
     for (double v = 0; v <= ymax + 1e-9; v += ystep) {
         line(img, left, Y(v), right, Y(v), light, 1);
-        text(img, left - 6, Y(v) + 5, number(v), fs - 2, black, ImageBufAlgo::TextAlignX::Right);
+        text(img, left - 6, Y(v) + 5, number(v), fs - 2, black, align_x::right);
     }
-    ImageBufAlgo::render_box(img, left, top, right, bottom, cspan<float>(black, 3), false);
+    img.box(left, top, right, bottom, black, false);
     /* the paper's 3 cycles per pixel */
     for (int x = left; x < right; x += 12)
         line(img, x, Y(3.0), std::min(x + 6, right), Y(3.0), red, 2);
     text(img, right - 4, Y(3.0) + fs + 2, "3 cycles/pixel (paper)", fs - 2, red,
-         ImageBufAlgo::TextAlignX::Right);
+         align_x::right);
     /* per-triangle points of the first series */
     for (size_t i = 0; i < c.px.size(); i++) {
         if (!(c.px[i] >= c.bin_lo.front()) || !(c.py[i] >= 0) || c.py[i] > ymax)
@@ -267,7 +257,7 @@ bool write_chart(const chart &c, const std::string &path)
     text(img, right + 42, ly + 5, "each triangle", fs - 1, black);
     text(img, left, top - 16, c.title, fs + 1, black);
     text(img, (left + right) / 2, h - 12, "triangle area in pixels (log scale)", fs, black,
-         ImageBufAlgo::TextAlignX::Center);
+         align_x::center);
     text(img, left + 4, top + fs + 2, "cycles per covered pixel", fs - 2, grey);
     return save(img, path);
 }

@@ -4,15 +4,11 @@
  */
 #include "viewer_io.h"
 #include "cli.h"
-
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "images.h"
 
 #include <algorithm>
 #include <string>
 #include <vector>
-
-using namespace OIIO;
 
 namespace {
 
@@ -34,19 +30,8 @@ bool find_font()
     if (g_hud.font_tried)
         return g_hud.font_ok;
     g_hud.font_tried = true;
-    const char *cands[] = { "DejaVuSans", "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-                            "" };
-    const float white[3] = { 1, 1, 1 };
-    ImageBuf probe(ImageSpec(64, 32, 3, TypeDesc::UINT8));
-    for (const char *c : cands) {
-        if (ImageBufAlgo::render_text(probe, 2, 20, "0.5", kSize, c, cspan<float>(white, 3))) {
-            g_hud.font = c;
-            g_hud.font_ok = true;
-            return true;
-        }
-        (void)probe.geterror();
-    }
-    return false;
+    g_hud.font_ok = fpimg::find_font(true, &g_hud.font);
+    return g_hud.font_ok;
 }
 
 void render_panel(const std::string &text)
@@ -64,23 +49,19 @@ void render_panel(const std::string &text)
     for (const std::string &l : lines) {
         if (l.empty())
             continue;
-        ROI r = ImageBufAlgo::text_size(l, kSize, g_hud.font);
-        if (r.defined())
-            tw = std::max(tw, r.width());
+        tw = std::max(tw, fpimg::text_width(l, kSize, g_hud.font));
     }
     g_hud.w = tw + 2 * kPad;
     g_hud.h = static_cast<int>(lines.size()) * kLine + 2 * kPad - (kLine - kSize) + 2;
-    ImageBuf panel(ImageSpec(g_hud.w, g_hud.h, 4, TypeDesc::UINT8));
+    fpimg::image panel(g_hud.w, g_hud.h, 4, fpimg::pixels::u8);
     const float bg[4] = { 0.0f, 0.0f, 0.0f, 0.6f };
-    ImageBufAlgo::fill(panel, cspan<float>(bg, 4));
+    panel.fill(bg);
     const float fg[4] = { 1.0f, 1.0f, 1.0f, 1.0f };
     for (size_t i = 0; i < lines.size(); i++)
         if (!lines[i].empty())
-            ImageBufAlgo::render_text(panel, kPad, kPad + kSize + static_cast<int>(i) * kLine,
-                                      lines[i], kSize, g_hud.font, cspan<float>(fg, 4));
-    g_hud.rgba.assign(static_cast<size_t>(g_hud.w) * g_hud.h * 4, 0);
-    panel.get_pixels(ROI(0, g_hud.w, 0, g_hud.h, 0, 1, 0, 4), TypeDesc::UINT8,
-                     g_hud.rgba.data());
+            panel.text(kPad, kPad + kSize + static_cast<int>(i) * kLine, lines[i], kSize,
+                       g_hud.font, fg);
+    panel.get(&g_hud.rgba);
     g_hud.text = text;
 }
 

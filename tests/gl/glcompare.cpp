@@ -11,52 +11,50 @@
 // fail (idiff's -fail and -failpercent).  Each case prints one line with
 // the errors.  A failing case writes DIR/NAME-ours.png, DIR/NAME-ref.png
 // and DIR/NAME-diff.png (|ours - ref| x 16, idiff's -abs -scale 16).
-// Exit: 0 when every case passes, 1 otherwise.
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+// Exit: 0 when every case passes, 1 otherwise.  The OpenImageIO calls are
+// apps/common/images.h's (shared with tests/regression/regress_compare).
+#include "images.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
-using namespace OIIO;
+using fpimg::image;
 
-// A pixel dump, or any image file, as an ImageBuf; false with a message.
-static bool load(const std::string &path, ImageBuf &out, std::string &err)
+// A pixel dump, or any image file, as an image; false with a message.
+static bool load(const std::string &path, image &out, std::string &err)
 {
     FILE *f = std::fopen(path.c_str(), "rb");
     if (!f) { err = path + ": cannot open"; return false; }
     int w = 0, h = 0, c = 0;
     if (std::fscanf(f, "fpgl-pixels %d %d %d", &w, &h, &c) == 3 && std::fgetc(f) == '\n') {
         if (w < 1 || h < 1 || c < 1 || c > 4) { std::fclose(f); err = path + ": bad size"; return false; }
-        ImageSpec spec(w, h, c, TypeDesc::UINT8);
         std::vector<unsigned char> px((size_t)w * h * c);
         size_t got = std::fread(px.data(), 1, px.size(), f);
         std::fclose(f);
         if (got != px.size()) { err = path + ": truncated"; return false; }
-        out.reset(spec);
-        out.set_pixels(ROI(0, w, 0, h, 0, 1, 0, c), TypeDesc::UINT8, px.data());
+        out.set(w, h, c, px.data());
         return true;
     }
     std::fclose(f);
-    out.reset(path);
-    if (!out.read(0, 0, true, TypeDesc::UINT8)) { err = path + ": " + out.geterror(); return false; }
+    if (!out.read(path, fpimg::pixels::u8)) { err = path + ": " + out.error(); return false; }
     return true;
 }
 
-static void keep(const ImageBuf &a, const ImageBuf &b, const std::string &dir,
+static void keep(const image &a, const image &b, const std::string &dir,
                  const std::string &name, std::string &where)
 {
     std::string o = dir + "/" + name + "-ours.png", r = dir + "/" + name + "-ref.png",
                 d = dir + "/" + name + "-diff.png";
     a.write(o);
     b.write(r);
-    if (a.spec().width == b.spec().width && a.spec().height == b.spec().height &&
-        a.nchannels() == b.nchannels()) {
-        ImageBuf diff = ImageBufAlgo::absdiff(a, b);
-        diff = ImageBufAlgo::mul(diff, 16.0f);
-        diff.write(d, TypeDesc::UINT8);
+    image diff;
+    std::string err;
+    if (a.width() == b.width() && a.height() == b.height() && a.channels() == b.channels() &&
+        fpimg::absdiff(a, b, 16.0f, &diff, &err)) {
+        diff.write(d, fpimg::pixels::u8);
         where = o + ", " + r + " and |difference| x16 " + d;
     } else {
         where = o + " and " + r;
@@ -67,7 +65,7 @@ int main(int argc, char **argv)
 {
     std::string dir = ".";
     int ok = 1, ncase = 0;
-    OIIO::attribute("threads", 1);   // small images: no thread pool
+    fpimg::set_threads(1);   // small images: no thread pool
     for (int i = 1; i < argc; i++) {
         if (!std::strcmp(argv[i], "--keep") && i + 1 < argc) { dir = argv[++i]; continue; }
         std::string arg = argv[i];
@@ -85,26 +83,30 @@ int main(int argc, char **argv)
         std::string name = arg.substr(0, eq), err;
         double fail = std::atof(f[2].c_str()), pct = std::atof(f[3].c_str());
         ncase++;
-        ImageBuf a, b;
+        image a, b;
         if (!load(f[0], a, err) || !load(f[1], b, err)) {
             std::printf("FAIL image %s: %s\n", name.c_str(), err.c_str());
             ok = 0;
             continue;
         }
-        const ImageSpec &sa = a.spec(), &sb = b.spec();
-        if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels) {
+        if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels()) {
             std::string where;
             keep(a, b, dir, name, where);
             std::printf("FAIL image %s: %dx%dx%d against %dx%dx%d\n  kept %s\n", name.c_str(),
-                        sa.width, sa.height, sa.nchannels, sb.width, sb.height, sb.nchannels,
+                        a.width(), a.height(), a.channels(), b.width(), b.height(), b.channels(),
                         where.c_str());
             ok = 0;
             continue;
         }
         // (CompareResults::error is set when some pixel fails; the sizes
         // were checked above)
-        auto cr = ImageBufAlgo::compare(a, b, (float)(fail / 255.0), 1e-6f, ROI(), 1);
-        double npx = (double)sa.width * sa.height;
+        fpimg::compare_result cr;
+        if (!fpimg::compare(a, b, (float)(fail / 255.0), 1e-6f, 1, &cr, &err)) {
+            std::printf("FAIL image %s: the comparison failed: %s\n", name.c_str(), err.c_str());
+            ok = 0;
+            continue;
+        }
+        double npx = (double)a.width() * a.height();
         bool pass = (double)cr.nfail <= pct / 100.0 * npx;
         char line[512];
         std::snprintf(line, sizeof line,
@@ -112,8 +114,7 @@ int main(int argc, char **argv)
                       "at (%d, %d, channel %d), %llu pixels (%.3g%%) differ, %llu (%.3g%%) over the threshold",
                       name.c_str(), pass ? "pass" : "FAIL", fail, pct, cr.meanerror,
                       cr.maxerror * 255.0, cr.maxx, cr.maxy, cr.maxc,
-                      (unsigned long long)cr.nwarn, 100.0 * cr.nwarn / npx,
-                      (unsigned long long)cr.nfail, 100.0 * cr.nfail / npx);
+                      cr.nwarn, 100.0 * cr.nwarn / npx, cr.nfail, 100.0 * cr.nfail / npx);
         if (pass) {
             std::printf("%s\n", line);
         } else {

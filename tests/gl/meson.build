@@ -27,7 +27,7 @@ endif
 gl_log_dir = meson.project_build_root() / 'meson-logs' / 'gl'
 difftest = files('difftest.py')
 gl_python = import('python').find_installation('python3')
-glcompare = executable('glcompare', 'glcompare.cpp', dependencies : oiio_dep)
+glcompare = executable('glcompare', 'glcompare.cpp', dependencies : fp_images_dep)
 
 # name : [extra difftest arguments]; thresholds are justified in README.md
 # of this directory... see the comments at each entry.

@@ -91,7 +91,7 @@ fastphong_thresholds = {
 }
 
 regress_compare = executable('regress_compare', 'regress_compare.cpp',
-                             dependencies : oiio_dep)
+                             dependencies : fp_images_dep)
 
 # cases.txt: `id source modes... [live]`, `size WxH`, comments with '#'.
 # One test per scene (run_scene.py): its modes rendered in one

@@ -2,7 +2,8 @@
  * regress_compare - compares many image pairs in one process with
  * OpenImageIO's ImageBufAlgo::compare, the comparison idiff makes, so that
  * the regression suite pays OpenImageIO's start-up (about 0.5 s of CPU)
- * once per scene instead of once per image.
+ * once per scene instead of once per image.  The OpenImageIO calls are
+ * apps/common/images.h's (shared with tests/gl/glcompare).
  *
  *   regress_compare JOBS
  *
@@ -21,8 +22,7 @@
  *   NAME: PASS | WARNING | FAILURE[: reason]
  * Exit status: 0 no failure (warnings allowed), 1 a pair failed, 2 usage.
  */
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "images.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -60,59 +60,54 @@ int compare_pair(const std::vector<std::string> &f)
         return 2;
     }
     std::printf("Comparing \"%s\" and \"%s\"\n", a_path.c_str(), b_path.c_str());
-    OIIO::ImageBuf a(a_path), b(b_path);
-    for (OIIO::ImageBuf *img : { &a, &b }) {
-        if (!img->read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-            std::printf("%s: FAILURE: cannot read %s: %s\n", name.c_str(),
-                        img->name().c_str(), img->geterror().c_str());
+    fpimg::image a, b;
+    for (const std::string *path : { &a_path, &b_path }) {
+        fpimg::image &img = path == &a_path ? a : b;
+        if (!img.read(*path, fpimg::pixels::f32)) {
+            std::printf("%s: FAILURE: cannot read %s: %s\n", name.c_str(), path->c_str(),
+                        img.error().c_str());
             return 2;
         }
     }
-    const OIIO::ImageSpec &sa = a.spec(), &sb = b.spec();
-    if (sa.width != sb.width || sa.height != sb.height || sa.nchannels != sb.nchannels) {
+    if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels()) {
         std::printf("%s: FAILURE: images differ in size: %dx%dx%d against %dx%dx%d\n",
-                    name.c_str(), sa.width, sa.height, sa.nchannels, sb.width, sb.height,
-                    sb.nchannels);
+                    name.c_str(), a.width(), a.height(), a.channels(), b.width(), b.height(),
+                    b.channels());
         return 2;
     }
-    OIIO::ImageBufAlgo::CompareResults cr =
-        OIIO::ImageBufAlgo::compare(a, b, static_cast<float>(fail), static_cast<float>(warn));
-    /* (cr.error is set whenever a pixel is over failthresh, in 2.4: an
-     * error of the comparison itself shows as an error message) */
-    std::string err = OIIO::geterror();
-    if (a.has_error() || b.has_error() || !err.empty()) {
-        std::printf("%s: FAILURE: comparison failed: %s%s%s\n", name.c_str(), err.c_str(),
-                    a.geterror().c_str(), b.geterror().c_str());
+    fpimg::compare_result cr;
+    std::string err;
+    if (!fpimg::compare(a, b, static_cast<float>(fail), static_cast<float>(warn), 0, &cr,
+                        &err)) {
+        std::printf("%s: FAILURE: comparison failed: %s\n", name.c_str(), err.c_str());
         return 2;
     }
-    const double npels = static_cast<double>(sa.width) * sa.height;
+    const double npels = static_cast<double>(a.width()) * a.height();
     std::printf("  Mean error = %.6g\n  RMS error = %.6g\n  Peak SNR = %.6g\n"
                 "  Max error  = %.6g", cr.meanerror, cr.rms_error, cr.PSNR, cr.maxerror);
     if (cr.maxerror != 0) {
-        std::string ch = cr.maxc < static_cast<int>(sa.channelnames.size())
-                       ? sa.channelnames[cr.maxc] : std::to_string(cr.maxc);
-        std::printf(" @ (%d, %d, %s)  values are", cr.maxx, cr.maxy, ch.c_str());
-        for (const OIIO::ImageBuf *img : { &a, &b }) {
+        std::printf(" @ (%d, %d, %s)  values are", cr.maxx, cr.maxy,
+                    a.channel_name(cr.maxc).c_str());
+        for (const fpimg::image *img : { &a, &b }) {
             std::printf("%s", img == &b ? " vs" : "");
-            for (int c = 0; c < sa.nchannels; c++)
-                std::printf("%s%g", c ? ", " : " ", img->getchannel(cr.maxx, cr.maxy, 0, c));
+            for (int c = 0; c < a.channels(); c++)
+                std::printf("%s%g", c ? ", " : " ", img->value(cr.maxx, cr.maxy, c));
         }
     }
     std::printf("\n  %llu pixels (%.3g%%) over %g\n  %llu pixels (%.3g%%) over %g\n",
-                static_cast<unsigned long long>(cr.nwarn), 100.0 * cr.nwarn / npels, warn,
-                static_cast<unsigned long long>(cr.nfail), 100.0 * cr.nfail / npels, fail);
+                cr.nwarn, 100.0 * cr.nwarn / npels, warn, cr.nfail, 100.0 * cr.nfail / npels,
+                fail);
     int result = 0;
     if (cr.nfail > failpct / 100.0 * npels)
         result = 2;
     else if (cr.nwarn > warnpct / 100.0 * npels)
         result = 1;
     if (result != 0 && diff_path != "-") {
-        OIIO::ImageBuf d = OIIO::ImageBufAlgo::absdiff(a, b);
-        if (scale != 1.0)
-            d = OIIO::ImageBufAlgo::mul(d, static_cast<float>(scale));
-        if (d.has_error() || !d.write(diff_path))
+        fpimg::image d;
+        if (!fpimg::absdiff(a, b, static_cast<float>(scale), &d, &err) ||
+            !d.write(diff_path))
             std::printf("  cannot write the difference image %s: %s\n", diff_path.c_str(),
-                        d.geterror().c_str());
+                        err.empty() ? d.error().c_str() : err.c_str());
         else
             std::printf("  |difference| x%g written to %s\n", scale, diff_path.c_str());
     }

@@ -19,7 +19,7 @@ endif
 # (tests/README.md).  The library's own tests (unit, api, fuzz, and overlap here) keep it.
 stats_env = environment({'FASTPHONG_SHARED_DATA' : shared_data, 'MALLOC_PERTURB_' : '0'})
 test_stats = executable('test_stats', 'test_stats.cpp',
-                        dependencies : [vtk_stats_dep, oiio_dep])
+                        dependencies : [vtk_stats_dep, fp_images_dep])
 stats_work = meson.current_build_dir() / 'work'
 src = meson.current_source_dir()
 # Per-triangle coverage against Mesa at 512x512 (the shared meshes skip

@@ -30,8 +30,7 @@
  *
  * Usage: test_stats TOOL WORKDIR MODE ARGS...  Exit 0 pass, 77 skip.
  */
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
+#include "images.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -276,27 +275,28 @@ int coverage(const std::string &name, const std::vector<std::string> &args)
 
 bool png_check(const std::string &path, int w, int h, bool surface_varies)
 {
-    OIIO::ImageBuf b(path);
-    if (!b.read()) {
-        CHECK(false, "%s: cannot read: %s", path.c_str(), b.geterror().c_str());
+    fpimg::image b;
+    if (!b.read(path, fpimg::pixels::as_stored)) {
+        CHECK(false, "%s: cannot read: %s", path.c_str(), b.error().c_str());
         return false;
     }
-    const OIIO::ImageSpec &s = b.spec();
+    const int width = b.width(), height = b.height();
     if (w > 0)
-        CHECK(s.width == w && s.height == h, "%s: %dx%d, expected %dx%d", path.c_str(),
-              s.width, s.height, w, h);
-    OIIO::ImageBufAlgo::PixelStats st = OIIO::ImageBufAlgo::computePixelStats(b);
+        CHECK(width == w && height == h, "%s: %dx%d, expected %dx%d", path.c_str(),
+              width, height, w, h);
+    std::vector<float> lo, hi;
+    CHECK(b.channel_range(&lo, &hi), "%s: no pixel statistics: %s", path.c_str(),
+          b.error().c_str());
     bool uniform = true;
-    for (int c = 0; c < s.nchannels && c < 3; c++)
-        uniform = uniform && st.min[c] == st.max[c];
+    for (int c = 0; c < b.channels() && c < 3 && c < static_cast<int>(lo.size()); c++)
+        uniform = uniform && lo[c] == hi[c];
     CHECK(!uniform, "%s is uniform", path.c_str());
     if (surface_varies) {
         /* the middle of the picture (no title, no colour bar): more than
          * two colours besides the white background */
         std::set<unsigned> colours;
-        OIIO::ROI roi(s.width / 8, s.width - s.width / 8, s.height / 6, s.height - s.height / 6);
-        std::vector<float> px(static_cast<size_t>(roi.width()) * roi.height() * 3);
-        b.get_pixels(roi, OIIO::TypeDesc::FLOAT, px.data());
+        std::vector<float> px;
+        b.get(width / 8, width - width / 8, height / 6, height - height / 6, &px);
         for (size_t i = 0; i + 2 < px.size(); i += 3) {
             unsigned k = static_cast<unsigned>(px[i] * 255.0f + 0.5f) << 16 |
                          static_cast<unsigned>(px[i + 1] * 255.0f + 0.5f) << 8 |
