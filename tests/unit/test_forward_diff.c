@@ -108,7 +108,7 @@ static struct {
     double z_worst_zv[3], z_worst_got, z_worst_ref;
 } S;
 
-static uint64_t mix64(uint64_t x)
+FPREF_ORACLE static uint64_t mix64(uint64_t x)
 {
     x ^= x >> 33; x *= 0xff51afd7ed558ccdULL;
     x ^= x >> 33; x *= 0xc4ceb9fe1a85ec53ULL;
@@ -118,7 +118,7 @@ static uint64_t mix64(uint64_t x)
 
 /* Integer polynomial of a quadratic register from its own coefficients,
  * written independently of fp_quad_at: t4 = Fxx/2, t1 = Fx(0,0) - t4, ... */
-static fp_reg quad_poly(const fp_quadreg *q, int64_t u, int64_t v)
+FPREF_ORACLE static fp_reg quad_poly(const fp_quadreg *q, int64_t u, int64_t v)
 {
     fp_reg t4 = (fp_reg)((int64_t)q->fxx / 2), t5 = (fp_reg)((int64_t)q->fyy / 2);
     fp_reg t3 = q->fxy, t1 = q->fx - t4, t2 = q->fy - t5, t0 = q->f;
@@ -128,7 +128,7 @@ static fp_reg quad_poly(const fp_quadreg *q, int64_t u, int64_t v)
 
 
 
-static void check_pixel(const fp_tri *t, int x, int y, int dir, const fp_reg *z,
+FPREF_ORACLE static void check_pixel(const fp_tri *t, int x, int y, int dir, const fp_reg *z,
                         const fp_reg *lin, const fp_reg *qf, const fp_reg *qd,
                         const fp_reg *qdd, fp_reg dz, const fp_reg *dlin)
 {
@@ -257,7 +257,7 @@ static void check_pixel(const fp_tri *t, int x, int y, int dir, const fp_reg *z,
     }
 }
 
-static void test_span(const fp_fb *fb, fp_tri *t, fp_span *s)
+FPREF_ORACLE static void test_span(const fp_fb *fb, fp_tri *t, fp_span *s)
 {
     int i, k;
     (void)fb;

@@ -142,7 +142,7 @@ static void make_ccw(int32_t vx[3], int32_t vy[3])
 }
 
 #if HAVE_I128
-static i128 i128abs(i128 a) { return a < 0 ? -a : a; }
+FPREF_ORACLE static i128 i128abs(i128 a) { return a < 0 ? -a : a; }
 static double i128d(i128 a) { return (double)a; }
 
 
@@ -198,7 +198,7 @@ static struct {
 } WB;
 
 #if HAVE_I128
-static i128 quad_poly128(const fp_quadreg *q, int64_t u, int64_t v)
+FPREF_ORACLE static i128 quad_poly128(const fp_quadreg *q, int64_t u, int64_t v)
 {
     int64_t t4 = (int64_t)q->fxx / 2, t5 = (int64_t)q->fyy / 2, t3 = (int64_t)q->fxy;
     int64_t t1 = (int64_t)(q->fx - (fp_reg)t4), t2 = (int64_t)(q->fy - (fp_reg)t5);
@@ -210,14 +210,14 @@ static i128 quad_poly128(const fp_quadreg *q, int64_t u, int64_t v)
 
 
 
-static uint64_t absdiff_reg(fp_reg a, fp_reg b)
+FPREF_ORACLE static uint64_t absdiff_reg(fp_reg a, fp_reg b)
 {
     int64_t d = (int64_t)(a - b);
     return d < 0 ? (uint64_t)0 - (uint64_t)d : (uint64_t)d;
 }
 
 #if HAVE_I128
-static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
+FPREF_ORACLE static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
 {
     cat_t *c = WB.c;
     const int dir = s->dir;
@@ -254,11 +254,13 @@ static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
             int j;
             m[0] = 1; m[1] = du; m[2] = dv; m[3] = du * dv; m[4] = du * du; m[5] = dv * dv;
             for (j = 0; j < 6; j++) { ref += T[j] * m[j]; mag += fabsl(T[j] * m[j]); }
-            got = ldexpl((long double)(int64_t)s->qf[k], -FP_QFRAC);
+            /* (scaling by a constant power of two: exact, as ldexpl, without
+             * a libm call per pixel, which took a sixth of the test's time) */
+            got = (long double)(int64_t)s->qf[k] * ldexpl(1.0L, -FP_QFRAC);
             e = fabsl(got - ref);
             err = (double)e;
             bound = ldexp(1.0, -41) * (1.0 + au + av + au * av + au * au + av * av);
-            slack = ldexp((double)mag, -60);
+            slack = (double)mag * ldexp(1.0, -60);
             if (WB.reexp[k])
                 slack += ldexp(1.0, -50) * (WB.qs[k][0] + WB.qs[k][1] * au + WB.qs[k][2] * av);
             c->q_px[k]++;
@@ -278,7 +280,7 @@ static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
         fp_reg own = L->v + L->dx * (fp_reg)u + L->dy * (fp_reg)v;
         uint64_t d = absdiff_reg(s->lin[k], own);
         long double ref = fpref_plane(n, WB.D, WB.lv[k]);
-        long double got = ldexpl((long double)(int64_t)s->lin[k], -FP_LFRAC);
+        long double got = (long double)(int64_t)s->lin[k] * ldexpl(1.0L, -FP_LFRAC);
         double err = (double)fabsl(got - ref);
         double bound = ldexp(1.0, -(FP_LFRAC + 1)) * (1.0 + lu + lvv);
         double slack = WB.ls0[k] + WB.lsx[k] * (lu + 1.0) + WB.lsy[k] * (lvv + 1.0);
@@ -312,7 +314,7 @@ static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
             c->z_sat_px++;
         } else {
             long double ref = fpref_plane(n, WB.D, WB.zv);
-            long double got = ldexpl((long double)(int64_t)s->z, -FP_ZFRAC);
+            long double got = (long double)(int64_t)s->z * ldexpl(1.0L, -FP_ZFRAC);
             double err = (double)fabsl(got - ref);
             double bound = ldexp(1.0, -(FP_ZFRAC + 1)) * (1.0 + lu + lvv);
             double slack = WB.zs0 + WB.zsx * (lu + 1.0) + WB.zsy * (lvv + 1.0);
@@ -331,7 +333,7 @@ static void wb_pixel(const fp_tri *t, int x, int y, const fp_span *s)
 }
 #endif
 
-static void wb_span(const fp_fb *fb, fp_tri *t, fp_span *s)
+FPREF_ORACLE static void wb_span(const fp_fb *fb, fp_tri *t, fp_span *s)
 {
     int i, k;
     (void)fb;
