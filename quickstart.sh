@@ -41,7 +41,15 @@ configure() {
     if [ -f "$BUILD/build.ninja" ]; then
         meson configure "$BUILD" "${opts[@]}" >/dev/null
     else
-        meson setup "$BUILD" "${opts[@]}" >/dev/null
+        # gold (binutils) links when there is one: the tests and tools link
+        # OpenImageIO, VTK and Mesa, whose symbol tables GNU ld reads slowly
+        # (about 22 s of CPU over the build's 65 links, gold about 2 s).
+        # CC_LD / CXX_LD set by the caller win; meson reads them at setup.
+        if [ -z "${CC_LD:-}${CXX_LD:-}" ] && command -v ld.gold >/dev/null 2>&1; then
+            CC_LD=gold CXX_LD=gold meson setup "$BUILD" "${opts[@]}" >/dev/null
+        else
+            meson setup "$BUILD" "${opts[@]}" >/dev/null
+        fi
     fi
 }
 
