@@ -87,6 +87,7 @@ typedef unsigned int fp_enum;
 #define FP_POLYGON_OFFSET_POINT 0x2A01   /* polygons drawn as points (fp_polygon_mode) */
 #define FP_POLYGON_OFFSET_LINE  0x2A02   /* polygons drawn as lines */
 #define FP_FOG            0x0B60
+#define FP_STENCIL_TEST   0x0B90   /* needs a stencil buffer (fp_stencil_buffer) */
 #define FP_CLIP_PLANE0    0x3000   /* FP_CLIP_PLANE0 + i, i < FP_MAX_CLIP_PLANES */
 #define FP_MAX_CLIP_PLANES 8
 
@@ -138,6 +139,14 @@ typedef unsigned int fp_enum;
 /* ---- clear bits ---------------------------------------------------------- */
 #define FP_DEPTH_BUFFER_BIT 0x00000100
 #define FP_COLOR_BUFFER_BIT 0x00004000
+#define FP_STENCIL_BUFFER_BIT 0x00000400   /* ignored without a stencil buffer */
+
+/* ---- stencil operations (GL values; FP_FACTOR_ZERO is GL_ZERO) ---------- */
+#define FP_KEEP    0x1E00
+#define FP_REPLACE 0x1E01
+#define FP_INCR    0x1E02
+#define FP_DECR    0x1E03
+#define FP_INVERT  0x150A
 
 /* ---- lights and materials (GL values) ----------------------------------- */
 #define FP_AMBIENT               0x1200
@@ -273,6 +282,33 @@ FP_API void fp_get_fogfv(fp_context *ctx, fp_enum pname, float *params);
 FP_API void fp_blend_func(fp_context *ctx, fp_enum sfactor, fp_enum dfactor);
 FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
 FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);
+/* Stencil (GL 1.1 sec. 4.1.4; lib/fragment.c).  fp_stencil_buffer(ctx, 8)
+ * gives the context an 8-bit stencil buffer (owned by it, one byte per
+ * pixel, row y at y*width, cleared to 0, resized with fp_resize); 0 frees
+ * it; other bits: FP_INVALID_VALUE.  fp_stencil_bits returns 8 or 0, and
+ * fp_stencil_data the buffer (NULL without one).  Without a buffer the
+ * stencil test passes and nothing is written, as GL says.
+ * With FP_STENCIL_TEST enabled a fragment that passed the alpha test (and
+ * the scissor) is tested: (ref & mask) func (s & mask), s the stored
+ * value, ref clamped to 0..255; then
+ *   fails the stencil test:        op fail,  fragment dropped;
+ *   passes it, fails the depth test: op zfail, fragment dropped;
+ *   passes both (or no depth test): op zpass, fragment goes on to blending.
+ * Ops: FP_KEEP, FP_FACTOR_ZERO, FP_REPLACE (ref), FP_INCR, FP_DECR
+ * (saturating at 255 and 0), FP_INVERT; the result is written only in the
+ * bits of the stencil writemask (fp_stencil_mask), which fp_clear of
+ * FP_STENCIL_BUFFER_BIT (to fp_clear_stencil's value, masked to 8 bits)
+ * honours too.  Defaults: FP_ALWAYS, 0, ~0; KEEP x3; writemask ~0;
+ * clear value 0.  Bad func or op: FP_INVALID_ENUM.  Stencilled spans go
+ * through the generic span function and fragment.c, on the calling
+ * thread; the cycle model's buffers ignore the stencil.                */
+FP_API void fp_stencil_buffer(fp_context *ctx, int bits);
+FP_API int  fp_stencil_bits(fp_context *ctx);
+FP_API const uint8_t *fp_stencil_data(fp_context *ctx);
+FP_API void fp_stencil_func(fp_context *ctx, fp_enum func, int ref, unsigned mask);
+FP_API void fp_stencil_op(fp_context *ctx, fp_enum fail, fp_enum zfail, fp_enum zpass);
+FP_API void fp_stencil_mask(fp_context *ctx, unsigned mask);
+FP_API void fp_clear_stencil(fp_context *ctx, int s);
 
 /* ---- state ------------------------------------------------------------------ */
 FP_API void fp_enable(fp_context *ctx, fp_enum cap);

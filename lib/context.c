@@ -120,6 +120,7 @@ void fp_context_destroy(fp_context *ctx)
     fp_raster_destroy(ctx->raster);
     if (ctx->owns_color) free(ctx->color);
     free(ctx->depth);
+    free(ctx->stencil);
     fp_pm_destroy(ctx->pm);
     free(ctx->frag.scratch);
     free(ctx);
@@ -195,6 +196,7 @@ typedef struct clear_job {
     unsigned mask;
     uint8_t px[4];
     uint32_t d;
+    uint8_t s, smask;       /* stencil clear value and writemask */
 } clear_job;
 
 /* Worker k of n clears the k-th contiguous band of rows. */
@@ -218,6 +220,10 @@ static void clear_rows(void *arg, int k, int n)
             for (i = n0; i < n1; i++) memcpy(c + 4 * i, px, 4);
         }
     }
+    if ((j->mask & FP_STENCIL_BUFFER_BIT) && ctx->stencil) {
+        uint8_t s = j->s, m = j->smask;
+        for (i = n0; i < n1; i++) ctx->stencil[i] = (uint8_t)((ctx->stencil[i] & ~m) | (s & m));
+    }
     if (j->mask & FP_DEPTH_BUFFER_BIT) {
         uint32_t *z = ctx->depth;
         for (i = n0; i < n1; i++) z[i] = d;
@@ -232,7 +238,7 @@ void fp_clear(fp_context *ctx, unsigned mask)
 {
     clear_job j;
     OUTSIDE_BEGIN(ctx, "fp_clear");
-    if (mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT)) {
+    if (mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT | FP_STENCIL_BUFFER_BIT)) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_clear: unknown bits in mask 0x%x", mask);
         return;
     }
@@ -244,6 +250,8 @@ void fp_clear(fp_context *ctx, unsigned mask)
     j.px[2] = fp_fb_unorm8(ctx->clear_color[2]);
     j.px[3] = fp_fb_unorm8(ctx->clear_color[3]);
     j.d = (uint32_t)(ctx->clear_depth * 4294967295.0);
+    j.s = (uint8_t)ctx->frag.clear_stencil;
+    j.smask = (uint8_t)ctx->frag.stencil_wmask;
     /* bands of rows on the pool when there is one (and the buffer is
      * worth it) */
     if ((size_t)ctx->width * ctx->height < 65536 || !fp_raster_parallel(ctx, clear_rows, &j))
@@ -268,6 +276,7 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_POLYGON_OFFSET_LINE: *bit = FP_EN_POLYGON_OFFSET_LINE; return 1;
     case FP_POLYGON_OFFSET_POINT: *bit = FP_EN_POLYGON_OFFSET_POINT; return 1;
     case FP_FOG:          *bit = FP_EN_FOG; return 1;
+    case FP_STENCIL_TEST: *bit = FP_EN_STENCIL_TEST; return 1;
     default:
         if (cap >= FP_CLIP_PLANE0 && cap < FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES) {
             *bit = FP_EN_CLIP_PLANE0 << (cap - FP_CLIP_PLANE0); return 1;
@@ -300,7 +309,8 @@ static void set_cap(fp_context *ctx, fp_enum cap, int on, const char *name)
         ctx->enables &= ~bit;
     }
     ctx->dirty |= FP_DIRTY_LIGHT | FP_DIRTY_MATERIAL | FP_DIRTY_RASTER;
-    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST | FP_EN_FOG)) fp_fragment_update(ctx);
+    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST | FP_EN_FOG | FP_EN_STENCIL_TEST))
+        fp_fragment_update(ctx);
 }
 
 void fp_enable(fp_context *ctx, fp_enum cap)  { set_cap(ctx, cap, 1, "fp_enable"); }

@@ -53,7 +53,8 @@ enum {
     FP_EN_CLIP_PLANE0 = 1u << 10,  /* .. 1u << (10 + FP_MAX_CLIP_PLANES - 1) */
     FP_EN_CLIP_USER  = ((1u << FP_MAX_CLIP_PLANES) - 1) << 10,
     FP_EN_POLYGON_OFFSET_LINE = 1u << (10 + FP_MAX_CLIP_PLANES),
-    FP_EN_POLYGON_OFFSET_POINT = 1u << (11 + FP_MAX_CLIP_PLANES)
+    FP_EN_POLYGON_OFFSET_POINT = 1u << (11 + FP_MAX_CLIP_PLANES),
+    FP_EN_STENCIL_TEST = 1u << (12 + FP_MAX_CLIP_PLANES)
 };
 
 /* Per-fragment operations state (fragment.c). */
@@ -66,7 +67,12 @@ typedef struct fp_fragment {
     float fog_density, fog_start, fog_end, fog_color[4];
     float fog_k[4];             /* derived: linear scale and offset,
                                    density/ln 2, density/sqrt(ln 2) */
+    fp_enum stencil_func, stencil_op[3];   /* op: fail, zfail, zpass */
+    int stencil_ref;            /* as given; clamped to 0..255 where used */
+    unsigned stencil_vmask, stencil_wmask;
+    int clear_stencil;
     int blend, alpha, masked, fog;   /* derived: which operations are on */
+    int stencil;                /* derived: the test is on and there is a buffer */
     uint32_t *scratch;          /* write counter of the span being drawn */
     size_t scratch_n;
 } fp_fragment;
@@ -95,6 +101,7 @@ struct fp_context {
     int width, height, stride;
     int owns_color;
     uint32_t *depth;
+    uint8_t *stencil;       /* fp_stencil_buffer, NULL without one */
     fp_fb fb;               /* the frame-buffer accessor's target */
     struct fp_pipeline *pm; /* cycle model, NULL when off */
 
@@ -213,6 +220,13 @@ void fp_fragment_defaults(fp_fragment *f);
 void fp_fragment_update(fp_context *ctx);
 void fp_fragment_span(const fp_fb *fb, struct fp_tri *t, struct fp_span *s);
 int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4], float fogc);
+/* The same with the stencil test on (f->stencil): fragment of depth d at
+ * buffer index idx (colour px), depth-tested against fb->depth when
+ * depth_on; updates the stencil and returns 1 when the colour was written
+ * (the caller writes depth), 0 when dropped before the depth test, 2 when
+ * the depth test failed. */
+int fp_fragment_pixel_stencil(const fp_fb *fb, size_t idx, uint8_t *px, const float c[4],
+                              float fogc, uint32_t d, int depth_on);
 /* Fog (fragment.c): the fog coordinate's planes of a set-up triangle, for
  * fp_fragment_span; a no-op while fog is off. */
 struct fp_wvert;

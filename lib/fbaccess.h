@@ -25,6 +25,7 @@ typedef struct fp_fb {
     uint32_t *depth;
     size_t dstride;         /* depth values per row */
     uint32_t *counter;      /* optional write counter, dstride per row */
+    uint8_t *stencil;       /* 8-bit stencil, dstride per row, or NULL */
     fp_enum depth_func;
     int depth_mask;
     const struct fp_fragment *frag;   /* per-fragment operations (fragment.c),

@@ -17,6 +17,18 @@
  *     8-bit colour, Cd the saved one, clamped and rounded as fp_fb_unorm8,
  *   - and masked: channels off in the colour mask keep Cd.
  * Points and lines (lines.c) pass their fragments through fp_fragment_pixel.
+ * Stencil (GL 1.1 sec. 4.1.4): while the test is on, the generic span is
+ * run with the depth test ALWAYS and depth writes on, so every covered
+ * pixel is written and holds the fragment's colour and depth; then per
+ * pixel in GL's order: fog and alpha test (failing: restored, stencil
+ * untouched), stencil test (failing: restored, op fail), the depth test
+ * against the saved depth (failing: restored, op zfail), else op zpass,
+ * the saved depth put back unless the depth test is on with writes on,
+ * and blending and the colour mask.  Stencil values are bytes; the ops'
+ * results go through the writemask.  (With fog and blending both on, the
+ * stencilled path blends the fogged colour rounded to 8 bits, the other
+ * path the float one: at most 1/255 apart.)  Points and lines take
+ * fp_fragment_pixel_stencil, in the same order.
  * The arithmetic is per pixel and independent of the traversal.
  * Fog coordinate: c = |z_eye| per vertex (Mesa's default,
  * GL_EYE_PLANE_ABSOLUTE_NV), interpolated as the function unit does its
@@ -80,6 +92,82 @@ void fp_color_mask(fp_context *ctx, int r, int g, int b, int a)
     ctx->frag.mask[0] = r != 0; ctx->frag.mask[1] = g != 0;
     ctx->frag.mask[2] = b != 0; ctx->frag.mask[3] = a != 0;
     fp_fragment_update(ctx);
+}
+
+static int valid_stencil_op(fp_enum op)
+{
+    return op == FP_KEEP || op == FP_FACTOR_ZERO || op == FP_REPLACE || op == FP_INCR ||
+           op == FP_DECR || op == FP_INVERT;
+}
+
+void fp_stencil_func(fp_context *ctx, fp_enum func, int ref, unsigned mask)
+{
+    OUTSIDE_BEGIN(ctx, "fp_stencil_func");
+    if (func < FP_NEVER || func > FP_ALWAYS) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_stencil_func: bad function 0x%04x", func);
+        return;
+    }
+    ctx->frag.stencil_func = func;
+    ctx->frag.stencil_ref = ref;
+    ctx->frag.stencil_vmask = mask;
+}
+
+void fp_stencil_op(fp_context *ctx, fp_enum fail, fp_enum zfail, fp_enum zpass)
+{
+    OUTSIDE_BEGIN(ctx, "fp_stencil_op");
+    if (!valid_stencil_op(fail) || !valid_stencil_op(zfail) || !valid_stencil_op(zpass)) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_stencil_op: bad operations 0x%04x, 0x%04x, 0x%04x",
+                     fail, zfail, zpass);
+        return;
+    }
+    ctx->frag.stencil_op[0] = fail;
+    ctx->frag.stencil_op[1] = zfail;
+    ctx->frag.stencil_op[2] = zpass;
+}
+
+void fp_stencil_mask(fp_context *ctx, unsigned mask)
+{
+    OUTSIDE_BEGIN(ctx, "fp_stencil_mask");
+    ctx->frag.stencil_wmask = mask;
+}
+
+void fp_clear_stencil(fp_context *ctx, int s)
+{
+    OUTSIDE_BEGIN(ctx, "fp_clear_stencil");
+    ctx->frag.clear_stencil = s;
+}
+
+void fp_stencil_buffer(fp_context *ctx, int bits)
+{
+    OUTSIDE_BEGIN(ctx, "fp_stencil_buffer");
+    if (bits != 0 && bits != 8) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_stencil_buffer: %d bits (0 or 8)", bits);
+        return;
+    }
+    if (bits && !ctx->stencil) {
+        ctx->stencil = (uint8_t *)calloc((size_t)ctx->width * ctx->height, 1);
+        if (!ctx->stencil) {
+            fp_set_error(ctx, FP_OUT_OF_MEMORY, "fp_stencil_buffer: %dx%d", ctx->width, ctx->height);
+            return;
+        }
+    } else if (!bits) {
+        free(ctx->stencil);
+        ctx->stencil = NULL;
+    }
+    ctx->fb.stencil = ctx->stencil;
+    fp_fragment_update(ctx);
+}
+
+int fp_stencil_bits(fp_context *ctx)
+{
+    return ctx && ctx->stencil ? 8 : 0;
+}
+
+const uint8_t *fp_stencil_data(fp_context *ctx)
+{
+    if (!ctx) return NULL;
+    fp_raster_flush(ctx);
+    return ctx->stencil;
 }
 
 /* Mesa's fog parameters (STATE_FOG_PARAMS_OPTIMIZED). */
@@ -176,6 +264,9 @@ void fp_fragment_defaults(fp_fragment *f)
     f->sfactor = FP_FACTOR_ONE;
     f->dfactor = FP_FACTOR_ZERO;
     f->alpha_func = FP_ALWAYS;
+    f->stencil_func = FP_ALWAYS;
+    f->stencil_op[0] = f->stencil_op[1] = f->stencil_op[2] = FP_KEEP;
+    f->stencil_vmask = f->stencil_wmask = ~0u;
     f->mask[0] = f->mask[1] = f->mask[2] = f->mask[3] = 1;
     f->fog_mode = FP_EXP;
     f->fog_density = 1.0f;
@@ -190,7 +281,8 @@ void fp_fragment_update(fp_context *ctx)
     f->alpha = (ctx->enables & FP_EN_ALPHA_TEST) != 0;
     f->masked = !(f->mask[0] && f->mask[1] && f->mask[2] && f->mask[3]);
     f->fog = (ctx->enables & FP_EN_FOG) != 0;
-    ctx->fb.frag = (f->blend || f->alpha || f->masked || f->fog) ? f : NULL;
+    f->stencil = (ctx->enables & FP_EN_STENCIL_TEST) && ctx->stencil;
+    ctx->fb.frag = (f->blend || f->alpha || f->masked || f->fog || f->stencil) ? f : NULL;
     ctx->dirty |= FP_DIRTY_RASTER;   /* validate picks the span and the entry */
     if (ctx->fb.frag && (!f->scratch || f->scratch_n != (size_t)ctx->width * ctx->height)) {
         free(f->scratch);
@@ -235,6 +327,39 @@ static float fog_factor(const fp_fragment *f, float c)
     return v > 1.0f ? 1.0f : (v > 0.0f ? v : 0.0f);
 }
 
+/* Fog a written colour px (8-bit) with fog coordinate fogc when fog is
+ * on, then the alpha test: returns 0 when it rejects the fragment. */
+static int pre_stencil(const fp_fragment *f, uint8_t px[4], float fogc)
+{
+    int k;
+    if (f->fog) {
+        float ff = fog_factor(f, fogc);
+        for (k = 0; k < 3; k++)
+            px[k] = fp_fb_unorm8(ff * (px[k] / 255.0f) + (1.0f - ff) * f->fog_color[k]);
+    }
+    if (f->alpha) {
+        /* the reference in the buffer's precision, as an 8-bit target does */
+        uint8_t ref = fp_fb_unorm8(f->alpha_ref);
+        if (!fp_fb_depth_pass(f->alpha_func, px[3], ref)) return 0;
+    }
+    return 1;
+}
+
+/* Blend px with the saved destination dst, then the colour mask. */
+static void post_stencil(const fp_fragment *f, uint8_t px[4], const uint8_t dst[4])
+{
+    float s[4], d[4];
+    int k;
+    if (f->blend) {
+        for (k = 0; k < 4; k++) { s[k] = px[k] / 255.0f; d[k] = dst[k] / 255.0f; }
+        for (k = 0; k < 4; k++)
+            px[k] = fp_fb_unorm8(s[k] * factor(f->sfactor, s, d, k) +
+                                 d[k] * factor(f->dfactor, s, d, k));
+    }
+    for (k = 0; k < 4; k++)
+        if (!f->mask[k]) px[k] = dst[k];
+}
+
 /* Combine a written colour px (8-bit) with the saved destination dst,
  * fogging it first with fog coordinate fogc when fog is on.
  * Returns 0 when the alpha test rejects the fragment. */
@@ -261,6 +386,51 @@ static int combine(const fp_fragment *f, uint8_t px[4], const uint8_t dst[4], fl
                                  d[k] * factor(f->dfactor, s, d, k));
     for (k = 0; k < 4; k++)
         if (!f->mask[k]) px[k] = dst[k];
+    return 1;
+}
+
+static unsigned stencil_ref(const fp_fragment *f)
+{
+    return f->stencil_ref < 0 ? 0u : f->stencil_ref > 255 ? 255u : (unsigned)f->stencil_ref;
+}
+
+static int stencil_pass(const fp_fragment *f, uint8_t s)
+{
+    return fp_fb_depth_pass(f->stencil_func, stencil_ref(f) & f->stencil_vmask,
+                            s & f->stencil_vmask);
+}
+
+/* Stencil operation k (0 fail, 1 zfail, 2 zpass) on the value at sp. */
+static void stencil_apply(const fp_fragment *f, uint8_t *sp, int k)
+{
+    unsigned s = *sp, v;
+    switch (f->stencil_op[k]) {
+    case FP_KEEP: return;
+    case FP_REPLACE: v = stencil_ref(f); break;
+    case FP_INCR: v = s < 255 ? s + 1 : 255; break;
+    case FP_DECR: v = s ? s - 1 : 0; break;
+    case FP_INVERT: v = ~s; break;
+    default: v = 0; break;   /* FP_FACTOR_ZERO */
+    }
+    *sp = (uint8_t)((s & ~f->stencil_wmask) | (v & f->stencil_wmask));
+}
+
+int fp_fragment_pixel_stencil(const fp_fb *fb, size_t idx, uint8_t *px, const float c[4],
+                              float fogc, uint32_t d, int depth_on)
+{
+    const fp_fragment *f = fb->frag;
+    uint8_t src[4];
+    src[0] = fp_fb_unorm8(c[0]); src[1] = fp_fb_unorm8(c[1]);
+    src[2] = fp_fb_unorm8(c[2]); src[3] = fp_fb_unorm8(c[3]);
+    if (!pre_stencil(f, src, fogc)) return 0;
+    if (!stencil_pass(f, fb->stencil[idx])) { stencil_apply(f, fb->stencil + idx, 0); return 0; }
+    if (depth_on && !fp_fb_depth_pass(fb->depth_func, d, fb->depth[idx])) {
+        stencil_apply(f, fb->stencil + idx, 1);
+        return 2;
+    }
+    stencil_apply(f, fb->stencil + idx, 2);
+    post_stencil(f, src, px);
+    memcpy(px, src, 4);
     return 1;
 }
 
@@ -330,6 +500,68 @@ static void advance(const fp_tri *t, fp_span *s, int n)
     }
 }
 
+/* fp_fragment_span with the stencil test on (header). */
+static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inner)
+{
+    const fp_fragment *f = fb->frag;
+    const int dm = t->sh.dm;
+    fp_fb tmp;
+    fp_span cur;
+    int done = 0, kc = 0, kq = -1;
+    if (f->fog) fog_regs(t, &kc, &kq);
+    tmp = *fb;
+    tmp.counter = f->scratch;
+    tmp.depth_func = FP_ALWAYS;
+    tmp.depth_mask = 1;
+    cur = *s;
+    while (done < s->n) {
+        uint8_t col[FP_FRAG_SPAN_MAX][4];
+        uint32_t dep[FP_FRAG_SPAN_MAX];
+        int n = s->n - done > FP_FRAG_SPAN_MAX ? FP_FRAG_SPAN_MAX : s->n - done, i;
+        size_t row = (size_t)cur.y * fb->dstride;
+        uint32_t dropped = 0, zfailed = 0;
+        fp_span piece = cur;
+        for (i = 0; i < n; i++) {
+            size_t x = (size_t)(cur.x + i * cur.dir);
+            memcpy(col[i], fb->color + (size_t)cur.y * fb->stride + 4 * x, 4);
+            dep[i] = fb->depth[row + x];
+        }
+        piece.n = n;
+        t->sh.dm = FP_DM_GENERIC;   /* every covered pixel written */
+        inner(&tmp, t, &piece);
+        t->sh.dm = dm;
+        for (i = 0; i < n; i++) {
+            size_t x = (size_t)(cur.x + i * cur.dir);
+            uint8_t *px = fb->color + (size_t)cur.y * fb->stride + 4 * x;
+            uint8_t *sp = fb->stencil + row + x;
+            if (!f->scratch[row + x]) continue;
+            f->scratch[row + x] = 0;
+            if (!pre_stencil(f, px, f->fog ? fog_coord(&cur, kc, kq, i) : 0.0f)) {
+                /* alpha test: dropped, stencil untouched */
+            } else if (!stencil_pass(f, *sp)) {
+                stencil_apply(f, sp, 0);
+            } else if (dm != FP_DM_OFF &&
+                       !fp_fb_depth_pass(fb->depth_func, fb->depth[row + x], dep[i])) {
+                stencil_apply(f, sp, 1);
+                zfailed++;
+            } else {
+                stencil_apply(f, sp, 2);
+                if (dm == FP_DM_OFF || !fb->depth_mask) fb->depth[row + x] = dep[i];
+                post_stencil(f, px, col[i]);
+                if (fb->counter) fb->counter[row + x]++;
+                continue;
+            }
+            memcpy(px, col[i], 4);
+            fb->depth[row + x] = dep[i];
+            dropped++;
+        }
+        t->st.written -= dropped;
+        t->st.depth_rejected += zfailed;
+        advance(t, &cur, n);
+        done += n;
+    }
+}
+
 void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
 {
     const fp_span_fn inner = fp_choose_span(FP_SK_FLAT, 0, FP_DM_GENERIC, 0, 0)->fn;
@@ -338,6 +570,7 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
     fp_span cur;
     int done = 0, kc = 0, kq = -1;
     if (!f) { inner(fb, t, s); return; }
+    if (f->stencil && fb->stencil) { stencil_span(fb, t, s, inner); return; }
     if (f->fog) fog_regs(t, &kc, &kq);
     tmp = *fb;
     tmp.counter = f->scratch;

@@ -57,11 +57,19 @@ static void fragment(fp_context *ctx, int x, int y, double z, const float c[4], 
     double zc = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
     uint32_t d = (uint32_t)(zc * 4294967295.0);
     ctx->stats.covered++;
-    if ((ctx->enables & FP_EN_DEPTH_TEST) && !fp_fb_depth_pass(fb->depth_func, d, *zb)) {
+    if (fb->frag && fb->frag->stencil) {   /* stencil before depth (fragment.c) */
+        size_t idx = (size_t)y * fb->dstride + (size_t)x;
+        int r = fp_fragment_pixel_stencil(fb, idx, fb->color + (size_t)y * fb->stride + 4 * (size_t)x,
+                                          c, fogc, d, (ctx->enables & FP_EN_DEPTH_TEST) != 0);
+        if (r == 2) ctx->stats.depth_rejected++;
+        if (r != 1) return;
+    } else if ((ctx->enables & FP_EN_DEPTH_TEST) && !fp_fb_depth_pass(fb->depth_func, d, *zb)) {
         ctx->stats.depth_rejected++;
         return;
     }
-    if (fb->frag) {
+    if (fb->frag && fb->frag->stencil) {
+        /* written above */
+    } else if (fb->frag) {
         if (!fp_fragment_pixel(fb->frag, fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c, fogc))
             return;   /* alpha test: no colour, no depth */
     } else {

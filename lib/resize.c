@@ -10,6 +10,7 @@ void fp_resize(fp_context *ctx, int width, int height)
 {
     uint8_t *color;
     uint32_t *depth;
+    uint8_t *stencil;
     size_t i, n;
     OUTSIDE_BEGIN(ctx, "fp_resize");
     if (width < 1 || height < 1 || width > FP_MAX_SIZE || height > FP_MAX_SIZE) {
@@ -29,15 +30,20 @@ void fp_resize(fp_context *ctx, int width, int height)
     n = (size_t)width * (size_t)height;
     color = (uint8_t *)calloc(n, 4);
     depth = (uint32_t *)malloc(n * sizeof(uint32_t));
-    if (!color || !depth) {
+    stencil = ctx->stencil ? (uint8_t *)calloc(n, 1) : NULL;
+    if (!color || !depth || (ctx->stencil && !stencil)) {
         free(color);
         free(depth);
+        free(stencil);
         fp_set_error(ctx, FP_OUT_OF_MEMORY, "fp_resize: %dx%d", width, height);
         return;
     }
     for (i = 0; i < n; i++) depth[i] = 0xffffffffu;
     free(ctx->color);
     free(ctx->depth);
+    free(ctx->stencil);
+    ctx->stencil = stencil;
+    ctx->fb.stencil = stencil;
     ctx->color = color;
     ctx->depth = depth;
     ctx->width = width;

@@ -40,6 +40,11 @@ void fp_scissor_clear(fp_context *ctx, unsigned mask)
                 memcpy(ctx->color + (size_t)y * (size_t)ctx->stride + 4 * (size_t)x, px, 4);
                 if (ctx->pm) memcpy(ctx->pm->color + 4 * i, px, 4);
             }
+            if ((mask & FP_STENCIL_BUFFER_BIT) && ctx->stencil) {
+                uint8_t m = (uint8_t)ctx->frag.stencil_wmask;
+                ctx->stencil[i] = (uint8_t)((ctx->stencil[i] & ~m) |
+                                            ((uint8_t)ctx->frag.clear_stencil & m));
+            }
             if (mask & FP_DEPTH_BUFFER_BIT) {
                 ctx->depth[i] = d;
                 if (ctx->pm) ctx->pm->depth[i] = d;

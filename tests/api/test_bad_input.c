@@ -342,7 +342,7 @@ static const char *bad_call(fp_context *ctx, int i, fp_enum *want)
     case 39: fp_enable(ctx, FP_FRONT); return "fp_enable(FP_FRONT)";
     /* --- bad values --- */
     case 40: *want = FP_INVALID_VALUE; fp_clear(ctx, 0x1); return "fp_clear(0x1)";
-    case 41: *want = FP_INVALID_VALUE; fp_clear(ctx, FP_COLOR_BUFFER_BIT | 0x400); return "fp_clear(COLOR|STENCIL)";
+    case 41: *want = FP_INVALID_VALUE; fp_clear(ctx, FP_COLOR_BUFFER_BIT | 0x200); return "fp_clear(COLOR|ACCUM)";
     case 42: *want = FP_INVALID_VALUE; fp_viewport(ctx, 0, 0, -1, 10); return "fp_viewport(w=-1)";
     case 43: *want = FP_INVALID_VALUE; fp_viewport(ctx, 0, 0, 10, INT_MIN); return "fp_viewport(h=INT_MIN)";
     case 44: *want = FP_INVALID_VALUE; fp_lightf(ctx, FP_LIGHT0, FP_SPOT_CUTOFF, 100.0f); return "spot cutoff 100";
@@ -421,6 +421,13 @@ static const char *bad_call(fp_context *ctx, int i, fp_enum *want)
     case 96: *want = FP_INVALID_OPERATION; fp_vertex3fv(ctx, pos); return "fp_vertex3fv outside begin/end";
     case 97: *want = FP_STACK_UNDERFLOW; fp_matrix_mode(ctx, FP_PROJECTION); fp_pop_matrix(ctx);
         fp_matrix_mode(ctx, FP_MODELVIEW); return "fp_pop_matrix on a one-matrix projection stack";
+    /* --- stencil --- */
+    case 98: *want = FP_INVALID_ENUM; fp_stencil_func(ctx, FP_KEEP, 0, 0xff); return "fp_stencil_func(FP_KEEP)";
+    case 99: *want = FP_INVALID_ENUM; fp_stencil_op(ctx, FP_KEEP, FP_KEEP, FP_ALWAYS);
+        return "fp_stencil_op(zpass FP_ALWAYS)";
+    case 100: *want = FP_INVALID_ENUM; fp_stencil_op(ctx, 0x8507, FP_KEEP, FP_KEEP);
+        return "fp_stencil_op(INCR_WRAP: not GL 1.1)";
+    case 101: *want = FP_INVALID_VALUE; fp_stencil_buffer(ctx, 16); return "fp_stencil_buffer(16)";
     default: break;
     }
     return NULL;

@@ -3,7 +3,8 @@
  * depth test, clipping, the strip's shared end drawn once), the scissor
  * test (draws and clears), alpha test, blending and colour mask (values),
  * polygon offset (depth moves by units * 2^-32 steps), fog, user clip
- * planes, polygon modes, fp_resize, and their bad arguments.  Reference values are worked out by hand from the GL
+ * planes, polygon modes, the stencil test and its operations, fp_resize,
+ * and their bad arguments.  Reference values are worked out by hand from the GL
  * rules stated in lib/lines.c, fragment.c, scissor.c, offset.c,
  * clipplane.c and polymode.c. */
 #include "fastphong.h"
@@ -136,6 +137,132 @@ int main(void)
     fp_end(c);
     CHECK(px(c, 3, 3)[0] == 51 && px(c, 3, 3)[1] == 255 && px(c, 3, 3)[2] == 153);
     fp_color_mask(c, 1, 1, 1, 1);
+
+    /* stencil (fragment.c): order stencil test, depth test; ops with
+     * saturation and the writemask; clears through the writemask */
+    {
+        fp_context *s = fp_context_create(NULL, 32, 32, 0, NULL);
+        const uint8_t *st;
+        ortho(s, 32, 32);
+        fp_clear_color(s, 0.2f, 0.4f, 0.6f, 1);
+        fp_clear(s, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT | FP_STENCIL_BUFFER_BIT);
+        CHECK(fp_get_error(s) == FP_NO_ERROR);            /* no buffer: bit ignored */
+        CHECK(fp_stencil_bits(s) == 0 && fp_stencil_data(s) == NULL);
+        fp_enable(s, FP_STENCIL_TEST);
+        fp_stencil_func(s, FP_NEVER, 0, 0xff);             /* no buffer: passes */
+        CHECK(strcmp(fp_current_span_name(s), "fragment") != 0);
+        fp_begin(s, FP_TRIANGLES);
+        fp_color3f(s, 1, 1, 1);
+        fp_vertex3f(s, 0, 0, 0); fp_vertex3f(s, 32, 0, 0); fp_vertex3f(s, 0, 32, 0);
+        fp_end(s);
+        CHECK(px(s, 3, 3)[0] == 255);
+        fp_stencil_buffer(s, 4);
+        CHECK(fp_get_error(s) == FP_INVALID_VALUE && fp_stencil_bits(s) == 0);
+        fp_stencil_buffer(s, 8);
+        CHECK(fp_stencil_bits(s) == 8 && (st = fp_stencil_data(s)) != NULL);
+        CHECK(strcmp(fp_current_span_name(s), "fragment") == 0);
+        fp_disable(s, FP_STENCIL_TEST);
+        CHECK(strcmp(fp_current_span_name(s), "fragment") != 0);   /* fast paths back */
+        fp_enable(s, FP_STENCIL_TEST);
+        fp_clear_stencil(s, 3);
+        fp_clear(s, FP_COLOR_BUFFER_BIT | FP_STENCIL_BUFFER_BIT);
+        st = fp_stencil_data(s);
+        CHECK(st[0] == 3 && st[31 * 32 + 31] == 3);
+        fp_stencil_mask(s, 0x0c);
+        fp_clear_stencil(s, 0xff);
+        fp_clear(s, FP_STENCIL_BUFFER_BIT);
+        CHECK(st[5 * 32 + 5] == 15);                       /* 3 | (0xff & 0x0c) */
+        fp_stencil_mask(s, 0xff);
+        /* EQUAL 15 passes: zpass INCR; (30,30) is outside */
+        fp_stencil_func(s, FP_EQUAL, 15, 0xff);
+        fp_stencil_op(s, FP_KEEP, FP_KEEP, FP_INCR);
+        fp_begin(s, FP_TRIANGLES);
+        fp_color3f(s, 1, 0, 0);
+        fp_vertex3f(s, 0, 0, 0); fp_vertex3f(s, 32, 0, 0); fp_vertex3f(s, 0, 32, 0);
+        fp_end(s);
+        CHECK(st[3 * 32 + 3] == 16 && st[30 * 32 + 30] == 15);
+        CHECK(px(s, 3, 3)[0] == 255 && px(s, 30, 30)[0] == 51);
+        /* NEVER: the fail op, no colour */
+        fp_stencil_func(s, FP_NEVER, 0, 0xff);
+        fp_stencil_op(s, FP_DECR, FP_KEEP, FP_KEEP);
+        fp_begin(s, FP_TRIANGLES);
+        fp_color3f(s, 0, 1, 0);
+        fp_vertex3f(s, 0, 0, 0); fp_vertex3f(s, 32, 0, 0); fp_vertex3f(s, 0, 32, 0);
+        fp_end(s);
+        CHECK(st[3 * 32 + 3] == 15 && px(s, 3, 3)[1] == 0);
+        /* a value mask: (0x13 & 0x0f) == (15 & 0x0f) passes */
+        fp_stencil_func(s, FP_EQUAL, 0x13, 0x03);
+        fp_stencil_op(s, FP_KEEP, FP_KEEP, FP_REPLACE);
+        fp_begin(s, FP_POINTS);
+        fp_vertex3f(s, 3.5f, 3.5f, 0);
+        fp_end(s);
+        CHECK(st[3 * 32 + 3] == 0x13 && px(s, 3, 3)[1] == 255);   /* a point: lines.c */
+        /* depth fail: the zfail op (INVERT), colour and depth kept */
+        fp_enable(s, FP_DEPTH_TEST);
+        fp_clear(s, FP_DEPTH_BUFFER_BIT);
+        fp_stencil_func(s, FP_ALWAYS, 0, 0xff);
+        fp_stencil_op(s, FP_KEEP, FP_KEEP, FP_KEEP);
+        fp_begin(s, FP_TRIANGLES);
+        fp_color3f(s, 0, 0, 1);
+        fp_vertex3f(s, 0, 0, 0); fp_vertex3f(s, 32, 0, 0); fp_vertex3f(s, 0, 32, 0);
+        fp_end(s);
+        {
+            uint32_t z0 = fp_depth_buffer(s)[3 * 32 + 3];
+            fp_stencil_op(s, FP_KEEP, FP_INVERT, FP_FACTOR_ZERO);
+            fp_begin(s, FP_TRIANGLES);
+            fp_color3f(s, 1, 1, 0);
+            fp_vertex3f(s, 0, 0, -0.5f); fp_vertex3f(s, 32, 0, -0.5f); fp_vertex3f(s, 0, 32, -0.5f);
+            fp_end(s);
+            CHECK(st[3 * 32 + 3] == (uint8_t)~0x13 && px(s, 3, 3)[0] == 0 && px(s, 3, 3)[2] == 255);
+            CHECK(fp_depth_buffer(s)[3 * 32 + 3] == z0);
+            /* depth pass with the depth mask off: zpass op, depth kept */
+            fp_depth_mask(s, 0);
+            fp_stencil_op(s, FP_KEEP, FP_KEEP, FP_FACTOR_ZERO);
+            fp_begin(s, FP_TRIANGLES);
+            fp_vertex3f(s, 0, 0, 0.5f); fp_vertex3f(s, 32, 0, 0.5f); fp_vertex3f(s, 0, 32, 0.5f);
+            fp_end(s);
+            CHECK(st[3 * 32 + 3] == 0 && px(s, 3, 3)[0] == 255);
+            CHECK(fp_depth_buffer(s)[3 * 32 + 3] == z0);
+            fp_depth_mask(s, 1);
+        }
+        fp_disable(s, FP_DEPTH_TEST);
+        /* saturation: DECR at 0, INCR at 255; INVERT through the writemask */
+        fp_stencil_op(s, FP_KEEP, FP_KEEP, FP_DECR);
+        fp_begin(s, FP_POINTS); fp_vertex3f(s, 3.5f, 3.5f, 0); fp_end(s);
+        CHECK(st[3 * 32 + 3] == 0);
+        fp_clear_stencil(s, 255);
+        fp_clear(s, FP_STENCIL_BUFFER_BIT);
+        fp_stencil_op(s, FP_KEEP, FP_KEEP, FP_INCR);
+        fp_begin(s, FP_POINTS); fp_vertex3f(s, 3.5f, 3.5f, 0); fp_end(s);
+        CHECK(st[3 * 32 + 3] == 255);
+        fp_clear_stencil(s, 0xa0);
+        fp_clear(s, FP_STENCIL_BUFFER_BIT);
+        fp_stencil_mask(s, 0x0f);
+        fp_stencil_op(s, FP_KEEP, FP_KEEP, FP_INVERT);
+        fp_begin(s, FP_TRIANGLES);
+        fp_vertex3f(s, 0, 0, 0); fp_vertex3f(s, 32, 0, 0); fp_vertex3f(s, 0, 32, 0);
+        fp_end(s);
+        CHECK(st[3 * 32 + 3] == 0xaf && st[30 * 32 + 30] == 0xa0);
+        /* bad enums: no change */
+        fp_stencil_func(s, 0x1234, 1, 1);
+        CHECK(fp_get_error(s) == FP_INVALID_ENUM);
+        fp_stencil_op(s, FP_KEEP, FP_LESS, FP_KEEP);
+        CHECK(fp_get_error(s) == FP_INVALID_ENUM);
+        fp_begin(s, FP_TRIANGLES);
+        fp_vertex3f(s, 0, 0, 0); fp_vertex3f(s, 32, 0, 0); fp_vertex3f(s, 0, 32, 0);
+        fp_end(s);
+        CHECK(st[3 * 32 + 3] == 0xa0);                     /* INVERT again */
+        fp_begin(s, FP_TRIANGLES);
+        fp_stencil_mask(s, 0);                             /* inside begin/end */
+        fp_end(s);
+        CHECK(fp_get_error(s) == FP_INVALID_OPERATION);
+        /* fp_resize keeps a (cleared) stencil buffer */
+        fp_resize(s, 8, 8);
+        CHECK(fp_stencil_bits(s) == 8 && fp_stencil_data(s)[63] == 0);
+        fp_stencil_buffer(s, 0);
+        CHECK(fp_stencil_bits(s) == 0 && fp_stencil_data(s) == NULL);
+        fp_context_destroy(s);
+    }
 
     /* polygon offset: a flat triangle's depth moves by units steps */
     fp_clear(c, FP_DEPTH_BUFFER_BIT);

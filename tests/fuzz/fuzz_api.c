@@ -789,7 +789,7 @@ static int step(fz_state *s)
         uint8_t b = rd_u8(r);
         unsigned mask = b % 6 == 5 ? rd_u32(r) : masks[b % 6];
         fp_clear(c, mask);
-        if (!s->in_begin && !(mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT)) &&
+        if (!s->in_begin && !(mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT | FP_STENCIL_BUFFER_BIT)) &&
             (mask & FP_DEPTH_BUFFER_BIT))
             mirror_depth_cleared(s);
         break;
