@@ -6,9 +6,9 @@
  * only the core holds (fog, clip planes) with the mask; a pop re-applies
  * the groups of the mask through the layer's own commands, so the core
  * and the shadow change together.  Groups restored: CURRENT, POINT, LINE,
- * POLYGON, LIGHTING, FOG, DEPTH_BUFFER, VIEWPORT, TRANSFORM, ENABLE,
- * COLOR_BUFFER, HINT, SCISSOR, LIST.  The other bits (PIXEL_MODE,
- * POLYGON_STIPPLE, TEXTURE, EVAL, STENCIL_BUFFER, ACCUM_BUFFER) belong to
+ * POLYGON, LIGHTING, FOG, DEPTH_BUFFER, STENCIL_BUFFER, VIEWPORT,
+ * TRANSFORM, ENABLE, COLOR_BUFFER, HINT, SCISSOR, LIST.  The other bits
+ * (PIXEL_MODE, POLYGON_STIPPLE, TEXTURE, EVAL, ACCUM_BUFFER) belong to
  * state the layer does not implement and are accepted.  Client groups:
  * PIXEL_STORE (pack/unpack alignment) and VERTEX_ARRAY.
  * Eye-space state (light positions and spot directions, clip planes) is
@@ -179,6 +179,13 @@ void fpgl_glPopAttrib(void)
         fpgl_glDepthFunc(s->depth_func);
         fpgl_glClearDepth(s->clear_depth);
         fpgl_glDepthMask(s->depth_mask);
+    }
+    if (m & GL_STENCIL_BUFFER_BIT) {
+        set_cap(a, GL_STENCIL_TEST);
+        fpgl_glStencilFunc(s->stencil_func, s->stencil_ref, s->stencil_vmask);
+        fpgl_glStencilOp(s->stencil_op[0], s->stencil_op[1], s->stencil_op[2]);
+        fpgl_glClearStencil(s->clear_stencil);
+        fpgl_glStencilMask(s->stencil_wmask);
     }
     if (m & GL_VIEWPORT_BIT) {
         fpgl_glViewport(s->viewport[0], s->viewport[1], s->viewport[2], s->viewport[3]);

@@ -99,6 +99,9 @@ typedef struct fpgl_ctx {
     double clear_depth;
     GLint viewport[4], scissor[4];
     GLenum blend[2], alpha_func;
+    GLenum stencil_func, stencil_op[3];   /* op: fail, zfail, zpass */
+    GLint stencil_ref, clear_stencil;
+    GLuint stencil_vmask, stencil_wmask;
     float alpha_ref;
     GLboolean color_mask[4];
     float line_width, point_size, offset[2];

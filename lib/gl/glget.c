@@ -97,7 +97,21 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
              : c->type == GL_FLOAT ? 32 : c->type == GL_UNSIGNED_SHORT ? 16 : 8;
         return 1;
     case GL_DEPTH_BITS: v[0] = c->depth_bits; return 1;
-    case GL_STENCIL_BITS: case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
+    case GL_STENCIL_BITS: v[0] = c->stencil_bits; return 1;
+    /* the reference clamped to the buffer's range, masks above INT_MAX
+     * as INT_MAX, as Mesa 22.3 (measured: tests/gl/gl_stencil) */
+    case GL_STENCIL_FUNC: v[0] = c->stencil_func; return 1;
+    case GL_STENCIL_REF:
+        v[0] = c->stencil_ref < 0 ? 0 : c->stencil_ref > (1 << c->stencil_bits) - 1
+             ? (1 << c->stencil_bits) - 1 : c->stencil_ref;
+        return 1;
+    case GL_STENCIL_VALUE_MASK: v[0] = c->stencil_vmask > 0x7fffffffu ? 0x7fffffff : c->stencil_vmask; return 1;
+    case GL_STENCIL_WRITEMASK: v[0] = c->stencil_wmask > 0x7fffffffu ? 0x7fffffff : c->stencil_wmask; return 1;
+    case GL_STENCIL_FAIL: v[0] = c->stencil_op[0]; return 1;
+    case GL_STENCIL_PASS_DEPTH_FAIL: v[0] = c->stencil_op[1]; return 1;
+    case GL_STENCIL_PASS_DEPTH_PASS: v[0] = c->stencil_op[2]; return 1;
+    case GL_STENCIL_CLEAR_VALUE: v[0] = c->clear_stencil; return 1;
+    case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
     case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: case GL_INDEX_BITS: v[0] = 0; return 1;
     case GL_SUBPIXEL_BITS: v[0] = FP_SUBPIXEL_BITS; return 1;
     case GL_RGBA_MODE: v[0] = 1; return 1;

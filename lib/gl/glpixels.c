@@ -3,8 +3,8 @@
  *
  * glReadPixels reads the core's buffers through the public API
  * (fp_color_buffer, fp_depth_buffer), so rendering still in flight is
- * finished first.  Formats: GL_RGBA, GL_RGB, GL_BGRA, GL_DEPTH_COMPONENT;
- * types GL_UNSIGNED_BYTE (colour), GL_FLOAT, GL_UNSIGNED_INT,
+ * finished first.  Formats: GL_RGBA, GL_RGB, GL_BGRA, GL_DEPTH_COMPONENT,
+ * GL_STENCIL_INDEX (GL_UNSIGNED_BYTE only; fp_stencil_data); types GL_UNSIGNED_BYTE (colour), GL_FLOAT, GL_UNSIGNED_INT,
  * GL_UNSIGNED_SHORT (colour and depth).  A colour component c of the 8-bit
  * buffer reads as GL's conversion of c/255 (GL 1.1 table 4.7): the float
  * c * (1/255) (Mesa's product, which differs from c/255 in the last bit
@@ -53,6 +53,7 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
     size_t bpp, row;
     const uint8_t *col;
     const uint32_t *dep;
+    const uint8_t *sten = NULL;
     if (!c || !c->fp) return;
     if (w < 0 || h < 0) { fpgl_error(GL_INVALID_VALUE, "glReadPixels: negative size"); return; }
     if (format == GL_DEPTH_COMPONENT) {
@@ -62,6 +63,14 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
         }
         if (c->depth_bits == 0) { fpgl_error(GL_INVALID_OPERATION, "glReadPixels: no depth buffer"); return; }
         bpp = type == GL_UNSIGNED_SHORT ? 2 : 4;
+    } else if (format == GL_STENCIL_INDEX) {
+        if (type != GL_UNSIGNED_BYTE) {
+            fpgl_error(GL_INVALID_ENUM, "glReadPixels: stencil type %s not supported", fpgl_enum_str(type));
+            return;
+        }
+        sten = fp_stencil_data(c->fp);
+        if (!sten) { fpgl_error(GL_INVALID_OPERATION, "glReadPixels: no stencil buffer"); return; }
+        bpp = 1;
     } else if (format == GL_RGBA || format == GL_BGRA || format == GL_RGB) {
         size_t cs = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2
                   : (type == GL_FLOAT || type == GL_UNSIGNED_INT) ? 4 : 0;
@@ -85,7 +94,9 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
         for (i = 0; i < w; i++, d += bpp) {
             int xx = x + i;
             if (xx < 0 || yy < 0 || xx >= bw || yy >= bh) continue;   /* GL: undefined */
-            if (format == GL_DEPTH_COMPONENT) {
+            if (sten) {
+                *d = sten[(size_t)yy * (size_t)bw + (size_t)xx];
+            } else if (format == GL_DEPTH_COMPONENT) {
                 uint32_t z = dep[(size_t)yy * (size_t)bw + (size_t)xx];
                 if (type == GL_FLOAT) { float f = (float)(z / 4294967295.0); memcpy(d, &f, 4); }
                 else if (type == GL_UNSIGNED_INT) memcpy(d, &z, 4);

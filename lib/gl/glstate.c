@@ -25,6 +25,9 @@ void fpgl_init_state(fpgl_ctx *c)
     c->blend[0] = GL_ONE;
     c->blend[1] = GL_ZERO;
     c->alpha_func = GL_ALWAYS;
+    c->stencil_func = GL_ALWAYS;
+    c->stencil_op[0] = c->stencil_op[1] = c->stencil_op[2] = GL_KEEP;
+    c->stencil_vmask = c->stencil_wmask = 0xffu;   /* Mesa's: the 8 bits */
     c->color_mask[0] = c->color_mask[1] = c->color_mask[2] = c->color_mask[3] = GL_TRUE;
     c->depth_mask = GL_TRUE;
     c->cull_face = GL_BACK;
@@ -101,7 +104,7 @@ static int accepted_cap(GLenum cap)
     case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_INDEX_LOGIC_OP:
     case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
-    case GL_STENCIL_TEST: case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
+    case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
     case GL_TEXTURE_CUBE_MAP: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
     case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q: case GL_MULTISAMPLE:
     case GL_SAMPLE_ALPHA_TO_COVERAGE: case GL_SAMPLE_ALPHA_TO_ONE: case GL_SAMPLE_COVERAGE:
@@ -131,7 +134,7 @@ static int core_cap(GLenum cap)
            cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL || cap == GL_SCISSOR_TEST ||
            cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_POLYGON_OFFSET_FILL ||
            cap == GL_POLYGON_OFFSET_LINE || cap == GL_POLYGON_OFFSET_POINT ||
-           cap == GL_FOG || (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
+           cap == GL_FOG || cap == GL_STENCIL_TEST || (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
            (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES);
 }
 
@@ -336,7 +339,44 @@ void fpgl_glClear(GLbitfield mask)
         return;
     }
     if (c->depth_bits == 0) mask &= ~(GLbitfield)GL_DEPTH_BUFFER_BIT;
-    fp_clear(fp, mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT));
+    fp_clear(fp, mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT));
+}
+
+void fpgl_glClearStencil(GLint s)
+{
+    FPGL_FP(fp);
+    fp_clear_stencil(fp, s);
+    c->clear_stencil = s;
+}
+
+/* Stencil (core: fragment.c); the core checks the enums. */
+void fpgl_glStencilFunc(GLenum func, GLint ref, GLuint mask)
+{
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_stencil_func(fp, func, ref, mask);
+    if (fpgl_take(fp)) return;
+    c->stencil_func = func;
+    c->stencil_ref = ref;
+    c->stencil_vmask = mask;
+}
+
+void fpgl_glStencilOp(GLenum fail, GLenum zfail, GLenum zpass)
+{
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_stencil_op(fp, fail, zfail, zpass);
+    if (fpgl_take(fp)) return;
+    c->stencil_op[0] = fail;
+    c->stencil_op[1] = zfail;
+    c->stencil_op[2] = zpass;
+}
+
+void fpgl_glStencilMask(GLuint mask)
+{
+    FPGL_FP(fp);
+    fp_stencil_mask(fp, mask);
+    c->stencil_wmask = mask;
 }
 
 void fpgl_glDepthFunc(GLenum func)

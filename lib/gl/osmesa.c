@@ -17,10 +17,12 @@
  * GL_UNSIGNED_SHORT_5_6_5; depth
  * bits 0, 16, 24, 32 (the buffer is 32-bit in every case; GL_DEPTH_BITS
  * reports the request rounded up to 16, 24 or 32; Mesa 22.3 reports 0
- * for a request of 1..15 and 24 for 32, measured); compat profile 1.x.
+ * for a request of 1..15 and 24 for 32, measured); stencil bits 1..8
+ * give an 8-bit stencil buffer (as Mesa's, which has 8 for any request);
+ * compat profile 1.x.
  * Refused with a message (NULL or GL_FALSE): colour index, other types,
- * stencil or accumulation bits (fastphong has neither buffer), core
- * profiles and versions >= 2, sizes outside 1..16384.
+ * more than 8 stencil bits, accumulation bits (fastphong has no
+ * accumulation buffer), core profiles and versions >= 2, sizes outside 1..16384.
  * Display lists are not shared: a sharelist is accepted and noted.
  */
 #include "osmesa_api.h"
@@ -53,13 +55,14 @@ static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint acc
                                                  : "unknown format");
         return NULL;
     }
-    if (stencil > 0) { refuse(who, "no stencil buffer (stencil bits must be 0)"); return NULL; }
+    if (stencil > 8) { refuse(who, "at most 8 stencil bits"); return NULL; }
     if (accum > 0) { refuse(who, "no accumulation buffer (accum bits must be 0)"); return NULL; }
     if (share) fpgl_note_once("sharelist", "%s: display lists are not shared between contexts", who);
     c = (fpgl_ctx *)calloc(1, sizeof *c);
     if (!c) { refuse(who, "out of memory"); return NULL; }
     c->format = format;
     c->depth_bits = depth <= 0 ? 0 : depth <= 16 ? 16 : depth <= 24 ? 24 : 32;
+    c->stencil_bits = stencil > 0 ? 8 : 0;
     c->y_up = 1;
     c->color_clamp = GL_TRUE;
     fpgl_init_state(c);
@@ -166,6 +169,13 @@ FPGL_API GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void *buffer, G
         c->scissor[2] = width;
         c->scissor[3] = height;
         fpgl_apply_shading(c);
+        if (c->stencil_bits) fp_stencil_buffer(c->fp, 8);
+        if (fp_get_error(c->fp) != FP_NO_ERROR) {
+            refuse(who, "out of memory (stencil buffer)");
+            fp_context_destroy(c->fp);
+            c->fp = NULL;
+            return GL_FALSE;
+        }
         if (c->tolerance > 0.0f) fp_tolerance(c->fp, c->tolerance);
     } else if (width != c->width || height != c->height) {
         fp_resize(c->fp, width, height);

@@ -70,14 +70,14 @@ int main(int argc, char **argv)
     glBegin(GL_TRIANGLES); glVertex3f(0, 0, 0); glEnd();
     glEnable(GL_LIGHTING); glClear(GL_COLOR_BUFFER_BIT); glFinish();
     glNewList(1, GL_COMPILE); glEndList(); glCallList(1);
-    glStencilFunc(GL_ALWAYS, 0, 0);
+    glLogicOp(GL_COPY);
     CHECK(glGetError() == GL_NO_ERROR);
     CHECK(glGetString(GL_RENDERER) == NULL);
     v = 7; glGetIntegerv(GL_VIEWPORT, &v); CHECK(v == 7);
     OSMesaPixelStore(OSMESA_Y_UP, 0);
 
     /* refused requests */
-    CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL) == NULL);
+    CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 16, 0, NULL) == NULL);
     CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 16, NULL) == NULL);
     CHECK(OSMesaCreateContext(OSMESA_COLOR_INDEX, NULL) == NULL);
     CHECK(OSMesaCreateContextAttribs(core, NULL) == NULL);
@@ -99,16 +99,16 @@ int main(int argc, char **argv)
     CHECK(OSMesaGetProcAddress("glNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("OSMesaNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin);
-    CHECK(OSMesaGetProcAddress("glStencilFunc") != NULL);
+    CHECK(OSMesaGetProcAddress("glLogicOp") != NULL);
     ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK(ext && strstr(ext, "GL_WIN_phong_shading"));
     CHECK(gt_is_fastphong());
 
     /* an unimplemented entry point: GL_INVALID_OPERATION each time, one
      * line on stderr (difftest counts it) */
-    glStencilFunc(GL_ALWAYS, 0, 0);
+    glLogicOp(GL_COPY);
     CHECK(glGetError() == GL_INVALID_OPERATION);
-    glStencilFunc(GL_ALWAYS, 0, 0);
+    glLogicOp(GL_COPY);
     CHECK(glGetError() == GL_INVALID_OPERATION);
     CHECK(glGetError() == GL_NO_ERROR);
 

@@ -68,6 +68,10 @@ gl_tests = {
   # point, fastphong in float from the 8-bit colours; both round).
   # Fail: any pixel off by more than 2/255.
   'gl_fragment' : ['--fail', '2.5', '--failpercent', '0'],
+  # Stencil: the masks and counts are exact (the printed histograms must
+  # equal Mesa's); flat colours bit-exact, smooth ones within 1/255
+  # (Gouraud rounding, as gl_primitives).
+  'gl_stencil' : ['--fail', '1.5', '--failpercent', '0'],
   # Polygon offset: decals and a plane pushed back, see the measured figure.
   'gl_offset' : ['--fail', '1.5', '--failpercent', '0'],
   # Fog (linear, EXP, EXP2 on lit spheres, a perspective ground quad,
@@ -157,7 +161,7 @@ foreach quiet : ['0', '1']
        args : [difftest, '--prog', gl_only, '--lib', libosmesa_dir,
                '--compare', glcompare, '--log-dir', gl_log_dir,
                '--name', 'gl_fastphong_only' + quiet, '--no-mesa',
-               '--stderr-once', 'glStencilFunc is not implemented',
+               '--stderr-once', 'glLogicOp is not implemented',
                '--ours-env', 'FASTPHONG_QUIET=' + quiet],
        depends : [libosmesa, glcompare], suite : 'gl', timeout : 60)
 endforeach
