@@ -5,7 +5,8 @@
  * polygon modes, blending, the attribute stacks, queries, bad input and a
  * stack overflow; immediate-mode batches with repeats, a material change
  * and w != 1 inside a pair; evaluators; edge flags and clipped polygons in
- * line and point mode; wide lines and a large point over the edges; 16-bit and float images) with its pixels checked against
+ * line and point mode; wide lines and a large point over the edges; 16-bit and float images;
+ * stencil through wide lines, points and a resize) with its pixels checked against
  * hand-worked values. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -312,6 +313,54 @@ int main(void)
         OSMesaDestroyContext(c3);
         free(b16);
         free(bf);
+        CHECK(OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H), "back to RGBA");
+    }
+
+    /* stencil: a context with 8 bits, a 255-wide line and a large point
+     * over the edges through the test, a resize, reads off the edges */
+    {
+        unsigned char *sb = (unsigned char *)calloc(4 * W * H, 4), st[4 * W * H];
+        OSMesaContext c4 = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+        int k, bad = 0;
+        CHECK(c4 && OSMesaMakeCurrent(c4, sb, GL_UNSIGNED_BYTE, W, H), "stencil context");
+        glGetIntegerv(GL_STENCIL_BITS, iv);
+        CHECK(iv[0] == 8, "stencil bits %d", iv[0]);
+        glClearStencil(0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glEnable(GL_STENCIL_TEST);
+        glStencilFunc(GL_ALWAYS, 1 << 30, ~0u);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+        glRectf(-1, -1, 1, 1);
+        glRectf(-1, -1, 1, 1);
+        glStencilFunc(GL_EQUAL, 2, 0xff);
+        glLineWidth(255);
+        glBegin(GL_LINES); glVertex2f(-3, 0); glVertex2f(3, 0.1f); glEnd();
+        glLineWidth(1);
+        glPointSize(201);
+        glStencilFunc(GL_EQUAL, 3, 0xff);
+        glBegin(GL_POINTS); glVertex2f(0.99f, 0.99f); glEnd();
+        glPointSize(1);
+        memset(st, 0x77, sizeof st);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(-5, -5, W + 10, H + 10, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+        for (k = 0; k < (W + 10) * (H + 10); k++) {
+            int x = k % (W + 10) - 5, y = k / (W + 10) - 5;
+            int in = x >= 0 && y >= 0 && x < W && y < H;
+            if (in ? st[k] != 4 : st[k] != 0x77) bad++;
+        }
+        CHECK(glGetError() == GL_NO_ERROR && bad == 0, "stencil 4 everywhere: %d bad", bad);
+        CHECK(OSMesaMakeCurrent(c4, sb, GL_UNSIGNED_BYTE, 2 * W, 2 * H), "stencil resize");
+        glStencilFunc(GL_EQUAL, 0, 0xff);   /* the resized buffer starts at 0 */
+        glRectf(-1, -1, 1, 1);
+        /* the viewport stays W x H (GL: set at the first binding only) */
+        glReadPixels(W - 1, H - 1, 2, 2, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE, st);
+        CHECK(glGetError() == GL_NO_ERROR && st[0] == 1 && st[1] == 0 && st[2] == 0 && st[3] == 0,
+              "resized stencil %d %d %d %d", st[0], st[1], st[2], st[3]);
+        glReadPixels(0, 0, 1, 1, GL_STENCIL_INDEX, GL_FLOAT, st);
+        CHECK(glGetError() == GL_INVALID_ENUM, "stencil as float: not supported");
+        OSMesaDestroyContext(c4);
+        free(sb);
+        CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 9, 0, NULL) == NULL, "9 stencil bits refused");
         CHECK(OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H), "back to RGBA");
     }
 
