@@ -463,11 +463,17 @@ typedef struct fp_frame_stats {
                                      because they are small (tolerance on)  */
     uint64_t cycles;              /* pipeline model: machine cycles         */
     uint64_t cycles_unpipelined;  /* pipeline model: without overlap        */
-    uint64_t alpha_rejected;      /* covered pixels that passed the depth
-                                     test and failed the alpha test
-                                     (FP_ALPHA_TEST): covered ==
-                                     pixels_written + depth_rejected +
-                                     alpha_rejected                         */
+    uint64_t alpha_rejected;      /* covered pixels the alpha test dropped
+                                     (FP_ALPHA_TEST).  One that fails the
+                                     depth test too counts as
+                                     depth_rejected, unless the stencil
+                                     test is on: then the tests run in
+                                     GL's order, alpha, stencil, depth,
+                                     and the first to fail counts it       */
+    uint64_t stencil_rejected;    /* covered pixels the stencil test
+                                     dropped: covered == pixels_written +
+                                     depth_rejected + alpha_rejected +
+                                     stencil_rejected                      */
 } fp_frame_stats;
 
 typedef struct fp_triangle_stats {
@@ -495,9 +501,10 @@ typedef struct fp_triangle_stats {
                                     because of this triangle, when it
                                     shares the pipeline with the one
                                     before; <= cycles (lib/PIPELINE.md)   */
-    uint32_t alpha_rejected;  /* covered pixels that passed the depth test
-                                 and failed the alpha test: covered ==
-                                 written + depth_rejected + alpha_rejected */
+    uint32_t alpha_rejected;  /* covered pixels the alpha test dropped     */
+    uint32_t stencil_rejected;/* covered pixels the stencil test dropped:
+                                 covered == written + depth_rejected +
+                                 alpha_rejected + stencil_rejected         */
 } fp_triangle_stats;
 
 typedef void (*fp_triangle_stats_fn)(void *user, const fp_triangle_stats *s);

@@ -223,8 +223,8 @@ int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4], float
 /* The same with the stencil test on (f->stencil): fragment of depth d at
  * buffer index idx (colour px), depth-tested against fb->depth when
  * depth_on; updates the stencil and returns 1 when the colour was written
- * (the caller writes depth), 0 when dropped before the depth test, 2 when
- * the depth test failed. */
+ * (the caller writes depth), 0 when the alpha test dropped it, 3 when the
+ * stencil test did, 2 when the depth test failed. */
 int fp_fragment_pixel_stencil(const fp_fb *fb, size_t idx, uint8_t *px, const float c[4],
                               float fogc, uint32_t d, int depth_on);
 /* Fog (fragment.c): the fog coordinate's planes of a set-up triangle, for

@@ -423,7 +423,7 @@ int fp_fragment_pixel_stencil(const fp_fb *fb, size_t idx, uint8_t *px, const fl
     src[0] = fp_fb_unorm8(c[0]); src[1] = fp_fb_unorm8(c[1]);
     src[2] = fp_fb_unorm8(c[2]); src[3] = fp_fb_unorm8(c[3]);
     if (!pre_stencil(f, src, fogc)) return 0;
-    if (!stencil_pass(f, fb->stencil[idx])) { stencil_apply(f, fb->stencil + idx, 0); return 0; }
+    if (!stencil_pass(f, fb->stencil[idx])) { stencil_apply(f, fb->stencil + idx, 0); return 3; }
     if (depth_on && !fp_fb_depth_pass(fb->depth_func, d, fb->depth[idx])) {
         stencil_apply(f, fb->stencil + idx, 1);
         return 2;
@@ -519,7 +519,7 @@ static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inne
         uint32_t dep[FP_FRAG_SPAN_MAX];
         int n = s->n - done > FP_FRAG_SPAN_MAX ? FP_FRAG_SPAN_MAX : s->n - done, i;
         size_t row = (size_t)cur.y * fb->dstride;
-        uint32_t dropped = 0, zfailed = 0;
+        uint32_t dropped = 0, zfailed = 0, afailed = 0, sfailed = 0;
         fp_span piece = cur;
         for (i = 0; i < n; i++) {
             size_t x = (size_t)(cur.x + i * cur.dir);
@@ -537,9 +537,10 @@ static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inne
             if (!f->scratch[row + x]) continue;
             f->scratch[row + x] = 0;
             if (!pre_stencil(f, px, f->fog ? fog_coord(&cur, kc, kq, i) : 0.0f)) {
-                /* alpha test: dropped, stencil untouched */
+                afailed++;   /* alpha test: dropped, stencil untouched */
             } else if (!stencil_pass(f, *sp)) {
                 stencil_apply(f, sp, 0);
+                sfailed++;
             } else if (dm != FP_DM_OFF &&
                        !fp_fb_depth_pass(fb->depth_func, fb->depth[row + x], dep[i])) {
                 stencil_apply(f, sp, 1);
@@ -557,6 +558,8 @@ static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inne
         }
         t->st.written -= dropped;
         t->st.depth_rejected += zfailed;
+        t->st.alpha_rejected += afailed;
+        t->st.stencil_rejected += sfailed;
         advance(t, &cur, n);
         done += n;
     }

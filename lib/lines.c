@@ -62,6 +62,8 @@ static void fragment(fp_context *ctx, int x, int y, double z, const float c[4], 
         int r = fp_fragment_pixel_stencil(fb, idx, fb->color + (size_t)y * fb->stride + 4 * (size_t)x,
                                           c, fogc, d, (ctx->enables & FP_EN_DEPTH_TEST) != 0);
         if (r == 2) ctx->stats.depth_rejected++;
+        if (r == 0) ctx->stats.alpha_rejected++;
+        if (r == 3) ctx->stats.stencil_rejected++;
         if (r != 1) return;
     } else if ((ctx->enables & FP_EN_DEPTH_TEST) && !fp_fb_depth_pass(fb->depth_func, d, *zb)) {
         ctx->stats.depth_rejected++;

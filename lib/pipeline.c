@@ -148,7 +148,7 @@ static void pixel(fp_pipeline *pm)
     fp_tri *t = (fp_tri *)pm->t;
     fp_span s;
     uint32_t written = t->st.written, rejected = t->st.depth_rejected;
-    uint32_t arejected = t->st.alpha_rejected;
+    uint32_t arejected = t->st.alpha_rejected, srejected = t->st.stencil_rejected;
     int k;
     s.x = pm->x; s.y = pm->y; s.dir = 1; s.n = 1;
     s.z = pm->z.x; s.dz = 0;
@@ -158,6 +158,7 @@ static void pixel(fp_pipeline *pm)
     t->st.written = written;
     t->st.depth_rejected = rejected;
     t->st.alpha_rejected = arejected;
+    t->st.stencil_rejected = srejected;
     item(pm, 0, pm->cfg.fp_cycles, 1);
 }
 

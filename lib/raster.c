@@ -57,7 +57,7 @@
  * share pixels; within a tile triangles are drawn in submission order.
  * Visit counts of a triangle split over tiles differ from one traversal
  * of the whole box (each tile's traversal starts afresh); pixel counts
- * (covered, written, depth_rejected, alpha_rejected) are the same.
+ * (covered, written and the rejection counts) are the same.
  */
 #define _POSIX_C_SOURCE 200809L
 #include "context.h"
@@ -104,6 +104,7 @@ static void finish_stats(fp_context *ctx, fp_triangle_stats *st)
     fs->depth_rejected += st->depth_rejected;
     fs->pixels_written += st->written;
     fs->alpha_rejected += st->alpha_rejected;
+    fs->stencil_rejected += st->stencil_rejected;
     fs->cycles += st->cycles;
     fs->cycles_unpipelined += st->cycles_unpipelined;
     if (ctx->tri_cb) ctx->tri_cb(ctx->tri_user, st);
@@ -122,13 +123,14 @@ static void add_counts(fp_triangle_stats *d, const fp_triangle_stats *s)
     d->depth_rejected += s->depth_rejected;
     d->written += s->written;
     d->alpha_rejected += s->alpha_rejected;
+    d->stencil_rejected += s->stencil_rejected;
 }
 
 static void clear_counts(fp_triangle_stats *s)
 {
     s->covered = s->visited = s->visited_outside = s->rows = 0;
     s->vertical_moves = s->horizontal_moves = s->ref_outside = 0;
-    s->depth_rejected = s->written = s->alpha_rejected = 0;
+    s->depth_rejected = s->written = s->alpha_rejected = s->stencil_rejected = 0;
 }
 
 static void add_setup_counts(fp_frame_stats *d, const fp_frame_stats *s)
@@ -782,6 +784,7 @@ static void batch_deliver(fp_context *ctx, struct fp_raster *r, fp_batch *bt)
             fs->depth_rejected += s->depth_rejected;
             fs->pixels_written += s->written;
             fs->alpha_rejected += s->alpha_rejected;
+            fs->stencil_rejected += s->stencil_rejected;
         }
     }
     batch_reset(r, bt);

@@ -7,10 +7,11 @@
  *
  *  - a caller-owned colour buffer is surrounded by canaries and has padding
  *    at the end of each row (stride > 4*width): neither may ever change;
- *  - per-triangle statistics: covered == written + depth_rejected + alpha_rejected,
+ *  - per-triangle statistics: covered == written + the depth, alpha and
+ *    stencil rejections,
  *    visited_outside <= visited, a non-empty triangle's bbox lies in the
  *    buffer, indices increase;
- *  - frame statistics: covered == pixels_written + depth_rejected + alpha_rejected;
+ *  - frame statistics: the same sum;
  *  - the write counter: the sum of its counts equals the pixels written
  *    while it was installed;
  *  - invalid fp_context_create arguments return NULL with FP_INVALID_VALUE;
@@ -63,7 +64,8 @@ static const char *const op_names[OP_COUNT] = {
     "null_ctx", "quick_tri", "specular_mode", "tolerance", "polygon_mode",
     "polygon_offset", "line_width", "point_size", "edge_flag", "draw_edges",
     "clip_plane", "scissor", "color_mask", "blend_func", "alpha_func", "fog",
-    "enable2", "disable2", "resize", "threads", "simd", "pipeline", "finish"
+    "enable2", "disable2", "resize", "threads", "simd", "pipeline", "finish",
+    "stencil"
 };
 
 /* ---- failures ------------------------------------------------------------ */
@@ -244,9 +246,10 @@ static void get_stats(fz_state *s, fp_frame_stats *st)
 {
     memset(st, 0, sizeof *st);
     fp_get_stats(s->ctx, st);
-    FZ_CHECK(st->covered == st->pixels_written + st->depth_rejected + st->alpha_rejected,
-             "frame stats: covered != written + depth_rejected + alpha_rejected", st->covered,
-             st->pixels_written + st->depth_rejected + st->alpha_rejected);
+    FZ_CHECK(st->covered == st->pixels_written + st->depth_rejected + st->alpha_rejected +
+                            st->stencil_rejected,
+             "frame stats: covered != written + depth, alpha and stencil rejected", st->covered,
+             st->pixels_written + st->depth_rejected + st->alpha_rejected + st->stencil_rejected);
 }
 
 static void hash_stats(fz_state *s, const fp_frame_stats *st)
@@ -291,6 +294,8 @@ static void snapshot(fz_state *s)
     FZ_CHECK(depth != NULL, "fp_depth_buffer returned NULL", 0, 0);
     check_depth_range(s);
     hash_bytes(&s->hash, depth, (size_t)s->w * s->h * sizeof *depth);
+    if (fp_stencil_data(s->ctx))
+        hash_bytes(&s->hash, fp_stencil_data(s->ctx), (size_t)s->w * s->h);
     check_counter(s);
 }
 
@@ -301,9 +306,10 @@ static void tri_cb(void *user, const fp_triangle_stats *t)
     FZ_CHECK(s && s->ctx, "triangle callback with a bad user pointer", 0, 0);
     FZ_CHECK(s->cb_on, "triangle callback while uninstalled", 0, 0);
     FZ_CHECK(t != NULL, "triangle callback with NULL record", 0, 0);
-    FZ_CHECK(t->covered == t->written + t->depth_rejected + t->alpha_rejected,
-             "triangle stats: covered != written + depth_rejected + alpha_rejected", t->covered,
-             (uint64_t)t->written + t->depth_rejected + t->alpha_rejected);
+    FZ_CHECK(t->covered == t->written + t->depth_rejected + t->alpha_rejected +
+                           t->stencil_rejected,
+             "triangle stats: covered != written + depth, alpha and stencil rejected", t->covered,
+             (uint64_t)t->written + t->depth_rejected + t->alpha_rejected + t->stencil_rejected);
     FZ_CHECK(t->visited_outside <= t->visited, "triangle stats: visited_outside > visited",
              t->visited_outside, t->visited);
     if (t->covered) {
@@ -978,6 +984,28 @@ static void step_raster_state(fz_state *s, int op)
     }
     case OP_PIPELINE: op_pipeline(s); break;
     case OP_FINISH: fp_finish(c); break;
+    case OP_STENCIL: {
+        uint8_t how = rd_u8(r) % 5;
+        if (how == 0) {
+            fp_stencil_buffer(c, fz_stencil_bits[rd_u8(r) % FZ_N(fz_stencil_bits)]);
+            FZ_CHECK(fp_stencil_bits(c) == 0 || fp_stencil_bits(c) == 8,
+                     "fp_stencil_bits: not 0 or 8", fp_stencil_bits(c), 0);
+            FZ_CHECK((fp_stencil_bits(c) != 0) == (fp_stencil_data(c) != NULL),
+                     "fp_stencil_data disagrees with fp_stencil_bits", fp_stencil_bits(c), 0);
+        } else if (how == 1) {
+            fp_enum f = rd_enum(r, fz_depth_funcs);
+            int ref = rd_int(r);
+            fp_stencil_func(c, f, ref, rd_u32(r));
+        } else if (how == 2) {
+            fp_enum a = rd_enum(r, fz_stencil_ops), b = rd_enum(r, fz_stencil_ops);
+            fp_stencil_op(c, a, b, rd_enum(r, fz_stencil_ops));
+        } else if (how == 3) {
+            fp_stencil_mask(c, rd_u32(r));
+        } else {
+            fp_clear_stencil(c, rd_int(r));
+        }
+        break;
+    }
     default: break;
     }
 }

@@ -124,6 +124,9 @@ enum fz_op {
     OP_SIMD,            /* enum level (a variant may force scalar)         */
     OP_PIPELINE,        /* byte: 0 off, 1 defaults, 2 + 8 bytes of costs   */
     OP_FINISH,
+    OP_STENCIL,         /* byte: 0 buffer (byte bits selector), 1 func
+                           (enum, int ref, raw u32 mask), 2 op (3 enums),
+                           3 mask (raw u32), 4 clear value (int)           */
     OP_COUNT
 };
 
@@ -259,6 +262,11 @@ static const fp_enum fz_fog_pnames[] = {
     FP_FOG_MODE, 0x0B61 /* GL_FOG_INDEX */, 0
 };
 static const fp_enum fz_fog_modes[] = { FP_LINEAR, FP_EXP, FP_EXP2, 0x2600 };
+static const fp_enum fz_stencil_ops[] = {
+    FP_KEEP, FP_FACTOR_ZERO, FP_REPLACE, FP_INCR, FP_DECR, FP_INVERT, FP_KEEP,
+    FP_INCR, 0x8507 /* GL_INCR_WRAP */, 0x1E04
+};
+static const int fz_stencil_bits[] = { 8, 0, 8, 4, 16, -1 };
 static const fp_enum fz_simd_levels[] = {
     FP_SIMD_AUTO, FP_SIMD_SCALAR, FP_SIMD_SSE2, FP_SIMD_AVX2, FP_SIMD_SCALAR,
     0x8F54, 0

@@ -303,6 +303,27 @@ static void seed_context_state(void)
     write_counter(0); resize(64, 64); quick_tri(28, FP_TRIANGLES);
     op(OP_RESIZE); u8(255); i32(0); u8(0);          /* 0 x 1: invalid */
     op(OP_RESIZE); u8(255); i32(FP_MAX_SIZE + 1); u8(255); i32(-5);
+    /* stencil: a buffer, a mask drawn, geometry through it, a resize */
+    op(OP_STENCIL); u8(0); u8(0);
+    op(OP_STENCIL); u8(4); i32(3); clear(4);
+    op(OP_ENABLE2); EN(fz_caps2, 0x0B90);
+    op(OP_STENCIL); u8(1); EN(fz_depth_funcs, FP_ALWAYS); i32(1); u32(0xffu);
+    op(OP_STENCIL); u8(2); EN(fz_stencil_ops, FP_KEEP); EN(fz_stencil_ops, FP_INCR);
+    EN(fz_stencil_ops, FP_REPLACE);
+    quick_tri(30, FP_TRIANGLES);
+    op(OP_STENCIL); u8(1); EN(fz_depth_funcs, FP_EQUAL); i32(1); u32(0xffu);
+    op(OP_STENCIL); u8(2); EN(fz_stencil_ops, FP_INVERT); EN(fz_stencil_ops, FP_DECR);
+    EN(fz_stencil_ops, FP_INCR);
+    op(OP_STENCIL); u8(3); u32(0x0fu);
+    enable2(FP_ALPHA_TEST); alpha_func(FP_GREATER, 0.25f);
+    quick_tri(31, FP_QUADS); quick_tri(32, FP_TRIANGLE_FAN);
+    polygon_mode(FP_FRONT_AND_BACK, FP_LINE); quick_tri(33, FP_POLYGON);
+    polygon_mode(FP_FRONT_AND_BACK, FP_FILL); disable2(FP_ALPHA_TEST);
+    resize(33, 21); clear(4); quick_tri(34, FP_TRIANGLES);
+    op(OP_STENCIL); u8(0); u8(4);                   /* 16 bits: invalid */
+    op(OP_STENCIL); u8(2); EN(fz_stencil_ops, 0x8507); EN(fz_stencil_ops, FP_KEEP);
+    EN(fz_stencil_ops, FP_KEEP);
+    op(OP_STENCIL); u8(0); u8(1); quick_tri(35, FP_TRIANGLES);
     create(20, 12, CF_CALLER_BUFFER); resize(30, 30); /* refused: caller's */
     quick_tri(29, FP_TRIANGLES);
     get_stats(); get_error(0);
