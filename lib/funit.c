@@ -308,6 +308,93 @@ static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
     }
 }
 
+/* Exact Phong at one pixel when no colour material, local viewer or spot
+ * light is in play (what the SIMD spans take too): lighting.h's
+ * fp_light_eval_inline with those branches known, the same operations in
+ * the same order, so the same bits. */
+static FP_ALWAYS_INLINE void shade_phong_plain(const fp_shade *sh, const fp_reg *lin,
+                                               int persp, float rgba[4])
+{
+    const fp_lightset *ls = sh->ls;
+    const fp_material *m = &sh->mat;
+    float n[3], p[3] = { 0, 0, 0 }, l2, r, g, b;
+    int i;
+    n[0] = fp_reg_f(lin[sh->lin_n]);
+    n[1] = fp_reg_f(lin[sh->lin_n + 1]);
+    n[2] = fp_reg_f(lin[sh->lin_n + 2]);
+    l2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    if (l2 > 0.0f) {
+        float s = 1.0f / sqrtf(l2);
+        n[0] *= s; n[1] *= s; n[2] *= s;
+    }
+    if (sh->lin_p >= 0) attr(lin, sh->lin_p, 3, sh->lin_q, persp, p);
+    r = m->emission[0] + m->ambient[0] * ls->global_ambient[0];
+    g = m->emission[1] + m->ambient[1] * ls->global_ambient[1];
+    b = m->emission[2] + m->ambient[2] * ls->global_ambient[2];
+    for (i = 0; i < ls->n; i++) {
+        const fp_light_eye *l = &ls->l[i];
+        float L[3], H[3], att = 1.0f, nl;
+        if (l->positional) {
+            float d2, d;
+            L[0] = l->pos[0] - p[0];
+            L[1] = l->pos[1] - p[1];
+            L[2] = l->pos[2] - p[2];
+            d2 = fp_dot3(L, L);
+            d = sqrtf(d2);
+            if (d > 0.0f) { L[0] /= d; L[1] /= d; L[2] /= d; }
+            if (l->attenuated) {
+                float den = l->k0 + l->k1 * d + l->k2 * d2;
+                att = den > 0.0f ? 1.0f / den : 0.0f;
+            }
+            H[0] = L[0]; H[1] = L[1]; H[2] = L[2] + 1.0f;
+            fp_normalize3(H);
+            if (att == 0.0f) continue;
+        } else {
+            L[0] = l->pos[0]; L[1] = l->pos[1]; L[2] = l->pos[2];
+            H[0] = l->halfway[0]; H[1] = l->halfway[1]; H[2] = l->halfway[2];
+        }
+        nl = fp_dot3(n, L);
+        r += att * m->ambient[0] * l->ambient[0];
+        g += att * m->ambient[1] * l->ambient[1];
+        b += att * m->ambient[2] * l->ambient[2];
+        if (nl > 0.0f) {
+            float nh = fp_dot3(n, H), sp;
+            r += att * nl * m->diffuse[0] * l->diffuse[0];
+            g += att * nl * m->diffuse[1] * l->diffuse[1];
+            b += att * nl * m->diffuse[2] * l->diffuse[2];
+            sp = nh > 0.0f ? fp_powf(nh, m->shininess) : 0.0f;
+            if (sp > 0.0f) {
+                r += att * sp * m->specular[0] * l->specular[0];
+                g += att * sp * m->specular[1] * l->specular[1];
+                b += att * sp * m->specular[2] * l->specular[2];
+            }
+        }
+    }
+    rgba[0] = fp_clamp01(r);
+    rgba[1] = fp_clamp01(g);
+    rgba[2] = fp_clamp01(b);
+    rgba[3] = fp_clamp01(m->diffuse[3]);
+}
+
+/* A one-pixel exact-Phong span under LESS without a write counter and
+ * with shade_phong_plain's conditions: the depth test and, when it passes,
+ * the pixel, without span_body's set-up and stepping. */
+static FP_ALWAYS_INLINE void phong_pixel(const fp_fb *fb, fp_tri *t, const fp_span *s)
+{
+    uint32_t *zb = fb->depth + (size_t)s->y * fb->dstride + (size_t)s->x;
+    const uint32_t d = fp_fb_depth(s->z, t->zlo, t->zhi);
+    if (d < *zb) {
+        float c[4];
+        shade_phong_plain(&t->sh, s->lin, t->sh.persp, c);
+        fp_fb_write(fb->color + (size_t)s->y * fb->stride + 4 * (size_t)s->x,
+                    c[0], c[1], c[2], c[3]);
+        *zb = d;
+        t->st.written++;
+    } else {
+        t->st.depth_rejected++;
+    }
+}
+
 static FP_ALWAYS_INLINE void shade_fast(const fp_shade *sh, const fp_reg *lin,
                                         const fp_reg *qf, int nquad, int persp,
                                         float rgba[4])
@@ -388,6 +475,11 @@ static FP_ALWAYS_INLINE void span_body(const fp_fb *fb, fp_tri *t, fp_span *s,
 
     if (kind_c == FP_SK_LINEAR && persp_c >= 0 && (dm_c == FP_DM_LESS || dm_c == FP_DM_OFF)) {
         span_linear(fb, t, s, persp_c, dm_c);
+        return;
+    }
+    if (kind_c == FP_SK_PHONG && dm_c == FP_DM_LESS && s->n == 1 && !wc && !sh->cm &&
+        !sh->ls->local_viewer && !sh->ls->any_spot) {
+        phong_pixel(fb, t, s);
         return;
     }
     for (i = 0; i < s->n; i++) {
