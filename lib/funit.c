@@ -308,8 +308,9 @@ static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
     }
 }
 
-/* Exact Phong at one pixel when no colour material, local viewer or spot
- * light is in play (what the SIMD spans take too): lighting.h's
+/* Exact Phong at a pixel of the exact-Phong span (span_body, phong_pixel)
+ * when no colour material, local viewer or spot light is in play (what the
+ * SIMD spans take too): lighting.h's
  * fp_light_eval_inline with those branches known, the same operations in
  * the same order, so the same bits. */
 static FP_ALWAYS_INLINE void shade_phong_plain(const fp_shade *sh, const fp_reg *lin,
@@ -469,6 +470,8 @@ static FP_ALWAYS_INLINE void span_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     uint32_t *wc = fb->counter ? fb->counter + (size_t)s->y * fb->dstride + (size_t)s->x
                                : NULL;
     const int nlin = t->nlin, nquad = KEY(nquad_c, t->nquad);
+    const int plain = kind_c == FP_SK_PHONG && !sh->cm && !sh->ls->local_viewer &&
+                      !sh->ls->any_spot;
     fp_reg z = s->z;
     uint32_t rejected = 0, written = 0;
     int i, k;
@@ -477,8 +480,7 @@ static FP_ALWAYS_INLINE void span_body(const fp_fb *fb, fp_tri *t, fp_span *s,
         span_linear(fb, t, s, persp_c, dm_c);
         return;
     }
-    if (kind_c == FP_SK_PHONG && dm_c == FP_DM_LESS && s->n == 1 && !wc && !sh->cm &&
-        !sh->ls->local_viewer && !sh->ls->any_spot) {
+    if (kind_c == FP_SK_PHONG && dm_c == FP_DM_LESS && s->n == 1 && !wc && plain) {
         phong_pixel(fb, t, s);
         return;
     }
@@ -494,6 +496,8 @@ static FP_ALWAYS_INLINE void span_body(const fp_fb *fb, fp_tri *t, fp_span *s,
             } else {
                 float c[4];
                 if (kind == FP_SK_LINEAR) attr(s->lin, sh->lin_c, 4, sh->lin_q, persp, c);
+                else if (kind == FP_SK_PHONG && kind_c == FP_SK_PHONG && plain)
+                    shade_phong_plain(sh, s->lin, persp, c);
                 else if (kind == FP_SK_PHONG) shade_phong(sh, s->lin, persp, c);
                 else shade_fast(sh, s->lin, s->qf, nquad, persp, c);
                 fp_fb_write(px, c[0], c[1], c[2], c[3]);
