@@ -202,8 +202,12 @@ void fp_fogfv(fp_context *ctx, fp_enum pname, const float *params)
         }
     switch (pname) {
     case FP_FOG_MODE: {
-        fp_enum m = (fp_enum)params[0];
-        if ((float)m != params[0] || (m != FP_LINEAR && m != FP_EXP && m != FP_EXP2)) {
+        /* compared as floats: converting a value outside fp_enum's range
+         * first would be undefined */
+        const float v = params[0];
+        const fp_enum m = v == (float)FP_LINEAR ? FP_LINEAR :
+                          v == (float)FP_EXP ? FP_EXP : v == (float)FP_EXP2 ? FP_EXP2 : 0;
+        if (!m) {
             fp_set_error(ctx, FP_INVALID_ENUM, "fp_fogfv: bad fog mode %g", params[0]);
             return;
         }

@@ -335,6 +335,17 @@ int main(void)
     }
     fp_fogf(c, FP_FOG_MODE, 5);
     CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_fogf(c, FP_FOG_MODE, -26.6f);          /* outside fp_enum's range */
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_fogf(c, FP_FOG_MODE, 1e30f);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_fogf(c, FP_FOG_MODE, (float)FP_LINEAR + 0.5f);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    {
+        float v[4];
+        fp_get_fogfv(c, FP_FOG_MODE, v);
+        CHECK(v[0] == (float)FP_EXP);         /* unchanged */
+    }
     fp_fogf(c, FP_FOG_DENSITY, -1);
     CHECK(fp_get_error(c) == FP_INVALID_VALUE);
     fp_fogf(c, FP_FOG_COLOR, 1);
