@@ -5,7 +5,7 @@
 
 # name : timeout (s); each is test_NAME.c, linked with the public library
 api_tests = {
-  'coverage' : 90,
+  'coverage' : 120,   # 11.9 s in the normal build on a 2-core AMD EPYC VM (13% of 90)
   'bad_input' : 30,
   'depth_ties' : 30,
   'unorm8' : 30,
