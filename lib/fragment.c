@@ -504,6 +504,19 @@ static void advance(const fp_tri *t, fp_span *s, int n)
     }
 }
 
+/* The destination colour and depth of the next n pixels of span s. */
+static void save_piece(const fp_fb *fb, const fp_span *s, int n,
+                       uint8_t col[][4], uint32_t *dep)
+{
+    size_t row = (size_t)s->y * fb->dstride;
+    int i;
+    for (i = 0; i < n; i++) {
+        size_t x = (size_t)(s->x + i * s->dir);
+        memcpy(col[i], fb->color + (size_t)s->y * fb->stride + 4 * x, 4);
+        dep[i] = fb->depth[row + x];
+    }
+}
+
 /* fp_fragment_span with the stencil test on (header). */
 static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inner)
 {
@@ -525,11 +538,7 @@ static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inne
         size_t row = (size_t)cur.y * fb->dstride;
         uint32_t dropped = 0, zfailed = 0, afailed = 0, sfailed = 0;
         fp_span piece = cur;
-        for (i = 0; i < n; i++) {
-            size_t x = (size_t)(cur.x + i * cur.dir);
-            memcpy(col[i], fb->color + (size_t)cur.y * fb->stride + 4 * x, 4);
-            dep[i] = fb->depth[row + x];
-        }
+        save_piece(fb, &cur, n, col, dep);
         piece.n = n;
         t->sh.dm = FP_DM_GENERIC;   /* every covered pixel written */
         inner(&tmp, t, &piece);
@@ -589,11 +598,7 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
         size_t row = (size_t)cur.y * fb->dstride;
         uint32_t rejected = 0;
         fp_span piece = cur;
-        for (i = 0; i < n; i++) {
-            size_t x = (size_t)(cur.x + i * cur.dir);
-            memcpy(col[i], fb->color + (size_t)cur.y * fb->stride + 4 * x, 4);
-            dep[i] = fb->depth[row + x];
-        }
+        save_piece(fb, &cur, n, col, dep);
         piece.n = n;
         inner(&tmp, t, &piece);
         for (i = 0; i < n; i++) {

@@ -284,10 +284,11 @@ static FP_ALWAYS_INLINE void attr(const fp_reg *lin, int first, int n, int qreg,
     }
 }
 
-static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
-                                         int persp, float rgba[4])
+/* The pixel's unit normal and eye position from its registers. */
+static FP_ALWAYS_INLINE void pixel_normal_pos(const fp_shade *sh, const fp_reg *lin,
+                                              int persp, float n[3], float p[3])
 {
-    float n[3], p[3] = { 0, 0, 0 }, l2;
+    float l2;
     n[0] = fp_reg_f(lin[sh->lin_n]);
     n[1] = fp_reg_f(lin[sh->lin_n + 1]);
     n[2] = fp_reg_f(lin[sh->lin_n + 2]);
@@ -297,6 +298,13 @@ static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
         n[0] *= s; n[1] *= s; n[2] *= s;
     }
     if (sh->lin_p >= 0) attr(lin, sh->lin_p, 3, sh->lin_q, persp, p);
+}
+
+static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
+                                         int persp, float rgba[4])
+{
+    float n[3], p[3] = { 0, 0, 0 };
+    pixel_normal_pos(sh, lin, persp, n, p);
     if (sh->cm) {
         fp_material m = sh->mat;
         float c[4];
@@ -318,17 +326,9 @@ static FP_ALWAYS_INLINE void shade_phong_plain(const fp_shade *sh, const fp_reg 
 {
     const fp_lightset *ls = sh->ls;
     const fp_material *m = &sh->mat;
-    float n[3], p[3] = { 0, 0, 0 }, l2, r, g, b;
+    float n[3], p[3] = { 0, 0, 0 }, r, g, b;
     int i;
-    n[0] = fp_reg_f(lin[sh->lin_n]);
-    n[1] = fp_reg_f(lin[sh->lin_n + 1]);
-    n[2] = fp_reg_f(lin[sh->lin_n + 2]);
-    l2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-    if (l2 > 0.0f) {
-        float s = 1.0f / sqrtf(l2);
-        n[0] *= s; n[1] *= s; n[2] *= s;
-    }
-    if (sh->lin_p >= 0) attr(lin, sh->lin_p, 3, sh->lin_q, persp, p);
+    pixel_normal_pos(sh, lin, persp, n, p);
     r = m->emission[0] + m->ambient[0] * ls->global_ambient[0];
     g = m->emission[1] + m->ambient[1] * ls->global_ambient[1];
     b = m->emission[2] + m->ambient[2] * ls->global_ambient[2];
