@@ -7,7 +7,9 @@
 # Environment:
 #   FUZZ_SECONDS   total fuzzing time (default 60)
 #   FUZZ_JOBS      parallel fuzzing processes (default 1); each runs the
-#                  whole FUZZ_SECONDS
+#                  whole FUZZ_SECONDS, on the same corpus directory, with its
+#                  own seed; a failed job's log tail is printed
+#   FUZZ_BUILD_JOBS  compiler processes for the harness (default: CPUs)
 #   CC             clang to use (default: clang, else clang-14)
 #   FUZZ_ARGS      extra libFuzzer arguments
 #   FUZZ_ROOT      source tree whose include/ and lib/ are fuzzed (default:
@@ -33,12 +35,27 @@ fi
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 
-echo "run-fuzz: building $out/fuzz_api with $CC"
-# shellcheck disable=SC2086
-"$CC" -g -O1 -std=c99 -fsanitize=fuzzer,address,undefined \
-    -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
-    -I "$src/include" -I "$src/lib" \
-    "$src"/lib/*.c "$here/fuzz_api.c" -lm -o "$out/fuzz_api"
+# Each source is compiled by its own process, FUZZ_BUILD_JOBS at a time
+# (default: the number of CPUs), then linked: one clang command for all of
+# them compiles serially (27 s of wall time on 2 cores instead of 14).
+build_jobs=${FUZZ_BUILD_JOBS:-$(getconf _NPROCESSORS_ONLN 2>/dev/null || echo 1)}
+echo "run-fuzz: building $out/fuzz_api with $CC ($build_jobs jobs)"
+rm -rf "$out/obj"
+mkdir -p "$out/obj"
+export CC src out
+# the object of lib/x.c is obj/x.o, of tests/fuzz/fuzz_api.c obj/fuzz_api.o
+# shellcheck disable=SC2016
+if ! printf '%s\n' "$src"/lib/*.c "$here/fuzz_api.c" |
+    xargs -P "$build_jobs" -I '{}' sh -c '
+        f=$1; o=$out/obj/$(basename "$f" .c).o
+        "$CC" -c -g -O1 -std=c99 -fsanitize=fuzzer,address,undefined \
+            -fno-sanitize-recover=undefined -fno-omit-frame-pointer \
+            -I "$src/include" -I "$src/lib" "$f" -o "$o"' sh '{}'
+then
+    echo "run-fuzz: FAILED: compiling the harness"
+    exit 1
+fi
+"$CC" -g -fsanitize=fuzzer,address,undefined "$out"/obj/*.o -lm -o "$out/fuzz_api"
 
 rm -rf "$out/corpus"
 mkdir -p "$out/corpus" "$out/artifacts"
@@ -76,7 +93,12 @@ while [ "$j" -lt "$jobs" ]; do
     fi
     if [ "$jobs" -gt 1 ]; then
         echo "---- job $j (status $rc):"
-        grep -E '^(#[0-9]+.*DONE|stat::|Done [0-9]+ runs|==[0-9]+==ERROR|SUMMARY)' "$out/fuzz-$j.log" || true
+        if [ "$rc" -ne 0 ]; then
+            # the report of a failed job: its sanitizer or libFuzzer message
+            tail -n 80 "$out/fuzz-$j.log"
+        else
+            grep -E '^(#[0-9]+.*DONE|stat::|Done [0-9]+ runs)' "$out/fuzz-$j.log" || true
+        fi
     fi
     j=$((j + 1))
 done
