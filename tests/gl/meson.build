@@ -10,11 +10,11 @@
 # failing comparison leaves both images and the difference (PNG) in
 # BUILD/meson-logs/gl/NAME/.
 # Without Mesa or images: the layer linked straight to our libOSMesa, so
-# that the sanitizer build runs it too (.ci/run runs the suite 'gl' there,
-# where only this test exists).
+# that the sanitizer build runs it too (.ci/run's ASan+UBSan stage runs
+# the suite 'sanitize': this test, not the comparisons with Mesa).
 if have_gl and cc.has_header('GL/osmesa.h')
   gl_sanitize = executable('gl_sanitize', 'gl_sanitize.c', link_with : libosmesa)
-  test('gl_sanitize', gl_sanitize, suite : 'gl', timeout : 30)
+  test('gl_sanitize', gl_sanitize, suite : ['gl', 'sanitize'], timeout : 30)
 endif
 
 osmesa_sys = dependency('osmesa', required : false)
