@@ -59,8 +59,11 @@ static inline long fpt_range(fpt_rng *r, long lo, long hi) /* [lo,hi] */
  * tests/README.md).  A positive number, 1 when unset: the full size, which
  * every normal build runs.  CI's sanitizer stage sets it below 1 (.ci/run).
  * A heavy test multiplies only the NUMBER of its random cases by it, through
- * fpt_scaled(); fixed cases, kinds of case, traversals, modes and every
- * assertion stay the same at any scale.  Values above 1 run more cases
+ * fpt_scaled(), or, where its cases are the product of several factors,
+ * runs fewer combinations that still take every value of every factor
+ * (test_threads: each mode and traversal at each thread count); fixed
+ * cases, kinds of case, traversals, modes and every assertion stay the
+ * same at any scale.  Values above 1 run more cases
  * (a longer soak).  An unparsable or non-positive value is an error (exit 2),
  * so a typo cannot silently shrink a test. */
 static inline double fpt_scale(void)

@@ -24,6 +24,10 @@
  * FPT_QUICK=1 (the ThreadSanitizer build in .ci/run) keeps two modes,
  * Gouraud and error-bounded fast Phong, and of the indexed calls the ones
  * with a NaN vertex at 2 and 3 threads.
+ * FASTPHONG_TEST_SCALE below 1 (the ASan+UBSan build in .ci/run) compares
+ * each scene, mode, traversal and state-change variant with one of the
+ * three thread counts instead of all three, in rotation, so that every
+ * mode and every traversal still runs at 2, 3 and 8 threads.
  */
 #include "fastphong.h"
 #include "scene.h"
@@ -167,6 +171,7 @@ static void scene_case(const char *name, const fp_scene *sc, int w, int h, int a
                 for (k = 0; k < 3; k++) {
                     image many;
                     char what[160];
+                    if (fpt_scale() < 1.0 && k != (si + ti + c) % 3) continue;
                     snprintf(what, sizeof what, "%s %s %s%s, %d threads", name, shade_names[si],
                              trav_names[ti], c ? " with state changes" : "", counts[k]);
                     render(sc, w, h, si, ti, counts[k], c, &many);
