@@ -210,6 +210,94 @@ static int distinct_colours(fp_context *ctx)
     return n;
 }
 
+/* Totals over the renders, for the final assertions. */
+static struct {
+    long renders, identical, fast_named, total_written;
+    int min_colours;
+} T = { 0, 0, 0, 0, 1 << 30 };
+
+/* Render the scene in state c with and without fast paths and compare. */
+static void check_config(fp_context *fast, fp_context *gen, const config *cf)
+{
+    config c = *cf;
+    fp_frame_stats sf, sg;
+    const char *nf, *ng;
+    int common, persp = c.persp, cm = c.cm, two = c.two, lights = c.lights, spec = c.spec,
+        vq = c.vertex_quad;
+    size_t bytes = (size_t)IW * IH * 4;
+
+    set_state(fast, &c);
+    set_state(gen, &c);
+    fp_reset_stats(fast);
+    fp_reset_stats(gen);
+    draw_scene(fast);
+    draw_scene(gen);
+    T.renders++;
+    FPT_CHECK(fp_get_error(fast) == FP_NO_ERROR && fp_get_error(gen) == FP_NO_ERROR,
+              "GL error in %s", shade_name(c.shade, c.lit));
+
+    nf = fp_current_span_name(fast);
+    ng = fp_current_span_name(gen);
+    common = c.depth == 1 || (c.depth == 0 && (c.shade == FP_FLAT || c.shade == FP_SMOOTH ||
+                                               !c.lit));
+    if (common) {
+        /* white box: both the affine and the perspective entry */
+        const fp_derived *d = &fast->derived;
+        int s = d->spec[0];
+        FPT_CHECK(strcmp(nf, "generic") != 0 && strcmp(d->span[0][s]->name, "generic") != 0 &&
+                  strcmp(d->span[1][s]->name, "generic") != 0,
+                  "%s depth %s: fast context uses %s / %s / %s", shade_name(c.shade, c.lit),
+                  depth_names[c.depth], nf, d->span[0][s]->name, d->span[1][s]->name);
+        T.fast_named++;
+    }
+    FPT_CHECK(strcmp(ng, "generic") == 0 && strcmp(gen->derived.span[0][0]->name, "generic") == 0 &&
+              strcmp(gen->derived.span[1][1]->name, "generic") == 0,
+              "fast paths disabled but span %s", ng);
+
+    fp_get_stats(fast, &sf);
+    fp_get_stats(gen, &sg);
+    {
+        int same_c = memcmp(fp_color_buffer(fast, NULL, NULL, NULL),
+                            fp_color_buffer(gen, NULL, NULL, NULL), bytes) == 0;
+        int same_z = memcmp(fp_depth_buffer(fast), fp_depth_buffer(gen),
+                            (size_t)IW * IH * sizeof(uint32_t)) == 0;
+        int same_s = sf.pixels_written == sg.pixels_written &&
+                     sf.depth_rejected == sg.depth_rejected && sf.covered == sg.covered &&
+                     sf.visited == sg.visited &&
+                     sf.fastphong_fallbacks == sg.fastphong_fallbacks;
+        int ncol = distinct_colours(fast);
+        if (!(same_c && same_z && same_s)) {
+            int i, diff = 0;
+            const uint8_t *a = fp_color_buffer(fast, NULL, NULL, NULL);
+            const uint8_t *b = fp_color_buffer(gen, NULL, NULL, NULL);
+            for (i = 0; i < IW * IH * 4; i++) diff += a[i] != b[i];
+            fprintf(stderr, "%s depth %s persp %d cm %d two %d lights %d spec %d vq %d "
+                    "(span %s): colour %s (%d bytes differ), depth %s, stats %s\n",
+                    shade_name(c.shade, c.lit), depth_names[c.depth], persp, cm, two,
+                    lights, spec, vq, nf, same_c ? "same" : "DIFFERENT", diff,
+                    same_z ? "same" : "DIFFERENT", same_s ? "same" : "DIFFERENT");
+        } else {
+            T.identical++;
+        }
+        FPT_CHECK(same_c && same_z && same_s, "fast and generic images differ");
+        FPT_CHECK(sf.pixels_written > 4000, "%s depth %s: only %llu pixels written",
+                  shade_name(c.shade, c.lit), depth_names[c.depth],
+                  (unsigned long long)sf.pixels_written);
+        if (ncol < T.min_colours) T.min_colours = ncol;
+        if (ncol < 16)
+            fprintf(stderr, "few colours (%d): %s depth %s persp %d cm %d two %d lights %d "
+                    "spec %d\n", ncol, shade_name(c.shade, c.lit), depth_names[c.depth],
+                    persp, cm, two, lights, spec);
+        T.total_written += (long)sf.pixels_written;
+    }
+}
+
+/* The states: the product of shading, depth, projection, specular and
+ * fast Phong about the vertex (what fp_choose_span is keyed on) with the
+ * lighting variants (colour material, two-sided, one light or four) that
+ * apply.  Below FASTPHONG_TEST_SCALE 1 each state of the span key runs
+ * with one of its lighting variants, in rotation per shading, so that
+ * every span function still runs and every shading meets every variant. */
 int main(void)
 {
     static const fp_enum shades[] = { FP_FLAT, FP_FLAT, FP_SMOOTH, FP_SMOOTH, FP_PHONG,
@@ -217,101 +305,45 @@ int main(void)
     static const int shade_lit[] = { 1, 0, 1, 0, 1, 1 };
     fp_context *fast = fp_context_create(NULL, IW, IH, 0, NULL);
     fp_context *gen = fp_context_create(NULL, IW, IH, 0, NULL);
-    int si, depth, persp, cm, two, lights, spec, vq;
-    long renders = 0, identical = 0, fast_named = 0, total_written = 0;
-    int min_colours = 1 << 30;
+    int si, depth, persp, cm, two, lights, spec, vq, reduced = fpt_scale() < 1.0;
+    long rotation[6] = { 0 };
+    long keys = 0;
 
     fp_set_fast_paths(gen, 0);
     for (si = 0; si < 6; si++)
         for (depth = 0; depth < 5; depth++)
             for (persp = 0; persp < 2; persp++)
-                for (cm = 0; cm < 2; cm++)
-                    for (two = 0; two < 2; two++)
-                        for (lights = 1; lights <= 4; lights += 3)
-                            for (spec = 0; spec < 2; spec++)
-                                for (vq = 0; vq < 2; vq++) {
-        config c;
-        fp_frame_stats sf, sg;
-        const char *nf, *ng;
-        int common;
-        size_t bytes = (size_t)IW * IH * 4;
+                for (spec = 0; spec < 2; spec++)
+                    for (vq = 0; vq < 2; vq++) {
+        config v[8];
+        int nv = 0, i;
         /* prune: variations that do not apply */
         if (vq && shades[si] != FP_FASTPHONG) continue;
-        if (!shade_lit[si] && (lights > 1 || spec || two)) continue;
+        if (!shade_lit[si] && spec) continue;
         if (spec && shades[si] == FP_FLAT) continue;
-        c.shade = shades[si]; c.lit = shade_lit[si]; c.depth = depth; c.persp = persp;
-        c.cm = cm; c.two = two; c.lights = lights; c.spec = spec; c.vertex_quad = vq;
-
-        set_state(fast, &c);
-        set_state(gen, &c);
-        fp_reset_stats(fast);
-        fp_reset_stats(gen);
-        draw_scene(fast);
-        draw_scene(gen);
-        renders++;
-        FPT_CHECK(fp_get_error(fast) == FP_NO_ERROR && fp_get_error(gen) == FP_NO_ERROR,
-                  "GL error in %s", shade_name(c.shade, c.lit));
-
-        nf = fp_current_span_name(fast);
-        ng = fp_current_span_name(gen);
-        common = c.depth == 1 || (c.depth == 0 && (c.shade == FP_FLAT || c.shade == FP_SMOOTH ||
-                                                   !c.lit));
-        if (common) {
-            /* white box: both the affine and the perspective entry */
-            const fp_derived *d = &fast->derived;
-            int s = d->spec[0];
-            FPT_CHECK(strcmp(nf, "generic") != 0 && strcmp(d->span[0][s]->name, "generic") != 0 &&
-                      strcmp(d->span[1][s]->name, "generic") != 0,
-                      "%s depth %s: fast context uses %s / %s / %s", shade_name(c.shade, c.lit),
-                      depth_names[c.depth], nf, d->span[0][s]->name, d->span[1][s]->name);
-            fast_named++;
-        }
-        FPT_CHECK(strcmp(ng, "generic") == 0 && strcmp(gen->derived.span[0][0]->name, "generic") == 0 &&
-                  strcmp(gen->derived.span[1][1]->name, "generic") == 0,
-                  "fast paths disabled but span %s", ng);
-
-        fp_get_stats(fast, &sf);
-        fp_get_stats(gen, &sg);
-        {
-            int same_c = memcmp(fp_color_buffer(fast, NULL, NULL, NULL),
-                                fp_color_buffer(gen, NULL, NULL, NULL), bytes) == 0;
-            int same_z = memcmp(fp_depth_buffer(fast), fp_depth_buffer(gen),
-                                (size_t)IW * IH * sizeof(uint32_t)) == 0;
-            int same_s = sf.pixels_written == sg.pixels_written &&
-                         sf.depth_rejected == sg.depth_rejected && sf.covered == sg.covered &&
-                         sf.visited == sg.visited &&
-                         sf.fastphong_fallbacks == sg.fastphong_fallbacks;
-            int ncol = distinct_colours(fast);
-            if (!(same_c && same_z && same_s)) {
-                int i, diff = 0;
-                const uint8_t *a = fp_color_buffer(fast, NULL, NULL, NULL);
-                const uint8_t *b = fp_color_buffer(gen, NULL, NULL, NULL);
-                for (i = 0; i < IW * IH * 4; i++) diff += a[i] != b[i];
-                fprintf(stderr, "%s depth %s persp %d cm %d two %d lights %d spec %d vq %d "
-                        "(span %s): colour %s (%d bytes differ), depth %s, stats %s\n",
-                        shade_name(c.shade, c.lit), depth_names[c.depth], persp, cm, two,
-                        lights, spec, vq, nf, same_c ? "same" : "DIFFERENT", diff,
-                        same_z ? "same" : "DIFFERENT", same_s ? "same" : "DIFFERENT");
-            } else {
-                identical++;
-            }
-            FPT_CHECK(same_c && same_z && same_s, "fast and generic images differ");
-            FPT_CHECK(sf.pixels_written > 4000, "%s depth %s: only %llu pixels written",
-                      shade_name(c.shade, c.lit), depth_names[c.depth],
-                      (unsigned long long)sf.pixels_written);
-            if (ncol < min_colours) min_colours = ncol;
-            if (ncol < 16)
-                fprintf(stderr, "few colours (%d): %s depth %s persp %d cm %d two %d lights %d "
-                        "spec %d\n", ncol, shade_name(c.shade, c.lit), depth_names[c.depth],
-                        persp, cm, two, lights, spec);
-            total_written += (long)sf.pixels_written;
-        }
+        for (cm = 0; cm < 2; cm++)
+            for (two = 0; two < 2; two++)
+                for (lights = 1; lights <= 4; lights += 3) {
+                    config c;
+                    if (!shade_lit[si] && (lights > 1 || two)) continue;
+                    c.shade = shades[si]; c.lit = shade_lit[si]; c.depth = depth;
+                    c.persp = persp; c.cm = cm; c.two = two; c.lights = lights;
+                    c.spec = spec; c.vertex_quad = vq;
+                    v[nv++] = c;
+                }
+        keys++;
+        if (reduced)
+            check_config(fast, gen, &v[rotation[si]++ % nv]);
+        else
+            for (i = 0; i < nv; i++) check_config(fast, gen, &v[i]);
     }
-    printf("renders: %ld, identical (colour, depth, stats): %ld, fast span asserted: %ld, "
-           "pixels written %ld, min distinct colours %d\n", renders, identical, fast_named,
-           total_written, min_colours);
-    FPT_CHECK(fast_named >= 40, "only %ld states checked for a fast span", fast_named);
-    FPT_CHECK(min_colours >= 8, "an image had only %d colours", min_colours);
+    printf("renders: %ld of %ld span-key states, identical (colour, depth, stats): %ld, "
+           "fast span asserted: %ld, pixels written %ld, min distinct colours %d\n",
+           T.renders, keys, T.identical, T.fast_named, T.total_written, T.min_colours);
+    FPT_CHECK(T.renders >= keys, "%ld renders for %ld states", T.renders, keys);
+    FPT_CHECK(T.fast_named >= (reduced ? 20 : 40), "only %ld states checked for a fast span",
+              T.fast_named);
+    FPT_CHECK(T.min_colours >= 8, "an image had only %d colours", T.min_colours);
     fp_context_destroy(fast);
     fp_context_destroy(gen);
     return fpt_finish("test_fastpath");
