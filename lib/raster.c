@@ -49,7 +49,9 @@
  * waiting for the workers) first waits awake for about FP_SPIN pauses,
  * since the next phase usually comes within microseconds and a sleep and
  * wake-up cost far more (with GCC or Clang atomics; elsewhere the mutex
- * alone).
+ * alone).  A flush of fewer than FP_SERIAL_TRIS triangles is set up on the
+ * calling thread, and a tile phase with one busy tile is drawn there: the
+ * same parts of the work in turn, without a hand-off.
  *
  * Why the images are byte-identical for every thread count: registers are
  * exact integers at each position whatever the path (interp.h), so a
@@ -92,6 +94,8 @@
                            next hand-off before it sleeps */
 #define FP_IBATCH 4096  /* triangles of an indexed call per batch */
 #define FP_TILE  64     /* tile size in pixels */
+#define FP_SERIAL_TRIS 32  /* a flush of fewer triangles sets them up on the
+                              calling thread alone */
 
 /* ---- statistics ----------------------------------------------------------- */
 
@@ -509,11 +513,13 @@ static void *worker(void *arg)
 }
 #endif
 
-/* Runs the job on every worker, the calling thread being worker 0. */
-static void run_parallel(struct fp_raster *r, int job)
+/* Runs the job on every worker, the calling thread being worker 0; with
+ * serial set, or without a running pool, the calling thread runs every
+ * worker's part in turn (the same parts, so the same result). */
+static void run_jobs(struct fp_raster *r, int job, int serial)
 {
 #ifdef FP_HAVE_THREADS
-    if (r->started) {
+    if (r->started && !serial) {
         pthread_mutex_lock(&r->mu);
         r->job = job;
 #ifdef FP_ATOMICS
@@ -664,7 +670,7 @@ int fp_raster_parallel(fp_context *ctx, void (*fn)(void *arg, int k, int n), voi
     if (!(r = pool(ctx)) || r->nq != 0) return 0;
     r->pfn = fn;
     r->parg = arg;
-    run_parallel(r, JOB_CALL);
+    run_jobs(r, JOB_CALL, 0);
     return 1;
 }
 
@@ -800,11 +806,15 @@ void fp_raster_flush(fp_context *ctx)
     r->flushing = 1;
     bt = &r->batch[0];
     batch_reset(r, bt);
-    run_parallel(r, JOB_QUEUE);
+    /* A small flush (one triangle drawn and read back, a short strip) is
+     * done on the calling thread: waking the workers costs more than
+     * setting up a few triangles, and a tile phase with one busy tile
+     * keeps one worker busy whatever the count. */
+    run_jobs(r, JOB_QUEUE, r->nq < FP_SERIAL_TRIS);
     if (batch_ready(r, bt) == 0) {
         r->set_up = -1;
         r->tiled = 0;
-        run_parallel(r, JOB_PIPE);
+        run_jobs(r, JOB_PIPE, bt->ntl < 2);
     }
     batch_deliver(ctx, r, bt);
     r->nq = 0;
@@ -842,7 +852,7 @@ int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, l
         }
         r->set_up = next ? cur : -1;
         r->tiled = prev && prev->nmulti >= 0 ? cur ^ 1 : -1;
-        run_parallel(r, JOB_PIPE);
+        run_jobs(r, JOB_PIPE, 0);
         if (prev) batch_deliver(ctx, r, prev);
         if (!next) break;
         if (batch_ready(r, next) != 0) next->nmulti = -1;   /* dropped, not drawn */
