@@ -244,11 +244,13 @@ FPREF_ORACLE static void check_pixel(const fp_tri *t, int x, int y, int dir, con
             }
         }
     }
-    /* cross-traversal identity */
+    /* cross-traversal identity: each register mixed on its own (no chain
+     * from one register's mix to the next, so they run side by side), the
+     * pixel's position mixed in last */
     {
-        uint64_t h = mix64((uint64_t)x * 0x9e3779b97f4a7c15ULL ^ (uint64_t)y);
-        for (k = 0; k < NREG; k++) h = mix64(h ^ vals[k]) + (uint64_t)k;
-        S.hash += h;
+        uint64_t a = 0;
+        for (k = 0; k < NREG; k++) a ^= mix64(vals[k] + (uint64_t)(k + 1) * 0x9e3779b97f4a7c15ULL);
+        S.hash += mix64(a ^ mix64((uint64_t)x * 0x9e3779b97f4a7c15ULL ^ (uint64_t)y));
     }
     if (S.store) {
         uint64_t *st = S.store + idx * NREG;
