@@ -10,7 +10,8 @@
  * smooth, Phong, fast Phong with the power table and with the specular
  * quadratic, error-bounded fast Phong), with depth test LESS and off,
  * through the scene's perspective camera and an orthographic one (affine
- * spans), on 1 and 2 threads; and asserts byte-identical colour and depth
+ * spans), on 1 and 2 threads (below FASTPHONG_TEST_SCALE 1, each state
+ * on one of them, in rotation); and asserts byte-identical colour and depth
  * buffers and identical frame statistics against the scalar level.  It
  * checks that the SIMD level is really in use (fp_simd_name names it
  * wherever the state has a SIMD span) and the API: fp_set_simd with a bad enum is FP_INVALID_ENUM, an
@@ -127,6 +128,12 @@ static void scene_case(const char *name, const fp_scene *sc, int w, int h)
             for (v.ortho = 0; v.ortho < 2; v.ortho++)
                 for (v.threads = 1; v.threads <= 2; v.threads++) {
                     image ref;
+                    /* below FASTPHONG_TEST_SCALE 1: one thread count per
+                     * state, in rotation (every mode, depth test and
+                     * projection still at 1 and at 2 threads) */
+                    if (fpt_scale() < 1.0 &&
+                        v.threads - 1 != (v.mode + v.depth + v.ortho) % 2)
+                        continue;
                     render(sc, w, h, &v, FP_SIMD_SCALAR, &ref);
                     FPT_CHECK(ref.st.pixels_written > 0, "%s %s: nothing drawn", name,
                               mode_names[v.mode]);
