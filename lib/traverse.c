@@ -109,9 +109,17 @@ typedef struct fp_walk {
     fp_reg *qf, *qx, *qy;      /* the quadratics at (ox, y), in an fp_walkq
                                   beside the walk, so that the walk's scalars
                                   can live in registers */
+    fp_span *s;                /* the span handed on, in the fp_walkq: its
+                                  increments (dz, dlin, qdd) and direction are
+                                  the triangle's, set once by walk_init (no
+                                  span function writes them), the rest per
+                                  span by emit_span */
 } fp_walk;
 
-typedef struct fp_walkq { fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD]; } fp_walkq;
+typedef struct fp_walkq {
+    fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];
+    fp_span s;
+} fp_walkq;
 
 #if defined(__GNUC__)
 #define FP_TRAV_INLINE inline __attribute__((always_inline))
@@ -126,6 +134,11 @@ static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, f
     int64_t u = xr - t->ox, v = y - t->oy;
     int k;
     w->qf = q->qf; w->qx = q->qx; w->qy = q->qy;
+    w->s = &q->s;
+    q->s.dir = 1;
+    q->s.dz = t->z.dx;
+    for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
+    for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
     w->ctx = ctx; w->t = t; w->pm = model ? ctx->pm : NULL;
     w->cnt.covered = w->cnt.visited = w->cnt.visited_outside = w->cnt.rows = 0;
     w->cnt.vertical_moves = w->cnt.horizontal_moves = w->cnt.ref_outside = 0;
@@ -205,25 +218,20 @@ static FP_TRAV_INLINE void vmove(fp_walk *w, const int model)
 static FP_TRAV_INLINE void emit_span(fp_walk *w, int x, int n)
 {
     fp_tri *t = w->t;
+    fp_span *s = w->s;
     int64_t u = x - t->ox, v = w->y - t->oy;
-    fp_span s;
     int k;
     w->cnt.covered += (uint32_t)n;
-    s.x = x; s.y = w->y; s.dir = 1; s.n = n;
-    s.z = fp_lin_at(&t->z, u, v);
-    s.dz = t->z.dx;
-    for (k = 0; k < t->nlin; k++) {
-        s.lin[k] = fp_lin_at(&t->lin[k], u, v);
-        s.dlin[k] = t->lin[k].dx;
-    }
+    s->x = x; s->y = w->y; s->n = n;
+    s->z = fp_lin_at(&t->z, u, v);
+    for (k = 0; k < t->nlin; k++) s->lin[k] = fp_lin_at(&t->lin[k], u, v);
     for (k = 0; k < t->nquad; k++) {
         fp_reg f = w->qf[k], fx = w->qx[k], fy = w->qy[k];
         fp_quad_move_x(&f, &fx, &fy, &t->quad[k], u);
-        s.qf[k] = f;
-        s.qd[k] = fp_quad_span_d(fx, &t->quad[k], 1);
-        s.qdd[k] = t->quad[k].fxx;
+        s->qf[k] = f;
+        s->qd[k] = fp_quad_span_d(fx, &t->quad[k], 1);
     }
-    t->span(&w->ctx->fb, t, &s);
+    t->span(&w->ctx->fb, t, s);
 }
 
 /* Direction determinator (paper Fig. 6), for a traversal moving dy. */
