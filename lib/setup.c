@@ -114,6 +114,18 @@ void fp_setup_planes(const fp_tri *t, int n, const double *a0, const double *a1,
     for (; k < n; k++) out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac);
 }
 
+/* Edge i of t, from (xa, ya) to (xb, yb), at the origin pixel's centre
+ * (px, py), 1/256 pixel: the top-left rule's bias folded in. */
+static inline void edge(fp_tri *t, int i, int64_t xa, int64_t ya, int64_t xb, int64_t yb,
+                        int64_t px, int64_t py)
+{
+    const int64_t A = ya - yb, B = xb - xa;
+    const int top_left = A > 0 || (A == 0 && B > 0);
+    t->e[i] = A * (px - xa) + B * (py - ya) - (top_left ? 0 : 1);
+    t->ex[i] = 256 * A;
+    t->ey[i] = 256 * B;
+}
+
 int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
                    int cx0, int cy0, int cx1, int cy1)
 {
@@ -142,15 +154,13 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
     if (t->x0 > t->x1 || t->y0 > t->y1) return 0;
     t->ox = t->x0;
     t->oy = t->y0;
-    for (i = 0; i < 3; i++) {
-        int j = (i + 1) % 3;
-        int64_t A = (int64_t)vy[i] - vy[j];
-        int64_t B = (int64_t)vx[j] - vx[i];
-        int64_t px = 256 * (int64_t)t->ox + 128, py = 256 * (int64_t)t->oy + 128;
-        int top_left = A > 0 || (A == 0 && B > 0);
-        t->e[i] = A * (px - vx[i]) + B * (py - vy[i]) - (top_left ? 0 : 1);
-        t->ex[i] = 256 * A;
-        t->ey[i] = 256 * B;
+    {
+        /* the three edges i -> i+1, written out (the loop's i % 3 and
+         * per-edge origin are per-triangle instructions) */
+        const int64_t px = 256 * (int64_t)t->ox + 128, py = 256 * (int64_t)t->oy + 128;
+        edge(t, 0, vx[0], vy[0], vx[1], vy[1], px, py);
+        edge(t, 1, vx[1], vy[1], vx[2], vy[2], px, py);
+        edge(t, 2, vx[2], vy[2], vx[0], vy[0], px, py);
     }
     {
         /* the planes' shared geometry (fp_setup_plane, fp_setup_gradient):
