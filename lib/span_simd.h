@@ -514,8 +514,23 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
 }
 
 /* Linear spans shorter than a vector go one pixel at a time with the
- * channels in lanes (span_short.h), other short ones to the scalar twin. */
+ * channels in lanes (span_short.h), other short ones to the scalar twin.
+ * The vector path is a function of its own (not inlined), so that a short
+ * span does not pay for the registers the vector path saves and restores
+ * (bunny 1024^2 Gouraud: 126 k short spans). */
+#if defined(__GNUC__)
+#define FP_SIMD_NOINLINE __attribute__((noinline))
+#else
+#define FP_SIMD_NOINLINE
+#endif
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
+    static FP_SIMD_NOINLINE void NAME(SPAN_NAME(name), vec)(const fp_fb *fb,  \
+                                                          fp_tri *t,          \
+                                                          fp_span *s)         \
+    {                                                                         \
+        if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm))        \
+            simd_body(fb, t, s, kind, persp, dm, nquad);                      \
+    }                                                                         \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
         if (s->n < (kind == FP_SK_FLAT ? FP_SIMD_MIN_SPAN_FLAT                \
@@ -525,8 +540,8 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
             if (kind != FP_SK_LINEAR || fb->counter ||                        \
                 !short_linear(fb, t, s, persp, dm))                           \
                 fp_##name(fb, t, s);                                          \
-        } else if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm)) \
-            simd_body(fb, t, s, kind, persp, dm, nquad);                      \
+        } else                                                                \
+            NAME(SPAN_NAME(name), vec)(fb, t, s);                             \
     }
 
 SIMD_SPAN(span_flat_zless,          FP_SK_FLAT,      0, FP_DM_LESS, 0)
