@@ -42,55 +42,71 @@ static inline uint32_t short_pack(__m128 c)
     return (uint32_t)_mm_cvtsi128_si32(v);
 }
 
+/* One pixel of short_linear: the depth test and, when it passes, the
+ * colour and depth stores.  Returns 1 when written. */
+static FP_SIMD_INLINE uint32_t short_pixel(uint8_t *px, uint32_t *zb, fp_reg z, fp_reg q,
+                                           __m128i c01, __m128i c23, uint32_t zlo,
+                                           uint32_t zhi, const int lq, const int dm)
+{
+    const uint32_t d = fp_fb_depth(z, zlo, zhi);
+    if (dm == FP_DM_OFF || d < *zb) {
+        __m128d a = short_q2d(c01), b = short_q2d(c23);
+        __m128 c;
+        uint32_t p;
+        if (lq >= 0) {
+            float inv = 1.0f / fp_reg_f(q);
+            c = _mm_mul_ps(_mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b)),
+                           _mm_set1_ps(inv));
+        } else {
+            const __m128d sc = _mm_set1_pd(LIN_SCALE);
+            c = _mm_movelh_ps(_mm_cvtpd_ps(_mm_mul_pd(a, sc)),
+                              _mm_cvtpd_ps(_mm_mul_pd(b, sc)));
+        }
+        p = short_pack(c);
+        memcpy(px, &p, 4);
+        if (dm == FP_DM_LESS) *zb = d;
+        return 1;
+    }
+    return 0;
+}
+
 /* The linear span of t, one pixel per step; 0 (nothing drawn) when the
- * registers may leave +-2^50 (fp_tri.wide): the scalar span takes it. */
+ * registers may leave +-2^50 (fp_tri.wide): the scalar span takes it.
+ * The increments are loaded only when there is a second pixel (most of
+ * these spans have one or two). */
 static FP_SIMD_INLINE int short_linear(const fp_fb *fb, fp_tri *t, fp_span *s, const int persp,
                                const int dm)
 {
     const fp_shade *sh = &t->sh;
     const int lc = sh->lin_c, lq = persp ? sh->lin_q : -1;
-    const ptrdiff_t step = s->dir;
+    const int n = s->n;
     const uint32_t zlo = t->zlo, zhi = t->zhi;
     uint8_t *px = fb->color + (size_t)s->y * fb->stride + 4 * (size_t)s->x;
     uint32_t *zb = fb->depth + (size_t)s->y * fb->dstride + (size_t)s->x;
-    __m128i c01, c23, d01, d23;
+    __m128i c01, c23;
     fp_reg z = s->z, q = lq >= 0 ? s->lin[lq] : 0;
-    const fp_reg dz = s->dz, dq = lq >= 0 ? s->dlin[lq] : 0;
-    uint32_t written = 0;
-    int i;
+    uint32_t written;
     if (t->wide & FP_WIDE_LIN) return 0;
     c01 = _mm_set_epi64x((long long)s->lin[lc + 1], (long long)s->lin[lc]);
     c23 = _mm_set_epi64x((long long)s->lin[lc + 3], (long long)s->lin[lc + 2]);
-    d01 = _mm_set_epi64x((long long)s->dlin[lc + 1], (long long)s->dlin[lc]);
-    d23 = _mm_set_epi64x((long long)s->dlin[lc + 3], (long long)s->dlin[lc + 2]);
-    for (i = 0; i < s->n; i++) {
-        const uint32_t d = fp_fb_depth(z, zlo, zhi);
-        if (dm == FP_DM_OFF || d < *zb) {
-            __m128d a = short_q2d(c01), b = short_q2d(c23);
-            __m128 c;
-            uint32_t p;
-            if (lq >= 0) {
-                float inv = 1.0f / fp_reg_f(q);
-                c = _mm_mul_ps(_mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b)),
-                               _mm_set1_ps(inv));
-            } else {
-                const __m128d sc = _mm_set1_pd(LIN_SCALE);
-                c = _mm_movelh_ps(_mm_cvtpd_ps(_mm_mul_pd(a, sc)),
-                                  _mm_cvtpd_ps(_mm_mul_pd(b, sc)));
-            }
-            p = short_pack(c);
-            memcpy(px, &p, 4);
-            if (dm == FP_DM_LESS) *zb = d;
-            written++;
+    written = short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
+    if (n > 1) {
+        const ptrdiff_t step = s->dir;
+        const __m128i d01 = _mm_set_epi64x((long long)s->dlin[lc + 1], (long long)s->dlin[lc]);
+        const __m128i d23 = _mm_set_epi64x((long long)s->dlin[lc + 3], (long long)s->dlin[lc + 2]);
+        const fp_reg dz = s->dz, dq = lq >= 0 ? s->dlin[lq] : 0;
+        int i;
+        for (i = 1; i < n; i++) {
+            z += dz;
+            q += dq;
+            c01 = _mm_add_epi64(c01, d01);
+            c23 = _mm_add_epi64(c23, d23);
+            px += 4 * step;
+            zb += step;
+            written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
         }
-        z += dz;
-        q += dq;
-        c01 = _mm_add_epi64(c01, d01);
-        c23 = _mm_add_epi64(c23, d23);
-        px += 4 * step;
-        zb += step;
     }
-    t->st.depth_rejected += (uint32_t)s->n - written;
+    t->st.depth_rejected += (uint32_t)n - written;
     t->st.written += written;
     return 1;
 }
