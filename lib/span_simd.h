@@ -123,7 +123,7 @@ typedef struct lanes {
     int64_t z[W];
     int64_t lin[FP_MAX_LIN][W];
     int64_t qf[FP_MAX_QUAD][W], qd[FP_MAX_QUAD][W];
-    uint64_t zstep, linstep[FP_MAX_LIN], qfstep[FP_MAX_QUAD], qdstep[FP_MAX_QUAD];
+    uint64_t zstep, qfstep[FP_MAX_QUAD], qdstep[FP_MAX_QUAD];
     int lin_near, quad_near;   /* registers within +-2^51: vq2f_near (tri.h) */
 } lanes;
 
@@ -276,15 +276,29 @@ static inline int simd_can(const fp_fb *fb, const fp_shade *sh, int kind)
     return 1;
 }
 
-static inline void lanes_init_lin(lanes *L, const fp_span *s, int k, VQ iota)
+/* The linear registers kind reads (colour and q; normal, eye position and
+ * q), at each lane's first pixel (init) or stepped W pixels: written out
+ * per kind, so that a short span keeps no list of them. */
+static FP_SIMD_INLINE void lanes_reg(lanes *L, const fp_span *s, int k, VQ iota, const int init)
 {
-    vqstore(L->lin[k], vqiota(s->lin[k], s->dlin[k], iota));
-    L->linstep[k] = s->dlin[k] * (uint64_t)W;
+    if (init) vqstore(L->lin[k], vqiota(s->lin[k], s->dlin[k], iota));
+    else vqstore(L->lin[k], vqadd(vqload(L->lin[k]), s->dlin[k] * (uint64_t)W));
 }
 
-static inline void lanes_step_lin(lanes *L, int k)
+static FP_SIMD_INLINE void lanes_lin(lanes *L, const fp_span *s, const fp_shade *sh,
+                                     const int kind, int persp, VQ iota, const int init)
 {
-    vqstore(L->lin[k], vqadd(vqload(L->lin[k]), L->linstep[k]));
+    int k;
+    if (kind == FP_SK_LINEAR) {
+        for (k = 0; k < 4; k++) lanes_reg(L, s, sh->lin_c + k, iota, init);
+        if (persp && sh->lin_q >= 0) lanes_reg(L, s, sh->lin_q, iota, init);
+    } else if (kind == FP_SK_PHONG) {
+        for (k = 0; k < 3; k++) lanes_reg(L, s, sh->lin_n + k, iota, init);
+        if (sh->lin_p >= 0) {
+            for (k = 0; k < 3; k++) lanes_reg(L, s, sh->lin_p + k, iota, init);
+            if (persp && sh->lin_q >= 0) lanes_reg(L, s, sh->lin_q, iota, init);
+        }
+    }
 }
 
 /* The colour and depth stores of one step: the lanes in pass (movemask
@@ -369,7 +383,6 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     const int n = s->n, dir = s->dir;
     const int full = n / W, m = n - full * W;
     const int gstep = dir > 0 ? W : -W;
-    int lin_regs[FP_MAX_LIN], nlr = 0;
     int g, k, zfast, lo;
     uint64_t zlast;
     uint32_t written = 0, flat = 0;
@@ -386,16 +399,7 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     L.zstep = s->dz * (uint64_t)W;
     if (kind == FP_SK_FLAT) {
         memcpy(&flat, sh->flat_rgba, 4);
-    } else if (kind == FP_SK_LINEAR) {
-        for (k = 0; k < 4; k++) lin_regs[nlr++] = sh->lin_c + k;
-        if (persp && sh->lin_q >= 0) lin_regs[nlr++] = sh->lin_q;
-    } else if (kind == FP_SK_PHONG) {
-        for (k = 0; k < 3; k++) lin_regs[nlr++] = sh->lin_n + k;
-        if (sh->lin_p >= 0) {
-            for (k = 0; k < 3; k++) lin_regs[nlr++] = sh->lin_p + k;
-            if (persp && sh->lin_q >= 0) lin_regs[nlr++] = sh->lin_q;
-        }
-    } else {
+    } else if (kind == FP_SK_FASTPHONG) {
         VQ tri = vqtri(dir);
         for (k = 0; k < nquad; k++) {
             uint64_t dd = s->qdd[k];
@@ -406,7 +410,7 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
             L.qdstep[k] = dd * (uint64_t)W;
         }
     }
-    for (k = 0; k < nlr; k++) lanes_init_lin(&L, s, lin_regs[k], iota);
+    lanes_lin(&L, s, sh, kind, persp, iota, 1);
 
     /* depth in vector form when every pixel's register lies in [0, 2^48):
      * then bits 16..47 are the scalar s >> FP_ZFRAC before clamping */
@@ -423,7 +427,7 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
         written += (uint32_t)__builtin_popcount((unsigned)bits);
         /* step every lane W pixels */
         vqstore(L.z, vqadd(vqload(L.z), L.zstep));
-        for (k = 0; k < nlr; k++) lanes_step_lin(&L, lin_regs[k]);
+        lanes_lin(&L, s, sh, kind, persp, iota, 0);
         if (kind == FP_SK_FASTPHONG)
             for (k = 0; k < nquad; k++) {
                 VQ qd = vqload(L.qd[k]);
