@@ -146,6 +146,72 @@ static FP_SIMD_INLINE VF vinv_q(const lanes *L, int qreg, int persp)
     return vf1(0.0f);
 }
 
+/* One light's terms of vshade_phong, added to r, g, b.  Instantiated for
+ * a positional and a directional light: for the latter att is 1, and
+ * since 1 * x == x exactly, the terms below are the ones with att, on
+ * every lane (all lanes on), without the multiplications by it. */
+static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material *m,
+                                        VF n0, VF n1, VF n2, VF p0, VF p1, VF p2, VF shin,
+                                        VF *r, VF *g, VF *b, const int positional)
+{
+    VF L0, L1, L2, H0, H1, H2, att = vf1(1.0f), on, nl, nh, dif, sp, spon, an, as;
+    if (positional) {
+        VF d2, d, dpos, hl2, hs, hnz;
+        L0 = vsub(vf1(l->pos[0]), p0);
+        L1 = vsub(vf1(l->pos[1]), p1);
+        L2 = vsub(vf1(l->pos[2]), p2);
+        d2 = vadd(vadd(vmul(L0, L0), vmul(L1, L1)), vmul(L2, L2));
+        d = vsqrt(d2);
+        dpos = vgt(d, vf1(0.0f));
+        L0 = vsel(dpos, vdiv(L0, d), L0);
+        L1 = vsel(dpos, vdiv(L1, d), L1);
+        L2 = vsel(dpos, vdiv(L2, d), L2);
+        if (l->attenuated) {
+            VF den = vadd(vadd(vf1(l->k0), vmul(vf1(l->k1), d)), vmul(vf1(l->k2), d2));
+            att = vsel(vgt(den, vf1(0.0f)), vdiv(vf1(1.0f), den), vf1(0.0f));
+        }
+        H0 = L0; H1 = L1; H2 = vadd(L2, vf1(1.0f));
+        hl2 = vadd(vadd(vmul(H0, H0), vmul(H1, H1)), vmul(H2, H2));
+        hnz = vgt(hl2, vf1(0.0f));
+        hs = vdiv(vf1(1.0f), vsqrt(hl2));
+        H0 = vsel(hnz, vmul(H0, hs), H0);
+        H1 = vsel(hnz, vmul(H1, hs), H1);
+        H2 = vsel(hnz, vmul(H2, hs), H2);
+        on = vneq(att, vf1(0.0f));
+        if (!vmovemask(on)) return;
+    } else {
+        L0 = vf1(l->pos[0]); L1 = vf1(l->pos[1]); L2 = vf1(l->pos[2]);
+        H0 = vf1(l->halfway[0]); H1 = vf1(l->halfway[1]); H2 = vf1(l->halfway[2]);
+        on = vgt(vf1(1.0f), vf1(0.0f));   /* all lanes */
+    }
+    nl = vadd(vadd(vmul(n0, L0), vmul(n1, L1)), vmul(n2, L2));
+    if (positional) {
+        *r = vsel(on, vadd(*r, vmul(vmul(att, vf1(m->ambient[0])), vf1(l->ambient[0]))), *r);
+        *g = vsel(on, vadd(*g, vmul(vmul(att, vf1(m->ambient[1])), vf1(l->ambient[1]))), *g);
+        *b = vsel(on, vadd(*b, vmul(vmul(att, vf1(m->ambient[2])), vf1(l->ambient[2]))), *b);
+        dif = vand(on, vgt(nl, vf1(0.0f)));
+    } else {
+        *r = vadd(*r, vmul(vf1(m->ambient[0]), vf1(l->ambient[0])));
+        *g = vadd(*g, vmul(vf1(m->ambient[1]), vf1(l->ambient[1])));
+        *b = vadd(*b, vmul(vf1(m->ambient[2]), vf1(l->ambient[2])));
+        dif = vgt(nl, vf1(0.0f));
+    }
+    if (!vmovemask(dif)) return;
+    nh = vadd(vadd(vmul(n0, H0), vmul(n1, H1)), vmul(n2, H2));
+    an = positional ? vmul(att, nl) : nl;
+    *r = vsel(dif, vadd(*r, vmul(vmul(an, vf1(m->diffuse[0])), vf1(l->diffuse[0]))), *r);
+    *g = vsel(dif, vadd(*g, vmul(vmul(an, vf1(m->diffuse[1])), vf1(l->diffuse[1]))), *g);
+    *b = vsel(dif, vadd(*b, vmul(vmul(an, vf1(m->diffuse[2])), vf1(l->diffuse[2]))), *b);
+    spon = vand(dif, vgt(nh, vf1(0.0f)));
+    if (!vmovemask(spon)) return;
+    sp = vsel(spon, vpowf(nh, shin), vf1(0.0f));
+    spon = vand(spon, vgt(sp, vf1(0.0f)));
+    as = positional ? vmul(att, sp) : sp;
+    *r = vsel(spon, vadd(*r, vmul(vmul(as, vf1(m->specular[0])), vf1(l->specular[0]))), *r);
+    *g = vsel(spon, vadd(*g, vmul(vmul(as, vf1(m->specular[1])), vf1(l->specular[1]))), *g);
+    *b = vsel(spon, vadd(*b, vmul(vmul(as, vf1(m->specular[2])), vf1(l->specular[2]))), *b);
+}
+
 /* Exact Phong (lighting.h's fp_light_eval_inline without spots, local
  * viewer and colour material: the span checks those). */
 static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
@@ -175,58 +241,8 @@ static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int pe
     b = vf1(m->emission[2] + m->ambient[2] * ls->global_ambient[2]);
     for (i = 0; i < ls->n; i++) {
         const fp_light_eye *l = &ls->l[i];
-        VF L0, L1, L2, H0, H1, H2, att = vf1(1.0f), on, nl, nh, dif, sp, spon;
-        if (l->positional) {
-            VF d2, d, dpos, hl2, hs, hnz;
-            L0 = vsub(vf1(l->pos[0]), p0);
-            L1 = vsub(vf1(l->pos[1]), p1);
-            L2 = vsub(vf1(l->pos[2]), p2);
-            d2 = vadd(vadd(vmul(L0, L0), vmul(L1, L1)), vmul(L2, L2));
-            d = vsqrt(d2);
-            dpos = vgt(d, vf1(0.0f));
-            L0 = vsel(dpos, vdiv(L0, d), L0);
-            L1 = vsel(dpos, vdiv(L1, d), L1);
-            L2 = vsel(dpos, vdiv(L2, d), L2);
-            if (l->attenuated) {
-                VF den = vadd(vadd(vf1(l->k0), vmul(vf1(l->k1), d)), vmul(vf1(l->k2), d2));
-                att = vsel(vgt(den, vf1(0.0f)), vdiv(vf1(1.0f), den), vf1(0.0f));
-            }
-            H0 = L0; H1 = L1; H2 = vadd(L2, vf1(1.0f));
-            hl2 = vadd(vadd(vmul(H0, H0), vmul(H1, H1)), vmul(H2, H2));
-            hnz = vgt(hl2, vf1(0.0f));
-            hs = vdiv(vf1(1.0f), vsqrt(hl2));
-            H0 = vsel(hnz, vmul(H0, hs), H0);
-            H1 = vsel(hnz, vmul(H1, hs), H1);
-            H2 = vsel(hnz, vmul(H2, hs), H2);
-        } else {
-            L0 = vf1(l->pos[0]); L1 = vf1(l->pos[1]); L2 = vf1(l->pos[2]);
-            H0 = vf1(l->halfway[0]); H1 = vf1(l->halfway[1]); H2 = vf1(l->halfway[2]);
-        }
-        on = vneq(att, vf1(0.0f));
-        if (!vmovemask(on)) continue;
-        nl = vadd(vadd(vmul(n0, L0), vmul(n1, L1)), vmul(n2, L2));
-        r = vsel(on, vadd(r, vmul(vmul(att, vf1(m->ambient[0])), vf1(l->ambient[0]))), r);
-        g = vsel(on, vadd(g, vmul(vmul(att, vf1(m->ambient[1])), vf1(l->ambient[1]))), g);
-        b = vsel(on, vadd(b, vmul(vmul(att, vf1(m->ambient[2])), vf1(l->ambient[2]))), b);
-        dif = vand(on, vgt(nl, vf1(0.0f)));
-        if (!vmovemask(dif)) continue;
-        nh = vadd(vadd(vmul(n0, H0), vmul(n1, H1)), vmul(n2, H2));
-        {
-            VF an = vmul(att, nl);
-            r = vsel(dif, vadd(r, vmul(vmul(an, vf1(m->diffuse[0])), vf1(l->diffuse[0]))), r);
-            g = vsel(dif, vadd(g, vmul(vmul(an, vf1(m->diffuse[1])), vf1(l->diffuse[1]))), g);
-            b = vsel(dif, vadd(b, vmul(vmul(an, vf1(m->diffuse[2])), vf1(l->diffuse[2]))), b);
-        }
-        spon = vand(dif, vgt(nh, vf1(0.0f)));
-        if (!vmovemask(spon)) continue;
-        sp = vsel(spon, vpowf(nh, shin), vf1(0.0f));
-        spon = vand(spon, vgt(sp, vf1(0.0f)));
-        {
-            VF as = vmul(att, sp);
-            r = vsel(spon, vadd(r, vmul(vmul(as, vf1(m->specular[0])), vf1(l->specular[0]))), r);
-            g = vsel(spon, vadd(g, vmul(vmul(as, vf1(m->specular[1])), vf1(l->specular[1]))), g);
-            b = vsel(spon, vadd(b, vmul(vmul(as, vf1(m->specular[2])), vf1(l->specular[2]))), b);
-        }
+        if (l->positional) vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1);
+        else vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0);
     }
     return vpack(vclamp01(r), vclamp01(g), vclamp01(b), vf1(fp_clamp01(m->diffuse[3])));
 }
