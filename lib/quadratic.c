@@ -437,8 +437,32 @@ static int load(fp_tri *t, const fp_quad *f, fp_quad *loaded)
     return r;
 }
 
+static int quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
+                           const double q[3], int face, fp_fallback *why);
+
+/* Too small (error-bounded mode only) is decided first, before the big
+ * set-up's frame and initialisations: the area from the integer vertices.
+ * Twice the area in 1/256-pixel units squared is exact in int64_t and in
+ * a double (|coordinates| < 2^24, setup.c: below 2^53); quadratic_setup's
+ * area from pixel-unit doubles is exact too (differences of multiples of
+ * 1/256 below 2^25, products of 52 bits), so both give the same value and
+ * the same decision. */
 int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
                        const double q[3], int face, fp_fallback *why)
+{
+    if (ctx->tolerance > 0.0f) {
+        const int64_t c2 = (int64_t)(t->vx[1] - t->vx[0]) * (t->vy[2] - t->vy[0]) -
+                           (int64_t)(t->vx[2] - t->vx[0]) * (t->vy[1] - t->vy[0]);
+        if (0.5 * ((double)c2 / 65536.0) < FP_FAST_MIN_AREA) {
+            *why = FP_FALLBACK_SMALL;
+            return 0;
+        }
+    }
+    return quadratic_setup(ctx, t, w, q, face, why);
+}
+
+static int quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
+                           const double q[3], int face, fp_fallback *why)
 {
     fp_shade *sh = &t->sh;
     const fp_derived *d = &ctx->derived;
@@ -462,7 +486,6 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
     }
     area = 0.5 * ((U[1] - U[0]) * (V[2] - V[0]) - (U[2] - U[0]) * (V[1] - V[0]));
     smp.t = t; smp.w = w; smp.q = q; smp.sign = face ? -1.0 : 1.0;
-    if (ctx->tolerance > 0.0f && area < FP_FAST_MIN_AREA) { *why = FP_FALLBACK_SMALL; return 0; }
 
     /* Error-bounded mode: the a-priori bound (quadratic.h) where it
      * applies: the 6-point fit, no colour material, an infinite viewer,
