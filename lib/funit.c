@@ -117,13 +117,15 @@ static void setup_material(const fp_context *ctx, fp_shade *sh, int face)
             : FP_TRK_AMBIENT | FP_TRK_DIFFUSE;
 }
 
+/* material_done: setup_material(ctx, sh, face) has been called already
+ * (a fast-Phong triangle shaded exactly). */
 static int setup_phong(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
-                       const double q[3], int face)
+                       const double q[3], int face, int material_done)
 {
     fp_shade *sh = &t->sh;
     planes P;
     P.n = 0;
-    setup_material(ctx, sh, face);
+    if (!material_done) setup_material(ctx, sh, face);
     sh->kind = FP_SK_PHONG;
     sh->ls = &ctx->derived.lights;
     sh->back = face;
@@ -201,7 +203,7 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
         break;
     }
     case FP_SK_PHONG:
-        setup_phong(ctx, t, w, q, face);
+        setup_phong(ctx, t, w, q, face, 0);
         break;
     default: {
         fp_fallback why = FP_FALLBACK_NONE;
@@ -224,7 +226,7 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
              * too small to be worth it) */
             t->nlin = t->nquad = 0;
             sh->lin_c = sh->lin_n = sh->lin_p = sh->lin_q = -1;
-            setup_phong(ctx, t, w, q, face);
+            setup_phong(ctx, t, w, q, face, 1);
             t->st.exact = (uint32_t)why;
             if (why == FP_FALLBACK_SMALL) fs->fastphong_small++;
             else fs->fastphong_fallbacks++;
