@@ -123,7 +123,7 @@ typedef struct lanes {
     int64_t z[W];
     int64_t lin[FP_MAX_LIN][W];
     int64_t qf[FP_MAX_QUAD][W], qd[FP_MAX_QUAD][W];
-    uint64_t zstep, linstep[FP_MAX_LIN], qfstep[FP_MAX_QUAD], qdstep[FP_MAX_QUAD];
+    uint64_t zstep, qfstep[FP_MAX_QUAD], qdstep[FP_MAX_QUAD];
     int lin_near, quad_near;   /* registers within +-2^51: vq2f_near (tri.h) */
 } lanes;
 
@@ -144,6 +144,72 @@ static FP_SIMD_INLINE VF vinv_q(const lanes *L, int qreg, int persp)
 {
     if (persp && qreg >= 0) return vdiv(vf1(1.0f), vlin2f(L, vqload(L->lin[qreg]), 0));
     return vf1(0.0f);
+}
+
+/* One light's terms of vshade_phong, added to r, g, b.  Instantiated for
+ * a positional and a directional light: for the latter att is 1, and
+ * since 1 * x == x exactly, the terms below are the ones with att, on
+ * every lane (all lanes on), without the multiplications by it. */
+static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material *m,
+                                        VF n0, VF n1, VF n2, VF p0, VF p1, VF p2, VF shin,
+                                        VF *r, VF *g, VF *b, const int positional)
+{
+    VF L0, L1, L2, H0, H1, H2, att = vf1(1.0f), on, nl, nh, dif, sp, spon, an, as;
+    if (positional) {
+        VF d2, d, dpos, hl2, hs, hnz;
+        L0 = vsub(vf1(l->pos[0]), p0);
+        L1 = vsub(vf1(l->pos[1]), p1);
+        L2 = vsub(vf1(l->pos[2]), p2);
+        d2 = vadd(vadd(vmul(L0, L0), vmul(L1, L1)), vmul(L2, L2));
+        d = vsqrt(d2);
+        dpos = vgt(d, vf1(0.0f));
+        L0 = vsel(dpos, vdiv(L0, d), L0);
+        L1 = vsel(dpos, vdiv(L1, d), L1);
+        L2 = vsel(dpos, vdiv(L2, d), L2);
+        if (l->attenuated) {
+            VF den = vadd(vadd(vf1(l->k0), vmul(vf1(l->k1), d)), vmul(vf1(l->k2), d2));
+            att = vsel(vgt(den, vf1(0.0f)), vdiv(vf1(1.0f), den), vf1(0.0f));
+        }
+        H0 = L0; H1 = L1; H2 = vadd(L2, vf1(1.0f));
+        hl2 = vadd(vadd(vmul(H0, H0), vmul(H1, H1)), vmul(H2, H2));
+        hnz = vgt(hl2, vf1(0.0f));
+        hs = vdiv(vf1(1.0f), vsqrt(hl2));
+        H0 = vsel(hnz, vmul(H0, hs), H0);
+        H1 = vsel(hnz, vmul(H1, hs), H1);
+        H2 = vsel(hnz, vmul(H2, hs), H2);
+        on = vneq(att, vf1(0.0f));
+        if (!vmovemask(on)) return;
+    } else {
+        L0 = vf1(l->pos[0]); L1 = vf1(l->pos[1]); L2 = vf1(l->pos[2]);
+        H0 = vf1(l->halfway[0]); H1 = vf1(l->halfway[1]); H2 = vf1(l->halfway[2]);
+        on = vgt(vf1(1.0f), vf1(0.0f));   /* all lanes */
+    }
+    nl = vadd(vadd(vmul(n0, L0), vmul(n1, L1)), vmul(n2, L2));
+    if (positional) {
+        *r = vsel(on, vadd(*r, vmul(vmul(att, vf1(m->ambient[0])), vf1(l->ambient[0]))), *r);
+        *g = vsel(on, vadd(*g, vmul(vmul(att, vf1(m->ambient[1])), vf1(l->ambient[1]))), *g);
+        *b = vsel(on, vadd(*b, vmul(vmul(att, vf1(m->ambient[2])), vf1(l->ambient[2]))), *b);
+        dif = vand(on, vgt(nl, vf1(0.0f)));
+    } else {
+        *r = vadd(*r, vmul(vf1(m->ambient[0]), vf1(l->ambient[0])));
+        *g = vadd(*g, vmul(vf1(m->ambient[1]), vf1(l->ambient[1])));
+        *b = vadd(*b, vmul(vf1(m->ambient[2]), vf1(l->ambient[2])));
+        dif = vgt(nl, vf1(0.0f));
+    }
+    if (!vmovemask(dif)) return;
+    nh = vadd(vadd(vmul(n0, H0), vmul(n1, H1)), vmul(n2, H2));
+    an = positional ? vmul(att, nl) : nl;
+    *r = vsel(dif, vadd(*r, vmul(vmul(an, vf1(m->diffuse[0])), vf1(l->diffuse[0]))), *r);
+    *g = vsel(dif, vadd(*g, vmul(vmul(an, vf1(m->diffuse[1])), vf1(l->diffuse[1]))), *g);
+    *b = vsel(dif, vadd(*b, vmul(vmul(an, vf1(m->diffuse[2])), vf1(l->diffuse[2]))), *b);
+    spon = vand(dif, vgt(nh, vf1(0.0f)));
+    if (!vmovemask(spon)) return;
+    sp = vsel(spon, vpowf(nh, shin), vf1(0.0f));
+    spon = vand(spon, vgt(sp, vf1(0.0f)));
+    as = positional ? vmul(att, sp) : sp;
+    *r = vsel(spon, vadd(*r, vmul(vmul(as, vf1(m->specular[0])), vf1(l->specular[0]))), *r);
+    *g = vsel(spon, vadd(*g, vmul(vmul(as, vf1(m->specular[1])), vf1(l->specular[1]))), *g);
+    *b = vsel(spon, vadd(*b, vmul(vmul(as, vf1(m->specular[2])), vf1(l->specular[2]))), *b);
 }
 
 /* Exact Phong (lighting.h's fp_light_eval_inline without spots, local
@@ -175,58 +241,8 @@ static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int pe
     b = vf1(m->emission[2] + m->ambient[2] * ls->global_ambient[2]);
     for (i = 0; i < ls->n; i++) {
         const fp_light_eye *l = &ls->l[i];
-        VF L0, L1, L2, H0, H1, H2, att = vf1(1.0f), on, nl, nh, dif, sp, spon;
-        if (l->positional) {
-            VF d2, d, dpos, hl2, hs, hnz;
-            L0 = vsub(vf1(l->pos[0]), p0);
-            L1 = vsub(vf1(l->pos[1]), p1);
-            L2 = vsub(vf1(l->pos[2]), p2);
-            d2 = vadd(vadd(vmul(L0, L0), vmul(L1, L1)), vmul(L2, L2));
-            d = vsqrt(d2);
-            dpos = vgt(d, vf1(0.0f));
-            L0 = vsel(dpos, vdiv(L0, d), L0);
-            L1 = vsel(dpos, vdiv(L1, d), L1);
-            L2 = vsel(dpos, vdiv(L2, d), L2);
-            if (l->attenuated) {
-                VF den = vadd(vadd(vf1(l->k0), vmul(vf1(l->k1), d)), vmul(vf1(l->k2), d2));
-                att = vsel(vgt(den, vf1(0.0f)), vdiv(vf1(1.0f), den), vf1(0.0f));
-            }
-            H0 = L0; H1 = L1; H2 = vadd(L2, vf1(1.0f));
-            hl2 = vadd(vadd(vmul(H0, H0), vmul(H1, H1)), vmul(H2, H2));
-            hnz = vgt(hl2, vf1(0.0f));
-            hs = vdiv(vf1(1.0f), vsqrt(hl2));
-            H0 = vsel(hnz, vmul(H0, hs), H0);
-            H1 = vsel(hnz, vmul(H1, hs), H1);
-            H2 = vsel(hnz, vmul(H2, hs), H2);
-        } else {
-            L0 = vf1(l->pos[0]); L1 = vf1(l->pos[1]); L2 = vf1(l->pos[2]);
-            H0 = vf1(l->halfway[0]); H1 = vf1(l->halfway[1]); H2 = vf1(l->halfway[2]);
-        }
-        on = vneq(att, vf1(0.0f));
-        if (!vmovemask(on)) continue;
-        nl = vadd(vadd(vmul(n0, L0), vmul(n1, L1)), vmul(n2, L2));
-        r = vsel(on, vadd(r, vmul(vmul(att, vf1(m->ambient[0])), vf1(l->ambient[0]))), r);
-        g = vsel(on, vadd(g, vmul(vmul(att, vf1(m->ambient[1])), vf1(l->ambient[1]))), g);
-        b = vsel(on, vadd(b, vmul(vmul(att, vf1(m->ambient[2])), vf1(l->ambient[2]))), b);
-        dif = vand(on, vgt(nl, vf1(0.0f)));
-        if (!vmovemask(dif)) continue;
-        nh = vadd(vadd(vmul(n0, H0), vmul(n1, H1)), vmul(n2, H2));
-        {
-            VF an = vmul(att, nl);
-            r = vsel(dif, vadd(r, vmul(vmul(an, vf1(m->diffuse[0])), vf1(l->diffuse[0]))), r);
-            g = vsel(dif, vadd(g, vmul(vmul(an, vf1(m->diffuse[1])), vf1(l->diffuse[1]))), g);
-            b = vsel(dif, vadd(b, vmul(vmul(an, vf1(m->diffuse[2])), vf1(l->diffuse[2]))), b);
-        }
-        spon = vand(dif, vgt(nh, vf1(0.0f)));
-        if (!vmovemask(spon)) continue;
-        sp = vsel(spon, vpowf(nh, shin), vf1(0.0f));
-        spon = vand(spon, vgt(sp, vf1(0.0f)));
-        {
-            VF as = vmul(att, sp);
-            r = vsel(spon, vadd(r, vmul(vmul(as, vf1(m->specular[0])), vf1(l->specular[0]))), r);
-            g = vsel(spon, vadd(g, vmul(vmul(as, vf1(m->specular[1])), vf1(l->specular[1]))), g);
-            b = vsel(spon, vadd(b, vmul(vmul(as, vf1(m->specular[2])), vf1(l->specular[2]))), b);
-        }
+        if (l->positional) vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1);
+        else vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0);
     }
     return vpack(vclamp01(r), vclamp01(g), vclamp01(b), vf1(fp_clamp01(m->diffuse[3])));
 }
@@ -276,15 +292,29 @@ static inline int simd_can(const fp_fb *fb, const fp_shade *sh, int kind)
     return 1;
 }
 
-static inline void lanes_init_lin(lanes *L, const fp_span *s, int k, VQ iota)
+/* The linear registers kind reads (colour and q; normal, eye position and
+ * q), at each lane's first pixel (init) or stepped W pixels: written out
+ * per kind, so that a short span keeps no list of them. */
+static FP_SIMD_INLINE void lanes_reg(lanes *L, const fp_span *s, int k, VQ iota, const int init)
 {
-    vqstore(L->lin[k], vqiota(s->lin[k], s->dlin[k], iota));
-    L->linstep[k] = s->dlin[k] * (uint64_t)W;
+    if (init) vqstore(L->lin[k], vqiota(s->lin[k], s->dlin[k], iota));
+    else vqstore(L->lin[k], vqadd(vqload(L->lin[k]), s->dlin[k] * (uint64_t)W));
 }
 
-static inline void lanes_step_lin(lanes *L, int k)
+static FP_SIMD_INLINE void lanes_lin(lanes *L, const fp_span *s, const fp_shade *sh,
+                                     const int kind, int persp, VQ iota, const int init)
 {
-    vqstore(L->lin[k], vqadd(vqload(L->lin[k]), L->linstep[k]));
+    int k;
+    if (kind == FP_SK_LINEAR) {
+        for (k = 0; k < 4; k++) lanes_reg(L, s, sh->lin_c + k, iota, init);
+        if (persp && sh->lin_q >= 0) lanes_reg(L, s, sh->lin_q, iota, init);
+    } else if (kind == FP_SK_PHONG) {
+        for (k = 0; k < 3; k++) lanes_reg(L, s, sh->lin_n + k, iota, init);
+        if (sh->lin_p >= 0) {
+            for (k = 0; k < 3; k++) lanes_reg(L, s, sh->lin_p + k, iota, init);
+            if (persp && sh->lin_q >= 0) lanes_reg(L, s, sh->lin_q, iota, init);
+        }
+    }
 }
 
 /* The colour and depth stores of one step: the lanes in pass (movemask
@@ -369,7 +399,6 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     const int n = s->n, dir = s->dir;
     const int full = n / W, m = n - full * W;
     const int gstep = dir > 0 ? W : -W;
-    int lin_regs[FP_MAX_LIN], nlr = 0;
     int g, k, zfast, lo;
     uint64_t zlast;
     uint32_t written = 0, flat = 0;
@@ -386,16 +415,7 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
     L.zstep = s->dz * (uint64_t)W;
     if (kind == FP_SK_FLAT) {
         memcpy(&flat, sh->flat_rgba, 4);
-    } else if (kind == FP_SK_LINEAR) {
-        for (k = 0; k < 4; k++) lin_regs[nlr++] = sh->lin_c + k;
-        if (persp && sh->lin_q >= 0) lin_regs[nlr++] = sh->lin_q;
-    } else if (kind == FP_SK_PHONG) {
-        for (k = 0; k < 3; k++) lin_regs[nlr++] = sh->lin_n + k;
-        if (sh->lin_p >= 0) {
-            for (k = 0; k < 3; k++) lin_regs[nlr++] = sh->lin_p + k;
-            if (persp && sh->lin_q >= 0) lin_regs[nlr++] = sh->lin_q;
-        }
-    } else {
+    } else if (kind == FP_SK_FASTPHONG) {
         VQ tri = vqtri(dir);
         for (k = 0; k < nquad; k++) {
             uint64_t dd = s->qdd[k];
@@ -406,7 +426,7 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
             L.qdstep[k] = dd * (uint64_t)W;
         }
     }
-    for (k = 0; k < nlr; k++) lanes_init_lin(&L, s, lin_regs[k], iota);
+    lanes_lin(&L, s, sh, kind, persp, iota, 1);
 
     /* depth in vector form when every pixel's register lies in [0, 2^48):
      * then bits 16..47 are the scalar s >> FP_ZFRAC before clamping */
@@ -423,7 +443,7 @@ static FP_SIMD_INLINE void simd_body(const fp_fb *fb, fp_tri *t, fp_span *s,
         written += (uint32_t)__builtin_popcount((unsigned)bits);
         /* step every lane W pixels */
         vqstore(L.z, vqadd(vqload(L.z), L.zstep));
-        for (k = 0; k < nlr; k++) lanes_step_lin(&L, lin_regs[k]);
+        lanes_lin(&L, s, sh, kind, persp, iota, 0);
         if (kind == FP_SK_FASTPHONG)
             for (k = 0; k < nquad; k++) {
                 VQ qd = vqload(L.qd[k]);
@@ -514,8 +534,23 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
 }
 
 /* Linear spans shorter than a vector go one pixel at a time with the
- * channels in lanes (span_short.h), other short ones to the scalar twin. */
+ * channels in lanes (span_short.h), other short ones to the scalar twin.
+ * The vector path is a function of its own (not inlined), so that a short
+ * span does not pay for the registers the vector path saves and restores
+ * (bunny 1024^2 Gouraud: 126 k short spans). */
+#if defined(__GNUC__)
+#define FP_SIMD_NOINLINE __attribute__((noinline))
+#else
+#define FP_SIMD_NOINLINE
+#endif
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
+    static FP_SIMD_NOINLINE void NAME(SPAN_NAME(name), vec)(const fp_fb *fb,  \
+                                                          fp_tri *t,          \
+                                                          fp_span *s)         \
+    {                                                                         \
+        if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm))        \
+            simd_body(fb, t, s, kind, persp, dm, nquad);                      \
+    }                                                                         \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
         if (s->n < (kind == FP_SK_FLAT ? FP_SIMD_MIN_SPAN_FLAT                \
@@ -525,8 +560,8 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
             if (kind != FP_SK_LINEAR || fb->counter ||                        \
                 !short_linear(fb, t, s, persp, dm))                           \
                 fp_##name(fb, t, s);                                          \
-        } else if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm)) \
-            simd_body(fb, t, s, kind, persp, dm, nquad);                      \
+        } else                                                                \
+            NAME(SPAN_NAME(name), vec)(fb, t, s);                             \
     }
 
 SIMD_SPAN(span_flat_zless,          FP_SK_FLAT,      0, FP_DM_LESS, 0)
