@@ -216,7 +216,7 @@ void fp_draw_elements_edges(fp_context *ctx, fp_enum mode, int nvertices,
     fp_assembler_reset(&ctx->asm_state);
     /* triangles assembled, clipped and set up on the pool when there is
      * one; else one by one through primitive assembly */
-    if (!fp_raster_draw_indexed(ctx, mode, vb, count, indices)) {
+    if (!fp_raster_draw_indexed(ctx, mode, vb, nvertices, count, indices)) {
         for (i = 0; i < count; i++)
             fp_assemble(ctx, mode, &vb[indices ? indices[i] : (unsigned)i]);
         if (mode == FP_LINE_LOOP) fp_assemble_close(ctx);

@@ -16,40 +16,48 @@
  * thread is worker 0 of the pool):
  *   a. fp_draw_elements (fp_raster_draw_indexed): its vertices are
  *      already transformed and lit on the pool (immediate.c); triangles
- *      go in batches of FP_IBATCH.  Worker k takes the k-th contiguous
- *      slice of a batch and does assembly (the mode's vertex numbers),
- *      clipping and the window transform (fp_geom_triangle_emit), then
- *      set-up and binning (below).  Batches are pipelined: one parallel
- *      phase sets up batch i into one of two batch buffers and then takes
- *      tiles of batch i-1 from the other, so a call of B batches costs
- *      B + 1 hand-offs, and the static slices' imbalance is absorbed by
- *      the tiles taken after them.
+ *      go in batches of FP_IBATCH, each cut into nchunks contiguous
+ *      chunks (4 per thread).  A worker takes a chunk and does assembly
+ *      (the mode's vertex numbers), clipping and the window transform
+ *      (fp_geom_triangle_emit), then binning (below).  Batches are
+ *      pipelined: one parallel phase bins batch i into one of two batch
+ *      buffers and then takes tiles of batch i-1 from the other, so a call
+ *      of B batches costs B + 1 hand-offs.
  *   b. every other triangle (fp_begin/fp_end, fp_draw_elements with
  *      quads or quad strips): the geometry stage calls
  *      fp_raster_queue, which copies the vertices into a queue of up to
  *      FP_BATCH.  A flush (fp_finish, reading a buffer, fp_clear,
  *      statistics, a state change the queued triangles depend on, or a
- *      full queue) sets up the k-th slice on worker k, then the tiles.
+ *      full queue) sets up the queue's chunks, then draws the tiles.
  * The two steps:
- *   1. set-up: each triangle is set up and binned into the FP_TILE x
- *      FP_TILE tiles its box overlaps, in the worker's own output and
- *      per-tile lists (so the lists of workers 0..n-1 concatenated are in
- *      submission order);
- *   2. tiles: workers take tiles that hold triangles (an atomic counter)
- *      and traverse every triangle of the tile in order on its box
- *      clipped to the tile.  A triangle inside one tile is traversed in
- *      place; others on a copy whose counts go to the worker's row of
+ *   1. binning: each triangle goes into the per-tile lists of the FP_TILE
+ *      x FP_TILE tiles its box overlaps, in its chunk's own output (so the
+ *      lists of chunks 0..nchunks-1 concatenated are in submission order).
+ *      The queue's triangles, and an indexed call's when a per-triangle
+ *      callback wants a record of each, are set up here.  Otherwise
+ *      (late set-up, bin_one) a triangle inside one tile is binned as
+ *      geometry emitted it, and set up in step 2 by the worker that draws
+ *      it, into a triangle that stays in its cache; one over several tiles
+ *      is set up here, once.
+ *   2. tiles: workers take tiles that hold triangles and traverse every
+ *      triangle of the tile in order on its box clipped to the tile.  A
+ *      triangle inside one tile is traversed in place; others on a copy,
+ *      whose counts (with a callback) go to the worker's row of
  *      per-triangle counters.  Each worker also sums what it drew.
  * Then the calling thread delivers the statistics: with a per-triangle
  * callback, one record per triangle in submission order, its counts
  * summed over its tiles; without one, the workers' sums (the same frame
  * statistics, without a pass over the triangles).
  *
- * Hand-offs: a condition variable, but a worker (and the calling thread
- * waiting for the workers) first waits awake for about FP_SPIN pauses,
- * since the next phase usually comes within microseconds and a sleep and
- * wake-up cost far more (with GCC or Clang atomics; elsewhere the mutex
- * alone).
+ * Phases (run_parallel): every work item (chunk, tile, slice of
+ * fp_raster_parallel) is taken from a counter by whichever worker is free,
+ * and the calling thread waits only for the workers that joined the
+ * phase, so a worker the system has not scheduled (the machine is shared)
+ * holds nothing up: the others do its share.  A worker waits awake for
+ * about FP_SPIN pauses for the next phase before it sleeps on a condition
+ * variable, since the next phase usually comes within microseconds and a
+ * sleep and wake-up cost far more (with GCC or Clang atomics; elsewhere
+ * the counters are under a mutex and nobody spins).
  *
  * Why the images are byte-identical for every thread count: registers are
  * exact integers at each position whatever the path (interp.h), so a
@@ -73,9 +81,8 @@
 #include <unistd.h>
 #define FP_HAVE_THREADS 1
 #endif
-/* GCC and Clang: the hand-off counters are read without the lock (a
- * worker spins a little before it sleeps) and tiles are taken by an atomic
- * add; elsewhere every access goes through the mutex and nobody spins. */
+/* GCC and Clang: the phase's counters are atomics (a worker spins a little
+ * before it sleeps); elsewhere they are under a mutex and nobody spins. */
 #if defined(FP_HAVE_THREADS) && defined(__GNUC__)
 #define FP_ATOMICS 1
 #define fp_load(p) __atomic_load_n((p), __ATOMIC_ACQUIRE)
@@ -92,6 +99,7 @@
                            next hand-off before it sleeps */
 #define FP_IBATCH 4096  /* triangles of an indexed call per batch */
 #define FP_TILE  64     /* tile size in pixels */
+#define FP_MAX_CHUNKS 64 /* set-up chunks per batch: 4 per thread, at most this */
 
 /* ---- statistics ----------------------------------------------------------- */
 
@@ -171,10 +179,21 @@ typedef struct fp_qtri {
 
 typedef struct fp_bin { uint32_t *idx; int n, cap; } fp_bin;
 
-/* One worker's set-up triangles of a batch, in submission order (so the
- * outputs of workers 0..n-1 concatenated are in submission order), and
- * what the worker counted.  Each worker writes only its own; the tile
- * phase reads all of them.  Aligned apart: no false sharing. */
+/* Late set-up: a triangle as geometry emitted it, binned by its box; each
+ * tile it overlaps sets it up and draws it (draw_tile_late). */
+typedef struct fp_btri {
+    fp_wvert w[3];              /* .v: see pv and vc */
+    const fp_vertex *pv[4];     /* a, b, c and the provoking vertex, in the
+                                   call's vertices; unused when vc >= 0 */
+    int vc;                     /* -1, or the first of the four copies in
+                                   vcopy (vertices made by clipping) */
+} fp_btri;
+
+/* One chunk's set-up triangles of a batch, in submission order (so the
+ * outputs of chunks 0..nchunks-1 concatenated are in submission order),
+ * and what was counted on them.  Chunks are taken by whichever worker is
+ * free; one worker writes a chunk; the tile phase reads all of them.
+ * Aligned apart: no false sharing. */
 typedef struct fp_wout {
     fp_tri *tri;
     unsigned char *status;          /* FP_SETUP_DRAW or FP_SETUP_EMPTY */
@@ -182,30 +201,46 @@ typedef struct fp_wout {
     int n, cap, nmulti, moff;
     int bad, oom;
     fp_frame_stats fs;              /* geometry and set-up counts */
-    fp_triangle_stats tot;          /* tile phase: this worker's traversals */
+    /* late set-up: n counts the triangles drawn or empty, nb of them binned
+     * for set-up in their tile, nt set up already (over several tiles) */
+    fp_btri *btri;
+    int nb, bcap, nt;
+    fp_vertex *vcopy;
+    int nvc, vccap;
     char pad[64];
 } fp_wout;
+
+/* What worker k counted in a batch's tile phase. */
+typedef struct fp_wsum {
+    fp_triangle_stats tot;          /* its traversals */
+    fp_frame_stats tfs;             /* late set-up: function-unit counts */
+    char pad[64];
+} fp_wsum;
 
 /* An indexed drawing call's triangles (fp_raster_draw_indexed). */
 typedef struct fp_isrc {
     const fp_vertex *vb;
+    long nvertices;
     const unsigned *idx;
     fp_enum mode;
+    int late;                       /* late set-up (bin_one, draw_tile_late) */
+    int cx0, cy0, cx1, cy1;         /* late: the clip box (inclusive), as set-up's */
 } fp_isrc;
 
 /* One batch between set-up and the tiles: the workers' outputs and their
  * per-tile lists.  Two of them, so that the set-up of an indexed call's
  * next batch runs in the same parallel phase as the tiles of this one. */
 typedef struct fp_batch {
-    fp_wout out[FP_MAX_THREADS];
-    fp_bin *bins;                   /* [worker][tile]: indices into out[worker] */
+    fp_wout out[FP_MAX_CHUNKS];
+    fp_wsum sum[FP_MAX_THREADS];
+    fp_bin *bins;                   /* [chunk][tile]: indices into out[chunk] */
     long lo, hi;                    /* an indexed call's triangles lo..hi-1 */
     int nmulti;                     /* triangles split over tiles */
     int *tiles, ntl;                /* the tiles with triangles, in order */
 } fp_batch;
 
 struct fp_raster {
-    int nthreads;
+    int nthreads, nchunks;
     fp_context *ctx;
     fp_qtri *q;
     int nq;
@@ -214,22 +249,91 @@ struct fp_raster {
     fp_batch batch[2];
     int set_up, tiled;              /* JOB_PIPE: the batches to set up and to
                                        draw, -1 for none */
-    fp_triangle_stats *ws;          /* [worker][wscap] split triangles' counts */
+    fp_triangle_stats *ws;          /* [worker][wscap] split triangles' counts
+                                       (rows numbered over the chunks) */
     int wscap;
     int flushing;                   /* a statistics callback may call back */
+    /* the phase: its job and the work items workers take (run_parallel) */
+    int job, next_chunk, next_tile, next_slice;
 #ifdef FP_HAVE_THREADS
     pthread_t th[FP_MAX_THREADS];
     int started;
-    pthread_mutex_t mu;
+    pthread_mutex_t mu;             /* with go and done: sleeping and waking */
     pthread_cond_t go, done;
-    unsigned gen;
-    int pending, quit, job, next_tile;
+#ifndef FP_ATOMICS
+    pthread_mutex_t amu;            /* the atomic operations, without atomics */
+#endif
+    unsigned state;                 /* 2 * phase number + 1 when closed */
+    int active, quit;               /* workers in the open phase */
 #endif
     void (*pfn)(void *arg, int k, int n);   /* JOB_CALL: fp_raster_parallel */
     void *parg;
 };
 
 enum { JOB_QUEUE, JOB_PIPE, JOB_CALL };
+
+/* The phase's shared counters.  With GCC or Clang atomics (sequentially
+ * consistent: a worker's join and the phase's close are ordered, see
+ * run_parallel); elsewhere under a mutex. */
+#ifdef FP_HAVE_THREADS
+static int at_add(struct fp_raster *r, int *p, int v)   /* returns the old value */
+{
+#ifdef FP_ATOMICS
+    (void)r;
+    return __atomic_fetch_add(p, v, __ATOMIC_SEQ_CST);
+#else
+    int o;
+    pthread_mutex_lock(&r->amu);
+    o = *p;
+    *p += v;
+    pthread_mutex_unlock(&r->amu);
+    return o;
+#endif
+}
+
+static unsigned at_load(struct fp_raster *r, unsigned *p)
+{
+#ifdef FP_ATOMICS
+    (void)r;
+    return __atomic_load_n(p, __ATOMIC_SEQ_CST);
+#else
+    unsigned v;
+    pthread_mutex_lock(&r->amu);
+    v = *p;
+    pthread_mutex_unlock(&r->amu);
+    return v;
+#endif
+}
+
+static void at_store(struct fp_raster *r, unsigned *p, unsigned v)
+{
+#ifdef FP_ATOMICS
+    (void)r;
+    __atomic_store_n(p, v, __ATOMIC_SEQ_CST);
+#else
+    pthread_mutex_lock(&r->amu);
+    *p = v;
+    pthread_mutex_unlock(&r->amu);
+#endif
+}
+
+static int at_get(struct fp_raster *r, int *p)
+{
+    return at_add(r, p, 0);
+}
+#endif
+
+/* The next work item of a phase's counter (chunk, tile, slice): items are
+ * taken by whichever worker is free, so a worker that is late (not yet
+ * scheduled) leaves its share to the others. */
+static int take(struct fp_raster *r, int *next)
+{
+#ifdef FP_HAVE_THREADS
+    if (r->started) return at_add(r, next, 1);
+#endif
+    (void)r;
+    return (*next)++;
+}
 
 int fp_raster_cores(void)
 {
@@ -281,8 +385,8 @@ static int wout_grow(fp_wout *o)
     return 0;
 }
 
-/* Worker k sets up one window-space triangle and bins it into the tiles
- * its box overlaps. */
+/* Chunk k: one window-space triangle set up and binned into the tiles its
+ * box overlaps. */
 static void setup_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
                       const fp_wvert *b, const fp_wvert *c, const fp_vertex *prov)
 {
@@ -311,14 +415,16 @@ static void setup_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *
     o->n++;
 }
 
-/* Phase 1 of a flush of the queue, worker k: its contiguous slice. */
-static void job_queue(struct fp_raster *r, int k)
+/* Phase 1 of a flush of the queue: chunks (contiguous slices) set up. */
+static void job_queue(struct fp_raster *r)
 {
-    int lo = (int)((long)r->nq * k / r->nthreads), hi = (int)((long)r->nq * (k + 1) / r->nthreads);
-    int i;
-    for (i = lo; i < hi; i++) {
-        fp_qtri *q = &r->q[i];
-        setup_one(r, &r->batch[0], k, &q->w[0], &q->w[1], &q->w[2], &q->v[3]);
+    int k, i;
+    while ((k = take(r, &r->next_chunk)) < r->nchunks) {
+        int lo = (int)((long)r->nq * k / r->nchunks), hi = (int)((long)r->nq * (k + 1) / r->nchunks);
+        for (i = lo; i < hi; i++) {
+            fp_qtri *q = &r->q[i];
+            setup_one(r, &r->batch[0], k, &q->w[0], &q->w[1], &q->w[2], &q->v[3]);
+        }
     }
 }
 
@@ -329,6 +435,112 @@ static void emit_setup(void *arg, const fp_wvert *a, const fp_wvert *b, const fp
 {
     emit_arg *e = (emit_arg *)arg;
     setup_one(e->r, e->bt, e->k, a, b, c, prov);
+}
+
+/* Late set-up, chunk k: the tests of fp_setup_triangle (setup.c) that
+ * decide whether a triangle is drawn at all (zero area, culling: counted
+ * here, once) and its box (the same formula as fp_setup_edges, clamped to
+ * the same clip box).  A triangle whose box lies in one tile is stored as
+ * emitted and binned: set-up runs in the tile phase, on the thread that
+ * draws it, into a triangle that stays in that thread's cache (most
+ * triangles of a fine mesh; a set-up triangle is about 1 KB that would
+ * otherwise be written here and read back on another core).  A triangle
+ * over several tiles is set up here, once, and binned as such (BIN_SET):
+ * setting it up again in each tile would cost more than the copy. */
+#define BIN_SET 0x80000000u
+static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
+                    const fp_wvert *b, const fp_wvert *c, const fp_vertex *prov)
+{
+    fp_context *ctx = r->ctx;
+    const fp_isrc *src = &r->src;
+    fp_wout *o = &bt->out[k];
+    fp_bin *bins = bt->bins + (size_t)k * r->ntiles;
+    int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
+                    (int64_t)(c->x - a->x) * (b->y - a->y);
+    int32_t xmin = a->x, xmax = a->x, ymin = a->y, ymax = a->y;
+    int x0, y0, x1, y1, tx, ty, front, i, inside = 1;
+    const fp_vertex *v[4];
+    fp_btri *e;
+    if (area2 == 0) { o->fs.triangles_degenerate++; return; }
+    front = (area2 > 0) == (ctx->front_face == FP_CCW);
+    if ((ctx->enables & FP_EN_CULL) &&
+        (ctx->cull_mode == FP_FRONT_AND_BACK || (ctx->cull_mode == FP_FRONT) == front)) {
+        o->fs.triangles_culled++;
+        return;
+    }
+    if (b->x < xmin) xmin = b->x;
+    if (b->x > xmax) xmax = b->x;
+    if (c->x < xmin) xmin = c->x;
+    if (c->x > xmax) xmax = c->x;
+    if (b->y < ymin) ymin = b->y;
+    if (b->y > ymax) ymax = b->y;
+    if (c->y < ymin) ymin = c->y;
+    if (c->y > ymax) ymax = c->y;
+    x0 = (int)-fp_floor_div256(128 - (int64_t)xmin);
+    x1 = (int)fp_floor_div256((int64_t)xmax - 128);
+    y0 = (int)-fp_floor_div256(128 - (int64_t)ymin);
+    y1 = (int)fp_floor_div256((int64_t)ymax - 128);
+    if (x0 < src->cx0) x0 = src->cx0;
+    if (y0 < src->cy0) y0 = src->cy0;
+    if (x1 > src->cx1) x1 = src->cx1;
+    if (y1 > src->cy1) y1 = src->cy1;
+    o->n++;                                    /* drawn or empty, as set-up's */
+    if (x0 > x1 || y0 > y1) return;            /* no pixel centre */
+    if (x0 / FP_TILE != x1 / FP_TILE || y0 / FP_TILE != y1 / FP_TILE) {
+        fp_frame_stats scratch;   /* set-up's own tests pass: counted above */
+        const fp_wvert *wv[3];
+        fp_tri *t;
+        if (o->nt == o->cap && wout_grow(o) != 0) { o->oom = 1; return; }
+        t = &o->tri[o->nt];
+        memset(&scratch, 0, sizeof scratch);
+        if (fp_setup_triangle(ctx, t, a, b, c, wv, &front, &scratch) != FP_SETUP_DRAW)
+            return;   /* not reached */
+        fp_funit_setup(ctx, t, wv, front, prov, &o->fs);
+        for (ty = y0 / FP_TILE; ty <= y1 / FP_TILE; ty++)
+            for (tx = x0 / FP_TILE; tx <= x1 / FP_TILE; tx++)
+                if (bin_push(&bins[ty * r->tiles_x + tx], (uint32_t)o->nt | BIN_SET) != 0)
+                    o->oom = 1;
+        o->nt++;
+        return;
+    }
+    if (o->nb == o->bcap) {
+        int cap = o->bcap ? 2 * o->bcap : 256;
+        fp_btri *p = (fp_btri *)realloc(o->btri, (size_t)cap * sizeof *p);
+        if (!p) { o->oom = 1; return; }
+        o->btri = p;
+        o->bcap = cap;
+    }
+    e = &o->btri[o->nb];
+    e->w[0] = *a; e->w[1] = *b; e->w[2] = *c;
+    v[0] = a->v; v[1] = b->v; v[2] = c->v; v[3] = prov;
+    for (i = 0; i < 4; i++)   /* made by clipping: not in the call's vertices */
+        if ((uintptr_t)v[i] < (uintptr_t)src->vb ||
+            (uintptr_t)v[i] >= (uintptr_t)(src->vb + src->nvertices))
+            inside = 0;
+    if (inside) {
+        e->vc = -1;
+        for (i = 0; i < 4; i++) e->pv[i] = v[i];
+    } else {
+        if (o->nvc + 4 > o->vccap) {
+            int cap = o->vccap ? 2 * o->vccap : 64;
+            fp_vertex *p = (fp_vertex *)realloc(o->vcopy, (size_t)cap * sizeof *p);
+            if (!p) { o->oom = 1; return; }
+            o->vcopy = p;
+            o->vccap = cap;
+        }
+        e->vc = o->nvc;
+        for (i = 0; i < 4; i++) o->vcopy[o->nvc++] = *v[i];
+    }
+    if (bin_push(&bins[(y0 / FP_TILE) * r->tiles_x + x0 / FP_TILE], (uint32_t)o->nb) != 0)
+        o->oom = 1;
+    o->nb++;
+}
+
+static void emit_bin(void *arg, const fp_wvert *a, const fp_wvert *b, const fp_wvert *c,
+                     const fp_vertex *prov)
+{
+    emit_arg *e = (emit_arg *)arg;
+    bin_one(e->r, e->bt, e->k, a, b, c, prov);
 }
 
 /* Triangle j of an indexed call: its vertex numbers and the provoking
@@ -354,13 +566,14 @@ static void tri_of(fp_enum mode, long j, long v[4])
     }
 }
 
-/* Phase 1 of a batch of an indexed call, worker k: assembly, clipping,
- * the window transform and set-up of its contiguous slice. */
-static void job_indexed(struct fp_raster *r, fp_batch *bt, int k)
+/* Phase 1 of a batch of an indexed call: chunk k's contiguous slice
+ * assembled, clipped, in window space and set up (or binned for late
+ * set-up). */
+static void job_indexed_chunk(struct fp_raster *r, fp_batch *bt, int k)
 {
     const fp_isrc *src = &r->src;
     long n = bt->hi - bt->lo;
-    long lo = bt->lo + n * k / r->nthreads, hi = bt->lo + n * (k + 1) / r->nthreads, j;
+    long lo = bt->lo + n * k / r->nchunks, hi = bt->lo + n * (k + 1) / r->nchunks, j;
     emit_arg e;
     fp_wout *o = &bt->out[k];
     e.r = r;
@@ -371,9 +584,16 @@ static void job_indexed(struct fp_raster *r, fp_batch *bt, int k)
         const fp_vertex *p[4];
         tri_of(src->mode, j, v);
         for (i = 0; i < 4; i++) p[i] = &src->vb[src->idx ? src->idx[v[i]] : (unsigned)v[i]];
-        if (fp_geom_triangle_emit(r->ctx, p[0], p[1], p[2], p[3], &o->fs, emit_setup, &e) != 0)
+        if (fp_geom_triangle_emit(r->ctx, p[0], p[1], p[2], p[3], &o->fs,
+                                  src->late ? emit_bin : emit_setup, &e) != 0)
             o->bad = 1;
     }
+}
+
+static void job_indexed(struct fp_raster *r, fp_batch *bt)
+{
+    int k;
+    while ((k = take(r, &r->next_chunk)) < r->nchunks) job_indexed_chunk(r, bt, k);
 }
 
 /* A copy of t clipped to a box: the header and the registers in use. */
@@ -396,14 +616,14 @@ static fp_triangle_stats *worker_row(struct fp_raster *r, int k)
     return r->ws ? r->ws + (size_t)k * r->wscap : NULL;
 }
 
-static void draw_tile(struct fp_raster *r, const fp_batch *bt, int k, int tile, fp_tri *tmp)
+static void draw_tile(struct fp_raster *r, fp_batch *bt, int k, int tile, fp_tri *tmp)
 {
     fp_context *ctx = r->ctx;
-    fp_triangle_stats *tot = (fp_triangle_stats *)&bt->out[k].tot;
+    fp_triangle_stats *tot = &bt->sum[k].tot;
     fp_triangle_stats *row = worker_row(r, k);
     int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
     int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
-    for (src = 0; src < r->nthreads; src++) {
+    for (src = 0; src < r->nchunks; src++) {
         const fp_bin *b = &bt->bins[(size_t)src * r->ntiles + tile];
         const fp_wout *o = &bt->out[src];
         for (j = 0; j < b->n; j++) {
@@ -422,131 +642,163 @@ static void draw_tile(struct fp_raster *r, const fp_batch *bt, int k, int tile, 
     }
 }
 
-#ifdef FP_HAVE_THREADS
+/* Late set-up: the tile's triangles, in submission order: those binned as
+ * emitted set up (fp_setup_triangle, the function unit) into tmp, which
+ * stays in this worker's cache, and drawn; those set up already drawn on a
+ * copy clipped to the tile. */
+static void draw_tile_late(struct fp_raster *r, fp_batch *bt, int k, int tile, fp_tri *tmp)
+{
+    fp_context *ctx = r->ctx;
+    fp_triangle_stats *tot = &bt->sum[k].tot;
+    fp_frame_stats scratch;   /* set-up's tests, counted by bin_one already */
+    int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
+    int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j, i;
+    memset(&scratch, 0, sizeof scratch);
+    for (src = 0; src < r->nchunks; src++) {
+        const fp_bin *b = &bt->bins[(size_t)src * r->ntiles + tile];
+        const fp_wout *o = &bt->out[src];
+        for (j = 0; j < b->n; j++) {
+            const fp_btri *e;
+            const fp_vertex *v[4];
+            const fp_wvert *wv[3];
+            fp_wvert w[3];
+            int front;
+            if (b->idx[j] & BIN_SET) {
+                copy_clipped(tmp, &o->tri[b->idx[j] & ~BIN_SET], x0, y0, x1, y1);
+                ctx->derived.traverse(ctx, tmp);
+                add_counts(tot, &tmp->st);
+                continue;
+            }
+            e = &o->btri[b->idx[j]];
+            for (i = 0; i < 4; i++) v[i] = e->vc < 0 ? e->pv[i] : &o->vcopy[e->vc + i];
+            for (i = 0; i < 3; i++) { w[i] = e->w[i]; w[i].v = v[i]; }
+            if (fp_setup_triangle(ctx, tmp, &w[0], &w[1], &w[2], wv, &front, &scratch) !=
+                FP_SETUP_DRAW)
+                continue;   /* not reached: bin_one's tests are set-up's */
+            fp_funit_setup(ctx, tmp, wv, front, v[3], &bt->sum[k].tfs);
+            ctx->derived.traverse(ctx, tmp);
+            add_counts(tot, &tmp->st);
+        }
+    }
+}
+
 static int take_tile(struct fp_raster *r, const fp_batch *bt)
 {
-    int t;
-#ifdef FP_ATOMICS
-    t = __atomic_fetch_add(&r->next_tile, 1, __ATOMIC_RELAXED);
-#else
-    pthread_mutex_lock(&r->mu);
-    t = r->next_tile < bt->ntl ? r->next_tile++ : bt->ntl;
-    pthread_mutex_unlock(&r->mu);
-#endif
+    int t = take(r, &r->next_tile);
     return t < bt->ntl ? bt->tiles[t] : -1;
 }
-#endif
 
+static void run_tile(struct fp_raster *r, fp_batch *bt, int k, int t, fp_tri *tmp)
+{
+    if (r->src.late) draw_tile_late(r, bt, k, t, tmp);
+    else draw_tile(r, bt, k, t, tmp);
+}
+
+/* Tiles of a batch, worker k (its counts were cleared by batch_ready). */
 static void job_tiles(struct fp_raster *r, fp_batch *bt, int k)
 {
     fp_tri *tmp = (fp_tri *)malloc(sizeof *tmp);
-    fp_triangle_stats *row = worker_row(r, k);
-    int i;
-#ifdef FP_HAVE_THREADS
     int tile;
-#endif
-    clear_counts(&bt->out[k].tot);
-    for (i = 0; i < bt->nmulti; i++) clear_counts(&row[i]);   /* this worker's row */
-    if (!tmp) { bt->out[k].oom = 1; return; }
-#ifdef FP_HAVE_THREADS
-    while ((tile = take_tile(r, bt)) >= 0) draw_tile(r, bt, k, tile, tmp);
-#else
-    for (i = 0; i < bt->ntl; i++) draw_tile(r, bt, k, bt->tiles[i], tmp);
-#endif
+    if (!tmp) { bt->out[0].oom = 1; return; }   /* tiles left to the others */
+    while ((tile = take_tile(r, bt)) >= 0) run_tile(r, bt, k, tile, tmp);
     free(tmp);
 }
 
-/* One phase: set up a batch (its slice for worker k), then take tiles of
- * the other.  The two batches share nothing, so no barrier between. */
+/* One phase: set up a batch (chunks), then take tiles of the other.  The
+ * two batches share nothing, so no barrier between. */
 static void job_pipe(struct fp_raster *r, int k)
 {
-    if (r->set_up >= 0) job_indexed(r, &r->batch[r->set_up], k);
+    if (r->set_up >= 0) job_indexed(r, &r->batch[r->set_up]);
     if (r->tiled >= 0) job_tiles(r, &r->batch[r->tiled], k);
 }
 
+/* Worker k's share of the phase's job: whatever work items are left. */
 static void run_job(struct fp_raster *r, int job, int k)
 {
+    int sl;
     switch (job) {
-    case JOB_QUEUE: job_queue(r, k); break;
+    case JOB_QUEUE: job_queue(r); break;
     case JOB_PIPE: job_pipe(r, k); break;
-    default: r->pfn(r->parg, k, r->nthreads); break;
+    default:
+        while ((sl = take(r, &r->next_slice)) < r->nthreads) r->pfn(r->parg, sl, r->nthreads);
+        break;
     }
 }
 
 #ifdef FP_HAVE_THREADS
 typedef struct worker_arg { struct fp_raster *r; int k; } worker_arg;
 
+/* Waits for an open phase it has not been in (state even and new), joins
+ * it (active + 1) unless it has closed meanwhile, takes work items, leaves
+ * (active - 1, waking the calling thread when it was the last). */
 static void *worker(void *arg)
 {
     struct fp_raster *r = ((worker_arg *)arg)->r;
     int k = ((worker_arg *)arg)->k;
-    unsigned seen = 0;   /* the pool starts at generation 0, before any job */
+    unsigned seen = 0, st;   /* the pool starts at state 0: no phase yet */
     free(arg);
     for (;;) {
-        int job;
 #ifdef FP_ATOMICS
-        int i;   /* the next hand-off often comes within microseconds */
-        for (i = 0; i < FP_SPIN && fp_load(&r->gen) == seen && !fp_load(&r->quit); i++) fp_pause();
+        int i;   /* the next phase often comes within microseconds */
+        for (i = 0; i < FP_SPIN && ((st = at_load(r, &r->state)) & 1u || st == seen) &&
+                    !fp_load(&r->quit); i++)
+            fp_pause();
 #endif
         pthread_mutex_lock(&r->mu);
-        while (r->gen == seen && !r->quit) pthread_cond_wait(&r->go, &r->mu);
+        while (((st = at_load(r, &r->state)) & 1u || st == seen) && !r->quit)
+            pthread_cond_wait(&r->go, &r->mu);
         if (r->quit) break;
-        seen = r->gen;
-        job = r->job;
         pthread_mutex_unlock(&r->mu);
-        run_job(r, job, k);
-        pthread_mutex_lock(&r->mu);
-#ifdef FP_ATOMICS
-        if (__atomic_sub_fetch(&r->pending, 1, __ATOMIC_ACQ_REL) == 0)
-#else
-        if (--r->pending == 0)
-#endif
+        at_add(r, &r->active, 1);
+        if (at_load(r, &r->state) == st) run_job(r, r->job, k);
+        seen = st;
+        if (at_add(r, &r->active, -1) == 1) {
+            pthread_mutex_lock(&r->mu);
             pthread_cond_signal(&r->done);
-        pthread_mutex_unlock(&r->mu);
+            pthread_mutex_unlock(&r->mu);
+        }
     }
     pthread_mutex_unlock(&r->mu);
     return NULL;
 }
 #endif
 
-/* Runs the job on every worker, the calling thread being worker 0. */
+/* One phase: the job's work items done by the calling thread (worker 0)
+ * and whichever workers join while items are left.  The calling thread
+ * closes the phase when it finds no item left and waits only for the
+ * workers in it: a worker that is not running (the machine is shared, or
+ * it is still asleep) does not hold the phase up.  A worker joins
+ * (active + 1) and then checks the phase is still open; the calling thread
+ * closes and then reads active; with sequentially consistent operations
+ * either it sees the worker, or the worker sees the close and leaves
+ * without touching the phase's data. */
 static void run_parallel(struct fp_raster *r, int job)
 {
+    r->job = job;
+    r->next_chunk = r->next_tile = r->next_slice = 0;
 #ifdef FP_HAVE_THREADS
     if (r->started) {
-        pthread_mutex_lock(&r->mu);
-        r->job = job;
+        unsigned st;
 #ifdef FP_ATOMICS
-        fp_store(&r->next_tile, 0);
-        fp_store(&r->pending, r->nthreads - 1);
-        fp_store(&r->gen, r->gen + 1);
-#else
-        r->next_tile = 0;
-        r->pending = r->nthreads - 1;
-        r->gen++;
+        int i;
 #endif
+        pthread_mutex_lock(&r->mu);
+        st = (at_load(r, &r->state) | 1u) + 1u;   /* the next phase, open */
+        at_store(r, &r->state, st);
         pthread_cond_broadcast(&r->go);
         pthread_mutex_unlock(&r->mu);
         run_job(r, job, 0);
+        at_store(r, &r->state, st | 1u);
 #ifdef FP_ATOMICS
-        {
-            int i;
-            for (i = 0; i < FP_SPIN && fp_load(&r->pending) > 0; i++) fp_pause();
-        }
+        for (i = 0; i < FP_SPIN && at_get(r, &r->active) > 0; i++) fp_pause();
 #endif
         pthread_mutex_lock(&r->mu);
-        while (r->pending > 0) pthread_cond_wait(&r->done, &r->mu);
+        while (at_get(r, &r->active) > 0) pthread_cond_wait(&r->done, &r->mu);
         pthread_mutex_unlock(&r->mu);
         return;
     }
 #endif
-    {
-        int k;
-#ifdef FP_HAVE_THREADS
-        r->next_tile = 0;
-#endif
-        for (k = 0; k < r->nthreads; k++) run_job(r, job, k);
-    }
+    run_job(r, job, 0);   /* takes every item */
 }
 
 void fp_raster_destroy(struct fp_raster *r)
@@ -568,15 +820,20 @@ void fp_raster_destroy(struct fp_raster *r)
     pthread_mutex_destroy(&r->mu);
     pthread_cond_destroy(&r->go);
     pthread_cond_destroy(&r->done);
+#ifndef FP_ATOMICS
+    pthread_mutex_destroy(&r->amu);
+#endif
 #endif
     for (b = 0; b < 2; b++) {
         fp_batch *bt = &r->batch[b];
         if (bt->bins)
-            for (i = 0; i < r->nthreads * r->ntiles; i++) free(bt->bins[i].idx);
-        for (i = 0; i < FP_MAX_THREADS; i++) {
+            for (i = 0; i < r->nchunks * r->ntiles; i++) free(bt->bins[i].idx);
+        for (i = 0; i < FP_MAX_CHUNKS; i++) {
             free(bt->out[i].tri);
             free(bt->out[i].status);
             free(bt->out[i].slot);
+            free(bt->out[i].btri);
+            free(bt->out[i].vcopy);
         }
         free(bt->bins);
         free(bt->tiles);
@@ -592,6 +849,7 @@ static struct fp_raster *raster_create(fp_context *ctx)
     int n = ctx->nthreads, i;
     if (!r) return NULL;
     r->nthreads = n;
+    r->nchunks = 4 * n < FP_MAX_CHUNKS ? 4 * n : FP_MAX_CHUNKS;
     r->ctx = ctx;
     r->width = ctx->width;
     r->height = ctx->height;
@@ -599,14 +857,17 @@ static struct fp_raster *raster_create(fp_context *ctx)
     r->tiles_y = (ctx->height + FP_TILE - 1) / FP_TILE;
     r->ntiles = r->tiles_x * r->tiles_y;
     r->q = (fp_qtri *)malloc(FP_BATCH * sizeof *r->q);
-    r->batch[0].bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof(fp_bin));
-    r->batch[1].bins = (fp_bin *)calloc((size_t)n * r->ntiles, sizeof(fp_bin));
+    r->batch[0].bins = (fp_bin *)calloc((size_t)r->nchunks * r->ntiles, sizeof(fp_bin));
+    r->batch[1].bins = (fp_bin *)calloc((size_t)r->nchunks * r->ntiles, sizeof(fp_bin));
     r->batch[0].tiles = (int *)malloc((size_t)r->ntiles * sizeof(int));
     r->batch[1].tiles = (int *)malloc((size_t)r->ntiles * sizeof(int));
 #ifdef FP_HAVE_THREADS
     pthread_mutex_init(&r->mu, NULL);
     pthread_cond_init(&r->go, NULL);
     pthread_cond_init(&r->done, NULL);
+#ifndef FP_ATOMICS
+    pthread_mutex_init(&r->amu, NULL);
+#endif
 #endif
     if (!r->q || !r->batch[0].bins || !r->batch[1].bins || !r->batch[0].tiles ||
         !r->batch[1].tiles) {
@@ -701,26 +962,29 @@ static void add_geom_counts(fp_frame_stats *d, const fp_frame_stats *s)
 static void batch_reset(struct fp_raster *r, fp_batch *bt)
 {
     int k, i;
-    for (k = 0; k < r->nthreads; k++) {
+    for (k = 0; k < r->nchunks; k++) {
         fp_wout *o = &bt->out[k];
-        o->n = o->nmulti = 0;
+        o->n = o->nmulti = o->nb = o->nt = o->nvc = 0;
         o->bad = o->oom = 0;
         memset(&o->fs, 0, sizeof o->fs);
     }
-    for (i = 0; i < r->nthreads * r->ntiles; i++) bt->bins[i].n = 0;
+    for (k = 0; k < r->nthreads; k++) memset(&bt->sum[k], 0, sizeof bt->sum[k]);
+    for (i = 0; i < r->nchunks * r->ntiles; i++) bt->bins[i].n = 0;
 }
 
-/* A batch is set up: its split triangles numbered, rows for their counts.
- * Returns 0, or -1 when there is no memory for the rows (the batch is then
- * dropped: nothing drawn, nothing counted as drawn). */
+/* A batch is set up: its split triangles numbered, rows for their counts
+ * (cleared here: a worker may not take part in the tile phase), the
+ * workers' sums cleared.  Returns 0, or -1 when there is no memory for the
+ * rows (the batch is then dropped: nothing drawn, nothing counted as
+ * drawn). */
 static int batch_ready(struct fp_raster *r, fp_batch *bt)
 {
     int k, i;
-    for (k = 0, bt->nmulti = 0; k < r->nthreads; k++) {
+    for (k = 0, bt->nmulti = 0; k < r->nchunks; k++) {
         bt->out[k].moff = bt->nmulti;
         bt->nmulti += bt->out[k].nmulti;
-        clear_counts(&bt->out[k].tot);
     }
+    for (k = 0; k < r->nthreads; k++) memset(&bt->sum[k], 0, sizeof bt->sum[k]);
     if (bt->nmulti > r->wscap) {
         int cap = bt->nmulti > 2 * r->wscap ? bt->nmulti : 2 * r->wscap;
         fp_triangle_stats *ws = (fp_triangle_stats *)malloc((size_t)r->nthreads * cap * sizeof *ws);
@@ -733,16 +997,19 @@ static int batch_ready(struct fp_raster *r, fp_batch *bt)
     bt->ntl = 0;
     if (bt->nmulti <= r->wscap) {
         int tile;
-        for (tile = 0; tile < r->ntiles; tile++)
+        if (bt->nmulti > 0)
             for (k = 0; k < r->nthreads; k++)
+                memset(r->ws + (size_t)k * r->wscap, 0, (size_t)bt->nmulti * sizeof *r->ws);
+        for (tile = 0; tile < r->ntiles; tile++)
+            for (k = 0; k < r->nchunks; k++)
                 if (bt->bins[(size_t)k * r->ntiles + tile].n) {
                     bt->tiles[bt->ntl++] = tile;
                     break;
                 }
         return 0;
     }
-    for (k = 0; k < r->nthreads; k++) bt->out[k].n = 0;
-    for (i = 0; i < r->nthreads * r->ntiles; i++) bt->bins[i].n = 0;
+    for (k = 0; k < r->nchunks; k++) bt->out[k].n = 0;
+    for (i = 0; i < r->nchunks * r->ntiles; i++) bt->bins[i].n = 0;
     bt->nmulti = 0;
     bt->out[0].oom = 1;
     return -1;
@@ -753,16 +1020,17 @@ static int batch_ready(struct fp_raster *r, fp_batch *bt)
 static void batch_deliver(fp_context *ctx, struct fp_raster *r, fp_batch *bt)
 {
     int i, k, oom = 0, bad = 0;
-    for (k = 0; k < r->nthreads; k++) {
+    for (k = 0; k < r->nchunks; k++) {
         add_geom_counts(&ctx->stats, &bt->out[k].fs);
         oom |= bt->out[k].oom;
         bad |= bt->out[k].bad;
     }
+    for (k = 0; k < r->nthreads; k++) add_setup_counts(&ctx->stats, &bt->sum[k].tfs);
     if (bad)
         fp_set_error(ctx, FP_INVALID_VALUE,
                      "non-finite vertex coordinate or attribute: triangle dropped");
     if (ctx->tri_cb) {   /* one record per triangle, its counts summed over its tiles */
-        for (k = 0; k < r->nthreads; k++) {
+        for (k = 0; k < r->nchunks; k++) {
             const fp_wout *o = &bt->out[k];
             for (i = 0; i < o->n; i++) {
                 fp_tri *t = &o->tri[i];
@@ -776,9 +1044,9 @@ static void batch_deliver(fp_context *ctx, struct fp_raster *r, fp_batch *bt)
         }
     } else {   /* the same sums without the records: the workers' totals */
         fp_frame_stats *fs = &ctx->stats;
+        for (k = 0; k < r->nchunks; k++) fs->triangles_rasterized += (uint64_t)bt->out[k].n;
         for (k = 0; k < r->nthreads; k++) {
-            const fp_triangle_stats *s = &bt->out[k].tot;
-            fs->triangles_rasterized += (uint64_t)bt->out[k].n;
+            const fp_triangle_stats *s = &bt->sum[k].tot;
             fs->visited += s->visited;
             fs->covered += s->covered;
             fs->depth_rejected += s->depth_rejected;
@@ -798,6 +1066,7 @@ void fp_raster_flush(fp_context *ctx)
     fp_batch *bt;
     if (!r || r->nq == 0 || r->flushing) return;
     r->flushing = 1;
+    r->src.late = 0;   /* queued triangles: set up in phase 1 */
     bt = &r->batch[0];
     batch_reset(r, bt);
     run_parallel(r, JOB_QUEUE);
@@ -811,8 +1080,8 @@ void fp_raster_flush(fp_context *ctx)
     r->flushing = 0;
 }
 
-int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, long count,
-                           const unsigned *indices)
+int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, long nvertices,
+                           long count, const unsigned *indices)
 {
     struct fp_raster *r;
     long ntri, lo;
@@ -827,8 +1096,22 @@ int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, l
     ntri = mode == FP_TRIANGLES ? count / 3 : (count >= 3 ? count - 2 : 0);
     if (ntri == 0) return 1;
     r->src.vb = vb;
+    r->src.nvertices = nvertices;
     r->src.idx = indices;
     r->src.mode = mode;
+    /* late set-up unless every triangle needs its own record (a statistics
+     * callback) or the fast paths are off (FASTPHONG_NO_FASTPATH) */
+    r->src.late = !ctx->tri_cb && ctx->fast_paths;
+    if (r->src.late) {   /* set-up's clip box (fp_setup_triangle) */
+        int bx0 = ctx->vp_x > 0 ? ctx->vp_x : 0, by0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
+        int bx1 = ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width;
+        int by1 = ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height;
+        if (ctx->enables & FP_EN_SCISSOR) fp_scissor_clamp(ctx, &bx0, &by0, &bx1, &by1);
+        r->src.cx0 = bx0;
+        r->src.cy0 = by0;
+        r->src.cx1 = bx1 - 1;
+        r->src.cy1 = by1 - 1;
+    }
     r->flushing = 1;
     batch_reset(r, &r->batch[0]);
     batch_reset(r, &r->batch[1]);

@@ -28,13 +28,14 @@ void fp_raster_queue(struct fp_context *ctx, const struct fp_wvert *a,
 /* Draws every queued triangle, in submission order per pixel; their
  * statistics are complete afterwards.  Cheap when nothing is queued. */
 void fp_raster_flush(struct fp_context *ctx);
-/* Runs fn(arg, k, n) once on each of the n workers of the context's pool
- * (k = 0 on the calling thread) and returns 1; returns 0, running
+/* Runs fn(arg, k, n) once for each slice k = 0..n-1 (n: the pool's
+ * threads), each on whichever worker of the pool is free (the calling
+ * thread among them; a slice runs on one thread), and returns 1; returns 0, running
  * nothing, when there is no pool to use (one thread, the cycle model, a
  * flush in progress, no memory): the caller then does the work itself.
  * The queue must be empty (nothing is queued between drawing calls). */
 int fp_raster_parallel(struct fp_context *ctx, void (*fn)(void *arg, int k, int n), void *arg);
-/* Draws count vertices of an indexed call (vb: the call's vertices, each
+/* Draws count vertices of an indexed call (vb: the call's nvertices vertices, each
  * transformed, lit and given its window position; indices: NULL for
  * 0..count-1) as mode's triangles on the pool: assembly, clipping, set-up
  * and binning in parallel per batch of triangles, then the tiles; counts
@@ -43,7 +44,7 @@ int fp_raster_parallel(struct fp_context *ctx, void (*fn)(void *arg, int k, int 
  * operations, unfilled polygons, a mode other than triangles, strips,
  * fans and polygons, a flush in progress, no memory). */
 int fp_raster_draw_indexed(struct fp_context *ctx, unsigned mode, const struct fp_vertex *vb,
-                           long count, const unsigned *indices);
+                           long nvertices, long count, const unsigned *indices);
 /* Default thread count: FASTPHONG_THREADS, else the online cores. */
 int fp_raster_default_threads(void);
 /* Online cores (at least 1, at most FP_MAX_THREADS). */

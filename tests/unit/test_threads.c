@@ -21,6 +21,11 @@
  * images, frame statistics (geometry counts included), records and error
  * as on one thread, and without a per-triangle callback the same frame
  * statistics, visits included, as with one.
+ * Without a per-triangle callback, the scenes again (images and frame
+ * statistics).  Submission order: 6000 overlapping triangles at one depth
+ * (several batches, many chunks), under LESS (the first drawn keeps a
+ * pixel) and without a depth test (the last), in one call and in three
+ * (fp_draw_elements, fp_begin/fp_end, fp_draw_elements).
  * FPT_QUICK=1 (the ThreadSanitizer build in .ci/run) keeps two modes,
  * Gouraud and error-bounded fast Phong, and of the indexed calls the ones
  * with a NaN vertex at 2 and 3 threads.
@@ -91,7 +96,7 @@ static void draw_changing(fp_context *ctx, const fp_scene *sc, int w, int h)
 }
 
 static void render(const fp_scene *sc, int w, int h, int si, int ti, int threads,
-                   int changing, image *out)
+                   int changing, int with_log, image *out)
 {
     fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
     memset(out, 0, sizeof *out);
@@ -99,7 +104,7 @@ static void render(const fp_scene *sc, int w, int h, int si, int ti, int threads
     fp_scene_apply(ctx, sc, w, h, shades[si]);
     if (si == 4) fp_tolerance(ctx, 1.0f);
     fp_traversal(ctx, travs[ti]);
-    fp_set_triangle_stats_callback(ctx, on_tri, &out->log);
+    if (with_log) fp_set_triangle_stats_callback(ctx, on_tri, &out->log);
     fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
     if (changing) draw_changing(ctx, sc, w, h);
     else fp_scene_draw(ctx, sc);
@@ -120,10 +125,9 @@ static void image_free(image *im)
     free(im->log.r);
 }
 
-static void compare(const char *what, const image *a, const image *b, int w, int h)
+/* The images and the frame statistics apart from visits. */
+static void compare_frame(const char *what, const image *a, const image *b, int w, int h)
 {
-    long i;
-    int same_log = a->log.n == b->log.n;
     FPT_CHECK(memcmp(a->color, b->color, (size_t)w * h * 4) == 0, "%s: colour differs", what);
     FPT_CHECK(memcmp(a->depth, b->depth, (size_t)w * h * 4) == 0, "%s: depth differs", what);
     FPT_CHECK(a->st.covered == b->st.covered && a->st.pixels_written == b->st.pixels_written &&
@@ -136,6 +140,14 @@ static void compare(const char *what, const image *a, const image *b, int w, int
               "%s: frame statistics differ (covered %llu/%llu written %llu/%llu)", what,
               (unsigned long long)a->st.covered, (unsigned long long)b->st.covered,
               (unsigned long long)a->st.pixels_written, (unsigned long long)b->st.pixels_written);
+}
+
+/* compare_frame, and the same per-triangle records. */
+static void compare(const char *what, const image *a, const image *b, int w, int h)
+{
+    long i;
+    int same_log = a->log.n == b->log.n;
+    compare_frame(what, a, b, w, h);
     FPT_CHECK(same_log && (uint64_t)a->log.n == a->st.triangles_rasterized,
               "%s: %ld and %ld triangle records (%llu rasterized)", what, a->log.n, b->log.n,
               (unsigned long long)a->st.triangles_rasterized);
@@ -162,15 +174,21 @@ static void scene_case(const char *name, const fp_scene *sc, int w, int h, int a
             for (ti = 0; ti < (all_travs ? 3 : 1); ti++) {
                 if (quick && si != 1 && si != 4) continue;
                 image one;
-                render(sc, w, h, si, ti, 1, c, &one);
+                render(sc, w, h, si, ti, 1, c, 1, &one);
                 FPT_CHECK(one.st.covered > 0, "%s: nothing drawn", name);
                 for (k = 0; k < 3; k++) {
                     image many;
                     char what[160];
                     snprintf(what, sizeof what, "%s %s %s%s, %d threads", name, shade_names[si],
                              trav_names[ti], c ? " with state changes" : "", counts[k]);
-                    render(sc, w, h, si, ti, counts[k], c, &many);
+                    render(sc, w, h, si, ti, counts[k], c, 1, &many);
                     compare(what, &one, &many, w, h);
+                    image_free(&many);
+                    /* without a per-triangle callback (set-up in the tile
+                     * that draws a triangle inside one tile) */
+                    strncat(what, ", no callback", sizeof what - strlen(what) - 1);
+                    render(sc, w, h, si, ti, counts[k], c, 0, &many);
+                    compare_frame(what, &one, &many, w, h);
                     image_free(&many);
                 }
                 image_free(&one);
@@ -348,6 +366,113 @@ static void indexed_cases(void)
         }
 }
 
+/* ---- submission order: equal depths, chunks and batches ---- */
+
+/* n triangles with their own flat colour at one depth, overlapping: small
+ * ones (inside one tile mostly) and, one in eight, large ones over many
+ * tiles.  Under LESS the first triangle drawn at a pixel keeps it, without
+ * a depth test the last: both images depend on the order of every pair. */
+#define ORD_N 6000
+static void ord_make(float *pos, float *col, unsigned seed)
+{
+    int i, v;
+    for (i = 0; i < ORD_N; i++) {
+        double cx = ix_rand(&seed) / 65535.0 * 2.2 - 1.1, cy = ix_rand(&seed) / 65535.0 * 2.2 - 1.1;
+        double r = i % 8 == 0 ? 0.5 : 0.03;
+        for (v = 0; v < 3; v++) {
+            double a = (ix_rand(&seed) / 65535.0 + v) * 2.0943951023931953;
+            float *p = pos + 9 * i + 3 * v, *c = col + 12 * i + 4 * v;
+            p[0] = (float)(cx + r * cos(a));
+            p[1] = (float)(cy + r * sin(a));
+            p[2] = 0.25f;
+            c[0] = (float)((i & 31) / 31.0);
+            c[1] = (float)(((i >> 5) & 31) / 31.0);
+            c[2] = (float)(((i >> 10) & 7) / 7.0);
+            c[3] = 1.0f;
+        }
+    }
+}
+
+/* depth: LESS, else no depth test; mixed: the triangles in three calls,
+ * fp_draw_elements, fp_begin/fp_end (queued), fp_draw_elements */
+static void ord_render(const float *pos, const float *col, int threads, int depth, int mixed,
+                       int w, int h, image *out)
+{
+    fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
+    int i, third = ORD_N / 3;
+    memset(out, 0, sizeof *out);
+    fp_threads(ctx, threads);
+    fp_viewport(ctx, 0, 0, w, h);
+    fp_matrix_mode(ctx, FP_PROJECTION);
+    fp_load_identity(ctx);
+    fp_ortho(ctx, -1, 1, -1, 1, -1, 1);
+    fp_matrix_mode(ctx, FP_MODELVIEW);
+    fp_load_identity(ctx);
+    if (depth) {
+        fp_enable(ctx, FP_DEPTH_TEST);
+        fp_depth_func(ctx, FP_LESS);
+    }
+    fp_shade_model(ctx, FP_SMOOTH);
+    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    fp_reset_stats(ctx);
+    if (!mixed) {
+        fp_draw_elements(ctx, FP_TRIANGLES, 3 * ORD_N, pos, NULL, col, 3 * ORD_N, NULL);
+    } else {
+        fp_draw_elements(ctx, FP_TRIANGLES, 3 * third, pos, NULL, col, 3 * third, NULL);
+        fp_begin(ctx, FP_TRIANGLES);
+        for (i = 3 * third; i < 6 * third; i++) {
+            fp_color4f(ctx, col[4 * i], col[4 * i + 1], col[4 * i + 2], col[4 * i + 3]);
+            fp_vertex3f(ctx, pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]);
+        }
+        fp_end(ctx);
+        fp_draw_elements(ctx, FP_TRIANGLES, 3 * (ORD_N - 2 * third), pos + 9 * 2 * third, NULL,
+                         col + 12 * 2 * third, 3 * (ORD_N - 2 * third), NULL);
+    }
+    out->color = (unsigned char *)malloc((size_t)w * h * 4);
+    out->depth = (uint32_t *)malloc((size_t)w * h * 4);
+    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
+    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
+    fp_get_stats(ctx, &out->st);
+    FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "order: error %s", fp_get_error_message(ctx));
+    fp_context_destroy(ctx);
+}
+
+static void order_cases(void)
+{
+    static const int counts[3] = { 2, 3, 8 };
+    const int w = 300, h = 200;
+    float *pos = (float *)malloc(sizeof(float) * 9 * ORD_N);
+    float *col = (float *)malloc(sizeof(float) * 12 * ORD_N);
+    int depth, mixed, k;
+    image first, last;
+    ord_make(pos, col, 99u);
+    ord_render(pos, col, 1, 1, 0, w, h, &first);
+    ord_render(pos, col, 1, 0, 0, w, h, &last);
+    FPT_CHECK(first.st.depth_rejected > 10000 &&
+              memcmp(first.color, last.color, (size_t)w * h * 4) != 0,
+              "order: no overlap (%llu depth-rejected)", (unsigned long long)first.st.depth_rejected);
+    image_free(&first);
+    image_free(&last);
+    for (depth = 0; depth < 2; depth++)
+        for (mixed = 0; mixed < 2; mixed++) {
+            image one;
+            ord_render(pos, col, 1, depth, mixed, w, h, &one);
+            for (k = 0; k < 3; k++) {
+                image many;
+                char what[160];
+                snprintf(what, sizeof what, "order, %s%s, %d threads",
+                         depth ? "equal depths under LESS" : "no depth test",
+                         mixed ? ", three calls (indexed, begin/end, indexed)" : "", counts[k]);
+                ord_render(pos, col, counts[k], depth, mixed, w, h, &many);
+                compare_frame(what, &one, &many, w, h);
+                image_free(&many);
+            }
+            image_free(&one);
+        }
+    free(pos);
+    free(col);
+}
+
 static void api_checks(void)
 {
     fp_context *ctx = fp_context_create(NULL, 64, 64, 0, NULL);
@@ -389,6 +514,7 @@ int main(void)
     int i;
     api_checks();
     indexed_cases();
+    order_cases();
     for (i = 0; names[i]; i++) {
         fp_scene sc;
         if (fp_scene_builtin(names[i], &sc) != 0) continue;
