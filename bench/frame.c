@@ -8,7 +8,9 @@
  *
  * --scaling: two contexts, one thread and --threads N (default 2), frames
  * drawn alternately (1, N, 1, N, ...) so both see the same machine load;
- * prints both medians and their ratio (1-thread ms / N-thread ms).
+ * prints both medians and their ratio (1-thread ms / N-thread ms), and the
+ * median process CPU time per frame of each (all threads: with N threads,
+ * what the work costs when it is split, whatever the machine's load).
  */
 #include "speed_common.h"
 
@@ -24,12 +26,21 @@ static fp_context *scaling_context(const fp_scene *sc, const speed_mode *m, int 
     return ctx;
 }
 
-static double scaling_frame(fp_context *ctx, const fp_scene *sc)
+static double cpu_ms(void)
 {
-    double t0 = speed_now_ms();
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+/* Wall ms of one frame; its process CPU ms in *cpu. */
+static double scaling_frame(fp_context *ctx, const fp_scene *sc, double *cpu)
+{
+    double t0 = speed_now_ms(), c0 = cpu_ms();
     fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
     fp_scene_draw(ctx, sc);
     fp_finish(ctx);
+    *cpu = cpu_ms() - c0;
     return speed_now_ms() - t0;
 }
 
@@ -39,23 +50,28 @@ static int scaling(const char *name, const fp_scene *sc, const speed_mode *m, in
 {
     fp_context *c1 = scaling_context(sc, m, size, 1), *cn = scaling_context(sc, m, size, n);
     double *a = malloc(sizeof(double) * (size_t)frames), *b = malloc(sizeof(double) * (size_t)frames);
-    double ma, mb;
+    double *ca = malloc(sizeof(double) * (size_t)frames), *cb = malloc(sizeof(double) * (size_t)frames);
+    double ma, mb, w;
     int f, rc = 1;
-    if (c1 && cn && a && b) {
-        scaling_frame(c1, sc);   /* warm-up: pools started, buffers touched */
-        scaling_frame(cn, sc);
+    if (c1 && cn && a && b && ca && cb) {
+        scaling_frame(c1, sc, &w);   /* warm-up: pools started, buffers touched */
+        scaling_frame(cn, sc, &w);
         for (f = 0; f < frames; f++) {
-            a[f] = scaling_frame(c1, sc);
-            b[f] = scaling_frame(cn, sc);
+            a[f] = scaling_frame(c1, sc, &ca[f]);
+            b[f] = scaling_frame(cn, sc, &cb[f]);
         }
         ma = speed_median(a, frames);
         mb = speed_median(b, frames);
         printf("{\"scene\":\"%s\", \"mode\":\"%s\", \"size\":%d, \"ms_1\":%.4f, "
-               "\"ms_%d\":%.4f, \"scaling\":%.3f}\n", name, m->name, size, ma, n, mb, ma / mb);
+               "\"ms_%d\":%.4f, \"scaling\":%.3f, \"cpu_ms_1\":%.4f, \"cpu_ms_%d\":%.4f}\n",
+               name, m->name, size, ma, n, mb, ma / mb, speed_median(ca, frames), n,
+               speed_median(cb, frames));
         rc = 0;
     }
     free(a);
     free(b);
+    free(ca);
+    free(cb);
     fp_context_destroy(c1);
     fp_context_destroy(cn);
     return rc;
