@@ -182,11 +182,8 @@ typedef struct fp_bin { uint32_t *idx; int n, cap; } fp_bin;
 /* Late set-up: a triangle as geometry emitted it, binned by its box; each
  * tile it overlaps sets it up and draws it (draw_tile_late). */
 typedef struct fp_btri {
-    fp_wvert w[3];              /* .v: see pv and vc */
-    const fp_vertex *pv[4];     /* a, b, c and the provoking vertex, in the
-                                   call's vertices; unused when vc >= 0 */
-    int vc;                     /* -1, or the first of the four copies in
-                                   vcopy (vertices made by clipping) */
+    fp_wvert w[3];              /* .v: in the call's vertices */
+    const fp_vertex *prov;      /* the provoking vertex, likewise */
 } fp_btri;
 
 /* One chunk's set-up triangles of a batch, in submission order (so the
@@ -205,8 +202,6 @@ typedef struct fp_wout {
      * for set-up in their tile, nt set up already (over several tiles) */
     fp_btri *btri;
     int nb, bcap, nt;
-    fp_vertex *vcopy;
-    int nvc, vccap;
     char pad[64];
 } fp_wout;
 
@@ -446,7 +441,9 @@ static void emit_setup(void *arg, const fp_wvert *a, const fp_wvert *b, const fp
  * triangles of a fine mesh; a set-up triangle is about 1 KB that would
  * otherwise be written here and read back on another core).  A triangle
  * over several tiles is set up here, once, and binned as such (BIN_SET):
- * setting it up again in each tile would cost more than the copy. */
+ * setting it up again in each tile would cost more than the copy; so is
+ * one with a vertex made by clipping (not in the call's vertices, which
+ * are the only ones that outlive this phase). */
 #define BIN_SET 0x80000000u
 static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
                     const fp_wvert *b, const fp_wvert *c, const fp_vertex *prov)
@@ -461,6 +458,7 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
     int x0, y0, x1, y1, tx, ty, front, i, inside = 1;
     const fp_vertex *v[4];
     fp_btri *e;
+    uintptr_t vlo = (uintptr_t)src->vb, vhi = (uintptr_t)(src->vb + src->nvertices);
     if (area2 == 0) { o->fs.triangles_degenerate++; return; }
     front = (area2 > 0) == (ctx->front_face == FP_CCW);
     if ((ctx->enables & FP_EN_CULL) &&
@@ -486,7 +484,10 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
     if (y1 > src->cy1) y1 = src->cy1;
     o->n++;                                    /* drawn or empty, as set-up's */
     if (x0 > x1 || y0 > y1) return;            /* no pixel centre */
-    if (x0 / FP_TILE != x1 / FP_TILE || y0 / FP_TILE != y1 / FP_TILE) {
+    v[0] = a->v; v[1] = b->v; v[2] = c->v; v[3] = prov;
+    for (i = 0; i < 4; i++)
+        if ((uintptr_t)v[i] < vlo || (uintptr_t)v[i] >= vhi) inside = 0;
+    if (!inside || x0 / FP_TILE != x1 / FP_TILE || y0 / FP_TILE != y1 / FP_TILE) {
         fp_frame_stats scratch;   /* set-up's own tests pass: counted above */
         const fp_wvert *wv[3];
         fp_tri *t;
@@ -512,25 +513,7 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
     }
     e = &o->btri[o->nb];
     e->w[0] = *a; e->w[1] = *b; e->w[2] = *c;
-    v[0] = a->v; v[1] = b->v; v[2] = c->v; v[3] = prov;
-    for (i = 0; i < 4; i++)   /* made by clipping: not in the call's vertices */
-        if ((uintptr_t)v[i] < (uintptr_t)src->vb ||
-            (uintptr_t)v[i] >= (uintptr_t)(src->vb + src->nvertices))
-            inside = 0;
-    if (inside) {
-        e->vc = -1;
-        for (i = 0; i < 4; i++) e->pv[i] = v[i];
-    } else {
-        if (o->nvc + 4 > o->vccap) {
-            int cap = o->vccap ? 2 * o->vccap : 64;
-            fp_vertex *p = (fp_vertex *)realloc(o->vcopy, (size_t)cap * sizeof *p);
-            if (!p) { o->oom = 1; return; }
-            o->vcopy = p;
-            o->vccap = cap;
-        }
-        e->vc = o->nvc;
-        for (i = 0; i < 4; i++) o->vcopy[o->nvc++] = *v[i];
-    }
+    e->prov = prov;
     if (bin_push(&bins[(y0 / FP_TILE) * r->tiles_x + x0 / FP_TILE], (uint32_t)o->nb) != 0)
         o->oom = 1;
     o->nb++;
@@ -652,16 +635,14 @@ static void draw_tile_late(struct fp_raster *r, fp_batch *bt, int k, int tile, f
     fp_triangle_stats *tot = &bt->sum[k].tot;
     fp_frame_stats scratch;   /* set-up's tests, counted by bin_one already */
     int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
-    int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j, i;
+    int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
     memset(&scratch, 0, sizeof scratch);
     for (src = 0; src < r->nchunks; src++) {
         const fp_bin *b = &bt->bins[(size_t)src * r->ntiles + tile];
         const fp_wout *o = &bt->out[src];
         for (j = 0; j < b->n; j++) {
             const fp_btri *e;
-            const fp_vertex *v[4];
             const fp_wvert *wv[3];
-            fp_wvert w[3];
             int front;
             if (b->idx[j] & BIN_SET) {
                 copy_clipped(tmp, &o->tri[b->idx[j] & ~BIN_SET], x0, y0, x1, y1);
@@ -670,12 +651,10 @@ static void draw_tile_late(struct fp_raster *r, fp_batch *bt, int k, int tile, f
                 continue;
             }
             e = &o->btri[b->idx[j]];
-            for (i = 0; i < 4; i++) v[i] = e->vc < 0 ? e->pv[i] : &o->vcopy[e->vc + i];
-            for (i = 0; i < 3; i++) { w[i] = e->w[i]; w[i].v = v[i]; }
-            if (fp_setup_triangle(ctx, tmp, &w[0], &w[1], &w[2], wv, &front, &scratch) !=
-                FP_SETUP_DRAW)
+            if (fp_setup_triangle(ctx, tmp, &e->w[0], &e->w[1], &e->w[2], wv, &front,
+                                  &scratch) != FP_SETUP_DRAW)
                 continue;   /* not reached: bin_one's tests are set-up's */
-            fp_funit_setup(ctx, tmp, wv, front, v[3], &bt->sum[k].tfs);
+            fp_funit_setup(ctx, tmp, wv, front, e->prov, &bt->sum[k].tfs);
             ctx->derived.traverse(ctx, tmp);
             add_counts(tot, &tmp->st);
         }
@@ -833,7 +812,6 @@ void fp_raster_destroy(struct fp_raster *r)
             free(bt->out[i].status);
             free(bt->out[i].slot);
             free(bt->out[i].btri);
-            free(bt->out[i].vcopy);
         }
         free(bt->bins);
         free(bt->tiles);
@@ -964,7 +942,7 @@ static void batch_reset(struct fp_raster *r, fp_batch *bt)
     int k, i;
     for (k = 0; k < r->nchunks; k++) {
         fp_wout *o = &bt->out[k];
-        o->n = o->nmulti = o->nb = o->nt = o->nvc = 0;
+        o->n = o->nmulti = o->nb = o->nt = 0;
         o->bad = o->oom = 0;
         memset(&o->fs, 0, sizeof o->fs);
     }
