@@ -130,7 +130,7 @@ typedef struct vertex_job {
     const unsigned char *edges;
     fp_vertex *vb;
     int nvertices;
-    uint64_t zero[FP_MAX_THREADS];   /* zero normals, per worker */
+    uint64_t zero[FP_MAX_THREADS];   /* zero normals, per slice */
 } vertex_job;
 
 /* Worker k of n: the k-th contiguous slice of the vertices. */

@@ -99,7 +99,8 @@
                            next hand-off before it sleeps */
 #define FP_IBATCH 4096  /* triangles of an indexed call per batch */
 #define FP_TILE  64     /* tile size in pixels */
-#define FP_MAX_CHUNKS 64 /* set-up chunks per batch: 4 per thread, at most this */
+#define FP_MAX_CHUNKS 64 /* chunks of a batch, slices of fp_raster_parallel: 4
+                           per thread, at most this (<= FP_MAX_THREADS) */
 
 /* ---- statistics ----------------------------------------------------------- */
 
@@ -699,7 +700,7 @@ static void run_job(struct fp_raster *r, int job, int k)
     case JOB_QUEUE: job_queue(r); break;
     case JOB_PIPE: job_pipe(r, k); break;
     default:
-        while ((sl = take(r, &r->next_slice)) < r->nthreads) r->pfn(r->parg, sl, r->nthreads);
+        while ((sl = take(r, &r->next_slice)) < r->nchunks) r->pfn(r->parg, sl, r->nchunks);
         break;
     }
 }

@@ -28,9 +28,9 @@ void fp_raster_queue(struct fp_context *ctx, const struct fp_wvert *a,
 /* Draws every queued triangle, in submission order per pixel; their
  * statistics are complete afterwards.  Cheap when nothing is queued. */
 void fp_raster_flush(struct fp_context *ctx);
-/* Runs fn(arg, k, n) once for each slice k = 0..n-1 (n: the pool's
- * threads), each on whichever worker of the pool is free (the calling
- * thread among them; a slice runs on one thread), and returns 1; returns 0, running
+/* Runs fn(arg, k, n) once for each slice k = 0..n-1 (n: 4 per thread of
+ * the pool, at most FP_MAX_THREADS), each on whichever worker is free (the
+ * calling thread among them; a slice runs on one thread), and returns 1; returns 0, running
  * nothing, when there is no pool to use (one thread, the cycle model, a
  * flush in progress, no memory): the caller then does the work itself.
  * The queue must be empty (nothing is queued between drawing calls). */
