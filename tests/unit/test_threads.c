@@ -27,8 +27,9 @@
  * pixel) and without a depth test (the last), in one call and in three
  * (fp_draw_elements, fp_begin/fp_end, fp_draw_elements).
  * FPT_QUICK=1 (the ThreadSanitizer build in .ci/run) keeps two modes,
- * Gouraud and error-bounded fast Phong, and of the indexed calls the ones
- * with a NaN vertex at 2 and 3 threads.
+ * Gouraud and error-bounded fast Phong (without a callback at 3 threads
+ * only), of the indexed calls the ones with a NaN vertex at 2 and 3
+ * threads, and of the order cases LESS at 3 threads.
  */
 #include "fastphong.h"
 #include "scene.h"
@@ -186,6 +187,7 @@ static void scene_case(const char *name, const fp_scene *sc, int w, int h, int a
                     image_free(&many);
                     /* without a per-triangle callback (set-up in the tile
                      * that draws a triangle inside one tile) */
+                    if (quick && counts[k] != 3) continue;
                     strncat(what, ", no callback", sizeof what - strlen(what) - 1);
                     render(sc, w, h, si, ti, counts[k], c, 0, &many);
                     compare_frame(what, &one, &many, w, h);
@@ -441,6 +443,8 @@ static void order_cases(void)
 {
     static const int counts[3] = { 2, 3, 8 };
     const int w = 300, h = 200;
+    const char *q = getenv("FPT_QUICK");
+    int quick = q && q[0] && strcmp(q, "0") != 0;
     float *pos = (float *)malloc(sizeof(float) * 9 * ORD_N);
     float *col = (float *)malloc(sizeof(float) * 12 * ORD_N);
     int depth, mixed, k;
@@ -453,11 +457,11 @@ static void order_cases(void)
               "order: no overlap (%llu depth-rejected)", (unsigned long long)first.st.depth_rejected);
     image_free(&first);
     image_free(&last);
-    for (depth = 0; depth < 2; depth++)
+    for (depth = quick; depth < 2; depth++)
         for (mixed = 0; mixed < 2; mixed++) {
             image one;
             ord_render(pos, col, 1, depth, mixed, w, h, &one);
-            for (k = 0; k < 3; k++) {
+            for (k = quick; k < (quick ? 2 : 3); k++) {
                 image many;
                 char what[160];
                 snprintf(what, sizeof what, "order, %s%s, %d threads",
