@@ -26,6 +26,9 @@
  * (several batches, many chunks), under LESS (the first drawn keeps a
  * pixel) and without a depth test (the last), in one call and in three
  * (fp_draw_elements, fp_begin/fp_end, fp_draw_elements).
+ * Small flushes (fp_finish after every 1, 5, 31 or 33 triangles of
+ * fp_begin/fp_end, the first three set up and drawn on the calling thread
+ * alone): the same images, statistics and records at 2, 3 and 8 threads.
  * FPT_QUICK=1 (the ThreadSanitizer build in .ci/run) keeps two modes,
  * Gouraud and error-bounded fast Phong (without a callback at 3 threads
  * only), of the indexed calls the ones with a NaN vertex at 2 and 3
@@ -306,6 +309,74 @@ static void ix_render(const ix_mesh *m, int threads, int with_log, int w, int h,
     fp_context_destroy(ctx);
 }
 
+/* Small flushes: the random triangles of the indexed mesh drawn through
+ * fp_begin/fp_end in groups of g, each group flushed by fp_finish.  A
+ * flush of fewer than 32 triangles is set up on the calling thread alone,
+ * and a tile phase with one busy tile drawn there (raster.c); groups of 1,
+ * 5 and 31 take that path, 33 the pool's. */
+static void small_render(const ix_mesh *m, int group, int threads, int w, int h, image *out)
+{
+    fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
+    int i, n = 600 * 3;   /* 600 of the mesh's triangles */
+    memset(out, 0, sizeof *out);
+    fp_threads(ctx, threads);
+    fp_viewport(ctx, 0, 0, w, h);
+    fp_matrix_mode(ctx, FP_PROJECTION);
+    fp_load_identity(ctx);
+    fp_ortho(ctx, -1, 1, -1, 1, -1, 1);
+    fp_matrix_mode(ctx, FP_MODELVIEW);
+    fp_load_identity(ctx);
+    fp_enable(ctx, FP_DEPTH_TEST);
+    fp_shade_model(ctx, FP_SMOOTH);
+    fp_set_triangle_stats_callback(ctx, on_tri, &out->log);
+    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    fp_reset_stats(ctx);
+    for (i = 0; i < n; i += 3 * group) {
+        int j;
+        fp_begin(ctx, FP_TRIANGLES);
+        for (j = i; j < i + 3 * group && j < n; j++) {
+            unsigned v = m->idx[j];
+            fp_color4fv(ctx, m->col + 4 * v);
+            fp_vertex3fv(ctx, m->pos + 3 * v);
+        }
+        fp_end(ctx);
+        fp_finish(ctx);
+    }
+    out->color = (unsigned char *)malloc((size_t)w * h * 4);
+    out->depth = (uint32_t *)malloc((size_t)w * h * 4);
+    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
+    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
+    fp_get_stats(ctx, &out->st);
+    fp_context_destroy(ctx);
+}
+
+static void small_flush_cases(void)
+{
+    static const int groups[4] = { 1, 5, 31, 33 };
+    static const int counts[3] = { 2, 3, 8 };
+    const int w = 300, h = 200;
+    ix_mesh m;
+    int g, k;
+    ix_make(&m, FP_TRIANGLES, 0);
+    for (g = 0; g < 4; g++) {
+        image one;
+        small_render(&m, groups[g], 1, w, h, &one);
+        FPT_CHECK(one.st.covered > 1000 && one.log.n > 100, "small flushes of %d: covered %llu, "
+                  "%ld records", groups[g], (unsigned long long)one.st.covered, one.log.n);
+        for (k = 0; k < 3; k++) {
+            image many;
+            char what[96];
+            snprintf(what, sizeof what, "flushes of %d triangles, %d threads", groups[g],
+                     counts[k]);
+            small_render(&m, groups[g], counts[k], w, h, &many);
+            compare(what, &one, &many, w, h);
+            image_free(&many);
+        }
+        image_free(&one);
+    }
+    ix_free(&m);
+}
+
 static void indexed_cases(void)
 {
     static const fp_enum modes[4] = { FP_TRIANGLE_STRIP, FP_TRIANGLE_FAN, FP_POLYGON,
@@ -523,6 +594,7 @@ int main(void)
     int i;
     api_checks();
     indexed_cases();
+    small_flush_cases();
     order_cases();
     for (i = 0; names[i]; i++) {
         fp_scene sc;
