@@ -225,7 +225,7 @@ typedef struct fp_isrc {
     const unsigned *idx;
     fp_enum mode;
     int late;                       /* late set-up (bin_one, draw_tile_late) */
-    int cx0, cy0, cx1, cy1;         /* late: the clip box (inclusive), as set-up's */
+    int clip[4];                    /* late: the clip box (inclusive), as set-up's */
 } fp_isrc;
 
 /* One batch between set-up and the tiles: the workers' outputs and their
@@ -438,10 +438,10 @@ static void emit_setup(void *arg, const fp_wvert *a, const fp_wvert *b, const fp
     setup_one(e->r, e->bt, e->k, a, b, c, prov);
 }
 
-/* Late set-up, chunk k: the tests of fp_setup_triangle (setup.c) that
- * decide whether a triangle is drawn at all (zero area, culling: counted
- * here, once) and its box (the same formula as fp_setup_edges, clamped to
- * the same clip box).  A triangle whose box lies in one tile is stored as
+/* Late set-up, chunk k: set-up's own first steps (setup.c) decide whether
+ * a triangle is drawn at all (fp_setup_face: zero area, culling, counted
+ * here, once) and give its box (fp_setup_box, clamped to
+ * fp_setup_clip_box).  A triangle whose box lies in one tile is stored as
  * emitted and binned: set-up runs in the tile phase, on the thread that
  * draws it, into a triangle that stays in that thread's cache (most
  * triangles of a fine mesh; a set-up triangle is about 1 KB that would
@@ -458,38 +458,15 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
     const fp_isrc *src = &r->src;
     fp_wout *o = &bt->out[k];
     fp_bin *bins = bt->bins + (size_t)k * r->ntiles;
-    int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
-                    (int64_t)(c->x - a->x) * (b->y - a->y);
-    int32_t xmin = a->x, xmax = a->x, ymin = a->y, ymax = a->y;
-    int x0, y0, x1, y1, tx, ty, front, i, inside = 1;
+    const int32_t vx[3] = { a->x, b->x, c->x }, vy[3] = { a->y, b->y, c->y };
+    int box[4], x0, y0, x1, y1, tx, ty, ccw, front, i, inside = 1;
     const fp_vertex *v[4];
     fp_btri *e;
     uintptr_t vlo = (uintptr_t)src->vb, vhi = (uintptr_t)(src->vb + src->nvertices);
-    if (area2 == 0) { o->fs.triangles_degenerate++; return; }
-    front = (area2 > 0) == (ctx->front_face == FP_CCW);
-    if ((ctx->enables & FP_EN_CULL) &&
-        (ctx->cull_mode == FP_FRONT_AND_BACK || (ctx->cull_mode == FP_FRONT) == front)) {
-        o->fs.triangles_culled++;
-        return;
-    }
-    if (b->x < xmin) xmin = b->x;
-    if (b->x > xmax) xmax = b->x;
-    if (c->x < xmin) xmin = c->x;
-    if (c->x > xmax) xmax = c->x;
-    if (b->y < ymin) ymin = b->y;
-    if (b->y > ymax) ymax = b->y;
-    if (c->y < ymin) ymin = c->y;
-    if (c->y > ymax) ymax = c->y;
-    x0 = (int)-fp_floor_div256(128 - (int64_t)xmin);
-    x1 = (int)fp_floor_div256((int64_t)xmax - 128);
-    y0 = (int)-fp_floor_div256(128 - (int64_t)ymin);
-    y1 = (int)fp_floor_div256((int64_t)ymax - 128);
-    if (x0 < src->cx0) x0 = src->cx0;
-    if (y0 < src->cy0) y0 = src->cy0;
-    if (x1 > src->cx1) x1 = src->cx1;
-    if (y1 > src->cy1) y1 = src->cy1;
+    if (!fp_setup_face(ctx, a, b, c, &ccw, &front, &o->fs)) return;   /* counted */
     o->n++;                                    /* drawn or empty, as set-up's */
-    if (x0 > x1 || y0 > y1) return;            /* no pixel centre */
+    if (!fp_setup_box(vx, vy, src->clip, box)) return;   /* no pixel centre */
+    x0 = box[0]; y0 = box[1]; x1 = box[2]; y1 = box[3];
     v[0] = a->v; v[1] = b->v; v[2] = c->v; v[3] = prov;
     for (i = 0; i < 4; i++)
         if ((uintptr_t)v[i] < vlo || (uintptr_t)v[i] >= vhi) inside = 0;
@@ -1095,16 +1072,7 @@ int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, l
     /* late set-up unless every triangle needs its own record (a statistics
      * callback) or the fast paths are off (FASTPHONG_NO_FASTPATH) */
     r->src.late = !ctx->tri_cb && ctx->fast_paths;
-    if (r->src.late) {   /* set-up's clip box (fp_setup_triangle) */
-        int bx0 = ctx->vp_x > 0 ? ctx->vp_x : 0, by0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
-        int bx1 = ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width;
-        int by1 = ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height;
-        if (ctx->enables & FP_EN_SCISSOR) fp_scissor_clamp(ctx, &bx0, &by0, &bx1, &by1);
-        r->src.cx0 = bx0;
-        r->src.cy0 = by0;
-        r->src.cx1 = bx1 - 1;
-        r->src.cy1 = by1 - 1;
-    }
+    if (r->src.late) fp_setup_clip_box(ctx, r->src.clip);   /* set-up's */
     r->flushing = 1;
     batch_reset(r, &r->batch[0]);
     batch_reset(r, &r->batch[1]);

@@ -126,32 +126,46 @@ static inline void edge(fp_tri *t, int i, int64_t xa, int64_t ya, int64_t xb, in
     t->ey[i] = 256 * B;
 }
 
-int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
-                   int cx0, int cy0, int cx1, int cy1)
+/* The box of pixel centres 256 X + 128 inside the vertices' extent,
+ * clamped to clip (inclusive x0, y0, x1, y1); 0 when it is empty. */
+static inline int box_of(const int32_t vx[3], const int32_t vy[3], int cx0, int cy0,
+                         int cx1, int cy1, int box[4])
 {
-    int32_t xmin, xmax, ymin, ymax;
+    int32_t xmin = vx[0], xmax = vx[0], ymin = vy[0], ymax = vy[0];
     int i;
-    memset(&t->st, 0, sizeof t->st);
-    for (i = 0; i < 3; i++) { t->vx[i] = vx[i]; t->vy[i] = vy[i]; }
-    xmin = xmax = vx[0]; ymin = ymax = vy[0];
     for (i = 1; i < 3; i++) {
         if (vx[i] < xmin) xmin = vx[i];
         if (vx[i] > xmax) xmax = vx[i];
         if (vy[i] < ymin) ymin = vy[i];
         if (vy[i] > ymax) ymax = vy[i];
     }
-    /* pixel centres 256 X + 128 inside [min, max], clamped to the clip box */
-    t->x0 = ceil_div256((int64_t)xmin - 128);
-    t->x1 = (int)fp_floor_div256((int64_t)xmax - 128);
-    t->y0 = ceil_div256((int64_t)ymin - 128);
-    t->y1 = (int)fp_floor_div256((int64_t)ymax - 128);
-    if (t->x0 < cx0) t->x0 = cx0;
-    if (t->y0 < cy0) t->y0 = cy0;
-    if (t->x1 > cx1) t->x1 = cx1;
-    if (t->y1 > cy1) t->y1 = cy1;
+    box[0] = ceil_div256((int64_t)xmin - 128);
+    box[1] = ceil_div256((int64_t)ymin - 128);
+    box[2] = (int)fp_floor_div256((int64_t)xmax - 128);
+    box[3] = (int)fp_floor_div256((int64_t)ymax - 128);
+    if (box[0] < cx0) box[0] = cx0;
+    if (box[1] < cy0) box[1] = cy0;
+    if (box[2] > cx1) box[2] = cx1;
+    if (box[3] > cy1) box[3] = cy1;
+    return box[0] <= box[2] && box[1] <= box[3];
+}
+
+int fp_setup_box(const int32_t vx[3], const int32_t vy[3], const int clip[4], int box[4])
+{
+    return box_of(vx, vy, clip[0], clip[1], clip[2], clip[3], box);
+}
+
+int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
+                   int cx0, int cy0, int cx1, int cy1)
+{
+    int i, box[4], any;
+    memset(&t->st, 0, sizeof t->st);
+    for (i = 0; i < 3; i++) { t->vx[i] = vx[i]; t->vy[i] = vy[i]; }
+    any = box_of(vx, vy, cx0, cy0, cx1, cy1, box);
+    t->x0 = box[0]; t->y0 = box[1]; t->x1 = box[2]; t->y1 = box[3];
     t->st.bbox[0] = t->x0; t->st.bbox[1] = t->y0;
     t->st.bbox[2] = t->x1; t->st.bbox[3] = t->y1;
-    if (t->x0 > t->x1 || t->y0 > t->y1) return 0;
+    if (!any) return 0;
     t->ox = t->x0;
     t->oy = t->y0;
     {
@@ -181,35 +195,63 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
     return 1;
 }
 
-int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
-                      const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
-                      int *front, fp_frame_stats *fs)
+/* Orientation and face culling: 0 (counted in fs) for zero area or a
+ * culled face. */
+static inline int face(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
+                       const fp_wvert *c, int *ccw, int *front, fp_frame_stats *fs)
 {
     int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
                     (int64_t)(c->x - a->x) * (b->y - a->y);
-    int ccw, i, bx0, by0, bx1, by1;
-    int32_t vx[3], vy[3];
-
-    if (area2 == 0) { fs->triangles_degenerate++; return FP_SETUP_REJECT; }
-    ccw = area2 > 0;
-    *front = ccw == (ctx->front_face == FP_CCW);
+    if (area2 == 0) { fs->triangles_degenerate++; return 0; }
+    *ccw = area2 > 0;
+    *front = *ccw == (ctx->front_face == FP_CCW);
     if ((ctx->enables & FP_EN_CULL) &&
         (ctx->cull_mode == FP_FRONT_AND_BACK ||
          (ctx->cull_mode == FP_FRONT) == *front)) {
         fs->triangles_culled++;
-        return FP_SETUP_REJECT;
+        return 0;
     }
+    return 1;
+}
+
+/* The viewport within the buffer, and the scissor box when enabled:
+ * inclusive pixel bounds. */
+static inline void clip_box(const fp_context *ctx, int box[4])
+{
+    int bx0 = ctx->vp_x > 0 ? ctx->vp_x : 0;
+    int by0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
+    int bx1 = ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width;
+    int by1 = ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height;
+    if (ctx->enables & FP_EN_SCISSOR) fp_scissor_clamp(ctx, &bx0, &by0, &bx1, &by1);
+    box[0] = bx0; box[1] = by0; box[2] = bx1 - 1; box[3] = by1 - 1;
+}
+
+int fp_setup_face(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
+                  const fp_wvert *c, int *ccw, int *front, fp_frame_stats *fs)
+{
+    return face(ctx, a, b, c, ccw, front, fs);
+}
+
+void fp_setup_clip_box(const fp_context *ctx, int box[4])
+{
+    clip_box(ctx, box);
+}
+
+int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
+                      const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
+                      int *front, fp_frame_stats *fs)
+{
+    int ccw, i, clip[4];
+    int32_t vx[3], vy[3];
+
+    if (!face(ctx, a, b, c, &ccw, front, fs)) return FP_SETUP_REJECT;
     w[0] = a;
     w[1] = ccw ? b : c;
     w[2] = ccw ? c : b;
 
     for (i = 0; i < 3; i++) { vx[i] = w[i]->x; vy[i] = w[i]->y; }
-    bx0 = ctx->vp_x > 0 ? ctx->vp_x : 0;
-    by0 = ctx->vp_y > 0 ? ctx->vp_y : 0;
-    bx1 = ctx->vp_x + ctx->vp_w < ctx->width ? ctx->vp_x + ctx->vp_w : ctx->width;
-    by1 = ctx->vp_y + ctx->vp_h < ctx->height ? ctx->vp_y + ctx->vp_h : ctx->height;
-    if (ctx->enables & FP_EN_SCISSOR) fp_scissor_clamp(ctx, &bx0, &by0, &bx1, &by1);
-    if (!fp_setup_edges(t, vx, vy, bx0, by0, bx1 - 1, by1 - 1))
+    clip_box(ctx, clip);
+    if (!fp_setup_edges(t, vx, vy, clip[0], clip[1], clip[2], clip[3]))
         return FP_SETUP_EMPTY;   /* no pixel centre: nothing to do */
     t->z = fp_setup_plane(t, w[0]->z * 4294967295.0, w[1]->z * 4294967295.0,
                           w[2]->z * 4294967295.0, FP_ZFRAC);
