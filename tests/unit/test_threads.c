@@ -281,8 +281,11 @@ static void ix_free(ix_mesh *m)
     free(m->idx);
 }
 
-static void ix_render(const ix_mesh *m, int threads, int with_log, int w, int h, image *out,
-                      fp_enum *err)
+/* A w x h context on the given threads, orthographic [-1,1]^3, Gouraud,
+ * cleared, statistics reset; depth: depth test LESS; cull: back faces
+ * culled; with_log: per-triangle records into out. */
+static fp_context *ix_context(int threads, int depth, int cull, int with_log, int w, int h,
+                              image *out)
 {
     fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
     memset(out, 0, sizeof *out);
@@ -293,20 +296,36 @@ static void ix_render(const ix_mesh *m, int threads, int with_log, int w, int h,
     fp_ortho(ctx, -1, 1, -1, 1, -1, 1);
     fp_matrix_mode(ctx, FP_MODELVIEW);
     fp_load_identity(ctx);
-    fp_enable(ctx, FP_DEPTH_TEST);
-    if (m->cull) fp_enable(ctx, FP_CULL_FACE);
+    if (depth) {
+        fp_enable(ctx, FP_DEPTH_TEST);
+        fp_depth_func(ctx, FP_LESS);
+    }
+    if (cull) fp_enable(ctx, FP_CULL_FACE);
     fp_shade_model(ctx, FP_SMOOTH);
     if (with_log) fp_set_triangle_stats_callback(ctx, on_tri, &out->log);
     fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
     fp_reset_stats(ctx);
-    fp_draw_elements(ctx, m->mode, m->nv, m->pos, NULL, m->col, m->count, m->idx);
+    return ctx;
+}
+
+/* The buffers and statistics into out; the context destroyed. */
+static void ix_read_back(fp_context *ctx, int w, int h, image *out)
+{
     out->color = (unsigned char *)malloc((size_t)w * h * 4);
     out->depth = (uint32_t *)malloc((size_t)w * h * 4);
     memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
     memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
     fp_get_stats(ctx, &out->st);
-    *err = fp_get_error(ctx);
     fp_context_destroy(ctx);
+}
+
+static void ix_render(const ix_mesh *m, int threads, int with_log, int w, int h, image *out,
+                      fp_enum *err)
+{
+    fp_context *ctx = ix_context(threads, 1, m->cull, with_log, w, h, out);
+    fp_draw_elements(ctx, m->mode, m->nv, m->pos, NULL, m->col, m->count, m->idx);
+    *err = fp_get_error(ctx);
+    ix_read_back(ctx, w, h, out);
 }
 
 /* Small flushes: the random triangles of the indexed mesh drawn through
@@ -316,21 +335,8 @@ static void ix_render(const ix_mesh *m, int threads, int with_log, int w, int h,
  * 5 and 31 take that path, 33 the pool's. */
 static void small_render(const ix_mesh *m, int group, int threads, int w, int h, image *out)
 {
-    fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
+    fp_context *ctx = ix_context(threads, 1, 0, 1, w, h, out);
     int i, n = 600 * 3;   /* 600 of the mesh's triangles */
-    memset(out, 0, sizeof *out);
-    fp_threads(ctx, threads);
-    fp_viewport(ctx, 0, 0, w, h);
-    fp_matrix_mode(ctx, FP_PROJECTION);
-    fp_load_identity(ctx);
-    fp_ortho(ctx, -1, 1, -1, 1, -1, 1);
-    fp_matrix_mode(ctx, FP_MODELVIEW);
-    fp_load_identity(ctx);
-    fp_enable(ctx, FP_DEPTH_TEST);
-    fp_shade_model(ctx, FP_SMOOTH);
-    fp_set_triangle_stats_callback(ctx, on_tri, &out->log);
-    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
-    fp_reset_stats(ctx);
     for (i = 0; i < n; i += 3 * group) {
         int j;
         fp_begin(ctx, FP_TRIANGLES);
@@ -342,12 +348,7 @@ static void small_render(const ix_mesh *m, int group, int threads, int w, int h,
         fp_end(ctx);
         fp_finish(ctx);
     }
-    out->color = (unsigned char *)malloc((size_t)w * h * 4);
-    out->depth = (uint32_t *)malloc((size_t)w * h * 4);
-    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
-    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
-    fp_get_stats(ctx, &out->st);
-    fp_context_destroy(ctx);
+    ix_read_back(ctx, w, h, out);
 }
 
 static void small_flush_cases(void)
@@ -476,23 +477,8 @@ static void ord_make(float *pos, float *col, unsigned seed)
 static void ord_render(const float *pos, const float *col, int threads, int depth, int mixed,
                        int w, int h, image *out)
 {
-    fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
+    fp_context *ctx = ix_context(threads, depth, 0, 0, w, h, out);
     int i, third = ORD_N / 3;
-    memset(out, 0, sizeof *out);
-    fp_threads(ctx, threads);
-    fp_viewport(ctx, 0, 0, w, h);
-    fp_matrix_mode(ctx, FP_PROJECTION);
-    fp_load_identity(ctx);
-    fp_ortho(ctx, -1, 1, -1, 1, -1, 1);
-    fp_matrix_mode(ctx, FP_MODELVIEW);
-    fp_load_identity(ctx);
-    if (depth) {
-        fp_enable(ctx, FP_DEPTH_TEST);
-        fp_depth_func(ctx, FP_LESS);
-    }
-    fp_shade_model(ctx, FP_SMOOTH);
-    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
-    fp_reset_stats(ctx);
     if (!mixed) {
         fp_draw_elements(ctx, FP_TRIANGLES, 3 * ORD_N, pos, NULL, col, 3 * ORD_N, NULL);
     } else {
@@ -506,13 +492,8 @@ static void ord_render(const float *pos, const float *col, int threads, int dept
         fp_draw_elements(ctx, FP_TRIANGLES, 3 * (ORD_N - 2 * third), pos + 9 * 2 * third, NULL,
                          col + 12 * 2 * third, 3 * (ORD_N - 2 * third), NULL);
     }
-    out->color = (unsigned char *)malloc((size_t)w * h * 4);
-    out->depth = (uint32_t *)malloc((size_t)w * h * 4);
-    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
-    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
-    fp_get_stats(ctx, &out->st);
     FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "order: error %s", fp_get_error_message(ctx));
-    fp_context_destroy(ctx);
+    ix_read_back(ctx, w, h, out);
 }
 
 static void order_cases(void)
