@@ -312,71 +312,21 @@ static FP_ALWAYS_INLINE void shade_phong(const fp_shade *sh, const fp_reg *lin,
         float c[4];
         attr(lin, sh->lin_c, 4, sh->lin_q, persp, c);
         fp_material_track(&m, sh->cm_mode, c);
-        fp_light_eval_inline(sh->ls, &m, n, p, rgba);
+        fp_light_eval_inline(sh->ls, &m, n, p, rgba, 0);
     } else {
-        fp_light_eval_inline(sh->ls, &sh->mat, n, p, rgba);
+        fp_light_eval_inline(sh->ls, &sh->mat, n, p, rgba, 0);
     }
 }
 
 /* Exact Phong at a pixel of the exact-Phong span (span_body, phong_pixel)
  * when no colour material, local viewer or spot light is in play (what the
- * SIMD spans take too): lighting.h's
- * fp_light_eval_inline with those branches known, the same operations in
- * the same order, so the same bits. */
+ * SIMD spans take too): lighting.h's equation with those branches folded. */
 static FP_ALWAYS_INLINE void shade_phong_plain(const fp_shade *sh, const fp_reg *lin,
                                                int persp, float rgba[4])
 {
-    const fp_lightset *ls = sh->ls;
-    const fp_material *m = &sh->mat;
-    float n[3], p[3] = { 0, 0, 0 }, r, g, b;
-    int i;
+    float n[3], p[3] = { 0, 0, 0 };
     pixel_normal_pos(sh, lin, persp, n, p);
-    r = m->emission[0] + m->ambient[0] * ls->global_ambient[0];
-    g = m->emission[1] + m->ambient[1] * ls->global_ambient[1];
-    b = m->emission[2] + m->ambient[2] * ls->global_ambient[2];
-    for (i = 0; i < ls->n; i++) {
-        const fp_light_eye *l = &ls->l[i];
-        float L[3], H[3], att = 1.0f, nl;
-        if (l->positional) {
-            float d2, d;
-            L[0] = l->pos[0] - p[0];
-            L[1] = l->pos[1] - p[1];
-            L[2] = l->pos[2] - p[2];
-            d2 = fp_dot3(L, L);
-            d = sqrtf(d2);
-            if (d > 0.0f) { L[0] /= d; L[1] /= d; L[2] /= d; }
-            if (l->attenuated) {
-                float den = l->k0 + l->k1 * d + l->k2 * d2;
-                att = den > 0.0f ? 1.0f / den : 0.0f;
-            }
-            H[0] = L[0]; H[1] = L[1]; H[2] = L[2] + 1.0f;
-            fp_normalize3(H);
-            if (att == 0.0f) continue;
-        } else {
-            L[0] = l->pos[0]; L[1] = l->pos[1]; L[2] = l->pos[2];
-            H[0] = l->halfway[0]; H[1] = l->halfway[1]; H[2] = l->halfway[2];
-        }
-        nl = fp_dot3(n, L);
-        r += att * m->ambient[0] * l->ambient[0];
-        g += att * m->ambient[1] * l->ambient[1];
-        b += att * m->ambient[2] * l->ambient[2];
-        if (nl > 0.0f) {
-            float nh = fp_dot3(n, H), sp;
-            r += att * nl * m->diffuse[0] * l->diffuse[0];
-            g += att * nl * m->diffuse[1] * l->diffuse[1];
-            b += att * nl * m->diffuse[2] * l->diffuse[2];
-            sp = nh > 0.0f ? fp_powf(nh, m->shininess) : 0.0f;
-            if (sp > 0.0f) {
-                r += att * sp * m->specular[0] * l->specular[0];
-                g += att * sp * m->specular[1] * l->specular[1];
-                b += att * sp * m->specular[2] * l->specular[2];
-            }
-        }
-    }
-    rgba[0] = fp_clamp01(r);
-    rgba[1] = fp_clamp01(g);
-    rgba[2] = fp_clamp01(b);
-    rgba[3] = fp_clamp01(m->diffuse[3]);
+    fp_light_eval_inline(sh->ls, &sh->mat, n, p, rgba, 1);
 }
 
 /* A one-pixel exact-Phong span under LESS without a write counter and

@@ -13,13 +13,13 @@
 void fp_light_vectors(const fp_lightset *ls, const fp_light_eye *l,
                       const float p[3], float L[3], float H[3], float *att)
 {
-    fp_light_vectors_inline(ls, l, p, L, H, att);
+    fp_light_vectors_inline(ls, l, p, L, H, att, 0);
 }
 
 void fp_light_eval(const fp_lightset *ls, const fp_material *m,
                    const float n[3], const float p[3], float out[4])
 {
-    fp_light_eval_inline(ls, m, n, p, out);
+    fp_light_eval_inline(ls, m, n, p, out, 0);
 }
 
 void fp_material_track(fp_material *m, unsigned mode, const float c[4])

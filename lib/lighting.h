@@ -52,7 +52,14 @@ void fp_light_eval(const fp_lightset *ls, const fp_material *m,
                    const float n[3], const float p[3], float out[4]);
 
 /* The same two as inline functions, for the per-pixel span functions
- * (identical arithmetic: one definition). */
+ * (identical arithmetic: one definition).  plain, a constant at each call:
+ * the caller knows no light is a spot and the viewer is at infinity, and
+ * those branches fold away (the exact-Phong span's common case). */
+#if defined(__GNUC__)
+#define FP_LIGHT_INLINE inline __attribute__((always_inline))
+#else
+#define FP_LIGHT_INLINE inline
+#endif
 static inline float fp_dot3(const float a[3], const float b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -67,8 +74,10 @@ static inline void fp_normalize3(float v[3])
     }
 }
 
-static inline void fp_light_vectors_inline(const fp_lightset *ls, const fp_light_eye *l,
-                      const float p[3], float L[3], float H[3], float *att)
+static FP_LIGHT_INLINE void fp_light_vectors_inline(const fp_lightset *ls,
+                                                    const fp_light_eye *l, const float p[3],
+                                                    float L[3], float H[3], float *att,
+                                                    int plain)
 {
     float a = 1.0f;
     if (l->positional) {
@@ -86,7 +95,7 @@ static inline void fp_light_vectors_inline(const fp_lightset *ls, const fp_light
     } else {
         L[0] = l->pos[0]; L[1] = l->pos[1]; L[2] = l->pos[2];
     }
-    if (l->spot) {
+    if (!plain && l->spot) {
         float c = -fp_dot3(L, l->spot_dir);
         if (c >= l->spot_cos_cutoff)
             a *= l->spot_exponent == 0.0f ? 1.0f
@@ -94,7 +103,7 @@ static inline void fp_light_vectors_inline(const fp_lightset *ls, const fp_light
         else
             a = 0.0f;
     }
-    if (ls->local_viewer) {
+    if (!plain && ls->local_viewer) {
         float v[3] = { -p[0], -p[1], -p[2] };
         fp_normalize3(v);
         H[0] = L[0] + v[0]; H[1] = L[1] + v[1]; H[2] = L[2] + v[2];
@@ -113,8 +122,9 @@ static inline float fp_clamp01(float x)
     return x > 1.0f ? 1.0f : (x > 0.0f ? x : 0.0f);
 }
 
-static inline void fp_light_eval_inline(const fp_lightset *ls, const fp_material *m,
-                   const float n[3], const float p[3], float out[4])
+static FP_LIGHT_INLINE void fp_light_eval_inline(const fp_lightset *ls, const fp_material *m,
+                                                 const float n[3], const float p[3],
+                                                 float out[4], int plain)
 {
     float r = m->emission[0] + m->ambient[0] * ls->global_ambient[0];
     float g = m->emission[1] + m->ambient[1] * ls->global_ambient[1];
@@ -123,7 +133,7 @@ static inline void fp_light_eval_inline(const fp_lightset *ls, const fp_material
     for (i = 0; i < ls->n; i++) {
         const fp_light_eye *l = &ls->l[i];
         float L[3], H[3], att, nl;
-        fp_light_vectors_inline(ls, l, p, L, H, &att);
+        fp_light_vectors_inline(ls, l, p, L, H, &att, plain);
         if (att == 0.0f) continue;
         nl = fp_dot3(n, L);
         r += att * m->ambient[0] * l->ambient[0];

@@ -356,7 +356,7 @@ static void sample_light(const fp_lightset *ls, const fp_light_eye *l, const flo
                          const float pos[3], double p, double *D, double *S, double *G)
 {
     float L[3], H[3], att;
-    fp_light_vectors_inline(ls, l, pos, L, H, &att);
+    fp_light_vectors_inline(ls, l, pos, L, H, &att, 0);
     *D = fp_dot3(n, L);
     *S = fp_dot3(n, H);
     if (G) *G = *S > 0.0 ? pow(*S, p) : 0.0;   /* only for QUADRATIC specular */
