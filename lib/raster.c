@@ -49,7 +49,7 @@
  * summed over its tiles; without one, the workers' sums (the same frame
  * statistics, without a pass over the triangles).
  *
- * Phases (run_parallel): every work item (chunk, tile, slice of
+ * Phases (run_jobs): every work item (chunk, tile, slice of
  * fp_raster_parallel) is taken from a counter by whichever worker is free,
  * and the calling thread waits only for the workers that joined the
  * phase, so a worker the system has not scheduled (the machine is shared)
@@ -254,7 +254,7 @@ struct fp_raster {
                                        (rows numbered over the chunks) */
     int wscap;
     int flushing;                   /* a statistics callback may call back */
-    /* the phase: its job and the work items workers take (run_parallel) */
+    /* the phase: its job and the work items workers take (run_jobs) */
     int job, next_chunk, next_tile, next_slice;
 #ifdef FP_HAVE_THREADS
     pthread_t th[FP_MAX_THREADS];
@@ -275,7 +275,7 @@ enum { JOB_QUEUE, JOB_PIPE, JOB_CALL };
 
 /* The phase's shared counters.  With GCC or Clang atomics (sequentially
  * consistent: a worker's join and the phase's close are ordered, see
- * run_parallel); elsewhere under a mutex. */
+ * run_jobs); elsewhere under a mutex. */
 #ifdef FP_HAVE_THREADS
 static int at_add(struct fp_raster *r, int *p, int v)   /* returns the old value */
 {
@@ -763,10 +763,6 @@ static void run_jobs(struct fp_raster *r, int job, int serial)
     run_job(r, job, 0);   /* takes every item: serial, or no pool */
 }
 
-static void run_parallel(struct fp_raster *r, int job)
-{
-    run_jobs(r, job, 0);
-}
 
 void fp_raster_destroy(struct fp_raster *r)
 {
@@ -891,7 +887,7 @@ int fp_raster_parallel(fp_context *ctx, void (*fn)(void *arg, int k, int n), voi
     if (!(r = pool(ctx)) || r->nq != 0) return 0;
     r->pfn = fn;
     r->parg = arg;
-    run_parallel(r, JOB_CALL);
+    run_jobs(r, JOB_CALL, 0);
     return 1;
 }
 
@@ -1086,7 +1082,7 @@ int fp_raster_draw_indexed(fp_context *ctx, fp_enum mode, const fp_vertex *vb, l
         }
         r->set_up = next ? cur : -1;
         r->tiled = prev && prev->nmulti >= 0 ? cur ^ 1 : -1;
-        run_parallel(r, JOB_PIPE);
+        run_jobs(r, JOB_PIPE, 0);
         if (prev) batch_deliver(ctx, r, prev);
         if (!next) break;
         if (batch_ready(r, next) != 0) next->nmulti = -1;   /* dropped, not drawn */

@@ -219,11 +219,10 @@ static struct {
 /* Render the scene in state c with and without fast paths and compare. */
 static void check_config(fp_context *fast, fp_context *gen, const config *cf)
 {
-    config c = *cf;
+    const config c = *cf;
     fp_frame_stats sf, sg;
     const char *nf, *ng;
-    int common, persp = c.persp, cm = c.cm, two = c.two, lights = c.lights, spec = c.spec,
-        vq = c.vertex_quad;
+    int common;
     size_t bytes = (size_t)IW * IH * 4;
 
     set_state(fast, &c);
@@ -273,8 +272,8 @@ static void check_config(fp_context *fast, fp_context *gen, const config *cf)
             for (i = 0; i < IW * IH * 4; i++) diff += a[i] != b[i];
             fprintf(stderr, "%s depth %s persp %d cm %d two %d lights %d spec %d vq %d "
                     "(span %s): colour %s (%d bytes differ), depth %s, stats %s\n",
-                    shade_name(c.shade, c.lit), depth_names[c.depth], persp, cm, two,
-                    lights, spec, vq, nf, same_c ? "same" : "DIFFERENT", diff,
+                    shade_name(c.shade, c.lit), depth_names[c.depth], c.persp, c.cm, c.two,
+                    c.lights, c.spec, c.vertex_quad, nf, same_c ? "same" : "DIFFERENT", diff,
                     same_z ? "same" : "DIFFERENT", same_s ? "same" : "DIFFERENT");
         } else {
             T.identical++;
@@ -287,7 +286,7 @@ static void check_config(fp_context *fast, fp_context *gen, const config *cf)
         if (ncol < 16)
             fprintf(stderr, "few colours (%d): %s depth %s persp %d cm %d two %d lights %d "
                     "spec %d\n", ncol, shade_name(c.shade, c.lit), depth_names[c.depth],
-                    persp, cm, two, lights, spec);
+                    c.persp, c.cm, c.two, c.lights, c.spec);
         T.total_written += (long)sf.pixels_written;
     }
 }
