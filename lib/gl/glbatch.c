@@ -14,6 +14,14 @@
  * than a quarter of a batch's first 65536 vertices repeat (strips, fans),
  * the look-up stops for that batch.
  *
+ * The look-up does not run in glVertex but when the batch is resolved,
+ * before it is drawn (resolve): glVertex only appends.  A look-up reads a
+ * hash slot and then the vertex it names, two dependent loads at places
+ * no earlier vertex predicts (a mesh in an order of its own, such as the
+ * bunny's, misses the cache on both for most vertices); over the whole
+ * batch at once, the slots and vertices of the vertices PF ahead are
+ * fetched (prefetched) while this one is compared, so the misses overlap.
+ *
  * Consecutive glBegin/glEnd pairs of the same independent mode (points,
  * lines, triangles, quads) share a batch; each pair's incomplete last
  * primitive is dropped at glEnd, as GL does.  Every other GL command
@@ -72,30 +80,24 @@ void fpgl_batch_free(fpgl_ctx *c)
     memset(b, 0, sizeof *b);
 }
 
-/* The counts below which fpgl_batch_vertex stores a vertex without its
- * slow path (batch_room): room in both arrays; while repeats are looked
- * up, room in the hash table (at most half full: it holds every stored
- * vertex) and the repeat rate not yet due. */
+/* The count below which fpgl_batch_vertex appends a vertex without its
+ * slow path (batch_room): room for it and its index. */
 static void set_limits(fpgl_batch *b)
 {
-    b->ni_limit = b->capi;
-    b->nv_limit = b->capv;
-    if (b->dedupe) {
-        int half = b->hash ? (b->hmask + 1) / 2 : 0;
-        if (b->ni < DEDUPE_PROBE && b->ni_limit > DEDUPE_PROBE) b->ni_limit = DEDUPE_PROBE;
-        if (b->nv_limit > half) b->nv_limit = half;
-    }
+    b->ni_limit = b->capi < b->capv ? b->capi : b->capv;
 }
 
 static void reset(fpgl_batch *b)
 {
-    b->nv = b->ni = b->pair_start = 0;
+    b->nv = b->nres = b->ni = b->pair_start = 0;
     b->hits = 0;
     b->dedupe = 1;
     if (b->hash && b->hused) memset(b->hash, 0, ((size_t)b->hmask + 1) * sizeof *b->hash);
     b->hused = 0;
     set_limits(b);
 }
+
+static void resolve(fpgl_batch *b);
 
 /* Give the current normal and colour to the core. */
 static void sync_attribs(fpgl_ctx *c)
@@ -110,6 +112,7 @@ static void replay(fpgl_ctx *c, int from)
     fpgl_batch *b = &c->batch;
     fp_context *fp = c->fp;
     int k;
+    resolve(b);
     fp_begin(fp, c->prim);
     for (k = from; k < b->ni; k++) {
         const float *v = b->vtx + (size_t)b->idx[k] * VW;
@@ -126,6 +129,7 @@ static int draw(fpgl_ctx *c, int n)
     float *pos, *nrm, *col;
     int i;
     if (n <= 0) return 1;
+    resolve(b);
     if (b->capsoa < b->nv) {
         float *p = (float *)realloc(b->soa, (size_t)b->capv * VW * sizeof(float));
         if (!p) return 0;
@@ -307,8 +311,8 @@ static void direct_vertex(fpgl_ctx *c, float x, float y, float z)
 }
 
 /* fpgl_batch_vertex's slow path, before the vertex is stored: the arrays
- * grown, the hash table grown, or the repeat rate judged.  0 when the
- * vertex went to the core's immediate mode instead (out of memory). */
+ * grown.  0 when the vertex went to the core's immediate mode instead
+ * (out of memory). */
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
@@ -316,15 +320,9 @@ static int batch_room(fpgl_ctx *c, float x, float y, float z)
 {
     fpgl_batch *b = &c->batch;
     if ((b->ni == b->capi && !grow((void **)&b->idx, &b->capi, b->ni + 1, sizeof *b->idx)) ||
-        (b->nv == b->capv && !grow((void **)&b->vtx, &b->capv, b->nv + 1, VW * sizeof(float)))) {
+        (b->ni == b->capv && !grow((void **)&b->vtx, &b->capv, b->ni + 1, VW * sizeof(float)))) {
         direct_vertex(c, x, y, z);
         return 0;
-    }
-    if (b->dedupe) {
-        if (b->ni == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 4)
-            b->dedupe = 0;   /* few repeats: not worth the look-ups */
-        else if (2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1))
-            b->dedupe = 0;
     }
     set_limits(b);
     return 1;
@@ -343,31 +341,84 @@ static void batch_full(fpgl_ctx *c)
     else if (!per && b->ni - b->pair_start >= 4 * BATCH_MAX) go_direct(c);
 }
 
-/* Store a vertex (room checked): where the next vertex goes, then looked
- * up while repeats are; found, only its index is kept. */
-static inline void store(fpgl_ctx *c, fpgl_batch *b, float x, float y, float z)
+#if defined(__GNUC__)
+#define prefetch(p) __builtin_prefetch(p)
+#else
+#define prefetch(p) ((void)0)
+#endif
+#define PF 16   /* vertices ahead whose hash slot is fetched; the vertex a
+                   slot names is fetched PF / 2 ahead, once the slot is in */
+
+/* The vertices given since the last resolve, looked up while repeats are:
+ * vertex i (at vtx + i * VW) becomes index idx[i] of the distinct
+ * vertices, which are moved down to vtx + nv * VW (nv <= i: the move never
+ * overwrites a vertex not yet resolved).  Slots and vertices are
+ * prefetched; ring[j % PF] holds the slot of vertex j for the PF vertices
+ * from i on.  The table stays at most half full (rehash). */
+static void resolve(fpgl_batch *b)
 {
-    float *v = b->vtx + (size_t)b->nv * VW;
-    v[0] = x; v[1] = y; v[2] = z;
-    memcpy(v + 3, c->cur_normal, 12);
-    memcpy(v + 6, c->cur_color, 16);
-    if (b->dedupe) {
-        uint32_t h = hash_vertex(b, v), id;
+    uint32_t ring[PF];
+    int i = b->nres, n = b->ni, j;
+    float *vtx = b->vtx;
+    if (i == n) return;
+    if (b->dedupe && 2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1))
+        b->dedupe = 0;
+    if (b->dedupe)
+        for (j = i; j < n && j < i + PF; j++) {
+            ring[j % PF] = hash_vertex(b, vtx + (size_t)j * VW);
+            prefetch(b->hash + ring[j % PF]);
+        }
+    for (; i < n && b->dedupe; i++) {
+        const float *v = vtx + (size_t)i * VW;
+        uint32_t h, id;
+        if (i == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 4) {
+            b->dedupe = 0;   /* few repeats: not worth the look-ups */
+            break;
+        }
+        if (2 * (b->hused + 1) > b->hmask + 1) {
+            if (!rehash(b, b->hused + 1)) { b->dedupe = 0; break; }
+            for (j = i; j < n && j < i + PF; j++) ring[j % PF] = hash_vertex(b, vtx + (size_t)j * VW);
+        }
+        h = ring[i % PF];
+        if (i + PF < n) {
+            uint32_t hj = hash_vertex(b, v + PF * VW);
+            ring[i % PF] = hj;
+            prefetch(b->hash + hj);
+        }
+        if (i + PF / 2 < n && (id = b->hash[ring[(i + PF / 2) % PF]]) != 0)
+            prefetch(vtx + (size_t)(id - 1) * VW);
         while ((id = b->hash[h]) != 0) {
-            if (same(b->vtx + (size_t)(id - 1) * VW, v)) {
-                b->idx[b->ni++] = id - 1;
-                b->hits++;
-                return;
-            }
+            if (same(vtx + (size_t)(id - 1) * VW, v)) break;
             h = (h + 1) & (uint32_t)b->hmask;
+        }
+        if (id) {
+            b->idx[i] = id - 1;
+            b->hits++;
+            continue;
         }
         b->hash[h] = (uint32_t)b->nv + 1;
         b->hused++;
+        if (b->nv != i) memcpy(vtx + (size_t)b->nv * VW, v, VW * sizeof(float));
+        b->idx[i] = (uint32_t)b->nv++;
     }
-    b->idx[b->ni++] = (uint32_t)b->nv++;
+    /* no look-up: each vertex is a distinct one */
+    if (i < n && b->nv != i)
+        memmove(vtx + (size_t)b->nv * VW, vtx + (size_t)i * VW, (size_t)(n - i) * VW * sizeof(float));
+    for (; i < n; i++) b->idx[i] = (uint32_t)b->nv++;
+    b->nres = n;
 }
 
-/* A vertex at a limit: room made first (batch_room). */
+/* Append a vertex (room checked). */
+static inline void store(fpgl_ctx *c, fpgl_batch *b, float x, float y, float z)
+{
+    float *v = b->vtx + (size_t)b->ni++ * VW;
+    v[0] = x; v[1] = y; v[2] = z;
+    memcpy(v + 3, c->cur_normal, 12);
+    memcpy(v + 6, c->cur_color, 16);
+    c->batch_pending = 1;
+}
+
+/* A vertex at the limit: room made first (batch_room). */
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
@@ -376,21 +427,19 @@ static void slow_vertex(fpgl_ctx *c, float x, float y, float z)
     fpgl_batch *b = &c->batch;
     if (!batch_room(c, x, y, z)) return;
     store(c, b, x, y, z);
-    c->batch_pending = 1;
     if (b->ni >= BATCH_MAX) batch_full(c);
 }
 
-/* The path of every vertex of a lit mesh.  Below the limits nothing but
- * the store is done, and the calls out are tail calls (no registers to
+/* The path of every vertex of a lit mesh.  Below the limit nothing but
+ * the append is done, and the calls out are tail calls (no registers to
  * save on the way). */
 void fpgl_batch_vertex(fpgl_ctx *c, float x, float y, float z)
 {
     fpgl_batch *b = &c->batch;
-    if (b->ni >= b->ni_limit || b->nv >= b->nv_limit) {
+    if (b->ni >= b->ni_limit) {
         slow_vertex(c, x, y, z);
         return;
     }
     store(c, b, x, y, z);
-    c->batch_pending = 1;
     if (b->ni >= BATCH_MAX) batch_full(c);
 }

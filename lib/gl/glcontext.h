@@ -53,20 +53,21 @@ typedef struct fpgl_light_shadow {
     float spot_exponent, spot_cutoff, k[3];
 } fpgl_light_shadow;
 
-/* Immediate-mode vertices not yet drawn (glbatch.c): the stored vertices
- * (position, normal, colour) and the index of each vertex given. */
+/* Immediate-mode vertices not yet drawn (glbatch.c).  Vertex i given
+ * (0 <= i < ni) is stored at vtx + i * VW as it comes; resolving (before a
+ * draw) turns the first nres of them into nv distinct vertices at the
+ * front of vtx and the index of each vertex given. */
 typedef struct fpgl_batch {
-    float *vtx;                  /* nv vertices: x y z, nx ny nz, r g b a */
-    int nv, capv;
-    float *soa;                  /* the same as the core's three arrays */
+    float *vtx;                  /* x y z, nx ny nz, r g b a per vertex */
+    int nv, nres, capv;          /* distinct, resolved, room (>= ni) */
+    float *soa;                  /* the distinct ones as the core's three arrays */
     int capsoa;
-    uint32_t *idx;
+    uint32_t *idx;               /* nres indices into the distinct vertices */
     int ni, capi;
     uint32_t *hash;              /* open addressing: vertex + 1, 0 empty */
-    int hmask, hshift, hused;      /* size - 1, 64 - log2(size), entries */
+    int hmask, hshift, hused;    /* size - 1, 64 - log2(size), entries */
     int dedupe, hits;            /* repeats looked up / found */
-    int ni_limit, nv_limit;      /* below both, a vertex needs no growth,
-                                    rehash or repeat judgement (glbatch.c) */
+    int ni_limit;                /* below it, a vertex needs no growth (glbatch.c) */
     GLenum mode;                 /* of every pair in the batch */
     int pair_start;              /* first index of the open pair */
 } fpgl_batch;
