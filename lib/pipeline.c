@@ -151,6 +151,7 @@ static void pixel(fp_pipeline *pm)
     uint32_t arejected = t->st.alpha_rejected, srejected = t->st.stencil_rejected;
     int k;
     s.x = pm->x; s.y = pm->y; s.dir = 1; s.n = 1;
+    s.gather = NULL;   /* drawn now: the model reads the pixel back */
     s.z = pm->z.x; s.dz = 0;
     for (k = 0; k < t->nlin; k++) { s.lin[k] = pm->lin[k].x; s.dlin[k] = 0; }
     for (k = 0; k < t->nquad; k++) { s.qf[k] = pm->f[k].x; s.qd[k] = 0; s.qdd[k] = 0; }

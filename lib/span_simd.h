@@ -24,6 +24,10 @@
  * k-th lowest address; its registers start at the integers j scalar steps
  * would reach, and a step adds W increments (quadratics: F += W dF +
  * W(W-1)/2 dF2, dF += W dF2, modulo 2^64 as the scalar registers).
+ *
+ * Exact Phong spans shorter than W queue their pixels (fp_gather, tri.h)
+ * instead: lane k of a step is then the k-th queued pixel of the
+ * triangle, from any of its rows, with that pixel's registers.
  */
 
 #define NAME_(a, b) a##_##b
@@ -213,14 +217,17 @@ static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material
 }
 
 /* Exact Phong (lighting.h's fp_light_eval_inline without spots, local
- * viewer and colour material: the span checks those). */
-static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
+ * viewer and colour material: the span checks those), the normal in
+ * registers ln.., the eye position in lp.. (or lp < 0), q in lq (or
+ * lq < 0). */
+static FP_SIMD_INLINE VI vshade_phong_at(const fp_shade *sh, const lanes *L, int persp,
+                                         int ln, int lp, int lq)
 {
     const fp_lightset *ls = sh->ls;
     const fp_material *m = &sh->mat;
-    VF n0 = vlin2f(L, vqload(L->lin[sh->lin_n]), 0);
-    VF n1 = vlin2f(L, vqload(L->lin[sh->lin_n + 1]), 0);
-    VF n2 = vlin2f(L, vqload(L->lin[sh->lin_n + 2]), 0);
+    VF n0 = vlin2f(L, vqload(L->lin[ln]), 0);
+    VF n1 = vlin2f(L, vqload(L->lin[ln + 1]), 0);
+    VF n2 = vlin2f(L, vqload(L->lin[ln + 2]), 0);
     VF l2 = vadd(vadd(vmul(n0, n0), vmul(n1, n1)), vmul(n2, n2));
     VF p0 = vf1(0.0f), p1 = vf1(0.0f), p2 = vf1(0.0f);
     VF r, g, b, shin = vf1(m->shininess);
@@ -230,11 +237,11 @@ static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int pe
     n0 = vsel(nz, vmul(n0, s), n0);
     n1 = vsel(nz, vmul(n1, s), n1);
     n2 = vsel(nz, vmul(n2, s), n2);
-    if (sh->lin_p >= 0) {
-        VF inv = vinv_q(L, sh->lin_q, persp);
-        p0 = vattr(L, sh->lin_p, sh->lin_q, persp, inv);
-        p1 = vattr(L, sh->lin_p + 1, sh->lin_q, persp, inv);
-        p2 = vattr(L, sh->lin_p + 2, sh->lin_q, persp, inv);
+    if (lp >= 0) {
+        VF inv = vinv_q(L, lq, persp);
+        p0 = vattr(L, lp, lq, persp, inv);
+        p1 = vattr(L, lp + 1, lq, persp, inv);
+        p2 = vattr(L, lp + 2, lq, persp, inv);
     }
     r = vf1(m->emission[0] + m->ambient[0] * ls->global_ambient[0]);
     g = vf1(m->emission[1] + m->ambient[1] * ls->global_ambient[1]);
@@ -245,6 +252,11 @@ static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int pe
         else vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0);
     }
     return vpack(vclamp01(r), vclamp01(g), vclamp01(b), vf1(fp_clamp01(m->diffuse[3])));
+}
+
+static FP_SIMD_INLINE VI vshade_phong(const fp_shade *sh, const lanes *L, int persp)
+{
+    return vshade_phong_at(sh, L, persp, sh->lin_n, sh->lin_p, sh->lin_q);
 }
 
 /* Fast Phong (funit.h's fp_fast_colour without colour material). */
@@ -533,16 +545,113 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
     return 1;
 }
 
-/* Linear spans shorter than a vector go one pixel at a time with the
- * channels in lanes (span_short.h), other short ones to the scalar twin.
- * The vector path is a function of its own (not inlined), so that a short
- * span does not pay for the registers the vector path saves and restores
- * (bunny 1024^2 Gouraud: 126 k short spans). */
 #if defined(__GNUC__)
 #define FP_SIMD_NOINLINE __attribute__((noinline))
 #else
 #define FP_SIMD_NOINLINE
 #endif
+
+/* ---- exact Phong over the queued pixels of several rows (fp_gather) ---- */
+
+typedef char NAME(gather_fits, FP_SIMD_SFX)[W <= FP_GATHER_LANES ? 1 : -1];
+
+/* The linear registers vshade_phong reads (lanes_lin's for the kind):
+ * the normal; with an eye position, it and q when perspective. */
+static FP_SIMD_INLINE int gather_regs(const fp_shade *sh, int regs[7])
+{
+    int k;
+    for (k = 0; k < 3; k++) regs[k] = sh->lin_n + k;
+    if (sh->lin_p < 0) return 3;
+    for (k = 0; k < 3; k++) regs[3 + k] = sh->lin_p + k;
+    if (!sh->persp || sh->lin_q < 0) return 6;
+    regs[6] = sh->lin_q;
+    return 7;
+}
+
+/* The first m (<= W) queued pixels, every one of them past its depth
+ * test, shaded as one vector step and stored, an address per lane (lanes
+ * past m are shaded with pixel 0's registers, not stored).  The lanes'
+ * registers are the queue's transposed, in gather_regs' order (nr of
+ * them, a constant in each instantiation). */
+static FP_SIMD_INLINE void NAME(gather_shade, FP_SIMD_SFX)(fp_tri *t, fp_gather *g, int m,
+                                                         const int nr)
+{
+    const fp_shade *sh = &t->sh;
+    int32_t cv[W];
+    int k, j;
+    lanes L;
+    L.lin_near = !(t->wide & FP_WIDE_LIN);
+    L.quad_near = 1;
+    for (j = m; j < W; j++) memcpy(g->px[j], g->px[0], sizeof g->px[0]);
+    for (k = 0; k < nr; k++)
+        for (j = 0; j < W; j++) L.lin[k][j] = g->px[j][k];
+    vistore(cv, vshade_phong_at(sh, &L, sh->persp, 0, nr > 3 ? 3 : -1, nr > 6 ? 6 : -1));
+    for (k = 0; k < m; k++) memcpy(g->cp[k], &cv[k], 4);
+}
+
+static FP_SIMD_NOINLINE void NAME(gather_step, FP_SIMD_SFX)(fp_tri *t, fp_gather *g, int m)
+{
+    const fp_shade *sh = &t->sh;
+    if (sh->lin_p < 0) NAME(gather_shade, FP_SIMD_SFX)(t, g, m, 3);
+    else if (!sh->persp || sh->lin_q < 0) NAME(gather_shade, FP_SIMD_SFX)(t, g, m, 6);
+    else NAME(gather_shade, FP_SIMD_SFX)(t, g, m, 7);
+}
+
+static void NAME(gather_flush, FP_SIMD_SFX)(fp_tri *t, fp_gather *g)
+{
+    NAME(gather_step, FP_SIMD_SFX)(t, g, g->n);
+    g->n = 0;
+}
+
+/* A span shorter than W (exact Phong): depth test and write pixel by
+ * pixel, the pixels that pass queued with their registers (in vectors of
+ * W, stepped by vector additions), a vector step each time W are. */
+static FP_SIMD_INLINE void NAME(gather_span, FP_SIMD_SFX)(const fp_fb *fb, fp_tri *t,
+                                                        fp_span *s)
+{
+    enum { NV = 8 / W };   /* vectors of registers per pixel */
+    fp_gather *g = s->gather;
+    const ptrdiff_t step = s->dir;
+    uint8_t *px = fb->color + (size_t)s->y * fb->stride + 4 * (size_t)s->x;
+    uint32_t *zb = fb->depth + (size_t)s->y * fb->dstride + (size_t)s->x;
+    uint64_t z = (uint64_t)s->z;
+    int64_t r8[8], d8[8];
+    int regs[7], nr = gather_regs(&t->sh, regs), j, k;
+    uint32_t written = 0;
+    VQ r[NV], d[NV];
+    for (k = 0; k < 8; k++) {
+        r8[k] = k < nr ? (int64_t)s->lin[regs[k]] : 0;
+        d8[k] = k < nr ? (int64_t)s->dlin[regs[k]] : 0;
+    }
+    for (k = 0; k < NV; k++) { r[k] = vqload(r8 + k * W); d[k] = vqload(d8 + k * W); }
+    g->flush = NAME(gather_flush, FP_SIMD_SFX);
+    for (j = 0; j < s->n; j++) {
+        const uint32_t dz = fp_fb_depth((fp_reg)z, t->zlo, t->zhi);
+        if (dz < *zb) {
+            const int i = g->n++;
+            *zb = dz;
+            g->cp[i] = px;
+            for (k = 0; k < NV; k++) vqstore(g->px[i] + k * W, r[k]);
+            written++;
+            if (i == W - 1) {
+                NAME(gather_step, FP_SIMD_SFX)(t, g, W);
+                g->n = 0;
+            }
+        }
+        z += (uint64_t)s->dz;
+        for (k = 0; k < NV; k++) r[k] = vqaddv(r[k], d[k]);
+        px += 4 * step;
+        zb += step;
+    }
+    t->st.written += written;
+    t->st.depth_rejected += (uint32_t)s->n - written;
+}
+
+/* Linear spans shorter than a vector go one pixel at a time with the
+ * channels in lanes (span_short.h), other short ones to the scalar twin.
+ * The vector path is a function of its own (not inlined), so that a short
+ * span does not pay for the registers the vector path saves and restores
+ * (bunny 1024^2 Gouraud: 126 k short spans). */
 #define SIMD_SPAN(name, kind, persp, dm, nquad)                               \
     static FP_SIMD_NOINLINE void NAME(SPAN_NAME(name), vec)(const fp_fb *fb,  \
                                                           fp_tri *t,          \
@@ -553,6 +662,11 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
     }                                                                         \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \
     {                                                                         \
+        if (kind == FP_SK_PHONG && s->n < W && s->gather &&                   \
+            simd_can(fb, &t->sh, kind)) {                                     \
+            NAME(gather_span, FP_SIMD_SFX)(fb, t, s);                         \
+            return;                                                           \
+        }                                                                     \
         if (s->n < (kind == FP_SK_FLAT ? FP_SIMD_MIN_SPAN_FLAT                \
                     : kind == FP_SK_LINEAR ? FP_SIMD_MIN_SPAN_LINEAR          \
                     : FP_SIMD_MIN_SPAN) ||                                    \

@@ -119,6 +119,7 @@ typedef struct fp_walk {
 typedef struct fp_walkq {
     fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];
     fp_span s;
+    fp_gather g;               /* pixels the span function queued (tri.h) */
 } fp_walkq;
 
 #if defined(__GNUC__)
@@ -136,6 +137,8 @@ static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, f
     w->qf = q->qf; w->qx = q->qx; w->qy = q->qy;
     w->s = &q->s;
     q->s.dir = 1;
+    q->s.gather = &q->g;
+    q->g.n = 0;
     q->s.dz = t->z.dx;
     for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
     for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
@@ -152,10 +155,12 @@ static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, f
     if (w->pm) fp_pm_begin(w->pm, t, xr, y);
 }
 
-/* The end: the counts into t->st, then the model's drain. */
+/* The end: the queued pixels drawn, the counts into t->st, then the
+ * model's drain. */
 static FP_TRAV_INLINE void walk_end(fp_walk *w, const int model)
 {
     fp_triangle_stats *st = &w->t->st;
+    fp_gather_drain(w->t, w->s->gather);
     st->covered += w->cnt.covered;
     st->visited += w->cnt.visited;
     st->visited_outside += w->cnt.visited_outside;

@@ -74,6 +74,8 @@ typedef struct fp_shade {
     int spec_quadratic;   /* qs holds the whole term, not N.H/|N|        */
 } fp_shade;
 
+struct fp_gather;
+
 /* A run of pixels in one row, with the interpolators' current registers
  * (value at the first pixel and increment towards the next, in dir). */
 typedef struct fp_span {
@@ -81,10 +83,38 @@ typedef struct fp_span {
     fp_reg z, dz;
     fp_reg lin[FP_MAX_LIN], dlin[FP_MAX_LIN];
     fp_reg qf[FP_MAX_QUAD], qd[FP_MAX_QUAD], qdd[FP_MAX_QUAD];
+    struct fp_gather *gather;   /* NULL, or where a span function may queue
+                                   the pixels of a short span (below) */
 } fp_span;
 
 typedef void (*fp_span_fn)(const struct fp_fb *fb, struct fp_tri *t,
                            fp_span *s);
+
+/* Pixels of one triangle queued by the SIMD exact-Phong span function
+ * (span_simd.h).  A small triangle's rows hold a few pixels each, and a
+ * vector step on one row leaves most lanes idle; so a short span does its
+ * depth test and depth write at once, pixel by pixel, and queues the
+ * pixels that pass with their registers (the span's first pixel plus j
+ * steps, modulo 2^64 as the scalar steps), and a full queue is shaded as
+ * one vector step over pixels of several rows.  The traversal that offers
+ * the queue (fp_span.gather) drains it before it ends, so every pixel of
+ * the triangle is drawn, and counted, before the next triangle.  A
+ * triangle's pixels are distinct, so only the colour waits, never a
+ * depth test that a later pixel of the same triangle depends on. */
+#define FP_GATHER_LANES 8
+typedef struct fp_gather {
+    int n;                        /* queued, < the span function's lanes */
+    void (*flush)(struct fp_tri *t, struct fp_gather *g);
+    uint8_t *cp[FP_GATHER_LANES];     /* the pixel's colour */
+    int64_t px[FP_GATHER_LANES][8];   /* its registers' bits: those the kind
+                                         reads, in the span function's order */
+} fp_gather;
+
+/* Draw what a traversal's span functions queued (fp_gather). */
+static inline void fp_gather_drain(struct fp_tri *t, fp_gather *g)
+{
+    if (g->n) g->flush(t, g);
+}
 
 /* fp_tri.wide: a register of the kind may lie outside +-2^50 somewhere in
  * the box (the SIMD spans then convert registers to double in two exact
