@@ -164,6 +164,28 @@ static inline VQ vqtri(int dir)   /* j(j-1)/2 */
     return q;
 }
 
+/* dst[k * W + j] = src[j * 8 + k] for j < W, k < 8: W rows of 8 int64
+ * turned into 8 rows of W, in 4x4 blocks. */
+static inline void vqtranspose8(const int64_t *src, int64_t *dst)
+{
+    int j0, k0;
+    for (j0 = 0; j0 < 8; j0 += 4)
+        for (k0 = 0; k0 < 8; k0 += 4) {
+            const int64_t *p = src + j0 * 8 + k0;
+            __m256i a0 = _mm256_loadu_si256((const __m256i *)(const void *)p);
+            __m256i a1 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 8));
+            __m256i a2 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 16));
+            __m256i a3 = _mm256_loadu_si256((const __m256i *)(const void *)(p + 24));
+            __m256i t0 = _mm256_unpacklo_epi64(a0, a1), t1 = _mm256_unpackhi_epi64(a0, a1);
+            __m256i t2 = _mm256_unpacklo_epi64(a2, a3), t3 = _mm256_unpackhi_epi64(a2, a3);
+            int64_t *q = dst + k0 * 8 + j0;
+            _mm256_storeu_si256((__m256i *)(void *)q, _mm256_permute2x128_si256(t0, t2, 0x20));
+            _mm256_storeu_si256((__m256i *)(void *)(q + 8), _mm256_permute2x128_si256(t1, t3, 0x20));
+            _mm256_storeu_si256((__m256i *)(void *)(q + 16), _mm256_permute2x128_si256(t0, t2, 0x31));
+            _mm256_storeu_si256((__m256i *)(void *)(q + 24), _mm256_permute2x128_si256(t1, t3, 0x31));
+        }
+}
+
 /* Tails: masked loads and stores touch only lanes klo..klo+m-1. */
 static inline VI vivalid(int klo, int m)
 {

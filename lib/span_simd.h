@@ -15,6 +15,7 @@
  *                        for lanes in [-2^51, 2^51), fewer instructions),
  *                        vqdepth (bits 16..47 of lanes in [0, 2^48))
  *   vgather(tab, VI)     tab[i] per lane
+ *   vqtranspose8(src, dst)  W rows of 8 int64 into 8 rows of W
  *
  * Each lane performs exactly the operations of the scalar span (funit.c,
  * fpmath.h, lighting.h, funit.h's fp_fast_colour) in the same order;
@@ -553,25 +554,21 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
 
 /* ---- exact Phong over the queued pixels of several rows (fp_gather) ---- */
 
-typedef char NAME(gather_fits, FP_SIMD_SFX)[W <= FP_GATHER_LANES ? 1 : -1];
+typedef char NAME(gather_fits, FP_SIMD_SFX)[W <= FP_GATHER_LANES && FP_MAX_LIN >= 8 ? 1 : -1];
 
-/* The linear registers vshade_phong reads (lanes_lin's for the kind):
- * the normal; with an eye position, it and q when perspective. */
-static FP_SIMD_INLINE int gather_regs(const fp_shade *sh, int regs[7])
+/* The queue holds the linear registers vshade_phong reads, in this
+ * order (lanes_lin's for the kind): the normal (lin_n..); with an eye
+ * position (lin_p >= 0) it (lin_p..), and in perspective with q
+ * (lin_q >= 0) q.  Their number: */
+static FP_SIMD_INLINE int gather_nr(const fp_shade *sh)
 {
-    int k;
-    for (k = 0; k < 3; k++) regs[k] = sh->lin_n + k;
-    if (sh->lin_p < 0) return 3;
-    for (k = 0; k < 3; k++) regs[3 + k] = sh->lin_p + k;
-    if (!sh->persp || sh->lin_q < 0) return 6;
-    regs[6] = sh->lin_q;
-    return 7;
+    return sh->lin_p < 0 ? 3 : !sh->persp || sh->lin_q < 0 ? 6 : 7;
 }
 
 /* The first m (<= W) queued pixels, every one of them past its depth
  * test, shaded as one vector step and stored, an address per lane (lanes
  * past m are shaded with pixel 0's registers, not stored).  The lanes'
- * registers are the queue's transposed, in gather_regs' order (nr of
+ * registers are the queue's transposed, in the queue's order (nr of
  * them, a constant in each instantiation). */
 static FP_SIMD_INLINE void NAME(gather_shade, FP_SIMD_SFX)(fp_tri *t, fp_gather *g, int m,
                                                          const int nr)
@@ -583,17 +580,16 @@ static FP_SIMD_INLINE void NAME(gather_shade, FP_SIMD_SFX)(fp_tri *t, fp_gather 
     L.lin_near = !(t->wide & FP_WIDE_LIN);
     L.quad_near = 1;
     for (j = m; j < W; j++) memcpy(g->px[j], g->px[0], sizeof g->px[0]);
-    for (k = 0; k < nr; k++)
-        for (j = 0; j < W; j++) L.lin[k][j] = g->px[j][k];
+    vqtranspose8(g->px[0], L.lin[0]);   /* L.lin[k][j] = g->px[j][k], k < 8 */
     vistore(cv, vshade_phong_at(sh, &L, sh->persp, 0, nr > 3 ? 3 : -1, nr > 6 ? 6 : -1));
     for (k = 0; k < m; k++) memcpy(g->cp[k], &cv[k], 4);
 }
 
 static FP_SIMD_NOINLINE void NAME(gather_step, FP_SIMD_SFX)(fp_tri *t, fp_gather *g, int m)
 {
-    const fp_shade *sh = &t->sh;
-    if (sh->lin_p < 0) NAME(gather_shade, FP_SIMD_SFX)(t, g, m, 3);
-    else if (!sh->persp || sh->lin_q < 0) NAME(gather_shade, FP_SIMD_SFX)(t, g, m, 6);
+    const int nr = gather_nr(&t->sh);
+    if (nr == 3) NAME(gather_shade, FP_SIMD_SFX)(t, g, m, 3);
+    else if (nr == 6) NAME(gather_shade, FP_SIMD_SFX)(t, g, m, 6);
     else NAME(gather_shade, FP_SIMD_SFX)(t, g, m, 7);
 }
 
@@ -605,23 +601,33 @@ static void NAME(gather_flush, FP_SIMD_SFX)(fp_tri *t, fp_gather *g)
 
 /* A span shorter than W (exact Phong): depth test and write pixel by
  * pixel, the pixels that pass queued with their registers (in vectors of
- * W, stepped by vector additions), a vector step each time W are. */
-static FP_SIMD_INLINE void NAME(gather_span, FP_SIMD_SFX)(const fp_fb *fb, fp_tri *t,
-                                                        fp_span *s)
+ * W, stepped by vector additions), a vector step each time W are; nr
+ * registers in the queue's order, a constant in each instantiation. */
+static FP_SIMD_INLINE void NAME(gather_run, FP_SIMD_SFX)(const fp_fb *fb, fp_tri *t,
+                                                       fp_span *s, const int nr)
 {
     enum { NV = 8 / W };   /* vectors of registers per pixel */
+    const fp_shade *sh = &t->sh;
     fp_gather *g = s->gather;
     const ptrdiff_t step = s->dir;
     uint8_t *px = fb->color + (size_t)s->y * fb->stride + 4 * (size_t)s->x;
     uint32_t *zb = fb->depth + (size_t)s->y * fb->dstride + (size_t)s->x;
     uint64_t z = (uint64_t)s->z;
-    int64_t r8[8], d8[8];
-    int regs[7], nr = gather_regs(&t->sh, regs), j, k;
+    int64_t r8[8] = { 0 }, d8[8] = { 0 };
+    int j, k;
     uint32_t written = 0;
     VQ r[NV], d[NV];
-    for (k = 0; k < 8; k++) {
-        r8[k] = k < nr ? (int64_t)s->lin[regs[k]] : 0;
-        d8[k] = k < nr ? (int64_t)s->dlin[regs[k]] : 0;
+    for (k = 0; k < 3; k++) {
+        r8[k] = (int64_t)s->lin[sh->lin_n + k];
+        d8[k] = (int64_t)s->dlin[sh->lin_n + k];
+        if (nr > 3) {
+            r8[3 + k] = (int64_t)s->lin[sh->lin_p + k];
+            d8[3 + k] = (int64_t)s->dlin[sh->lin_p + k];
+        }
+    }
+    if (nr > 6) {
+        r8[6] = (int64_t)s->lin[sh->lin_q];
+        d8[6] = (int64_t)s->dlin[sh->lin_q];
     }
     for (k = 0; k < NV; k++) { r[k] = vqload(r8 + k * W); d[k] = vqload(d8 + k * W); }
     g->flush = NAME(gather_flush, FP_SIMD_SFX);
@@ -645,6 +651,15 @@ static FP_SIMD_INLINE void NAME(gather_span, FP_SIMD_SFX)(const fp_fb *fb, fp_tr
     }
     t->st.written += written;
     t->st.depth_rejected += (uint32_t)s->n - written;
+}
+
+static FP_SIMD_INLINE void NAME(gather_span, FP_SIMD_SFX)(const fp_fb *fb, fp_tri *t,
+                                                        fp_span *s)
+{
+    const int nr = gather_nr(&t->sh);
+    if (nr == 3) NAME(gather_run, FP_SIMD_SFX)(fb, t, s, 3);
+    else if (nr == 6) NAME(gather_run, FP_SIMD_SFX)(fb, t, s, 6);
+    else NAME(gather_run, FP_SIMD_SFX)(fb, t, s, 7);
 }
 
 /* Linear spans shorter than a vector go one pixel at a time with the

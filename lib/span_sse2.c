@@ -68,6 +68,19 @@ static inline void vqstore(int64_t *p, VQ q)
     _mm_storeu_si128((__m128i *)(void *)p, q.a);
     _mm_storeu_si128((__m128i *)(void *)(p + 2), q.b);
 }
+/* dst[k * W + j] = src[j * 8 + k] for j < W, k < 8: W rows of 8 int64
+ * turned into 8 rows of W, in 2x2 blocks. */
+static inline void vqtranspose8(const int64_t *src, int64_t *dst)
+{
+    int j0, k0;
+    for (j0 = 0; j0 < 4; j0 += 2)
+        for (k0 = 0; k0 < 8; k0 += 2) {
+            __m128i a = _mm_loadu_si128((const __m128i *)(const void *)(src + j0 * 8 + k0));
+            __m128i b = _mm_loadu_si128((const __m128i *)(const void *)(src + j0 * 8 + 8 + k0));
+            _mm_storeu_si128((__m128i *)(void *)(dst + k0 * 4 + j0), _mm_unpacklo_epi64(a, b));
+            _mm_storeu_si128((__m128i *)(void *)(dst + k0 * 4 + 4 + j0), _mm_unpackhi_epi64(a, b));
+        }
+}
 static inline VQ vqadd(VQ q, uint64_t c)
 {
     __m128i v = _mm_set1_epi64x((long long)c);
