@@ -348,9 +348,17 @@ FP_API void fp_specular_mode(fp_context *ctx, fp_enum mode);
 /* Error-bounded fast Phong: tolerance in 1/255 units against exact
  * per-pixel Phong; 0 (default) turns it off.  With a tolerance, each
  * triangle's error is estimated from samples and the triangle is shaded
- * exactly when the estimate exceeds it (or when it is too small for a
- * quadratic to pay off).  Negative or non-finite: FP_INVALID_VALUE.      */
+ * exactly when the estimate exceeds it (or when it is smaller than
+ * fp_fast_min_area).  Negative or non-finite: FP_INVALID_VALUE.          */
 FP_API void fp_tolerance(fp_context *ctx, float tolerance);
+/* Error-bounded mode: a triangle of less than this area in pixels is
+ * shaded exactly without a quadratic's set-up and error check, which cost
+ * more than exact shading saves on it.  Default FP_FAST_MIN_AREA, the
+ * threshold measured best on the shared meshes and built-in scenes
+ * (lib/quadratic.c); 0 sends every triangle to the set-up and the check.
+ * Negative or non-finite: FP_INVALID_VALUE.                              */
+#define FP_FAST_MIN_AREA 2000.0f
+FP_API void fp_fast_min_area(fp_context *ctx, float pixels);
 
 /* ---- matrices -------------------------------------------------------------- */
 FP_API void fp_matrix_mode(fp_context *ctx, fp_enum mode);

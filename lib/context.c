@@ -89,6 +89,7 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->traversal = FP_TRAVERSAL_CWH;
     ctx->quadratic = FP_QUADRATIC_TAYLOR_CENTROID;
     ctx->specular_mode = FP_SPECULAR_POWER_TABLE;
+    ctx->fast_min_area = FP_FAST_MIN_AREA;
     env = getenv("FASTPHONG_NO_FASTPATH");
     ctx->fast_paths = !(env && env[0] && strcmp(env, "0") != 0);
     ctx->simd = fp_simd_default();
@@ -428,6 +429,17 @@ void fp_tolerance(fp_context *ctx, float tolerance)
         return;
     }
     ctx->tolerance = tolerance;
+}
+
+void fp_fast_min_area(fp_context *ctx, float pixels)
+{
+    OUTSIDE_BEGIN(ctx, "fp_fast_min_area");
+    if (!(pixels >= 0.0f) || !isfinite(pixels)) {
+        fp_set_error(ctx, FP_INVALID_VALUE,
+                     "fp_fast_min_area: %g is not a finite value >= 0", pixels);
+        return;
+    }
+    ctx->fast_min_area = pixels;
 }
 
 void fp_set_fast_paths(fp_context *ctx, int enable)

@@ -135,6 +135,7 @@ struct fp_context {
     fp_enum cull_mode, front_face, shade_model, traversal, quadratic;
     fp_enum specular_mode;
     float tolerance;
+    float fast_min_area;          /* fp_fast_min_area */
     int fast_paths;
     int simd;               /* FP_SIMD_* level of the span functions (simd.c) */
     int nthreads;           /* rasterizer threads (raster.c) */

@@ -31,8 +31,9 @@
  *   cross the terminator keep their own D (clamped per pixel) and S or G.
  *   With colour material the material varies per pixel: nothing folds.
  * Error-bounded mode (fp_tolerance(), in 1/255 units, > 0):
- *   triangles smaller than FP_FAST_MIN_AREA pixels are shaded exactly (a
- *   quadratic's set-up costs more than exact shading), and so are those
+ *   triangles smaller than fp_fast_min_area pixels are shaded exactly (a
+ *   quadratic's set-up, with the error check and the fallbacks it finds,
+ *   costs more than exact shading saves on them), and so are those
  *   with a light whose specular term has its terminator inside the
  *   triangle (GL's N.L > 0 gate is a step there).  The others are checked
  *   in two steps:
@@ -63,7 +64,15 @@
 #include <math.h>
 #include <string.h>
 
-#define FP_FAST_MIN_AREA 24.0   /* pixels: below, exact shading is cheaper */
+/* FP_FAST_MIN_AREA (fastphong.h, fp_fast_min_area), the default of
+ * ctx->fast_min_area: below it exact shading is cheaper.  Measured in
+ * instructions (callgrind, fp_scene_draw, tolerance 1, one thread) with the
+ * threshold swept over 24 ... 8000 and infinity: the total falls until
+ * about 2000 on every scene (bunny 2048^2 756.7 M at 24, 467.6 M from 384
+ * on; teapot 2048^2 220.1 M at 24, 164.2 M at 2000, 167.4 M at 8000;
+ * default 4096^2 586.0 M at 24, 526.0 M at 2000, 546.6 M at 8000); the
+ * triangles of the bunny at 1024^2 and 2048^2 and of spot and teapot at
+ * 1024^2 all lie below it. */
 /* pixels: below, a triangle the a-priori bound does not admit is shaded
  * exactly instead of estimated by samples (45 samples of both colours cost
  * more than exact shading of that many pixels).  Measured by instruction
@@ -453,7 +462,7 @@ int fp_quadratic_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
     if (ctx->tolerance > 0.0f) {
         const int64_t c2 = (int64_t)(t->vx[1] - t->vx[0]) * (t->vy[2] - t->vy[0]) -
                            (int64_t)(t->vx[2] - t->vx[0]) * (t->vy[1] - t->vy[0]);
-        if (0.5 * ((double)c2 / 65536.0) < FP_FAST_MIN_AREA) {
+        if (0.5 * ((double)c2 / 65536.0) < (double)ctx->fast_min_area) {
             *why = FP_FALLBACK_SMALL;
             return 0;
         }

@@ -24,6 +24,10 @@
  *     not shaded exactly, |fast - exact Phong| <= floor(T) + 1 per channel
  *     (T plus the 8-bit rounding of both images).  FASTPHONG_TEST_SCALE
  *     scales the number of random triangles.
+ *  Parts 1 and 2 send every triangle through the estimate
+ *  (fp_fast_min_area 0).
+ *  3. fp_fast_min_area: below the area a triangle is shaded exactly as too
+ *     small, at or above it goes to the estimate; the default; bad values.
  */
 #include "fastphong.h"
 #include "fptest.h"
@@ -55,6 +59,10 @@ typedef struct {
 
 static const float light_dir[4] = { 0.2f, 0.3f, 1.0f, 0.0f };
 
+/* fp_fast_min_area of setup's contexts (< 0: the default): 0 sends every
+ * triangle through the estimate (by default small ones are shaded exactly) */
+static float setup_min_area = 0.0f;
+
 static fp_context *setup(const tri_t *t, fp_enum shade, float tol, rec *r, uint32_t *counts)
 {
     fp_context *ctx = fp_context_create(NULL, W, H, 0, NULL);
@@ -67,6 +75,7 @@ static fp_context *setup(const tri_t *t, fp_enum shade, float tol, rec *r, uint3
     fp_shade_model(ctx, shade);
     fp_quadratic(ctx, t->cons);
     fp_tolerance(ctx, tol);
+    if (setup_min_area >= 0.0f) fp_fast_min_area(ctx, setup_min_area);
     fp_enable(ctx, FP_LIGHTING);
     fp_enable(ctx, FP_LIGHT0);
     fp_lightfv(ctx, FP_LIGHT0, FP_POSITION, light_dir);
@@ -245,9 +254,61 @@ static void check_lattice(void)
               "exercise both outcomes", left_fast, ntri, fell_back);
 }
 
+/* 3. fp_fast_min_area: with a tolerance, a triangle of less than that area
+ * is shaded exactly as too small (exact == 3, counted in
+ * fastphong_small) and one of at least that area goes to the estimate;
+ * FP_FAST_MIN_AREA by default; bad values are refused. */
+static void check_min_area(void)
+{
+    /* right triangles of legs L on pixel corners: area L^2 / 2 */
+    static const int legs[] = { 6, 40, 62, 64, 90 };
+    size_t k;
+    setup_min_area = -1.0f;
+    for (k = 0; k < sizeof legs / sizeof legs[0]; k++) {
+        const float L = (float)legs[k], area = L * L / 2.0f;
+        int m;
+        for (m = 0; m < 3; m++) {
+            const float min_area = m == 0 ? FP_FAST_MIN_AREA : m == 1 ? 0.0f : 1000.0f;
+            tri_t t = { { { 2, 2 }, { 2 + L, 2 }, { 2, 2 + L } },
+                        { { 0, 0, 1 }, { 0.3f, 0, 1 }, { 0, 0.3f, 1 } },
+                        FP_QUADRATIC_TAYLOR_CENTROID, 1 };
+            rec r;
+            fp_frame_stats st;
+            fp_context *ctx = setup(&t, FP_FASTPHONG, 1.0f, &r, NULL);
+            const int small = area < min_area;
+            int i;
+            if (m == 0) fp_fast_min_area(ctx, -1.0f);   /* refused: the default stays */
+            else fp_fast_min_area(ctx, min_area);
+            FPT_CHECK(fp_get_error(ctx) == (m == 0 ? FP_INVALID_VALUE : FP_NO_ERROR),
+                      "fp_fast_min_area(%g): error 0x%04x", m == 0 ? -1.0 : (double)min_area,
+                      fp_get_error(ctx));
+            fp_fast_min_area(ctx, NAN);
+            FPT_CHECK(fp_get_error(ctx) == FP_INVALID_VALUE, "fp_fast_min_area(NaN) accepted");
+            fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+            fp_begin(ctx, FP_TRIANGLES);
+            for (i = 0; i < 3; i++) {
+                fp_normal3fv(ctx, t.nrm[i]);
+                fp_vertex3f(ctx, t.p[i][0], t.p[i][1], 0.0f);
+            }
+            fp_end(ctx);
+            fp_finish(ctx);
+            fp_get_stats(ctx, &st);
+            FPT_CHECK(r.n == 1, "area %g: %d triangles", (double)area, r.n);
+            FPT_CHECK(small ? r.exact == 3 : r.exact != 3,
+                      "area %g, fp_fast_min_area %g: exact = %u", (double)area,
+                      (double)min_area, r.exact);
+            FPT_CHECK(st.fastphong_small == (uint64_t)small,
+                      "area %g, fp_fast_min_area %g: fastphong_small = %llu", (double)area,
+                      (double)min_area, (unsigned long long)st.fastphong_small);
+            fp_context_destroy(ctx);
+        }
+    }
+}
+
 int main(void)
 {
     check_peak_vertex();
     check_lattice();
+    check_min_area();
     return fpt_finish("test_tolerance");
 }

@@ -170,6 +170,8 @@ static void draw(const scene *s, fp_enum shade, unsigned char *out, tally *t)
     fp_shade_model(ctx, shade);
     fp_quadratic(ctx, FP_QUADRATIC_FIT6);
     fp_tolerance(ctx, shade == FP_FASTPHONG ? 1.0f : 0.0f);
+    fp_fast_min_area(ctx, 24.0f);   /* the bound on small triangles too (by
+                                       default they are shaded exactly) */
     fp_enable(ctx, FP_LIGHTING);
     fp_enable(ctx, FP_LIGHT0);
     fp_enable(ctx, FP_NORMALIZE);

@@ -158,6 +158,8 @@ static void compare(const char *name, fp_scene *sc, int size)
     fp_scene_apply(ex, sc, size, size, FP_PHONG);
     fp_scene_apply(fa, sc, size, size, FP_FASTPHONG);
     fp_tolerance(fa, 1.0f);
+    fp_fast_min_area(fa, 24.0f);   /* the quadratics on small triangles too
+                                      (by default they are shaded exactly) */
     fp_clear(ex, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
     fp_clear(fa, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
     fp_scene_draw(ex, sc);
