@@ -428,6 +428,60 @@ FP_API void fp_draw_elements_edges(fp_context *ctx, fp_enum mode, int nvertices,
                                    const float *colors, const unsigned char *edge_flags,
                                    int count, const unsigned *indices);
 
+/* ---- raster position and fragments at window positions -----------------
+ * fp_raster_position: the raster position of GL 1.1 sec. 2.12 of the
+ * point obj (object coordinates x, y, z, w) with the given normal and
+ * colour (the GL layer's current ones): transformed by the modelview and
+ * projection matrices as a vertex (lib/geometry.c), valid when its clip
+ * coordinates lie inside the view volume (-w <= x, y, z <= w, w > 0) and
+ * on the inside of every enabled user clip plane; then window x, y, z
+ * through the viewport and depth range (z not clamped), w the clip w,
+ * distance the length of the eye coordinates' x, y, z (not divided by
+ * their w, as Mesa),
+ * and colour the current colour clamped to [0,1] or, with FP_LIGHTING
+ * enabled, the front face lit by the lighting of the current state (the
+ * per-vertex lighting of lib/lighting.c, colour material applied) in
+ * every shade model.  When not valid only valid is set (0); GL keeps the
+ * other values.  obj, normal, color or out NULL: FP_INVALID_VALUE.  A
+ * non-finite coordinate gives an invalid position.  Not between fp_begin
+ * and fp_end (FP_INVALID_OPERATION).                                     */
+typedef struct fp_raster_pos {
+    int valid;
+    double window[4];      /* x, y (pixels), z (depth range), clip w */
+    float distance;        /* |eye position| */
+    float color[4];
+} fp_raster_pos;
+FP_API void fp_raster_position(fp_context *ctx, const float obj[4], const float normal[3],
+                               const float color[4], fp_raster_pos *out);
+
+/* fp_draw_fragments: a rectangle of fragments at window pixels (GL's
+ * bitmaps and pixel rectangles; lib/fragment.c).  Fragment (i, j),
+ * 0 <= i < width, 0 <= j < height, lies at pixel (x + i, y + j) and exists
+ * when coverage is NULL or coverage[j*width + i] is nonzero; its colour is
+ * rgba[4*(j*width + i)] .. +3 (RGBA floats) or, when rgba is NULL, color;
+ * its window depth depth[j*width + i] or, when depth is NULL, z; its fog
+ * coordinate fog.  Colours and depths are clamped to [0,1] (NaN to 0).
+ * Every fragment goes through the operations a point's fragment takes
+ * (lib/lines.c): the scissor test, fog, the alpha test, stencil, depth
+ * test (depth written when the test is on with writes on), blending and
+ * the colour mask.  The viewport does not clip them (GL); fragments
+ * outside the buffer or the scissor box are dropped, never written.
+ * They count in the frame statistics as covered / written / rejected
+ * pixels; the cycle model's buffers do not receive them.
+ * rect NULL, width or height outside 0..FP_MAX_SIZE: FP_INVALID_VALUE,
+ * nothing drawn; width or height 0 draws nothing.  Not between fp_begin
+ * and fp_end (FP_INVALID_OPERATION).                                     */
+typedef struct fp_fragment_rect {
+    int x, y, width, height;          /* window pixels of fragment (0, 0); size */
+    const unsigned char *coverage;    /* width*height bytes, or NULL: all */
+    const float *rgba;                /* 4*width*height floats, or NULL */
+    float color[4];                   /* colour when rgba is NULL */
+    const float *depth;               /* width*height floats, or NULL */
+    double z;                         /* depth when depth is NULL */
+    float fog;                        /* fog coordinate of every fragment */
+} fp_fragment_rect;
+FP_API void fp_draw_fragments(fp_context *ctx, const fp_fragment_rect *rect);
+
 /* ---- lights and materials ---------------------------------------------- */
 FP_API void fp_lightfv(fp_context *ctx, fp_enum light, fp_enum pname,
                        const float *params);

@@ -220,6 +220,12 @@ void fp_fragment_defaults(fp_fragment *f);
 void fp_fragment_update(fp_context *ctx);
 void fp_fragment_span(const fp_fb *fb, struct fp_tri *t, struct fp_span *s);
 int fp_fragment_pixel(const fp_fragment *f, uint8_t *px, const float c[4], float fogc);
+/* One fragment at pixel (x, y) of the buffer (the caller clips) with
+ * window depth z (clamped to [0,1]), colour c and fog coordinate fogc
+ * through the whole accessor: stencil, depth test, fog, alpha test,
+ * blending, colour mask, writes, counted in the frame statistics (points,
+ * lines, fp_draw_fragments). */
+void fp_fragment_write(fp_context *ctx, int x, int y, double z, const float c[4], float fogc);
 /* The same with the stencil test on (f->stencil): fragment of depth d at
  * buffer index idx (colour px), depth-tested against fb->depth when
  * depth_on; updates the stencil and returns 1 when the colour was written

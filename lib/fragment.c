@@ -16,7 +16,10 @@
  *   - else blended: C = Cs*S + Cd*D per channel in float, Cs the written
  *     8-bit colour, Cd the saved one, clamped and rounded as fp_fb_unorm8,
  *   - and masked: channels off in the colour mask keep Cd.
- * Points and lines (lines.c) pass their fragments through fp_fragment_pixel.
+ * Points and lines (lines.c) and the rectangles of fp_draw_fragments (the
+ * GL layer's bitmaps and pixel rectangles) pass their fragments one at a
+ * time through fp_fragment_write (the end of this file): stencil, depth
+ * test, then fp_fragment_pixel.
  * Stencil (GL 1.1 sec. 4.1.4): while the test is on, the generic span is
  * run with the depth test ALWAYS and depth writes on, so every covered
  * pixel is written and holds the fragment's colour and depth; then per
@@ -619,4 +622,90 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
         advance(t, &cur, n);
         done += n;
     }
+}
+
+/* One fragment through the accessor (context.h): stencil, depth test, fog,
+ * alpha test, blending, colour mask, colour and depth write. */
+void fp_fragment_write(fp_context *ctx, int x, int y, double z, const float c[4], float fogc)
+{
+    fp_fb *fb = &ctx->fb;
+    uint32_t *zb = fb->depth + (size_t)y * fb->dstride + (size_t)x;
+    double zc = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+    uint32_t d = (uint32_t)(zc * 4294967295.0);
+    ctx->stats.covered++;
+    if (fb->frag && fb->frag->stencil) {   /* stencil before depth (fragment.c) */
+        size_t idx = (size_t)y * fb->dstride + (size_t)x;
+        int r = fp_fragment_pixel_stencil(fb, idx, fb->color + (size_t)y * fb->stride + 4 * (size_t)x,
+                                          c, fogc, d, (ctx->enables & FP_EN_DEPTH_TEST) != 0);
+        if (r == 2) ctx->stats.depth_rejected++;
+        if (r == 0) ctx->stats.alpha_rejected++;
+        if (r == 3) ctx->stats.stencil_rejected++;
+        if (r != 1) return;
+    } else if ((ctx->enables & FP_EN_DEPTH_TEST) && !fp_fb_depth_pass(fb->depth_func, d, *zb)) {
+        ctx->stats.depth_rejected++;
+        return;
+    }
+    if (fb->frag && fb->frag->stencil) {
+        /* written above */
+    } else if (fb->frag) {
+        if (!fp_fragment_pixel(fb->frag, fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c, fogc)) {
+            ctx->stats.alpha_rejected++;   /* alpha test: no colour, no depth */
+            return;
+        }
+    } else {
+        fp_fb_write(fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c[0], c[1], c[2], c[3]);
+    }
+    if ((ctx->enables & FP_EN_DEPTH_TEST) && fb->depth_mask) *zb = d;
+    if (fb->counter) fb->counter[(size_t)y * fb->dstride + (size_t)x]++;
+    ctx->stats.pixels_written++;
+}
+
+/* fastphong.h: a rectangle of fragments at window pixels. */
+static float clamp01(float v)
+{
+    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;   /* NaN: 0 */
+}
+
+void fp_draw_fragments(fp_context *ctx, const fp_fragment_rect *r)
+{
+    long x0, y0, x1, y1, i, j;
+    float col[4];
+    int k;
+    OUTSIDE_BEGIN(ctx, "fp_draw_fragments");
+    if (!r) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_draw_fragments: NULL rectangle");
+        return;
+    }
+    if (r->width < 0 || r->height < 0 || r->width > FP_MAX_SIZE || r->height > FP_MAX_SIZE) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_draw_fragments: size %dx%d outside 0..%d",
+                     r->width, r->height, FP_MAX_SIZE);
+        return;
+    }
+    /* the pixels of the buffer and the scissor box the rectangle covers,
+     * in long: x + width may exceed INT_MAX */
+    {
+        int bx0 = 0, by0 = 0, bx1 = ctx->width, by1 = ctx->height;
+        if (ctx->enables & FP_EN_SCISSOR) fp_scissor_clamp(ctx, &bx0, &by0, &bx1, &by1);
+        x0 = (long)r->x > bx0 ? (long)r->x : bx0;
+        y0 = (long)r->y > by0 ? (long)r->y : by0;
+        x1 = (long)r->x + r->width < bx1 ? (long)r->x + r->width : bx1;
+        y1 = (long)r->y + r->height < by1 ? (long)r->y + r->height : by1;
+    }
+    if (x0 >= x1 || y0 >= y1) return;
+    fp_validate(ctx);
+    for (k = 0; k < 4; k++) col[k] = clamp01(r->color[k]);
+    for (j = y0 - r->y; j < y1 - r->y; j++)
+        for (i = x0 - r->x; i < x1 - r->x; i++) {
+            size_t idx = (size_t)j * (size_t)r->width + (size_t)i;
+            const float *c = col;
+            float px[4];
+            double z = r->depth ? (double)r->depth[idx] : r->z;
+            if (r->coverage && !r->coverage[idx]) continue;
+            if (r->rgba) {
+                for (k = 0; k < 4; k++) px[k] = clamp01(r->rgba[4 * idx + (size_t)k]);
+                c = px;
+            }
+            if (!(z > 0.0)) z = 0.0;   /* NaN: 0 */
+            fp_fragment_write(ctx, (int)(r->x + i), (int)(r->y + j), z, c, r->fog);
+        }
 }

@@ -409,3 +409,37 @@ void fp_geom_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w)
 {
     to_window(ctx, v, w);
 }
+
+/* ---- raster position (GL 1.1 sec. 2.12; fastphong.h) ---------------------- */
+void fp_raster_position(fp_context *ctx, const float obj[4], const float normal[3],
+                        const float color[4], fp_raster_pos *out)
+{
+    fp_vertex v;
+    const float *c = &v.a[FP_VA_CLIP];
+    float eye[4];
+    double iw;
+    OUTSIDE_BEGIN(ctx, "fp_raster_position");
+    if (!obj || !normal || !color || !out) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_raster_position: NULL argument");
+        return;
+    }
+    fp_validate(ctx);
+    /* the vertex transform of every vertex; lit below in any shade model */
+    fp_geom_vertex_counted(ctx, obj, normal, color, &v, &ctx->stats.zero_normals);
+    out->valid = 0;
+    if (v.bad || v.clipmask) return;
+    if (ctx->derived.lighting) light_face(ctx, 0, &v);
+    else memcpy(&v.a[FP_VA_LIT0], &v.a[FP_VA_COLOR], 4 * sizeof(float));
+    iw = 1.0 / (double)c[3];
+    out->valid = 1;
+    out->window[0] = ctx->vp_x + ((double)c[0] * iw + 1.0) * 0.5 * ctx->vp_w;
+    out->window[1] = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
+    out->window[2] = ctx->depth_near +
+                     ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
+    out->window[3] = c[3];
+    /* of the eye coordinates as transformed, not divided by their w (Mesa) */
+    xform4(ctx->modelview[ctx->mv_top], obj, eye);
+    out->distance = (float)sqrt((double)eye[0] * eye[0] + (double)eye[1] * eye[1] +
+                                (double)eye[2] * eye[2]);
+    memcpy(out->color, &v.a[FP_VA_LIT0], sizeof out->color);
+}

@@ -49,41 +49,6 @@ static int draw_box(const fp_context *ctx, box *b)
     return b->x0 <= b->x1 && b->y0 <= b->y1;
 }
 
-/* One fragment through the accessor: depth test, colour and depth write. */
-static void fragment(fp_context *ctx, int x, int y, double z, const float c[4], float fogc)
-{
-    fp_fb *fb = &ctx->fb;
-    uint32_t *zb = fb->depth + (size_t)y * fb->dstride + (size_t)x;
-    double zc = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
-    uint32_t d = (uint32_t)(zc * 4294967295.0);
-    ctx->stats.covered++;
-    if (fb->frag && fb->frag->stencil) {   /* stencil before depth (fragment.c) */
-        size_t idx = (size_t)y * fb->dstride + (size_t)x;
-        int r = fp_fragment_pixel_stencil(fb, idx, fb->color + (size_t)y * fb->stride + 4 * (size_t)x,
-                                          c, fogc, d, (ctx->enables & FP_EN_DEPTH_TEST) != 0);
-        if (r == 2) ctx->stats.depth_rejected++;
-        if (r == 0) ctx->stats.alpha_rejected++;
-        if (r == 3) ctx->stats.stencil_rejected++;
-        if (r != 1) return;
-    } else if ((ctx->enables & FP_EN_DEPTH_TEST) && !fp_fb_depth_pass(fb->depth_func, d, *zb)) {
-        ctx->stats.depth_rejected++;
-        return;
-    }
-    if (fb->frag && fb->frag->stencil) {
-        /* written above */
-    } else if (fb->frag) {
-        if (!fp_fragment_pixel(fb->frag, fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c, fogc)) {
-            ctx->stats.alpha_rejected++;   /* alpha test: no colour, no depth */
-            return;
-        }
-    } else {
-        fp_fb_write(fb->color + (size_t)y * fb->stride + 4 * (size_t)x, c[0], c[1], c[2], c[3]);
-    }
-    if ((ctx->enables & FP_EN_DEPTH_TEST) && fb->depth_mask) *zb = d;
-    if (fb->counter) fb->counter[(size_t)y * fb->dstride + (size_t)x]++;
-    ctx->stats.pixels_written++;
-}
-
 static const float *lit(const fp_vertex *v)
 {
     return &v->a[FP_VA_LIT0];
@@ -147,12 +112,12 @@ void fp_geom_point_offset(fp_context *ctx, const fp_vertex *v, double zoff)
             for (i = 0; i < s; i++) {
                 double px = x0 + i, py = y0 + j;
                 if (px < b.x0 || px > b.x1 || py < b.y0 || py > b.y1) continue;
-                fragment(ctx, (int)px, (int)py, w.z + zoff, lit(v), fog_coord(v));
+                fp_fragment_write(ctx, (int)px, (int)py, w.z + zoff, lit(v), fog_coord(v));
             }
         return;
     }
     if (x < b.x0 || x > b.x1 || y < b.y0 || y > b.y1) return;
-    fragment(ctx, (int)x, (int)y, w.z + zoff, lit(v), fog_coord(v));
+    fp_fragment_write(ctx, (int)x, (int)y, w.z + zoff, lit(v), fog_coord(v));
 }
 
 /* Clip the segment a-b to the view volume and the enabled user clip
@@ -267,13 +232,13 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
             if (ctx->line_width > 1)
                 for (k = 0; k < 4; k++) col[k] = col[k] < 0.0f ? 0.0f : col[k] > 1.0f ? 1.0f : col[k];
             if (r0 == r1) {
-                fragment(ctx, (int)x, (int)y, z, col, (float)fog);
+                fp_fragment_write(ctx, (int)x, (int)y, z, col, (float)fog);
                 continue;
             }
             for (rr = r0; rr <= r1; rr++) {
                 long px = xmajor ? c : rr, py = xmajor ? rr : c;
                 if (px < bx.x0 || px > bx.x1 || py < bx.y0 || py > bx.y1) continue;
-                fragment(ctx, (int)px, (int)py, z, col, (float)fog);
+                fp_fragment_write(ctx, (int)px, (int)py, z, col, (float)fog);
             }
         }
     }

@@ -13,6 +13,7 @@ api_tests = {
   'normalize' : 30,
   'tolerance' : 60,
   'raster_ops' : 30,
+  'fragments' : 30,
 }
 foreach name, timeout : api_tests
   exe = executable('test_' + name, 'test_' + name + '.c',
