@@ -16,7 +16,7 @@ Reads gl.xml (Debian's khronos-api) and writes into OUTDIR:
                      - otherwise: records GL_INVALID_OPERATION and names
                        itself once per process (fpgl_unimplemented).
                    Also the attribute variants (glVertex2s ... glColor4uiv,
-                   glTexCoord*, glMultiTexCoord*, glRect*) converted to float
+                   glTexCoord*, glMultiTexCoord*, glRasterPos*, glRect*) converted to float
                    by GL's rules, the name table of OSMesaGetProcAddress and
                    the enum name table used in error messages.
   gl_functions.txt the exported command names, one per line (tests).
@@ -56,7 +56,7 @@ NOT_LISTED = {
 # Compiled by their implementation (they dereference client memory whose
 # size depends on other state: arrays, list names).
 SELF_COMPILED = {'glCallLists', 'glDrawArrays', 'glDrawElements', 'glArrayElement',
-                 'glMap1f', 'glMap1d', 'glMap2f', 'glMap2d'}
+                 'glMap1f', 'glMap1d', 'glMap2f', 'glMap2d', 'glBitmap', 'glDrawPixels'}
 # GL 1.1 sec. 2.6.3: the only commands allowed between glBegin and glEnd.
 # Commands that do not draw the immediate-mode batch first (glbatch.c):
 # the vertex attributes (generated variants), glBegin/glEnd (they decide
@@ -69,7 +69,7 @@ INSIDE_BEGIN = re.compile(r'^gl(Vertex|Color|Index|Normal|TexCoord|MultiTexCoord
                           r'EvalCoord|EvalPoint|ArrayElement|Material|EdgeFlag|'
                           r'CallList|End$)')
 
-ATTR = re.compile(r'^gl(Vertex|Normal|Color|TexCoord|MultiTexCoord)([1-4])'
+ATTR = re.compile(r'^gl(Vertex|Normal|Color|TexCoord|MultiTexCoord|RasterPos)([1-4])'
                   r'(b|s|i|f|d|ub|us|ui)(v?)(ARB)?$')
 RECT = re.compile(r'^glRect(s|i|f|d)(v?)$')
 
@@ -234,7 +234,7 @@ def main():
             c.append('        fpgl_error(GL_INVALID_OPERATION, "%s between glBegin and glEnd");' % n)
             c.append('        %s' % ret0)
             c.append('    }')
-        if n not in NO_SYNC and not (n in gen_attr and not n.startswith('glRect')):
+        if n not in NO_SYNC and not (n in gen_attr and not n.startswith(('glRect', 'glRasterPos'))):
             c.append('    FPGL_SYNC(fpgl_cur);')
         c.append('    %sfpgl_%s(%s);' % ('' if voidret else 'return ', n, cmd.args()))
         c.append('}')
@@ -402,6 +402,8 @@ def attr_impls(names, cmds, gen):
                 if cnt < 4:
                     conv[3] = '1.0f'
                 out.append('    fpgl_fast_vertex(%s);' % ', '.join(conv))
+            elif what == 'RasterPos':
+                out.append('    fpgl_raster_pos(%s);' % ', '.join(conv))
             elif what == 'TexCoord':
                 out.append('    fpgl_attr_texcoord(GL_TEXTURE0, %s);' % ', '.join(conv))
             else:

@@ -5,12 +5,14 @@
  * A push saves the layer's shadow of the whole state (fpgl_ctx) and what
  * only the core holds (fog, clip planes) with the mask; a pop re-applies
  * the groups of the mask through the layer's own commands, so the core
- * and the shadow change together.  Groups restored: CURRENT, POINT, LINE,
- * POLYGON, LIGHTING, FOG, DEPTH_BUFFER, STENCIL_BUFFER, VIEWPORT,
- * TRANSFORM, ENABLE, COLOR_BUFFER, HINT, SCISSOR, LIST.  The other bits
- * (PIXEL_MODE, POLYGON_STIPPLE, TEXTURE, EVAL, ACCUM_BUFFER) belong to
- * state the layer does not implement and are accepted.  Client groups:
- * PIXEL_STORE (pack/unpack alignment) and VERTEX_ARRAY.
+ * and the shadow change together.  Groups restored: CURRENT (with the
+ * raster position), POINT, LINE, POLYGON, LIGHTING, FOG, DEPTH_BUFFER,
+ * STENCIL_BUFFER, VIEWPORT, TRANSFORM, ENABLE, COLOR_BUFFER, HINT,
+ * SCISSOR, LIST, PIXEL_MODE (the zoom only).  The other bits
+ * (POLYGON_STIPPLE, TEXTURE, EVAL, ACCUM_BUFFER) belong to state the
+ * layer does not implement and are accepted.  Client groups: PIXEL_STORE
+ * (pack/unpack alignment, the unpack row length, skips, LSB_FIRST and
+ * SWAP_BYTES) and VERTEX_ARRAY.
  * Eye-space state (light positions and spot directions, clip planes) is
  * restored under an identity modelview, so it comes back unchanged.
  */
@@ -45,6 +47,8 @@ struct fpgl_attrib {
 struct fpgl_client_attrib {
     GLbitfield mask;
     GLint pack_alignment, unpack_alignment;
+    GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
+    GLboolean unpack_lsb_first, unpack_swap_bytes;
     fpgl_array va, na, ca, ta, ea;
 };
 
@@ -116,6 +120,15 @@ void fpgl_glPopAttrib(void)
         fpgl_attr_normal(s->cur_normal[0], s->cur_normal[1], s->cur_normal[2]);
         memcpy(c->cur_tex, s->cur_tex, sizeof c->cur_tex);
         fpgl_batch_edge_flag(c, s->edge_flag);
+        c->raster_valid = s->raster_valid;
+        memcpy(c->raster_pos, s->raster_pos, sizeof c->raster_pos);
+        c->raster_dist = s->raster_dist;
+        memcpy(c->raster_color, s->raster_color, sizeof c->raster_color);
+        memcpy(c->raster_tex, s->raster_tex, sizeof c->raster_tex);
+    }
+    if (m & GL_PIXEL_MODE_BIT) {
+        c->zoom[0] = s->zoom[0];
+        c->zoom[1] = s->zoom[1];
     }
     if (m & GL_POINT_BIT) {
         fpgl_glPointSize(s->point_size);
@@ -242,6 +255,11 @@ void fpgl_glPushClientAttrib(GLbitfield mask)
     a->mask = mask;
     a->pack_alignment = c->pack_alignment;
     a->unpack_alignment = c->unpack_alignment;
+    a->unpack_row_length = c->unpack_row_length;
+    a->unpack_skip_rows = c->unpack_skip_rows;
+    a->unpack_skip_pixels = c->unpack_skip_pixels;
+    a->unpack_lsb_first = c->unpack_lsb_first;
+    a->unpack_swap_bytes = c->unpack_swap_bytes;
     a->va = c->va; a->na = c->na; a->ca = c->ca; a->ta = c->ta; a->ea = c->ea;
 }
 
@@ -258,6 +276,11 @@ void fpgl_glPopClientAttrib(void)
     if (a->mask & GL_CLIENT_PIXEL_STORE_BIT) {
         c->pack_alignment = a->pack_alignment;
         c->unpack_alignment = a->unpack_alignment;
+        c->unpack_row_length = a->unpack_row_length;
+        c->unpack_skip_rows = a->unpack_skip_rows;
+        c->unpack_skip_pixels = a->unpack_skip_pixels;
+        c->unpack_lsb_first = a->unpack_lsb_first;
+        c->unpack_swap_bytes = a->unpack_swap_bytes;
     }
     if (a->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
         c->va = a->va; c->na = a->na; c->ca = a->ca; c->ta = a->ta; c->ea = a->ea;

@@ -127,6 +127,10 @@ typedef struct fpgl_ctx {
 
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
+    /* the current raster position (glraster.c; GL 1.1 sec. 2.12) */
+    GLboolean raster_valid;
+    float raster_pos[4];         /* window x, y, z, clip w */
+    float raster_dist, raster_color[4], raster_tex[4];
 
     /* evaluators (gleval.c), allocated at first use */
     struct fpgl_eval *eval;
@@ -136,8 +140,11 @@ typedef struct fpgl_ctx {
     int batch_pending;           /* vertices stored or attributes not given to fp */
     int batch_direct;            /* the open pair runs in the core's immediate mode */
 
-    /* pixel store */
+    /* pixel store; pixel zoom (glraster.c) */
     GLint pack_alignment, unpack_alignment;
+    GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
+    GLboolean unpack_lsb_first, unpack_swap_bytes;
+    float zoom[2];
 
     /* client arrays */
     fpgl_array va, na, ca, ta, ea;   /* ea: edge flags (GLboolean) */
@@ -225,6 +232,8 @@ FPGL_INLINE void fpgl_fast_normal(float x, float y, float z)
     }
 }
 void fpgl_rect(float x1, float y1, float x2, float y2);
+/* The generated glRasterPos variants (glraster.c). */
+void fpgl_raster_pos(float x, float y, float z, float w);
 
 /* Immediate-mode batching (glbatch.c). */
 void fpgl_batch_begin(fpgl_ctx *c, GLenum mode);

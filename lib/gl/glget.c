@@ -78,6 +78,19 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_CURRENT_COLOR: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->cur_color[i]; return 4;
     case GL_CURRENT_NORMAL: *kind = COLOR; for (i = 0; i < 3; i++) v[i] = c->cur_normal[i]; return 3;
     case GL_CURRENT_TEXTURE_COORDS: for (i = 0; i < 4; i++) v[i] = c->cur_tex[i]; return 4;
+    case GL_CURRENT_RASTER_POSITION: for (i = 0; i < 4; i++) v[i] = c->raster_pos[i]; return 4;
+    case GL_CURRENT_RASTER_POSITION_VALID: v[0] = c->raster_valid; return 1;
+    case GL_CURRENT_RASTER_DISTANCE: v[0] = c->raster_dist; return 1;
+    case GL_CURRENT_RASTER_COLOR: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->raster_color[i]; return 4;
+    case GL_CURRENT_RASTER_TEXTURE_COORDS: for (i = 0; i < 4; i++) v[i] = c->raster_tex[i]; return 4;
+    case GL_CURRENT_RASTER_INDEX: v[0] = 1; return 1;   /* colour index mode only */
+    case GL_ZOOM_X: v[0] = c->zoom[0]; return 1;
+    case GL_ZOOM_Y: v[0] = c->zoom[1]; return 1;
+    case GL_UNPACK_ROW_LENGTH: v[0] = c->unpack_row_length; return 1;
+    case GL_UNPACK_SKIP_ROWS: v[0] = c->unpack_skip_rows; return 1;
+    case GL_UNPACK_SKIP_PIXELS: v[0] = c->unpack_skip_pixels; return 1;
+    case GL_UNPACK_LSB_FIRST: v[0] = c->unpack_lsb_first; return 1;
+    case GL_UNPACK_SWAP_BYTES: v[0] = c->unpack_swap_bytes; return 1;
     case GL_LIGHT_MODEL_AMBIENT: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->lm_ambient[i]; return 4;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = c->lm_local; return 1;
     case GL_LIGHT_MODEL_TWO_SIDE: v[0] = c->lm_two_side; return 1;

@@ -1,6 +1,11 @@
 /*
  * glpixels.c - glReadPixels, glPixelStore, glFlush, glFinish.
  *
+ * glPixelStore keeps the alignments and the whole unpack state but the 3D
+ * image parameters (glBitmap and glDrawPixels read it, glraster.c); the
+ * other pack parameters are accepted with a note when not 0 (glReadPixels
+ * applies only GL_PACK_ALIGNMENT).
+ *
  * glReadPixels reads the core's buffers through the public API
  * (fp_color_buffer, fp_depth_buffer), so rendering still in flight is
  * finished first.  Formats: GL_RGBA, GL_RGB, GL_BGRA, GL_DEPTH_COMPONENT,
@@ -27,12 +32,23 @@ void fpgl_glPixelStorei(GLenum p, GLint v)
         }
         if (p == GL_PACK_ALIGNMENT) c->pack_alignment = v; else c->unpack_alignment = v;
         return;
-    case GL_PACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS: case GL_PACK_SKIP_PIXELS:
+    /* the unpack state glBitmap and glDrawPixels read (glraster.c) */
+    case GL_UNPACK_SWAP_BYTES: c->unpack_swap_bytes = v != 0; return;
+    case GL_UNPACK_LSB_FIRST: c->unpack_lsb_first = v != 0; return;
     case GL_UNPACK_ROW_LENGTH: case GL_UNPACK_SKIP_ROWS: case GL_UNPACK_SKIP_PIXELS:
-    case GL_PACK_SWAP_BYTES: case GL_PACK_LSB_FIRST: case GL_UNPACK_SWAP_BYTES:
-    case GL_UNPACK_LSB_FIRST: case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT:
-    case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES:
         if (v < 0) { fpgl_error(GL_INVALID_VALUE, "glPixelStorei: negative value"); return; }
+        if (p == GL_UNPACK_ROW_LENGTH) c->unpack_row_length = v;
+        else if (p == GL_UNPACK_SKIP_ROWS) c->unpack_skip_rows = v;
+        else c->unpack_skip_pixels = v;
+        return;
+    case GL_PACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS: case GL_PACK_SKIP_PIXELS:
+    case GL_PACK_SWAP_BYTES: case GL_PACK_LSB_FIRST:
+    case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT:
+    case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES:
+        if (v < 0 && p != GL_PACK_SWAP_BYTES && p != GL_PACK_LSB_FIRST) {
+            fpgl_error(GL_INVALID_VALUE, "glPixelStorei: negative value");
+            return;
+        }
         if (v != 0) fpgl_note_once(fpgl_enum_str(p), "glPixelStorei(%s): only 0 is applied", fpgl_enum_str(p));
         return;
     default:

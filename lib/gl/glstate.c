@@ -61,6 +61,11 @@ void fpgl_init_state(fpgl_ctx *c)
     c->cur_normal[2] = 1.0f;
     c->cur_tex[3] = 1.0f;
     c->pack_alignment = c->unpack_alignment = 4;
+    c->zoom[0] = c->zoom[1] = 1.0f;
+    c->raster_valid = GL_TRUE;
+    c->raster_pos[3] = 1.0f;
+    c->raster_color[0] = c->raster_color[1] = c->raster_color[2] = c->raster_color[3] = 1.0f;
+    c->raster_tex[3] = 1.0f;
     c->hint_phong = GL_DONT_CARE;
     for (i = 0; i < 5; i++) c->hint[i] = GL_DONT_CARE;
     /* FASTPHONG_SHADING upgrades GL_SMOOTH in programs that never asked */

@@ -105,6 +105,8 @@ gl_tests = {
   'gl_eval' : ['--fail', '1.5', '--failpercent', '0'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
+  # Raster positions, bitmaps, pixel rectangles: see gl_pixels.c.
+  'gl_pixels' : ['--fail', '0.5', '--failpercent', '0'],
 }
 
 foreach name, extra : gl_tests
