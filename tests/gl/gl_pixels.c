@@ -233,6 +233,9 @@ static void bitmaps(void)
     glBitmap(13, 9, 0.3f, -0.6f, 0, 0, b1);
     glRasterPos2f(90.2f, 16.9f);
     glBitmap(13, 9, 2.6f, 0.75f, 0, 0, b1);
+    /* within 1e-4 below an integer: Mesa's floor(xr - xo + 1e-4) */
+    glRasterPos2f(100.99996f, 28.99996f);
+    glBitmap(13, 9, 0, 0, 0, 0, b1);
     /* a string: moves, a NULL bitmap for a space */
     glColor3f(1, 1, 1);
     glRasterPos2i(4, 40);

@@ -6,7 +6,9 @@
  * stack overflow; immediate-mode batches with repeats, a material change
  * and w != 1 inside a pair; evaluators; edge flags and clipped polygons in
  * line and point mode; wide lines and a large point over the edges; 16-bit and float images;
- * stencil through wide lines, points and a resize) with its pixels checked against
+ * stencil through wide lines, points and a resize; bitmaps and pixel
+ * rectangles over the edges, with huge zooms and moves, packed and
+ * byte-swapped types, in lists) with its pixels checked against
  * hand-worked values. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -362,6 +364,129 @@ int main(void)
         free(sb);
         CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 9, 0, NULL) == NULL, "9 stencil bits refused");
         CHECK(OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H), "back to RGBA");
+    }
+
+    /* raster position, bitmaps and pixel rectangles over the edges, with
+     * huge zooms and moves, packed and byte-swapped types, in a list */
+    {
+        static unsigned char ones[64 * 8], img[4][4][4];
+        static const float one[1] = { 0.25f };
+        unsigned int pk = 0x11223344u;   /* GL_UNSIGNED_INT_8_8_8_8: R 0x11 */
+        unsigned short us[3] = { 0x1234, 0xff00, 0x00ff };   /* swapped: 0x3412 ... */
+        float fl = 0.5f;
+        unsigned char *b = (unsigned char *)&fl, sf[4];
+        GLuint l;
+        int k, lit = 0;
+        GLfloat rp[4];
+        memset(ones, 0xff, sizeof ones);
+        for (k = 0; k < 64; k++) img[k / 16][(k / 4) % 4][k % 4] = (unsigned char)(k * 4);
+        glMatrixMode(GL_PROJECTION);
+        glLoadIdentity();
+        glOrtho(0, W, 0, H, -1, 1);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        glViewport(0, 0, W, H);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_STENCIL_TEST);
+        glDisable(GL_BLEND);
+        glDisable(GL_ALPHA_TEST);
+        glDisable(GL_FOG);
+        glDisable(GL_LIGHTING);
+        glDisable(GL_SCISSOR_TEST);
+        glColorMask(1, 1, 1, 1);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glColor3f(1, 0, 0);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glRasterPos2i(1, 1);
+        glBitmap(64, 64, 20, 20, 0, 0, ones);   /* from (-19, -19): all of the buffer */
+        glFinish();
+        for (k = 0; k < W * H; k++) lit += buf[4 * k] == 255;
+        CHECK(glGetError() == GL_NO_ERROR && lit == W * H, "big bitmap: %d lit", lit);
+        glBitmap(64, 8, 40, 0, 1e30f, -1e30f, ones);
+        glGetFloatv(GL_CURRENT_RASTER_POSITION, rp);
+        CHECK(rp[0] > 1e29f && rp[1] < -1e29f, "moved far: %g %g", rp[0], rp[1]);
+        glBitmap(64, 8, 0, 0, 1e38f, 1e38f, ones);
+        glBitmap(64, 8, 0, 0, 1e38f, 1e38f, ones);   /* now infinite */
+        glBitmap(64, 8, 0, 0, 0, 0, ones);
+        glGetFloatv(GL_CURRENT_RASTER_POSITION, rp);
+        CHECK(glGetError() == GL_NO_ERROR, "bitmaps far away");
+        /* 64 x 8 from (-19, -3): rows 0..4 */
+        glClear(GL_COLOR_BUFFER_BIT);
+        glRasterPos2i(1, 1);
+        glBitmap(64, 8, 20, 4, 0, 0, ones);
+        glFinish();
+        for (k = 0, lit = 0; k < W * H; k++) lit += buf[4 * k] == 255;
+        CHECK(lit == W * 5, "bitmap over the left and bottom edges: %d lit", lit);
+        /* zooms: huge, negative huge, NaN, infinite */
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glRasterPos2i(0, 0);
+        glPixelZoom(1000, 1000);
+        glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glFinish();
+        CHECK(buf[4 * (W * H - 1)] == 0 && buf[4 * (W * H - 1) + 3] == 12 && buf[3] == 12,
+              "zoom 1000: pixel 0 everywhere (%d %d)", buf[4 * (W * H - 1) + 3], buf[3]);
+        glPixelZoom(-1e30f, 1e30f);
+        glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glPixelZoom(1.0f / 0.0f, 1);
+        glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glPixelZoom(0.0f / 0.0f, 1);
+        glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glPixelZoom(1, 1);
+        CHECK(glGetError() == GL_NO_ERROR, "zooms");
+        /* packed and swapped types */
+        glRasterPos2i(2, 3);
+        glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8, &pk);
+        glRasterPos2i(3, 3);
+        glDrawPixels(1, 1, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, &pk);
+        glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_TRUE);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 2);
+        glRasterPos2i(4, 3);
+        glDrawPixels(1, 1, GL_RGB, GL_UNSIGNED_SHORT, us);
+        sf[0] = b[3]; sf[1] = b[2]; sf[2] = b[1]; sf[3] = b[0];
+        glRasterPos2i(5, 3);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glDrawPixels(1, 1, GL_LUMINANCE, GL_FLOAT, sf);
+        glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+        glFinish();
+        CHECK(glGetError() == GL_NO_ERROR, "packed and swapped types");
+        CHECK(px(buf, 2, 3)[0] == 0x11 && px(buf, 2, 3)[1] == 0x22 && px(buf, 2, 3)[2] == 0x33 &&
+              px(buf, 2, 3)[3] == 0x44, "8_8_8_8: %x %x", px(buf, 2, 3)[0], px(buf, 2, 3)[3]);
+        /* BGRA, _REV: B from the low byte (0x44), G 0x33, R 0x22, A 0x11 */
+        CHECK(px(buf, 3, 3)[0] == 0x22 && px(buf, 3, 3)[2] == 0x44 && px(buf, 3, 3)[3] == 0x11,
+              "BGRA 8_8_8_8_REV: %x %x %x", px(buf, 3, 3)[0], px(buf, 3, 3)[2], px(buf, 3, 3)[3]);
+        /* 0x3412 / 65535 * 255 = 52.2, 0x00ff -> 1, 0xff00 -> 254 */
+        CHECK(px(buf, 4, 3)[0] == 52 && px(buf, 4, 3)[1] == 1 && px(buf, 4, 3)[2] == 254,
+              "swapped shorts %d %d %d", px(buf, 4, 3)[0], px(buf, 4, 3)[1], px(buf, 4, 3)[2]);
+        CHECK(px(buf, 5, 3)[0] == 128 && px(buf, 5, 3)[1] == 128, "swapped float %d", px(buf, 5, 3)[0]);
+        /* depth as GL_UNSIGNED_INT; a list holding both, called twice */
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_ALWAYS);
+        glRasterPos2i(W - 1, H - 1);
+        glPixelZoom(5, 5);
+        glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, one);
+        glPixelZoom(1, 1);
+        glDisable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        l = glGenLists(1);
+        glNewList(l, GL_COMPILE);
+        glRasterPos2i(-5, 0);   /* invalid: the list's bitmap draws nothing */
+        glBitmap(64, 8, 0, 0, 1, 1, ones);
+        glRasterPos2i(6, 6);
+        glBitmap(64, 8, 0, 0, 1, 1, ones);
+        glBitmap(0, 0, 0, 0, 1, 1, NULL);
+        glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glEndList();
+        glCallList(l);
+        glCallList(l);
+        glGetFloatv(GL_CURRENT_RASTER_POSITION, rp);
+        CHECK(glGetError() == GL_NO_ERROR && rp[0] == 8 && rp[1] == 8, "list: %g %g", rp[0], rp[1]);
+        glDeleteLists(l, 1);
+        glDrawPixels(4, 4, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, img);
+        CHECK(glGetError() == GL_INVALID_OPERATION, "GL_COLOR_INDEX: not implemented");
+        glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+        glBitmap(4, 4, 0, 0, 0, 0, NULL);
+        CHECK(glGetError() == GL_NO_ERROR, "NULL pixels");
     }
 
     /* a second context in RGB, made current and destroyed */
