@@ -105,7 +105,11 @@ gl_tests = {
   'gl_eval' : ['--fail', '1.5', '--failpercent', '0'],
   # Error codes must equal Mesa's; the image is one flat triangle.
   'gl_badinput' : ['--fail', '0.5', '--failpercent', '0'],
-  # Raster positions, bitmaps, pixel rectangles: see gl_pixels.c.
+  # Raster positions, bitmaps, pixel rectangles (gl_pixels.c): the glGet
+  # values must equal Mesa's; every image is bit-exact (bitmaps, every
+  # format and zoom, depth images seen through depth-tested quads; also
+  # the two blended pictures, measured: 0 pixels differ), so any pixel
+  # off by 1/255 fails.
   'gl_pixels' : ['--fail', '0.5', '--failpercent', '0'],
 }
 
