@@ -13,7 +13,8 @@
  *     GL_LUMINANCE_ALPHA, GL_ALPHA as GL_UNSIGNED_BYTE, GL_FLOAT and
  *     GL_UNSIGNED_SHORT, unpack alignment / row length / skips, zoom of
  *     either sign, blending, a depth-tested image, a display list;
- *     GL_DEPTH_COMPONENT images seen through a depth-tested quad; errors.
+ *     GL_DEPTH_COMPONENT images seen through a depth-tested quad; errors;
+ *   both through the stencil test and operations.
  * Zooms have odd denominators (3, -2, 1.4, 0.6, -1.4) and raster
  * positions are integers or far from .5 so that no pixel centre falls on
  * a zoomed pixel's edge (GL's tie, where libraries may differ). */
@@ -317,8 +318,8 @@ static void bitmap_ops(void)
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     pixel_ortho();
     /* fog: linear, the fog coordinate the raster distance (GL 1.1 sec.
-     * 3.7).  fastphong only: Mesa 22.3 fogs bitmaps with fog coordinate 0
-     * (measured: f = 1, no fog at distance 60.5) */
+     * 2.12).  fastphong only: Mesa 22.3 fogs bitmaps and pixel rectangles
+     * with fog coordinate 0 (measured: f = 1, no fog at distance 60.5) */
     if (gt_is_fastphong()) {
         unsigned char px[4];
         glEnable(GL_FOG);
@@ -333,6 +334,17 @@ static void bitmap_ops(void)
         /* f = (100 - 60.5324) / 100: 0.394676 * 255 = 100.6 */
         if (px[0] < 100 || px[0] > 101 || px[0] != px[1] || px[0] != px[2]) {
             printf("FAIL: fogged bitmap %d %d %d, want 100 or 101\n", px[0], px[1], px[2]);
+            exit(1);
+        }
+        /* and a pixel rectangle (Mesa 22.3: not fogged either) */
+        glEnable(GL_FOG);
+        glRasterPos3f(8, 60, 0.5f);
+        glDrawPixels(1, 1, GL_LUMINANCE, GL_UNSIGNED_BYTE, big);   /* 0x3c: 60/255 */
+        glDisable(GL_FOG);
+        glReadPixels(8, 60, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+        /* 0.394676 * 60/255 = 0.0929: 23.7 */
+        if (px[0] < 23 || px[0] > 24) {
+            printf("FAIL: fogged pixel rectangle %d, want 23 or 24\n", px[0]);
             exit(1);
         }
     }
@@ -617,6 +629,62 @@ static void draw_depth(void)
     gt_save_read("drawdepth", W, H);
 }
 
+/* Bitmaps and pixel rectangles through the stencil test and operations
+ * (a context with 8 stencil bits): they write the stencil, quads and a
+ * bitmap are drawn where it holds 1 or 2. */
+static void stencil(void)
+{
+    unsigned char *buf = (unsigned char *)calloc((size_t)W * H, 4), bits[32 * 4];
+    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, NULL);
+    int i;
+    if (!ctx || !buf || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) {
+        printf("no stencil context\n");
+        exit(1);
+    }
+    for (i = 0; i < (int)sizeof bits; i++) bits[i] = (unsigned char)(i & 2 ? 0x0f : 0xf3);
+    make_image();
+    pixel_ortho();
+    glClearColor(0, 0, 0.3f, 1);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    glColor3f(1, 1, 1);
+    glRasterPos2i(10, 10);
+    glBitmap(32, 32, 0, 0, 0, 0, bits);
+    glFlush();
+    glStencilFunc(GL_ALWAYS, 2, 0xff);
+    glPixelZoom(4, 4);
+    glRasterPos2i(30, 30);
+    glDrawPixels(7, 5, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glPixelZoom(1, 1);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilFunc(GL_EQUAL, 1, 0xff);
+    glColor3f(1, 0, 0);
+    quad(0, 0, W, H, 0);
+    glStencilFunc(GL_EQUAL, 2, 0xff);
+    glColor3f(0, 1, 0);
+    quad(0, 0, W, 50, 0);
+    /* a bitmap where the stencil is not 0, incrementing it */
+    glStencilFunc(GL_NOTEQUAL, 0, 0xff);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_INCR);
+    glColor3f(1, 1, 0);
+    glRasterPos2i(20, 20);
+    glBitmap(32, 32, 0, 0, 0, 0, bits);
+    glFlush();
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilFunc(GL_EQUAL, 3, 0xff);
+    glColor3f(1, 0, 1);
+    quad(0, 0, W, H, 0);
+    glDisable(GL_STENCIL_TEST);
+    gt_err("stencil");
+    gt_save_read("stencil", W, H);
+    OSMesaDestroyContext(ctx);
+    free(buf);
+}
+
 int main(int argc, char **argv)
 {
     unsigned char *buf;
@@ -630,5 +698,6 @@ int main(int argc, char **argv)
     draw_depth();
     OSMesaDestroyContext(ctx);
     free(buf);
+    stencil();
     return 0;
 }
