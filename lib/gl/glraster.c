@@ -51,6 +51,7 @@ void fpgl_raster_pos(float x, float y, float z, float w)
     fp_raster_pos rp;
     const float obj[4] = { x, y, z, w };
     FPGL_FP(fp);
+    fpgl_take(fp);   /* an earlier error of the core's, so that only this call's stops it */
     fp_raster_position(fp, obj, c->cur_normal, c->cur_color, &rp);
     if (fpgl_take(fp) != GL_NO_ERROR) return;
     c->raster_valid = rp.valid ? GL_TRUE : GL_FALSE;
