@@ -43,8 +43,39 @@
  */
 #include "glcontext.h"
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* An error of a glBitmap or glDrawPixels call.  While a list is being
+ * compiled the call is compiled as its error, which the list's execution
+ * records (GL 1.1 sec. 5.4, as Mesa); under GL_COMPILE_AND_EXECUTE it is
+ * recorded now too. */
+static void replay_error(const fpgl_slot *a)
+{
+    fpgl_error((GLenum)a[0].i, "%s", (const char *)(a + 1));   /* the message follows */
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void call_error(fpgl_ctx *c, GLenum e, const char *fmt, ...)
+{
+    char msg[200];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    if (c->compiling) {
+        unsigned char *data;
+        size_t n = strlen(msg) + 1;
+        fpgl_slot *s = fpgl_list_add(replay_error, 1, n, &data);
+        if (s) { s[0].i = e; memcpy(data, msg, n); }
+        if (!c->compile_execute) return;
+    }
+    fpgl_error(e, "%s", msg);
+}
 
 void fpgl_raster_pos(float x, float y, float z, float w)
 {
@@ -131,7 +162,7 @@ void fpgl_glBitmap(GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLf
     size_t rowbytes, a;
     GLsizei i, j;
     if (!c || !c->fp) return;
-    if (w < 0 || h < 0) { fpgl_error(GL_INVALID_VALUE, "glBitmap: negative size"); return; }
+    if (w < 0 || h < 0) { call_error(c, GL_INVALID_VALUE, "glBitmap: negative size"); return; }
     if ((double)w * (double)h > (double)0x7fffffff) {
         fpgl_error(GL_OUT_OF_MEMORY, "glBitmap: %dx%d", w, h);
         return;
@@ -377,34 +408,34 @@ void fpgl_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const v
     int cs, n;
     size_t l, k, a;
     if (!c || !c->fp) return;
-    if (w < 0 || h < 0) { fpgl_error(GL_INVALID_VALUE, "glDrawPixels: negative size"); return; }
+    if (w < 0 || h < 0) { call_error(c, GL_INVALID_VALUE, "glDrawPixels: negative size"); return; }
     memset(&s, 0, sizeof s);
     n = format_layout(format, s.dst);
     cs = type_size(type);
     if (n == 0 || cs == 0) {
-        fpgl_error(GL_INVALID_ENUM, "glDrawPixels: bad format %s or type %s",
+        call_error(c, GL_INVALID_ENUM, "glDrawPixels: bad format %s or type %s",
                    fpgl_enum_str(format), fpgl_enum_str(type));
         return;
     }
     if (type == GL_BITMAP && format != GL_COLOR_INDEX && format != GL_STENCIL_INDEX) {
-        fpgl_error(GL_INVALID_ENUM, "glDrawPixels: GL_BITMAP with %s", fpgl_enum_str(format));
+        call_error(c, GL_INVALID_ENUM, "glDrawPixels: GL_BITMAP with %s", fpgl_enum_str(format));
         return;
     }
     if ((type == GL_UNSIGNED_INT_8_8_8_8 || type == GL_UNSIGNED_INT_8_8_8_8_REV) &&
         format != GL_RGBA && format != GL_BGRA) {
-        fpgl_error(GL_INVALID_OPERATION, "glDrawPixels: %s with %s", fpgl_enum_str(type),
+        call_error(c, GL_INVALID_OPERATION, "glDrawPixels: %s with %s", fpgl_enum_str(type),
                    fpgl_enum_str(format));
         return;
     }
     if (n < 0 || cs < 0) {
         fpgl_note_once("glDrawPixels", "glDrawPixels: format %s / type %s not implemented",
                        fpgl_enum_str(format), fpgl_enum_str(type));
-        fpgl_error(GL_INVALID_OPERATION, "glDrawPixels: format %s / type %s not implemented",
+        call_error(c, GL_INVALID_OPERATION, "glDrawPixels: format %s / type %s not implemented",
                    fpgl_enum_str(format), fpgl_enum_str(type));
         return;
     }
     if (format == GL_DEPTH_COMPONENT && c->depth_bits == 0) {
-        fpgl_error(GL_INVALID_OPERATION, "glDrawPixels: no depth buffer");
+        call_error(c, GL_INVALID_OPERATION, "glDrawPixels: no depth buffer");
         return;
     }
     if ((double)w * (double)h > (double)0x7fffffff / 16) {

@@ -567,6 +567,24 @@ static void draw_pixels(void)
     glDrawPixels(7, 5, GL_RGBA, GL_UNSIGNED_BYTE, buf);
     glEnd();
     gt_err("glDrawPixels between glBegin and glEnd");
+    /* compiled, the errors come at the list's execution (the first sticks) */
+    list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glDrawPixels(7, 5, GL_RGBA, 0x1234, buf);
+    gt_err("compiled glDrawPixels bad type");
+    glBitmap(-1, 2, 0, 0, 0, 0, buf);
+    glDrawPixels(-1, 5, GL_RGBA, GL_UNSIGNED_BYTE, buf);
+    glEndList();
+    gt_err("compiled errors");
+    glCallList(list);
+    gt_err("compiled errors, executed");
+    glNewList(list, GL_COMPILE_AND_EXECUTE);
+    glBitmap(-1, 2, 0, 0, 0, 0, buf);
+    gt_err("glBitmap bad size, compiled and executed");
+    glEndList();
+    glCallList(list);
+    gt_err("glBitmap bad size, executed again");
+    glDeleteLists(list, 1);
     gt_save_read("drawpixels", W, H);
 
     /* blending (its own image: blending rounds differently, gl_fragment) */
