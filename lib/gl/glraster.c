@@ -1,6 +1,7 @@
 /*
  * glraster.c - the raster position (GL 1.1 sec. 2.12), glBitmap (sec.
- * 3.6.4, 3.7) and glDrawPixels (sec. 3.6) with glPixelZoom.
+ * 3.6.4, 3.7), glDrawPixels (sec. 3.6) with glPixelZoom and glCopyPixels
+ * (sec. 4.3.3: GL_COLOR and GL_DEPTH, at the end of this file).
  *
  * The layer only maps GL onto the core: fp_raster_position transforms,
  * clips and lights the point (the core's geometry and lighting), and
@@ -478,4 +479,69 @@ void fpgl_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const v
         if (!c->compile_execute) return;
     }
     pixels_draw(c, &s, w, h);
+}
+
+/* ---- glCopyPixels ---------------------------------------------------------- */
+
+/* The colour (GL_COLOR) or depth (GL_DEPTH) of the rectangle is read
+ * first, then drawn as glDrawPixels draws (zoom, per-fragment operations),
+ * so overlapping rectangles copy as GL says; pixels outside the buffer
+ * read as 0 (GL leaves them undefined).  GL_STENCIL records
+ * GL_INVALID_OPERATION (not implemented). */
+void fpgl_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
+{
+    fpgl_ctx *c = fpgl_cur;
+    pixsrc s;
+    float *px;
+    const uint8_t *col;
+    const uint32_t *dep;
+    int bw, bh, stride, fl;
+    GLsizei i, j;
+    if (!c || !c->fp) return;
+    if (w < 0 || h < 0) { fpgl_error(GL_INVALID_VALUE, "glCopyPixels: negative size"); return; }
+    if (type != GL_COLOR && type != GL_DEPTH && type != GL_STENCIL) {
+        fpgl_error(GL_INVALID_ENUM, "glCopyPixels: bad type %s", fpgl_enum_str(type));
+        return;
+    }
+    if (type == GL_STENCIL) {
+        fpgl_note_once("glCopyPixels", "glCopyPixels(GL_STENCIL) is not implemented");
+        fpgl_error(GL_INVALID_OPERATION, "glCopyPixels: GL_STENCIL not implemented");
+        return;
+    }
+    if (type == GL_DEPTH && c->depth_bits == 0) {
+        fpgl_error(GL_INVALID_OPERATION, "glCopyPixels: no depth buffer");
+        return;
+    }
+    if (!c->raster_valid || w == 0 || h == 0) return;
+    if ((double)w * (double)h > (double)0x7fffffff / 16) {
+        fpgl_error(GL_OUT_OF_MEMORY, "glCopyPixels: %dx%d", w, h);
+        return;
+    }
+    fl = type == GL_DEPTH ? 1 : 4;
+    px = (float *)calloc((size_t)w * (size_t)h * (size_t)fl, sizeof(float));
+    if (!px) { fpgl_error(GL_OUT_OF_MEMORY, "glCopyPixels: %dx%d", w, h); return; }
+    col = fp_color_buffer(c->fp, &bw, &bh, &stride);
+    dep = fp_depth_buffer(c->fp);
+    for (j = 0; j < h; j++) {
+        long yy = (long)y + j;
+        if (yy < 0 || yy >= bh) continue;
+        for (i = 0; i < w; i++) {
+            long xx = (long)x + i;
+            float *o = px + ((size_t)j * (size_t)w + (size_t)i) * (size_t)fl;
+            int k;
+            if (xx < 0 || xx >= bw) continue;
+            if (fl == 1) {
+                o[0] = (float)(dep[(size_t)yy * (size_t)bw + (size_t)xx] / 4294967295.0);
+            } else {
+                const uint8_t *p = col + (size_t)yy * (size_t)stride + 4 * (size_t)xx;
+                for (k = 0; k < 4; k++) o[k] = p[k] * (1.0f / 255.0f);
+            }
+        }
+    }
+    memset(&s, 0, sizeof s);
+    s.depth = fl == 1;
+    s.w = w;
+    s.packed = px;
+    pixels_draw(c, &s, w, h);
+    free(px);
 }

@@ -14,7 +14,9 @@
  *     GL_UNSIGNED_SHORT, unpack alignment / row length / skips, zoom of
  *     either sign, blending, a depth-tested image, a display list;
  *     GL_DEPTH_COMPONENT images seen through a depth-tested quad; errors;
- *   both through the stencil test and operations.
+ *   both through the stencil test and operations;
+ *   glCopyPixels of colour (zooms, an overlapping copy, alpha and depth
+ *     tests) and of depth.
  * Zooms have odd denominators (3, -2, 1.4, 0.6, -1.4) and raster
  * positions are integers or far from .5 so that no pixel centre falls on
  * a zoomed pixel's edge (GL's tie, where libraries may differ). */
@@ -647,6 +649,69 @@ static void draw_depth(void)
     gt_save_read("drawdepth", W, H);
 }
 
+/* glCopyPixels: colour with zooms, an overlapping copy, through the
+ * alpha test and the depth test; depth copied and probed by a quad. */
+static void copy_pixels(void)
+{
+    static float dep[8][12];
+    int i, j;
+    make_image();
+    pixel_ortho();
+    glClearColor(0.1f, 0.1f, 0.1f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelZoom(2, 2);
+    glRasterPos2i(2, 2);
+    glDrawPixels(7, 5, GL_RGBA, GL_UNSIGNED_BYTE, img);   /* 14 x 10 at (2, 2) */
+    glPixelZoom(1, 1);
+    glRasterPos2i(30, 2);
+    glCopyPixels(2, 2, 14, 10, GL_COLOR);
+    glPixelZoom(3, -2);
+    glRasterPos2i(50, 40);
+    glCopyPixels(2, 2, 14, 10, GL_COLOR);
+    glPixelZoom(-1.4f, 1.4f);
+    glRasterPos2i(126, 2);
+    glCopyPixels(2, 2, 14, 10, GL_COLOR);
+    glPixelZoom(1, 1);
+    /* overlapping: read first, then drawn */
+    glRasterPos2i(5, 4);
+    glCopyPixels(2, 2, 14, 10, GL_COLOR);
+    /* the alpha test on the copied alpha; the depth test at the raster z */
+    glEnable(GL_ALPHA_TEST);
+    glAlphaFunc(GL_GREATER, 0.85f);
+    glRasterPos2i(2, 50);
+    glCopyPixels(2, 2, 14, 10, GL_COLOR);
+    glDisable(GL_ALPHA_TEST);
+    glEnable(GL_DEPTH_TEST);
+    glColor3f(0.5f, 0.5f, 0.5f);
+    quad(20, 45, 28, 70, 0);
+    glRasterPos3f(20, 50, -0.5f);   /* behind the quad: right of it only */
+    glCopyPixels(2, 2, 14, 10, GL_COLOR);
+    /* depth: an image of depths, copied with zoom, probed at 0.5 */
+    for (j = 0; j < 8; j++)
+        for (i = 0; i < 12; i++) dep[j][i] = (i + j) % 3 == 0 ? 0.2f : 0.8f;
+    glDepthFunc(GL_ALWAYS);
+    glColor3f(0.9f, 0.9f, 0.2f);
+    glRasterPos2i(2, 80);
+    glDrawPixels(12, 8, GL_DEPTH_COMPONENT, GL_FLOAT, dep);
+    glColor3f(0.2f, 0.9f, 0.9f);
+    glPixelZoom(2, 2);
+    glRasterPos2i(30, 80);
+    glCopyPixels(2, 80, 12, 8, GL_DEPTH);
+    glPixelZoom(1, 1);
+    glDepthFunc(GL_LESS);
+    glColor3f(0.9f, 0.2f, 0.9f);
+    quad(0, 76, 128, 128, 0);
+    glDisable(GL_DEPTH_TEST);
+    /* errors */
+    glCopyPixels(0, 0, -1, 4, GL_COLOR);
+    gt_err("glCopyPixels negative width");
+    glCopyPixels(0, 0, 4, 4, GL_RGBA);
+    gt_err("glCopyPixels bad type");
+    gt_err("copy pixels");
+    gt_save_read("copypixels", W, H);
+}
+
 /* Bitmaps and pixel rectangles through the stencil test and operations
  * (a context with 8 stencil bits): they write the stencil, quads and a
  * bitmap are drawn where it holds 1 or 2. */
@@ -714,6 +779,7 @@ int main(int argc, char **argv)
     bitmap_ops();
     draw_pixels();
     draw_depth();
+    copy_pixels();
     OSMesaDestroyContext(ctx);
     free(buf);
     stencil();
