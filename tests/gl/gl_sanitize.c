@@ -8,7 +8,7 @@
  * line and point mode; wide lines and a large point over the edges; 16-bit and float images;
  * stencil through wide lines, points and a resize; bitmaps and pixel
  * rectangles over the edges, with huge zooms and moves, packed and
- * byte-swapped types, in lists) with its pixels checked against
+ * byte-swapped types, in lists; copies from outside the buffer) with its pixels checked against
  * hand-worked values. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -482,6 +482,17 @@ int main(void)
         glGetFloatv(GL_CURRENT_RASTER_POSITION, rp);
         CHECK(glGetError() == GL_NO_ERROR && rp[0] == 8 && rp[1] == 8, "list: %g %g", rp[0], rp[1]);
         glDeleteLists(l, 1);
+        /* glCopyPixels from outside the buffer, overlapping, zoomed */
+        glRasterPos2i(3, 3);
+        glCopyPixels(-10, -20, W + 30, H + 40, GL_COLOR);
+        glPixelZoom(-7, 3);
+        glCopyPixels(-10, -20, W + 30, H + 40, GL_DEPTH);
+        glPixelZoom(1, 1);
+        glRasterPos2i(0, 0);
+        glCopyPixels(2147483647 - 4, -2147483647, 8, 8, GL_COLOR);
+        CHECK(glGetError() == GL_NO_ERROR, "glCopyPixels over the edges");
+        glCopyPixels(0, 0, 4, 4, GL_STENCIL);
+        CHECK(glGetError() == GL_INVALID_OPERATION, "glCopyPixels(GL_STENCIL): not implemented");
         glDrawPixels(4, 4, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, img);
         CHECK(glGetError() == GL_INVALID_OPERATION, "GL_COLOR_INDEX: not implemented");
         glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
