@@ -8,7 +8,7 @@
  * and the shadow change together.  Groups restored: CURRENT (with the
  * raster position), POINT, LINE, POLYGON, LIGHTING, FOG, DEPTH_BUFFER,
  * STENCIL_BUFFER, VIEWPORT, TRANSFORM, ENABLE, COLOR_BUFFER, HINT,
- * SCISSOR, LIST, PIXEL_MODE (the zoom only).  The other bits
+ * SCISSOR, LIST, PIXEL_MODE (zoom and pixel transfer).  The other bits
  * (POLYGON_STIPPLE, TEXTURE, EVAL, ACCUM_BUFFER) belong to state the
  * layer does not implement and are accepted.  Client groups: PIXEL_STORE
  * (pack/unpack alignment, the unpack row length, skips, LSB_FIRST and
@@ -129,6 +129,12 @@ void fpgl_glPopAttrib(void)
     if (m & GL_PIXEL_MODE_BIT) {
         c->zoom[0] = s->zoom[0];
         c->zoom[1] = s->zoom[1];
+        memcpy(c->px_scale, s->px_scale, sizeof c->px_scale);
+        memcpy(c->px_bias, s->px_bias, sizeof c->px_bias);
+        c->map_color = s->map_color;
+        c->map_stencil = s->map_stencil;
+        c->index_shift = s->index_shift;
+        c->index_offset = s->index_offset;
     }
     if (m & GL_POINT_BIT) {
         fpgl_glPointSize(s->point_size);

@@ -145,6 +145,10 @@ typedef struct fpgl_ctx {
     GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     GLboolean unpack_lsb_first, unpack_swap_bytes;
     float zoom[2];
+    /* pixel transfer (glraster.c): scale and bias of R, G, B, A, depth */
+    float px_scale[5], px_bias[5];
+    GLboolean map_color, map_stencil;
+    GLint index_shift, index_offset;
 
     /* client arrays */
     fpgl_array va, na, ca, ta, ea;   /* ea: edge flags (GLboolean) */
@@ -234,6 +238,12 @@ FPGL_INLINE void fpgl_fast_normal(float x, float y, float z)
 void fpgl_rect(float x1, float y1, float x2, float y2);
 /* The generated glRasterPos variants (glraster.c). */
 void fpgl_raster_pos(float x, float y, float z, float w);
+/* The pixel transfer of glDrawPixels, glCopyPixels and glReadPixels
+ * (glraster.c): whether it changes colours (depth: depth values), and
+ * applied to an RGBA colour or a depth value (not clamped). */
+int fpgl_transfer_on(const fpgl_ctx *c, int depth);
+void fpgl_transfer_color(const fpgl_ctx *c, float rgba[4]);
+float fpgl_transfer_depth(const fpgl_ctx *c, float z);
 
 /* Immediate-mode batching (glbatch.c). */
 void fpgl_batch_begin(fpgl_ctx *c, GLenum mode);

@@ -85,6 +85,20 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_CURRENT_RASTER_TEXTURE_COORDS: for (i = 0; i < 4; i++) v[i] = c->raster_tex[i]; return 4;
     case GL_CURRENT_RASTER_INDEX: v[0] = 1; return 1;   /* colour index mode only */
     case GL_ZOOM_X: v[0] = c->zoom[0]; return 1;
+    case GL_RED_SCALE: v[0] = c->px_scale[0]; return 1;
+    case GL_GREEN_SCALE: v[0] = c->px_scale[1]; return 1;
+    case GL_BLUE_SCALE: v[0] = c->px_scale[2]; return 1;
+    case GL_ALPHA_SCALE: v[0] = c->px_scale[3]; return 1;
+    case GL_DEPTH_SCALE: v[0] = c->px_scale[4]; return 1;
+    case GL_RED_BIAS: v[0] = c->px_bias[0]; return 1;
+    case GL_GREEN_BIAS: v[0] = c->px_bias[1]; return 1;
+    case GL_BLUE_BIAS: v[0] = c->px_bias[2]; return 1;
+    case GL_ALPHA_BIAS: v[0] = c->px_bias[3]; return 1;
+    case GL_DEPTH_BIAS: v[0] = c->px_bias[4]; return 1;
+    case GL_MAP_COLOR: v[0] = c->map_color; return 1;
+    case GL_MAP_STENCIL: v[0] = c->map_stencil; return 1;
+    case GL_INDEX_SHIFT: v[0] = c->index_shift; return 1;
+    case GL_INDEX_OFFSET: v[0] = c->index_offset; return 1;
     case GL_ZOOM_Y: v[0] = c->zoom[1]; return 1;
     case GL_UNPACK_ROW_LENGTH: v[0] = c->unpack_row_length; return 1;
     case GL_UNPACK_SKIP_ROWS: v[0] = c->unpack_skip_rows; return 1;

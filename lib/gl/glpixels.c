@@ -15,7 +15,10 @@
  * c * (1/255) (Mesa's product, which differs from c/255 in the last bit
  * for some c), c * 257 as an unsigned short, c * 16843009 as an unsigned
  * int (both exact).  Rows are
- * GL_PACK_ALIGNMENT aligned.
+ * GL_PACK_ALIGNMENT aligned.  With a pixel transfer set (glPixelTransfer:
+ * scale, bias, GL_MAP_COLOR; glraster.c) colours and depths go through it
+ * in float, are clamped to [0,1] (not colours read as GL_FLOAT, as Mesa)
+ * and converted with rounding.
  */
 #include "glcontext.h"
 #include <string.h>
@@ -70,6 +73,7 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
     const uint8_t *col;
     const uint32_t *dep;
     const uint8_t *sten = NULL;
+    int xfer;
     if (!c || !c->fp) return;
     if (w < 0 || h < 0) { fpgl_error(GL_INVALID_VALUE, "glReadPixels: negative size"); return; }
     if (format == GL_DEPTH_COMPONENT) {
@@ -100,6 +104,7 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
         return;
     }
     if (!pixels || w == 0 || h == 0) return;
+    xfer = !sten && fpgl_transfer_on(c, format == GL_DEPTH_COMPONENT);
     row = (size_t)w * bpp;
     row = (row + (size_t)c->pack_alignment - 1) / (size_t)c->pack_alignment * (size_t)c->pack_alignment;
     col = fp_color_buffer(c->fp, &bw, &bh, &stride);
@@ -114,6 +119,14 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
                 *d = sten[(size_t)yy * (size_t)bw + (size_t)xx];
             } else if (format == GL_DEPTH_COMPONENT) {
                 uint32_t z = dep[(size_t)yy * (size_t)bw + (size_t)xx];
+                if (xfer) {   /* scale and bias, clamped, then the type */
+                    float f = fpgl_transfer_depth(c, (float)(z / 4294967295.0));
+                    f = f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;
+                    if (type == GL_FLOAT) memcpy(d, &f, 4);
+                    else if (type == GL_UNSIGNED_INT) { uint32_t u = (uint32_t)(f * 4294967295.0 + 0.5); memcpy(d, &u, 4); }
+                    else { uint16_t u = (uint16_t)(f * 65535.0f + 0.5f); memcpy(d, &u, 2); }
+                    continue;
+                }
                 if (type == GL_FLOAT) { float f = (float)(z / 4294967295.0); memcpy(d, &f, 4); }
                 else if (type == GL_UNSIGNED_INT) memcpy(d, &z, 4);
                 else { uint16_t s = (uint16_t)(z >> 16); memcpy(d, &s, 2); }
@@ -121,6 +134,24 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
                 const uint8_t *s = col + (size_t)yy * (size_t)stride + 4 * (size_t)xx;
                 uint8_t t[4];
                 int k, n = format == GL_RGB ? 3 : 4;
+                if (xfer) {   /* the pixel transfer in float, clamped, then the type */
+                    float f[4];
+                    static const int rgba[4] = { 0, 1, 2, 3 }, bgra[4] = { 2, 1, 0, 3 };
+                    const int *ord = format == GL_BGRA ? bgra : rgba;
+                    for (k = 0; k < 4; k++) f[k] = s[k] * (1.0f / 255.0f);
+                    fpgl_transfer_color(c, f);
+                    for (k = 0; k < n; k++) {
+                        float v = f[ord[k]];
+                        /* floats unclamped, as Mesa 22.3 (GL 3.0's
+                         * GL_CLAMP_READ_COLOR; GL 1.1 clamps them too) */
+                        if (type == GL_FLOAT) { memcpy(d + 4 * k, &v, 4); continue; }
+                        v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+                        if (type == GL_UNSIGNED_BYTE) d[k] = (uint8_t)(v * 255.0f + 0.5f);
+                        else if (type == GL_UNSIGNED_INT) { uint32_t u = (uint32_t)(v * 4294967295.0 + 0.5); memcpy(d + 4 * k, &u, 4); }
+                        else { uint16_t u = (uint16_t)(v * 65535.0f + 0.5f); memcpy(d + 2 * k, &u, 2); }
+                    }
+                    continue;
+                }
                 if (format == GL_BGRA) { t[0] = s[2]; t[1] = s[1]; t[2] = s[0]; t[3] = s[3]; s = t; }
                 if (type == GL_UNSIGNED_BYTE) { memcpy(d, s, bpp); continue; }
                 for (k = 0; k < n; k++) {

@@ -29,8 +29,12 @@
  *     (2c + 1) / (2^b - 1)), missing ones are 0 (alpha 1), luminance goes
  *     to R, G and B; colour fragments take the raster z, depth fragments
  *     the raster colour; both the raster distance as fog coordinate.  The
- *     pixel transfer operations are the identity (glPixelTransfer and
- *     glPixelMap are not implemented); GL_COLOR_INDEX and GL_STENCIL_INDEX
+ *     pixel transfer (glPixelTransfer): scale and bias of each component
+ *     and of depth, at execution (also of a display list's pixels);
+ *     GL_MAP_COLOR maps through GL's initial maps (glPixelMap is not
+ *     implemented), so every component becomes 0; GL_MAP_STENCIL and the
+ *     index shift and offset are kept for glGet (they concern index and
+ *     stencil pixels only).  GL_COLOR_INDEX and GL_STENCIL_INDEX
  *     record GL_INVALID_OPERATION (not implemented), as do the other packed
  *     types of GL 1.2.
  *     The rectangle starts at the raster position rounded to the nearest
@@ -103,6 +107,66 @@ void fpgl_glPixelZoom(GLfloat xf, GLfloat yf)
     if (!c) return;
     c->zoom[0] = xf;
     c->zoom[1] = yf;
+}
+
+/* ---- pixel transfer (GL 1.1 sec. 3.6.3) ------------------------------------ */
+
+void fpgl_glPixelTransferf(GLenum p, GLfloat v)
+{
+    fpgl_ctx *c = fpgl_cur;
+    int k;
+    if (!c) return;
+    switch (p) {
+    case GL_MAP_COLOR: c->map_color = v != 0.0f; return;
+    case GL_MAP_STENCIL: c->map_stencil = v != 0.0f; return;
+    case GL_INDEX_SHIFT: c->index_shift = (GLint)v; return;
+    case GL_INDEX_OFFSET: c->index_offset = (GLint)v; return;
+    case GL_RED_SCALE: case GL_GREEN_SCALE: case GL_BLUE_SCALE: case GL_ALPHA_SCALE:
+    case GL_DEPTH_SCALE:
+        k = p == GL_RED_SCALE ? 0 : p == GL_GREEN_SCALE ? 1 : p == GL_BLUE_SCALE ? 2
+          : p == GL_ALPHA_SCALE ? 3 : 4;
+        c->px_scale[k] = v;
+        return;
+    case GL_RED_BIAS: case GL_GREEN_BIAS: case GL_BLUE_BIAS: case GL_ALPHA_BIAS:
+    case GL_DEPTH_BIAS:
+        k = p == GL_RED_BIAS ? 0 : p == GL_GREEN_BIAS ? 1 : p == GL_BLUE_BIAS ? 2
+          : p == GL_ALPHA_BIAS ? 3 : 4;
+        c->px_bias[k] = v;
+        return;
+    default:
+        fpgl_error(GL_INVALID_ENUM, "glPixelTransfer: bad pname %s", fpgl_enum_str(p));
+    }
+}
+
+void fpgl_glPixelTransferi(GLenum p, GLint v)
+{
+    fpgl_glPixelTransferf(p, (GLfloat)v);
+}
+
+int fpgl_transfer_on(const fpgl_ctx *c, int depth)
+{
+    int k;
+    if (depth) return c->px_scale[4] != 1.0f || c->px_bias[4] != 0.0f;
+    if (c->map_color) return 1;
+    for (k = 0; k < 4; k++)
+        if (c->px_scale[k] != 1.0f || c->px_bias[k] != 0.0f) return 1;
+    return 0;
+}
+
+void fpgl_transfer_color(const fpgl_ctx *c, float rgba[4])
+{
+    int k;
+    for (k = 0; k < 4; k++) {
+        rgba[k] = rgba[k] * c->px_scale[k] + c->px_bias[k];
+        /* GL_MAP_COLOR through GL's initial maps (one entry, 0): glPixelMap
+         * is not implemented */
+        if (c->map_color) rgba[k] = 0.0f;
+    }
+}
+
+float fpgl_transfer_depth(const fpgl_ctx *c, float z)
+{
+    return z * c->px_scale[4] + c->px_bias[4];
 }
 
 /* ---- glBitmap -------------------------------------------------------------- */
@@ -336,7 +400,7 @@ static int *zoom_map(double o, float z, GLsizei n, int lim, int *lo, int *hi)
 static void pixels_draw(fpgl_ctx *c, const pixsrc *s, GLsizei w, GLsizei h)
 {
     int bw, bh, stride, x0, x1, y0, y1, y, *cols = NULL, *rows = NULL, last = -1;
-    const int fl = s->depth ? 1 : 4;
+    const int fl = s->depth ? 1 : 4, xfer = fpgl_transfer_on(c, s->depth);
     double xr, yr;
     float *src = NULL, *dst = NULL;
     fp_fragment_rect r;
@@ -361,7 +425,17 @@ static void pixels_draw(fpgl_ctx *c, const pixsrc *s, GLsizei w, GLsizei h)
     for (y = y0; y < y1; y++) {
         int m = rows[y - y0], i0 = -1, i1 = -1, x;
         if (m < 0) continue;
-        if (m != last) { source_row(s, m, src); last = m; }
+        if (m != last) {
+            source_row(s, m, src);
+            last = m;
+            if (xfer) {
+                int i;
+                for (i = 0; i < w; i++) {
+                    if (s->depth) src[i] = fpgl_transfer_depth(c, src[i]);
+                    else fpgl_transfer_color(c, src + 4 * (size_t)i);
+                }
+            }
+        }
         for (x = x0; x < x1; x++) {
             int n = cols[x - x0];
             if (n < 0) continue;

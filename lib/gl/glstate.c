@@ -62,6 +62,7 @@ void fpgl_init_state(fpgl_ctx *c)
     c->cur_tex[3] = 1.0f;
     c->pack_alignment = c->unpack_alignment = 4;
     c->zoom[0] = c->zoom[1] = 1.0f;
+    for (i = 0; i < 5; i++) c->px_scale[i] = 1.0f;
     c->raster_valid = GL_TRUE;
     c->raster_pos[3] = 1.0f;
     c->raster_color[0] = c->raster_color[1] = c->raster_color[2] = c->raster_color[3] = 1.0f;

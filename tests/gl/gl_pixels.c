@@ -16,7 +16,9 @@
  *     GL_DEPTH_COMPONENT images seen through a depth-tested quad; errors;
  *   both through the stencil test and operations;
  *   glCopyPixels of colour (zooms, an overlapping copy, alpha and depth
- *     tests) and of depth.
+ *     tests) and of depth;
+ *   the pixel transfer's scale and bias (colour, depth) in glDrawPixels,
+ *     glCopyPixels and glReadPixels, its state.
  * Zooms have odd denominators (3, -2, 1.4, 0.6, -1.4) and raster
  * positions are integers or far from .5 so that no pixel centre falls on
  * a zoomed pixel's edge (GL's tie, where libraries may differ). */
@@ -712,6 +714,112 @@ static void copy_pixels(void)
     gt_save_read("copypixels", W, H);
 }
 
+/* The pixel transfer: scale and bias of colours and depth in
+ * glDrawPixels (also of a list compiled before it is set), glCopyPixels
+ * and glReadPixels; GL_MAP_COLOR with GL's initial maps; the state's
+ * queries and glPushAttrib(GL_PIXEL_MODE_BIT). */
+static void transfer(void)
+{
+    static float dep[4][6];
+    unsigned char rb[4 * 4 * 4];
+    float rf[4 * 4];
+    GLuint list;
+    int i, j;
+    make_image();
+    pixel_ortho();
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    /* GL_MAP_COLOR through the initial maps (one entry, 0): all 0.  Only
+     * fastphong: Mesa 22.3 leaves some pixels unmapped (measured: 35 of
+     * 140, with blue and alpha as without the map) */
+    if (gt_is_fastphong()) {
+        unsigned char m[4] = { 1, 1, 1, 1 };
+        glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+        glRasterPos2i(4, 30);
+        glDrawPixels(7, 5, GL_RGBA, GL_UNSIGNED_BYTE, img);
+        glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+        glReadPixels(6, 33, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, m);
+        if (m[0] || m[1] || m[2] || m[3]) {
+            printf("FAIL: GL_MAP_COLOR: %d %d %d %d, want 0\n", m[0], m[1], m[2], m[3]);
+            exit(1);
+        }
+    }
+    glClearColor(0.1f, 0.2f, 0.3f, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    list = glGenLists(1);
+    glNewList(list, GL_COMPILE);
+    glRasterPos2i(60, 4);
+    glDrawPixels(7, 5, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glEndList();
+    glPixelTransferf(GL_RED_SCALE, 0.5f);
+    glPixelTransferf(GL_GREEN_BIAS, 0.3f);
+    glPixelTransferf(GL_BLUE_SCALE, -1);
+    glPixelTransferf(GL_BLUE_BIAS, 1);
+    glPixelTransferi(GL_ALPHA_SCALE, 2);
+    glPixelZoom(2, 2);
+    glRasterPos2i(4, 4);
+    glDrawPixels(7, 5, GL_RGBA, GL_UNSIGNED_BYTE, img);
+    glRasterPos2i(20, 4);
+    glDrawPixels(7, 5, GL_LUMINANCE_ALPHA, GL_UNSIGNED_BYTE, img);
+    glCallList(list);   /* the transfer of now */
+    glPixelZoom(1, 1);
+    glRasterPos2i(80, 4);
+    glCopyPixels(4, 4, 14, 10, GL_COLOR);   /* the transfer again */
+    gt_getf("red scale", GL_RED_SCALE, 1);
+    gt_getf("green bias", GL_GREEN_BIAS, 1);
+    gt_getf("blue scale", GL_BLUE_SCALE, 1);
+    gt_getf("alpha scale", GL_ALPHA_SCALE, 1);
+    /* glReadPixels through it too (of an area drawn without it) */
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(100, 100, 4, 4, GL_RGBA, GL_UNSIGNED_BYTE, rb);
+    printf("read with the transfer: %d %d %d %d\n", rb[0], rb[1], rb[2], rb[3]);
+    glReadPixels(100, 100, 2, 2, GL_BGRA, GL_FLOAT, rf);
+    printf("read with the transfer, BGRA float: %.5g %.5g %.5g %.5g\n", rf[0], rf[1], rf[2], rf[3]);
+    glPushAttrib(GL_PIXEL_MODE_BIT);
+    glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+    glPixelTransferf(GL_DEPTH_SCALE, 0.5f);
+    glPixelTransferf(GL_DEPTH_BIAS, 0.25f);
+    glPixelTransferi(GL_INDEX_SHIFT, 3);
+    glPixelTransferi(GL_INDEX_OFFSET, -2);
+    glPixelTransferi(GL_MAP_STENCIL, GL_TRUE);
+    gt_geti("map color", GL_MAP_COLOR, 1);
+    gt_geti("map stencil", GL_MAP_STENCIL, 1);
+    gt_geti("index shift", GL_INDEX_SHIFT, 1);
+    gt_geti("index offset", GL_INDEX_OFFSET, 1);
+    gt_getf("depth scale", GL_DEPTH_SCALE, 1);
+    gt_getf("depth bias", GL_DEPTH_BIAS, 1);
+    glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+    /* depth scale and bias: 0.2 and 0.8 become 0.35 and 0.65, probed at 0.5 */
+    for (j = 0; j < 4; j++)
+        for (i = 0; i < 6; i++) dep[j][i] = (i + j) & 1 ? 0.2f : 0.8f;
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);
+    glColor3f(1, 1, 0);
+    glPixelZoom(3, 3);
+    glRasterPos2i(4, 60);
+    glDrawPixels(6, 4, GL_DEPTH_COMPONENT, GL_FLOAT, dep);
+    glReadPixels(4, 60, 4, 1, GL_DEPTH_COMPONENT, GL_FLOAT, rf);
+    printf("depth read with the transfer: %.3f %.3f %.3f %.3f\n", rf[0], rf[1], rf[2], rf[3]);
+    glPixelZoom(1, 1);
+    glDepthFunc(GL_LESS);
+    glColor3f(0, 0.5f, 1);
+    quad(0, 56, 40, 80, 0);
+    glDisable(GL_DEPTH_TEST);
+    glPopAttrib();
+    gt_geti("map color, popped", GL_MAP_COLOR, 1);
+    gt_getf("depth scale, popped", GL_DEPTH_SCALE, 1);
+    gt_getf("red scale, popped", GL_RED_SCALE, 1);
+    glPixelTransferf(GL_RED_SCALE, 1);
+    glPixelTransferf(GL_GREEN_BIAS, 0);
+    glPixelTransferf(GL_BLUE_SCALE, 1);
+    glPixelTransferf(GL_BLUE_BIAS, 0);
+    glPixelTransferf(GL_ALPHA_SCALE, 1);
+    glPixelTransferf(GL_ZOOM_X, 1);
+    gt_err("glPixelTransfer bad pname");
+    glDeleteLists(list, 1);
+    gt_err("transfer");
+    gt_save_read("transfer", W, H);
+}
+
 /* Bitmaps and pixel rectangles through the stencil test and operations
  * (a context with 8 stencil bits): they write the stencil, quads and a
  * bitmap are drawn where it holds 1 or 2. */
@@ -780,6 +888,7 @@ int main(int argc, char **argv)
     draw_pixels();
     draw_depth();
     copy_pixels();
+    transfer();
     OSMesaDestroyContext(ctx);
     free(buf);
     stencil();
