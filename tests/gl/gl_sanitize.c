@@ -491,6 +491,30 @@ int main(void)
         glRasterPos2i(0, 0);
         glCopyPixels(2147483647 - 4, -2147483647, 8, 8, GL_COLOR);
         CHECK(glGetError() == GL_NO_ERROR, "glCopyPixels over the edges");
+        /* a pixel transfer of huge and non-finite scales, drawn and read */
+        {
+            float rf[4 * 4];
+            unsigned short rs[4 * 3];
+            glPixelTransferf(GL_RED_SCALE, 1e38f);
+            glPixelTransferf(GL_GREEN_BIAS, -1e38f);
+            glPixelTransferf(GL_BLUE_SCALE, 0.0f / 0.0f);
+            glPixelTransferf(GL_DEPTH_SCALE, 1.0f / 0.0f);
+            glPixelTransferi(GL_MAP_COLOR, 1);
+            glRasterPos2i(1, 1);
+            glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+            glPixelTransferi(GL_MAP_COLOR, 0);
+            glDrawPixels(4, 4, GL_RGBA, GL_UNSIGNED_BYTE, img);
+            glDrawPixels(1, 1, GL_DEPTH_COMPONENT, GL_FLOAT, one);
+            glReadPixels(0, 0, 4, 1, GL_RGBA, GL_FLOAT, rf);
+            glReadPixels(0, 0, 4, 1, GL_RGB, GL_UNSIGNED_SHORT, rs);
+            glReadPixels(0, 0, 4, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, rf);
+            glReadPixels(0, 0, 4, 1, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, rs);
+            glPixelTransferf(GL_RED_SCALE, 1);
+            glPixelTransferf(GL_GREEN_BIAS, 0);
+            glPixelTransferf(GL_BLUE_SCALE, 1);
+            glPixelTransferf(GL_DEPTH_SCALE, 1);
+            CHECK(glGetError() == GL_NO_ERROR, "pixel transfer of huge scales");
+        }
         glCopyPixels(0, 0, 4, 4, GL_STENCIL);
         CHECK(glGetError() == GL_INVALID_OPERATION, "glCopyPixels(GL_STENCIL): not implemented");
         glDrawPixels(4, 4, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, img);
