@@ -8,7 +8,7 @@
  * and the shadow change together.  Groups restored: CURRENT (with the
  * raster position), POINT, LINE, POLYGON, LIGHTING, FOG, DEPTH_BUFFER,
  * STENCIL_BUFFER, VIEWPORT, TRANSFORM, ENABLE, COLOR_BUFFER, HINT,
- * SCISSOR, LIST, PIXEL_MODE (zoom and pixel transfer).  The other bits
+ * SCISSOR, LIST, PIXEL_MODE (zoom, pixel transfer, pixel maps).  The other bits
  * (POLYGON_STIPPLE, TEXTURE, EVAL, ACCUM_BUFFER) belong to state the
  * layer does not implement and are accepted.  Client groups: PIXEL_STORE
  * (pack/unpack alignment, the unpack row length, skips, LSB_FIRST and
@@ -135,6 +135,8 @@ void fpgl_glPopAttrib(void)
         c->map_stencil = s->map_stencil;
         c->index_shift = s->index_shift;
         c->index_offset = s->index_offset;
+        memcpy(c->pmap, s->pmap, sizeof c->pmap);
+        memcpy(c->pmap_size, s->pmap_size, sizeof c->pmap_size);
     }
     if (m & GL_POINT_BIT) {
         fpgl_glPointSize(s->point_size);

@@ -18,6 +18,7 @@
 #define FPGL_MAX_LIST_NESTING 64
 #define FPGL_MAX_ATTRIB_DEPTH 16
 #define FPGL_MAX_EVAL_ORDER 30   /* GL_MAX_EVAL_ORDER, Mesa's value */
+#define FPGL_MAX_PIXEL_MAP 256   /* GL_MAX_PIXEL_MAP_TABLE, Mesa's value */
 
 /* One argument of a compiled command. */
 typedef union fpgl_slot {
@@ -149,6 +150,9 @@ typedef struct fpgl_ctx {
     float px_scale[5], px_bias[5];
     GLboolean map_color, map_stencil;
     GLint index_shift, index_offset;
+    /* pixel maps I_TO_I .. A_TO_A (GL_PIXEL_MAP_I_TO_I + k), glPixelMap */
+    float pmap[10][FPGL_MAX_PIXEL_MAP];
+    GLint pmap_size[10];
 
     /* client arrays */
     fpgl_array va, na, ca, ta, ea;   /* ea: edge flags (GLboolean) */

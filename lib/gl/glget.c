@@ -99,6 +99,14 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_MAP_STENCIL: v[0] = c->map_stencil; return 1;
     case GL_INDEX_SHIFT: v[0] = c->index_shift; return 1;
     case GL_INDEX_OFFSET: v[0] = c->index_offset; return 1;
+    case GL_MAX_PIXEL_MAP_TABLE: v[0] = FPGL_MAX_PIXEL_MAP; return 1;
+    case GL_PIXEL_MAP_I_TO_I_SIZE: case GL_PIXEL_MAP_S_TO_S_SIZE:
+    case GL_PIXEL_MAP_I_TO_R_SIZE: case GL_PIXEL_MAP_I_TO_G_SIZE:
+    case GL_PIXEL_MAP_I_TO_B_SIZE: case GL_PIXEL_MAP_I_TO_A_SIZE:
+    case GL_PIXEL_MAP_R_TO_R_SIZE: case GL_PIXEL_MAP_G_TO_G_SIZE:
+    case GL_PIXEL_MAP_B_TO_B_SIZE: case GL_PIXEL_MAP_A_TO_A_SIZE:
+        v[0] = c->pmap_size[p - GL_PIXEL_MAP_I_TO_I_SIZE];
+        return 1;
     case GL_ZOOM_Y: v[0] = c->zoom[1]; return 1;
     case GL_UNPACK_ROW_LENGTH: v[0] = c->unpack_row_length; return 1;
     case GL_UNPACK_SKIP_ROWS: v[0] = c->unpack_skip_rows; return 1;

@@ -31,10 +31,10 @@
  *     the raster colour; both the raster distance as fog coordinate.  The
  *     pixel transfer (glPixelTransfer): scale and bias of each component
  *     and of depth, at execution (also of a display list's pixels);
- *     GL_MAP_COLOR maps through GL's initial maps (glPixelMap is not
- *     implemented), so every component becomes 0; GL_MAP_STENCIL and the
- *     index shift and offset are kept for glGet (they concern index and
- *     stencil pixels only).  GL_COLOR_INDEX and GL_STENCIL_INDEX
+ *     GL_MAP_COLOR through the maps R_TO_R .. A_TO_A of glPixelMap (all
+ *     ten maps are kept and read back; the index and stencil maps,
+ *     GL_MAP_STENCIL and the index shift and offset concern index and
+ *     stencil pixels only, kept for glGet).  GL_COLOR_INDEX and GL_STENCIL_INDEX
  *     record GL_INVALID_OPERATION (not implemented), as do the other packed
  *     types of GL 1.2.
  *     The rectangle starts at the raster position rounded to the nearest
@@ -158,10 +158,135 @@ void fpgl_transfer_color(const fpgl_ctx *c, float rgba[4])
     int k;
     for (k = 0; k < 4; k++) {
         rgba[k] = rgba[k] * c->px_scale[k] + c->px_bias[k];
-        /* GL_MAP_COLOR through GL's initial maps (one entry, 0): glPixelMap
-         * is not implemented */
-        if (c->map_color) rgba[k] = 0.0f;
+        if (c->map_color) {
+            /* clamped, times the map's size - 1, rounded: the index into
+             * GL_PIXEL_MAP_R_TO_R + k (GL 1.1 sec. 3.6.3) */
+            const int n = c->pmap_size[6 + k];
+            const float v = rgba[k] > 0.0f ? (rgba[k] < 1.0f ? rgba[k] : 1.0f) : 0.0f;
+            rgba[k] = c->pmap[6 + k][(int)(v * (float)(n - 1) + 0.5f)];
+        }
     }
+}
+
+/* ---- pixel maps ------------------------------------------------------------ */
+
+static void set_map(fpgl_ctx *c, GLenum map, GLsizei n, const void *values, int kind,
+                    const char *who);
+
+static void replay_pixel_map(const fpgl_slot *a)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c) return;
+    set_map(c, (GLenum)a[0].i, (GLsizei)a[1].i, (const void *)(a + 2), 0, "glPixelMap");
+}
+
+/* glPixelMap{fv,uiv,usv} (kind 0, 1, 2): colour maps take values in [0,1]
+ * (floats clamped, unsigned integers as GL 1.1 table 2.6), the index maps
+ * I_TO_I and S_TO_S any value; the maps indexed by indices (I_TO_I,
+ * S_TO_S, I_TO_R .. I_TO_A) have sizes of a power of 2 (GL; Mesa does
+ * not check I_TO_I's).  Compiled into a list as the converted floats. */
+static void set_map(fpgl_ctx *c, GLenum map, GLsizei n, const void *values, int kind,
+                    const char *who)
+{
+    float v[FPGL_MAX_PIXEL_MAP];
+    int k, i;
+    if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) {
+        call_error(c, GL_INVALID_ENUM, "%s: bad map %s", who, fpgl_enum_str(map));
+        return;
+    }
+    k = (int)(map - GL_PIXEL_MAP_I_TO_I);
+    if (n < 1 || n > FPGL_MAX_PIXEL_MAP) {
+        call_error(c, GL_INVALID_VALUE, "%s: size %d outside 1..%d", who, n, FPGL_MAX_PIXEL_MAP);
+        return;
+    }
+    if (k < 6 && (n & (n - 1))) {   /* the maps indexed by colour or stencil indices */
+        call_error(c, GL_INVALID_VALUE, "%s: size %d of %s is not a power of 2", who, n,
+                   fpgl_enum_str(map));
+        return;
+    }
+    if (!values) return;
+    for (i = 0; i < n; i++) {
+        float f;
+        if (kind == 1) {
+            GLuint u = ((const GLuint *)values)[i];
+            f = k < 2 ? (float)u : (float)(u / 4294967295.0);
+        } else if (kind == 2) {
+            GLushort u = ((const GLushort *)values)[i];
+            f = k < 2 ? (float)u : u * (1.0f / 65535.0f);
+        } else {
+            f = ((const GLfloat *)values)[i];
+            if (k >= 2) f = f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;   /* NaN: 0 */
+        }
+        v[i] = f;
+    }
+    if (c->compiling) {
+        unsigned char *data;
+        fpgl_slot *s = fpgl_list_add(replay_pixel_map, 2, (size_t)n * sizeof(float), &data);
+        if (s) {
+            s[0].i = (int64_t)map;
+            s[1].i = n;
+            memcpy(data, v, (size_t)n * sizeof(float));   /* after the 2 slots */
+        }
+        if (!c->compile_execute) return;
+    }
+    memcpy(c->pmap[k], v, (size_t)n * sizeof(float));
+    c->pmap_size[k] = n;
+}
+
+void fpgl_glPixelMapfv(GLenum map, GLsizei n, const GLfloat *values)
+{
+    if (fpgl_cur) set_map(fpgl_cur, map, n, values, 0, "glPixelMapfv");
+}
+
+void fpgl_glPixelMapuiv(GLenum map, GLsizei n, const GLuint *values)
+{
+    if (fpgl_cur) set_map(fpgl_cur, map, n, values, 1, "glPixelMapuiv");
+}
+
+void fpgl_glPixelMapusv(GLenum map, GLsizei n, const GLushort *values)
+{
+    if (fpgl_cur) set_map(fpgl_cur, map, n, values, 2, "glPixelMapusv");
+}
+
+/* glGetPixelMap: colour maps as unsigned integers c * (2^n - 1), as Mesa
+ * (truncated for GLuint, rounded for GLushort); index maps as they are. */
+static int get_map(GLenum map, const float **v, const char *who)
+{
+    fpgl_ctx *c = fpgl_cur;
+    if (!c || !c->fp) return -1;
+    if (map < GL_PIXEL_MAP_I_TO_I || map > GL_PIXEL_MAP_A_TO_A) {
+        fpgl_error(GL_INVALID_ENUM, "%s: bad map %s", who, fpgl_enum_str(map));
+        return -1;
+    }
+    *v = c->pmap[map - GL_PIXEL_MAP_I_TO_I];
+    return c->pmap_size[map - GL_PIXEL_MAP_I_TO_I];
+}
+
+void fpgl_glGetPixelMapfv(GLenum map, GLfloat *values)
+{
+    const float *v;
+    int n = get_map(map, &v, "glGetPixelMapfv"), i;
+    if (values) for (i = 0; i < n; i++) values[i] = v[i];
+}
+
+void fpgl_glGetPixelMapuiv(GLenum map, GLuint *values)
+{
+    const float *v;
+    int n = get_map(map, &v, "glGetPixelMapuiv"), i, index = map <= GL_PIXEL_MAP_S_TO_S;
+    if (values)
+        for (i = 0; i < n; i++)
+            values[i] = index ? (v[i] > 0.0f ? (v[i] < 4294967295.0f ? (GLuint)v[i] : 4294967295u) : 0u)
+                              : (GLuint)(v[i] * 4294967295.0);
+}
+
+void fpgl_glGetPixelMapusv(GLenum map, GLushort *values)
+{
+    const float *v;
+    int n = get_map(map, &v, "glGetPixelMapusv"), i, index = map <= GL_PIXEL_MAP_S_TO_S;
+    if (values)
+        for (i = 0; i < n; i++)
+            values[i] = index ? (GLushort)(v[i] > 0.0f ? (v[i] < 65535.0f ? v[i] : 65535.0f) : 0.0f)
+                              : (GLushort)(v[i] * 65535.0f + 0.5f);
 }
 
 float fpgl_transfer_depth(const fpgl_ctx *c, float z)

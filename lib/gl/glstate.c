@@ -63,6 +63,7 @@ void fpgl_init_state(fpgl_ctx *c)
     c->pack_alignment = c->unpack_alignment = 4;
     c->zoom[0] = c->zoom[1] = 1.0f;
     for (i = 0; i < 5; i++) c->px_scale[i] = 1.0f;
+    for (i = 0; i < 10; i++) c->pmap_size[i] = 1;   /* one entry, 0 */
     c->raster_valid = GL_TRUE;
     c->raster_pos[3] = 1.0f;
     c->raster_color[0] = c->raster_color[1] = c->raster_color[2] = c->raster_color[3] = 1.0f;

@@ -18,7 +18,8 @@
  *   glCopyPixels of colour (zooms, an overlapping copy, alpha and depth
  *     tests) and of depth;
  *   the pixel transfer's scale and bias (colour, depth) in glDrawPixels,
- *     glCopyPixels and glReadPixels, its state.
+ *     glCopyPixels and glReadPixels, its state; pixel maps (GL_MAP_COLOR),
+ *     set and read back in every type.
  * Zooms have odd denominators (3, -2, 1.4, 0.6, -1.4) and raster
  * positions are integers or far from .5 so that no pixel centre falls on
  * a zoomed pixel's edge (GL's tie, where libraries may differ). */
@@ -815,6 +816,69 @@ static void transfer(void)
     glPixelTransferf(GL_ALPHA_SCALE, 1);
     glPixelTransferf(GL_ZOOM_X, 1);
     gt_err("glPixelTransfer bad pname");
+    /* pixel maps: GL_MAP_COLOR through maps of sizes 4, 2, 3, 2 given as
+     * floats, unsigned ints and shorts; read back; their errors */
+    {
+        static const GLfloat mr[4] = { 1, 0.5f, 0.25f, 0 }, mii[4] = { 3, 1, 7, 1000.5f };
+        static const GLuint mg[2] = { 858993459u, 4294967295u };   /* 0.2, 1 */
+        static const GLushort mb[3] = { 65535, 13107, 0 }, ma[2] = { 32768, 65535 };
+        GLfloat gf[4];
+        GLuint gu[4];
+        GLushort gs[4];
+        glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 4, mr);
+        glPixelMapuiv(GL_PIXEL_MAP_G_TO_G, 2, mg);
+        glPixelMapusv(GL_PIXEL_MAP_B_TO_B, 3, mb);
+        glPixelMapusv(GL_PIXEL_MAP_A_TO_A, 2, ma);
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_I, 4, mii);
+        gt_err("pixel maps");
+        /* fastphong only: Mesa 22.3 (Gallium) looks the maps up at
+         * floor(c * size) and maps R and G only (measured: B and A come
+         * out unmapped); GL: index round(c * (size - 1)) into each map */
+        if (gt_is_fastphong()) {
+            static const unsigned char in[4] = { 60, 255, 128, 0 };
+            unsigned char o[4], keep[4];
+            glReadPixels(120, 120, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, keep);
+            glPixelTransferi(GL_MAP_COLOR, GL_TRUE);
+            glRasterPos2i(120, 120);
+            glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, in);
+            glPixelTransferi(GL_MAP_COLOR, GL_FALSE);
+            glReadPixels(120, 120, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, o);
+            /* R: 60/255 * 3 = 0.71 -> 1: 0.5; G: 1 -> 1: 1; B: 128/255 * 2
+             * = 1.004 -> 1: 0.2; A: 0 -> 0: 32768/65535 */
+            if (o[0] != 128 || o[1] != 255 || o[2] != 51 || o[3] != 128) {
+                printf("FAIL: GL_MAP_COLOR %d %d %d %d, want 128 255 51 128\n",
+                       o[0], o[1], o[2], o[3]);
+                exit(1);
+            }
+            glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, keep);   /* the picture as before */
+        }
+        gt_geti("R_TO_R size", GL_PIXEL_MAP_R_TO_R_SIZE, 1);
+        gt_geti("B_TO_B size", GL_PIXEL_MAP_B_TO_B_SIZE, 1);
+        gt_geti("I_TO_R size", GL_PIXEL_MAP_I_TO_R_SIZE, 1);
+        gt_geti("max pixel map", GL_MAX_PIXEL_MAP_TABLE, 1);
+        glGetPixelMapfv(GL_PIXEL_MAP_R_TO_R, gf);
+        printf("R_TO_R: %g %g %g %g\n", gf[0], gf[1], gf[2], gf[3]);
+        glGetPixelMapfv(GL_PIXEL_MAP_I_TO_I, gf);
+        printf("I_TO_I: %g %g %g %g\n", gf[0], gf[1], gf[2], gf[3]);
+        glGetPixelMapuiv(GL_PIXEL_MAP_G_TO_G, gu);
+        printf("G_TO_G as uint: %u %u\n", gu[0], gu[1]);
+        glGetPixelMapusv(GL_PIXEL_MAP_B_TO_B, gs);
+        printf("B_TO_B as ushort: %u %u %u\n", gs[0], gs[1], gs[2]);
+        glGetPixelMapfv(GL_PIXEL_MAP_A_TO_A, gf);
+        printf("A_TO_A: %.6g %.6g\n", gf[0], gf[1]);
+        gt_err("pixel map queries");
+        glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 0, mr);
+        gt_err("pixel map size 0");
+        glPixelMapfv(GL_PIXEL_MAP_R_TO_R, 257, mr);
+        gt_err("pixel map size 257");
+        glPixelMapfv(GL_PIXEL_MAP_I_TO_R, 3, mr);
+        gt_err("I_TO_R size 3");   /* (Mesa does not check I_TO_I's) */
+        glPixelMapfv(GL_ZOOM_X, 2, mr);
+        gt_err("pixel map bad map");
+        glGetPixelMapfv(GL_ZOOM_X, gf);
+        gt_err("get pixel map bad map");
+        gt_geti("R_TO_R size after the errors", GL_PIXEL_MAP_R_TO_R_SIZE, 1);
+    }
     glDeleteLists(list, 1);
     gt_err("transfer");
     gt_save_read("transfer", W, H);
