@@ -515,6 +515,34 @@ int main(void)
             glPixelTransferf(GL_DEPTH_SCALE, 1);
             CHECK(glGetError() == GL_NO_ERROR, "pixel transfer of huge scales");
         }
+        /* pixel maps: the largest, compiled into a list, read back */
+        {
+            static GLfloat big[256];
+            GLfloat back[256];
+            GLint n = 0;
+            GLuint pl = glGenLists(1);
+            for (k = 0; k < 256; k++) big[k] = (float)k / 255.0f;
+            big[3] = 0.0f / 0.0f;
+            glNewList(pl, GL_COMPILE);
+            glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 256, big);
+            glPixelMapfv(GL_PIXEL_MAP_S_TO_S, 100000, big);   /* error at execution */
+            glEndList();
+            glGetIntegerv(GL_PIXEL_MAP_B_TO_B_SIZE, &n);
+            CHECK(n == 1 && glGetError() == GL_NO_ERROR, "pixel map compiled only: %d", n);
+            glCallList(pl);
+            glGetIntegerv(GL_PIXEL_MAP_B_TO_B_SIZE, &n);
+            CHECK(glGetError() == GL_INVALID_VALUE && n == 256, "pixel map from a list: %d", n);
+            glGetPixelMapfv(GL_PIXEL_MAP_B_TO_B, back);
+            CHECK(back[255] == 1.0f && back[3] == 0.0f, "pixel map back %g %g", back[255], back[3]);
+            glGetPixelMapfv(GL_PIXEL_MAP_B_TO_B, NULL);
+            glPixelMapfv(GL_PIXEL_MAP_B_TO_B, 256, NULL);
+            glPixelTransferi(GL_MAP_COLOR, 1);
+            glRasterPos2i(0, 0);
+            glDrawPixels(4, 4, GL_RGBA, GL_FLOAT, big);
+            glPixelTransferi(GL_MAP_COLOR, 0);
+            glDeleteLists(pl, 1);
+            CHECK(glGetError() == GL_NO_ERROR, "pixel maps");
+        }
         glCopyPixels(0, 0, 4, 4, GL_STENCIL);
         CHECK(glGetError() == GL_INVALID_OPERATION, "glCopyPixels(GL_STENCIL): not implemented");
         glDrawPixels(4, 4, GL_COLOR_INDEX, GL_UNSIGNED_BYTE, img);
