@@ -25,7 +25,8 @@
  *     GL_DEPTH_COMPONENT; types GL_UNSIGNED_BYTE, GL_BYTE,
  *     GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT, and
  *     GL_UNSIGNED_INT_8_8_8_8(_REV) with GL_RGBA and GL_BGRA.  Components
- *     convert as GL 1.1 table 2.6 (unsigned: c / (2^b - 1); signed:
+ *     convert as unsigned c / (2^b - 1) (GL 1.1 table 2.6) and signed
+ *     max(c / (2^(b-1) - 1), -1) (Mesa's, GL 4.2's; GL 1.1 says
  *     (2c + 1) / (2^b - 1)), missing ones are 0 (alpha 1), luminance goes
  *     to R, G and B; colour fragments take the raster z, depth fragments
  *     the raster colour; both the raster distance as fog coordinate.  The
@@ -443,11 +444,12 @@ static float component(const unsigned char *p, GLenum type, int swap)
     for (k = 0; k < s; k++) b[k] = p[swap ? s - 1 - k : k];
     switch (type) {
     case GL_UNSIGNED_BYTE: return b[0] * (1.0f / 255.0f);
-    case GL_BYTE: return (2.0f * (float)(signed char)b[0] + 1.0f) * (1.0f / 255.0f);
+    /* signed: max(c / (2^(b-1) - 1), -1), as Mesa (GL 4.2's rule) */
+    case GL_BYTE: { float v = (float)(signed char)b[0] / 127.0f; return v < -1.0f ? -1.0f : v; }
     case GL_UNSIGNED_SHORT: { uint16_t v; memcpy(&v, b, 2); return v * (1.0f / 65535.0f); }
-    case GL_SHORT: { int16_t v; memcpy(&v, b, 2); return (2.0f * v + 1.0f) * (1.0f / 65535.0f); }
+    case GL_SHORT: { int16_t v; float f; memcpy(&v, b, 2); f = (float)v / 32767.0f; return f < -1.0f ? -1.0f : f; }
     case GL_UNSIGNED_INT: { uint32_t v; memcpy(&v, b, 4); return (float)(v / 4294967295.0); }
-    case GL_INT: { int32_t v; memcpy(&v, b, 4); return (float)((2.0 * v + 1.0) / 4294967295.0); }
+    case GL_INT: { int32_t v; double f; memcpy(&v, b, 4); f = v / 2147483647.0; return f < -1.0 ? -1.0f : (float)f; }
     default: { float v; memcpy(&v, b, 4); return v; }
     }
 }

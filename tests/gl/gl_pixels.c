@@ -11,7 +11,7 @@
  *     the alpha test, the colour mask, the scissor, fog and blending;
  *   glDrawPixels: GL_RGBA, GL_RGB, GL_BGRA, GL_LUMINANCE,
  *     GL_LUMINANCE_ALPHA, GL_ALPHA as GL_UNSIGNED_BYTE, GL_FLOAT and
- *     GL_UNSIGNED_SHORT, unpack alignment / row length / skips, zoom of
+ *     GL_UNSIGNED_SHORT, the signed types, unpack alignment / row length / skips, zoom of
  *     either sign, blending, a depth-tested image, a display list;
  *     GL_DEPTH_COMPONENT images seen through a depth-tested quad; errors;
  *   both through the stencil test and operations;
@@ -487,6 +487,24 @@ static void draw_pixels(void)
         convert(buf, formats[f], GL_UNSIGNED_SHORT, 7, 4);
         glRasterPos2i(2 + 10 * f, 16);
         glDrawPixels(7, 5, formats[f], GL_UNSIGNED_SHORT, buf);
+    }
+    /* signed types: negative components clamp to 0 */
+    {
+        static const signed char sb[7 * 4] = { 0, 64, 127, -128, 10, 100, -5, 127, 1, 2, 3, 4,
+                                               50, 60, 70, 80, -1, 126, 33, 99, 127, 0, 90, 45,
+                                               20, 40, 60, 127 };
+        short ss[7 * 4];
+        int si[7 * 4], k;
+        for (k = 0; k < 7 * 4; k++) { ss[k] = (short)(sb[k] * 258); si[k] = sb[k] * 16909320; }
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glRasterPos2i(64, 2);
+        glDrawPixels(7, 1, GL_RGBA, GL_BYTE, sb);
+        glRasterPos2i(64, 3);
+        glDrawPixels(7, 1, GL_RGBA, GL_SHORT, ss);
+        glRasterPos2i(64, 4);
+        glDrawPixels(7, 1, GL_RGBA, GL_INT, si);
+        glRasterPos2i(64, 5);
+        glDrawPixels(14, 1, GL_LUMINANCE_ALPHA, GL_BYTE, sb);
     }
     gt_err("formats");
     /* zooms of either sign (the image of each starts at the raster
