@@ -506,6 +506,33 @@ static void draw_pixels(void)
         glRasterPos2i(64, 5);
         glDrawPixels(14, 1, GL_LUMINANCE_ALPHA, GL_BYTE, sb);
     }
+    /* GL_BGR, GL_RED, GL_GREEN, GL_BLUE; GL_UNSIGNED_INT; the packed
+     * 8_8_8_8 types */
+    {
+        static const GLenum one[4] = { GL_BGR, GL_RED, GL_GREEN, GL_BLUE };
+        unsigned int ui[7 * 4];
+        int k;
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        for (k = 0; k < 4; k++) {
+            glRasterPos2i(64, 7 + k);
+            glDrawPixels(7, 1, one[k], GL_UNSIGNED_BYTE, img[k]);
+        }
+        for (k = 0; k < 7 * 4; k++) ui[k] = img[1][k / 4][k % 4] * 16843009u;
+        glRasterPos2i(64, 11);
+        glDrawPixels(7, 1, GL_RGBA, GL_UNSIGNED_INT, ui);
+        for (k = 0; k < 7; k++)
+            ui[k] = (unsigned)img[2][k][0] << 24 | (unsigned)img[2][k][1] << 16 |
+                    (unsigned)img[2][k][2] << 8 | img[2][k][3];
+        glRasterPos2i(64, 12);
+        glDrawPixels(7, 1, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8, ui);
+        glRasterPos2i(64, 13);
+        glDrawPixels(7, 1, GL_BGRA, GL_UNSIGNED_INT_8_8_8_8_REV, ui);
+        glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_TRUE);
+        glRasterPos2i(64, 14);
+        glDrawPixels(7, 1, GL_RGBA, GL_UNSIGNED_INT_8_8_8_8, ui);
+        glPixelStorei(GL_UNPACK_SWAP_BYTES, GL_FALSE);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    }
     gt_err("formats");
     /* zooms of either sign (the image of each starts at the raster
      * position and grows in the zoom's direction) */
