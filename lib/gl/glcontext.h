@@ -18,6 +18,7 @@
 #define FPGL_MAX_LIST_NESTING 64
 #define FPGL_MAX_ATTRIB_DEPTH 16
 #define FPGL_MAX_EVAL_ORDER 30   /* GL_MAX_EVAL_ORDER, Mesa's value */
+#define FPGL_MAX_PIXEL_MAP 256   /* GL_MAX_PIXEL_MAP_TABLE, Mesa's value */
 
 /* One argument of a compiled command. */
 typedef union fpgl_slot {
@@ -128,6 +129,10 @@ typedef struct fpgl_ctx {
 
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
+    /* the current raster position (glraster.c; GL 1.1 sec. 2.12) */
+    GLboolean raster_valid;
+    float raster_pos[4];         /* window x, y, z, clip w */
+    float raster_dist, raster_color[4], raster_tex[4];
 
     /* evaluators (gleval.c), allocated at first use */
     struct fpgl_eval *eval;
@@ -137,8 +142,18 @@ typedef struct fpgl_ctx {
     int batch_pending;           /* vertices stored or attributes not given to fp */
     int batch_direct;            /* the open pair runs in the core's immediate mode */
 
-    /* pixel store */
+    /* pixel store; pixel zoom (glraster.c) */
     GLint pack_alignment, unpack_alignment;
+    GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
+    GLboolean unpack_lsb_first, unpack_swap_bytes;
+    float zoom[2];
+    /* pixel transfer (glraster.c): scale and bias of R, G, B, A, depth */
+    float px_scale[5], px_bias[5];
+    GLboolean map_color, map_stencil;
+    GLint index_shift, index_offset;
+    /* pixel maps I_TO_I .. A_TO_A (GL_PIXEL_MAP_I_TO_I + k), glPixelMap */
+    float pmap[10][FPGL_MAX_PIXEL_MAP];
+    GLint pmap_size[10];
 
     /* client arrays */
     fpgl_array va, na, ca, ta, ea;   /* ea: edge flags (GLboolean) */
@@ -226,6 +241,14 @@ FPGL_INLINE void fpgl_fast_normal(float x, float y, float z)
     }
 }
 void fpgl_rect(float x1, float y1, float x2, float y2);
+/* The generated glRasterPos variants (glraster.c). */
+void fpgl_raster_pos(float x, float y, float z, float w);
+/* The pixel transfer of glDrawPixels, glCopyPixels and glReadPixels
+ * (glraster.c): whether it changes colours (depth: depth values), and
+ * applied to an RGBA colour or a depth value (not clamped). */
+int fpgl_transfer_on(const fpgl_ctx *c, int depth);
+void fpgl_transfer_color(const fpgl_ctx *c, float rgba[4]);
+float fpgl_transfer_depth(const fpgl_ctx *c, float z);
 
 /* Immediate-mode batching (glbatch.c). */
 void fpgl_batch_begin(fpgl_ctx *c, GLenum mode);
