@@ -239,6 +239,10 @@ FP_API void fp_viewport(fp_context *ctx, int x, int y, int width, int height);
 FP_API void fp_depth_range(fp_context *ctx, double znear, double zfar);
 FP_API void fp_clear_color(fp_context *ctx, float r, float g, float b, float a);
 FP_API void fp_clear_depth(fp_context *ctx, double depth);
+/* Clears the buffers of mask (FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT |
+ * FP_STENCIL_BUFFER_BIT) as GL 1.1 does: inside the scissor box when the
+ * test is on, and under the writemasks (fp_color_mask's channels,
+ * fp_depth_mask, fp_stencil_mask's bits).  Other bits: FP_INVALID_VALUE. */
 FP_API void fp_clear(fp_context *ctx, unsigned mask);
 /* Scissor box in window pixels (GL): with FP_SCISSOR_TEST enabled only
  * pixels inside it are drawn or cleared.  Initially the whole buffer.

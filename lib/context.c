@@ -194,8 +194,10 @@ void fp_clear_depth(fp_context *ctx, double depth)
 
 typedef struct clear_job {
     fp_context *ctx;
-    unsigned mask;
+    unsigned mask;          /* the buffers, less those the writemasks close */
     uint8_t px[4];
+    uint8_t keep[4];        /* colour channels the colour mask keeps (0xff), or 0 */
+    int partial;            /* some channel kept */
     uint32_t d;
     uint8_t s, smask;       /* stencil clear value and writemask */
 } clear_job;
@@ -211,7 +213,7 @@ static void clear_rows(void *arg, int k, int n)
     uint32_t d = j->d;   /* locals: the byte stores below could alias j */
     uint8_t px[4];
     memcpy(px, j->px, 4);
-    if (j->mask & FP_COLOR_BUFFER_BIT) {
+    if ((j->mask & FP_COLOR_BUFFER_BIT) && !j->partial) {
         for (y = y0; y < y1; y++) {
             uint8_t *row = ctx->color + (size_t)y * ctx->stride;
             for (x = 0; x < w; x++) memcpy(row + 4 * x, px, 4);
@@ -219,6 +221,19 @@ static void clear_rows(void *arg, int k, int n)
         if (ctx->pm) {
             uint8_t *c = ctx->pm->color;
             for (i = n0; i < n1; i++) memcpy(c + 4 * i, px, 4);
+        }
+    } else if (j->mask & FP_COLOR_BUFFER_BIT) {   /* the colour mask keeps some channels */
+        int k;
+        for (y = y0; y < y1; y++) {
+            uint8_t *row = ctx->color + (size_t)y * ctx->stride;
+            for (x = 0; x < w; x++)
+                for (k = 0; k < 4; k++)
+                    row[4 * x + k] = (uint8_t)((row[4 * x + k] & j->keep[k]) | (px[k] & ~j->keep[k]));
+        }
+        if (ctx->pm) {
+            uint8_t *c = ctx->pm->color;
+            for (i = 4 * n0; i < 4 * n1; i++)
+                c[i] = (uint8_t)((c[i] & j->keep[i & 3]) | (px[i & 3] & ~j->keep[i & 3]));
         }
     }
     if ((j->mask & FP_STENCIL_BUFFER_BIT) && ctx->stencil) {
@@ -235,6 +250,23 @@ static void clear_rows(void *arg, int k, int n)
     }
 }
 
+/* The buffers of mask a clear writes, as GL 1.1 sec. 4.2.3: not depth
+ * with the depth mask off, not colour with every channel masked; keep[k]
+ * is 0xff for a colour channel the colour mask keeps, and *partial says
+ * whether there is one.  (The stencil writemask goes bit by bit.) */
+unsigned fp_clear_writable(const fp_context *ctx, unsigned mask, uint8_t keep[4], int *partial)
+{
+    int k, open = 0;
+    if (!ctx->depth_mask) mask &= ~(unsigned)FP_DEPTH_BUFFER_BIT;
+    for (k = 0; k < 4; k++) {
+        keep[k] = ctx->frag.mask[k] ? 0 : 0xff;
+        open += ctx->frag.mask[k] != 0;
+    }
+    if (open == 0) mask &= ~(unsigned)FP_COLOR_BUFFER_BIT;
+    *partial = open > 0 && open < 4;
+    return mask;
+}
+
 void fp_clear(fp_context *ctx, unsigned mask)
 {
     clear_job j;
@@ -245,7 +277,7 @@ void fp_clear(fp_context *ctx, unsigned mask)
     }
     if (ctx->enables & FP_EN_SCISSOR) { fp_scissor_clear(ctx, mask); return; }
     j.ctx = ctx;
-    j.mask = mask;
+    j.mask = fp_clear_writable(ctx, mask, j.keep, &j.partial);
     j.px[0] = fp_fb_unorm8(ctx->clear_color[0]);
     j.px[1] = fp_fb_unorm8(ctx->clear_color[1]);
     j.px[2] = fp_fb_unorm8(ctx->clear_color[2]);

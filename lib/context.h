@@ -211,6 +211,9 @@ void fp_set_error(fp_context *ctx, fp_enum code, const char *fmt, ...)
  * scissor box when the test is on; fp_clear of the scissor box only. */
 void fp_scissor_clamp(const fp_context *ctx, int *x0, int *y0, int *x1, int *y1);
 void fp_scissor_clear(fp_context *ctx, unsigned mask);
+/* The buffers of mask that fp_clear writes under the writemasks, and the
+ * colour channels the colour mask keeps (context.c). */
+unsigned fp_clear_writable(const fp_context *ctx, unsigned mask, uint8_t keep[4], int *partial);
 
 /* Per-fragment operations (fragment.c): defaults, derive fb.frag after a
  * change, the span wrapper and the single-pixel form (points, lines;

@@ -2,6 +2,7 @@
  * public API: points and lines (pixel positions by GL's rules, colours,
  * depth test, clipping, the strip's shared end drawn once), the scissor
  * test (draws and clears), alpha test, blending and colour mask (values),
+ * clears under the colour and depth masks,
  * polygon offset (depth moves by units * 2^-32 steps), fog, user clip
  * planes, polygon modes, the stencil test and its operations, fp_resize,
  * and their bad arguments.  Reference values are worked out by hand from the GL
@@ -527,6 +528,47 @@ int main(void)
         fp_resize(c, 8, 8);
         CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
         fp_context_destroy(c);
+    }
+    /* clears under the writemasks (GL 1.1 sec. 4.2.3), whole and in the
+     * scissor box: the colour channels masked keep their bytes, none open
+     * leaves the colour, the depth mask off leaves the depth (a 256 x 256
+     * buffer, so that the clear runs on the thread pool too) */
+    {
+        int t;
+        for (t = 1; t <= 2; t++) {
+            const uint32_t *z;
+            c = fp_context_create(NULL, 256, 256, 0, NULL);
+            fp_threads(c, t);
+            fp_clear_color(c, 0.2f, 0.4f, 0.6f, 0.8f);   /* 51 102 153 204 */
+            fp_clear_depth(c, 0.25);
+            fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+            fp_color_mask(c, 1, 0, 0, 1);
+            fp_clear_color(c, 1, 1, 1, 1);
+            fp_depth_mask(c, 0);
+            fp_clear_depth(c, 1.0);
+            fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+            CHECK(px(c, 200, 100)[0] == 255 && px(c, 200, 100)[1] == 102 &&
+                  px(c, 200, 100)[2] == 153 && px(c, 200, 100)[3] == 255);
+            z = fp_depth_buffer(c);
+            CHECK(z[100 * 256 + 200] == (uint32_t)(0.25 * 4294967295.0));
+            fp_depth_mask(c, 1);
+            fp_color_mask(c, 0, 1, 0, 0);
+            fp_enable(c, FP_SCISSOR_TEST);
+            fp_scissor(c, 10, 10, 20, 20);
+            fp_clear_color(c, 0, 0, 0, 0);
+            fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+            CHECK(px(c, 15, 15)[0] == 255 && px(c, 15, 15)[1] == 0 && px(c, 15, 15)[2] == 153);
+            CHECK(px(c, 5, 5)[1] == 102);
+            z = fp_depth_buffer(c);
+            CHECK(z[15 * 256 + 15] == 0xffffffffu && z[5 * 256 + 5] == (uint32_t)(0.25 * 4294967295.0));
+            fp_disable(c, FP_SCISSOR_TEST);
+            fp_color_mask(c, 0, 0, 0, 0);
+            fp_clear_color(c, 0, 1, 0, 1);
+            fp_clear(c, FP_COLOR_BUFFER_BIT);
+            CHECK(px(c, 200, 100)[0] == 255 && px(c, 200, 100)[1] == 102 && px(c, 15, 15)[1] == 0);
+            CHECK(fp_get_error(c) == FP_NO_ERROR);
+            fp_context_destroy(c);
+        }
     }
     fp_resize(NULL, 8, 8);
     fp_scissor(NULL, 0, 0, 1, 1);

@@ -1,7 +1,8 @@
 /* gl_fragment: per-fragment operations: blending with the GL 1.1 factors
  * (transparency over a smooth background, additive, DST_COLOR modulate,
  * SRC_ALPHA_SATURATE), the alpha test with every function, the colour
- * mask, on triangles, lines and points with depth test on; their queries. */
+ * mask, on triangles, lines and points with depth test on; their queries;
+ * clears under the colour mask, the scissor box and the depth mask. */
 #include "gltest.h"
 
 #define W 128
@@ -107,6 +108,40 @@ int main(int argc, char **argv)
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gt_err("mask");
     gt_save_read("mask", W, H);
+
+    /* clears under the writemasks (GL 1.1 sec. 4.2.3): some colour
+     * channels, some inside the scissor box, none; depth with the depth
+     * mask off leaves the depth buffer, so a quad behind the first clear's
+     * depth stays hidden */
+    glClearColor(0.2f, 0.4f, 0.6f, 0.8f);
+    glClearDepth(0.3);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glClearColor(1, 1, 1, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_FALSE, GL_TRUE, GL_FALSE, GL_FALSE);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(8, 8, W / 2, H / 2);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glClearColor(0, 1, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_FALSE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    quad(-0.9f, -0.9f, 1.0f, 0.1f, 0.2f, 0.9f, 1.0f);   /* depth 0.5: behind 0.3 */
+    glDepthFunc(GL_GREATER);
+    quad(0.0f, 0.0f, 0.8f, 0.9f, 0.8f, 0.1f, 1.0f);     /* drawn */
+    glDisable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    gt_err("masked clear");
+    gt_save_read("masked_clear", W, H);
     OSMesaDestroyContext(ctx);
     free(buf);
     return 0;
