@@ -127,6 +127,7 @@ void fpgl_glPopAttrib(void)
         memcpy(c->raster_tex, s->raster_tex, sizeof c->raster_tex);
     }
     if (m & GL_PIXEL_MODE_BIT) {
+        c->read_buffer = s->read_buffer;
         c->zoom[0] = s->zoom[0];
         c->zoom[1] = s->zoom[1];
         memcpy(c->px_scale, s->px_scale, sizeof c->px_scale);
@@ -227,6 +228,7 @@ void fpgl_glPopAttrib(void)
         set_cap(a, GL_COLOR_LOGIC_OP);
         set_cap(a, GL_INDEX_LOGIC_OP);
         fpgl_glClearColor(s->clear_color[0], s->clear_color[1], s->clear_color[2], s->clear_color[3]);
+        c->draw_buffer = s->draw_buffer;   /* glColorMask applies it */
         fpgl_glColorMask(s->color_mask[0], s->color_mask[1], s->color_mask[2], s->color_mask[3]);
     }
     if (m & GL_HINT_BIT) {

@@ -106,6 +106,7 @@ typedef struct fpgl_ctx {
     GLuint stencil_vmask, stencil_wmask;
     float alpha_ref;
     GLboolean color_mask[4];
+    GLenum draw_buffer, read_buffer;   /* glDrawBuffer, glReadBuffer (glstate.c) */
     float line_width, point_size, offset[2];
     GLboolean edge_flag;
     double depth_range[2];

@@ -42,6 +42,8 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_ALPHA_TEST_FUNC: v[0] = c->alpha_func; return 1;
     case GL_ALPHA_TEST_REF: *kind = COLOR; v[0] = c->alpha_ref; return 1;
     case GL_COLOR_WRITEMASK: for (i = 0; i < 4; i++) v[i] = c->color_mask[i]; return 4;
+    case GL_DRAW_BUFFER: v[0] = (double)c->draw_buffer; return 1;
+    case GL_READ_BUFFER: v[0] = (double)c->read_buffer; return 1;
     case GL_DEPTH_RANGE: *kind = COLOR; v[0] = c->depth_range[0]; v[1] = c->depth_range[1]; return 2;
     case GL_COLOR_CLEAR_VALUE: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->clear_color[i]; return 4;
     case GL_DEPTH_CLEAR_VALUE: *kind = COLOR; v[0] = c->clear_depth; return 1;

@@ -98,6 +98,10 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
             fpgl_error(GL_INVALID_ENUM, "glReadPixels: colour type %s not supported", fpgl_enum_str(type));
             return;
         }
+        if (c->read_buffer == GL_NONE) {
+            fpgl_error(GL_INVALID_OPERATION, "glReadPixels: the read buffer is GL_NONE");
+            return;
+        }
         bpp = (format == GL_RGB ? 3 : 4) * cs;
     } else {
         fpgl_error(GL_INVALID_ENUM, "glReadPixels: format %s not supported", fpgl_enum_str(format));

@@ -713,6 +713,10 @@ void fpgl_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
         fpgl_error(GL_INVALID_OPERATION, "glCopyPixels: no depth buffer");
         return;
     }
+    if (type == GL_COLOR && c->read_buffer == GL_NONE) {
+        fpgl_error(GL_INVALID_OPERATION, "glCopyPixels: the read buffer is GL_NONE");
+        return;
+    }
     if (!c->raster_valid || w == 0 || h == 0) return;
     if ((double)w * (double)h > (double)0x7fffffff / 16) {
         fpgl_error(GL_OUT_OF_MEMORY, "glCopyPixels: %dx%d", w, h);

@@ -29,6 +29,7 @@ void fpgl_init_state(fpgl_ctx *c)
     c->stencil_op[0] = c->stencil_op[1] = c->stencil_op[2] = GL_KEEP;
     c->stencil_vmask = c->stencil_wmask = 0xffu;   /* Mesa's: the 8 bits */
     c->color_mask[0] = c->color_mask[1] = c->color_mask[2] = c->color_mask[3] = GL_TRUE;
+    c->draw_buffer = c->read_buffer = GL_FRONT;
     c->depth_mask = GL_TRUE;
     c->cull_face = GL_BACK;
     c->front_face = GL_CCW;
@@ -304,12 +305,68 @@ void fpgl_glPolygonMode(GLenum face, GLenum mode)
     if (face != GL_FRONT) c->poly_mode[1] = mode;
 }
 
+/* The core's colour mask: the program's, closed while glDrawBuffer is
+ * GL_NONE. */
+static void apply_color_mask(fpgl_ctx *c)
+{
+    const int on = c->draw_buffer != GL_NONE;
+    fp_color_mask(c->fp, on && c->color_mask[0], on && c->color_mask[1],
+                  on && c->color_mask[2], on && c->color_mask[3]);
+}
+
 void fpgl_glColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a)
 {
     FPGL_FP(fp);
-    fp_color_mask(fp, r, g, b, a);
+    (void)fp;
     c->color_mask[0] = r != 0; c->color_mask[1] = g != 0;
     c->color_mask[2] = b != 0; c->color_mask[3] = a != 0;
+    apply_color_mask(c);
+}
+
+/* The colour buffers glDrawBuffer and glReadBuffer may name.  An OSMesa
+ * context has one, single-buffered (GL_DOUBLEBUFFER and GL_STEREO false),
+ * and, as in Mesa, it answers to each name of a front or back left
+ * buffer: GL_FRONT, GL_BACK, GL_LEFT, GL_FRONT_LEFT, GL_BACK_LEFT and
+ * GL_FRONT_AND_BACK; GL_NONE names none.  Right and auxiliary buffers (and
+ * a framebuffer object's attachments) do not exist: GL_INVALID_OPERATION;
+ * any other value: GL_INVALID_ENUM (GL 1.1 sec. 4.2.1, 4.3.2). */
+static int buffer_name(GLenum mode, const char *who)
+{
+    switch (mode) {
+    case GL_NONE: case GL_FRONT: case GL_BACK: case GL_LEFT: case GL_FRONT_LEFT:
+    case GL_BACK_LEFT: case GL_FRONT_AND_BACK:
+        return 1;
+    case GL_RIGHT: case GL_FRONT_RIGHT: case GL_BACK_RIGHT:
+    case GL_AUX0: case GL_AUX1: case GL_AUX2: case GL_AUX3:
+        fpgl_error(GL_INVALID_OPERATION, "%s: %s does not exist (one left buffer)", who,
+                   fpgl_enum_str(mode));
+        return 0;
+    default:
+        if (mode >= 0x8CE0 && mode <= 0x8CEF) {   /* GL_COLOR_ATTACHMENT0..15 */
+            fpgl_error(GL_INVALID_OPERATION, "%s: %s without a framebuffer object", who,
+                       fpgl_enum_str(mode));
+            return 0;
+        }
+        fpgl_error(GL_INVALID_ENUM, "%s: bad buffer %s", who, fpgl_enum_str(mode));
+        return 0;
+    }
+}
+
+void fpgl_glDrawBuffer(GLenum mode)
+{
+    FPGL_FP(fp);
+    (void)fp;
+    if (!buffer_name(mode, "glDrawBuffer")) return;
+    c->draw_buffer = mode;
+    apply_color_mask(c);
+}
+
+void fpgl_glReadBuffer(GLenum mode)
+{
+    FPGL_FP(fp);
+    (void)fp;
+    if (!buffer_name(mode, "glReadBuffer")) return;
+    c->read_buffer = mode;
 }
 
 static double clamp01(double v) { return v > 1.0 ? 1.0 : (v > 0.0 ? v : 0.0); }

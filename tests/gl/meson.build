@@ -68,6 +68,9 @@ gl_tests = {
   # point, fastphong in float from the 8-bit colours; both round).
   # Fail: any pixel off by more than 2/255.
   'gl_fragment' : ['--fail', '2.5', '--failpercent', '0'],
+  # one colour buffer under every name: the same triangles and clears as
+  # Mesa's, so any pixel off fails
+  'gl_buffers' : ['--fail', '0.5', '--failpercent', '0'],
   # Stencil: the masks and counts are exact (the printed histograms must
   # equal Mesa's); flat colours bit-exact, smooth ones within 1/255
   # (Gouraud rounding, as gl_primitives).
