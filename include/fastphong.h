@@ -88,6 +88,7 @@ typedef unsigned int fp_enum;
 #define FP_POLYGON_OFFSET_LINE  0x2A02   /* polygons drawn as lines */
 #define FP_FOG            0x0B60
 #define FP_STENCIL_TEST   0x0B90   /* needs a stencil buffer (fp_stencil_buffer) */
+#define FP_COLOR_LOGIC_OP 0x0BF2   /* fp_logic_op instead of blending */
 #define FP_CLIP_PLANE0    0x3000   /* FP_CLIP_PLANE0 + i, i < FP_MAX_CLIP_PLANES */
 #define FP_MAX_CLIP_PLANES 8
 
@@ -285,6 +286,29 @@ FP_API void fp_fogf(fp_context *ctx, fp_enum pname, float param);
 FP_API void fp_fogfv(fp_context *ctx, fp_enum pname, const float *params);
 FP_API void fp_get_fogfv(fp_context *ctx, fp_enum pname, float *params);
 FP_API void fp_blend_func(fp_context *ctx, fp_enum sfactor, fp_enum dfactor);
+/* The colour logic operation (GL 1.1 sec. 4.1.7), applied while
+ * FP_COLOR_LOGIC_OP is enabled, to the 8 bits of each channel of the
+ * fragment (s) and of the buffer (d), in place of blending; then the
+ * colour mask.  The 16 operations of GL, with GL's values: */
+#define FP_LOGIC_CLEAR         0x1500   /* 0        */
+#define FP_LOGIC_AND           0x1501   /* s & d    */
+#define FP_LOGIC_AND_REVERSE   0x1502   /* s & ~d   */
+#define FP_LOGIC_COPY          0x1503   /* s (initial) */
+#define FP_LOGIC_AND_INVERTED  0x1504   /* ~s & d   */
+#define FP_LOGIC_NOOP          0x1505   /* d        */
+#define FP_LOGIC_XOR           0x1506   /* s ^ d    */
+#define FP_LOGIC_OR            0x1507   /* s | d    */
+#define FP_LOGIC_NOR           0x1508   /* ~(s | d) */
+#define FP_LOGIC_EQUIV         0x1509   /* ~(s ^ d) */
+#define FP_LOGIC_INVERT        0x150A   /* ~d       */
+#define FP_LOGIC_OR_REVERSE    0x150B   /* s | ~d   */
+#define FP_LOGIC_COPY_INVERTED 0x150C   /* ~s       */
+#define FP_LOGIC_OR_INVERTED   0x150D   /* ~s | d   */
+#define FP_LOGIC_NAND          0x150E   /* ~(s & d) */
+#define FP_LOGIC_SET           0x150F   /* all ones */
+/* Another value: FP_INVALID_ENUM.  Logic-op'd spans go through the generic
+ * span function and fragment.c, as blended ones. */
+FP_API void fp_logic_op(fp_context *ctx, fp_enum op);
 FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
 FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);
 /* Stencil (GL 1.1 sec. 4.1.4; lib/fragment.c).  fp_stencil_buffer(ctx, 8)

@@ -310,6 +310,7 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_POLYGON_OFFSET_POINT: *bit = FP_EN_POLYGON_OFFSET_POINT; return 1;
     case FP_FOG:          *bit = FP_EN_FOG; return 1;
     case FP_STENCIL_TEST: *bit = FP_EN_STENCIL_TEST; return 1;
+    case FP_COLOR_LOGIC_OP: *bit = FP_EN_COLOR_LOGIC_OP; return 1;
     default:
         if (cap >= FP_CLIP_PLANE0 && cap < FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES) {
             *bit = FP_EN_CLIP_PLANE0 << (cap - FP_CLIP_PLANE0); return 1;
@@ -342,7 +343,8 @@ static void set_cap(fp_context *ctx, fp_enum cap, int on, const char *name)
         ctx->enables &= ~bit;
     }
     ctx->dirty |= FP_DIRTY_LIGHT | FP_DIRTY_MATERIAL | FP_DIRTY_RASTER;
-    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST | FP_EN_FOG | FP_EN_STENCIL_TEST))
+    if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST | FP_EN_FOG | FP_EN_STENCIL_TEST |
+               FP_EN_COLOR_LOGIC_OP))
         fp_fragment_update(ctx);
 }
 

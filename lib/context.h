@@ -54,7 +54,8 @@ enum {
     FP_EN_CLIP_USER  = ((1u << FP_MAX_CLIP_PLANES) - 1) << 10,
     FP_EN_POLYGON_OFFSET_LINE = 1u << (10 + FP_MAX_CLIP_PLANES),
     FP_EN_POLYGON_OFFSET_POINT = 1u << (11 + FP_MAX_CLIP_PLANES),
-    FP_EN_STENCIL_TEST = 1u << (12 + FP_MAX_CLIP_PLANES)
+    FP_EN_STENCIL_TEST = 1u << (12 + FP_MAX_CLIP_PLANES),
+    FP_EN_COLOR_LOGIC_OP = 1u << (13 + FP_MAX_CLIP_PLANES)
 };
 
 /* Per-fragment operations state (fragment.c). */
@@ -71,7 +72,9 @@ typedef struct fp_fragment {
     int stencil_ref;            /* as given; clamped to 0..255 where used */
     unsigned stencil_vmask, stencil_wmask;
     int clear_stencil;
+    fp_enum logic_op;           /* fp_logic_op */
     int blend, alpha, masked, fog;   /* derived: which operations are on */
+    int logic;                  /* derived: the logic op is on (blending then off) */
     int stencil;                /* derived: the test is on and there is a buffer */
     uint32_t *scratch;          /* write counter of the span being drawn */
     size_t scratch_n;

@@ -78,6 +78,16 @@ void fp_blend_func(fp_context *ctx, fp_enum sfactor, fp_enum dfactor)
     ctx->frag.dfactor = dfactor;
 }
 
+void fp_logic_op(fp_context *ctx, fp_enum op)
+{
+    OUTSIDE_BEGIN(ctx, "fp_logic_op");
+    if (op < FP_LOGIC_CLEAR || op > FP_LOGIC_SET) {
+        fp_set_error(ctx, FP_INVALID_ENUM, "fp_logic_op: bad operation 0x%04x", op);
+        return;
+    }
+    ctx->frag.logic_op = op;
+}
+
 void fp_alpha_func(fp_context *ctx, fp_enum func, float ref)
 {
     OUTSIDE_BEGIN(ctx, "fp_alpha_func");
@@ -270,6 +280,7 @@ void fp_fragment_defaults(fp_fragment *f)
     memset(f, 0, sizeof *f);
     f->sfactor = FP_FACTOR_ONE;
     f->dfactor = FP_FACTOR_ZERO;
+    f->logic_op = FP_LOGIC_COPY;
     f->alpha_func = FP_ALWAYS;
     f->stencil_func = FP_ALWAYS;
     f->stencil_op[0] = f->stencil_op[1] = f->stencil_op[2] = FP_KEEP;
@@ -284,12 +295,14 @@ void fp_fragment_defaults(fp_fragment *f)
 void fp_fragment_update(fp_context *ctx)
 {
     fp_fragment *f = &ctx->frag;
-    f->blend = (ctx->enables & FP_EN_BLEND) != 0;
+    f->logic = (ctx->enables & FP_EN_COLOR_LOGIC_OP) != 0;
+    f->blend = (ctx->enables & FP_EN_BLEND) != 0 && !f->logic;   /* GL 1.1 sec. 4.1.7 */
     f->alpha = (ctx->enables & FP_EN_ALPHA_TEST) != 0;
     f->masked = !(f->mask[0] && f->mask[1] && f->mask[2] && f->mask[3]);
     f->fog = (ctx->enables & FP_EN_FOG) != 0;
     f->stencil = (ctx->enables & FP_EN_STENCIL_TEST) && ctx->stencil;
-    ctx->fb.frag = (f->blend || f->alpha || f->masked || f->fog || f->stencil) ? f : NULL;
+    ctx->fb.frag = (f->blend || f->logic || f->alpha || f->masked || f->fog || f->stencil) ? f
+                                                                                           : NULL;
     ctx->dirty |= FP_DIRTY_RASTER;   /* validate picks the span and the entry */
     if (ctx->fb.frag && (!f->scratch || f->scratch_n != (size_t)ctx->width * ctx->height)) {
         free(f->scratch);
@@ -352,11 +365,39 @@ static int pre_stencil(const fp_fragment *f, uint8_t px[4], float fogc)
     return 1;
 }
 
-/* Blend px with the saved destination dst, then the colour mask. */
+/* The logic operation of channel bytes s and d. */
+static uint8_t logic(fp_enum op, unsigned s, unsigned d)
+{
+    unsigned v;
+    switch (op) {
+    case FP_LOGIC_CLEAR:         v = 0; break;
+    case FP_LOGIC_AND:           v = s & d; break;
+    case FP_LOGIC_AND_REVERSE:   v = s & ~d; break;
+    case FP_LOGIC_AND_INVERTED:  v = ~s & d; break;
+    case FP_LOGIC_NOOP:          v = d; break;
+    case FP_LOGIC_XOR:           v = s ^ d; break;
+    case FP_LOGIC_OR:            v = s | d; break;
+    case FP_LOGIC_NOR:           v = ~(s | d); break;
+    case FP_LOGIC_EQUIV:         v = ~(s ^ d); break;
+    case FP_LOGIC_INVERT:        v = ~d; break;
+    case FP_LOGIC_OR_REVERSE:    v = s | ~d; break;
+    case FP_LOGIC_COPY_INVERTED: v = ~s; break;
+    case FP_LOGIC_OR_INVERTED:   v = ~s | d; break;
+    case FP_LOGIC_NAND:          v = ~(s & d); break;
+    case FP_LOGIC_SET:           v = 0xff; break;
+    default:                     v = s; break;   /* FP_LOGIC_COPY */
+    }
+    return (uint8_t)v;
+}
+
+/* Blend px with the saved destination dst (or the logic op), then the
+ * colour mask. */
 static void post_stencil(const fp_fragment *f, uint8_t px[4], const uint8_t dst[4])
 {
     float s[4], d[4];
     int k;
+    if (f->logic)
+        for (k = 0; k < 4; k++) px[k] = logic(f->logic_op, px[k], dst[k]);
     if (f->blend) {
         for (k = 0; k < 4; k++) { s[k] = px[k] / 255.0f; d[k] = dst[k] / 255.0f; }
         for (k = 0; k < 4; k++)
@@ -387,6 +428,8 @@ static int combine(const fp_fragment *f, uint8_t px[4], const uint8_t dst[4], fl
         uint8_t ref = fp_fb_unorm8(f->alpha_ref);
         if (!fp_fb_depth_pass(f->alpha_func, px[3], ref)) return 0;
     }
+    if (f->logic)
+        for (k = 0; k < 4; k++) px[k] = logic(f->logic_op, px[k], dst[k]);
     if (f->blend)
         for (k = 0; k < 4; k++)
             px[k] = fp_fb_unorm8(s[k] * factor(f->sfactor, s, d, k) +

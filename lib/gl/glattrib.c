@@ -226,6 +226,7 @@ void fpgl_glPopAttrib(void)
         fpgl_glBlendFunc(s->blend[0], s->blend[1]);
         set_cap(a, GL_DITHER);
         set_cap(a, GL_COLOR_LOGIC_OP);
+        fpgl_glLogicOp(s->logic_op);
         set_cap(a, GL_INDEX_LOGIC_OP);
         fpgl_glClearColor(s->clear_color[0], s->clear_color[1], s->clear_color[2], s->clear_color[3]);
         c->draw_buffer = s->draw_buffer;   /* glColorMask applies it */

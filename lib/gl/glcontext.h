@@ -100,7 +100,7 @@ typedef struct fpgl_ctx {
     float clear_color[4];
     double clear_depth;
     GLint viewport[4], scissor[4];
-    GLenum blend[2], alpha_func;
+    GLenum blend[2], alpha_func, logic_op;
     GLenum stencil_func, stencil_op[3];   /* op: fail, zfail, zpass */
     GLint stencil_ref, clear_stencil;
     GLuint stencil_vmask, stencil_wmask;

@@ -39,6 +39,7 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_POINT_SIZE: v[0] = c->point_size; return 1;
     case GL_EDGE_FLAG: v[0] = c->edge_flag; return 1;
     case GL_BLEND_DST: v[0] = c->blend[1]; return 1;
+    case GL_LOGIC_OP_MODE: v[0] = c->logic_op; return 1;
     case GL_ALPHA_TEST_FUNC: v[0] = c->alpha_func; return 1;
     case GL_ALPHA_TEST_REF: *kind = COLOR; v[0] = c->alpha_ref; return 1;
     case GL_COLOR_WRITEMASK: for (i = 0; i < 4; i++) v[i] = c->color_mask[i]; return 4;
@@ -187,7 +188,7 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
     case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
-    case GL_POLYGON_SMOOTH: case GL_MULTISAMPLE:
+    case GL_POLYGON_SMOOTH: case GL_MULTISAMPLE: case GL_COLOR_LOGIC_OP: case GL_INDEX_LOGIC_OP:
         v[0] = fpgl_cap_enabled(c, p);
         return 1;
     default:

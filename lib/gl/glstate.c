@@ -22,6 +22,7 @@ void fpgl_init_state(fpgl_ctx *c)
     c->depth_func = GL_LESS;
     c->line_width = c->point_size = 1.0f;
     c->edge_flag = GL_TRUE;
+    c->logic_op = GL_COPY;
     c->blend[0] = GL_ONE;
     c->blend[1] = GL_ZERO;
     c->alpha_func = GL_ALWAYS;
@@ -109,7 +110,7 @@ static int accepted_cap(GLenum cap)
 {
     switch (cap) {
     case GL_AUTO_NORMAL:
-    case GL_COLOR_LOGIC_OP: case GL_DITHER: case GL_INDEX_LOGIC_OP:
+    case GL_DITHER: case GL_INDEX_LOGIC_OP:
     case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
@@ -142,7 +143,8 @@ static int core_cap(GLenum cap)
            cap == GL_NORMALIZE || cap == GL_COLOR_MATERIAL || cap == GL_SCISSOR_TEST ||
            cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_POLYGON_OFFSET_FILL ||
            cap == GL_POLYGON_OFFSET_LINE || cap == GL_POLYGON_OFFSET_POINT ||
-           cap == GL_FOG || cap == GL_STENCIL_TEST || (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
+           cap == GL_FOG || cap == GL_STENCIL_TEST || cap == GL_COLOR_LOGIC_OP ||
+           (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
            (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES);
 }
 
@@ -271,6 +273,16 @@ void fpgl_glBlendFunc(GLenum s, GLenum d)
     fp_blend_func(fp, s, d);
     if (fpgl_take(fp)) return;
     c->blend[0] = s; c->blend[1] = d;
+}
+
+/* The core's logic op (fp_logic_op: the GL values, its errors). */
+void fpgl_glLogicOp(GLenum op)
+{
+    FPGL_FP(fp);
+    fpgl_take(fp);
+    fp_logic_op(fp, op);
+    if (fpgl_take(fp)) return;
+    c->logic_op = op;
 }
 
 void fpgl_glAlphaFunc(GLenum func, GLclampf ref)

@@ -1,7 +1,8 @@
 /* test_raster_ops: the core stages GL needs beyond triangles, through the
  * public API: points and lines (pixel positions by GL's rules, colours,
  * depth test, clipping, the strip's shared end drawn once), the scissor
- * test (draws and clears), alpha test, blending and colour mask (values),
+ * test (draws and clears), alpha test, blending, the logic op and colour
+ * mask (values),
  * clears under the colour and depth masks,
  * polygon offset (depth moves by units * 2^-32 steps), fog, user clip
  * planes, polygon modes, the stencil test and its operations, fp_resize,
@@ -570,6 +571,41 @@ int main(void)
             fp_context_destroy(c);
         }
     }
+    /* the logic op: XOR of a point's bytes into the cleared buffer, drawn
+     * twice gives the clear back; with blending on it is used instead;
+     * bad operations refused */
+    c = fp_context_create(NULL, 16, 16, 0, NULL);
+    ortho(c, 16, 16);
+    fp_clear_color(c, 0.2f, 0.4f, 0.6f, 0.8f);   /* 51 102 153 204 */
+    fp_clear(c, FP_COLOR_BUFFER_BIT);
+    fp_enable(c, FP_COLOR_LOGIC_OP);
+    fp_enable(c, FP_BLEND);
+    fp_blend_func(c, FP_FACTOR_ZERO, FP_FACTOR_ZERO);
+    CHECK(fp_is_enabled(c, FP_COLOR_LOGIC_OP));
+    fp_logic_op(c, FP_LOGIC_XOR);
+    for (x = 0; x < 2; x++) {
+        fp_begin(c, FP_POINTS);
+        fp_color4f(c, 1, 0, 1, 0);   /* 255 0 255 0 */
+        fp_vertex3f(c, 4.5f, 4.5f, 0);
+        fp_end(c);
+        if (x == 0)
+            CHECK(px(c, 4, 4)[0] == (51 ^ 255) && px(c, 4, 4)[1] == 102 &&
+                  px(c, 4, 4)[2] == (153 ^ 255) && px(c, 4, 4)[3] == 204);
+    }
+    CHECK(px(c, 4, 4)[0] == 51 && px(c, 4, 4)[2] == 153);
+    fp_logic_op(c, FP_LOGIC_NOR);
+    fp_begin(c, FP_POINTS);
+    fp_color4f(c, 0, 0, 1, 1);
+    fp_vertex3f(c, 6.5f, 6.5f, 0);
+    fp_end(c);
+    CHECK(px(c, 6, 6)[0] == (uint8_t)~51 && px(c, 6, 6)[2] == 0 && px(c, 6, 6)[3] == 0);
+    CHECK(fp_get_error(c) == FP_NO_ERROR);
+    fp_logic_op(c, FP_LOGIC_SET + 1);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_logic_op(c, FP_BLEND);
+    CHECK(fp_get_error(c) == FP_INVALID_ENUM);
+    fp_context_destroy(c);
+    fp_logic_op(NULL, FP_LOGIC_XOR);
     fp_resize(NULL, 8, 8);
     fp_scissor(NULL, 0, 0, 1, 1);
     fp_blend_func(NULL, FP_FACTOR_ONE, FP_FACTOR_ZERO);

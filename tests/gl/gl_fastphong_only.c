@@ -70,7 +70,7 @@ int main(int argc, char **argv)
     glBegin(GL_TRIANGLES); glVertex3f(0, 0, 0); glEnd();
     glEnable(GL_LIGHTING); glClear(GL_COLOR_BUFFER_BIT); glFinish();
     glNewList(1, GL_COMPILE); glEndList(); glCallList(1);
-    glLogicOp(GL_COPY);
+    glLineStipple(1, 0x0f0f);
     CHECK(glGetError() == GL_NO_ERROR);
     CHECK(glGetString(GL_RENDERER) == NULL);
     v = 7; glGetIntegerv(GL_VIEWPORT, &v); CHECK(v == 7);
@@ -99,16 +99,16 @@ int main(int argc, char **argv)
     CHECK(OSMesaGetProcAddress("glNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("OSMesaNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin);
-    CHECK(OSMesaGetProcAddress("glLogicOp") != NULL);
+    CHECK(OSMesaGetProcAddress("glLineStipple") != NULL);
     ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK(ext && strstr(ext, "GL_WIN_phong_shading"));
     CHECK(gt_is_fastphong());
 
     /* an unimplemented entry point: GL_INVALID_OPERATION each time, one
      * line on stderr (difftest counts it) */
-    glLogicOp(GL_COPY);
+    glLineStipple(1, 0x0f0f);
     CHECK(glGetError() == GL_INVALID_OPERATION);
-    glLogicOp(GL_COPY);
+    glLineStipple(1, 0x0f0f);
     CHECK(glGetError() == GL_INVALID_OPERATION);
     CHECK(glGetError() == GL_NO_ERROR);
 

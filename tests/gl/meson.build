@@ -71,6 +71,9 @@ gl_tests = {
   # one colour buffer under every name: the same triangles and clears as
   # Mesa's, so any pixel off fails
   'gl_buffers' : ['--fail', '0.5', '--failpercent', '0'],
+  # bit operations on the 8-bit channels: exact; the background's and
+  # the lines' own pixels are Mesa's (gl_fragment, gl_points_lines)
+  'gl_logicop' : ['--fail', '0.5', '--failpercent', '0'],
   # Stencil: the masks and counts are exact (the printed histograms must
   # equal Mesa's); flat colours bit-exact, smooth ones within 1/255
   # (Gouraud rounding, as gl_primitives).
@@ -170,7 +173,7 @@ foreach quiet : ['0', '1']
        args : [difftest, '--prog', gl_only, '--lib', libosmesa_dir,
                '--compare', glcompare, '--log-dir', gl_log_dir,
                '--name', 'gl_fastphong_only' + quiet, '--no-mesa',
-               '--stderr-once', 'glLogicOp is not implemented',
+               '--stderr-once', 'glLineStipple is not implemented',
                '--ours-env', 'FASTPHONG_QUIET=' + quiet],
        depends : [libosmesa, glcompare], suite : 'gl', timeout : 60)
 endforeach
