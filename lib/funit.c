@@ -248,11 +248,14 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
         }
     }
     /* chosen at validate: the state's span, or the exact-Phong span for a
-     * fast-Phong triangle that falls back */
-    if (sh->kind == d->kind)
-        t->span = d->span[sh->persp][sh->kind == FP_SK_FASTPHONG ? (sh->nl > 0) : 0]->fn;
-    else
-        t->span = d->span_fallback[sh->persp]->fn;
+     * fast-Phong triangle that falls back; and its batch form */
+    {
+        const fp_span_entry *e = sh->kind == d->kind
+            ? d->span[sh->persp][sh->kind == FP_SK_FASTPHONG ? (sh->nl > 0) : 0]
+            : d->span_fallback[sh->persp];
+        t->span = e->fn;
+        t->runs = e->runs;
+    }
 }
 
 /* ---- span functions -------------------------------------------------------
@@ -493,16 +496,16 @@ SPAN(span_generic,             -1,             -1, -1,        -1)
 
 
 static const fp_span_entry span_table[] = {
-    { FP_SK_FLAT,      -1, FP_DM_LESS, -1, fp_span_flat_zless,          "flat_zless" },
-    { FP_SK_FLAT,      -1, FP_DM_OFF,  -1, fp_span_flat_noz,            "flat_noz" },
-    { FP_SK_LINEAR,     0, FP_DM_LESS, -1, fp_span_linear_affine_zless, "linear_affine_zless" },
-    { FP_SK_LINEAR,     1, FP_DM_LESS, -1, fp_span_linear_persp_zless,  "linear_persp_zless" },
-    { FP_SK_LINEAR,     0, FP_DM_OFF,  -1, fp_span_linear_affine_noz,   "linear_affine_noz" },
-    { FP_SK_LINEAR,     1, FP_DM_OFF,  -1, fp_span_linear_persp_noz,    "linear_persp_noz" },
-    { FP_SK_PHONG,     -1, FP_DM_LESS, -1, fp_span_phong_zless,         "phong_zless" },
-    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, fp_span_fast_folded_zless,   "fastphong_folded_zless" },
-    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, fp_span_fast_lights_zless,   "fastphong_lights_zless" },
-    { -1,              -1, -1,         -1, fp_span_generic,             "generic" }
+    { FP_SK_FLAT,      -1, FP_DM_LESS, -1, fp_span_flat_zless,          "flat_zless", NULL },
+    { FP_SK_FLAT,      -1, FP_DM_OFF,  -1, fp_span_flat_noz,            "flat_noz", NULL },
+    { FP_SK_LINEAR,     0, FP_DM_LESS, -1, fp_span_linear_affine_zless, "linear_affine_zless", NULL },
+    { FP_SK_LINEAR,     1, FP_DM_LESS, -1, fp_span_linear_persp_zless,  "linear_persp_zless", NULL },
+    { FP_SK_LINEAR,     0, FP_DM_OFF,  -1, fp_span_linear_affine_noz,   "linear_affine_noz", NULL },
+    { FP_SK_LINEAR,     1, FP_DM_OFF,  -1, fp_span_linear_persp_noz,    "linear_persp_noz", NULL },
+    { FP_SK_PHONG,     -1, FP_DM_LESS, -1, fp_span_phong_zless,         "phong_zless", NULL },
+    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, fp_span_fast_folded_zless,   "fastphong_folded_zless", NULL },
+    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, fp_span_fast_lights_zless,   "fastphong_lights_zless", NULL },
+    { -1,              -1, -1,         -1, fp_span_generic,             "generic", NULL }
 };
 
 const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int lights,

@@ -52,6 +52,7 @@ typedef struct fp_span_entry {
                                  /* -1: any */
     fp_span_fn fn;
     const char *name;
+    fp_runs_fn runs;             /* fn's batch form (tri.h), or NULL */
 } fp_span_entry;
 
 static inline float fp_pow_lookup(const float *tab, float s)

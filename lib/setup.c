@@ -160,6 +160,7 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
 {
     int i, box[4], any;
     memset(&t->st, 0, sizeof t->st);
+    t->runs = NULL;   /* the function unit picks it with the span */
     for (i = 0; i < 3; i++) { t->vx[i] = vx[i]; t->vy[i] = vy[i]; }
     any = box_of(vx, vy, cx0, cy0, cx1, cy1, box);
     t->x0 = box[0]; t->y0 = box[1]; t->x1 = box[2]; t->y1 = box[3];

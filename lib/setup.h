@@ -39,7 +39,8 @@ int fp_setup_triangle(const struct fp_context *ctx, fp_tri *t, const fp_wvert *a
 
 /* Edge functions, top-left bias and bounding box of a counter-clockwise
  * triangle (1/256-pixel vertices), the box clamped to the pixel rectangle
- * [cx0,cx1] x [cy0,cy1].  Clears t->st and the attribute registers.
+ * [cx0,cx1] x [cy0,cy1].  Clears t->st, the attribute registers and
+ * t->runs (the span's batch form).
  * Returns 0 when the box holds no pixel centre. */
 int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
                    int cx0, int cy0, int cx1, int cy1);

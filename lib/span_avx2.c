@@ -203,6 +203,6 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
 
 #elif defined(FP_HAVE_SIMD)
 /* built without -mavx2: no AVX2 spans (simd.c then never picks them) */
-const fp_span_entry fp_span_table_avx2[1] = { { -2, -2, -2, -2, 0, "" } };
+const fp_span_entry fp_span_table_avx2[1] = { { -2, -2, -2, -2, 0, "", 0 } };
 const int fp_span_table_avx2_n = 0;
 #endif

@@ -564,6 +564,90 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
             NAME(SPAN_NAME(name), vec)(fb, t, s);                             \
     }
 
+/* The batch form of a linear span (fp_runs_fn, tri.h): per run, the
+ * registers at its first pixel in closed form (fp_lin_at, the integers
+ * the traversal would hand the span), then the pixels as the span draws
+ * them: a run under FP_SIMD_MIN_SPAN_LINEAR pixels one at a time
+ * (span_short.h's short_pixel, its increments loaded once per batch), a
+ * longer one through the vector path.  With a write counter, or registers
+ * that may leave +-2^50, each run goes to the span function itself. */
+static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run *r, int nr,
+                                       const int persp, const int dm, fp_span_fn span,
+                                       fp_span_fn vec)
+{
+    const fp_linreg *L = t->lin;
+    const int lc = t->sh.lin_c, lq = persp ? t->sh.lin_q : -1;
+    const int ox = t->ox, oy = t->oy;
+    fp_span s;
+    int i, k;
+    s.dir = 1;
+    s.dz = t->z.dx;
+    if (fb->counter || (t->wide & FP_WIDE_LIN)) {
+        for (k = 0; k < t->nlin; k++) s.dlin[k] = L[k].dx;
+        for (i = 0; i < nr; i++) {
+            const int64_t u = r[i].x - ox, v = r[i].y - oy;
+            s.x = r[i].x; s.y = r[i].y; s.n = r[i].n;
+            s.z = fp_lin_at(&t->z, u, v);
+            for (k = 0; k < t->nlin; k++) s.lin[k] = fp_lin_at(&L[k], u, v);
+            span(fb, t, &s);
+        }
+        return;
+    }
+    for (k = 0; k < 4; k++) s.dlin[lc + k] = L[lc + k].dx;
+    if (lq >= 0) s.dlin[lq] = L[lq].dx;
+    {
+        const __m128i d01 = _mm_set_epi64x((long long)L[lc + 1].dx, (long long)L[lc].dx);
+        const __m128i d23 = _mm_set_epi64x((long long)L[lc + 3].dx, (long long)L[lc + 2].dx);
+        const fp_reg dz = t->z.dx, dq = lq >= 0 ? L[lq].dx : 0;
+        const uint32_t zlo = t->zlo, zhi = t->zhi;
+        uint32_t written = 0, covered = 0;
+        for (i = 0; i < nr; i++) {
+            const int n = r[i].n;
+            const int64_t u = r[i].x - ox, v = r[i].y - oy;
+            fp_reg z = fp_lin_at(&t->z, u, v), q = lq >= 0 ? fp_lin_at(&L[lq], u, v) : 0;
+            const fp_reg c0 = fp_lin_at(&L[lc], u, v), c1 = fp_lin_at(&L[lc + 1], u, v);
+            const fp_reg c2 = fp_lin_at(&L[lc + 2], u, v), c3 = fp_lin_at(&L[lc + 3], u, v);
+            uint8_t *px;
+            uint32_t *zb;
+            __m128i c01, c23;
+            int j;
+            if (n >= FP_SIMD_MIN_SPAN_LINEAR) {
+                s.x = r[i].x; s.y = r[i].y; s.n = n;
+                s.z = z;
+                s.lin[lc] = c0; s.lin[lc + 1] = c1; s.lin[lc + 2] = c2; s.lin[lc + 3] = c3;
+                if (lq >= 0) s.lin[lq] = q;
+                vec(fb, t, &s);
+                continue;
+            }
+            px = fb->color + (size_t)r[i].y * fb->stride + 4 * (size_t)r[i].x;
+            zb = fb->depth + (size_t)r[i].y * fb->dstride + (size_t)r[i].x;
+            c01 = _mm_set_epi64x((long long)c1, (long long)c0);
+            c23 = _mm_set_epi64x((long long)c3, (long long)c2);
+            covered += (uint32_t)n;
+            written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
+            for (j = 1; j < n; j++) {
+                z += dz;
+                q += dq;
+                c01 = _mm_add_epi64(c01, d01);
+                c23 = _mm_add_epi64(c23, d23);
+                px += 4;
+                zb++;
+                written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
+            }
+        }
+        t->st.depth_rejected += covered - written;
+        t->st.written += written;
+    }
+}
+
+#define SIMD_RUNS(name, persp, dm)                                            \
+    static void NAME(SPAN_NAME(name), runs)(const fp_fb *fb, fp_tri *t,       \
+                                            const fp_run *r, int nr)          \
+    {                                                                         \
+        runs_linear(fb, t, r, nr, persp, dm, SPAN_NAME(name),                 \
+                    NAME(SPAN_NAME(name), vec));                              \
+    }
+
 SIMD_SPAN(span_flat_zless,          FP_SK_FLAT,      0, FP_DM_LESS, 0)
 SIMD_SPAN(span_flat_noz,            FP_SK_FLAT,      0, FP_DM_OFF,  0)
 SIMD_SPAN(span_linear_affine_zless, FP_SK_LINEAR,    0, FP_DM_LESS, 0)
@@ -573,17 +657,23 @@ SIMD_SPAN(span_linear_persp_noz,    FP_SK_LINEAR,    1, FP_DM_OFF,  0)
 SIMD_SPAN(span_phong_zless,         FP_SK_PHONG,    -1, FP_DM_LESS, 0)
 SIMD_SPAN(span_fast_folded_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, 3)
 SIMD_SPAN(span_fast_lights_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, -1)
+SIMD_RUNS(span_linear_affine_zless, 0, FP_DM_LESS)
+SIMD_RUNS(span_linear_persp_zless,  1, FP_DM_LESS)
+SIMD_RUNS(span_linear_affine_noz,   0, FP_DM_OFF)
+SIMD_RUNS(span_linear_persp_noz,    1, FP_DM_OFF)
 
 #define ENTRY(kind, persp, dm, lights, fn, name) \
-    { kind, persp, dm, lights, SPAN_NAME(fn), name }   /* the scalar twin's name */
+    { kind, persp, dm, lights, SPAN_NAME(fn), name, NULL }   /* the scalar twin's name */
+#define ENTRY_RUNS(kind, persp, dm, lights, fn, name) \
+    { kind, persp, dm, lights, SPAN_NAME(fn), name, NAME(SPAN_NAME(fn), runs) }
 
 const fp_span_entry NAME(fp_span_table, FP_SIMD_SFX)[] = {
     ENTRY(FP_SK_FLAT,      -1, FP_DM_LESS, -1, span_flat_zless,          "flat_zless"),
     ENTRY(FP_SK_FLAT,      -1, FP_DM_OFF,  -1, span_flat_noz,            "flat_noz"),
-    ENTRY(FP_SK_LINEAR,     0, FP_DM_LESS, -1, span_linear_affine_zless, "linear_affine_zless"),
-    ENTRY(FP_SK_LINEAR,     1, FP_DM_LESS, -1, span_linear_persp_zless,  "linear_persp_zless"),
-    ENTRY(FP_SK_LINEAR,     0, FP_DM_OFF,  -1, span_linear_affine_noz,   "linear_affine_noz"),
-    ENTRY(FP_SK_LINEAR,     1, FP_DM_OFF,  -1, span_linear_persp_noz,    "linear_persp_noz"),
+    ENTRY_RUNS(FP_SK_LINEAR, 0, FP_DM_LESS, -1, span_linear_affine_zless, "linear_affine_zless"),
+    ENTRY_RUNS(FP_SK_LINEAR, 1, FP_DM_LESS, -1, span_linear_persp_zless,  "linear_persp_zless"),
+    ENTRY_RUNS(FP_SK_LINEAR, 0, FP_DM_OFF,  -1, span_linear_affine_noz,   "linear_affine_noz"),
+    ENTRY_RUNS(FP_SK_LINEAR, 1, FP_DM_OFF,  -1, span_linear_persp_noz,    "linear_persp_noz"),
     ENTRY(FP_SK_PHONG,     -1, FP_DM_LESS, -1, span_phong_zless,         "phong_zless"),
     ENTRY(FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, span_fast_folded_zless,   "fastphong_folded_zless"),
     ENTRY(FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, span_fast_lights_zless,   "fastphong_lights_zless"),

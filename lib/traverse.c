@@ -65,7 +65,9 @@
  * pipeline.c, repeats exactly these operations on the paper's X_ref and X
  * registers; here only the edge functions follow the reference, and each
  * row's covered run goes to the span function as one span in +x, with the
- * attribute registers moved to its first pixel: see fp_walk).
+ * attribute registers moved to its first pixel: see fp_walk; or, when the
+ * span function has a batch form, fp_tri.runs, the runs of up to
+ * FP_WALK_RUNS rows go to it in one call, and it makes the registers).
  *
  * Positions known to be outside are not evaluated twice: a candidate that
  * failed bounds the scan of the next row, and a walk bounds the scan behind
@@ -114,11 +116,19 @@ typedef struct fp_walk {
                                   the triangle's, set once by walk_init (no
                                   span function writes them), the rest per
                                   span by emit_span */
+    fp_run *runs;              /* batch: the runs held (in the fp_walkq) */
+    int nruns;
 } fp_walk;
+
+/* Runs held for a batch span function (fp_tri.runs) before it is called:
+ * a triangle of the shared meshes has a few rows, a larger one hands its
+ * rows on in groups of this many. */
+#define FP_WALK_RUNS 32
 
 typedef struct fp_walkq {
     fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];
     fp_span s;
+    fp_run runs[FP_WALK_RUNS];
 } fp_walkq;
 
 #if defined(__GNUC__)
@@ -129,16 +139,20 @@ typedef struct fp_walkq {
 
 /* The start: edge functions at (xr, y), quadratics at (ox, y). */
 static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, fp_tri *t,
-                                     int xr, int y, int dy, int model)
+                                     int xr, int y, int dy, int model, const int batch)
 {
     int64_t u = xr - t->ox, v = y - t->oy;
     int k;
     w->qf = q->qf; w->qx = q->qx; w->qy = q->qy;
     w->s = &q->s;
-    q->s.dir = 1;
-    q->s.dz = t->z.dx;
-    for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
-    for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
+    w->runs = q->runs;
+    w->nruns = 0;
+    if (!batch) {
+        q->s.dir = 1;
+        q->s.dz = t->z.dx;
+        for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
+        for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
+    }
     w->ctx = ctx; w->t = t; w->pm = model ? ctx->pm : NULL;
     w->cnt.covered = w->cnt.visited = w->cnt.visited_outside = w->cnt.rows = 0;
     w->cnt.vertical_moves = w->cnt.horizontal_moves = w->cnt.ref_outside = 0;
@@ -232,6 +246,28 @@ static FP_TRAV_INLINE void emit_span(fp_walk *w, int x, int n)
         s->qd[k] = fp_quad_span_d(fx, &t->quad[k], 1);
     }
     t->span(&w->ctx->fb, t, s);
+}
+
+/* The runs held so far to the batch span function. */
+static FP_TRAV_INLINE void flush_runs(fp_walk *w)
+{
+    if (w->nruns) w->t->runs(&w->ctx->fb, w->t, w->runs, w->nruns);
+    w->nruns = 0;
+}
+
+/* The n covered pixels of the row from x on: to the span function now,
+ * or (batch) held for the batch span function, which makes the registers
+ * itself. */
+static FP_TRAV_INLINE void emit_run(fp_walk *w, int x, int n, const int batch)
+{
+    if (batch) {
+        fp_run *r = &w->runs[w->nruns++];
+        w->cnt.covered += (uint32_t)n;
+        r->x = x; r->y = w->y; r->n = n;
+        if (w->nruns == FP_WALK_RUNS) flush_runs(w);
+    } else {
+        emit_span(w, x, n);
+    }
 }
 
 /* Direction determinator (paper Fig. 6), for a traversal moving dy. */
@@ -362,14 +398,14 @@ static FP_TRAV_INLINE int start_column(const fp_tri *t, int paper, int *dy)
 }
 
 static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int paper,
-                                        const int model)
+                                        const int model, const int batch)
 {
     fp_walk w;
     fp_walkq q;
     int dy, xr = start_column(t, paper, &dy), yend = dy < 0 ? t->y0 : t->y1;
     int known = 0, known_in = 0;           /* reference already checked? */
 
-    walk_init(&w, &q, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy, model);
+    walk_init(&w, &q, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy, model, batch);
     for (;;) {
         int in, row = 1, next = w.y != yend, cand_in = 0, d = DIR_NONE, sl = 0, sr = 0;
         w.cnt.rows++;
@@ -394,7 +430,7 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
                 sl = scan(&w, -1, model);
                 sr = scan(&w, 1, model);
             }
-            emit_span(&w, sl, sr - sl + 1);
+            emit_run(&w, sl, sr - sl + 1, batch);
         }
         if (!next) break;
 
@@ -413,28 +449,34 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
         }
         vmove(&w, model);
     }
+    if (batch) flush_runs(&w);
     walk_end(&w, model);
 }
 
-/* Each traversal in two instantiations: with the cycle model, and without
- * it (no model calls, the counts in registers). */
+/* Each traversal in three instantiations: with the cycle model, and
+ * without it (no model calls, the counts in registers) handing each row
+ * to the span function, or the rows in batches to its batch form when it
+ * has one (fp_tri.runs; the same pixels, the pixels of one triangle being
+ * distinct). */
 void fp_traverse_cwh(fp_context *ctx, fp_tri *t)
 {
-    if (ctx->pm) traverse_ref(ctx, t, 1, 1);
-    else traverse_ref(ctx, t, 1, 0);
+    if (ctx->pm) traverse_ref(ctx, t, 1, 1, 0);
+    else if (t->runs) traverse_ref(ctx, t, 1, 0, 1);
+    else traverse_ref(ctx, t, 1, 0, 0);
 }
 
 void fp_traverse_pineda(fp_context *ctx, fp_tri *t)
 {
-    if (ctx->pm) traverse_ref(ctx, t, 0, 1);
-    else traverse_ref(ctx, t, 0, 0);
+    if (ctx->pm) traverse_ref(ctx, t, 0, 1, 0);
+    else if (t->runs) traverse_ref(ctx, t, 0, 0, 1);
+    else traverse_ref(ctx, t, 0, 0, 0);
 }
 
 void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
 {
     fp_walk w;
     fp_walkq q;
-    walk_init(&w, &q, ctx, t, t->x0, t->y0, 1, 1);   /* the box may be a tile's */
+    walk_init(&w, &q, ctx, t, t->x0, t->y0, 1, 1, 0);   /* the box may be a tile's */
     while (w.y <= t->y1) {
         fp_edges E = w.E;
         int x, run = 0, in_run = 0;

@@ -86,6 +86,16 @@ typedef struct fp_span {
 typedef void (*fp_span_fn)(const struct fp_fb *fb, struct fp_tri *t,
                            fp_span *s);
 
+/* A row's run of covered pixels for a batch span function: the n pixels
+ * from (x, y) on, in +x.  The batch function makes the registers at each
+ * run's first pixel itself, in closed form from the triangle's planes
+ * (fp_lin_at: the integers a span would be handed), and gives the pixels
+ * of fp_tri.span on the same runs: it is that function's batch form. */
+typedef struct fp_run { int x, y, n; } fp_run;
+
+typedef void (*fp_runs_fn)(const struct fp_fb *fb, struct fp_tri *t,
+                           const fp_run *r, int nr);
+
 /* fp_tri.wide: a register of the kind may lie outside +-2^50 somewhere in
  * the box (the SIMD spans then convert registers to double in two exact
  * parts; inside the range one integer addition does, span_simd.h). */
@@ -116,6 +126,8 @@ typedef struct fp_tri {
     int nlin, nquad;
     unsigned wide;         /* FP_WIDE_*: registers that may leave +-2^50 */
     fp_span_fn span;
+    fp_runs_fn runs;       /* span's batch form (the traversal then hands it
+                              the runs of several rows at once), or NULL */
     fp_triangle_stats st;
     fp_shade sh;
     fp_linreg lin[FP_MAX_LIN];

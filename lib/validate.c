@@ -143,7 +143,7 @@ void fp_validate(fp_context *ctx)
                                                               ctx->fast_paths), ctx->simd);
         }
         if (ctx->fb.frag) {   /* blending, alpha test or colour mask: fragment.c's span */
-            static const fp_span_entry fragment = { -1, -1, -1, -1, fp_fragment_span, "fragment" };
+            static const fp_span_entry fragment = { -1, -1, -1, -1, fp_fragment_span, "fragment", NULL };
             for (p = 0; p < 2; p++)
                 d->span[p][0] = d->span[p][1] = d->span_fallback[p] = &fragment;
         }
