@@ -564,13 +564,40 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
             NAME(SPAN_NAME(name), vec)(fb, t, s);                             \
     }
 
+/* Two linear registers (value, increments in x and y as int64 lanes, and
+ * the increments' high halves) at local (u, v), 0 <= u, v < 2^32, modulo
+ * 2^64 as fp_lin_at: d u = lo(d) u + 2^32 (hi(d) u), of which pmuludq
+ * gives both products exactly. */
+typedef struct lin2 { __m128i v, dx, dy, dxh, dyh; } lin2;
+
+static inline lin2 lin2_load(const fp_linreg *a, const fp_linreg *b)
+{
+    lin2 p;
+    p.v = _mm_set_epi64x((long long)b->v, (long long)a->v);
+    p.dx = _mm_set_epi64x((long long)b->dx, (long long)a->dx);
+    p.dy = _mm_set_epi64x((long long)b->dy, (long long)a->dy);
+    p.dxh = _mm_srli_epi64(p.dx, 32);
+    p.dyh = _mm_srli_epi64(p.dy, 32);
+    return p;
+}
+
+static inline __m128i lin2_at(const lin2 *p, __m128i u, __m128i v)
+{
+    __m128i xu = _mm_add_epi64(_mm_mul_epu32(p->dx, u),
+                               _mm_slli_epi64(_mm_mul_epu32(p->dxh, u), 32));
+    __m128i yv = _mm_add_epi64(_mm_mul_epu32(p->dy, v),
+                               _mm_slli_epi64(_mm_mul_epu32(p->dyh, v), 32));
+    return _mm_add_epi64(p->v, _mm_add_epi64(xu, yv));
+}
+
 /* The batch form of a linear span (fp_runs_fn, tri.h): per run, the
- * registers at its first pixel in closed form (fp_lin_at, the integers
- * the traversal would hand the span), then the pixels as the span draws
- * them: a run under FP_SIMD_MIN_SPAN_LINEAR pixels one at a time
- * (span_short.h's short_pixel, its increments loaded once per batch), a
- * longer one through the vector path.  With a write counter, or registers
- * that may leave +-2^50, each run goes to the span function itself. */
+ * registers at its first pixel in closed form (lin2_at, the integers
+ * fp_lin_at gives the traversal's spans: u, v >= 0 as the local origin is
+ * the box's corner), then the pixels as the span draws them: a run under
+ * FP_SIMD_MIN_SPAN_LINEAR pixels one at a time (span_short.h's
+ * short_pixel, its increments loaded once per batch), a longer one
+ * through the vector path.  With a write counter, or registers that may
+ * leave +-2^50, each run goes to the span function itself. */
 static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run *r, int nr,
                                        const int persp, const int dm, fp_span_fn span,
                                        fp_span_fn vec)
@@ -596,40 +623,41 @@ static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run 
     for (k = 0; k < 4; k++) s.dlin[lc + k] = L[lc + k].dx;
     if (lq >= 0) s.dlin[lq] = L[lq].dx;
     {
-        const __m128i d01 = _mm_set_epi64x((long long)L[lc + 1].dx, (long long)L[lc].dx);
-        const __m128i d23 = _mm_set_epi64x((long long)L[lc + 3].dx, (long long)L[lc + 2].dx);
+        /* colour channels 0, 1 and 2, 3; depth and q (q's lane unused when
+         * affine) */
+        const lin2 p01 = lin2_load(&L[lc], &L[lc + 1]), p23 = lin2_load(&L[lc + 2], &L[lc + 3]);
+        const lin2 pzq = lin2_load(&t->z, lq >= 0 ? &L[lq] : &t->z);
         const fp_reg dz = t->z.dx, dq = lq >= 0 ? L[lq].dx : 0;
         const uint32_t zlo = t->zlo, zhi = t->zhi;
         uint32_t written = 0, covered = 0;
         for (i = 0; i < nr; i++) {
             const int n = r[i].n;
-            const int64_t u = r[i].x - ox, v = r[i].y - oy;
-            fp_reg z = fp_lin_at(&t->z, u, v), q = lq >= 0 ? fp_lin_at(&L[lq], u, v) : 0;
-            const fp_reg c0 = fp_lin_at(&L[lc], u, v), c1 = fp_lin_at(&L[lc + 1], u, v);
-            const fp_reg c2 = fp_lin_at(&L[lc + 2], u, v), c3 = fp_lin_at(&L[lc + 3], u, v);
+            const __m128i u = _mm_set1_epi64x(r[i].x - ox), v = _mm_set1_epi64x(r[i].y - oy);
+            __m128i c01 = lin2_at(&p01, u, v), c23 = lin2_at(&p23, u, v);
+            const __m128i zq = lin2_at(&pzq, u, v);
+            fp_reg z = (fp_reg)_mm_cvtsi128_si64(zq);
+            fp_reg q = lq >= 0 ? (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(zq, zq)) : 0;
             uint8_t *px;
             uint32_t *zb;
-            __m128i c01, c23;
             int j;
             if (n >= FP_SIMD_MIN_SPAN_LINEAR) {
                 s.x = r[i].x; s.y = r[i].y; s.n = n;
                 s.z = z;
-                s.lin[lc] = c0; s.lin[lc + 1] = c1; s.lin[lc + 2] = c2; s.lin[lc + 3] = c3;
+                _mm_storeu_si128((__m128i *)(void *)&s.lin[lc], c01);
+                _mm_storeu_si128((__m128i *)(void *)&s.lin[lc + 2], c23);
                 if (lq >= 0) s.lin[lq] = q;
                 vec(fb, t, &s);
                 continue;
             }
             px = fb->color + (size_t)r[i].y * fb->stride + 4 * (size_t)r[i].x;
             zb = fb->depth + (size_t)r[i].y * fb->dstride + (size_t)r[i].x;
-            c01 = _mm_set_epi64x((long long)c1, (long long)c0);
-            c23 = _mm_set_epi64x((long long)c3, (long long)c2);
             covered += (uint32_t)n;
             written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
             for (j = 1; j < n; j++) {
                 z += dz;
                 q += dq;
-                c01 = _mm_add_epi64(c01, d01);
-                c23 = _mm_add_epi64(c23, d23);
+                c01 = _mm_add_epi64(c01, p01.dx);
+                c23 = _mm_add_epi64(c23, p23.dx);
                 px += 4;
                 zb++;
                 written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
