@@ -254,7 +254,7 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
             ? d->span[sh->persp][sh->kind == FP_SK_FASTPHONG ? (sh->nl > 0) : 0]
             : d->span_fallback[sh->persp];
         t->span = e->fn;
-        t->runs = e->runs;
+        t->runs = t->nquad ? NULL : e->runs;   /* the traversal's batch form has none */
     }
 }
 

@@ -106,6 +106,7 @@ typedef struct fp_walk {
                                   traverse_ref's instantiation without it) */
     fp_edges E;                /* at (xr, y) */
     int xr, y, dy;
+    int ystart;                /* the first row */
     int lim_lo, lim_hi;        /* known-outside bounds of the row */
     int steps;                 /* fp_scan_steps */
     fp_reg *qf, *qx, *qy;      /* the quadratics at (ox, y), in an fp_walkq
@@ -157,19 +158,32 @@ static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, f
     w->cnt.covered = w->cnt.visited = w->cnt.visited_outside = w->cnt.rows = 0;
     w->cnt.vertical_moves = w->cnt.horizontal_moves = w->cnt.ref_outside = 0;
     w->xr = xr; w->y = y; w->dy = dy;
+    w->ystart = y;
     w->lim_lo = t->x0 - 1;
     w->lim_hi = t->x1 + 1;
     w->steps = fp_scan_steps;
     for (k = 0; k < 3; k++) w->E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
-    for (k = 0; k < t->nquad; k++)
-        fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
+    if (!batch)   /* a batch span function's triangle is linear: no quadratics */
+        for (k = 0; k < t->nquad; k++)
+            fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
     if (w->pm) fp_pm_begin(w->pm, t, xr, y);
 }
 
-/* The end: the counts into t->st, then the model's drain. */
+/* The end: the counts into t->st, then the model's drain.  Without the
+ * model three counts are not kept but derived here: every row but the
+ * last ends with a vertical move, so there were |y - ystart| of them and
+ * one more row; and a position found inside is a covered pixel (the
+ * reference's, the candidate's, which is the next row's reference, and a
+ * scan's or a walk's steps inside all lie in their row's run), visited
+ * once, so the visits are the covered pixels and the ones outside. */
 static FP_TRAV_INLINE void walk_end(fp_walk *w, const int model)
 {
     fp_triangle_stats *st = &w->t->st;
+    if (!model) {
+        w->cnt.vertical_moves = (uint32_t)((w->y - w->ystart) * w->dy);
+        w->cnt.rows = w->cnt.vertical_moves + 1;
+        w->cnt.visited = w->cnt.covered + w->cnt.visited_outside;
+    }
     st->covered += w->cnt.covered;
     st->visited += w->cnt.visited;
     st->visited_outside += w->cnt.visited_outside;
@@ -180,11 +194,12 @@ static FP_TRAV_INLINE void walk_end(fp_walk *w, const int model)
     if (model && w->pm) fp_pm_end(w->pm, st);
 }
 
-/* The boundary check of one position, counted as a visit. */
-static FP_TRAV_INLINE int visit(fp_walk *w, const fp_edges *E)
+/* The boundary check of one position, counted as a visit (without the
+ * model only the visits outside: walk_end). */
+static FP_TRAV_INLINE int visit(fp_walk *w, const fp_edges *E, const int model)
 {
     int in = fp_bc_inside(E);
-    w->cnt.visited++;
+    if (model) w->cnt.visited++;
     if (!in) w->cnt.visited_outside++;
     return in;
 }
@@ -194,7 +209,7 @@ static FP_TRAV_INLINE int step_visit(fp_walk *w, fp_edges *E, int dir, const int
 {
     int in;
     fp_bc_step_x(E, w->t->ex, dir);
-    in = visit(w, E);
+    in = visit(w, E, model);
     if (model && w->pm) fp_pm_step(w->pm, dir, in);
     return in;
 }
@@ -210,21 +225,22 @@ static FP_TRAV_INLINE void hmove(fp_walk *w, int x, const int model)
 
 /* Vertical move: X_ref = X_ref +- dX_y (eq. 4/5 in y).  vmove_dir is
  * inlined with a constant dy, so its loops carry no branch. */
-static FP_TRAV_INLINE void vmove_dir(fp_walk *w, int dy, const int model)
+static FP_TRAV_INLINE void vmove_dir(fp_walk *w, int dy, const int model, const int batch)
 {
     const fp_tri *t = w->t;
     int k;
     fp_bc_step_y(&w->E, t->ey, dy);
-    for (k = 0; k < t->nquad; k++)
-        fp_quad_step_y(&w->qf[k], &w->qx[k], &w->qy[k], &t->quad[k], dy);
+    if (!batch)   /* no quadratics (walk_init) */
+        for (k = 0; k < t->nquad; k++)
+            fp_quad_step_y(&w->qf[k], &w->qx[k], &w->qy[k], &t->quad[k], dy);
     w->y += dy;
-    w->cnt.vertical_moves++;
+    if (model) w->cnt.vertical_moves++;   /* else walk_end */
     if (model && w->pm) fp_pm_vmove(w->pm, dy);
 }
 
-static FP_TRAV_INLINE void vmove(fp_walk *w, const int model)
+static FP_TRAV_INLINE void vmove(fp_walk *w, const int model, const int batch)
 {
-    if (w->dy > 0) vmove_dir(w, 1, model); else vmove_dir(w, -1, model);
+    if (w->dy > 0) vmove_dir(w, 1, model, batch); else vmove_dir(w, -1, model, batch);
 }
 
 /* Hand the n covered pixels of the row from x on (in +x) to the span
@@ -272,23 +288,33 @@ static FP_TRAV_INLINE void emit_run(fp_walk *w, int x, int n, const int batch)
 
 /* Direction determinator (paper Fig. 6), for a traversal moving dy. */
 enum { DIR_NONE = 0, DIR_END = 2 };
+/* Edge k of the determinator, in the order of the paper's checks: 0 to
+ * go on to the next edge, else the result plus one. */
+static FP_TRAV_INLINE int det_edge(const fp_tri *t, const fp_edges *E, const int k, int dy,
+                                   int *d)
+{
+    int s;
+    if (E->e[k] >= 0) return 0;
+    if (t->ex[k] == 0) {
+        /* horizontal edge: passed (it only gets more negative) -> end;
+         * not reached yet (a start row on an excluded edge) -> this
+         * row is empty */
+        if ((t->ey[k] > 0) != (dy > 0)) return DIR_END + 1;
+        return DIR_NONE + 1;
+    }
+    s = t->ex[k] > 0 ? 1 : -1;
+    if (*d == DIR_NONE) *d = s;
+    else if (*d != s) return DIR_NONE + 1;      /* outside on both sides */
+    return 0;
+}
+
+/* The three edges written out (a loop's counter costs as much as a check). */
 static FP_TRAV_INLINE int determinator(const fp_tri *t, const fp_edges *E, int dy)
 {
-    int k, d = DIR_NONE;
-    for (k = 0; k < 3; k++) {
-        int s;
-        if (E->e[k] >= 0) continue;
-        if (t->ex[k] == 0) {
-            /* horizontal edge: passed (it only gets more negative) -> end;
-             * not reached yet (a start row on an excluded edge) -> this
-             * row is empty */
-            if ((t->ey[k] > 0) != (dy > 0)) return DIR_END;
-            return DIR_NONE;
-        }
-        s = t->ex[k] > 0 ? 1 : -1;
-        if (d == DIR_NONE) d = s;
-        else if (d != s) return DIR_NONE;      /* outside on both sides */
-    }
+    int d = DIR_NONE, r;
+    if ((r = det_edge(t, E, 0, dy, &d)) != 0) return r - 1;
+    if ((r = det_edge(t, E, 1, dy, &d)) != 0) return r - 1;
+    if ((r = det_edge(t, E, 2, dy, &d)) != 0) return r - 1;
     return d;
 }
 
@@ -370,7 +396,7 @@ static FP_TRAV_INLINE int scan(fp_walk *w, int dir, const int model)
         out = m < room - n;
         n += (int)m;
     }
-    w->cnt.visited += (uint32_t)(n + out);
+    if (model) w->cnt.visited += (uint32_t)(n + out);   /* else walk_end */
     w->cnt.visited_outside += (uint32_t)out;
     return w->xr + dir * n;
 }
@@ -408,9 +434,9 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
     walk_init(&w, &q, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy, model, batch);
     for (;;) {
         int in, row = 1, next = w.y != yend, cand_in = 0, d = DIR_NONE, sl = 0, sr = 0;
-        w.cnt.rows++;
+        if (model) w.cnt.rows++;   /* else walk_end */
         if (model && w.pm) fp_pm_row(w.pm);
-        in = known ? known_in : visit(&w, &w.E);
+        in = known ? known_in : visit(&w, &w.E, model);
         if (model && w.pm) fp_pm_ref(w.pm, in, !known);
         if (!in && (row = walk_row(&w, model)) < 0) break;
         if (next) {
@@ -418,7 +444,7 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
              * that the scan ends on the side the reference will move to */
             fp_edges C = w.E;
             fp_bc_step_y(&C, t->ey, dy);
-            cand_in = visit(&w, &C);
+            cand_in = visit(&w, &C, model);
             if (model && w.pm) fp_pm_candidate(w.pm);
             if (!cand_in) d = determinator(t, &C, dy);
         }
@@ -447,7 +473,7 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
                 known = 0;
             }
         }
-        vmove(&w, model);
+        vmove(&w, model, batch);
     }
     if (batch) flush_runs(&w);
     walk_end(&w, model);
@@ -485,7 +511,7 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
         for (x = t->x0; x <= t->x1 + 1; x++) {
             int in = 0;
             if (x <= t->x1) {
-                in = visit(&w, &E);
+                in = visit(&w, &E, 1);
                 if (w.pm) {
                     if (x == t->x0) fp_pm_ref(w.pm, in, 1);
                     else fp_pm_step(w.pm, 1, in);
@@ -499,7 +525,7 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
             }
         }
         if (w.y == t->y1) break;
-        vmove(&w, 1);
+        vmove(&w, 1, 0);
     }
     walk_end(&w, 1);
 }

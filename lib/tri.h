@@ -127,7 +127,8 @@ typedef struct fp_tri {
     unsigned wide;         /* FP_WIDE_*: registers that may leave +-2^50 */
     fp_span_fn span;
     fp_runs_fn runs;       /* span's batch form (the traversal then hands it
-                              the runs of several rows at once), or NULL */
+                              the runs of several rows at once), or NULL;
+                              only on a triangle without quadratics */
     fp_triangle_stats st;
     fp_shade sh;
     fp_linreg lin[FP_MAX_LIN];
