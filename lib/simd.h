@@ -12,7 +12,9 @@
  *
  * The SIMD spans cover flat (depth LESS, no depth), linear (Gouraud or
  * unlit smooth, affine and perspective, LESS and no depth), exact Phong
- * (LESS) and fast Phong (folded and per-pixel lights, LESS).  They hand a
+ * (LESS) and fast Phong (folded and per-pixel lights, LESS); the linear
+ * ones also have a batch form (fp_span_entry.runs, tri.h's fp_runs_fn),
+ * handed the row runs of several rows of a triangle at once.  They hand a
  * span to the scalar generic function (same pixels) when the state needs
  * what they leave out: the statistics write counter, colour material,
  * spot lights or a local viewer (exact Phong).  Per-fragment operations

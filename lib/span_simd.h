@@ -607,9 +607,9 @@ static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run 
     const int ox = t->ox, oy = t->oy;
     fp_span s;
     int i, k;
-    s.dir = 1;
-    s.dz = t->z.dx;
     if (fb->counter || (t->wide & FP_WIDE_LIN)) {
+        s.dir = 1;
+        s.dz = t->z.dx;
         for (k = 0; k < t->nlin; k++) s.dlin[k] = L[k].dx;
         for (i = 0; i < nr; i++) {
             const int64_t u = r[i].x - ox, v = r[i].y - oy;
@@ -620,8 +620,6 @@ static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run 
         }
         return;
     }
-    for (k = 0; k < 4; k++) s.dlin[lc + k] = L[lc + k].dx;
-    if (lq >= 0) s.dlin[lq] = L[lq].dx;
     {
         /* colour channels 0, 1 and 2, 3; depth and q (q's lane unused when
          * affine) */
@@ -641,8 +639,10 @@ static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run 
             uint32_t *zb;
             int j;
             if (n >= FP_SIMD_MIN_SPAN_LINEAR) {
-                s.x = r[i].x; s.y = r[i].y; s.n = n;
-                s.z = z;
+                s.x = r[i].x; s.y = r[i].y; s.n = n; s.dir = 1;
+                s.z = z; s.dz = dz;
+                for (k = 0; k < 4; k++) s.dlin[lc + k] = L[lc + k].dx;
+                if (lq >= 0) s.dlin[lq] = dq;
                 _mm_storeu_si128((__m128i *)(void *)&s.lin[lc], c01);
                 _mm_storeu_si128((__m128i *)(void *)&s.lin[lc + 2], c23);
                 if (lq >= 0) s.lin[lq] = q;

@@ -430,6 +430,7 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
     fp_walkq q;
     int dy, xr = start_column(t, paper, &dy), yend = dy < 0 ? t->y0 : t->y1;
     int known = 0, known_in = 0;           /* reference already checked? */
+    const int box_lo = t->x0 - 1, box_hi = t->x1 + 1;   /* a row's bounds */
 
     walk_init(&w, &q, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy, model, batch);
     for (;;) {
@@ -461,8 +462,8 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
         if (!next) break;
 
         /* horizontal move (the paper's traversal only), vertical move */
-        w.lim_lo = t->x0 - 1;
-        w.lim_hi = t->x1 + 1;
+        w.lim_lo = box_lo;
+        w.lim_hi = box_hi;
         known = 1; known_in = cand_in;
         if (!cand_in) {
             int target = d > 0 ? sr : sl;
