@@ -239,12 +239,23 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
      * polynomial, congruent to the register modulo 2^64 and below 2^63,
      * is the register's value at every pixel of the box */
     {
-        double U = t->x1 - t->x0, V = t->y1 - t->y0;
-        for (k = 0; k < t->nlin; k++) {
-            const fp_linreg *r = &t->lin[k];
-            double b = fabs((double)(int64_t)r->v) + fabs((double)(int64_t)r->dx) * U +
-                       fabs((double)(int64_t)r->dy) * V;
-            if (!(b < 1125899906842624.0)) t->wide |= FP_WIDE_LIN;   /* 2^50 */
+        /* First in integers: when the box is under 2^13 pixels a side and
+         * every origin value and increment lies in [-2^35, 2^35) (each
+         * plus 2^35 is below 2^36), the bound below is under
+         * 2^35 (1 + 2 (2^13 - 1)) < 2^50, in double as well: nothing to
+         * compute.  Otherwise the bound in double, register by register. */
+        const uint64_t h = (uint64_t)1 << 35;
+        uint64_t m = (uint64_t)((t->x1 - t->x0) | (t->y1 - t->y0)) << 23;   /* 2^13 -> bit 36 */
+        for (k = 0; k < t->nlin; k++)
+            m |= (t->lin[k].v + h) | (t->lin[k].dx + h) | (t->lin[k].dy + h);
+        if (m >> 36) {
+            double U = t->x1 - t->x0, V = t->y1 - t->y0;
+            for (k = 0; k < t->nlin; k++) {
+                const fp_linreg *r = &t->lin[k];
+                double b = fabs((double)(int64_t)r->v) + fabs((double)(int64_t)r->dx) * U +
+                           fabs((double)(int64_t)r->dy) * V;
+                if (!(b < 1125899906842624.0)) t->wide |= FP_WIDE_LIN;   /* 2^50 */
+            }
         }
     }
     /* chosen at validate: the state's span, or the exact-Phong span for a

@@ -52,6 +52,14 @@ void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
 }
 
 #ifdef FP_SETUP_SSE2
+/* The triangle's shared plane geometry in both lanes, made once for all
+ * its pairs (t's fields are not reloaded per pair);
+ * sc = 2^frac. */
+typedef struct geom2 {
+    __m128d gd1x, gd1y, gd2x, gd2y, det, gua, gva, sc;
+    fp_reg ua, va;
+} geom2;
+
 /* Two planes of fp_setup_plane in the two lanes of SSE2 doubles: the same
  * IEEE operations in the same order per lane, and fp_fix's rounding as
  * fp_rint's below 2^51: s + 1.5 * 2^52 rounds s to an integer k, and that
@@ -59,20 +67,17 @@ void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
  * spans' int64 -> double).  A NaN gives 0, as fp_fix.  Returns 0 without
  * writing when a value reaches 2^51 (then fp_fix's clamps and llrint
  * decide, in the scalar code). */
-static int plane2(const fp_tri *t, const double *a0, const double *a1, const double *a2,
-                  int frac, fp_linreg *out)
+static int plane2(const geom2 *G, const double *a0, const double *a1, const double *a2,
+                  fp_linreg *out)
 {
     const __m128d A0 = _mm_loadu_pd(a0), A1 = _mm_loadu_pd(a1), A2 = _mm_loadu_pd(a2);
     const __m128d d1 = _mm_sub_pd(A1, A0), d2 = _mm_sub_pd(A2, A0);
-    const __m128d det = _mm_set1_pd(t->gdet), sc = _mm_set1_pd(fp_pow2(frac));
+    const __m128d det = G->det, sc = G->sc;
     const __m128d magic = _mm_set1_pd(6755399441055744.0), lim = _mm_set1_pd(2251799813685248.0);
     const __m128d sign = _mm_set1_pd(-0.0);
-    __m128d gx = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(d1, _mm_set1_pd(t->gd2y)),
-                                       _mm_mul_pd(d2, _mm_set1_pd(t->gd1y))), det);
-    __m128d gy = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(d2, _mm_set1_pd(t->gd1x)),
-                                       _mm_mul_pd(d1, _mm_set1_pd(t->gd2x))), det);
-    __m128d val = _mm_add_pd(_mm_add_pd(A0, _mm_mul_pd(gx, _mm_set1_pd(t->gua))),
-                             _mm_mul_pd(gy, _mm_set1_pd(t->gva)));
+    __m128d gx = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(d1, G->gd2y), _mm_mul_pd(d2, G->gd1y)), det);
+    __m128d gy = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(d2, G->gd1x), _mm_mul_pd(d1, G->gd2x)), det);
+    __m128d val = _mm_add_pd(_mm_add_pd(A0, _mm_mul_pd(gx, G->gua)), _mm_mul_pd(gy, G->gva));
     const __m128d sx = _mm_mul_pd(gx, sc), sy = _mm_mul_pd(gy, sc), sv = _mm_mul_pd(val, sc);
     const __m128d big = _mm_or_pd(_mm_or_pd(_mm_cmpge_pd(_mm_andnot_pd(sign, sx), lim),
                                             _mm_cmpge_pd(_mm_andnot_pd(sign, sy), lim)),
@@ -93,9 +98,9 @@ static int plane2(const fp_tri *t, const double *a0, const double *a1, const dou
     dy0 = (fp_reg)_mm_cvtsi128_si64(ky); dy1 = (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(ky, ky));
     v0 = (fp_reg)_mm_cvtsi128_si64(kv);  v1 = (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(kv, kv));
     out[0].dx = dx0; out[0].dy = dy0;
-    out[0].v = v0 - dx0 * (fp_reg)t->ua - dy0 * (fp_reg)t->va;
+    out[0].v = v0 - dx0 * G->ua - dy0 * G->va;
     out[1].dx = dx1; out[1].dy = dy1;
-    out[1].v = v1 - dx1 * (fp_reg)t->ua - dy1 * (fp_reg)t->va;
+    out[1].v = v1 - dx1 * G->ua - dy1 * G->va;
     return 1;
 }
 #endif
@@ -105,8 +110,16 @@ void fp_setup_planes(const fp_tri *t, int n, const double *a0, const double *a1,
 {
     int k = 0;
 #ifdef FP_SETUP_SSE2
+    geom2 G;
+    if (n > 1) {
+        G.gd1x = _mm_set1_pd(t->gd1x); G.gd1y = _mm_set1_pd(t->gd1y);
+        G.gd2x = _mm_set1_pd(t->gd2x); G.gd2y = _mm_set1_pd(t->gd2y);
+        G.det = _mm_set1_pd(t->gdet); G.sc = _mm_set1_pd(fp_pow2(frac));
+        G.gua = _mm_set1_pd(t->gua); G.gva = _mm_set1_pd(t->gva);
+        G.ua = (fp_reg)t->ua; G.va = (fp_reg)t->va;
+    }
     for (; k + 1 < n; k += 2)
-        if (!plane2(t, a0 + k, a1 + k, a2 + k, frac, out + k)) {
+        if (!plane2(&G, a0 + k, a1 + k, a2 + k, out + k)) {
             out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac);
             out[k + 1] = fp_setup_plane(t, a0[k + 1], a1[k + 1], a2[k + 1], frac);
         }
