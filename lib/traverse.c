@@ -321,10 +321,10 @@ static FP_TRAV_INLINE int determinator(const fp_tri *t, const fp_edges *E, int d
 /* Reference outside: walk along the row with the determinator.  Returns 1
  * when a centre inside was found (the new reference), 0 when the row is
  * empty, -1 when the traversal has passed the end. */
-static FP_TRAV_INLINE int walk_row(fp_walk *w, const int model)
+static FP_TRAV_INLINE int walk_row(fp_walk *w, const int model, const int dy)
 {
     const fp_tri *t = w->t;
-    int x = w->xr, dw = determinator(t, &w->E, w->dy), row = 0;
+    int x = w->xr, dw = determinator(t, &w->E, dy), row = 0;
     fp_edges E = w->E;
     w->cnt.ref_outside++;
     if (dw == DIR_END) return -1;
@@ -333,7 +333,7 @@ static FP_TRAV_INLINE int walk_row(fp_walk *w, const int model)
         if (x + dw <= w->lim_lo || x + dw >= w->lim_hi) break;   /* known outside */
         x += dw;
         if (step_visit(w, &E, dw, model)) { row = 1; break; }
-        d2 = determinator(t, &E, w->dy);
+        d2 = determinator(t, &E, dy);
         if (d2 == DIR_END) return -1;
         if (d2 != dw) break;
     }
@@ -423,12 +423,14 @@ static FP_TRAV_INLINE int start_column(const fp_tri *t, int paper, int *dy)
     return xr;
 }
 
-static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int paper,
-                                        const int model, const int batch)
+/* The traversal from column xr of the first row in direction dy, a
+ * constant in each instantiation (traverse_ref). */
+static FP_TRAV_INLINE void traverse_dir(fp_context *ctx, fp_tri *t, int xr, const int dy,
+                                        const int paper, const int model, const int batch)
 {
     fp_walk w;
     fp_walkq q;
-    int dy, xr = start_column(t, paper, &dy), yend = dy < 0 ? t->y0 : t->y1;
+    const int yend = dy < 0 ? t->y0 : t->y1;
     int known = 0, known_in = 0;           /* reference already checked? */
     const int box_lo = t->x0 - 1, box_hi = t->x1 + 1;   /* a row's bounds */
 
@@ -439,7 +441,7 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
         if (model && w.pm) fp_pm_row(w.pm);
         in = known ? known_in : visit(&w, &w.E, model);
         if (model && w.pm) fp_pm_ref(w.pm, in, !known);
-        if (!in && (row = walk_row(&w, model)) < 0) break;
+        if (!in && (row = walk_row(&w, model, dy)) < 0) break;
         if (next) {
             /* candidate for the next row, checked before the scanline so
              * that the scan ends on the side the reference will move to */
@@ -474,10 +476,18 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
                 known = 0;
             }
         }
-        vmove(&w, model, batch);
+        vmove_dir(&w, dy, model, batch);
     }
     if (batch) flush_runs(&w);
     walk_end(&w, model);
+}
+
+static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int paper,
+                                        const int model, const int batch)
+{
+    int dy, xr = start_column(t, paper, &dy);
+    if (dy < 0) traverse_dir(ctx, t, xr, -1, paper, model, batch);
+    else traverse_dir(ctx, t, xr, 1, paper, model, batch);
 }
 
 /* Each traversal in three instantiations: with the cycle model, and
