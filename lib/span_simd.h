@@ -594,7 +594,7 @@ static inline __m128i lin2_at(const lin2 *p, __m128i u, __m128i v)
  * registers at its first pixel in closed form (lin2_at, the integers
  * fp_lin_at gives the traversal's spans: u, v >= 0 as the local origin is
  * the box's corner), then the pixels as the span draws them: a run under
- * FP_SIMD_MIN_SPAN_LINEAR pixels one at a time (span_short.h's
+ * FP_SIMD_MIN_RUN_LINEAR pixels one at a time (span_short.h's
  * short_pixel, its increments loaded once per batch), a longer one
  * through the vector path.  With a write counter, or registers that may
  * leave +-2^50, each run goes to the span function itself. */
@@ -638,7 +638,7 @@ static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run 
             uint8_t *px;
             uint32_t *zb;
             int j;
-            if (n >= FP_SIMD_MIN_SPAN_LINEAR) {
+            if (n >= FP_SIMD_MIN_RUN_LINEAR) {
                 s.x = r[i].x; s.y = r[i].y; s.n = n; s.dir = 1;
                 s.z = z; s.dz = dz;
                 for (k = 0; k < 4; k++) s.dlin[lc + k] = L[lc + k].dx;

@@ -210,6 +210,7 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
  * 195.7 M, 187.0 M, 186.2 M, 186.2 M), shaded ones under 2. */
 #define FP_SIMD_MIN_SPAN_FLAT 4
 #define FP_SIMD_MIN_SPAN_LINEAR 12
+#define FP_SIMD_MIN_RUN_LINEAR 12   /* the batch form's (span_avx2.c) */
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"
