@@ -239,20 +239,34 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
      * polynomial, congruent to the register modulo 2^64 and below 2^63,
      * is the register's value at every pixel of the box */
     {
-        double U = t->x1 - t->x0, V = t->y1 - t->y0;
-        for (k = 0; k < t->nlin; k++) {
-            const fp_linreg *r = &t->lin[k];
-            double b = fabs((double)(int64_t)r->v) + fabs((double)(int64_t)r->dx) * U +
-                       fabs((double)(int64_t)r->dy) * V;
-            if (!(b < 1125899906842624.0)) t->wide |= FP_WIDE_LIN;   /* 2^50 */
+        /* First in integers: when the box is under 2^13 pixels a side and
+         * every origin value and increment lies in [-2^35, 2^35) (each
+         * plus 2^35 is below 2^36), the bound below is under
+         * 2^35 (1 + 2 (2^13 - 1)) < 2^50, in double as well: nothing to
+         * compute.  Otherwise the bound in double, register by register. */
+        const uint64_t h = (uint64_t)1 << 35;
+        uint64_t m = (uint64_t)((t->x1 - t->x0) | (t->y1 - t->y0)) << 23;   /* 2^13 -> bit 36 */
+        for (k = 0; k < t->nlin; k++)
+            m |= (t->lin[k].v + h) | (t->lin[k].dx + h) | (t->lin[k].dy + h);
+        if (m >> 36) {
+            double U = t->x1 - t->x0, V = t->y1 - t->y0;
+            for (k = 0; k < t->nlin; k++) {
+                const fp_linreg *r = &t->lin[k];
+                double b = fabs((double)(int64_t)r->v) + fabs((double)(int64_t)r->dx) * U +
+                           fabs((double)(int64_t)r->dy) * V;
+                if (!(b < 1125899906842624.0)) t->wide |= FP_WIDE_LIN;   /* 2^50 */
+            }
         }
     }
     /* chosen at validate: the state's span, or the exact-Phong span for a
-     * fast-Phong triangle that falls back */
-    if (sh->kind == d->kind)
-        t->span = d->span[sh->persp][sh->kind == FP_SK_FASTPHONG ? (sh->nl > 0) : 0]->fn;
-    else
-        t->span = d->span_fallback[sh->persp]->fn;
+     * fast-Phong triangle that falls back; and its batch form */
+    {
+        const fp_span_entry *e = sh->kind == d->kind
+            ? d->span[sh->persp][sh->kind == FP_SK_FASTPHONG ? (sh->nl > 0) : 0]
+            : d->span_fallback[sh->persp];
+        t->span = e->fn;
+        t->runs = t->nquad ? NULL : e->runs;   /* the traversal's batch form has none */
+    }
 }
 
 /* ---- span functions -------------------------------------------------------
@@ -493,16 +507,16 @@ SPAN(span_generic,             -1,             -1, -1,        -1)
 
 
 static const fp_span_entry span_table[] = {
-    { FP_SK_FLAT,      -1, FP_DM_LESS, -1, fp_span_flat_zless,          "flat_zless" },
-    { FP_SK_FLAT,      -1, FP_DM_OFF,  -1, fp_span_flat_noz,            "flat_noz" },
-    { FP_SK_LINEAR,     0, FP_DM_LESS, -1, fp_span_linear_affine_zless, "linear_affine_zless" },
-    { FP_SK_LINEAR,     1, FP_DM_LESS, -1, fp_span_linear_persp_zless,  "linear_persp_zless" },
-    { FP_SK_LINEAR,     0, FP_DM_OFF,  -1, fp_span_linear_affine_noz,   "linear_affine_noz" },
-    { FP_SK_LINEAR,     1, FP_DM_OFF,  -1, fp_span_linear_persp_noz,    "linear_persp_noz" },
-    { FP_SK_PHONG,     -1, FP_DM_LESS, -1, fp_span_phong_zless,         "phong_zless" },
-    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, fp_span_fast_folded_zless,   "fastphong_folded_zless" },
-    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, fp_span_fast_lights_zless,   "fastphong_lights_zless" },
-    { -1,              -1, -1,         -1, fp_span_generic,             "generic" }
+    { FP_SK_FLAT,      -1, FP_DM_LESS, -1, fp_span_flat_zless,          "flat_zless", NULL },
+    { FP_SK_FLAT,      -1, FP_DM_OFF,  -1, fp_span_flat_noz,            "flat_noz", NULL },
+    { FP_SK_LINEAR,     0, FP_DM_LESS, -1, fp_span_linear_affine_zless, "linear_affine_zless", NULL },
+    { FP_SK_LINEAR,     1, FP_DM_LESS, -1, fp_span_linear_persp_zless,  "linear_persp_zless", NULL },
+    { FP_SK_LINEAR,     0, FP_DM_OFF,  -1, fp_span_linear_affine_noz,   "linear_affine_noz", NULL },
+    { FP_SK_LINEAR,     1, FP_DM_OFF,  -1, fp_span_linear_persp_noz,    "linear_persp_noz", NULL },
+    { FP_SK_PHONG,     -1, FP_DM_LESS, -1, fp_span_phong_zless,         "phong_zless", NULL },
+    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, fp_span_fast_folded_zless,   "fastphong_folded_zless", NULL },
+    { FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, fp_span_fast_lights_zless,   "fastphong_lights_zless", NULL },
+    { -1,              -1, -1,         -1, fp_span_generic,             "generic", NULL }
 };
 
 const fp_span_entry *fp_choose_span(int kind, int persp, int dm, int lights,

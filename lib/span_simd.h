@@ -693,6 +693,118 @@ static FP_SIMD_INLINE void NAME(gather_span, FP_SIMD_SFX)(const fp_fb *fb, fp_tr
             NAME(SPAN_NAME(name), vec)(fb, t, s);                             \
     }
 
+/* Two linear registers (value, increments in x and y as int64 lanes, and
+ * the increments' high halves) at local (u, v), 0 <= u, v < 2^32, modulo
+ * 2^64 as fp_lin_at: d u = lo(d) u + 2^32 (hi(d) u), of which pmuludq
+ * gives both products exactly. */
+typedef struct lin2 { __m128i v, dx, dy, dxh, dyh; } lin2;
+
+static inline lin2 lin2_load(const fp_linreg *a, const fp_linreg *b)
+{
+    lin2 p;
+    p.v = _mm_set_epi64x((long long)b->v, (long long)a->v);
+    p.dx = _mm_set_epi64x((long long)b->dx, (long long)a->dx);
+    p.dy = _mm_set_epi64x((long long)b->dy, (long long)a->dy);
+    p.dxh = _mm_srli_epi64(p.dx, 32);
+    p.dyh = _mm_srli_epi64(p.dy, 32);
+    return p;
+}
+
+static inline __m128i lin2_at(const lin2 *p, __m128i u, __m128i v)
+{
+    __m128i xu = _mm_add_epi64(_mm_mul_epu32(p->dx, u),
+                               _mm_slli_epi64(_mm_mul_epu32(p->dxh, u), 32));
+    __m128i yv = _mm_add_epi64(_mm_mul_epu32(p->dy, v),
+                               _mm_slli_epi64(_mm_mul_epu32(p->dyh, v), 32));
+    return _mm_add_epi64(p->v, _mm_add_epi64(xu, yv));
+}
+
+/* The batch form of a linear span (fp_runs_fn, tri.h): per run, the
+ * registers at its first pixel in closed form (lin2_at, the integers
+ * fp_lin_at gives the traversal's spans: u, v >= 0 as the local origin is
+ * the box's corner), then the pixels as the span draws them: a run under
+ * FP_SIMD_MIN_RUN_LINEAR pixels one at a time (span_short.h's
+ * short_pixel, its increments loaded once per batch), a longer one
+ * through the vector path.  With a write counter, or registers that may
+ * leave +-2^50, each run goes to the span function itself. */
+static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run *r, int nr,
+                                       const int persp, const int dm, fp_span_fn span,
+                                       fp_span_fn vec)
+{
+    const fp_linreg *L = t->lin;
+    const int lc = t->sh.lin_c, lq = persp ? t->sh.lin_q : -1;
+    const int ox = t->ox, oy = t->oy;
+    fp_span s;
+    int i, k;
+    if (fb->counter || (t->wide & FP_WIDE_LIN)) {
+        s.dir = 1;
+        s.dz = t->z.dx;
+        for (k = 0; k < t->nlin; k++) s.dlin[k] = L[k].dx;
+        for (i = 0; i < nr; i++) {
+            const int64_t u = r[i].x - ox, v = r[i].y - oy;
+            s.x = r[i].x; s.y = r[i].y; s.n = r[i].n;
+            s.z = fp_lin_at(&t->z, u, v);
+            for (k = 0; k < t->nlin; k++) s.lin[k] = fp_lin_at(&L[k], u, v);
+            span(fb, t, &s);
+        }
+        return;
+    }
+    {
+        /* colour channels 0, 1 and 2, 3; depth and q (q's lane unused when
+         * affine) */
+        const lin2 p01 = lin2_load(&L[lc], &L[lc + 1]), p23 = lin2_load(&L[lc + 2], &L[lc + 3]);
+        const lin2 pzq = lin2_load(&t->z, lq >= 0 ? &L[lq] : &t->z);
+        const fp_reg dz = t->z.dx, dq = lq >= 0 ? L[lq].dx : 0;
+        const uint32_t zlo = t->zlo, zhi = t->zhi;
+        uint32_t written = 0, covered = 0;
+        for (i = 0; i < nr; i++) {
+            const int n = r[i].n;
+            const __m128i u = _mm_set1_epi64x(r[i].x - ox), v = _mm_set1_epi64x(r[i].y - oy);
+            __m128i c01 = lin2_at(&p01, u, v), c23 = lin2_at(&p23, u, v);
+            const __m128i zq = lin2_at(&pzq, u, v);
+            fp_reg z = (fp_reg)_mm_cvtsi128_si64(zq);
+            fp_reg q = lq >= 0 ? (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(zq, zq)) : 0;
+            uint8_t *px;
+            uint32_t *zb;
+            int j;
+            if (n >= FP_SIMD_MIN_RUN_LINEAR) {
+                s.x = r[i].x; s.y = r[i].y; s.n = n; s.dir = 1;
+                s.z = z; s.dz = dz;
+                for (k = 0; k < 4; k++) s.dlin[lc + k] = L[lc + k].dx;
+                if (lq >= 0) s.dlin[lq] = dq;
+                _mm_storeu_si128((__m128i *)(void *)&s.lin[lc], c01);
+                _mm_storeu_si128((__m128i *)(void *)&s.lin[lc + 2], c23);
+                if (lq >= 0) s.lin[lq] = q;
+                vec(fb, t, &s);
+                continue;
+            }
+            px = fb->color + (size_t)r[i].y * fb->stride + 4 * (size_t)r[i].x;
+            zb = fb->depth + (size_t)r[i].y * fb->dstride + (size_t)r[i].x;
+            covered += (uint32_t)n;
+            written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
+            for (j = 1; j < n; j++) {
+                z += dz;
+                q += dq;
+                c01 = _mm_add_epi64(c01, p01.dx);
+                c23 = _mm_add_epi64(c23, p23.dx);
+                px += 4;
+                zb++;
+                written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
+            }
+        }
+        t->st.depth_rejected += covered - written;
+        t->st.written += written;
+    }
+}
+
+#define SIMD_RUNS(name, persp, dm)                                            \
+    static void NAME(SPAN_NAME(name), runs)(const fp_fb *fb, fp_tri *t,       \
+                                            const fp_run *r, int nr)          \
+    {                                                                         \
+        runs_linear(fb, t, r, nr, persp, dm, SPAN_NAME(name),                 \
+                    NAME(SPAN_NAME(name), vec));                              \
+    }
+
 SIMD_SPAN(span_flat_zless,          FP_SK_FLAT,      0, FP_DM_LESS, 0)
 SIMD_SPAN(span_flat_noz,            FP_SK_FLAT,      0, FP_DM_OFF,  0)
 SIMD_SPAN(span_linear_affine_zless, FP_SK_LINEAR,    0, FP_DM_LESS, 0)
@@ -702,17 +814,23 @@ SIMD_SPAN(span_linear_persp_noz,    FP_SK_LINEAR,    1, FP_DM_OFF,  0)
 SIMD_SPAN(span_phong_zless,         FP_SK_PHONG,    -1, FP_DM_LESS, 0)
 SIMD_SPAN(span_fast_folded_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, 3)
 SIMD_SPAN(span_fast_lights_zless,   FP_SK_FASTPHONG,-1, FP_DM_LESS, -1)
+SIMD_RUNS(span_linear_affine_zless, 0, FP_DM_LESS)
+SIMD_RUNS(span_linear_persp_zless,  1, FP_DM_LESS)
+SIMD_RUNS(span_linear_affine_noz,   0, FP_DM_OFF)
+SIMD_RUNS(span_linear_persp_noz,    1, FP_DM_OFF)
 
 #define ENTRY(kind, persp, dm, lights, fn, name) \
-    { kind, persp, dm, lights, SPAN_NAME(fn), name }   /* the scalar twin's name */
+    { kind, persp, dm, lights, SPAN_NAME(fn), name, NULL }   /* the scalar twin's name */
+#define ENTRY_RUNS(kind, persp, dm, lights, fn, name) \
+    { kind, persp, dm, lights, SPAN_NAME(fn), name, NAME(SPAN_NAME(fn), runs) }
 
 const fp_span_entry NAME(fp_span_table, FP_SIMD_SFX)[] = {
     ENTRY(FP_SK_FLAT,      -1, FP_DM_LESS, -1, span_flat_zless,          "flat_zless"),
     ENTRY(FP_SK_FLAT,      -1, FP_DM_OFF,  -1, span_flat_noz,            "flat_noz"),
-    ENTRY(FP_SK_LINEAR,     0, FP_DM_LESS, -1, span_linear_affine_zless, "linear_affine_zless"),
-    ENTRY(FP_SK_LINEAR,     1, FP_DM_LESS, -1, span_linear_persp_zless,  "linear_persp_zless"),
-    ENTRY(FP_SK_LINEAR,     0, FP_DM_OFF,  -1, span_linear_affine_noz,   "linear_affine_noz"),
-    ENTRY(FP_SK_LINEAR,     1, FP_DM_OFF,  -1, span_linear_persp_noz,    "linear_persp_noz"),
+    ENTRY_RUNS(FP_SK_LINEAR, 0, FP_DM_LESS, -1, span_linear_affine_zless, "linear_affine_zless"),
+    ENTRY_RUNS(FP_SK_LINEAR, 1, FP_DM_LESS, -1, span_linear_persp_zless,  "linear_persp_zless"),
+    ENTRY_RUNS(FP_SK_LINEAR, 0, FP_DM_OFF,  -1, span_linear_affine_noz,   "linear_affine_noz"),
+    ENTRY_RUNS(FP_SK_LINEAR, 1, FP_DM_OFF,  -1, span_linear_persp_noz,    "linear_persp_noz"),
     ENTRY(FP_SK_PHONG,     -1, FP_DM_LESS, -1, span_phong_zless,         "phong_zless"),
     ENTRY(FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, span_fast_folded_zless,   "fastphong_folded_zless"),
     ENTRY(FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, span_fast_lights_zless,   "fastphong_lights_zless"),

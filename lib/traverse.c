@@ -65,7 +65,9 @@
  * pipeline.c, repeats exactly these operations on the paper's X_ref and X
  * registers; here only the edge functions follow the reference, and each
  * row's covered run goes to the span function as one span in +x, with the
- * attribute registers moved to its first pixel: see fp_walk).
+ * attribute registers moved to its first pixel: see fp_walk; or, when the
+ * span function has a batch form, fp_tri.runs, the runs of up to
+ * FP_WALK_RUNS rows go to it in one call, and it makes the registers).
  *
  * Positions known to be outside are not evaluated twice: a candidate that
  * failed bounds the scan of the next row, and a walk bounds the scan behind
@@ -104,6 +106,7 @@ typedef struct fp_walk {
                                   traverse_ref's instantiation without it) */
     fp_edges E;                /* at (xr, y) */
     int xr, y, dy;
+    int ystart;                /* the first row */
     int lim_lo, lim_hi;        /* known-outside bounds of the row */
     int steps;                 /* fp_scan_steps */
     fp_reg *qf, *qx, *qy;      /* the quadratics at (ox, y), in an fp_walkq
@@ -114,11 +117,19 @@ typedef struct fp_walk {
                                   the triangle's, set once by walk_init (no
                                   span function writes them), the rest per
                                   span by emit_span */
+    fp_run *runs;              /* batch: the runs held (in the fp_walkq) */
+    int nruns;
 } fp_walk;
+
+/* Runs held for a batch span function (fp_tri.runs) before it is called:
+ * a triangle of the shared meshes has a few rows, a larger one hands its
+ * rows on in groups of this many. */
+#define FP_WALK_RUNS 32
 
 typedef struct fp_walkq {
     fp_reg qf[FP_MAX_QUAD], qx[FP_MAX_QUAD], qy[FP_MAX_QUAD];
     fp_span s;
+    fp_run runs[FP_WALK_RUNS];
     fp_gather g;               /* pixels the span function queued (tri.h) */
 } fp_walkq;
 
@@ -130,37 +141,54 @@ typedef struct fp_walkq {
 
 /* The start: edge functions at (xr, y), quadratics at (ox, y). */
 static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, fp_tri *t,
-                                     int xr, int y, int dy, int model)
+                                     int xr, int y, int dy, int model, const int batch)
 {
     int64_t u = xr - t->ox, v = y - t->oy;
     int k;
     w->qf = q->qf; w->qx = q->qx; w->qy = q->qy;
     w->s = &q->s;
-    q->s.dir = 1;
+    w->runs = q->runs;
+    w->nruns = 0;
     q->s.gather = &q->g;
     q->g.n = 0;
-    q->s.dz = t->z.dx;
-    for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
-    for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
+    if (!batch) {
+        q->s.dir = 1;
+        q->s.dz = t->z.dx;
+        for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
+        for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
+    }
     w->ctx = ctx; w->t = t; w->pm = model ? ctx->pm : NULL;
     w->cnt.covered = w->cnt.visited = w->cnt.visited_outside = w->cnt.rows = 0;
     w->cnt.vertical_moves = w->cnt.horizontal_moves = w->cnt.ref_outside = 0;
     w->xr = xr; w->y = y; w->dy = dy;
+    w->ystart = y;
     w->lim_lo = t->x0 - 1;
     w->lim_hi = t->x1 + 1;
     w->steps = fp_scan_steps;
     for (k = 0; k < 3; k++) w->E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
-    for (k = 0; k < t->nquad; k++)
-        fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
+    if (!batch)   /* a batch span function's triangle is linear: no quadratics */
+        for (k = 0; k < t->nquad; k++)
+            fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
     if (w->pm) fp_pm_begin(w->pm, t, xr, y);
 }
 
-/* The end: the queued pixels drawn, the counts into t->st, then the
- * model's drain. */
+/* The end: the queued pixels drawn (fp_gather), the counts into t->st,
+ * then the model's drain.  Without the
+ * model three counts are not kept but derived here: every row but the
+ * last ends with a vertical move, so there were |y - ystart| of them and
+ * one more row; and a position found inside is a covered pixel (the
+ * reference's, the candidate's, which is the next row's reference, and a
+ * scan's or a walk's steps inside all lie in their row's run), visited
+ * once, so the visits are the covered pixels and the ones outside. */
 static FP_TRAV_INLINE void walk_end(fp_walk *w, const int model)
 {
     fp_triangle_stats *st = &w->t->st;
     fp_gather_drain(w->t, w->s->gather);
+    if (!model) {
+        w->cnt.vertical_moves = (uint32_t)((w->y - w->ystart) * w->dy);
+        w->cnt.rows = w->cnt.vertical_moves + 1;
+        w->cnt.visited = w->cnt.covered + w->cnt.visited_outside;
+    }
     st->covered += w->cnt.covered;
     st->visited += w->cnt.visited;
     st->visited_outside += w->cnt.visited_outside;
@@ -171,11 +199,12 @@ static FP_TRAV_INLINE void walk_end(fp_walk *w, const int model)
     if (model && w->pm) fp_pm_end(w->pm, st);
 }
 
-/* The boundary check of one position, counted as a visit. */
-static FP_TRAV_INLINE int visit(fp_walk *w, const fp_edges *E)
+/* The boundary check of one position, counted as a visit (without the
+ * model only the visits outside: walk_end). */
+static FP_TRAV_INLINE int visit(fp_walk *w, const fp_edges *E, const int model)
 {
     int in = fp_bc_inside(E);
-    w->cnt.visited++;
+    if (model) w->cnt.visited++;
     if (!in) w->cnt.visited_outside++;
     return in;
 }
@@ -185,7 +214,7 @@ static FP_TRAV_INLINE int step_visit(fp_walk *w, fp_edges *E, int dir, const int
 {
     int in;
     fp_bc_step_x(E, w->t->ex, dir);
-    in = visit(w, E);
+    in = visit(w, E, model);
     if (model && w->pm) fp_pm_step(w->pm, dir, in);
     return in;
 }
@@ -201,21 +230,22 @@ static FP_TRAV_INLINE void hmove(fp_walk *w, int x, const int model)
 
 /* Vertical move: X_ref = X_ref +- dX_y (eq. 4/5 in y).  vmove_dir is
  * inlined with a constant dy, so its loops carry no branch. */
-static FP_TRAV_INLINE void vmove_dir(fp_walk *w, int dy, const int model)
+static FP_TRAV_INLINE void vmove_dir(fp_walk *w, int dy, const int model, const int batch)
 {
     const fp_tri *t = w->t;
     int k;
     fp_bc_step_y(&w->E, t->ey, dy);
-    for (k = 0; k < t->nquad; k++)
-        fp_quad_step_y(&w->qf[k], &w->qx[k], &w->qy[k], &t->quad[k], dy);
+    if (!batch)   /* no quadratics (walk_init) */
+        for (k = 0; k < t->nquad; k++)
+            fp_quad_step_y(&w->qf[k], &w->qx[k], &w->qy[k], &t->quad[k], dy);
     w->y += dy;
-    w->cnt.vertical_moves++;
+    if (model) w->cnt.vertical_moves++;   /* else walk_end */
     if (model && w->pm) fp_pm_vmove(w->pm, dy);
 }
 
-static FP_TRAV_INLINE void vmove(fp_walk *w, const int model)
+static FP_TRAV_INLINE void vmove(fp_walk *w, const int model, const int batch)
 {
-    if (w->dy > 0) vmove_dir(w, 1, model); else vmove_dir(w, -1, model);
+    if (w->dy > 0) vmove_dir(w, 1, model, batch); else vmove_dir(w, -1, model, batch);
 }
 
 /* Hand the n covered pixels of the row from x on (in +x) to the span
@@ -239,35 +269,67 @@ static FP_TRAV_INLINE void emit_span(fp_walk *w, int x, int n)
     t->span(&w->ctx->fb, t, s);
 }
 
+/* The runs held so far to the batch span function. */
+static FP_TRAV_INLINE void flush_runs(fp_walk *w)
+{
+    if (w->nruns) w->t->runs(&w->ctx->fb, w->t, w->runs, w->nruns);
+    w->nruns = 0;
+}
+
+/* The n covered pixels of the row from x on: to the span function now,
+ * or (batch) held for the batch span function, which makes the registers
+ * itself. */
+static FP_TRAV_INLINE void emit_run(fp_walk *w, int x, int n, const int batch)
+{
+    if (batch) {
+        fp_run *r = &w->runs[w->nruns++];
+        w->cnt.covered += (uint32_t)n;
+        r->x = x; r->y = w->y; r->n = n;
+        if (w->nruns == FP_WALK_RUNS) flush_runs(w);
+    } else {
+        emit_span(w, x, n);
+    }
+}
+
 /* Direction determinator (paper Fig. 6), for a traversal moving dy. */
 enum { DIR_NONE = 0, DIR_END = 2 };
+/* Edge k of the determinator, in the order of the paper's checks: 0 to
+ * go on to the next edge, else the result plus one. */
+static FP_TRAV_INLINE int det_edge(const fp_tri *t, const fp_edges *E, const int k, int dy,
+                                   int *d)
+{
+    int s;
+    if (E->e[k] >= 0) return 0;
+    if (t->ex[k] == 0) {
+        /* horizontal edge: passed (it only gets more negative) -> end;
+         * not reached yet (a start row on an excluded edge) -> this
+         * row is empty */
+        if ((t->ey[k] > 0) != (dy > 0)) return DIR_END + 1;
+        return DIR_NONE + 1;
+    }
+    s = t->ex[k] > 0 ? 1 : -1;
+    if (*d == DIR_NONE) *d = s;
+    else if (*d != s) return DIR_NONE + 1;      /* outside on both sides */
+    return 0;
+}
+
+/* The three edges written out (a loop's counter costs as much as a check). */
 static FP_TRAV_INLINE int determinator(const fp_tri *t, const fp_edges *E, int dy)
 {
-    int k, d = DIR_NONE;
-    for (k = 0; k < 3; k++) {
-        int s;
-        if (E->e[k] >= 0) continue;
-        if (t->ex[k] == 0) {
-            /* horizontal edge: passed (it only gets more negative) -> end;
-             * not reached yet (a start row on an excluded edge) -> this
-             * row is empty */
-            if ((t->ey[k] > 0) != (dy > 0)) return DIR_END;
-            return DIR_NONE;
-        }
-        s = t->ex[k] > 0 ? 1 : -1;
-        if (d == DIR_NONE) d = s;
-        else if (d != s) return DIR_NONE;      /* outside on both sides */
-    }
+    int d = DIR_NONE, r;
+    if ((r = det_edge(t, E, 0, dy, &d)) != 0) return r - 1;
+    if ((r = det_edge(t, E, 1, dy, &d)) != 0) return r - 1;
+    if ((r = det_edge(t, E, 2, dy, &d)) != 0) return r - 1;
     return d;
 }
 
 /* Reference outside: walk along the row with the determinator.  Returns 1
  * when a centre inside was found (the new reference), 0 when the row is
  * empty, -1 when the traversal has passed the end. */
-static FP_TRAV_INLINE int walk_row(fp_walk *w, const int model)
+static FP_TRAV_INLINE int walk_row(fp_walk *w, const int model, const int dy)
 {
     const fp_tri *t = w->t;
-    int x = w->xr, dw = determinator(t, &w->E, w->dy), row = 0;
+    int x = w->xr, dw = determinator(t, &w->E, dy), row = 0;
     fp_edges E = w->E;
     w->cnt.ref_outside++;
     if (dw == DIR_END) return -1;
@@ -276,7 +338,7 @@ static FP_TRAV_INLINE int walk_row(fp_walk *w, const int model)
         if (x + dw <= w->lim_lo || x + dw >= w->lim_hi) break;   /* known outside */
         x += dw;
         if (step_visit(w, &E, dw, model)) { row = 1; break; }
-        d2 = determinator(t, &E, w->dy);
+        d2 = determinator(t, &E, dy);
         if (d2 == DIR_END) return -1;
         if (d2 != dw) break;
     }
@@ -339,7 +401,7 @@ static FP_TRAV_INLINE int scan(fp_walk *w, int dir, const int model)
         out = m < room - n;
         n += (int)m;
     }
-    w->cnt.visited += (uint32_t)(n + out);
+    if (model) w->cnt.visited += (uint32_t)(n + out);   /* else walk_end */
     w->cnt.visited_outside += (uint32_t)out;
     return w->xr + dir * n;
 }
@@ -366,28 +428,31 @@ static FP_TRAV_INLINE int start_column(const fp_tri *t, int paper, int *dy)
     return xr;
 }
 
-static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int paper,
-                                        const int model)
+/* The traversal from column xr of the first row in direction dy, a
+ * constant in each instantiation (traverse_ref). */
+static FP_TRAV_INLINE void traverse_dir(fp_context *ctx, fp_tri *t, int xr, const int dy,
+                                        const int paper, const int model, const int batch)
 {
     fp_walk w;
     fp_walkq q;
-    int dy, xr = start_column(t, paper, &dy), yend = dy < 0 ? t->y0 : t->y1;
+    const int yend = dy < 0 ? t->y0 : t->y1;
     int known = 0, known_in = 0;           /* reference already checked? */
+    const int box_lo = t->x0 - 1, box_hi = t->x1 + 1;   /* a row's bounds */
 
-    walk_init(&w, &q, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy, model);
+    walk_init(&w, &q, ctx, t, xr, dy < 0 ? t->y1 : t->y0, dy, model, batch);
     for (;;) {
         int in, row = 1, next = w.y != yend, cand_in = 0, d = DIR_NONE, sl = 0, sr = 0;
-        w.cnt.rows++;
+        if (model) w.cnt.rows++;   /* else walk_end */
         if (model && w.pm) fp_pm_row(w.pm);
-        in = known ? known_in : visit(&w, &w.E);
+        in = known ? known_in : visit(&w, &w.E, model);
         if (model && w.pm) fp_pm_ref(w.pm, in, !known);
-        if (!in && (row = walk_row(&w, model)) < 0) break;
+        if (!in && (row = walk_row(&w, model, dy)) < 0) break;
         if (next) {
             /* candidate for the next row, checked before the scanline so
              * that the scan ends on the side the reference will move to */
             fp_edges C = w.E;
             fp_bc_step_y(&C, t->ey, dy);
-            cand_in = visit(&w, &C);
+            cand_in = visit(&w, &C, model);
             if (model && w.pm) fp_pm_candidate(w.pm);
             if (!cand_in) d = determinator(t, &C, dy);
         }
@@ -399,13 +464,13 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
                 sl = scan(&w, -1, model);
                 sr = scan(&w, 1, model);
             }
-            emit_span(&w, sl, sr - sl + 1);
+            emit_run(&w, sl, sr - sl + 1, batch);
         }
         if (!next) break;
 
         /* horizontal move (the paper's traversal only), vertical move */
-        w.lim_lo = t->x0 - 1;
-        w.lim_hi = t->x1 + 1;
+        w.lim_lo = box_lo;
+        w.lim_hi = box_hi;
         known = 1; known_in = cand_in;
         if (!cand_in) {
             int target = d > 0 ? sr : sl;
@@ -416,30 +481,44 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
                 known = 0;
             }
         }
-        vmove(&w, model);
+        vmove_dir(&w, dy, model, batch);
     }
+    if (batch) flush_runs(&w);
     walk_end(&w, model);
 }
 
-/* Each traversal in two instantiations: with the cycle model, and without
- * it (no model calls, the counts in registers). */
+static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int paper,
+                                        const int model, const int batch)
+{
+    int dy, xr = start_column(t, paper, &dy);
+    if (dy < 0) traverse_dir(ctx, t, xr, -1, paper, model, batch);
+    else traverse_dir(ctx, t, xr, 1, paper, model, batch);
+}
+
+/* Each traversal in three instantiations: with the cycle model, and
+ * without it (no model calls, the counts in registers) handing each row
+ * to the span function, or the rows in batches to its batch form when it
+ * has one (fp_tri.runs; the same pixels, the pixels of one triangle being
+ * distinct). */
 void fp_traverse_cwh(fp_context *ctx, fp_tri *t)
 {
-    if (ctx->pm) traverse_ref(ctx, t, 1, 1);
-    else traverse_ref(ctx, t, 1, 0);
+    if (ctx->pm) traverse_ref(ctx, t, 1, 1, 0);
+    else if (t->runs) traverse_ref(ctx, t, 1, 0, 1);
+    else traverse_ref(ctx, t, 1, 0, 0);
 }
 
 void fp_traverse_pineda(fp_context *ctx, fp_tri *t)
 {
-    if (ctx->pm) traverse_ref(ctx, t, 0, 1);
-    else traverse_ref(ctx, t, 0, 0);
+    if (ctx->pm) traverse_ref(ctx, t, 0, 1, 0);
+    else if (t->runs) traverse_ref(ctx, t, 0, 0, 1);
+    else traverse_ref(ctx, t, 0, 0, 0);
 }
 
 void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
 {
     fp_walk w;
     fp_walkq q;
-    walk_init(&w, &q, ctx, t, t->x0, t->y0, 1, 1);   /* the box may be a tile's */
+    walk_init(&w, &q, ctx, t, t->x0, t->y0, 1, 1, 0);   /* the box may be a tile's */
     while (w.y <= t->y1) {
         fp_edges E = w.E;
         int x, run = 0, in_run = 0;
@@ -448,7 +527,7 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
         for (x = t->x0; x <= t->x1 + 1; x++) {
             int in = 0;
             if (x <= t->x1) {
-                in = visit(&w, &E);
+                in = visit(&w, &E, 1);
                 if (w.pm) {
                     if (x == t->x0) fp_pm_ref(w.pm, in, 1);
                     else fp_pm_step(w.pm, 1, in);
@@ -462,7 +541,7 @@ void fp_traverse_bbox(fp_context *ctx, fp_tri *t)
             }
         }
         if (w.y == t->y1) break;
-        vmove(&w, 1);
+        vmove(&w, 1, 0);
     }
     walk_end(&w, 1);
 }
