@@ -17,7 +17,7 @@
  * handed the row runs of several rows of a triangle at once.  They hand a
  * span to the scalar generic function (same pixels) when the state needs
  * what they leave out: the statistics write counter, colour material,
- * spot lights or a local viewer (exact Phong).  Per-fragment operations
+ * spot lights (exact Phong).  Per-fragment operations
  * (fragment.c) and other depth functions stay scalar.
  */
 #ifndef FP_SIMD_H

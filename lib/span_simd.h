@@ -151,17 +151,33 @@ static FP_SIMD_INLINE VF vinv_q(const lanes *L, int qreg, int persp)
     return vf1(0.0f);
 }
 
+/* H = normalize(a + b) as fp_normalize3 (lighting.h): unchanged when of
+ * length 0. */
+static FP_SIMD_INLINE void vhalf(VF a0, VF a1, VF a2, VF b0, VF b1, VF b2, VF *H0, VF *H1,
+                                 VF *H2)
+{
+    VF h0 = vadd(a0, b0), h1 = vadd(a1, b1), h2 = vadd(a2, b2);
+    VF hl2 = vadd(vadd(vmul(h0, h0), vmul(h1, h1)), vmul(h2, h2));
+    VF hnz = vgt(hl2, vf1(0.0f)), hs = vdiv(vf1(1.0f), vsqrt(hl2));
+    *H0 = vsel(hnz, vmul(h0, hs), h0);
+    *H1 = vsel(hnz, vmul(h1, hs), h1);
+    *H2 = vsel(hnz, vmul(h2, hs), h2);
+}
+
 /* One light's terms of vshade_phong, added to r, g, b.  Instantiated for
  * a positional and a directional light: for the latter att is 1, and
  * since 1 * x == x exactly, the terms below are the ones with att, on
- * every lane (all lanes on), without the multiplications by it. */
+ * every lane (all lanes on), without the multiplications by it.  local:
+ * a local viewer, whose unit direction from the pixel is (v0, v1, v2);
+ * then H = normalize(L + v) (lighting.h's fp_light_vectors_inline). */
 static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material *m,
                                         VF n0, VF n1, VF n2, VF p0, VF p1, VF p2, VF shin,
-                                        VF *r, VF *g, VF *b, const int positional)
+                                        VF *r, VF *g, VF *b, const int positional,
+                                        const int local, VF v0, VF v1, VF v2)
 {
     VF L0, L1, L2, H0, H1, H2, att = vf1(1.0f), on, nl, nh, dif, sp, spon, an, as;
     if (positional) {
-        VF d2, d, dpos, hl2, hs, hnz;
+        VF d2, d, dpos;
         L0 = vsub(vf1(l->pos[0]), p0);
         L1 = vsub(vf1(l->pos[1]), p1);
         L2 = vsub(vf1(l->pos[2]), p2);
@@ -175,18 +191,17 @@ static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material
             VF den = vadd(vadd(vf1(l->k0), vmul(vf1(l->k1), d)), vmul(vf1(l->k2), d2));
             att = vsel(vgt(den, vf1(0.0f)), vdiv(vf1(1.0f), den), vf1(0.0f));
         }
-        H0 = L0; H1 = L1; H2 = vadd(L2, vf1(1.0f));
-        hl2 = vadd(vadd(vmul(H0, H0), vmul(H1, H1)), vmul(H2, H2));
-        hnz = vgt(hl2, vf1(0.0f));
-        hs = vdiv(vf1(1.0f), vsqrt(hl2));
-        H0 = vsel(hnz, vmul(H0, hs), H0);
-        H1 = vsel(hnz, vmul(H1, hs), H1);
-        H2 = vsel(hnz, vmul(H2, hs), H2);
+        if (local) vhalf(L0, L1, L2, v0, v1, v2, &H0, &H1, &H2);
+        else vhalf(L0, L1, L2, vf1(0.0f), vf1(0.0f), vf1(1.0f), &H0, &H1, &H2);
         on = vneq(att, vf1(0.0f));
         if (!vmovemask(on)) return;
     } else {
         L0 = vf1(l->pos[0]); L1 = vf1(l->pos[1]); L2 = vf1(l->pos[2]);
-        H0 = vf1(l->halfway[0]); H1 = vf1(l->halfway[1]); H2 = vf1(l->halfway[2]);
+        if (local) {
+            vhalf(L0, L1, L2, v0, v1, v2, &H0, &H1, &H2);
+        } else {
+            H0 = vf1(l->halfway[0]); H1 = vf1(l->halfway[1]); H2 = vf1(l->halfway[2]);
+        }
         on = vgt(vf1(1.0f), vf1(0.0f));   /* all lanes */
     }
     nl = vadd(vadd(vmul(n0, L0), vmul(n1, L1)), vmul(n2, L2));
@@ -217,8 +232,8 @@ static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material
     *b = vsel(spon, vadd(*b, vmul(vmul(as, vf1(m->specular[2])), vf1(l->specular[2]))), *b);
 }
 
-/* Exact Phong (lighting.h's fp_light_eval_inline without spots, local
- * viewer and colour material: the span checks those), the normal in
+/* Exact Phong (lighting.h's fp_light_eval_inline without spots and
+ * colour material: the span checks those), the normal in
  * registers ln.., the eye position in lp.. (or lp < 0), q in lq (or
  * lq < 0). */
 static FP_SIMD_INLINE VI vshade_phong_at(const fp_shade *sh, const lanes *L, int persp,
@@ -247,10 +262,31 @@ static FP_SIMD_INLINE VI vshade_phong_at(const fp_shade *sh, const lanes *L, int
     r = vf1(m->emission[0] + m->ambient[0] * ls->global_ambient[0]);
     g = vf1(m->emission[1] + m->ambient[1] * ls->global_ambient[1]);
     b = vf1(m->emission[2] + m->ambient[2] * ls->global_ambient[2]);
-    for (i = 0; i < ls->n; i++) {
-        const fp_light_eye *l = &ls->l[i];
-        if (l->positional) vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1);
-        else vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0);
+    if (ls->local_viewer) {
+        /* the unit direction to the viewer, v = normalize(-p), once per
+         * pixel (the scalar code makes the same one for each light; -1 * x
+         * is -x exactly, zeros signed as the scalar negation) */
+        VF v0 = vmul(vf1(-1.0f), p0), v1 = vmul(vf1(-1.0f), p1), v2 = vmul(vf1(-1.0f), p2);
+        VF vl2 = vadd(vadd(vmul(v0, v0), vmul(v1, v1)), vmul(v2, v2));
+        VF vnz = vgt(vl2, vf1(0.0f)), vs = vdiv(vf1(1.0f), vsqrt(vl2));
+        v0 = vsel(vnz, vmul(v0, vs), v0);
+        v1 = vsel(vnz, vmul(v1, vs), v1);
+        v2 = vsel(vnz, vmul(v2, vs), v2);
+        for (i = 0; i < ls->n; i++) {
+            const fp_light_eye *l = &ls->l[i];
+            if (l->positional)
+                vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1, 1, v0, v1, v2);
+            else
+                vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0, 1, v0, v1, v2);
+        }
+    } else {
+        for (i = 0; i < ls->n; i++) {
+            const fp_light_eye *l = &ls->l[i];
+            if (l->positional)
+                vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1, 0, p0, p1, p2);
+            else
+                vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0, 0, p0, p1, p2);
+        }
     }
     return vpack(vclamp01(r), vclamp01(g), vclamp01(b), vf1(fp_clamp01(m->diffuse[3])));
 }
@@ -300,7 +336,7 @@ static inline VI vshade_fast(const fp_shade *sh, const lanes *L, int nquad)
 static inline int simd_can(const fp_fb *fb, const fp_shade *sh, int kind)
 {
     if (fb->counter) return 0;
-    if (kind == FP_SK_PHONG && (sh->cm || sh->ls->local_viewer || sh->ls->any_spot)) return 0;
+    if (kind == FP_SK_PHONG && (sh->cm || sh->ls->any_spot)) return 0;
     if (kind == FP_SK_FASTPHONG && sh->cm) return 0;
     return 1;
 }

@@ -9,8 +9,9 @@
  * unlit, Phong, fast Phong with and without specular, fast Phong about the
  * vertex), depth (LESS, LEQUAL, off, GREATER, LESS without depth writes),
  * projection (perspective, orthographic), colour material, two-sided
- * lighting with culling off, one light or four (directional, positional
- * with attenuation, spot, local viewer).
+ * lighting with culling off, one light, three (directional, positional
+ * with attenuation, a local viewer: the SIMD exact-Phong span's) or four
+ * (and a spot, which the scalar span takes).
  *
  * So that the comparison cannot pass trivially, the test asserts that the
  * fast context selects a non-generic span function for the common states
@@ -80,7 +81,7 @@ static void set_state(fp_context *ctx, const config *c)
         fp_lightf(ctx, (FP_LIGHT0 + 1), FP_LINEAR_ATTENUATION, 0.2f);
         fp_lightf(ctx, (FP_LIGHT0 + 1), FP_QUADRATIC_ATTENUATION, 0.05f);
 
-        fp_enable(ctx, (FP_LIGHT0 + 2));
+        if (c->lights > 2) fp_enable(ctx, (FP_LIGHT0 + 2));   /* the spot */
         v4[0] = -1.0f; v4[1] = -1.0f; v4[2] = -1.5f; v4[3] = 1.0f;
         fp_lightfv(ctx, (FP_LIGHT0 + 2), FP_POSITION, v4);
         v4[0] = 0.8f; v4[1] = 1.6f; v4[2] = -2.5f; v4[3] = 0.0f;
@@ -314,7 +315,7 @@ int main(void)
             for (persp = 0; persp < 2; persp++)
                 for (spec = 0; spec < 2; spec++)
                     for (vq = 0; vq < 2; vq++) {
-        config v[8];
+        config v[12];   /* cm x two x lights */
         int nv = 0, i;
         /* prune: variations that do not apply */
         if (vq && shades[si] != FP_FASTPHONG) continue;
@@ -322,7 +323,7 @@ int main(void)
         if (spec && shades[si] == FP_FLAT) continue;
         for (cm = 0; cm < 2; cm++)
             for (two = 0; two < 2; two++)
-                for (lights = 1; lights <= 4; lights += 3) {
+                for (lights = 1; lights <= 4; lights = lights == 1 ? 2 : lights + 2) {
                     config c;
                     if (!shade_lit[si] && (lights > 1 || two)) continue;
                     c.shade = shades[si]; c.lit = shade_lit[si]; c.depth = depth;
