@@ -39,6 +39,7 @@ struct options {
     int quadratic = 0;
     int specular = 0;
     double tolerance = 0.0;
+    double fast_min_area = FP_FAST_MIN_AREA;
     int size[2] = { 1024, 1024 };
     int frames = 1;
     int no_fastpath = 0;
@@ -67,6 +68,9 @@ int parse_args(int argc, char **argv, options *o)
           "fast Phong specular (default table)", 0, 0, specular_names, nullptr },
         { "--tolerance", FP_OPT_NUMBER, &o->tolerance, "T",
           "fast Phong error bound in 1/255 units (0: off)", 0, 1e6, nullptr, nullptr },
+        { "--fast-min-area", FP_OPT_NUMBER, &o->fast_min_area, "PX",
+          "with --tolerance, triangles under PX pixels are\n"
+          "shaded exactly (default 2000; 0: none)", 0, 1e9, nullptr, nullptr },
         { "--stats", FP_OPT_PATH, &o->stats, "FILE.csv",
           "per-triangle statistics of one more frame, rendered\n"
           "with the cycle model of the paper's pipeline", 0, 0, nullptr, nullptr },
@@ -163,6 +167,7 @@ static int render_main(int argc, char **argv)
     fp_quadratic(ctx, quadratic_values[o.quadratic]);
     fp_specular_mode(ctx, specular_values[o.specular]);
     fp_tolerance(ctx, static_cast<float>(o.tolerance));
+    fp_fast_min_area(ctx, static_cast<float>(o.fast_min_area));
     if (o.no_fastpath)
         fp_set_fast_paths(ctx, 0);
     rc = 0;
@@ -233,14 +238,15 @@ static int render_main(int argc, char **argv)
                     "\"visited\":%" PRIu64 ", \"shading\":\"%s\", "
                     "\"width\":%d, \"height\":%d, \"scene\":%s, "
                     "\"traversal\":\"%s\", \"quadratic\":\"%s\", "
-                    "\"specular\":\"%s\", \"tolerance\":%g, "
+                    "\"specular\":\"%s\", \"tolerance\":%g, \"fast_min_area\":%g, "
                     "\"fastphong_fallbacks\":%" PRIu64 ", \"fastphong_small\":%" PRIu64 ", "
                     "\"cycles\":%" PRIu64 ", \"cycles_unpipelined\":%" PRIu64 ", "
                     "\"simd\":\"%s\", \"span\":\"%s\"}\n",
                     median, scene.ntriangles, st.pixels_written, st.covered,
                     st.visited, shading_names[o.shading], W, H,
                     fpcli::json_string(name).c_str(), traversal_names[o.traversal],
-                    quadratic_names[o.quadratic], specular_names[o.specular], o.tolerance, st.fastphong_fallbacks,
+                    quadratic_names[o.quadratic], specular_names[o.specular], o.tolerance,
+                    o.fast_min_area, st.fastphong_fallbacks,
                     st.fastphong_small, model.cycles, model.cycles_unpipelined,
                     fp_simd_name(ctx), fp_current_span_name(ctx));
     }
