@@ -223,18 +223,12 @@ static void clear_rows(void *arg, int k, int n)
             for (i = n0; i < n1; i++) memcpy(c + 4 * i, px, 4);
         }
     } else if (j->mask & FP_COLOR_BUFFER_BIT) {   /* the colour mask keeps some channels */
-        int k;
         for (y = y0; y < y1; y++) {
             uint8_t *row = ctx->color + (size_t)y * ctx->stride;
-            for (x = 0; x < w; x++)
-                for (k = 0; k < 4; k++)
-                    row[4 * x + k] = (uint8_t)((row[4 * x + k] & j->keep[k]) | (px[k] & ~j->keep[k]));
+            for (x = 0; x < w; x++) fp_fb_write_kept(row + 4 * x, px, j->keep);
         }
-        if (ctx->pm) {
-            uint8_t *c = ctx->pm->color;
-            for (i = 4 * n0; i < 4 * n1; i++)
-                c[i] = (uint8_t)((c[i] & j->keep[i & 3]) | (px[i & 3] & ~j->keep[i & 3]));
-        }
+        if (ctx->pm)
+            for (i = n0; i < n1; i++) fp_fb_write_kept(ctx->pm->color + 4 * i, px, j->keep);
     }
     if ((j->mask & FP_STENCIL_BUFFER_BIT) && ctx->stencil) {
         uint8_t s = j->s, m = j->smask;

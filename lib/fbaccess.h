@@ -66,6 +66,14 @@ static inline uint8_t fp_fb_unorm8(float c)
     return (uint8_t)(big - 8388608.0f);
 }
 
+/* Colour bytes c into the pixel at px, but for the channels keep[k] = 0xff
+ * holds (a clear under the colour mask). */
+static inline void fp_fb_write_kept(uint8_t *px, const uint8_t c[4], const uint8_t keep[4])
+{
+    int k;
+    for (k = 0; k < 4; k++) px[k] = (uint8_t)((px[k] & keep[k]) | (c[k] & ~keep[k]));
+}
+
 static inline void fp_fb_write(uint8_t *px, float r, float g, float b, float a)
 {
     px[0] = fp_fb_unorm8(r);

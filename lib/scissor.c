@@ -25,7 +25,7 @@ void fp_scissor_clamp(const fp_context *ctx, int *x0, int *y0, int *x1, int *y1)
 
 void fp_scissor_clear(fp_context *ctx, unsigned mask)
 {
-    int x0 = 0, y0 = 0, x1 = ctx->width, y1 = ctx->height, x, y, k, partial;
+    int x0 = 0, y0 = 0, x1 = ctx->width, y1 = ctx->height, x, y, partial;
     uint8_t px[4], keep[4];
     uint32_t d = (uint32_t)(ctx->clear_depth * 4294967295.0);
     mask = fp_clear_writable(ctx, mask, keep, &partial);
@@ -38,12 +38,9 @@ void fp_scissor_clear(fp_context *ctx, unsigned mask)
         for (x = x0; x < x1; x++) {
             size_t i = (size_t)y * (size_t)ctx->width + (size_t)x;
             if (mask & FP_COLOR_BUFFER_BIT) {
-                uint8_t *c = ctx->color + (size_t)y * (size_t)ctx->stride + 4 * (size_t)x;
-                for (k = 0; k < 4; k++) c[k] = (uint8_t)((c[k] & keep[k]) | (px[k] & ~keep[k]));
-                if (ctx->pm) {
-                    c = ctx->pm->color + 4 * i;
-                    for (k = 0; k < 4; k++) c[k] = (uint8_t)((c[k] & keep[k]) | (px[k] & ~keep[k]));
-                }
+                fp_fb_write_kept(ctx->color + (size_t)y * (size_t)ctx->stride + 4 * (size_t)x,
+                                 px, keep);
+                if (ctx->pm) fp_fb_write_kept(ctx->pm->color + 4 * i, px, keep);
             }
             if ((mask & FP_STENCIL_BUFFER_BIT) && ctx->stencil) {
                 uint8_t m = (uint8_t)ctx->frag.stencil_wmask;

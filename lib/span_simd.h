@@ -151,17 +151,25 @@ static FP_SIMD_INLINE VF vinv_q(const lanes *L, int qreg, int persp)
     return vf1(0.0f);
 }
 
-/* H = normalize(a + b) as fp_normalize3 (lighting.h): unchanged when of
- * length 0. */
+/* (x, y, z) made unit as fp_normalize3 (lighting.h): times 1/sqrt of its
+ * squared length, unchanged where that is 0. */
+static FP_SIMD_INLINE void vnormalize3(VF *x, VF *y, VF *z)
+{
+    VF l2 = vadd(vadd(vmul(*x, *x), vmul(*y, *y)), vmul(*z, *z));
+    VF nz = vgt(l2, vf1(0.0f)), s = vdiv(vf1(1.0f), vsqrt(l2));
+    *x = vsel(nz, vmul(*x, s), *x);
+    *y = vsel(nz, vmul(*y, s), *y);
+    *z = vsel(nz, vmul(*z, s), *z);
+}
+
+/* H = normalize(a + b). */
 static FP_SIMD_INLINE void vhalf(VF a0, VF a1, VF a2, VF b0, VF b1, VF b2, VF *H0, VF *H1,
                                  VF *H2)
 {
-    VF h0 = vadd(a0, b0), h1 = vadd(a1, b1), h2 = vadd(a2, b2);
-    VF hl2 = vadd(vadd(vmul(h0, h0), vmul(h1, h1)), vmul(h2, h2));
-    VF hnz = vgt(hl2, vf1(0.0f)), hs = vdiv(vf1(1.0f), vsqrt(hl2));
-    *H0 = vsel(hnz, vmul(h0, hs), h0);
-    *H1 = vsel(hnz, vmul(h1, hs), h1);
-    *H2 = vsel(hnz, vmul(h2, hs), h2);
+    *H0 = vadd(a0, b0);
+    *H1 = vadd(a1, b1);
+    *H2 = vadd(a2, b2);
+    vnormalize3(H0, H1, H2);
 }
 
 /* One light's terms of vshade_phong, added to r, g, b.  Instantiated for
@@ -232,6 +240,23 @@ static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material
     *b = vsel(spon, vadd(*b, vmul(vmul(as, vf1(m->specular[2])), vf1(l->specular[2]))), *b);
 }
 
+/* Every light's terms (vphong_light, each light's kind and the viewer's a
+ * constant in the call). */
+static FP_SIMD_INLINE void vphong_lights(const fp_lightset *ls, const fp_material *m,
+                                         VF n0, VF n1, VF n2, VF p0, VF p1, VF p2, VF shin,
+                                         VF *r, VF *g, VF *b, const int local, VF v0, VF v1,
+                                         VF v2)
+{
+    int i;
+    for (i = 0; i < ls->n; i++) {
+        const fp_light_eye *l = &ls->l[i];
+        if (l->positional)
+            vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, r, g, b, 1, local, v0, v1, v2);
+        else
+            vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, r, g, b, 0, local, v0, v1, v2);
+    }
+}
+
 /* Exact Phong (lighting.h's fp_light_eval_inline without spots and
  * colour material: the span checks those), the normal in
  * registers ln.., the eye position in lp.. (or lp < 0), q in lq (or
@@ -244,15 +269,9 @@ static FP_SIMD_INLINE VI vshade_phong_at(const fp_shade *sh, const lanes *L, int
     VF n0 = vlin2f(L, vqload(L->lin[ln]), 0);
     VF n1 = vlin2f(L, vqload(L->lin[ln + 1]), 0);
     VF n2 = vlin2f(L, vqload(L->lin[ln + 2]), 0);
-    VF l2 = vadd(vadd(vmul(n0, n0), vmul(n1, n1)), vmul(n2, n2));
     VF p0 = vf1(0.0f), p1 = vf1(0.0f), p2 = vf1(0.0f);
     VF r, g, b, shin = vf1(m->shininess);
-    VF nz = vgt(l2, vf1(0.0f));
-    VF s = vdiv(vf1(1.0f), vsqrt(l2));
-    int i;
-    n0 = vsel(nz, vmul(n0, s), n0);
-    n1 = vsel(nz, vmul(n1, s), n1);
-    n2 = vsel(nz, vmul(n2, s), n2);
+    vnormalize3(&n0, &n1, &n2);
     if (lp >= 0) {
         VF inv = vinv_q(L, lq, persp);
         p0 = vattr(L, lp, lq, persp, inv);
@@ -267,26 +286,10 @@ static FP_SIMD_INLINE VI vshade_phong_at(const fp_shade *sh, const lanes *L, int
          * pixel (the scalar code makes the same one for each light; -1 * x
          * is -x exactly, zeros signed as the scalar negation) */
         VF v0 = vmul(vf1(-1.0f), p0), v1 = vmul(vf1(-1.0f), p1), v2 = vmul(vf1(-1.0f), p2);
-        VF vl2 = vadd(vadd(vmul(v0, v0), vmul(v1, v1)), vmul(v2, v2));
-        VF vnz = vgt(vl2, vf1(0.0f)), vs = vdiv(vf1(1.0f), vsqrt(vl2));
-        v0 = vsel(vnz, vmul(v0, vs), v0);
-        v1 = vsel(vnz, vmul(v1, vs), v1);
-        v2 = vsel(vnz, vmul(v2, vs), v2);
-        for (i = 0; i < ls->n; i++) {
-            const fp_light_eye *l = &ls->l[i];
-            if (l->positional)
-                vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1, 1, v0, v1, v2);
-            else
-                vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0, 1, v0, v1, v2);
-        }
+        vnormalize3(&v0, &v1, &v2);
+        vphong_lights(ls, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1, v0, v1, v2);
     } else {
-        for (i = 0; i < ls->n; i++) {
-            const fp_light_eye *l = &ls->l[i];
-            if (l->positional)
-                vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1, 0, p0, p1, p2);
-            else
-                vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0, 0, p0, p1, p2);
-        }
+        vphong_lights(ls, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0, p0, p1, p2);
     }
     return vpack(vclamp01(r), vclamp01(g), vclamp01(b), vf1(fp_clamp01(m->diffuse[3])));
 }
