@@ -41,15 +41,35 @@
  * core's flag outside those pairs.  In GL_FILL the flag changes nothing
  * drawn and the pairs stay batched.
  *
+ * The resolver: with two or more threads (fp_get_threads), a thread of
+ * the batch's own resolves the vertices given so far while the calling
+ * thread goes on storing the next ones.  Every RESOLVE_CHUNK vertices the
+ * calling thread hands it the range given so far, when it holds none; it
+ * looks the range up (the same resolve, in the same order, so the indices
+ * and distinct vertices are the ones the calling thread would make) and
+ * copies the range's distinct vertices into the core's arrays.  The
+ * calling thread only appends past the range meanwhile; before anything
+ * else touches the resolved part (a draw, a replay, growing the arrays,
+ * freeing them), it waits for the range to be done (settle).  So a mesh's
+ * look-ups overlap with the program's glNormal/glVertex calls, and a
+ * draw resolves only the vertices given since the last hand-off.
+ *
  * Current normal and colour: the layer keeps them (glGet reads them
  * there) and gives them to the core (fp_normal3f / fp_color4f, which
  * tracks the colour material) when a batch is drawn.  While colour
  * material is on, every glEnd draws its pair, so the tracked material
  * the core holds when a pair is drawn is the one it held before.
  */
+#define _POSIX_C_SOURCE 200809L
 #include "glcontext.h"
 #include <stdlib.h>
 #include <string.h>
+#include <limits.h>
+#include <stdio.h>
+#ifndef _WIN32
+#include <pthread.h>
+#define FPGL_HAVE_THREADS 1
+#endif
 
 #define BATCH_MAX (1 << 18)    /* indices: a batch of independent primitives
                                 * is drawn at a primitive boundary past this */
@@ -57,6 +77,7 @@
                                 * a mesh in an order of its own (the bunny)
                                 * repeats few vertices in its first thousands */
 #define VW 10                  /* floats of a stored vertex: x y z, nx ny nz, r g b a */
+#define RESOLVE_CHUNK 8192     /* vertices given between hand-offs to the resolver */
 
 /* Vertices per primitive of the modes whose pairs can share a batch, or 0. */
 static int independent(GLenum mode)
@@ -70,9 +91,12 @@ static int independent(GLenum mode)
     }
 }
 
+static void resolver_stop(fpgl_batch *b);
+
 void fpgl_batch_free(fpgl_ctx *c)
 {
     fpgl_batch *b = &c->batch;
+    resolver_stop(b);
     free(b->vtx);
     free(b->soa);
     free(b->idx);
@@ -81,23 +105,30 @@ void fpgl_batch_free(fpgl_ctx *c)
 }
 
 /* The count below which fpgl_batch_vertex appends a vertex without its
- * slow path (batch_room): room for it and its index. */
+ * slow path (slow_vertex): room for it and its index, and no hand-off due. */
 static void set_limits(fpgl_batch *b)
 {
-    b->ni_limit = b->capi < b->capv ? b->capi : b->capv;
+    int lim = b->capi < b->capv ? b->capi : b->capv;
+    b->ni_limit = b->post_at < lim ? b->post_at : lim;
 }
+
+static void settle(fpgl_batch *b);
 
 static void reset(fpgl_batch *b)
 {
+    settle(b);
     b->nv = b->nres = b->ni = b->pair_start = 0;
+    b->nsoa = 0;
     b->hits = 0;
     b->dedupe = 1;
     if (b->hash && b->hused) memset(b->hash, 0, ((size_t)b->hmask + 1) * sizeof *b->hash);
     b->hused = 0;
+    b->post_at = b->no_resolver ? INT_MAX : RESOLVE_CHUNK;
     set_limits(b);
 }
 
 static void resolve(fpgl_batch *b);
+static int soa_sync(fpgl_batch *b);
 
 /* Give the current normal and colour to the core. */
 static void sync_attribs(fpgl_ctx *c)
@@ -127,25 +158,12 @@ static int draw(fpgl_ctx *c, int n)
 {
     fpgl_batch *b = &c->batch;
     float *pos, *nrm, *col;
-    int i;
     if (n <= 0) return 1;
     resolve(b);
-    if (b->capsoa < b->nv) {
-        float *p = (float *)realloc(b->soa, (size_t)b->capv * VW * sizeof(float));
-        if (!p) return 0;
-        b->soa = p;
-        b->capsoa = b->capv;
-    }
-    /* the core takes positions, normals and colours as separate arrays */
+    if (!soa_sync(b)) return 0;
     pos = b->soa;
-    nrm = pos + 3 * (size_t)b->nv;
-    col = nrm + 3 * (size_t)b->nv;
-    for (i = 0; i < b->nv; i++) {
-        const float *v = b->vtx + (size_t)i * VW;
-        memcpy(pos + 3 * (size_t)i, v, 12);
-        memcpy(nrm + 3 * (size_t)i, v + 3, 12);
-        memcpy(col + 4 * (size_t)i, v + 6, 16);
-    }
+    nrm = pos + 3 * (size_t)b->capsoa;
+    col = pos + 6 * (size_t)b->capsoa;
     fp_draw_elements(c->fp, b->mode, b->nv, pos, nrm, col, n, b->idx);
     return 1;
 }
@@ -319,6 +337,7 @@ __attribute__((noinline))
 static int batch_room(fpgl_ctx *c, float x, float y, float z)
 {
     fpgl_batch *b = &c->batch;
+    settle(b);   /* the resolver reads the arrays */
     if ((b->ni == b->capi && !grow((void **)&b->idx, &b->capi, b->ni + 1, sizeof *b->idx)) ||
         (b->ni == b->capv && !grow((void **)&b->vtx, &b->capv, b->ni + 1, VW * sizeof(float)))) {
         direct_vertex(c, x, y, z);
@@ -355,10 +374,10 @@ static void batch_full(fpgl_ctx *c)
  * overwrites a vertex not yet resolved).  Slots and vertices are
  * prefetched; ring[j % PF] holds the slot of vertex j for the PF vertices
  * from i on.  The table stays at most half full (rehash). */
-static void resolve(fpgl_batch *b)
+static void resolve_to(fpgl_batch *b, int n)
 {
     uint32_t ring[PF];
-    int i = b->nres, n = b->ni, j;
+    int i = b->nres, j;
     float *vtx = b->vtx;
     if (i == n) return;
     if (b->dedupe && 2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1))
@@ -408,6 +427,158 @@ static void resolve(fpgl_batch *b)
     b->nres = n;
 }
 
+/* The distinct vertices not yet in the core's arrays copied there (the
+ * arrays made for capv vertices first); 0 when out of memory. */
+static int soa_sync(fpgl_batch *b)
+{
+    float *pos, *nrm, *col;
+    int i;
+    if (b->soa_failed) return 0;
+    if (b->capsoa < b->nv) {
+        float *p = (float *)realloc(b->soa, (size_t)b->capv * VW * sizeof(float));
+        if (!p) { b->soa_failed = 1; return 0; }
+        b->soa = p;
+        b->capsoa = b->capv;
+        b->nsoa = 0;   /* the arrays' offsets moved: copied again */
+    }
+    pos = b->soa;
+    nrm = pos + 3 * (size_t)b->capsoa;
+    col = pos + 6 * (size_t)b->capsoa;
+    for (i = b->nsoa; i < b->nv; i++) {
+        const float *v = b->vtx + (size_t)i * VW;
+        memcpy(pos + 3 * (size_t)i, v, 12);
+        memcpy(nrm + 3 * (size_t)i, v + 3, 12);
+        memcpy(col + 4 * (size_t)i, v + 6, 16);
+    }
+    b->nsoa = b->nv;
+    return 1;
+}
+
+/* ---- the resolver ------------------------------------------------------- */
+
+#ifdef FPGL_HAVE_THREADS
+struct fpgl_resolver {
+    pthread_t th;
+    pthread_mutex_t mu;
+    pthread_cond_t go, done;     /* a range handed off / finished */
+    fpgl_batch *b;
+    int target;                  /* resolve up to here; under mu */
+    int busy, quit;              /* under mu */
+};
+
+static void *resolver_main(void *arg)
+{
+    struct fpgl_resolver *r = (struct fpgl_resolver *)arg;
+    pthread_mutex_lock(&r->mu);
+    for (;;) {
+        int target;
+        while (!r->busy && !r->quit) pthread_cond_wait(&r->go, &r->mu);
+        if (r->quit) break;
+        target = r->target;
+        pthread_mutex_unlock(&r->mu);
+        resolve_to(r->b, target);
+        soa_sync(r->b);
+        pthread_mutex_lock(&r->mu);
+        r->busy = 0;
+        pthread_cond_signal(&r->done);
+    }
+    pthread_mutex_unlock(&r->mu);
+    return NULL;
+}
+
+/* Wait until the resolver holds no range: the batch is the calling
+ * thread's again. */
+static void settle(fpgl_batch *b)
+{
+    struct fpgl_resolver *r = b->rs;
+    if (!r) return;
+    pthread_mutex_lock(&r->mu);
+    while (r->busy) pthread_cond_wait(&r->done, &r->mu);
+    pthread_mutex_unlock(&r->mu);
+}
+
+static void resolver_stop(fpgl_batch *b)
+{
+    struct fpgl_resolver *r = b->rs;
+    if (!r) return;
+    pthread_mutex_lock(&r->mu);
+    r->quit = 1;
+    pthread_cond_signal(&r->go);
+    pthread_mutex_unlock(&r->mu);
+    pthread_join(r->th, NULL);
+    pthread_cond_destroy(&r->go);
+    pthread_cond_destroy(&r->done);
+    pthread_mutex_destroy(&r->mu);
+    free(r);
+    b->rs = NULL;
+}
+
+static struct fpgl_resolver *resolver_start(fpgl_batch *b)
+{
+    struct fpgl_resolver *r = (struct fpgl_resolver *)calloc(1, sizeof *r);
+    if (!r) return NULL;
+    r->b = b;
+    if (pthread_mutex_init(&r->mu, NULL) != 0) { free(r); return NULL; }
+    if (pthread_cond_init(&r->go, NULL) != 0) goto fail_go;
+    if (pthread_cond_init(&r->done, NULL) != 0) goto fail_done;
+    if (pthread_create(&r->th, NULL, resolver_main, r) != 0) goto fail_thread;
+    return r;
+fail_thread:
+    pthread_cond_destroy(&r->done);
+fail_done:
+    pthread_cond_destroy(&r->go);
+fail_go:
+    pthread_mutex_destroy(&r->mu);
+    free(r);
+    return NULL;
+}
+
+/* At b->post_at vertices given: the range given so far to the resolver
+ * when it holds none (started at the first hand-off of a context with two
+ * or more threads); the next hand-off due RESOLVE_CHUNK vertices on, or
+ * sooner when it was busy. */
+static void hand_off(fpgl_ctx *c, fpgl_batch *b)
+{
+    struct fpgl_resolver *r = b->rs;
+    int busy;
+    if (!r) {
+        if (fp_get_threads(c->fp) < 2) {
+            b->post_at = INT_MAX;   /* not in this batch */
+            return;
+        }
+        if (!(r = b->rs = resolver_start(b))) {
+            b->no_resolver = 1;
+            b->post_at = INT_MAX;   /* never in this context */
+            return;
+        }
+    }
+    pthread_mutex_lock(&r->mu);
+    busy = r->busy;
+    if (!busy) {
+        r->target = b->ni;
+        r->busy = 1;
+        pthread_cond_signal(&r->go);
+    }
+    pthread_mutex_unlock(&r->mu);
+    b->post_at = b->ni + (busy ? RESOLVE_CHUNK / 8 : RESOLVE_CHUNK);
+}
+#else
+static void settle(fpgl_batch *b) { (void)b; }
+static void resolver_stop(fpgl_batch *b) { (void)b; }
+static void hand_off(fpgl_ctx *c, fpgl_batch *b)
+{
+    (void)c;
+    b->post_at = INT_MAX;
+}
+#endif
+
+/* Every vertex given resolved (the resolver's range finished first). */
+static void resolve(fpgl_batch *b)
+{
+    settle(b);
+    resolve_to(b, b->ni);
+}
+
 /* Append a vertex (room checked). */
 static inline void store(fpgl_ctx *c, fpgl_batch *b, float x, float y, float z)
 {
@@ -425,8 +596,10 @@ __attribute__((noinline))
 static void slow_vertex(fpgl_ctx *c, float x, float y, float z)
 {
     fpgl_batch *b = &c->batch;
-    if (!batch_room(c, x, y, z)) return;
+    if ((b->ni == b->capi || b->ni == b->capv) && !batch_room(c, x, y, z)) return;
     store(c, b, x, y, z);
+    if (b->ni >= b->post_at) hand_off(c, b);
+    set_limits(b);
     if (b->ni >= BATCH_MAX) batch_full(c);
 }
 

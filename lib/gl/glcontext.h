@@ -59,18 +59,27 @@ typedef struct fpgl_light_shadow {
  * draw) turns the first nres of them into nv distinct vertices at the
  * front of vtx and the index of each vertex given. */
 typedef struct fpgl_batch {
+    /* the calling thread's: appending */
     float *vtx;                  /* x y z, nx ny nz, r g b a per vertex */
-    int nv, nres, capv;          /* distinct, resolved, room (>= ni) */
-    float *soa;                  /* the distinct ones as the core's three arrays */
-    int capsoa;
     uint32_t *idx;               /* nres indices into the distinct vertices */
-    int ni, capi;
+    int ni, capi, capv;          /* given, room for indices, for vertices */
+    int ni_limit;                /* below it, a vertex needs no slow path (glbatch.c) */
+    int post_at;                 /* given vertices at which to hand some to the resolver */
+    GLenum mode;                 /* of every pair in the batch */
+    int pair_start;              /* first index of the open pair */
+    struct fpgl_resolver *rs;    /* the resolving thread, or NULL (glbatch.c) */
+    int no_resolver;             /* it could not be started */
+    char pad0[64];               /* the resolver's fields on cache lines of their own */
+    /* resolving: the resolver's while it holds a range, else the calling thread's */
+    int nv, nres;                /* distinct, resolved */
+    float *soa;                  /* the distinct ones as the core's three arrays: */
+    int capsoa, nsoa;            /* positions at soa, normals at soa + 3 capsoa,
+                                    colours at soa + 6 capsoa; nsoa copied */
     uint32_t *hash;              /* open addressing: vertex + 1, 0 empty */
     int hmask, hshift, hused;    /* size - 1, 64 - log2(size), entries */
     int dedupe, hits;            /* repeats looked up / found */
-    int ni_limit;                /* below it, a vertex needs no growth (glbatch.c) */
-    GLenum mode;                 /* of every pair in the batch */
-    int pair_start;              /* first index of the open pair */
+    int soa_failed;              /* no memory for soa */
+    char pad1[64];
 } fpgl_batch;
 
 /* An OSMesa context with its GL state. */

@@ -15,6 +15,11 @@
 if have_gl and cc.has_header('GL/osmesa.h')
   gl_sanitize = executable('gl_sanitize', 'gl_sanitize.c', link_with : libosmesa)
   test('gl_sanitize', gl_sanitize, suite : ['gl', 'sanitize'], timeout : 30)
+  # The immediate-mode resolver thread against the calling thread alone:
+  # byte-identical buffers (also in the ThreadSanitizer stage, suite 'thread').
+  gl_threads = executable('gl_threads', 'gl_threads.c', link_with : libosmesa,
+    dependencies : m_dep)
+  test('gl_threads', gl_threads, suite : ['gl', 'sanitize', 'thread'], timeout : 120)
 endif
 
 osmesa_sys = dependency('osmesa', required : false)
