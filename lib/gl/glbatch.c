@@ -378,52 +378,66 @@ static void resolve_to(fpgl_batch *b, int n)
 {
     uint32_t ring[PF];
     int i = b->nres, j;
-    float *vtx = b->vtx;
+    float *const vtx = b->vtx;
+    uint32_t *const idx = b->idx;
     if (i == n) return;
-    if (b->dedupe && 2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1))
-        b->dedupe = 0;
-    if (b->dedupe)
-        for (j = i; j < n && j < i + PF; j++) {
-            ring[j % PF] = hash_vertex(b, vtx + (size_t)j * VW);
-            prefetch(b->hash + ring[j % PF]);
-        }
-    for (; i < n && b->dedupe; i++) {
-        const float *v = vtx + (size_t)i * VW;
-        uint32_t h, id;
+    while (i < n && b->dedupe) {
+        /* a segment of vertices with no check inside: it ends at the
+         * probe and where the table could reach half full */
+        const uint32_t *hash;
+        uint32_t mask, nv;
+        int end = n, hits, hused;
         if (i == DEDUPE_PROBE && b->hits < DEDUPE_PROBE / 4) {
             b->dedupe = 0;   /* few repeats: not worth the look-ups */
             break;
         }
-        if (2 * (b->hused + 1) > b->hmask + 1) {
-            if (!rehash(b, b->hused + 1)) { b->dedupe = 0; break; }
-            for (j = i; j < n && j < i + PF; j++) ring[j % PF] = hash_vertex(b, vtx + (size_t)j * VW);
+        if (2 * (b->hused + 1) > b->hmask + 1 && !rehash(b, b->hused + 1)) {
+            b->dedupe = 0;
+            break;
         }
-        h = ring[i % PF];
-        if (i + PF < n) {
-            uint32_t hj = hash_vertex(b, v + PF * VW);
-            ring[i % PF] = hj;
-            prefetch(b->hash + hj);
+        if (i < DEDUPE_PROBE && end > DEDUPE_PROBE) end = DEDUPE_PROBE;
+        if (end - i > (b->hmask + 1) / 2 - b->hused) end = i + (b->hmask + 1) / 2 - b->hused;
+        hash = b->hash;
+        mask = (uint32_t)b->hmask;
+        nv = (uint32_t)b->nv;
+        hits = b->hits;
+        hused = b->hused;
+        for (j = i; j < n && j < i + PF; j++) {
+            ring[j % PF] = hash_vertex(b, vtx + (size_t)j * VW);
+            prefetch(hash + ring[j % PF]);
         }
-        if (i + PF / 2 < n && (id = b->hash[ring[(i + PF / 2) % PF]]) != 0)
-            prefetch(vtx + (size_t)(id - 1) * VW);
-        while ((id = b->hash[h]) != 0) {
-            if (same(vtx + (size_t)(id - 1) * VW, v)) break;
-            h = (h + 1) & (uint32_t)b->hmask;
+        for (; i < end; i++) {
+            const float *v = vtx + (size_t)i * VW;
+            uint32_t h = ring[i % PF], id;
+            if (i + PF < n) {
+                uint32_t hj = hash_vertex(b, v + PF * VW);
+                ring[i % PF] = hj;
+                prefetch(hash + hj);
+            }
+            if (i + PF / 2 < n && (id = hash[ring[(i + PF / 2) % PF]]) != 0)
+                prefetch(vtx + (size_t)(id - 1) * VW);
+            while ((id = hash[h]) != 0) {
+                if (same(vtx + (size_t)(id - 1) * VW, v)) break;
+                h = (h + 1) & mask;
+            }
+            if (id) {
+                idx[i] = id - 1;
+                hits++;
+                continue;
+            }
+            b->hash[h] = nv + 1;
+            hused++;
+            if (nv != (uint32_t)i) memcpy(vtx + (size_t)nv * VW, v, VW * sizeof(float));
+            idx[i] = nv++;
         }
-        if (id) {
-            b->idx[i] = id - 1;
-            b->hits++;
-            continue;
-        }
-        b->hash[h] = (uint32_t)b->nv + 1;
-        b->hused++;
-        if (b->nv != i) memcpy(vtx + (size_t)b->nv * VW, v, VW * sizeof(float));
-        b->idx[i] = (uint32_t)b->nv++;
+        b->nv = (int)nv;
+        b->hits = hits;
+        b->hused = hused;
     }
     /* no look-up: each vertex is a distinct one */
     if (i < n && b->nv != i)
         memmove(vtx + (size_t)b->nv * VW, vtx + (size_t)i * VW, (size_t)(n - i) * VW * sizeof(float));
-    for (; i < n; i++) b->idx[i] = (uint32_t)b->nv++;
+    for (; i < n; i++) idx[i] = (uint32_t)b->nv++;
     b->nres = n;
 }
 
