@@ -217,10 +217,19 @@ void fp_draw_elements_edges(fp_context *ctx, fp_enum mode, int nvertices,
     /* triangles assembled, clipped and set up on the pool when there is
      * one; else one by one through primitive assembly */
     if (!fp_raster_draw_indexed(ctx, mode, vb, nvertices, count, indices)) {
-        for (i = 0; i < count; i++)
-            fp_assemble(ctx, mode, &vb[indices ? indices[i] : (unsigned)i]);
-        if (mode == FP_LINE_LOOP) fp_assemble_close(ctx);
-        if (ctx->poly_unfilled) fp_assemble_unfilled_close(ctx, mode);
+        if (mode == FP_TRIANGLES && !ctx->poly_unfilled) {
+            /* fp_assemble's triangles, without its per-vertex state */
+            for (i = 0; i + 2 < count; i += 3) {
+                const fp_vertex *c = &vb[indices ? indices[i + 2] : (unsigned)i + 2];
+                fp_geom_triangle(ctx, &vb[indices ? indices[i] : (unsigned)i],
+                                 &vb[indices ? indices[i + 1] : (unsigned)i + 1], c, c);
+            }
+        } else {
+            for (i = 0; i < count; i++)
+                fp_assemble(ctx, mode, &vb[indices ? indices[i] : (unsigned)i]);
+            if (mode == FP_LINE_LOOP) fp_assemble_close(ctx);
+            if (ctx->poly_unfilled) fp_assemble_unfilled_close(ctx, mode);
+        }
     }
     free(vb);
     fp_raster_flush(ctx);   /* the call returns with its pixels drawn */
