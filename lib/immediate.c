@@ -8,6 +8,9 @@
 #include <string.h>
 #include <math.h>
 #include <stdlib.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 static int valid_mode(fp_enum mode)
 {
@@ -151,6 +154,32 @@ static void vertex_range(void *arg, int k, int n)
     }
 }
 
+/* The position of the first index >= n, or -1: a branch-free pass (four
+ * at a time with SSE2: unsigned compares as signed ones of the values
+ * minus 2^31), and the position looked for only when there is one. */
+static int first_bad_index(const unsigned *idx, int count, unsigned n)
+{
+    int i = 0;
+    unsigned bad = 0;
+#if defined(__SSE2__)
+    {
+        const __m128i bias = _mm_set1_epi32((int)0x80000000u);
+        const __m128i lim = _mm_set1_epi32((int)((n - 1u) ^ 0x80000000u));
+        __m128i acc = _mm_setzero_si128();
+        for (; i + 4 <= count; i += 4) {
+            __m128i v = _mm_xor_si128(_mm_loadu_si128((const __m128i *)(const void *)(idx + i)), bias);
+            acc = _mm_or_si128(acc, _mm_cmpgt_epi32(v, lim));   /* idx > n - 1 */
+        }
+        bad = (unsigned)_mm_movemask_epi8(acc);
+    }
+#endif
+    for (; i < count; i++) bad |= (unsigned)(idx[i] >= n);
+    if (!bad) return -1;
+    for (i = 0; i < count; i++)
+        if (idx[i] >= n) return i;
+    return -1;
+}
+
 void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
                       const float *positions, const float *normals,
                       const float *colors, int count, const unsigned *indices)
@@ -185,14 +214,11 @@ void fp_draw_elements_edges(fp_context *ctx, fp_enum mode, int nvertices,
                      "fp_draw_elements: %d vertices requested, %d given", count, nvertices);
         return;
     }
-    if (indices) {
-        for (i = 0; i < count; i++)
-            if (indices[i] >= (unsigned)nvertices) {
-                fp_set_error(ctx, FP_INVALID_VALUE,
-                             "fp_draw_elements: index %u at %d out of range (%d vertices)",
-                             indices[i], i, nvertices);
-                return;
-            }
+    if (indices && (i = first_bad_index(indices, count, (unsigned)nvertices)) >= 0) {
+        fp_set_error(ctx, FP_INVALID_VALUE,
+                     "fp_draw_elements: index %u at %d out of range (%d vertices)",
+                     indices[i], i, nvertices);
+        return;
     }
     vb = (fp_vertex *)malloc((size_t)nvertices * sizeof *vb);
     if (!vb) {

@@ -428,6 +428,19 @@ static const char *bad_call(fp_context *ctx, int i, fp_enum *want)
     case 100: *want = FP_INVALID_ENUM; fp_stencil_op(ctx, 0x8507, FP_KEEP, FP_KEEP);
         return "fp_stencil_op(INCR_WRAP: not GL 1.1)";
     case 101: *want = FP_INVALID_VALUE; fp_stencil_buffer(ctx, 16); return "fp_stencil_buffer(16)";
+    /* bad indices where the check takes four at a time */
+    case 102: {
+        unsigned bad[12] = { 0, 1, 2, 0, 2, 1, 3, 0, 1, 2, 1, 0 };   /* 3 at 6 */
+        *want = FP_INVALID_VALUE;
+        fp_draw_elements(ctx, FP_TRIANGLES, 3, pos, NULL, NULL, 12, bad);
+        return "fp_draw_elements(index == nvertices at 6 of 12)";
+    }
+    case 103: {
+        unsigned bad[8] = { 0, 1, 0x80000000u, 0, 1, 2, 2, 1 };   /* the sign bit */
+        *want = FP_INVALID_VALUE;
+        fp_draw_elements(ctx, FP_TRIANGLES, 3, pos, NULL, NULL, 6, bad);
+        return "fp_draw_elements(index 2^31)";
+    }
     default: break;
     }
     return NULL;
@@ -460,6 +473,16 @@ static void test_bad_calls(void)
     }
     printf("bad calls: %d invalid calls, each with the right error and no effect on state: %d\n",
            n, unchanged);
+    {
+        /* the message names the first bad index and its position */
+        static const unsigned bad[12] = { 0, 1, 2, 0, 2, 1, 2, 7, 1, 5, 1, 0 };
+        static const float tri[9] = { 0, 0, 0, 1, 0, 0, 0, 1, 0 };
+        const char *msg;
+        fp_draw_elements(ctx, FP_TRIANGLES, 3, tri, NULL, NULL, 12, bad);
+        msg = fp_get_error_message(ctx);
+        FPT_CHECK(msg && strstr(msg, "index 7 at 7 "), "index message: %s", msg ? msg : "(null)");
+        expect_error(ctx, FP_INVALID_VALUE, "fp_draw_elements(index 7 at 7)");
+    }
 
     /* Valid boundary values are accepted (and do change the picture). */
     {
