@@ -62,11 +62,13 @@ SELF_COMPILED = {'glCallLists', 'glDrawArrays', 'glDrawElements', 'glArrayElemen
 # Commands that do not draw the immediate-mode batch first (glbatch.c):
 # the vertex attributes (generated variants), glBegin/glEnd (they decide
 # themselves), glArrayElement, glEvalCoord and glEvalPoint (they give
-# attributes through the same sinks).
+# attributes through the same sinks), glIndex (the current index is the
+# layer's alone: it draws nothing in RGBA, glindex.c).
 NO_SYNC = {'glBegin', 'glEnd', 'glArrayElement', 'glEdgeFlag', 'glEdgeFlagv',
            'glEvalPoint1', 'glEvalPoint2'} | set(
+    'glIndex%s%s' % (t, v) for t in ('d', 'f', 'i', 's', 'ub') for v in ('', 'v')) | set(
     'glEvalCoord%d%s' % (n, t) for n in (1, 2) for t in ('f', 'd', 'fv', 'dv'))
-INSIDE_BEGIN = re.compile(r'^gl(Vertex|Color|Index|Normal|TexCoord|MultiTexCoord|'
+INSIDE_BEGIN = re.compile(r'^gl(Vertex|Color|Index(d|f|i|s|ub)v?$|Normal|TexCoord|MultiTexCoord|'
                           r'EvalCoord|EvalPoint|ArrayElement|Material|EdgeFlag|'
                           r'CallList|End$)')
 

@@ -12,7 +12,7 @@
  * (POLYGON_STIPPLE, TEXTURE, EVAL, ACCUM_BUFFER) belong to state the
  * layer does not implement and are accepted.  Client groups: PIXEL_STORE
  * (pack/unpack alignment, the unpack row length, skips, LSB_FIRST and
- * SWAP_BYTES) and VERTEX_ARRAY.
+ * SWAP_BYTES) and VERTEX_ARRAY (the index array too).
  * Eye-space state (light positions and spot directions, clip planes) is
  * restored under an identity modelview, so it comes back unchanged.
  */
@@ -49,7 +49,7 @@ struct fpgl_client_attrib {
     GLint pack_alignment, unpack_alignment;
     GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     GLboolean unpack_lsb_first, unpack_swap_bytes;
-    fpgl_array va, na, ca, ta, ea;
+    fpgl_array va, na, ca, ta, ea, ia;
 };
 
 static const GLenum fog_pnames[5] = { GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START,
@@ -119,6 +119,7 @@ void fpgl_glPopAttrib(void)
         fpgl_attr_color(s->cur_color[0], s->cur_color[1], s->cur_color[2], s->cur_color[3]);
         fpgl_attr_normal(s->cur_normal[0], s->cur_normal[1], s->cur_normal[2]);
         memcpy(c->cur_tex, s->cur_tex, sizeof c->cur_tex);
+        c->cur_index = s->cur_index;
         fpgl_batch_edge_flag(c, s->edge_flag);
         c->raster_valid = s->raster_valid;
         memcpy(c->raster_pos, s->raster_pos, sizeof c->raster_pos);
@@ -229,6 +230,8 @@ void fpgl_glPopAttrib(void)
         fpgl_glLogicOp(s->logic_op);
         set_cap(a, GL_INDEX_LOGIC_OP);
         fpgl_glClearColor(s->clear_color[0], s->clear_color[1], s->clear_color[2], s->clear_color[3]);
+        c->index_mask = s->index_mask;
+        c->clear_index = s->clear_index;
         c->draw_buffer = s->draw_buffer;   /* glColorMask applies it */
         fpgl_glColorMask(s->color_mask[0], s->color_mask[1], s->color_mask[2], s->color_mask[3]);
     }
@@ -272,6 +275,7 @@ void fpgl_glPushClientAttrib(GLbitfield mask)
     a->unpack_lsb_first = c->unpack_lsb_first;
     a->unpack_swap_bytes = c->unpack_swap_bytes;
     a->va = c->va; a->na = c->na; a->ca = c->ca; a->ta = c->ta; a->ea = c->ea;
+    a->ia = c->ia;
 }
 
 void fpgl_glPopClientAttrib(void)
@@ -295,6 +299,7 @@ void fpgl_glPopClientAttrib(void)
     }
     if (a->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
         c->va = a->va; c->na = a->na; c->ca = a->ca; c->ta = a->ta; c->ea = a->ea;
+        c->ia = a->ia;
     }
 }
 

@@ -130,6 +130,9 @@ typedef struct fpgl_ctx {
 
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
+    float cur_index;             /* glIndex (glindex.c) */
+    GLuint index_mask;           /* glIndexMask */
+    GLint clear_index;           /* glClearIndex, as Mesa keeps it */
     /* the current raster position (glraster.c; GL 1.1 sec. 2.12) */
     GLboolean raster_valid;
     float raster_pos[4];         /* window x, y, z, clip w */
@@ -158,6 +161,7 @@ typedef struct fpgl_ctx {
 
     /* client arrays */
     fpgl_array va, na, ca, ta, ea;   /* ea: edge flags (GLboolean) */
+    fpgl_array ia;               /* colour indices: kept, not drawn (glindex.c) */
 
     /* display lists */
     fpgl_list *lists;

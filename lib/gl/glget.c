@@ -13,7 +13,7 @@
 
 int fpgl_cap_enabled(fpgl_ctx *c, GLenum cap);   /* glstate.c */
 
-enum { PLAIN = 0, COLOR = 1 };   /* integer conversion kinds */
+enum { PLAIN = 0, COLOR = 1, INDEX = 2 };   /* integer conversion kinds */
 
 /* Returns the count of values, 0 for an unknown pname. */
 static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
@@ -153,6 +153,7 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: case GL_INDEX_BITS: v[0] = 0; return 1;
     case GL_SUBPIXEL_BITS: v[0] = FP_SUBPIXEL_BITS; return 1;
     case GL_RGBA_MODE: v[0] = 1; return 1;
+    case GL_INDEX_MODE: v[0] = 0; return 1;
     case GL_DOUBLEBUFFER: case GL_STEREO: v[0] = 0; return 1;
     case GL_LIST_BASE: v[0] = c->list_base; return 1;
     case GL_LIST_INDEX: v[0] = c->compiling ? c->compile_name : 0; return 1;
@@ -177,6 +178,13 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_TEXTURE_COORD_ARRAY: v[0] = c->ta.enabled; return 1;
     case GL_EDGE_FLAG_ARRAY: v[0] = c->ea.enabled; return 1;
     case GL_EDGE_FLAG_ARRAY_STRIDE: v[0] = c->ea.stride; return 1;
+    /* colour-index state (glindex.c) */
+    case GL_CURRENT_INDEX: *kind = INDEX; v[0] = c->cur_index; return 1;
+    case GL_INDEX_WRITEMASK: v[0] = (GLint)c->index_mask; return 1;
+    case GL_INDEX_CLEAR_VALUE: v[0] = c->clear_index; return 1;
+    case GL_INDEX_ARRAY: v[0] = c->ia.enabled; return 1;
+    case GL_INDEX_ARRAY_TYPE: v[0] = c->ia.type; return 1;
+    case GL_INDEX_ARRAY_STRIDE: v[0] = c->ia.stride; return 1;
     default: break;
     }
     /* capabilities */
@@ -229,12 +237,24 @@ static GLint round_int(double x)
     return (GLint)floor(x + 0.5);
 }
 
+/* The current index as Mesa gives it: the float rounded half away from
+ * zero to a 64-bit integer (lroundf), the low 32 bits kept; NaN and values
+ * beyond the 64-bit range give 0 (x86-64's conversion, 2^63 then its low bits). */
+static GLint index_int(double x)
+{
+    float f = (float)x;
+    if (!(fabsf(f) < 9.2233715e18f)) return 0;
+    return (GLint)(uint32_t)(uint64_t)(int64_t)roundf(f);
+}
+
 void fpgl_glGetIntegerv(GLenum p, GLint *out)
 {
     double v[16];
     int kind, n = query(p, v, &kind, "glGetIntegerv"), i;
     if (!out) return;
-    for (i = 0; i < n; i++) out[i] = kind == COLOR ? color_to_int(v[i]) : round_int(v[i]);
+    for (i = 0; i < n; i++)
+        out[i] = kind == COLOR ? color_to_int(v[i]) : kind == INDEX ? index_int(v[i])
+                                                                     : round_int(v[i]);
 }
 
 void fpgl_glGetFloatv(GLenum p, GLfloat *out)

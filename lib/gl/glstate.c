@@ -62,6 +62,9 @@ void fpgl_init_state(fpgl_ctx *c)
     c->cur_color[0] = c->cur_color[1] = c->cur_color[2] = c->cur_color[3] = 1.0f;
     c->cur_normal[2] = 1.0f;
     c->cur_tex[3] = 1.0f;
+    c->cur_index = 1.0f;
+    c->index_mask = 0xffffffffu;
+    c->ia.type = GL_FLOAT;
     c->pack_alignment = c->unpack_alignment = 4;
     c->zoom[0] = c->zoom[1] = 1.0f;
     for (i = 0; i < 5; i++) c->px_scale[i] = 1.0f;
@@ -232,7 +235,7 @@ GLboolean fpgl_glIsEnabled(GLenum cap)
     if (cap == GL_COLOR_ARRAY) return (GLboolean)c->ca.enabled;
     if (cap == GL_TEXTURE_COORD_ARRAY) return (GLboolean)c->ta.enabled;
     if (cap == GL_EDGE_FLAG_ARRAY) return (GLboolean)c->ea.enabled;
-    if (cap == GL_INDEX_ARRAY) return GL_FALSE;
+    if (cap == GL_INDEX_ARRAY) return (GLboolean)c->ia.enabled;
     fpgl_error(GL_INVALID_ENUM, "glIsEnabled: bad capability %s", fpgl_enum_str(cap));
     return GL_FALSE;
 }

@@ -153,9 +153,7 @@ static fpgl_array *client_array(GLenum cap, const char *who)
     case GL_COLOR_ARRAY: return &c->ca;
     case GL_TEXTURE_COORD_ARRAY: return &c->ta;
     case GL_EDGE_FLAG_ARRAY: return &c->ea;
-    case GL_INDEX_ARRAY:
-        fpgl_note_once(who, "%s(%s): accepted, not applied", who, fpgl_enum_str(cap));
-        return NULL;
+    case GL_INDEX_ARRAY: return &c->ia;   /* kept; indices draw nothing (glindex.c) */
     default:
         fpgl_error(GL_INVALID_ENUM, "%s: bad array %s", who, fpgl_enum_str(cap));
         return NULL;
@@ -208,6 +206,10 @@ static void element(fpgl_ctx *c, GLint i)
         const GLboolean *e = (const GLboolean *)c->ea.ptr +
                              (size_t)i * (c->ea.stride ? (size_t)c->ea.stride : 1);
         glEdgeFlagv(e);
+    }
+    if (c->ia.enabled && c->ia.ptr) {
+        fetch(&c->ia, i, 0, v);
+        glIndexfv(v);
     }
     if (c->ta.enabled && c->ta.ptr) {
         v[1] = v[2] = 0.0f; v[3] = 1.0f;
@@ -300,7 +302,8 @@ void fpgl_glInterleavedArrays(GLenum format, GLsizei stride, const void *pointer
     c->ca.enabled = tab[k].c != 0;
     c->na.enabled = tab[k].n;
     c->va.enabled = 1;
-    c->ea.enabled = 0;   /* GL 1.1 sec. 2.8: no format has edge flags */
+    c->ea.enabled = 0;   /* GL 1.1 sec. 2.8: no format has edge flags or indices */
+    c->ia.enabled = 0;
     if (tab[k].t) { set_array(&c->ta, tab[k].t, GL_FLOAT, s, p, 1, 4, T_F, "glInterleavedArrays"); off += 4 * (size_t)tab[k].t; }
     if (tab[k].c) { set_array(&c->ca, tab[k].c, tab[k].ct, s, p + off, 3, 4, 0xffu, "glInterleavedArrays"); off += csize; }
     if (tab[k].n) { set_array(&c->na, 3, GL_FLOAT, s, p + off, 3, 3, T_F, "glInterleavedArrays"); off += 12; }
@@ -361,7 +364,7 @@ void fpgl_glGetPointerv(GLenum pname, void **params)
     case GL_COLOR_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ca.ptr; break;
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ta.ptr; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ea.ptr; break;
-    case GL_INDEX_ARRAY_POINTER:
+    case GL_INDEX_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ia.ptr; break;
     case GL_FEEDBACK_BUFFER_POINTER: case GL_SELECTION_BUFFER_POINTER:
         *params = NULL;
         break;

@@ -4,7 +4,9 @@
  * unimplemented entry points, the strings, GL_WIN_phong_shading, formats
  * RGB and BGR against RGBA byte for byte, a context rebound to an image of
  * another size, strips and fans in line mode with the edge flag off (GL
- * ignores it there; llvmpipe hides the edges).  Exits 1 at the first
+ * ignores it there; llvmpipe hides the edges), glClearIndex in a display
+ * list and glIndexPointer with a negative stride (Mesa 22.3 differs:
+ * gl_index).  Exits 1 at the first
  * failed check. */
 #include "gltest.h"
 
@@ -70,7 +72,7 @@ int main(int argc, char **argv)
     glBegin(GL_TRIANGLES); glVertex3f(0, 0, 0); glEnd();
     glEnable(GL_LIGHTING); glClear(GL_COLOR_BUFFER_BIT); glFinish();
     glNewList(1, GL_COMPILE); glEndList(); glCallList(1);
-    glLineStipple(1, 0x0f0f);
+    glPassThrough(1.0f);
     CHECK(glGetError() == GL_NO_ERROR);
     CHECK(glGetString(GL_RENDERER) == NULL);
     v = 7; glGetIntegerv(GL_VIEWPORT, &v); CHECK(v == 7);
@@ -99,17 +101,35 @@ int main(int argc, char **argv)
     CHECK(OSMesaGetProcAddress("glNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("OSMesaNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin);
-    CHECK(OSMesaGetProcAddress("glLineStipple") != NULL);
+    CHECK(OSMesaGetProcAddress("glPassThrough") != NULL);
     ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK(ext && strstr(ext, "GL_WIN_phong_shading"));
     CHECK(gt_is_fastphong());
 
     /* an unimplemented entry point: GL_INVALID_OPERATION each time, one
      * line on stderr (difftest counts it) */
-    glLineStipple(1, 0x0f0f);
+    glPassThrough(1.0f);
     CHECK(glGetError() == GL_INVALID_OPERATION);
-    glLineStipple(1, 0x0f0f);
+    glPassThrough(1.0f);
     CHECK(glGetError() == GL_INVALID_OPERATION);
+    CHECK(glGetError() == GL_NO_ERROR);
+
+    /* glClearIndex compiled into a list replays its value (Mesa 22.3
+     * replays the bits of the float as an integer: 9.5 as 1092091904) */
+    glNewList(1, GL_COMPILE);
+    glClearIndex(9.5f);
+    glEndList();
+    glGetIntegerv(GL_INDEX_CLEAR_VALUE, &v); CHECK(v == 0);
+    glCallList(1);
+    glGetIntegerv(GL_INDEX_CLEAR_VALUE, &v); CHECK(v == 9);
+    glDeleteLists(1, 1);
+    /* and a negative stride leaves the index array as it was (Mesa 22.3
+     * takes it) */
+    glIndexPointer(GL_SHORT, 4, rgba);
+    glIndexPointer(GL_FLOAT, -4, bgr);
+    CHECK(glGetError() == GL_INVALID_VALUE);
+    glGetIntegerv(GL_INDEX_ARRAY_STRIDE, &v); CHECK(v == 4);
+    glGetIntegerv(GL_INDEX_ARRAY_TYPE, &v); CHECK(v == GL_SHORT);
     CHECK(glGetError() == GL_NO_ERROR);
 
     /* GL_WIN_phong_shading */

@@ -74,6 +74,11 @@ gl_tests = {
   # bit operations on the 8-bit channels: exact; the background's and
   # the lines' own pixels are Mesa's (gl_fragment, gl_points_lines)
   'gl_logicop' : ['--fail', '0.5', '--failpercent', '0'],
+  # colour-index state in RGBA: every glGet value must equal Mesa's; the
+  # pictures (a smooth triangle, a point, flat quads from arrays with the
+  # index array on) draw as without it: Gouraud rounding as gl_primitives
+  # (measured: 3 pixels, 0.07%, by 1/255)
+  'gl_index' : ['--fail', '1.5', '--failpercent', '0'],
   # Stencil: the masks and counts are exact (the printed histograms must
   # equal Mesa's); flat colours bit-exact, smooth ones within 1/255
   # (Gouraud rounding, as gl_primitives).
@@ -173,7 +178,7 @@ foreach quiet : ['0', '1']
        args : [difftest, '--prog', gl_only, '--lib', libosmesa_dir,
                '--compare', glcompare, '--log-dir', gl_log_dir,
                '--name', 'gl_fastphong_only' + quiet, '--no-mesa',
-               '--stderr-once', 'glLineStipple is not implemented',
+               '--stderr-once', 'glPassThrough is not implemented',
                '--ours-env', 'FASTPHONG_QUIET=' + quiet],
        depends : [libosmesa, glcompare], suite : 'gl', timeout : 60)
 endforeach
