@@ -89,6 +89,7 @@ typedef unsigned int fp_enum;
 #define FP_FOG            0x0B60
 #define FP_STENCIL_TEST   0x0B90   /* needs a stencil buffer (fp_stencil_buffer) */
 #define FP_COLOR_LOGIC_OP 0x0BF2   /* fp_logic_op instead of blending */
+#define FP_POLYGON_STIPPLE 0x0B42  /* fp_polygon_stipple on filled triangles */
 #define FP_CLIP_PLANE0    0x3000   /* FP_CLIP_PLANE0 + i, i < FP_MAX_CLIP_PLANES */
 #define FP_MAX_CLIP_PLANES 8
 
@@ -309,6 +310,19 @@ FP_API void fp_blend_func(fp_context *ctx, fp_enum sfactor, fp_enum dfactor);
 /* Another value: FP_INVALID_ENUM.  Logic-op'd spans go through the generic
  * span function and fragment.c, as blended ones. */
 FP_API void fp_logic_op(fp_context *ctx, fp_enum op);
+/* The polygon stipple (GL 1.1 sec. 3.5.2): while FP_POLYGON_STIPPLE is
+ * enabled, a filled triangle's fragment at window pixel (x, y) is
+ * produced only where bit x mod 32 of row y mod 32 of the mask is set:
+ *     mask[4 * (y % 32) + (x % 32) / 8] & (0x80 >> (x % 8)),
+ * rows bottom-up, the first byte's most significant bit the leftmost pixel
+ * (GL's layout after glPolygonStipple's unpacking with the default pixel
+ * store).  A dropped fragment changes nothing (no stencil operation);
+ * fp_frame_stats counts it in stipple_rejected.  Points, lines (polygons
+ * drawn as lines or points among them) and fp_draw_fragments are not
+ * stippled.  The mask is copied; initially all ones.  NULL:
+ * FP_INVALID_VALUE.  Stippled triangles go through fragment.c's
+ * per-fragment path (the generic span function), as blended ones. */
+FP_API void fp_polygon_stipple(fp_context *ctx, const uint8_t mask[128]);
 FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
 FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);
 /* Stencil (GL 1.1 sec. 4.1.4; lib/fragment.c).  fp_stencil_buffer(ctx, 8)
@@ -563,7 +577,13 @@ typedef struct fp_frame_stats {
     uint64_t stencil_rejected;    /* covered pixels the stencil test
                                      dropped: covered == pixels_written +
                                      depth_rejected + alpha_rejected +
-                                     stencil_rejected                      */
+                                     stencil_rejected + stipple_rejected   */
+    uint64_t stipple_rejected;    /* covered pixels the polygon stipple
+                                     (triangles, fp_polygon_stipple) or the
+                                     line stipple dropped.  One that fails
+                                     the depth test too counts as
+                                     depth_rejected unless the stencil
+                                     test is on, as for alpha_rejected     */
 } fp_frame_stats;
 
 typedef struct fp_triangle_stats {
@@ -594,7 +614,9 @@ typedef struct fp_triangle_stats {
     uint32_t alpha_rejected;  /* covered pixels the alpha test dropped     */
     uint32_t stencil_rejected;/* covered pixels the stencil test dropped:
                                  covered == written + depth_rejected +
-                                 alpha_rejected + stencil_rejected         */
+                                 alpha_rejected + stencil_rejected +
+                                 stipple_rejected                          */
+    uint32_t stipple_rejected;/* covered pixels the polygon stipple dropped */
 } fp_triangle_stats;
 
 typedef void (*fp_triangle_stats_fn)(void *user, const fp_triangle_stats *s);

@@ -305,6 +305,7 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_FOG:          *bit = FP_EN_FOG; return 1;
     case FP_STENCIL_TEST: *bit = FP_EN_STENCIL_TEST; return 1;
     case FP_COLOR_LOGIC_OP: *bit = FP_EN_COLOR_LOGIC_OP; return 1;
+    case FP_POLYGON_STIPPLE: *bit = FP_EN_POLYGON_STIPPLE; return 1;
     default:
         if (cap >= FP_CLIP_PLANE0 && cap < FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES) {
             *bit = FP_EN_CLIP_PLANE0 << (cap - FP_CLIP_PLANE0); return 1;
@@ -338,7 +339,7 @@ static void set_cap(fp_context *ctx, fp_enum cap, int on, const char *name)
     }
     ctx->dirty |= FP_DIRTY_LIGHT | FP_DIRTY_MATERIAL | FP_DIRTY_RASTER;
     if (bit & (FP_EN_BLEND | FP_EN_ALPHA_TEST | FP_EN_FOG | FP_EN_STENCIL_TEST |
-               FP_EN_COLOR_LOGIC_OP))
+               FP_EN_COLOR_LOGIC_OP | FP_EN_POLYGON_STIPPLE))
         fp_fragment_update(ctx);
 }
 

@@ -55,7 +55,8 @@ enum {
     FP_EN_POLYGON_OFFSET_LINE = 1u << (10 + FP_MAX_CLIP_PLANES),
     FP_EN_POLYGON_OFFSET_POINT = 1u << (11 + FP_MAX_CLIP_PLANES),
     FP_EN_STENCIL_TEST = 1u << (12 + FP_MAX_CLIP_PLANES),
-    FP_EN_COLOR_LOGIC_OP = 1u << (13 + FP_MAX_CLIP_PLANES)
+    FP_EN_COLOR_LOGIC_OP = 1u << (13 + FP_MAX_CLIP_PLANES),
+    FP_EN_POLYGON_STIPPLE = 1u << (14 + FP_MAX_CLIP_PLANES)
 };
 
 /* Per-fragment operations state (fragment.c). */
@@ -73,9 +74,11 @@ typedef struct fp_fragment {
     unsigned stencil_vmask, stencil_wmask;
     int clear_stencil;
     fp_enum logic_op;           /* fp_logic_op */
+    uint8_t stipple[128];       /* fp_polygon_stipple: 32 rows of 4 bytes, bottom-up */
     int blend, alpha, masked, fog;   /* derived: which operations are on */
     int logic;                  /* derived: the logic op is on (blending then off) */
     int stencil;                /* derived: the test is on and there is a buffer */
+    int stippled;               /* derived: the polygon stipple is on */
     uint32_t *scratch;          /* write counter of the span being drawn */
     size_t scratch_n;
 } fp_fragment;

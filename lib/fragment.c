@@ -10,6 +10,9 @@
  * and this stage rewrites the pixels it wrote: the destination colour and
  * depth of the span are saved first, and every pixel the span wrote (the
  * accessor's write counter, on a scratch array) is
+ *   - restored (colour and depth) when the polygon stipple's bit at the
+ *     pixel is 0 (fp_polygon_stipple: the fragment is not produced; in
+ *     the stencil path below too, before any test),
  *   - restored (colour and depth) when the alpha test fails,
  *   - fogged: Cs = f*Cs + (1-f)*Cfog for R, G, B in float, f from the
  *     fog coordinate at the pixel (below),
@@ -86,6 +89,22 @@ void fp_logic_op(fp_context *ctx, fp_enum op)
         return;
     }
     ctx->frag.logic_op = op;
+}
+
+void fp_polygon_stipple(fp_context *ctx, const uint8_t mask[128])
+{
+    OUTSIDE_BEGIN(ctx, "fp_polygon_stipple");
+    if (!mask) {
+        fp_set_error(ctx, FP_INVALID_VALUE, "fp_polygon_stipple: NULL mask");
+        return;
+    }
+    memcpy(ctx->frag.stipple, mask, sizeof ctx->frag.stipple);
+}
+
+/* The polygon stipple's bit at window pixel (x, y) (fastphong.h). */
+static int stipple_bit(const fp_fragment *f, int x, int y)
+{
+    return (f->stipple[4 * (y & 31) + ((x & 31) >> 3)] >> (7 - (x & 7))) & 1;
 }
 
 void fp_alpha_func(fp_context *ctx, fp_enum func, float ref)
@@ -281,6 +300,7 @@ void fp_fragment_defaults(fp_fragment *f)
     f->sfactor = FP_FACTOR_ONE;
     f->dfactor = FP_FACTOR_ZERO;
     f->logic_op = FP_LOGIC_COPY;
+    memset(f->stipple, 0xff, sizeof f->stipple);
     f->alpha_func = FP_ALWAYS;
     f->stencil_func = FP_ALWAYS;
     f->stencil_op[0] = f->stencil_op[1] = f->stencil_op[2] = FP_KEEP;
@@ -301,8 +321,9 @@ void fp_fragment_update(fp_context *ctx)
     f->masked = !(f->mask[0] && f->mask[1] && f->mask[2] && f->mask[3]);
     f->fog = (ctx->enables & FP_EN_FOG) != 0;
     f->stencil = (ctx->enables & FP_EN_STENCIL_TEST) && ctx->stencil;
-    ctx->fb.frag = (f->blend || f->logic || f->alpha || f->masked || f->fog || f->stencil) ? f
-                                                                                           : NULL;
+    f->stippled = (ctx->enables & FP_EN_POLYGON_STIPPLE) != 0;
+    ctx->fb.frag = (f->blend || f->logic || f->alpha || f->masked || f->fog || f->stencil ||
+                    f->stippled) ? f : NULL;
     ctx->dirty |= FP_DIRTY_RASTER;   /* validate picks the span and the entry */
     if (ctx->fb.frag && (!f->scratch || f->scratch_n != (size_t)ctx->width * ctx->height)) {
         free(f->scratch);
@@ -582,7 +603,7 @@ static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inne
         uint32_t dep[FP_FRAG_SPAN_MAX];
         int n = s->n - done > FP_FRAG_SPAN_MAX ? FP_FRAG_SPAN_MAX : s->n - done, i;
         size_t row = (size_t)cur.y * fb->dstride;
-        uint32_t dropped = 0, zfailed = 0, afailed = 0, sfailed = 0;
+        uint32_t dropped = 0, zfailed = 0, afailed = 0, sfailed = 0, pfailed = 0;
         fp_span piece = cur;
         save_piece(fb, &cur, n, col, dep);
         piece.n = n;
@@ -595,7 +616,9 @@ static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inne
             uint8_t *sp = fb->stencil + row + x;
             if (!f->scratch[row + x]) continue;
             f->scratch[row + x] = 0;
-            if (!pre_stencil(f, px, f->fog ? fog_coord(&cur, kc, kq, i) : 0.0f)) {
+            if (f->stippled && !stipple_bit(f, (int)x, cur.y)) {
+                pfailed++;   /* no fragment: stencil untouched */
+            } else if (!pre_stencil(f, px, f->fog ? fog_coord(&cur, kc, kq, i) : 0.0f)) {
                 afailed++;   /* alpha test: dropped, stencil untouched */
             } else if (!stencil_pass(f, *sp)) {
                 stencil_apply(f, sp, 0);
@@ -619,6 +642,7 @@ static void stencil_span(const fp_fb *fb, fp_tri *t, fp_span *s, fp_span_fn inne
         t->st.depth_rejected += zfailed;
         t->st.alpha_rejected += afailed;
         t->st.stencil_rejected += sfailed;
+        t->st.stipple_rejected += pfailed;
         advance(t, &cur, n);
         done += n;
     }
@@ -642,7 +666,7 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
         uint32_t dep[FP_FRAG_SPAN_MAX];
         int n = s->n - done > FP_FRAG_SPAN_MAX ? FP_FRAG_SPAN_MAX : s->n - done, i;
         size_t row = (size_t)cur.y * fb->dstride;
-        uint32_t rejected = 0;
+        uint32_t rejected = 0, pfailed = 0;
         fp_span piece = cur;
         save_piece(fb, &cur, n, col, dep);
         piece.n = n;
@@ -652,6 +676,12 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
             uint8_t *px = fb->color + (size_t)cur.y * fb->stride + 4 * x;
             if (!f->scratch[row + x]) continue;
             f->scratch[row + x] = 0;
+            if (f->stippled && !stipple_bit(f, (int)x, cur.y)) {
+                memcpy(px, col[i], 4);
+                fb->depth[row + x] = dep[i];
+                pfailed++;
+                continue;
+            }
             if (!combine(f, px, col[i], f->fog ? fog_coord(&cur, kc, kq, i) : 0.0f)) {
                 memcpy(px, col[i], 4);
                 fb->depth[row + x] = dep[i];
@@ -660,8 +690,9 @@ void fp_fragment_span(const fp_fb *fb, fp_tri *t, fp_span *s)
             }
             if (fb->counter) fb->counter[row + x]++;
         }
-        t->st.written -= rejected;
+        t->st.written -= rejected + pfailed;
         t->st.alpha_rejected += rejected;
+        t->st.stipple_rejected += pfailed;
         advance(t, &cur, n);
         done += n;
     }

@@ -149,6 +149,7 @@ static void pixel(fp_pipeline *pm)
     fp_span s;
     uint32_t written = t->st.written, rejected = t->st.depth_rejected;
     uint32_t arejected = t->st.alpha_rejected, srejected = t->st.stencil_rejected;
+    uint32_t prejected = t->st.stipple_rejected;
     int k;
     s.x = pm->x; s.y = pm->y; s.dir = 1; s.n = 1;
     s.gather = NULL;   /* drawn now: the model reads the pixel back */
@@ -160,6 +161,7 @@ static void pixel(fp_pipeline *pm)
     t->st.depth_rejected = rejected;
     t->st.alpha_rejected = arejected;
     t->st.stencil_rejected = srejected;
+    t->st.stipple_rejected = prejected;
     item(pm, 0, pm->cfg.fp_cycles, 1);
 }
 

@@ -119,6 +119,7 @@ static void finish_stats(fp_context *ctx, fp_triangle_stats *st)
     fs->pixels_written += st->written;
     fs->alpha_rejected += st->alpha_rejected;
     fs->stencil_rejected += st->stencil_rejected;
+    fs->stipple_rejected += st->stipple_rejected;
     fs->cycles += st->cycles;
     fs->cycles_unpipelined += st->cycles_unpipelined;
     if (ctx->tri_cb) ctx->tri_cb(ctx->tri_user, st);
@@ -138,6 +139,7 @@ static void add_counts(fp_triangle_stats *d, const fp_triangle_stats *s)
     d->written += s->written;
     d->alpha_rejected += s->alpha_rejected;
     d->stencil_rejected += s->stencil_rejected;
+    d->stipple_rejected += s->stipple_rejected;
 }
 
 static void clear_counts(fp_triangle_stats *s)
@@ -145,6 +147,7 @@ static void clear_counts(fp_triangle_stats *s)
     s->covered = s->visited = s->visited_outside = s->rows = 0;
     s->vertical_moves = s->horizontal_moves = s->ref_outside = 0;
     s->depth_rejected = s->written = s->alpha_rejected = s->stencil_rejected = 0;
+    s->stipple_rejected = 0;
 }
 
 static void add_setup_counts(fp_frame_stats *d, const fp_frame_stats *s)
@@ -1015,6 +1018,7 @@ static void batch_deliver(fp_context *ctx, struct fp_raster *r, fp_batch *bt)
             fs->pixels_written += s->written;
             fs->alpha_rejected += s->alpha_rejected;
             fs->stencil_rejected += s->stencil_rejected;
+            fs->stipple_rejected += s->stipple_rejected;
         }
     }
     batch_reset(r, bt);

@@ -2,7 +2,7 @@
  * public API: points and lines (pixel positions by GL's rules, colours,
  * depth test, clipping, the strip's shared end drawn once), the scissor
  * test (draws and clears), alpha test, blending, the logic op and colour
- * mask (values),
+ * mask (values), the polygon stipple (pixels, stencil, depth, counts),
  * clears under the colour and depth masks,
  * polygon offset (depth moves by units * 2^-32 steps), fog, user clip
  * planes, polygon modes, the stencil test and its operations, fp_resize,
@@ -606,6 +606,99 @@ int main(void)
     CHECK(fp_get_error(c) == FP_INVALID_ENUM);
     fp_context_destroy(c);
     fp_logic_op(NULL, FP_LOGIC_XOR);
+    /* the polygon stipple: a 40 x 40 quad of two triangles covers every
+     * pixel; a pixel is drawn exactly where the mask's bit at (x mod 32,
+     * y mod 32) is set (the pattern repeats past 32), the others keep the
+     * clear colour, depth and stencil and are counted; lines, points and
+     * fp_draw_fragments are not stippled; bad calls refused */
+    {
+        uint8_t mask[128];
+        const uint8_t *st;
+        fp_frame_stats fs;
+        int y, k, bits = 0, wrong = 0, wrong_s = 0;
+        fp_fragment_rect r;
+        for (k = 0; k < 128; k++) mask[k] = (uint8_t)(0xa5 ^ (k * 37 + (k >> 2)));
+        mask[0] = 0x80;   /* pixel (0, 0) drawn, (1..7, 0) not */
+        c = fp_context_create(NULL, 40, 40, 0, NULL);
+        ortho(c, 40, 40);
+        fp_stencil_buffer(c, 8);
+        fp_clear_color(c, 0, 0, 0, 0);
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT | FP_STENCIL_BUFFER_BIT);
+        CHECK(!fp_is_enabled(c, FP_POLYGON_STIPPLE));
+        fp_polygon_stipple(c, mask);
+        fp_enable(c, FP_POLYGON_STIPPLE);
+        CHECK(fp_is_enabled(c, FP_POLYGON_STIPPLE));
+        fp_enable(c, FP_STENCIL_TEST);
+        fp_stencil_func(c, FP_ALWAYS, 7, 0xff);
+        fp_stencil_op(c, FP_REPLACE, FP_REPLACE, FP_REPLACE);
+        fp_enable(c, FP_DEPTH_TEST);
+        fp_reset_stats(c);
+        for (k = 0; k < 2; k++) {   /* the stencil path, then the plain one */
+            if (k) {
+                fp_disable(c, FP_STENCIL_TEST);
+                fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+            }
+            fp_begin(c, FP_QUADS);
+            fp_color3f(c, 1, 1, 1);
+            fp_vertex3f(c, 0, 0, 0.5f); fp_vertex3f(c, 40, 0, 0.5f);
+            fp_vertex3f(c, 40, 40, 0.5f); fp_vertex3f(c, 0, 40, 0.5f);
+            fp_end(c);
+            st = fp_stencil_data(c);
+            for (y = 0; y < 40; y++)
+                for (x = 0; x < 40; x++) {
+                    int on = (mask[4 * (y % 32) + (x % 32) / 8] >> (7 - x % 8)) & 1;
+                    bits += on;
+                    wrong += px(c, x, y)[0] != (on ? 255 : 0) || px(c, x, y)[3] != (on ? 255 : 0) ||
+                             (fp_depth_buffer(c)[y * 40 + x] == 0xffffffffu) == on;
+                    if (!k) wrong_s += st[y * 40 + x] != (on ? 7 : 0);
+                }
+        }
+        CHECK(wrong == 0 && wrong_s == 0);
+        CHECK(px(c, 0, 0)[0] == 255 && px(c, 1, 0)[0] == 0 && px(c, 32, 0)[0] == 255 &&
+              px(c, 33, 32)[0] == 0);
+        CHECK(bits > 800 && bits < 2400);   /* the pattern is mixed */
+        fp_get_stats(c, &fs);
+        CHECK(fs.covered == 2 * 1600 && fs.pixels_written == (uint64_t)bits &&
+              fs.stipple_rejected == (uint64_t)(2 * 1600 - bits));
+        /* not stippled: a line along row 1, a point, a rectangle of fragments */
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+        fp_begin(c, FP_LINES);
+        fp_vertex3f(c, 0, 1.5f, 0); fp_vertex3f(c, 40, 1.5f, 0);
+        fp_end(c);
+        fp_begin(c, FP_POINTS);
+        fp_vertex3f(c, 1.5f, 0.5f, 0);
+        fp_end(c);
+        memset(&r, 0, sizeof r);
+        r.x = 0; r.y = 4; r.width = 40; r.height = 2; r.z = 0.25;
+        r.color[0] = r.color[1] = r.color[2] = r.color[3] = 1;
+        fp_draw_fragments(c, &r);
+        CHECK(count_lit(c, 40, 40) == 40 + 1 + 80);
+        /* polygons as lines are lines */
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+        fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_LINE);
+        fp_begin(c, FP_TRIANGLES);
+        fp_vertex3f(c, 2.5f, 2.5f, 0); fp_vertex3f(c, 30.5f, 2.5f, 0); fp_vertex3f(c, 2.5f, 30.5f, 0);
+        fp_end(c);
+        CHECK(px(c, 3, 2)[0] == 255 && px(c, 4, 2)[0] == 255 && px(c, 5, 2)[0] == 255);
+        fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_FILL);
+        /* off again: every pixel */
+        fp_disable(c, FP_POLYGON_STIPPLE);
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+        fp_begin(c, FP_QUADS);
+        fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 40, 0, 0);
+        fp_vertex3f(c, 40, 40, 0); fp_vertex3f(c, 0, 40, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 40, 40) == 1600);
+        CHECK(fp_get_error(c) == FP_NO_ERROR);
+        fp_polygon_stipple(c, NULL);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_begin(c, FP_TRIANGLES);
+        fp_polygon_stipple(c, mask);
+        fp_end(c);
+        CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
+        fp_context_destroy(c);
+        fp_polygon_stipple(NULL, mask);
+    }
     fp_resize(NULL, 8, 8);
     fp_scissor(NULL, 0, 0, 1, 1);
     fp_blend_func(NULL, FP_FACTOR_ONE, FP_FACTOR_ZERO);

@@ -247,9 +247,10 @@ static void get_stats(fz_state *s, fp_frame_stats *st)
     memset(st, 0, sizeof *st);
     fp_get_stats(s->ctx, st);
     FZ_CHECK(st->covered == st->pixels_written + st->depth_rejected + st->alpha_rejected +
-                            st->stencil_rejected,
-             "frame stats: covered != written + depth, alpha and stencil rejected", st->covered,
-             st->pixels_written + st->depth_rejected + st->alpha_rejected + st->stencil_rejected);
+                            st->stencil_rejected + st->stipple_rejected,
+             "frame stats: covered != written + depth, alpha, stencil and stipple rejected",
+             st->covered, st->pixels_written + st->depth_rejected + st->alpha_rejected +
+                              st->stencil_rejected + st->stipple_rejected);
 }
 
 static void hash_stats(fz_state *s, const fp_frame_stats *st)
@@ -307,9 +308,10 @@ static void tri_cb(void *user, const fp_triangle_stats *t)
     FZ_CHECK(s->cb_on, "triangle callback while uninstalled", 0, 0);
     FZ_CHECK(t != NULL, "triangle callback with NULL record", 0, 0);
     FZ_CHECK(t->covered == t->written + t->depth_rejected + t->alpha_rejected +
-                           t->stencil_rejected,
-             "triangle stats: covered != written + depth, alpha and stencil rejected", t->covered,
-             (uint64_t)t->written + t->depth_rejected + t->alpha_rejected + t->stencil_rejected);
+                           t->stencil_rejected + t->stipple_rejected,
+             "triangle stats: covered != written + depth, alpha, stencil and stipple rejected",
+             t->covered, (uint64_t)t->written + t->depth_rejected + t->alpha_rejected +
+                             t->stencil_rejected + t->stipple_rejected);
     FZ_CHECK(t->visited_outside <= t->visited, "triangle stats: visited_outside > visited",
              t->visited_outside, t->visited);
     if (t->covered) {

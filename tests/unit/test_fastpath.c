@@ -19,6 +19,9 @@
  * fp_current_span_name() and the derived table entries for affine and
  * perspective triangles, that the generic context selects "generic" for all,
  * and that every image has many written pixels and many distinct colours.
+ * With the polygon stipple on (check_stipple) both contexts take the
+ * per-fragment path; their images must still be identical and equal the
+ * unstippled image under the mask.
  */
 #include "context.h"
 #include "fptest.h"
@@ -292,6 +295,66 @@ static void check_config(fp_context *fast, fp_context *gen, const config *cf)
     }
 }
 
+/* The polygon stipple (fp_polygon_stipple) in state cf: with it on, both
+ * contexts draw through fragment.c's per-fragment path, and their images,
+ * depth and statistics must still be identical; each stippled image must
+ * equal, pixel by pixel, the unstippled one (drawn on the fast paths)
+ * where the mask's bit is set and the image of an all-zero mask (the
+ * clears) where it is not, colour and depth.  Returns 1 when all hold. */
+static int check_stipple(fp_context *fast, fp_context *gen, const config *cf)
+{
+    static uint8_t col[3][IW * IH * 4];
+    static uint32_t dep[3][IW * IH];
+    uint8_t mask[128], zero[128];
+    fp_frame_stats sf, sg;
+    int k, x, y, ok = 1;
+    for (k = 0; k < 128; k++) mask[k] = (uint8_t)(0x5a ^ (k * 29 + (k >> 3)));
+    memset(zero, 0, sizeof zero);
+    for (k = 0; k < 3; k++) {   /* unstippled, all-zero mask, mask */
+        set_state(fast, cf);
+        if (k) {
+            fp_polygon_stipple(fast, k == 1 ? zero : mask);
+            fp_enable(fast, FP_POLYGON_STIPPLE);
+        }
+        draw_scene(fast);
+        memcpy(col[k], fp_color_buffer(fast, NULL, NULL, NULL), sizeof col[k]);
+        memcpy(dep[k], fp_depth_buffer(fast), sizeof dep[k]);
+        fp_disable(fast, FP_POLYGON_STIPPLE);
+    }
+    set_state(fast, cf);
+    set_state(gen, cf);
+    fp_polygon_stipple(fast, mask);
+    fp_polygon_stipple(gen, mask);
+    fp_enable(fast, FP_POLYGON_STIPPLE);
+    fp_enable(gen, FP_POLYGON_STIPPLE);
+    fp_reset_stats(fast);
+    fp_reset_stats(gen);
+    draw_scene(fast);
+    draw_scene(gen);
+    fp_get_stats(fast, &sf);
+    fp_get_stats(gen, &sg);
+    ok &= fp_get_error(fast) == FP_NO_ERROR && fp_get_error(gen) == FP_NO_ERROR;
+    ok &= memcmp(fp_color_buffer(fast, NULL, NULL, NULL), fp_color_buffer(gen, NULL, NULL, NULL),
+                 sizeof col[0]) == 0;
+    ok &= memcmp(fp_depth_buffer(fast), fp_depth_buffer(gen), sizeof dep[0]) == 0;
+    ok &= sf.pixels_written == sg.pixels_written && sf.stipple_rejected == sg.stipple_rejected &&
+          sf.covered == sg.covered && sf.depth_rejected == sg.depth_rejected;
+    ok &= sf.stipple_rejected > 1000 && sf.pixels_written > 1000;
+    ok &= memcmp(fp_color_buffer(fast, NULL, NULL, NULL), col[2], sizeof col[2]) == 0;
+    for (y = 0; y < IH; y++)
+        for (x = 0; x < IW; x++) {
+            int on = (mask[4 * (y % 32) + (x % 32) / 8] >> (7 - x % 8)) & 1, i = y * IW + x;
+            ok &= memcmp(col[2] + 4 * i, col[on ? 0 : 1] + 4 * i, 4) == 0 &&
+                  dep[2][i] == dep[on ? 0 : 1][i];
+        }
+    fp_disable(fast, FP_POLYGON_STIPPLE);
+    fp_disable(gen, FP_POLYGON_STIPPLE);
+    if (!ok)
+        fprintf(stderr, "stipple: %s depth %s lights %d spec %d: stippled images differ\n",
+                shade_name(cf->shade, cf->lit), depth_names[cf->depth], cf->lights, cf->spec);
+    return ok;
+}
+
 /* The states: the product of shading, depth, projection, specular and
  * fast Phong about the vertex (what fp_choose_span is keyed on) with the
  * lighting variants (colour material, two-sided, one light or four) that
@@ -336,6 +399,24 @@ int main(void)
             check_config(fast, gen, &v[rotation[si]++ % nv]);
         else
             for (i = 0; i < nv; i++) check_config(fast, gen, &v[i]);
+    }
+    /* the polygon stipple: every shading, depth off and LESS, one light
+     * and three (the SIMD exact-Phong span's local viewer) */
+    {
+        long stippled = 0, good = 0;
+        for (si = 0; si < 6; si++)
+            for (depth = 0; depth < 2; depth++) {
+                config c;
+                memset(&c, 0, sizeof c);
+                c.shade = shades[si]; c.lit = shade_lit[si]; c.depth = depth;
+                c.persp = 1; c.lights = shade_lit[si] ? 1 + 2 * depth : 1;
+                c.spec = shade_lit[si] && shades[si] != FP_FLAT;
+                stippled++;
+                good += check_stipple(fast, gen, &c);
+            }
+        printf("stippled states: %ld, identical and masked as the unstippled: %ld\n", stippled,
+               good);
+        FPT_CHECK(good == stippled && stippled == 12, "stipple: %ld of %ld states", good, stippled);
     }
     printf("renders: %ld of %ld span-key states, identical (colour, depth, stats): %ld, "
            "fast span asserted: %ld, pixels written %ld, min distinct colours %d\n",
