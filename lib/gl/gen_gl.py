@@ -57,7 +57,7 @@ NOT_LISTED = {
 # size depends on other state: arrays, list names).
 SELF_COMPILED = {'glCallLists', 'glDrawArrays', 'glDrawElements', 'glArrayElement',
                  'glMap1f', 'glMap1d', 'glMap2f', 'glMap2d', 'glBitmap', 'glDrawPixels',
-                 'glPixelMapfv', 'glPixelMapuiv', 'glPixelMapusv'}
+                 'glPixelMapfv', 'glPixelMapuiv', 'glPixelMapusv', 'glPolygonStipple'}
 # GL 1.1 sec. 2.6.3: the only commands allowed between glBegin and glEnd.
 # Commands that do not draw the immediate-mode batch first (glbatch.c):
 # the vertex attributes (generated variants), glBegin/glEnd (they decide

@@ -8,11 +8,11 @@
  * and the shadow change together.  Groups restored: CURRENT (with the
  * raster position), POINT, LINE, POLYGON, LIGHTING, FOG, DEPTH_BUFFER,
  * STENCIL_BUFFER, VIEWPORT, TRANSFORM, ENABLE, COLOR_BUFFER, HINT,
- * SCISSOR, LIST, PIXEL_MODE (zoom, pixel transfer, pixel maps).  The other bits
- * (POLYGON_STIPPLE, TEXTURE, EVAL, ACCUM_BUFFER) belong to state the
- * layer does not implement and are accepted.  Client groups: PIXEL_STORE
- * (pack/unpack alignment, the unpack row length, skips, LSB_FIRST and
- * SWAP_BYTES) and VERTEX_ARRAY (the index array too).
+ * SCISSOR, LIST, PIXEL_MODE (zoom, pixel transfer, pixel maps),
+ * POLYGON_STIPPLE.  The other bits (TEXTURE, EVAL, ACCUM_BUFFER) belong to
+ * state the layer does not implement and are accepted.  Client groups:
+ * PIXEL_STORE (pack/unpack alignment, the unpack row length, skips,
+ * LSB_FIRST and SWAP_BYTES, the pack row length, skips and LSB_FIRST) and VERTEX_ARRAY (the index array too).
  * Eye-space state (light positions and spot directions, clip planes) is
  * restored under an identity modelview, so it comes back unchanged.
  */
@@ -49,6 +49,8 @@ struct fpgl_client_attrib {
     GLint pack_alignment, unpack_alignment;
     GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     GLboolean unpack_lsb_first, unpack_swap_bytes;
+    GLint pack_row_length, pack_skip_rows, pack_skip_pixels;
+    GLboolean pack_lsb_first;
     fpgl_array va, na, ca, ta, ea, ia;
 };
 
@@ -246,6 +248,10 @@ void fpgl_glPopAttrib(void)
         fpgl_glScissor(s->scissor[0], s->scissor[1], s->scissor[2], s->scissor[3]);
     }
     if (m & GL_LIST_BIT) c->list_base = s->list_base;
+    if (m & GL_POLYGON_STIPPLE_BIT) {
+        memcpy(c->stipple, s->stipple, sizeof c->stipple);
+        fp_polygon_stipple(fp, c->stipple);
+    }
     fp_load_matrixf(fp, mv);
     /* the matrix mode is TRANSFORM state */
     fpgl_glMatrixMode((m & GL_TRANSFORM_BIT) ? s->matrix_mode : c->matrix_mode);
@@ -274,6 +280,10 @@ void fpgl_glPushClientAttrib(GLbitfield mask)
     a->unpack_skip_pixels = c->unpack_skip_pixels;
     a->unpack_lsb_first = c->unpack_lsb_first;
     a->unpack_swap_bytes = c->unpack_swap_bytes;
+    a->pack_row_length = c->pack_row_length;
+    a->pack_skip_rows = c->pack_skip_rows;
+    a->pack_skip_pixels = c->pack_skip_pixels;
+    a->pack_lsb_first = c->pack_lsb_first;
     a->va = c->va; a->na = c->na; a->ca = c->ca; a->ta = c->ta; a->ea = c->ea;
     a->ia = c->ia;
 }
@@ -296,6 +306,10 @@ void fpgl_glPopClientAttrib(void)
         c->unpack_skip_pixels = a->unpack_skip_pixels;
         c->unpack_lsb_first = a->unpack_lsb_first;
         c->unpack_swap_bytes = a->unpack_swap_bytes;
+        c->pack_row_length = a->pack_row_length;
+        c->pack_skip_rows = a->pack_skip_rows;
+        c->pack_skip_pixels = a->pack_skip_pixels;
+        c->pack_lsb_first = a->pack_lsb_first;
     }
     if (a->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
         c->va = a->va; c->na = a->na; c->ca = a->ca; c->ta = a->ta; c->ea = a->ea;

@@ -122,6 +122,7 @@ typedef struct fpgl_ctx {
     GLenum hint[5];              /* perspective, point, line, polygon, fog */
     float fog_index;             /* GL_FOG_INDEX (colour index mode only) */
     GLenum poly_mode[2];         /* glPolygonMode: front, back */
+    GLubyte stipple[128];        /* glPolygonStipple, as the core has it (glstipple.c) */
 
     /* attribute stacks (glattrib.c), allocated at the first push */
     struct fpgl_attrib *attrib;
@@ -150,6 +151,8 @@ typedef struct fpgl_ctx {
     GLint pack_alignment, unpack_alignment;
     GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     GLboolean unpack_lsb_first, unpack_swap_bytes;
+    GLint pack_row_length, pack_skip_rows, pack_skip_pixels;   /* glGetPolygonStipple */
+    GLboolean pack_lsb_first;
     float zoom[2];
     /* pixel transfer (glraster.c): scale and bias of R, G, B, A, depth */
     float px_scale[5], px_bias[5];
@@ -253,6 +256,11 @@ void fpgl_raster_pos(float x, float y, float z, float w);
  * applied to an RGBA colour or a depth value (not clamped). */
 int fpgl_transfer_on(const fpgl_ctx *c, int depth);
 void fpgl_transfer_color(const fpgl_ctx *c, float rgba[4]);
+/* Unpack a w x h bitmap from client memory by the unpack state
+ * (alignment, row length, skips, LSB first) into one byte per pixel, 0 or
+ * 1, rows as given (glraster.c; glBitmap, glPolygonStipple). */
+void fpgl_unpack_bits(const fpgl_ctx *c, GLsizei w, GLsizei h, const GLubyte *src,
+                      unsigned char *out);
 float fpgl_transfer_depth(const fpgl_ctx *c, float z);
 
 /* Immediate-mode batching (glbatch.c). */

@@ -116,6 +116,10 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_UNPACK_SKIP_PIXELS: v[0] = c->unpack_skip_pixels; return 1;
     case GL_UNPACK_LSB_FIRST: v[0] = c->unpack_lsb_first; return 1;
     case GL_UNPACK_SWAP_BYTES: v[0] = c->unpack_swap_bytes; return 1;
+    case GL_PACK_ROW_LENGTH: v[0] = c->pack_row_length; return 1;
+    case GL_PACK_SKIP_ROWS: v[0] = c->pack_skip_rows; return 1;
+    case GL_PACK_SKIP_PIXELS: v[0] = c->pack_skip_pixels; return 1;
+    case GL_PACK_LSB_FIRST: v[0] = c->pack_lsb_first; return 1;
     case GL_LIGHT_MODEL_AMBIENT: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->lm_ambient[i]; return 4;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = c->lm_local; return 1;
     case GL_LIGHT_MODEL_TWO_SIDE: v[0] = c->lm_two_side; return 1;
@@ -197,6 +201,7 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
     case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_MULTISAMPLE: case GL_COLOR_LOGIC_OP: case GL_INDEX_LOGIC_OP:
+    case GL_POLYGON_STIPPLE:
         v[0] = fpgl_cap_enabled(c, p);
         return 1;
     default:

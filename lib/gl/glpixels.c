@@ -2,9 +2,10 @@
  * glpixels.c - glReadPixels, glPixelStore, glFlush, glFinish.
  *
  * glPixelStore keeps the alignments and the whole unpack state but the 3D
- * image parameters (glBitmap and glDrawPixels read it, glraster.c); the
- * other pack parameters are accepted with a note when not 0 (glReadPixels
- * applies only GL_PACK_ALIGNMENT).
+ * image parameters (glBitmap, glDrawPixels and glPolygonStipple read it,
+ * glraster.c, glstipple.c), and the pack row length, skips and LSB first
+ * (glGetPolygonStipple); the other pack parameters are accepted with a
+ * note when not 0.  glReadPixels applies only GL_PACK_ALIGNMENT.
  *
  * glReadPixels reads the core's buffers through the public API
  * (fp_color_buffer, fp_depth_buffer), so rendering still in flight is
@@ -44,8 +45,19 @@ void fpgl_glPixelStorei(GLenum p, GLint v)
         else if (p == GL_UNPACK_SKIP_ROWS) c->unpack_skip_rows = v;
         else c->unpack_skip_pixels = v;
         return;
+    /* kept for glGetPolygonStipple (glstipple.c); glReadPixels applies
+     * only the alignment */
+    case GL_PACK_LSB_FIRST: c->pack_lsb_first = v != 0; return;
     case GL_PACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS: case GL_PACK_SKIP_PIXELS:
-    case GL_PACK_SWAP_BYTES: case GL_PACK_LSB_FIRST:
+        if (v < 0) { fpgl_error(GL_INVALID_VALUE, "glPixelStorei: negative value"); return; }
+        if (p == GL_PACK_ROW_LENGTH) c->pack_row_length = v;
+        else if (p == GL_PACK_SKIP_ROWS) c->pack_skip_rows = v;
+        else c->pack_skip_pixels = v;
+        if (v != 0)
+            fpgl_note_once(fpgl_enum_str(p), "glPixelStorei(%s): glReadPixels applies only 0",
+                           fpgl_enum_str(p));
+        return;
+    case GL_PACK_SWAP_BYTES:
     case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT:
     case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES:
         if (v < 0 && p != GL_PACK_SWAP_BYTES && p != GL_PACK_LSB_FIRST) {

@@ -345,36 +345,39 @@ static void replay_bitmap(const fpgl_slot *a)
                 (float)a[4].d, (float)a[5].d, a[6].p ? (const unsigned char *)(a + 7) : NULL);
 }
 
+void fpgl_unpack_bits(const fpgl_ctx *c, GLsizei w, GLsizei h, const GLubyte *src,
+                      unsigned char *out)
+{
+    /* rows of row_length (or w) bits, padded to the alignment (GL 1.1
+     * sec. 3.6.3 with s = 1 bit) */
+    size_t l = (size_t)(c->unpack_row_length > 0 ? c->unpack_row_length : w);
+    size_t a = (size_t)c->unpack_alignment, rowbytes = ((l + 7) / 8 + a - 1) / a * a;
+    GLsizei i, j;
+    for (j = 0; j < h; j++) {
+        const GLubyte *row = src + ((size_t)c->unpack_skip_rows + (size_t)j) * rowbytes;
+        for (i = 0; i < w; i++) {
+            size_t b = (size_t)c->unpack_skip_pixels + (size_t)i;
+            unsigned bit = c->unpack_lsb_first ? 1u << (b & 7) : 0x80u >> (b & 7);
+            out[(size_t)j * (size_t)w + (size_t)i] = (row[b >> 3] & bit) != 0;
+        }
+    }
+}
+
 void fpgl_glBitmap(GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLfloat ym,
                    const GLubyte *bitmap)
 {
     fpgl_ctx *c = fpgl_cur;
     unsigned char *bits = NULL;
-    size_t rowbytes, a;
-    GLsizei i, j;
     if (!c || !c->fp) return;
     if (w < 0 || h < 0) { call_error(c, GL_INVALID_VALUE, "glBitmap: negative size"); return; }
     if ((double)w * (double)h > (double)0x7fffffff) {
         fpgl_error(GL_OUT_OF_MEMORY, "glBitmap: %dx%d", w, h);
         return;
     }
-    /* unpack: rows of row_length (or w) bits, padded to the alignment
-     * (GL 1.1 sec. 3.6.3 with s = 1 bit) */
     if (bitmap && w > 0 && h > 0) {
-        size_t l = (size_t)(c->unpack_row_length > 0 ? c->unpack_row_length : w);
-        a = (size_t)c->unpack_alignment;
-        rowbytes = (l + 7) / 8;
-        rowbytes = (rowbytes + a - 1) / a * a;
         bits = (unsigned char *)malloc((size_t)w * (size_t)h);
         if (!bits) { fpgl_error(GL_OUT_OF_MEMORY, "glBitmap: %dx%d", w, h); return; }
-        for (j = 0; j < h; j++) {
-            const GLubyte *row = bitmap + ((size_t)c->unpack_skip_rows + (size_t)j) * rowbytes;
-            for (i = 0; i < w; i++) {
-                size_t b = (size_t)c->unpack_skip_pixels + (size_t)i;
-                unsigned bit = c->unpack_lsb_first ? 1u << (b & 7) : 0x80u >> (b & 7);
-                bits[(size_t)j * (size_t)w + (size_t)i] = (row[b >> 3] & bit) != 0;
-            }
-        }
+        fpgl_unpack_bits(c, w, h, bitmap, bits);
     }
     if (c->compiling) {
         unsigned char *data;

@@ -6,7 +6,7 @@
  * another size, strips and fans in line mode with the edge flag off (GL
  * ignores it there; llvmpipe hides the edges), glClearIndex in a display
  * list and glIndexPointer with a negative stride (Mesa 22.3 differs:
- * gl_index).  Exits 1 at the first
+ * gl_index), NULL polygon stipple masks.  Exits 1 at the first
  * failed check. */
 #include "gltest.h"
 
@@ -131,6 +131,11 @@ int main(int argc, char **argv)
     glGetIntegerv(GL_INDEX_ARRAY_STRIDE, &v); CHECK(v == 4);
     glGetIntegerv(GL_INDEX_ARRAY_TYPE, &v); CHECK(v == GL_SHORT);
     CHECK(glGetError() == GL_NO_ERROR);
+    /* NULL masks (Mesa does nothing or crashes) */
+    glPolygonStipple(NULL);
+    CHECK(glGetError() == GL_INVALID_VALUE);
+    glGetPolygonStipple(NULL);
+    CHECK(glGetError() == GL_INVALID_VALUE);
 
     /* GL_WIN_phong_shading */
     glShadeModel(GL_PHONG_WIN);

@@ -79,6 +79,11 @@ gl_tests = {
   # index array on) draw as without it: Gouraud rounding as gl_primitives
   # (measured: 3 pixels, 0.07%, by 1/255)
   'gl_index' : ['--fail', '1.5', '--failpercent', '0'],
+  # polygon stipple: the masks, packed and unpacked, and the stencil
+  # histogram must equal Mesa's; the pictures are flat polygons, lines,
+  # points, a bitmap and pixels (bit-exact) and one smooth triangle
+  # (Gouraud rounding: 1/255 as gl_primitives)
+  'gl_stipple' : ['--fail', '1.5', '--failpercent', '0'],
   # Stencil: the masks and counts are exact (the printed histograms must
   # equal Mesa's); flat colours bit-exact, smooth ones within 1/255
   # (Gouraud rounding, as gl_primitives).
