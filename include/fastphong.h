@@ -90,6 +90,7 @@ typedef unsigned int fp_enum;
 #define FP_STENCIL_TEST   0x0B90   /* needs a stencil buffer (fp_stencil_buffer) */
 #define FP_COLOR_LOGIC_OP 0x0BF2   /* fp_logic_op instead of blending */
 #define FP_POLYGON_STIPPLE 0x0B42  /* fp_polygon_stipple on filled triangles */
+#define FP_LINE_STIPPLE   0x0B24   /* fp_line_stipple on lines */
 #define FP_CLIP_PLANE0    0x3000   /* FP_CLIP_PLANE0 + i, i < FP_MAX_CLIP_PLANES */
 #define FP_MAX_CLIP_PLANES 8
 
@@ -323,6 +324,19 @@ FP_API void fp_logic_op(fp_context *ctx, fp_enum op);
  * FP_INVALID_VALUE.  Stippled triangles go through fragment.c's
  * per-fragment path (the generic span function), as blended ones. */
 FP_API void fp_polygon_stipple(fp_context *ctx, const uint8_t mask[128]);
+/* The line stipple (GL 1.1 sec. 3.4.2): while FP_LINE_STIPPLE is enabled,
+ * a line's fragments are counted along it from its first vertex, s = 0,
+ * 1, 2, ... (one per column of an x-major line, one per row of a y-major
+ * one, every pixel of that column of a wide line sharing it), and a
+ * fragment is produced only where bit (s / factor) mod 16 of pattern is
+ * set.  s starts at 0 for each line of FP_LINES and at the first line of a
+ * strip or loop, and runs on along the strip and the loop's closing line;
+ * the edges of one polygon drawn as lines (fp_polygon_mode) share one
+ * count.  factor is clamped to 1..256, pattern's low 16 bits are used
+ * (initially 1 and 0xffff).  Dropped fragments count as covered and
+ * stipple_rejected (fp_frame_stats).  Points and polygons are not
+ * stippled by it. */
+FP_API void fp_line_stipple(fp_context *ctx, int factor, unsigned pattern);
 FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
 FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);
 /* Stencil (GL 1.1 sec. 4.1.4; lib/fragment.c).  fp_stencil_buffer(ctx, 8)

@@ -108,6 +108,8 @@ fp_context *fp_context_create(void *color, int width, int height, int stride,
     ctx->cur_color[0] = ctx->cur_color[1] = ctx->cur_color[2] = ctx->cur_color[3] = 1.0f;
     ctx->edge_flag = 1;
     ctx->line_width = 1;
+    ctx->stipple_factor = 1;
+    ctx->stipple_pattern = 0xffffu;
     ctx->point_size = 1;
     ctx->dirty = FP_DIRTY_ALL;
     fp_fragment_defaults(&ctx->frag);
@@ -306,6 +308,7 @@ static int cap_bit(fp_enum cap, unsigned *bit, int *light)
     case FP_STENCIL_TEST: *bit = FP_EN_STENCIL_TEST; return 1;
     case FP_COLOR_LOGIC_OP: *bit = FP_EN_COLOR_LOGIC_OP; return 1;
     case FP_POLYGON_STIPPLE: *bit = FP_EN_POLYGON_STIPPLE; return 1;
+    case FP_LINE_STIPPLE: *bit = FP_EN_LINE_STIPPLE; return 1;
     default:
         if (cap >= FP_CLIP_PLANE0 && cap < FP_CLIP_PLANE0 + FP_MAX_CLIP_PLANES) {
             *bit = FP_EN_CLIP_PLANE0 << (cap - FP_CLIP_PLANE0); return 1;

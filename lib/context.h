@@ -56,7 +56,8 @@ enum {
     FP_EN_POLYGON_OFFSET_POINT = 1u << (11 + FP_MAX_CLIP_PLANES),
     FP_EN_STENCIL_TEST = 1u << (12 + FP_MAX_CLIP_PLANES),
     FP_EN_COLOR_LOGIC_OP = 1u << (13 + FP_MAX_CLIP_PLANES),
-    FP_EN_POLYGON_STIPPLE = 1u << (14 + FP_MAX_CLIP_PLANES)
+    FP_EN_POLYGON_STIPPLE = 1u << (14 + FP_MAX_CLIP_PLANES),
+    FP_EN_LINE_STIPPLE = 1u << (15 + FP_MAX_CLIP_PLANES)
 };
 
 /* Per-fragment operations state (fragment.c). */
@@ -166,6 +167,11 @@ struct fp_context {
     int edge_flag;                    /* fp_edge_flag: 1 boundary (initial) */
     int line_width;                   /* fp_line_width, rounded: 1 .. FP_MAX_LINE_WIDTH */
     int point_size;                   /* fp_point_size, rounded: 1 .. FP_MAX_LINE_WIDTH */
+    int stipple_factor;               /* fp_line_stipple: 1 .. 256 */
+    unsigned stipple_pattern;         /* its 16 bits */
+    uint32_t stipple_counter;         /* GL's s: fragments of the line so far (lines.c) */
+    long stipple_at;                  /* the assembler's count at the last line */
+    int stipple_restart;              /* a primitive began (fp_validate) */
 
     /* immediate mode */
     int in_begin;

@@ -19,6 +19,12 @@
  *              column's centre, with the column's attributes (GL's
  *              aliased wide lines; llvmpipe draws the same parallelogram
  *              and interpolates along the major axis only).
+ *   stipple:   while FP_LINE_STIPPLE is on (fp_line_stipple), the
+ *              fragments of a line are counted from its first vertex, one
+ *              per column (x-major; row, y-major), and those whose bit of
+ *              the pattern is 0 are dropped (GL 1.1 sec. 3.4.2); the count
+ *              restarts at each line of FP_LINES and each primitive, and
+ *              runs on along a strip, a loop and a polygon's edges.
  *   colours:   the lit vertex colours (flat: the provoking, i.e. second,
  *              vertex's; smooth: interpolated perspective-correctly, as
  *              Mesa does), the fog coordinate likewise, depth linearly in
@@ -71,6 +77,13 @@ void fp_line_width(fp_context *ctx, float width)
     ctx->line_width = width < 1.0f ? 1 : width > FP_MAX_LINE_WIDTH ? FP_MAX_LINE_WIDTH : (int)width;
 }
 
+void fp_line_stipple(fp_context *ctx, int factor, unsigned pattern)
+{
+    OUTSIDE_BEGIN(ctx, "fp_line_stipple");
+    ctx->stipple_factor = factor < 1 ? 1 : factor > 256 ? 256 : factor;
+    ctx->stipple_pattern = pattern & 0xffffu;
+}
+
 void fp_point_size(fp_context *ctx, float size)
 {
     double s;
@@ -120,6 +133,25 @@ void fp_geom_point_offset(fp_context *ctx, const fp_vertex *v, double zoff)
     fp_fragment_write(ctx, (int)x, (int)y, w.z + zoff, lit(v), fog_coord(v));
 }
 
+/* The fragments of column c (row r, centre vv) of a line the stipple
+ * drops: counted as covered and stipple_rejected where they would have
+ * been written. */
+static void stipple_drop(fp_context *ctx, const box *bx, int xmajor, long c, long r, double vv)
+{
+    long r0 = r, r1 = r, rr;
+    if (ctx->line_width > 1) {
+        double hw = 0.5 * ctx->line_width;
+        r0 = (long)ceil(vv - hw - 0.5);
+        r1 = (long)ceil(vv + hw - 0.5) - 1;
+    }
+    for (rr = r0; rr <= r1; rr++) {
+        long px = xmajor ? c : rr, py = xmajor ? rr : c;
+        if (px < bx->x0 || px > bx->x1 || py < bx->y0 || py > bx->y1) continue;
+        ctx->stats.covered++;
+        ctx->stats.stipple_rejected++;
+    }
+}
+
 /* Clip the segment a-b to the view volume and the enabled user clip
  * planes: parameters t0 < t1 on it. */
 static int clip_segment(const fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
@@ -163,7 +195,20 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
     fp_wvert wa, wb;
     double t0, t1, dx, dy;
     int flat = ctx->shade_model == FP_FLAT, xmajor, k;
+    int stipple = (ctx->enables & FP_EN_LINE_STIPPLE) != 0;
     box bx;
+    /* the stipple count runs on from the last line when this one is the
+     * next of the same strip (the primitive assembly's vertex count one
+     * more), a loop's closing line or another edge of the same polygon
+     * (the same count); it restarts at a new primitive (fp_validate marks
+     * it) and at each line of FP_LINES (counts 2 apart) */
+    {
+        long at = ctx->asm_state.count;
+        if (ctx->stipple_restart || !(at == ctx->stipple_at + 1 || at == ctx->stipple_at))
+            ctx->stipple_counter = 0;
+        ctx->stipple_restart = 0;
+        ctx->stipple_at = at;
+    }
     if (a->bad || b->bad) {
         ctx->stats.triangles_dropped++;
         fp_set_error(ctx, FP_INVALID_VALUE, "non-finite vertex coordinate or attribute: line dropped");
@@ -191,19 +236,36 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
         double va = (xmajor ? wa.y : wa.x) / 256.0, vb = (xmajor ? wb.y : wb.x) / 256.0;
         double du = ub - ua, slope = (vb - va) / du;
         double lo = ua < ub ? ua : ub, hi = ua < ub ? ub : ua;
-        long c, c0 = (long)floor(lo) - 1, c1 = (long)floor(hi) + 1;
-        for (c = c0; c <= c1; c++) {
-            double cu = c + 0.5, vv = va + slope * (cu - ua), t = (cu - ua) / du;
-            long r = (long)ceil(vv) - 1;   /* the row whose square the line crosses;
-                                              on a pixel border the lower one */
-            double rc = r + 0.5;
-            int crossed = cu >= lo && cu <= hi;
-            int ina = fabs(ua - cu) + fabs(va - rc) < 0.5, inb = fabs(ub - cu) + fabs(vb - rc) < 0.5;
-            long x = xmajor ? c : r, y = xmajor ? r : c, r0 = r, r1 = r, rr;
+        long c, c0 = (long)floor(lo) - 1, c1 = (long)floor(hi) + 1, i;
+        /* from a to b, the order of the stipple count */
+        for (i = 0; i <= c1 - c0; i++) {
+            double cu, vv, t, rc;
+            long r, x, y, r0, r1, rr;
+            int crossed, ina, inb;
             float col[4];
             double den, tp, z, fog;
+            c = du > 0.0 ? c0 + i : c1 - i;
+            cu = c + 0.5;
+            vv = va + slope * (cu - ua);
+            t = (cu - ua) / du;
+            r = (long)ceil(vv) - 1;   /* the row whose square the line crosses;
+                                         on a pixel border the lower one */
+            rc = r + 0.5;
+            crossed = cu >= lo && cu <= hi;
+            ina = fabs(ua - cu) + fabs(va - rc) < 0.5;
+            inb = fabs(ub - cu) + fabs(vb - rc) < 0.5;
+            x = xmajor ? c : r;
+            y = xmajor ? r : c;
+            r0 = r1 = r;
             /* diamond exit: the segment meets the diamond and leaves it */
             if (inb || !(crossed || ina)) continue;
+            if (stipple) {   /* GL's s counts every fragment produced */
+                uint32_t s = ctx->stipple_counter++;
+                if (!(ctx->stipple_pattern >> ((s / (uint32_t)ctx->stipple_factor) & 15u) & 1u)) {
+                    stipple_drop(ctx, &bx, xmajor, c, r, vv);
+                    continue;
+                }
+            }
             /* width 1: the end columns take the end points' values; wider,
              * the values extrapolated to the column's centre (llvmpipe's
              * plane equations), colours clamped below */

@@ -106,6 +106,9 @@ void fp_validate(fp_context *ctx)
     fp_derived *d = &ctx->derived;
     unsigned dirty = ctx->dirty;
     int f;
+    /* fp_begin and fp_draw_elements validate at the start of every
+     * primitive: the line stipple's count restarts there (lines.c) */
+    if (!ctx->in_begin) ctx->stipple_restart = 1;
     if (!dirty) return;
     ctx->dirty = 0;
     if (dirty & FP_DIRTY_MATRIX) derive_matrices(ctx);

@@ -3,6 +3,7 @@
  * depth test, clipping, the strip's shared end drawn once), the scissor
  * test (draws and clears), alpha test, blending, the logic op and colour
  * mask (values), the polygon stipple (pixels, stencil, depth, counts),
+ * the line stipple (the count along lines, strips, primitives),
  * clears under the colour and depth masks,
  * polygon offset (depth moves by units * 2^-32 steps), fog, user clip
  * planes, polygon modes, the stencil test and its operations, fp_resize,
@@ -698,6 +699,83 @@ int main(void)
         CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
         fp_context_destroy(c);
         fp_polygon_stipple(NULL, mask);
+    }
+    /* the line stipple: a row from pixel centre 0.5 to 39.5 has the
+     * fragments x = 0 .. 38 (diamond exit), counted s = x from its first
+     * vertex; drawn where bit (s / factor) % 16 of the pattern is set.
+     * Right to left the count starts at x = 39.  FP_LINES restart it per
+     * line, a strip runs it on, a new primitive restarts it. */
+    {
+        static const float strip2[6] = { 0.5f, 5.5f, 0, 10.5f, 5.5f, 0 };
+        static const float strip3[9] = { 0.5f, 6.5f, 0, 10.5f, 6.5f, 0, 20.5f, 6.5f, 0 };
+        fp_frame_stats fs;
+        int y, wrong = 0, k;
+        const unsigned pat = 0x00f3;
+        c = fp_context_create(NULL, 40, 8, 0, NULL);
+        ortho(c, 40, 8);
+        fp_clear(c, FP_COLOR_BUFFER_BIT);
+        CHECK(!fp_is_enabled(c, FP_LINE_STIPPLE));
+        fp_enable(c, FP_LINE_STIPPLE);
+        CHECK(fp_is_enabled(c, FP_LINE_STIPPLE));
+        fp_line_stipple(c, 2, pat | 0xabcd0000u);   /* the high bits are ignored */
+        fp_reset_stats(c);
+        fp_begin(c, FP_LINES);
+        fp_color3f(c, 1, 1, 1);
+        fp_vertex3f(c, 0.5f, 0.5f, 0); fp_vertex3f(c, 39.5f, 0.5f, 0);   /* y 0 */
+        fp_vertex3f(c, 39.5f, 1.5f, 0); fp_vertex3f(c, 0.5f, 1.5f, 0);   /* y 1, leftwards */
+        fp_end(c);
+        fp_begin(c, FP_LINE_STRIP);   /* y 2: two lines, one count */
+        fp_vertex3f(c, 0.5f, 2.5f, 0); fp_vertex3f(c, 17.5f, 2.5f, 0); fp_vertex3f(c, 39.5f, 2.5f, 0);
+        fp_end(c);
+        fp_line_stipple(c, 0, pat);   /* factor 1 */
+        fp_draw_elements(c, FP_LINE_STRIP, 2, strip2, NULL, NULL, 2, NULL);   /* y 5 */
+        fp_draw_elements(c, FP_LINE_STRIP, 3, strip3, NULL, NULL, 3, NULL);   /* y 6 */
+        fp_line_stipple(c, 1000, 0x0001);   /* factor 256: s < 256 all on */
+        fp_begin(c, FP_LINES);
+        fp_vertex3f(c, 0.5f, 7.5f, 0); fp_vertex3f(c, 39.5f, 7.5f, 0);
+        fp_end(c);
+        for (x = 0; x < 40; x++) {
+            int on0 = x < 39 && (pat >> ((x / 2) % 16) & 1);
+            int on1 = x > 0 && (pat >> (((39 - x) / 2) % 16) & 1);
+            int on5 = x < 10 && (pat >> (x % 16) & 1);
+            int on6 = x < 20 && (pat >> (x % 16) & 1);
+            wrong += (px(c, x, 0)[0] == 255) != on0;
+            wrong += (px(c, x, 1)[0] == 255) != on1;
+            wrong += (px(c, x, 2)[0] == 255) != on0;
+            wrong += (px(c, x, 5)[0] == 255) != on5;
+            wrong += (px(c, x, 6)[0] == 255) != on6;
+            wrong += (px(c, x, 7)[0] == 255) != (x < 39);
+        }
+        CHECK(wrong == 0);
+        CHECK(px(c, 0, 0)[0] == 255 && px(c, 3, 0)[0] == 255 && px(c, 4, 0)[0] == 0 &&
+              px(c, 8, 0)[0] == 255 && px(c, 38, 1)[0] == 255 && px(c, 34, 1)[0] == 0 &&
+              px(c, 10, 6)[0] == 0 && px(c, 16, 6)[0] == 255);
+        fp_get_stats(c, &fs);
+        for (y = 0, k = 0; y < 8; y++)
+            for (x = 0; x < 40; x++) k += px(c, x, y)[0] == 255;
+        CHECK(fs.pixels_written == (uint64_t)k && fs.covered == 4 * 39 + 10 + 20 &&
+              fs.stipple_rejected == 4 * 39 + 10 + 20 - (uint64_t)k);
+        /* off again, and points are never stippled */
+        fp_line_stipple(c, 1, 0);
+        fp_begin(c, FP_POINTS);
+        fp_vertex3f(c, 3.5f, 3.5f, 0);
+        fp_end(c);
+        fp_begin(c, FP_LINES);
+        fp_vertex3f(c, 0.5f, 4.5f, 0); fp_vertex3f(c, 39.5f, 4.5f, 0);
+        fp_end(c);
+        CHECK(px(c, 3, 3)[0] == 255 && count_lit(c, 40, 8) == k + 1);
+        fp_disable(c, FP_LINE_STIPPLE);
+        fp_begin(c, FP_LINES);
+        fp_vertex3f(c, 0.5f, 4.5f, 0); fp_vertex3f(c, 39.5f, 4.5f, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 40, 8) == k + 1 + 39);
+        CHECK(fp_get_error(c) == FP_NO_ERROR);
+        fp_begin(c, FP_LINES);
+        fp_line_stipple(c, 1, 0xffff);
+        fp_end(c);
+        CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
+        fp_context_destroy(c);
+        fp_line_stipple(NULL, 1, 1);
     }
     fp_resize(NULL, 8, 8);
     fp_scissor(NULL, 0, 0, 1, 1);
