@@ -148,6 +148,7 @@ void fpgl_glPopAttrib(void)
     }
     if (m & GL_LINE_BIT) {
         fpgl_glLineWidth(s->line_width);
+        fpgl_glLineStipple(s->stipple_factor, s->stipple_pattern);
         set_cap(a, GL_LINE_SMOOTH);
         set_cap(a, GL_LINE_STIPPLE);
     }

@@ -123,6 +123,8 @@ typedef struct fpgl_ctx {
     float fog_index;             /* GL_FOG_INDEX (colour index mode only) */
     GLenum poly_mode[2];         /* glPolygonMode: front, back */
     GLubyte stipple[128];        /* glPolygonStipple, as the core has it (glstipple.c) */
+    GLint stipple_factor;        /* glLineStipple, clamped */
+    GLushort stipple_pattern;
 
     /* attribute stacks (glattrib.c), allocated at the first push */
     struct fpgl_attrib *attrib;

@@ -26,6 +26,8 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_SCISSOR_BOX: for (i = 0; i < 4; i++) v[i] = c->scissor[i]; return 4;
     case GL_BLEND_SRC: v[0] = c->blend[0]; return 1;
     case GL_LINE_WIDTH: v[0] = c->line_width; return 1;
+    case GL_LINE_STIPPLE_PATTERN: v[0] = c->stipple_pattern; return 1;
+    case GL_LINE_STIPPLE_REPEAT: v[0] = c->stipple_factor; return 1;
     /* aliased lines and points at integer widths and sizes
      * 1..FP_MAX_LINE_WIDTH (Mesa's range) */
     case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE:
@@ -201,7 +203,7 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
     case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_MULTISAMPLE: case GL_COLOR_LOGIC_OP: case GL_INDEX_LOGIC_OP:
-    case GL_POLYGON_STIPPLE:
+    case GL_POLYGON_STIPPLE: case GL_LINE_STIPPLE:
         v[0] = fpgl_cap_enabled(c, p);
         return 1;
     default:

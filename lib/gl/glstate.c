@@ -64,6 +64,8 @@ void fpgl_init_state(fpgl_ctx *c)
     c->cur_tex[3] = 1.0f;
     c->cur_index = 1.0f;
     memset(c->stipple, 0xff, sizeof c->stipple);
+    c->stipple_factor = 1;
+    c->stipple_pattern = 0xffff;
     c->index_mask = 0xffffffffu;
     c->ia.type = GL_FLOAT;
     c->pack_alignment = c->unpack_alignment = 4;
@@ -115,7 +117,7 @@ static int accepted_cap(GLenum cap)
     switch (cap) {
     case GL_AUTO_NORMAL:
     case GL_DITHER: case GL_INDEX_LOGIC_OP:
-    case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
+    case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH:
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
     case GL_TEXTURE_CUBE_MAP: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
@@ -148,7 +150,7 @@ static int core_cap(GLenum cap)
            cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_POLYGON_OFFSET_FILL ||
            cap == GL_POLYGON_OFFSET_LINE || cap == GL_POLYGON_OFFSET_POINT ||
            cap == GL_FOG || cap == GL_STENCIL_TEST || cap == GL_COLOR_LOGIC_OP ||
-           cap == GL_POLYGON_STIPPLE ||
+           cap == GL_POLYGON_STIPPLE || cap == GL_LINE_STIPPLE ||
            (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
            (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES);
 }

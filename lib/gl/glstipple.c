@@ -1,5 +1,6 @@
 /*
- * glstipple.c - the polygon stipple (GL 1.1 sec. 3.5.2): glPolygonStipple
+ * glstipple.c - glLineStipple (below) and the polygon stipple (GL 1.1
+ * sec. 3.5.2): glPolygonStipple
  * unpacks the 32 x 32 mask from client memory by the unpack state (the
  * bitmap rules of glBitmap, fpgl_unpack_bits) and gives it to the core
  * (fp_polygon_stipple: GL's layout, rows bottom-up, the most significant
@@ -12,6 +13,18 @@
  */
 #include "glcontext.h"
 #include <string.h>
+
+/* The line stipple (GL 1.1 sec. 3.4.2): the core's fp_line_stipple (factor
+ * clamped to 1..256 as GL says; the clamped value is what glGet reads, as
+ * Mesa's). */
+void fpgl_glLineStipple(GLint factor, GLushort pattern)
+{
+    FPGL_FP(fp);
+    fp_line_stipple(fp, factor, pattern);
+    fpgl_take(fp);
+    c->stipple_factor = factor < 1 ? 1 : factor > 256 ? 256 : factor;
+    c->stipple_pattern = pattern;
+}
 
 static void apply(fpgl_ctx *c, const GLubyte m[128])
 {

@@ -84,6 +84,16 @@ gl_tests = {
   # points, a bitmap and pixels (bit-exact) and one smooth triangle
   # (Gouraud rounding: 1/255 as gl_primitives)
   'gl_stipple' : ['--fail', '1.5', '--failpercent', '0'],
+  # line stipple: the queries must equal Mesa's.  Lines from pixel centre
+  # to pixel centre ('centred': GL_LINES, strips, loops, both majors and
+  # directions, wide, every factor, pairs): measured bit-exact, any pixel
+  # fails.  Unstippled ('off', 'general_off'): the line ends of
+  # gl_points_lines (measured 6 pixels, 0.04%, and 0).  End points anywhere
+  # ('general'): llvmpipe cuts the pattern by the line's length (its draw
+  # module's stipple stage), GL counts fragments; the dashes' ends move by
+  # a pixel where they part: measured 41 pixels (0.25%).  Fail: > 0.4%.
+  'gl_linestipple' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'centred=0.5:0',
+                      '--image', 'general=1.5:0.4'],
   # Stencil: the masks and counts are exact (the printed histograms must
   # equal Mesa's); flat colours bit-exact, smooth ones within 1/255
   # (Gouraud rounding, as gl_primitives).
