@@ -65,7 +65,8 @@ static const char *const op_names[OP_COUNT] = {
     "polygon_offset", "line_width", "point_size", "edge_flag", "draw_edges",
     "clip_plane", "scissor", "color_mask", "blend_func", "alpha_func", "fog",
     "enable2", "disable2", "resize", "threads", "simd", "pipeline", "finish",
-    "stencil"
+    "stencil", "logic_op", "polygon_stipple", "line_stipple", "raster_pos",
+    "draw_fragments", "fast_min_area"
 };
 
 /* ---- failures ------------------------------------------------------------ */
@@ -986,6 +987,75 @@ static void step_raster_state(fz_state *s, int op)
     }
     case OP_PIPELINE: op_pipeline(s); break;
     case OP_FINISH: fp_finish(c); break;
+    case OP_LOGIC_OP: fp_logic_op(c, rd_enum(r, fz_logic_ops)); break;
+    case OP_POLYGON_STIPPLE: {
+        uint8_t how = rd_u8(r);
+        if (how == 0) {
+            fp_polygon_stipple(c, NULL);
+        } else if (how <= 2) {
+            if (how == 1) fp_enable(c, FP_POLYGON_STIPPLE); else fp_disable(c, FP_POLYGON_STIPPLE);
+            hash_u64(&s->hash, (uint64_t)fp_is_enabled(c, FP_POLYGON_STIPPLE));
+        } else {
+            uint8_t m[128], b = rd_u8(r);
+            int k;
+            for (k = 0; k < 128; k++) m[k] = (uint8_t)(how * (k + 1) ^ (b << (k & 3)) ^ (k * b));
+            fp_polygon_stipple(c, m);
+        }
+        break;
+    }
+    case OP_LINE_STIPPLE: {
+        int factor = rd_int(r);
+        unsigned lo = rd_u8(r), hi = rd_u8(r);
+        uint8_t how = rd_u8(r);
+        fp_line_stipple(c, factor, lo | hi << 8 | (unsigned)how << 16);
+        if (how == 0) fp_disable(c, FP_LINE_STIPPLE);
+        if (how == 1) fp_enable(c, FP_LINE_STIPPLE);
+        break;
+    }
+    case OP_RASTER_POS: {
+        float obj[4], nrm[3] = { 0, 0, 1 }, col[4] = { 1, 0.5f, 0.25f, 1 };
+        fp_raster_pos rp;
+        uint8_t b;
+        int k;
+        for (k = 0; k < 4; k++) obj[k] = rd_float(r);
+        b = rd_u8(r);
+        memset(&rp, 0, sizeof rp);
+        fp_raster_position(c, (b & 2) ? NULL : obj, nrm, col, (b & 1) ? NULL : &rp);
+        FZ_CHECK(rp.valid == 0 || rp.valid == 1, "fp_raster_position: valid not 0 or 1", rp.valid, 0);
+        hash_bytes(&s->hash, &rp.valid, sizeof rp.valid);
+        if (rp.valid) hash_bytes(&s->hash, rp.window, sizeof rp.window);
+        break;
+    }
+    case OP_DRAW_FRAGMENTS: {
+        fp_fragment_rect fr;
+        uint8_t cov[16 * 16], bz, how;
+        float rgba[16 * 16 * 4];
+        int k, n;
+        memset(&fr, 0, sizeof fr);
+        fr.x = rd_int(r);
+        fr.y = rd_int(r);
+        fr.width = rd_u8(r) % 17;
+        fr.height = rd_u8(r) % 17;
+        bz = rd_u8(r);
+        /* a depth within the ranges in use (the depth check below) */
+        fr.z = s->m_zlo <= s->m_zhi ? s->m_zlo + (s->m_zhi - s->m_zlo) * (bz / 255.0) : 0.5;
+        for (k = 0; k < 4; k++) fr.color[k] = rd_float(r);
+        how = rd_u8(r);
+        n = fr.width * fr.height;
+        if (how & 1) {
+            uint8_t g = rd_u8(r);
+            for (k = 0; k < n; k++) cov[k] = (uint8_t)((g >> (k & 7)) & 1);
+            fr.coverage = cov;
+        }
+        if (how & 2) {
+            for (k = 0; k < 4 * n; k++) rgba[k] = (float)((k * 37 + how) % 300) / 255.0f - 0.1f;
+            fr.rgba = rgba;
+        }
+        if (s->m_zlo > s->m_zhi) s->m_zlo = s->m_zhi = fr.z;
+        fp_draw_fragments(c, (how & 4) ? NULL : &fr);
+        break;
+    }
+    case OP_FAST_MIN_AREA: fp_fast_min_area(c, rd_float(r)); break;
     case OP_STENCIL: {
         uint8_t how = rd_u8(r) % 5;
         if (how == 0) {

@@ -127,6 +127,18 @@ enum fz_op {
     OP_STENCIL,         /* byte: 0 buffer (byte bits selector), 1 func
                            (enum, int ref, raw u32 mask), 2 op (3 enums),
                            3 mask (raw u32), 4 clear value (int)           */
+    OP_LOGIC_OP,        /* enum of fz_logic_ops                            */
+    OP_POLYGON_STIPPLE, /* byte: 0 NULL mask, 1 enable, 2 disable, else a
+                           mask made from that byte and the next          */
+    OP_LINE_STIPPLE,    /* int factor, byte pattern low, byte high, byte:
+                           0 disable, 1 enable, else neither               */
+    OP_RASTER_POS,      /* 4 floats, byte (bit 0: NULL out, bit 1: NULL
+                           obj)                                            */
+    OP_DRAW_FRAGMENTS,  /* int x, int y, byte w, byte h (each % 17), byte
+                           z (in the depth ranges in use), 4 floats colour,
+                           byte: bit 0 coverage from the next byte, bit 1
+                           per-fragment colours, bit 2 NULL rectangle      */
+    OP_FAST_MIN_AREA,   /* float                                           */
     OP_COUNT
 };
 
@@ -267,6 +279,11 @@ static const fp_enum fz_stencil_ops[] = {
     FP_INCR, 0x8507 /* GL_INCR_WRAP */, 0x1E04
 };
 static const int fz_stencil_bits[] = { 8, 0, 8, 4, 16, -1 };
+static const fp_enum fz_logic_ops[] = {
+    FP_LOGIC_CLEAR, FP_LOGIC_AND, FP_LOGIC_COPY, FP_LOGIC_XOR, FP_LOGIC_NOR,
+    FP_LOGIC_EQUIV, FP_LOGIC_INVERT, FP_LOGIC_NAND, FP_LOGIC_SET, FP_LOGIC_OR_REVERSE,
+    FP_LOGIC_SET + 1, FP_LOGIC_CLEAR - 1, 0
+};
 static const fp_enum fz_simd_levels[] = {
     FP_SIMD_AUTO, FP_SIMD_SCALAR, FP_SIMD_SSE2, FP_SIMD_AVX2, FP_SIMD_SCALAR,
     0x8F54, 0

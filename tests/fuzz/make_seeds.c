@@ -278,6 +278,55 @@ static void seed_fragment_ops(void)
     get_stats(); get_error(0);
 }
 
+/* The logic op, both stipples, raster positions, rectangles of fragments
+ * and the fast-Phong minimum area, in differential mode. */
+static void seed_stipples(void)
+{
+    begin_seed(1, 48, 40, 0);
+    tri_callback(1); write_counter(1);
+    enable(FP_DEPTH_TEST); shade(FP_SMOOTH);
+    op(OP_POLYGON_STIPPLE); u8(77); u8(3);
+    op(OP_POLYGON_STIPPLE); u8(1);
+    quick_tri(31, FP_TRIANGLES); quick_tri(32, FP_QUADS);
+    op(OP_STENCIL); u8(0); u8(0);
+    op(OP_ENABLE2); EN(fz_caps2, 0x0B90);
+    quick_tri(33, FP_TRIANGLE_STRIP);
+    op(OP_POLYGON_STIPPLE); u8(0);
+    op(OP_POLYGON_STIPPLE); u8(2);
+    op(OP_LINE_STIPPLE); i32(3); u8(0x3c); u8(0x0f); u8(1);
+    quick_tri(34, FP_TRIANGLES);
+    op(OP_POLYGON_MODE); EN(fz_faces, FP_FRONT_AND_BACK); EN(fz_poly_modes, FP_LINE);
+    quick_tri(35, FP_POLYGON);
+    op(OP_LINE_WIDTH); f32(3.0f);
+    quick_tri(36, FP_TRIANGLES);
+    op(OP_LINE_STIPPLE); i32(1000); u8(1); u8(0); u8(2);
+    quick_tri(37, FP_QUADS);
+    op(OP_LINE_STIPPLE); i32(-5); u8(0); u8(0); u8(0);
+    op(OP_POLYGON_MODE); EN(fz_faces, FP_FRONT_AND_BACK); EN(fz_poly_modes, FP_FILL);
+    enable2(0x0BF2);
+    op(OP_LOGIC_OP); EN(fz_logic_ops, FP_LOGIC_XOR);
+    quick_tri(38, FP_TRIANGLES);
+    op(OP_LOGIC_OP); EN(fz_logic_ops, FP_LOGIC_SET + 1);
+    op(OP_RASTER_POS); f32(0.25f); f32(-0.5f); f32(0.0f); f32(1.0f); u8(0);
+    op(OP_RASTER_POS); f32(NAN); f32(0.0f); f32(0.0f); f32(1.0f); u8(0);
+    op(OP_RASTER_POS); f32(0.0f); f32(0.0f); f32(0.0f); f32(1.0f); u8(3);
+    op(OP_DRAW_FRAGMENTS); i32(5); i32(7); u8(12); u8(9); u8(128);
+    f32(0.9f); f32(0.1f); f32(0.4f); f32(1.0f); u8(3); u8(0x5a);
+    op(OP_DRAW_FRAGMENTS); i32(-4); i32(30); u8(16); u8(16); u8(0);
+    f32(NAN); f32(2.0f); f32(-1.0f); f32(0.5f); u8(0);
+    op(OP_DRAW_FRAGMENTS); i32(0); i32(0); u8(1); u8(1); u8(0);
+    f32(0.0f); f32(0.0f); f32(0.0f); f32(0.0f); u8(4);
+    disable2(0x0BF2);
+    op(OP_FAST_MIN_AREA); f32(0.0f);
+    shade(FP_FASTPHONG); enable(FP_LIGHTING); enable(FP_LIGHT0); tolerance(2.0f);
+    quick_tri(39, FP_TRIANGLES);
+    op(OP_FAST_MIN_AREA); f32(-1.0f);
+    op(OP_FAST_MIN_AREA); f32(INFINITY);
+    op(OP_FAST_MIN_AREA); f32(500.0f);
+    quick_tri(40, FP_QUADS);
+    get_stats(); get_error(0);
+}
+
 /* Resizing, thread counts, SIMD levels and the cycle model on one
  * context, in differential mode. */
 static void seed_context_state(void)
@@ -1022,6 +1071,7 @@ static const struct seed seeds[] = {
     { "seed-polygon-modes", seed_polygon_modes },
     { "seed-fragment-ops", seed_fragment_ops },
     { "seed-context-state", seed_context_state },
+    { "seed-stipples", seed_stipples },
     { "bug-w0-origin-vertex-trivially-accepted", seed_w0_origin },
     { "bug-fastphong-8-tracked-specular-lights-quadratic-overflow", seed_quad_overflow },
 };
