@@ -1110,8 +1110,10 @@ static int step(fz_state *s)
         uint8_t b = rd_u8(r);
         unsigned mask = b % 6 == 5 ? rd_u32(r) : masks[b % 6];
         fp_clear(c, mask);
+        /* a depth clear under depth writes off clears nothing (fp_clear
+         * honours the depth mask) */
         if (!s->in_begin && !(mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT | FP_STENCIL_BUFFER_BIT)) &&
-            (mask & FP_DEPTH_BUFFER_BIT)) {
+            (mask & FP_DEPTH_BUFFER_BIT) && s->m_depth_mask) {
             if (s->m_scissor) mirror_depth_partly_cleared(s);
             else mirror_depth_cleared(s);
         }
