@@ -337,6 +337,32 @@ FP_API void fp_polygon_stipple(fp_context *ctx, const uint8_t mask[128]);
  * stipple_rejected (fp_frame_stats).  Points and polygons are not
  * stippled by it. */
 FP_API void fp_line_stipple(fp_context *ctx, int factor, unsigned pattern);
+/* Feedback (the geometry stage's output instead of pixels; GL 1.1 sec.
+ * 5.2 and 5.3 build selection and feedback on it).  While fn is set,
+ * nothing is rasterized: each point, line and triangle that survives
+ * clipping (view volume and user planes) and, for triangles, face culling
+ * goes to fn instead, in submission order, as it would reach the
+ * rasterizer:
+ *   kind FP_POINTS, n = 1; FP_LINES, n = 2 (a strip's or loop's lines one
+ *   by one; reset = 1 where the line stipple count restarts, as
+ *   fp_line_stipple describes, else 0); FP_TRIANGLES, n = 3 (a polygon,
+ *   quad or clipped triangle as the triangles the rasterizer would get;
+ *   in fp_polygon_mode FP_LINE or FP_POINT its edges or vertices as lines
+ *   or points instead).
+ * Each vertex: window x, y (pixels, not snapped to the sub-pixel grid), z
+ * (the depth range applied, polygon offset not), clip w; and the colour
+ * the rasterizer would use at it (lit, of the face drawn; the vertex's
+ * own in flat shading too).  The frame statistics count triangles in,
+ * clipped, outside, culled and degenerate as when drawing; none is
+ * rasterized and no pixel is touched.  NULL fn draws again.  Wide points
+ * and lines are reported by their vertices. */
+typedef struct fp_feedback_vertex {
+    float window[4];   /* x, y, z, w */
+    float color[4];
+} fp_feedback_vertex;
+typedef void (*fp_feedback_fn)(void *user, fp_enum kind, int reset, int n,
+                               const fp_feedback_vertex *v);
+FP_API void fp_feedback(fp_context *ctx, fp_feedback_fn fn, void *user);
 FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
 FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);
 /* Stencil (GL 1.1 sec. 4.1.4; lib/fragment.c).  fp_stencil_buffer(ctx, 8)

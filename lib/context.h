@@ -172,6 +172,8 @@ struct fp_context {
     uint32_t stipple_counter;         /* GL's s: fragments of the line so far (lines.c) */
     long stipple_at;                  /* the assembler's count at the last line */
     int stipple_restart;              /* a primitive began (fp_validate) */
+    fp_feedback_fn feedback_fn;       /* fp_feedback: the sink, or NULL (feedback.c) */
+    void *feedback_user;
 
     /* immediate mode */
     int in_begin;

@@ -86,6 +86,17 @@ static void light_face(const fp_context *ctx, int face, fp_vertex *out)
     fp_light_eval(&d->lights, &m, n, &out->a[FP_VA_EYE], lit);
 }
 
+void fp_geom_lit_color(const fp_context *ctx, const fp_vertex *v, int face, float out[4])
+{
+    if (ctx->derived.lighting && !ctx->derived.vertex_lighting) {
+        fp_vertex t = *v;   /* lit per pixel: the vertex's own lighting here */
+        light_face(ctx, face, &t);
+        memcpy(out, &t.a[face ? FP_VA_LIT1 : FP_VA_LIT0], 4 * sizeof(float));
+    } else {
+        memcpy(out, &v->a[face ? FP_VA_LIT1 : FP_VA_LIT0], 4 * sizeof(float));
+    }
+}
+
 void fp_geom_vertex(fp_context *ctx, const float obj[4], const float normal[3],
                     const float color[4], fp_vertex *out)
 {
@@ -195,9 +206,10 @@ void fp_assemble(fp_context *ctx, fp_enum mode, const fp_vertex *v)
                             *q2 = vtx(as, k - 1);
             /* the diagonal Mesa (llvmpipe's draw module) takes: 0-2 for
              * a quad inside the view volume, 1-3 for one that needs
-             * clipping (its clipping path decomposes quads that way);
-             * measured by tests/gl (gl_primitives, gl_fog) */
-            if (q0->clipmask | q1->clipmask | q2->clipmask | v->clipmask) {
+             * clipping (its clipping path decomposes quads that way), and
+             * in feedback (fp_feedback) for every quad; measured by
+             * tests/gl (gl_primitives, gl_fog, gl_select) */
+            if ((q0->clipmask | q1->clipmask | q2->clipmask | v->clipmask) || ctx->feedback_fn) {
                 fp_geom_triangle(ctx, q0, q1, v, v);
                 fp_geom_triangle(ctx, q1, q2, v, v);
             } else {
@@ -348,8 +360,11 @@ static void clip_and_draw(const fp_context *ctx, const fp_vertex *a,
             }
             to_window(ctx, in[i], &w[i]);
         }
+        /* a fan around the first vertex; in feedback (fp_feedback) with
+         * the first vertex last, as Mesa's clipper gives it (gl_select) */
         for (i = 1; i + 1 < n; i++)
-            emit(arg, &w[0], &w[i], &w[i + 1], prov);
+            if (ctx->feedback_fn) emit(arg, &w[i], &w[i + 1], &w[0], prov);
+            else emit(arg, &w[0], &w[i], &w[i + 1], prov);
     }
 }
 

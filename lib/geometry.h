@@ -94,6 +94,14 @@ double fp_geom_plane_dist(const struct fp_context *ctx, const fp_vertex *v, int 
  * offset of unfilled polygons). */
 void fp_geom_window(struct fp_context *ctx, const fp_vertex *v, struct fp_wvert *w);
 
+/* v's lit colour of face (0 front, 1 back) as vertex lighting gives it,
+ * lit here when the state lights per pixel. */
+void fp_geom_lit_color(const struct fp_context *ctx, const fp_vertex *v, int face, float out[4]);
+
+/* A clipped point or line (w > 0) to fp_feedback's sink (feedback.c). */
+void fp_feedback_point(struct fp_context *ctx, const fp_vertex *v);
+void fp_feedback_line(struct fp_context *ctx, const fp_vertex *a, const fp_vertex *b, int reset);
+
 /* Points and lines (lines.c); GL_LINE_LOOP's closing line at fp_end. */
 void fp_geom_point(struct fp_context *ctx, const fp_vertex *v);
 void fp_geom_line(struct fp_context *ctx, const fp_vertex *a, const fp_vertex *b,

@@ -111,7 +111,9 @@ void fp_geom_point_offset(fp_context *ctx, const fp_vertex *v, double zoff)
         fp_set_error(ctx, FP_INVALID_VALUE, "non-finite vertex coordinate or attribute: point dropped");
         return;
     }
-    if (v->clipmask || !draw_box(ctx, &b)) return;
+    if (v->clipmask) return;
+    if (ctx->feedback_fn) { fp_feedback_point(ctx, v); return; }   /* feedback.c */
+    if (!draw_box(ctx, &b)) return;
     fp_geom_window(ctx, v, &w);
     x = floor(w.x / 256.0);
     y = floor(w.y / 256.0);
@@ -197,6 +199,7 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
     int flat = ctx->shade_model == FP_FLAT, xmajor, k;
     int stipple = (ctx->enables & FP_EN_LINE_STIPPLE) != 0;
     box bx;
+    int reset = 0;
     /* the stipple count runs on from the last line when this one is the
      * next of the same strip (the primitive assembly's vertex count one
      * more), a loop's closing line or another edge of the same polygon
@@ -204,8 +207,10 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
      * it) and at each line of FP_LINES (counts 2 apart) */
     {
         long at = ctx->asm_state.count;
-        if (ctx->stipple_restart || !(at == ctx->stipple_at + 1 || at == ctx->stipple_at))
+        if (ctx->stipple_restart || !(at == ctx->stipple_at + 1 || at == ctx->stipple_at)) {
             ctx->stipple_counter = 0;
+            reset = 1;
+        }
         ctx->stipple_restart = 0;
         ctx->stipple_at = at;
     }
@@ -214,7 +219,7 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
         fp_set_error(ctx, FP_INVALID_VALUE, "non-finite vertex coordinate or attribute: line dropped");
         return;
     }
-    if ((a->clipmask & b->clipmask) || !draw_box(ctx, &bx)) return;
+    if ((a->clipmask & b->clipmask) || (!ctx->feedback_fn && !draw_box(ctx, &bx))) return;
     if (a->clipmask | b->clipmask) {
         if (!clip_segment(ctx, a, b, &t0, &t1)) return;
         lerp_vertex(a, b, t0, &ca);
@@ -222,6 +227,10 @@ void fp_geom_line_offset(fp_context *ctx, const fp_vertex *a, const fp_vertex *b
         a = &ca;
         b = &cb;
         if (!(a->a[FP_VA_CLIP + 3] > 0.0f) || !(b->a[FP_VA_CLIP + 3] > 0.0f)) return;
+    }
+    if (ctx->feedback_fn) {   /* feedback.c; the provoking colour is not applied */
+        fp_feedback_line(ctx, a, b, reset);
+        return;
     }
     fp_geom_window(ctx, a, &wa);
     fp_geom_window(ctx, b, &wb);

@@ -9,6 +9,7 @@ fp_sources = files(
   'validate.c',    # dirty bits -> derived state, span-table choice
   'lighting.c',    # the GL 1.x lighting equation
   'geometry.c',    # transform, assembly, clipping, viewport
+  'feedback.c',    # fp_feedback: the geometry's output instead of pixels
   'raster.c',      # the driver: set-up -> bin -> traversal -> span; threads
   'setup.c',       # triangle setup: edge functions, register block
   'traverse.c',    # the paper's traversal, Pineda's, bounding box

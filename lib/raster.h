@@ -21,6 +21,10 @@ typedef void (*fp_raster_fn)(struct fp_context *ctx, const struct fp_wvert *a,
 void fp_raster_now(struct fp_context *ctx, const struct fp_wvert *a,
                    const struct fp_wvert *b, const struct fp_wvert *c,
                    const struct fp_vertex *provoking);
+/* The triangle to fp_feedback's sink, culled as set-up would (feedback.c). */
+void fp_raster_feedback(struct fp_context *ctx, const struct fp_wvert *a,
+                        const struct fp_wvert *b, const struct fp_wvert *c,
+                        const struct fp_vertex *provoking);
 /* Queues the triangle (its vertices are copied) for fp_raster_flush. */
 void fp_raster_queue(struct fp_context *ctx, const struct fp_wvert *a,
                      const struct fp_wvert *b, const struct fp_wvert *c,

@@ -156,8 +156,9 @@ void fp_validate(fp_context *ctx)
         /* threads rasterize binned tiles; the cycle model follows one
          * traversal on the calling thread; per-fragment operations
          * (fragment.c) draw serially */
-        d->raster = ctx->nthreads > 1 && !ctx->pm && !ctx->fb.frag ? fp_raster_queue
-                                                                   : fp_raster_now;
+        d->raster = ctx->feedback_fn ? fp_raster_feedback
+                  : ctx->nthreads > 1 && !ctx->pm && !ctx->fb.frag ? fp_raster_queue
+                  : fp_raster_now;
     }
 }
 

@@ -19,6 +19,7 @@
 #define FPGL_MAX_ATTRIB_DEPTH 16
 #define FPGL_MAX_EVAL_ORDER 30   /* GL_MAX_EVAL_ORDER, Mesa's value */
 #define FPGL_MAX_PIXEL_MAP 256   /* GL_MAX_PIXEL_MAP_TABLE, Mesa's value */
+#define FPGL_MAX_NAME_STACK 64   /* GL_MAX_NAME_STACK_DEPTH, Mesa's value */
 
 /* One argument of a compiled command. */
 typedef union fpgl_slot {
@@ -140,6 +141,18 @@ typedef struct fpgl_ctx {
     GLboolean raster_valid;
     float raster_pos[4];         /* window x, y, z, clip w */
     float raster_dist, raster_color[4], raster_tex[4];
+
+    /* selection and feedback (glselect.c; GL 1.1 sec. 5.2, 5.3) */
+    GLenum render_mode;          /* GL_RENDER (0 before the first MakeCurrent), _SELECT, _FEEDBACK */
+    GLuint *sel_buf;
+    GLsizei sel_size, sel_count; /* values room / written (past size: overflow) */
+    GLint sel_hits;
+    GLuint names[FPGL_MAX_NAME_STACK];
+    int name_depth, hit;
+    float hit_min, hit_max;
+    GLfloat *fb_buf;
+    GLsizei fb_size, fb_count;
+    GLenum fb_type;
 
     /* evaluators (gleval.c), allocated at first use */
     struct fpgl_eval *eval;
@@ -264,6 +277,14 @@ void fpgl_transfer_color(const fpgl_ctx *c, float rgba[4]);
 void fpgl_unpack_bits(const fpgl_ctx *c, GLsizei w, GLsizei h, const GLubyte *src,
                       unsigned char *out);
 float fpgl_transfer_depth(const fpgl_ctx *c, float z);
+
+/* Selection and feedback (glselect.c): the raster position's vertex or
+ * hit for glRasterPos, glBitmap, glDrawPixels and glCopyPixels outside
+ * GL_RENDER (token: 0 for glRasterPos, else GL_BITMAP_TOKEN, ...); 1 when
+ * the caller draws nothing (not GL_RENDER). */
+int fpgl_select_raster(fpgl_ctx *c, GLenum token);
+/* glGet of the selection and feedback state: values in v, 0 if not one. */
+int fpgl_select_values(fpgl_ctx *c, GLenum p, double *v);
 
 /* Immediate-mode batching (glbatch.c). */
 void fpgl_batch_begin(fpgl_ctx *c, GLenum mode);

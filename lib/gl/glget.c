@@ -67,6 +67,9 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_CLIENT_ATTRIB_STACK_DEPTH: v[0] = c->client_depth; return 1;
     case GL_MAX_ATTRIB_STACK_DEPTH: case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH:
         v[0] = FPGL_MAX_ATTRIB_DEPTH; return 1;
+    case GL_RENDER_MODE: case GL_NAME_STACK_DEPTH: case GL_MAX_NAME_STACK_DEPTH:
+    case GL_SELECTION_BUFFER_SIZE: case GL_FEEDBACK_BUFFER_SIZE: case GL_FEEDBACK_BUFFER_TYPE:
+        return fpgl_select_values(c, p, v);
     case GL_FOG_COLOR: *kind = COLOR; return fpgl_fog_values(c, p, v);
     case GL_FOG_MODE: case GL_FOG_DENSITY: case GL_FOG_START: case GL_FOG_END:
     case GL_FOG_INDEX:

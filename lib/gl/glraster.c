@@ -100,6 +100,7 @@ void fpgl_raster_pos(float x, float y, float z, float w)
     c->raster_dist = rp.distance;
     memcpy(c->raster_color, rp.color, sizeof c->raster_color);
     memcpy(c->raster_tex, c->cur_tex, sizeof c->raster_tex);
+    fpgl_select_raster(c, 0);   /* a hit in GL_SELECT (glselect.c) */
 }
 
 void fpgl_glPixelZoom(GLfloat xf, GLfloat yf)
@@ -303,7 +304,7 @@ static void bitmap_draw(fpgl_ctx *c, GLsizei w, GLsizei h, float xo, float yo, f
                         float ym, const unsigned char *bits)
 {
     if (!c->raster_valid) return;
-    if (bits && w > 0 && h > 0) {
+    if (!fpgl_select_raster(c, GL_BITMAP_TOKEN) && bits && w > 0 && h > 0) {   /* glselect.c */
         int bw, bh, stride;
         double fx = floor((double)c->raster_pos[0] + 1e-4 - xo);
         double fy = floor((double)c->raster_pos[1] + 1e-4 - yo);
@@ -603,7 +604,7 @@ static void replay_pixels(const fpgl_slot *a)
         fpgl_error(GL_INVALID_OPERATION, "glDrawPixels: no depth buffer");
         return;
     }
-    pixels_draw(c, &s, (GLsizei)a[0].i, (GLsizei)a[1].i);
+    if (!fpgl_select_raster(c, GL_DRAW_PIXEL_TOKEN)) pixels_draw(c, &s, (GLsizei)a[0].i, (GLsizei)a[1].i);
 }
 
 void fpgl_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const void *pixels)
@@ -682,6 +683,7 @@ void fpgl_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const v
         }
         if (!c->compile_execute) return;
     }
+    if (fpgl_select_raster(c, GL_DRAW_PIXEL_TOKEN)) return;   /* glselect.c */
     pixels_draw(c, &s, w, h);
 }
 
@@ -720,6 +722,7 @@ void fpgl_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
         fpgl_error(GL_INVALID_OPERATION, "glCopyPixels: the read buffer is GL_NONE");
         return;
     }
+    if (fpgl_select_raster(c, GL_COPY_PIXEL_TOKEN)) return;   /* glselect.c */
     if (!c->raster_valid || w == 0 || h == 0) return;
     if ((double)w * (double)h > (double)0x7fffffff / 16) {
         fpgl_error(GL_OUT_OF_MEMORY, "glCopyPixels: %dx%d", w, h);

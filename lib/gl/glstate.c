@@ -422,6 +422,7 @@ void fpgl_glClear(GLbitfield mask)
         return;
     }
     if (c->depth_bits == 0) mask &= ~(GLbitfield)GL_DEPTH_BUFFER_BIT;
+    if (c->render_mode == GL_SELECT || c->render_mode == GL_FEEDBACK) return;   /* as Mesa */
     fp_clear(fp, mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT));
 }
 

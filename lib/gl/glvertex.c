@@ -365,9 +365,8 @@ void fpgl_glGetPointerv(GLenum pname, void **params)
     case GL_TEXTURE_COORD_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ta.ptr; break;
     case GL_EDGE_FLAG_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ea.ptr; break;
     case GL_INDEX_ARRAY_POINTER: *params = (void *)(uintptr_t)c->ia.ptr; break;
-    case GL_FEEDBACK_BUFFER_POINTER: case GL_SELECTION_BUFFER_POINTER:
-        *params = NULL;
-        break;
+    case GL_FEEDBACK_BUFFER_POINTER: *params = (void *)c->fb_buf; break;
+    case GL_SELECTION_BUFFER_POINTER: *params = (void *)c->sel_buf; break;
     default:
         fpgl_error(GL_INVALID_ENUM, "glGetPointerv: bad pname %s", fpgl_enum_str(pname));
     }
