@@ -18,6 +18,21 @@
 static int fails;
 #define CHECK(c) do { if (!(c)) { printf("FAIL line %d: %s\n", __LINE__, #c); fails++; } } while (0)
 
+/* fp_feedback's sink: what it was given, in order */
+typedef struct fbrec { fp_enum kind; int reset, n; fp_feedback_vertex v[3]; } fbrec;
+static fbrec fbr[64];
+static int nfb;
+static void fb_sink(void *user, fp_enum kind, int reset, int n, const fp_feedback_vertex *v)
+{
+    int k;
+    (*(int *)user)++;
+    if (nfb == 64) return;
+    fbr[nfb].kind = kind; fbr[nfb].reset = reset; fbr[nfb].n = n;
+    for (k = 0; k < n && k < 3; k++) fbr[nfb].v[k] = v[k];
+    nfb++;
+}
+static int near(float a, float b) { return fabsf(a - b) < 1e-4f; }
+
 static const uint8_t *px(fp_context *c, int x, int y)
 {
     int w, h, s;
@@ -776,6 +791,91 @@ int main(void)
         CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
         fp_context_destroy(c);
         fp_line_stipple(NULL, 1, 1);
+    }
+    {
+        /* feedback: primitives after clipping and culling go to the sink,
+         * nothing is drawn; window coordinates unsnapped, lit colours */
+        fp_context *c = fp_context_create(NULL, 40, 20, 0, NULL);
+        fp_frame_stats st;
+        int calls = 0, threads, i;
+        for (threads = 1; threads <= 2; threads++) {
+            fp_threads(c, threads);
+            ortho(c, 40, 20);
+            fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+            fp_reset_stats(c);
+            nfb = 0;
+            calls = 0;
+            fp_feedback(c, fb_sink, &calls);
+            fp_begin(c, FP_TRIANGLES);
+            fp_color3f(c, 1, 0, 0); fp_vertex3f(c, 2.3f, 2.1f, 0.5f);
+            fp_color3f(c, 0, 1, 0); fp_vertex3f(c, 12.7f, 2.1f, 0);
+            fp_color3f(c, 0, 0, 1); fp_vertex3f(c, 5.2f, 9.9f, -0.5f);
+            fp_vertex3f(c, 2, 2, 0); fp_vertex3f(c, 2, 12, 0); fp_vertex3f(c, 12, 2, 0);   /* clockwise */
+            fp_vertex3f(c, 30, 5, 0); fp_vertex3f(c, 50, 5, 0); fp_vertex3f(c, 30, 15, 0); /* clipped */
+            fp_end(c);
+            fp_enable(c, FP_CULL_FACE);
+            fp_begin(c, FP_TRIANGLES);
+            fp_vertex3f(c, 2, 2, 0); fp_vertex3f(c, 2, 12, 0); fp_vertex3f(c, 12, 2, 0);   /* culled */
+            fp_end(c);
+            fp_disable(c, FP_CULL_FACE);
+            fp_begin(c, FP_LINES);
+            fp_vertex3f(c, 1.25f, 15.5f, 0); fp_vertex3f(c, 60, 15.5f, 0);   /* clipped at x = 40 */
+            fp_end(c);
+            fp_begin(c, FP_LINE_STRIP);
+            fp_vertex3f(c, 1, 1, 0); fp_vertex3f(c, 5, 1, 0); fp_vertex3f(c, 5, 5, 0);
+            fp_end(c);
+            fp_begin(c, FP_POINTS);
+            fp_vertex3f(c, 7.5f, 3.25f, 0); fp_vertex3f(c, -7.5f, 3.25f, 0);   /* second outside */
+            fp_end(c);
+            fp_finish(c);
+            CHECK(calls == nfb && nfb == 8);
+            /* the first triangle as given, colours per vertex, z in [0, 1] */
+            CHECK(fbr[0].kind == FP_TRIANGLES && fbr[0].n == 3);
+            CHECK(near(fbr[0].v[0].window[0], 2.3f) && near(fbr[0].v[0].window[1], 2.1f));
+            CHECK(near(fbr[0].v[0].window[2], 0.25f) && near(fbr[0].v[2].window[2], 0.75f));
+            CHECK(near(fbr[0].v[0].window[3], 1) && fbr[0].v[0].color[0] == 1 && fbr[0].v[1].color[1] == 1);
+            CHECK(near(fbr[0].v[2].window[0], 5.2f) && fbr[0].v[2].color[2] == 1);
+            /* the clockwise one (no culling) in its own order */
+            CHECK(fbr[1].kind == FP_TRIANGLES && near(fbr[1].v[1].window[1], 12));
+            /* the clipped one: the part x <= 40, a quadrilateral as two triangles */
+            CHECK(fbr[2].kind == FP_TRIANGLES && fbr[3].kind == FP_TRIANGLES);
+            for (i = 0; i < 3; i++) CHECK(fbr[2].v[i].window[0] <= 40.0001f && fbr[3].v[i].window[0] <= 40.0001f);
+            /* the clipped line ends at the view's edge; GL_LINES restarts the stipple */
+            CHECK(fbr[4].kind == FP_LINES && fbr[4].n == 2 && fbr[4].reset == 1);
+            CHECK(near(fbr[4].v[0].window[0], 1.25f) && near(fbr[4].v[1].window[0], 40));
+            CHECK(fbr[5].kind == FP_LINES && fbr[5].reset == 1 && fbr[6].reset == 0);   /* the strip */
+            CHECK(near(fbr[6].v[1].window[1], 5));
+            CHECK(fbr[7].kind == FP_POINTS && near(fbr[7].v[0].window[1], 3.25f));
+            CHECK(count_lit(c, 40, 20) == 0);   /* nothing drawn */
+            fp_get_stats(c, &st);
+            CHECK(st.triangles_culled == 1 && st.triangles_clipped == 1 && st.pixels_written == 0);
+            CHECK(st.triangles_rasterized == 0);
+            /* NULL draws again */
+            fp_feedback(c, NULL, NULL);
+            fp_begin(c, FP_TRIANGLES);
+            fp_color3f(c, 1, 0, 0);
+            fp_vertex3f(c, 2, 2, 0); fp_vertex3f(c, 12, 2, 0); fp_vertex3f(c, 2, 12, 0);
+            fp_end(c);
+            fp_finish(c);
+            CHECK(count_lit(c, 40, 20) > 40 && calls == 8);
+        }
+        /* fp_draw_elements and quads reach it as well; inside begin/end it is refused */
+        {
+            static const float pos[12] = { 1, 1, 0, 9, 1, 0, 9, 9, 0, 1, 9, 0 };
+            static const unsigned idx[6] = { 0, 1, 2, 0, 2, 3 };
+            nfb = 0; calls = 0;
+            fp_feedback(c, fb_sink, &calls);
+            fp_draw_elements(c, FP_TRIANGLES, 4, pos, NULL, NULL, 6, idx);
+            fp_draw_elements(c, FP_QUADS, 4, pos, NULL, NULL, 4, NULL);
+            CHECK(calls == 4 && fbr[0].kind == FP_TRIANGLES && near(fbr[1].v[2].window[1], 9));
+            fp_begin(c, FP_TRIANGLES);
+            fp_feedback(c, NULL, NULL);
+            CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
+            fp_end(c);
+            fp_feedback(c, NULL, NULL);
+        }
+        fp_context_destroy(c);
+        fp_feedback(NULL, fb_sink, NULL);
     }
     fp_resize(NULL, 8, 8);
     fp_scissor(NULL, 0, 0, 1, 1);

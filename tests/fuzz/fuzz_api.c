@@ -192,6 +192,8 @@ typedef struct fz_state {
     uint32_t *counts;      /* write counter array, or NULL */
     uint64_t wc_acc, wc_base;
     int cb_on;
+    int fb_on;                   /* OP_FEEDBACK's sink installed */
+    uint64_t fb_calls;
     int cb_have_last;
     uint64_t cb_last;
     uint64_t covered_acc;  /* covered pixels over resets and contexts */
@@ -299,6 +301,24 @@ static void snapshot(fz_state *s)
     if (fp_stencil_data(s->ctx))
         hash_bytes(&s->hash, fp_stencil_data(s->ctx), (size_t)s->w * s->h);
     check_counter(s);
+}
+
+/* fp_feedback's sink: each primitive well formed (kind and count, a
+ * clipped vertex's w > 0, a reset flag of 0 or 1). */
+static void fb_cb(void *user, fp_enum kind, int reset, int n, const fp_feedback_vertex *v)
+{
+    fz_state *s = (fz_state *)user;
+    int k;
+    FZ_CHECK(s && s->ctx, "feedback sink with a bad user pointer", 0, 0);
+    FZ_CHECK(s->fb_on, "feedback sink called while uninstalled", 0, 0);
+    FZ_CHECK(v != NULL, "feedback sink with NULL vertices", 0, 0);
+    FZ_CHECK((kind == FP_POINTS && n == 1) || (kind == FP_LINES && n == 2) ||
+             (kind == FP_TRIANGLES && n == 3), "feedback: bad kind or count", kind, (uint64_t)n);
+    FZ_CHECK(reset == 0 || (reset == 1 && kind == FP_LINES), "feedback: bad reset flag",
+             (uint64_t)reset, kind);
+    for (k = 0; k < n && v; k++)
+        FZ_CHECK(v[k].window[3] > 0.0f, "feedback: a vertex with w <= 0", (uint64_t)k, 0);
+    s->fb_calls++;
 }
 
 static void tri_cb(void *user, const fp_triangle_stats *t)
@@ -563,6 +583,7 @@ static void create_ctx(fz_state *s, uint8_t bw, uint8_t bh, uint8_t cf)
     s->in_begin = 0;
     s->cb_on = 0;
     s->cb_have_last = 0;
+    s->fb_on = 0;
 }
 
 /* ---- operand helpers --------------------------------------------------------- */
@@ -1056,6 +1077,13 @@ static void step_raster_state(fz_state *s, int op)
         break;
     }
     case OP_FAST_MIN_AREA: fp_fast_min_area(c, rd_float(r)); break;
+    case OP_FEEDBACK: {
+        uint8_t b = rd_u8(r) % 3;
+        if (s->in_begin) { fp_feedback(c, NULL, NULL); break; }   /* refused: kept as it was */
+        s->fb_on = b == 1;
+        fp_feedback(c, b == 1 ? fb_cb : NULL, b ? (void *)s : NULL);
+        break;
+    }
     case OP_STENCIL: {
         uint8_t how = rd_u8(r) % 5;
         if (how == 0) {

@@ -139,6 +139,8 @@ enum fz_op {
                            byte: bit 0 coverage from the next byte, bit 1
                            per-fragment colours, bit 2 NULL rectangle      */
     OP_FAST_MIN_AREA,   /* float                                           */
+    OP_FEEDBACK,        /* byte: 0 off, 1 a checking sink, 2 NULL fn with
+                           user                                            */
     OP_COUNT
 };
 

@@ -324,6 +324,12 @@ static void seed_stipples(void)
     op(OP_FAST_MIN_AREA); f32(INFINITY);
     op(OP_FAST_MIN_AREA); f32(500.0f);
     quick_tri(40, FP_QUADS);
+    op(OP_FEEDBACK); u8(1);
+    quick_tri(41, FP_TRIANGLES); quick_tri(42, FP_LINE_STRIP); quick_tri(43, FP_POINTS);
+    quick_tri(44, FP_QUADS);
+    op(OP_FEEDBACK); u8(2);
+    quick_tri(45, FP_TRIANGLES);
+    op(OP_FEEDBACK); u8(0);
     get_stats(); get_error(0);
 }
 

@@ -72,7 +72,7 @@ int main(int argc, char **argv)
     glBegin(GL_TRIANGLES); glVertex3f(0, 0, 0); glEnd();
     glEnable(GL_LIGHTING); glClear(GL_COLOR_BUFFER_BIT); glFinish();
     glNewList(1, GL_COMPILE); glEndList(); glCallList(1);
-    glPassThrough(1.0f);
+    glBindTexture(GL_TEXTURE_2D, 1);
     CHECK(glGetError() == GL_NO_ERROR);
     CHECK(glGetString(GL_RENDERER) == NULL);
     v = 7; glGetIntegerv(GL_VIEWPORT, &v); CHECK(v == 7);
@@ -101,18 +101,39 @@ int main(int argc, char **argv)
     CHECK(OSMesaGetProcAddress("glNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("OSMesaNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin);
-    CHECK(OSMesaGetProcAddress("glPassThrough") != NULL);
+    CHECK(OSMesaGetProcAddress("glBindTexture") != NULL);
     ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK(ext && strstr(ext, "GL_WIN_phong_shading"));
     CHECK(gt_is_fastphong());
 
     /* an unimplemented entry point: GL_INVALID_OPERATION each time, one
      * line on stderr (difftest counts it) */
-    glPassThrough(1.0f);
+    glBindTexture(GL_TEXTURE_2D, 1);
     CHECK(glGetError() == GL_INVALID_OPERATION);
-    glPassThrough(1.0f);
+    glBindTexture(GL_TEXTURE_2D, 1);
     CHECK(glGetError() == GL_INVALID_OPERATION);
     CHECK(glGetError() == GL_NO_ERROR);
+
+    /* feedback: GL_LINE_RESET_TOKEN wherever the stipple count restarts
+     * (GL 1.1 sec. 5.3): each line of GL_LINES, a strip's first; Mesa 22.3
+     * gives GL_LINE_TOKEN for all of them (tests/gl/gl_select) */
+    {
+        GLfloat fb[64];
+        GLint n;
+        glFeedbackBuffer(64, GL_2D, fb);
+        glRenderMode(GL_FEEDBACK);
+        glBegin(GL_LINES);
+        glVertex2f(-0.5f, 0); glVertex2f(0.5f, 0); glVertex2f(0, -0.5f); glVertex2f(0, 0.5f);
+        glEnd();
+        glBegin(GL_LINE_STRIP);
+        glVertex2f(-0.5f, 0); glVertex2f(0.5f, 0); glVertex2f(0.5f, 0.5f);
+        glEnd();
+        n = glRenderMode(GL_RENDER);
+        CHECK(n == 4 * 5);
+        CHECK(fb[0] == GL_LINE_RESET_TOKEN && fb[5] == GL_LINE_RESET_TOKEN);
+        CHECK(fb[10] == GL_LINE_RESET_TOKEN && fb[15] == GL_LINE_TOKEN);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
 
     /* glClearIndex compiled into a list replays its value (Mesa 22.3
      * replays the bits of the float as an integer: 9.5 as 1092091904) */

@@ -137,6 +137,9 @@ gl_tests = {
   # the two blended pictures, measured: 0 pixels differ), so any pixel
   # off by 1/255 fails.
   'gl_pixels' : ['--fail', '0.5', '--failpercent', '0'],
+  # Selection and feedback: no image; hit records and feedback values
+  # (to 1/1000) must equal Mesa's.
+  'gl_select' : ['--fail', '0.5', '--failpercent', '0'],
 }
 
 foreach name, extra : gl_tests
@@ -193,7 +196,7 @@ foreach quiet : ['0', '1']
        args : [difftest, '--prog', gl_only, '--lib', libosmesa_dir,
                '--compare', glcompare, '--log-dir', gl_log_dir,
                '--name', 'gl_fastphong_only' + quiet, '--no-mesa',
-               '--stderr-once', 'glPassThrough is not implemented',
+               '--stderr-once', 'glBindTexture is not implemented',
                '--ours-env', 'FASTPHONG_QUIET=' + quiet],
        depends : [libosmesa, glcompare], suite : 'gl', timeout : 60)
 endforeach
