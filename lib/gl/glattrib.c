@@ -9,8 +9,9 @@
  * raster position), POINT, LINE, POLYGON, LIGHTING, FOG, DEPTH_BUFFER,
  * STENCIL_BUFFER, VIEWPORT, TRANSFORM, ENABLE, COLOR_BUFFER, HINT,
  * SCISSOR, LIST, PIXEL_MODE (zoom, pixel transfer, pixel maps),
- * POLYGON_STIPPLE.  The other bits (TEXTURE, EVAL, ACCUM_BUFFER) belong to
- * state the layer does not implement and are accepted.  Client groups:
+ * POLYGON_STIPPLE, ACCUM_BUFFER (the clear value).  The other bits
+ * (TEXTURE, EVAL) belong to state the layer does not implement and are
+ * accepted.  Client groups:
  * PIXEL_STORE (pack/unpack alignment, the unpack row length, skips,
  * LSB_FIRST and SWAP_BYTES, the pack row length, skips and LSB_FIRST) and VERTEX_ARRAY (the index array too).
  * Eye-space state (light positions and spot directions, clip planes) is
@@ -249,6 +250,7 @@ void fpgl_glPopAttrib(void)
         fpgl_glScissor(s->scissor[0], s->scissor[1], s->scissor[2], s->scissor[3]);
     }
     if (m & GL_LIST_BIT) c->list_base = s->list_base;
+    if (m & GL_ACCUM_BUFFER_BIT) memcpy(c->clear_accum, s->clear_accum, sizeof c->clear_accum);
     if (m & GL_POLYGON_STIPPLE_BIT) {
         memcpy(c->stipple, s->stipple, sizeof c->stipple);
         fp_polygon_stipple(fp, c->stipple);

@@ -79,6 +79,8 @@ typedef struct fpgl_ctx {
     /* OSMesa */
     GLenum format;
     GLint depth_bits, stencil_bits, accum_bits;
+    int16_t *accum;              /* the accumulation buffer (glaccum.c), RGBA shorts */
+    GLint accum_w, accum_h;      /* its size */
     void *buffer;                /* the user's image */
     GLenum type;
     GLint width, height;
@@ -98,6 +100,7 @@ typedef struct fpgl_ctx {
     GLenum cap_extra[32];        /* accepted capabilities we do not apply */
     int n_extra;
     float clear_color[4];
+    float clear_accum[4];        /* glClearAccum, clamped to [-1,1] */
     double clear_depth;
     GLint viewport[4], scissor[4];
     GLenum blend[2], alpha_func, logic_op;
@@ -279,6 +282,10 @@ void fpgl_batch_edge_flag(fpgl_ctx *c, GLboolean flag);
     do {                                                                     \
         if ((c) && (c)->batch_pending) fpgl_batch_flush(c);                  \
     } while (0)
+
+/* The accumulation buffer (glaccum.c): glClear's part, and freeing it. */
+void fpgl_accum_clear(fpgl_ctx *c);
+void fpgl_accum_free(fpgl_ctx *c);
 
 /* Free the attribute stacks (glattrib.c). */
 void fpgl_attrib_free(fpgl_ctx *c);

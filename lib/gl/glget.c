@@ -13,7 +13,7 @@
 
 int fpgl_cap_enabled(fpgl_ctx *c, GLenum cap);   /* glstate.c */
 
-enum { PLAIN = 0, COLOR = 1, INDEX = 2 };   /* integer conversion kinds */
+enum { PLAIN = 0, COLOR = 1, INDEX = 2, SNORM = 3 };   /* integer conversion kinds */
 
 /* Returns the count of values, 0 for an unknown pname. */
 static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
@@ -156,7 +156,9 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_STENCIL_PASS_DEPTH_PASS: v[0] = c->stencil_op[2]; return 1;
     case GL_STENCIL_CLEAR_VALUE: v[0] = c->clear_stencil; return 1;
     case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
-    case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: case GL_INDEX_BITS: v[0] = 0; return 1;
+    case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: v[0] = c->accum_bits; return 1;
+    case GL_ACCUM_CLEAR_VALUE: *kind = SNORM; for (i = 0; i < 4; i++) v[i] = c->clear_accum[i]; return 4;
+    case GL_INDEX_BITS: v[0] = 0; return 1;
     case GL_SUBPIXEL_BITS: v[0] = FP_SUBPIXEL_BITS; return 1;
     case GL_RGBA_MODE: v[0] = 1; return 1;
     case GL_INDEX_MODE: v[0] = 0; return 1;
@@ -254,6 +256,13 @@ static GLint index_int(double x)
     return (GLint)(uint32_t)(uint64_t)(int64_t)roundf(f);
 }
 
+/* GL_ACCUM_CLEAR_VALUE as Mesa gives it: x in [-1,1] times 2^31 - 1,
+ * truncated (Mesa's FLOAT_TO_INT). */
+static GLint snorm_int(double x)
+{
+    return (GLint)(x * 2147483647.0);
+}
+
 void fpgl_glGetIntegerv(GLenum p, GLint *out)
 {
     double v[16];
@@ -261,7 +270,7 @@ void fpgl_glGetIntegerv(GLenum p, GLint *out)
     if (!out) return;
     for (i = 0; i < n; i++)
         out[i] = kind == COLOR ? color_to_int(v[i]) : kind == INDEX ? index_int(v[i])
-                                                                     : round_int(v[i]);
+               : kind == SNORM ? snorm_int(v[i]) : round_int(v[i]);
 }
 
 void fpgl_glGetFloatv(GLenum p, GLfloat *out)

@@ -423,6 +423,7 @@ void fpgl_glClear(GLbitfield mask)
     }
     if (c->depth_bits == 0) mask &= ~(GLbitfield)GL_DEPTH_BUFFER_BIT;
     fp_clear(fp, mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT));
+    if (mask & GL_ACCUM_BUFFER_BIT) fpgl_accum_clear(c);
 }
 
 void fpgl_glClearStencil(GLint s)

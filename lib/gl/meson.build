@@ -22,7 +22,7 @@ endif
 if have_gl
   gl_impl = files('glerror.c', 'osmesa.c', 'glstate.c', 'glvertex.c', 'gllists.c',
                   'glget.c', 'glpixels.c', 'glfog.c',
-                  'glattrib.c', 'glbatch.c', 'gleval.c', 'glraster.c', 'glindex.c', 'glstipple.c')
+                  'glattrib.c', 'glbatch.c', 'gleval.c', 'glraster.c', 'glindex.c', 'glstipple.c', 'glaccum.c')
   gl_gen = custom_target('gl_gen',
     input : ['gen_gl.py', gl_xml, gl_impl],
     output : ['gl_gen.h', 'gl_entry.c', 'gl_functions.txt', 'gl_unimplemented.txt'],

@@ -19,10 +19,10 @@
  * reports the request rounded up to 16, 24 or 32; Mesa 22.3 reports 0
  * for a request of 1..15 and 24 for 32, measured); stencil bits 1..8
  * give an 8-bit stencil buffer (as Mesa's, which has 8 for any request);
- * compat profile 1.x.
+ * accumulation bits give a buffer of 16 signed bits per channel (Mesa's,
+ * for any request; glaccum.c); compat profile 1.x.
  * Refused with a message (NULL or GL_FALSE): colour index, other types,
- * more than 8 stencil bits, accumulation bits (fastphong has no
- * accumulation buffer), core profiles and versions >= 2, sizes outside 1..16384.
+ * more than 8 stencil bits, core profiles and versions >= 2, sizes outside 1..16384.
  * Display lists are not shared: a sharelist is accepted and noted.
  */
 #include "osmesa_api.h"
@@ -56,13 +56,13 @@ static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint acc
         return NULL;
     }
     if (stencil > 8) { refuse(who, "at most 8 stencil bits"); return NULL; }
-    if (accum > 0) { refuse(who, "no accumulation buffer (accum bits must be 0)"); return NULL; }
     if (share) fpgl_note_once("sharelist", "%s: display lists are not shared between contexts", who);
     c = (fpgl_ctx *)calloc(1, sizeof *c);
     if (!c) { refuse(who, "out of memory"); return NULL; }
     c->format = format;
     c->depth_bits = depth <= 0 ? 0 : depth <= 16 ? 16 : depth <= 24 ? 24 : 32;
     c->stencil_bits = stencil > 0 ? 8 : 0;
+    c->accum_bits = accum > 0 ? 16 : 0;   /* Mesa's: 16 signed bits for any request */
     c->y_up = 1;
     c->color_clamp = GL_TRUE;
     fpgl_init_state(c);
@@ -117,6 +117,7 @@ FPGL_API void GLAPIENTRY OSMesaDestroyContext(OSMesaContext c)
     fpgl_eval_free(c);
     fpgl_lists_free(c);
     fpgl_attrib_free(c);
+    fpgl_accum_free(c);
     fp_context_destroy(c->fp);
     free(c);
 }

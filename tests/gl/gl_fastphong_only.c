@@ -80,7 +80,6 @@ int main(int argc, char **argv)
 
     /* refused requests */
     CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 16, 0, NULL) == NULL);
-    CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 16, NULL) == NULL);
     CHECK(OSMesaCreateContext(OSMESA_COLOR_INDEX, NULL) == NULL);
     CHECK(OSMesaCreateContextAttribs(core, NULL) == NULL);
     CHECK(OSMesaCreateContextAttribs(v2, NULL) == NULL);

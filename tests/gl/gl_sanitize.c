@@ -8,7 +8,8 @@
  * line and point mode; wide lines and a large point over the edges; 16-bit and float images;
  * stencil through wide lines, points and a resize; bitmaps and pixel
  * rectangles over the edges, with huge zooms and moves, packed and
- * byte-swapped types, in lists; copies from outside the buffer) with its pixels checked against
+ * byte-swapped types, in lists; copies from outside the buffer; the
+ * accumulation buffer across a resize; both stipples) with its pixels checked against
  * hand-worked values. */
 #include <GL/osmesa.h>
 #include <GL/gl.h>
@@ -560,6 +561,47 @@ int main(void)
     glFinish();
     CHECK(rgb[0] == 0 && rgb[1] == 255 && rgb[2] == 0, "RGB clear %d %d %d", rgb[0], rgb[1], rgb[2]);
     OSMesaDestroyContext(c2);
+
+    /* the accumulation buffer across a rebinding to another size and a
+     * scissor box over the edges; the stipples over the edges */
+    {
+        static unsigned char small[8 * 8 * 4], large[40 * 24 * 4];
+        GLubyte mask[128];
+        OSMesaContext c3 = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 16, NULL);
+        CHECK(c3 && OSMesaMakeCurrent(c3, small, GL_UNSIGNED_BYTE, 8, 8), "accum context");
+        glClearColor(1, 0.5f, 0, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glAccum(GL_LOAD, 1.0f);
+        glAccum(GL_MULT, 1e30f);
+        glAccum(GL_ADD, -1e30f);
+        CHECK(OSMesaMakeCurrent(c3, large, GL_UNSIGNED_BYTE, 40, 24), "accum rebound");
+        glViewport(0, 0, 40, 24);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(-10, 20, 100, 100);
+        glClearAccum(0.5f, 0.5f, 0.5f, 0.5f);
+        glClear(GL_ACCUM_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+        glAccum(GL_ACCUM, 0.5f);
+        glAccum(GL_RETURN, 1.0f);
+        glDisable(GL_SCISSOR_TEST);
+        glFinish();
+        /* blue: 0.5 cleared (16383), 0 accumulated: 16383 / 32767 * 255 = 127.496 */
+        CHECK(large[4 * (23 * 40 + 39) + 2] == 127 && large[4 * (23 * 40 + 39)] == 255 &&
+              large[0] == 0, "accum return %d %d %d", large[4 * (23 * 40 + 39) + 2],
+              large[4 * (23 * 40 + 39)], large[0]);
+        memset(mask, 0x5a, sizeof mask);
+        glPolygonStipple(mask);
+        glEnable(GL_POLYGON_STIPPLE);
+        glEnable(GL_LINE_STIPPLE);
+        glLineStipple(3, 0xf0f0);
+        quad(-2, -2, 2, 2, 0);
+        glLineWidth(9);
+        glBegin(GL_LINE_LOOP);
+        glVertex2f(-1.5f, -1.2f); glVertex2f(1.3f, -0.9f); glVertex2f(0.2f, 1.7f);
+        glEnd();
+        glGetPolygonStipple(mask);
+        CHECK(glGetError() == GL_NO_ERROR, "accum and stipples");
+        OSMesaDestroyContext(c3);
+    }
     OSMesaDestroyContext(ctx);
     free(buf);
     printf("%s\n", failures ? "FAILED" : "ok");

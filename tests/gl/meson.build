@@ -92,6 +92,10 @@ gl_tests = {
   # ('general'): llvmpipe cuts the pattern by the line's length (its draw
   # module's stipple stage), GL counts fragments; the dashes' ends move by
   # a pixel where they part: measured 41 pixels (0.25%).  Fail: > 0.4%.
+  # accumulation buffer: every printed value (probes of the results,
+  # bits, clear values) must equal Mesa's; the pictures are flat colours
+  # accumulated with Mesa's arithmetic: any pixel off fails
+  'gl_accum' : ['--fail', '0.5', '--failpercent', '0'],
   'gl_linestipple' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'centred=0.5:0',
                       '--image', 'general=1.5:0.4'],
   # Stencil: the masks and counts are exact (the printed histograms must
