@@ -206,6 +206,13 @@ static void enable(GLenum cap, int on, const char *who)
         normalize_state(c);
         return;
     }
+    if (cap == GL_DEPTH_TEST && c->depth_bits == 0) {
+        /* no depth buffer: the test is kept for glIsEnabled and passes
+         * every fragment (GL 1.1 sec. 4.1.5), the core's stays off */
+        c->enables_bits = on ? (c->enables_bits | 4u) : (c->enables_bits & ~4u);
+        fp_disable(fp, FP_DEPTH_TEST);
+        return;
+    }
     if (core_cap(cap)) {
         if (on) fp_enable(fp, cap); else fp_disable(fp, cap);
         if (cap == GL_COLOR_MATERIAL) {   /* glColor needs it inside glBegin */
@@ -232,6 +239,7 @@ GLboolean fpgl_glIsEnabled(GLenum cap)
     fpgl_ctx *c = fpgl_cur;
     if (!c || !c->fp) return GL_FALSE;
     if (cap == GL_NORMALIZE) return (c->enables_bits & 1u) ? GL_TRUE : GL_FALSE;
+    if (cap == GL_DEPTH_TEST && c->depth_bits == 0) return (c->enables_bits & 4u) ? GL_TRUE : GL_FALSE;
     if (core_cap(cap)) return fp_is_enabled(c->fp, cap) ? GL_TRUE : GL_FALSE;
     if (accepted_cap(cap)) return extra_enabled(c, cap) ? GL_TRUE : GL_FALSE;
     if (cap == GL_VERTEX_ARRAY) return (GLboolean)c->va.enabled;
@@ -247,6 +255,7 @@ GLboolean fpgl_glIsEnabled(GLenum cap)
 int fpgl_cap_enabled(fpgl_ctx *c, GLenum cap)   /* for glGet */
 {
     if (cap == GL_NORMALIZE) return (c->enables_bits & 1u) != 0;
+    if (cap == GL_DEPTH_TEST && c->depth_bits == 0) return (c->enables_bits & 4u) != 0;
     if (core_cap(cap)) return fp_is_enabled(c->fp, cap);
     return extra_enabled(c, cap);
 }

@@ -14,10 +14,13 @@
  * and widens them exactly as glReadPixels does, c * 257 and c * (1/255);
  * GL_RED_BITS etc. report 16 and 32 as Mesa's do, which programs check),
  * and OSMESA_RGB_565 with
- * GL_UNSIGNED_SHORT_5_6_5; depth
- * bits 0, 16, 24, 32 (the buffer is 32-bit in every case; GL_DEPTH_BITS
- * reports the request rounded up to 16, 24 or 32; Mesa 22.3 reports 0
- * for a request of 1..15 and 24 for 32, measured); stencil bits 1..8
+ * GL_UNSIGNED_SHORT_5_6_5; depth bits as Mesa 22.3 gives them (measured):
+ * a request of 1..15 has no depth buffer (GL_DEPTH_BITS 0, the depth test
+ * passes every fragment), 16..23 reports 16, 24 and more 24, and with
+ * stencil bits any request reports 24 (Mesa's Z24S8).  The core's buffer
+ * is 32-bit in every case (OSMesaGetDepthBuffer gives 4-byte values where
+ * Mesa's Z16 gives 2); the reported bits set the step of polygon offset's
+ * units (glPolygonOffset), as a buffer of that depth; stencil bits 1..8
  * give an 8-bit stencil buffer (as Mesa's, which has 8 for any request);
  * accumulation bits give a buffer of 16 signed bits per channel (Mesa's,
  * for any request; glaccum.c); compat profile 1.x.
@@ -60,7 +63,10 @@ static OSMesaContext create(GLenum format, GLint depth, GLint stencil, GLint acc
     c = (fpgl_ctx *)calloc(1, sizeof *c);
     if (!c) { refuse(who, "out of memory"); return NULL; }
     c->format = format;
-    c->depth_bits = depth <= 0 ? 0 : depth <= 16 ? 16 : depth <= 24 ? 24 : 32;
+    /* the depth buffers Mesa 22.3's OSMesa gives (measured,
+     * tests/gl/gl_depthbits): none below 16 bits, 16 below 24, else 24;
+     * with stencil bits always 24 (its Z24S8) */
+    c->depth_bits = depth <= 0 ? 0 : stencil > 0 ? 24 : depth < 16 ? 0 : depth < 24 ? 16 : 24;
     c->stencil_bits = stencil > 0 ? 8 : 0;
     c->accum_bits = accum > 0 ? 16 : 0;   /* Mesa's: 16 signed bits for any request */
     c->y_up = 1;

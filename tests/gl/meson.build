@@ -96,6 +96,10 @@ gl_tests = {
   # bits, clear values) must equal Mesa's; the pictures are flat colours
   # accumulated with Mesa's arithmetic: any pixel off fails
   'gl_accum' : ['--fail', '0.5', '--failpercent', '0'],
+  # depth bits for every request, with and without stencil: printed
+  # values only (bits, the depth test, polygon offset's unit), equal to
+  # Mesa's
+  'gl_depthbits' : ['--fail', '0.5', '--failpercent', '0'],
   'gl_linestipple' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'centred=0.5:0',
                       '--image', 'general=1.5:0.4'],
   # Stencil: the masks and counts are exact (the printed histograms must
