@@ -89,6 +89,8 @@ typedef unsigned int fp_enum;
 #define FP_FOG            0x0B60
 #define FP_STENCIL_TEST   0x0B90   /* needs a stencil buffer (fp_stencil_buffer) */
 #define FP_COLOR_LOGIC_OP 0x0BF2   /* fp_logic_op instead of blending */
+#define FP_POLYGON_STIPPLE 0x0B42  /* fp_polygon_stipple on filled triangles */
+#define FP_LINE_STIPPLE   0x0B24   /* fp_line_stipple on lines */
 #define FP_CLIP_PLANE0    0x3000   /* FP_CLIP_PLANE0 + i, i < FP_MAX_CLIP_PLANES */
 #define FP_MAX_CLIP_PLANES 8
 
@@ -309,6 +311,58 @@ FP_API void fp_blend_func(fp_context *ctx, fp_enum sfactor, fp_enum dfactor);
 /* Another value: FP_INVALID_ENUM.  Logic-op'd spans go through the generic
  * span function and fragment.c, as blended ones. */
 FP_API void fp_logic_op(fp_context *ctx, fp_enum op);
+/* The polygon stipple (GL 1.1 sec. 3.5.2): while FP_POLYGON_STIPPLE is
+ * enabled, a filled triangle's fragment at window pixel (x, y) is
+ * produced only where bit x mod 32 of row y mod 32 of the mask is set:
+ *     mask[4 * (y % 32) + (x % 32) / 8] & (0x80 >> (x % 8)),
+ * rows bottom-up, the first byte's most significant bit the leftmost pixel
+ * (GL's layout after glPolygonStipple's unpacking with the default pixel
+ * store).  A dropped fragment changes nothing (no stencil operation);
+ * fp_frame_stats counts it in stipple_rejected.  Points, lines (polygons
+ * drawn as lines or points among them) and fp_draw_fragments are not
+ * stippled.  The mask is copied; initially all ones.  NULL:
+ * FP_INVALID_VALUE.  Stippled triangles go through fragment.c's
+ * per-fragment path (the generic span function), as blended ones. */
+FP_API void fp_polygon_stipple(fp_context *ctx, const uint8_t mask[128]);
+/* The line stipple (GL 1.1 sec. 3.4.2): while FP_LINE_STIPPLE is enabled,
+ * a line's fragments are counted along it from its first vertex, s = 0,
+ * 1, 2, ... (one per column of an x-major line, one per row of a y-major
+ * one, every pixel of that column of a wide line sharing it), and a
+ * fragment is produced only where bit (s / factor) mod 16 of pattern is
+ * set.  s starts at 0 for each line of FP_LINES and at the first line of a
+ * strip or loop, and runs on along the strip and the loop's closing line;
+ * the edges of one polygon drawn as lines (fp_polygon_mode) share one
+ * count.  factor is clamped to 1..256, pattern's low 16 bits are used
+ * (initially 1 and 0xffff).  Dropped fragments count as covered and
+ * stipple_rejected (fp_frame_stats).  Points and polygons are not
+ * stippled by it. */
+FP_API void fp_line_stipple(fp_context *ctx, int factor, unsigned pattern);
+/* Feedback (the geometry stage's output instead of pixels; GL 1.1 sec.
+ * 5.2 and 5.3 build selection and feedback on it).  While fn is set,
+ * nothing is rasterized: each point, line and triangle that survives
+ * clipping (view volume and user planes) and, for triangles, face culling
+ * goes to fn instead, in submission order, as it would reach the
+ * rasterizer:
+ *   kind FP_POINTS, n = 1; FP_LINES, n = 2 (a strip's or loop's lines one
+ *   by one; reset = 1 where the line stipple count restarts, as
+ *   fp_line_stipple describes, else 0); FP_TRIANGLES, n = 3 (a polygon,
+ *   quad or clipped triangle as the triangles the rasterizer would get;
+ *   in fp_polygon_mode FP_LINE or FP_POINT its edges or vertices as lines
+ *   or points instead).
+ * Each vertex: window x, y (pixels, not snapped to the sub-pixel grid), z
+ * (the depth range applied, polygon offset not), clip w; and the colour
+ * the rasterizer would use at it (lit, of the face drawn; the vertex's
+ * own in flat shading too).  The frame statistics count triangles in,
+ * clipped, outside, culled and degenerate as when drawing; none is
+ * rasterized and no pixel is touched.  NULL fn draws again.  Wide points
+ * and lines are reported by their vertices. */
+typedef struct fp_feedback_vertex {
+    float window[4];   /* x, y, z, w */
+    float color[4];
+} fp_feedback_vertex;
+typedef void (*fp_feedback_fn)(void *user, fp_enum kind, int reset, int n,
+                               const fp_feedback_vertex *v);
+FP_API void fp_feedback(fp_context *ctx, fp_feedback_fn fn, void *user);
 FP_API void fp_alpha_func(fp_context *ctx, fp_enum func, float ref);
 FP_API void fp_color_mask(fp_context *ctx, int r, int g, int b, int a);
 /* Stencil (GL 1.1 sec. 4.1.4; lib/fragment.c).  fp_stencil_buffer(ctx, 8)
@@ -563,7 +617,13 @@ typedef struct fp_frame_stats {
     uint64_t stencil_rejected;    /* covered pixels the stencil test
                                      dropped: covered == pixels_written +
                                      depth_rejected + alpha_rejected +
-                                     stencil_rejected                      */
+                                     stencil_rejected + stipple_rejected   */
+    uint64_t stipple_rejected;    /* covered pixels the polygon stipple
+                                     (triangles, fp_polygon_stipple) or the
+                                     line stipple dropped.  One that fails
+                                     the depth test too counts as
+                                     depth_rejected unless the stencil
+                                     test is on, as for alpha_rejected     */
 } fp_frame_stats;
 
 typedef struct fp_triangle_stats {
@@ -594,7 +654,9 @@ typedef struct fp_triangle_stats {
     uint32_t alpha_rejected;  /* covered pixels the alpha test dropped     */
     uint32_t stencil_rejected;/* covered pixels the stencil test dropped:
                                  covered == written + depth_rejected +
-                                 alpha_rejected + stencil_rejected         */
+                                 alpha_rejected + stencil_rejected +
+                                 stipple_rejected                          */
+    uint32_t stipple_rejected;/* covered pixels the polygon stipple dropped */
 } fp_triangle_stats;
 
 typedef void (*fp_triangle_stats_fn)(void *user, const fp_triangle_stats *s);

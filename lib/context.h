@@ -55,7 +55,9 @@ enum {
     FP_EN_POLYGON_OFFSET_LINE = 1u << (10 + FP_MAX_CLIP_PLANES),
     FP_EN_POLYGON_OFFSET_POINT = 1u << (11 + FP_MAX_CLIP_PLANES),
     FP_EN_STENCIL_TEST = 1u << (12 + FP_MAX_CLIP_PLANES),
-    FP_EN_COLOR_LOGIC_OP = 1u << (13 + FP_MAX_CLIP_PLANES)
+    FP_EN_COLOR_LOGIC_OP = 1u << (13 + FP_MAX_CLIP_PLANES),
+    FP_EN_POLYGON_STIPPLE = 1u << (14 + FP_MAX_CLIP_PLANES),
+    FP_EN_LINE_STIPPLE = 1u << (15 + FP_MAX_CLIP_PLANES)
 };
 
 /* Per-fragment operations state (fragment.c). */
@@ -73,9 +75,11 @@ typedef struct fp_fragment {
     unsigned stencil_vmask, stencil_wmask;
     int clear_stencil;
     fp_enum logic_op;           /* fp_logic_op */
+    uint8_t stipple[128];       /* fp_polygon_stipple: 32 rows of 4 bytes, bottom-up */
     int blend, alpha, masked, fog;   /* derived: which operations are on */
     int logic;                  /* derived: the logic op is on (blending then off) */
     int stencil;                /* derived: the test is on and there is a buffer */
+    int stippled;               /* derived: the polygon stipple is on */
     uint32_t *scratch;          /* write counter of the span being drawn */
     size_t scratch_n;
 } fp_fragment;
@@ -163,6 +167,13 @@ struct fp_context {
     int edge_flag;                    /* fp_edge_flag: 1 boundary (initial) */
     int line_width;                   /* fp_line_width, rounded: 1 .. FP_MAX_LINE_WIDTH */
     int point_size;                   /* fp_point_size, rounded: 1 .. FP_MAX_LINE_WIDTH */
+    int stipple_factor;               /* fp_line_stipple: 1 .. 256 */
+    unsigned stipple_pattern;         /* its 16 bits */
+    uint32_t stipple_counter;         /* GL's s: fragments of the line so far (lines.c) */
+    long stipple_at;                  /* the assembler's count at the last line */
+    int stipple_restart;              /* a primitive began (fp_validate) */
+    fp_feedback_fn feedback_fn;       /* fp_feedback: the sink, or NULL (feedback.c) */
+    void *feedback_user;
 
     /* immediate mode */
     int in_begin;

@@ -106,6 +106,9 @@ void fp_validate(fp_context *ctx)
     fp_derived *d = &ctx->derived;
     unsigned dirty = ctx->dirty;
     int f;
+    /* fp_begin and fp_draw_elements validate at the start of every
+     * primitive: the line stipple's count restarts there (lines.c) */
+    if (!ctx->in_begin) ctx->stipple_restart = 1;
     if (!dirty) return;
     ctx->dirty = 0;
     if (dirty & FP_DIRTY_MATRIX) derive_matrices(ctx);
@@ -153,8 +156,9 @@ void fp_validate(fp_context *ctx)
         /* threads rasterize binned tiles; the cycle model follows one
          * traversal on the calling thread; per-fragment operations
          * (fragment.c) draw serially */
-        d->raster = ctx->nthreads > 1 && !ctx->pm && !ctx->fb.frag ? fp_raster_queue
-                                                                   : fp_raster_now;
+        d->raster = ctx->feedback_fn ? fp_raster_feedback
+                  : ctx->nthreads > 1 && !ctx->pm && !ctx->fb.frag ? fp_raster_queue
+                  : fp_raster_now;
     }
 }
 

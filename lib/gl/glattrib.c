@@ -8,11 +8,12 @@
  * and the shadow change together.  Groups restored: CURRENT (with the
  * raster position), POINT, LINE, POLYGON, LIGHTING, FOG, DEPTH_BUFFER,
  * STENCIL_BUFFER, VIEWPORT, TRANSFORM, ENABLE, COLOR_BUFFER, HINT,
- * SCISSOR, LIST, PIXEL_MODE (zoom, pixel transfer, pixel maps).  The other bits
- * (POLYGON_STIPPLE, TEXTURE, EVAL, ACCUM_BUFFER) belong to state the
- * layer does not implement and are accepted.  Client groups: PIXEL_STORE
- * (pack/unpack alignment, the unpack row length, skips, LSB_FIRST and
- * SWAP_BYTES) and VERTEX_ARRAY.
+ * SCISSOR, LIST, PIXEL_MODE (zoom, pixel transfer, pixel maps),
+ * POLYGON_STIPPLE, ACCUM_BUFFER (the clear value).  The other bits
+ * (TEXTURE, EVAL) belong to state the layer does not implement and are
+ * accepted.  Client groups:
+ * PIXEL_STORE (pack/unpack alignment, the unpack row length, skips,
+ * LSB_FIRST and SWAP_BYTES, the pack row length, skips and LSB_FIRST) and VERTEX_ARRAY (the index array too).
  * Eye-space state (light positions and spot directions, clip planes) is
  * restored under an identity modelview, so it comes back unchanged.
  */
@@ -49,7 +50,9 @@ struct fpgl_client_attrib {
     GLint pack_alignment, unpack_alignment;
     GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     GLboolean unpack_lsb_first, unpack_swap_bytes;
-    fpgl_array va, na, ca, ta, ea;
+    GLint pack_row_length, pack_skip_rows, pack_skip_pixels;
+    GLboolean pack_lsb_first;
+    fpgl_array va, na, ca, ta, ea, ia;
 };
 
 static const GLenum fog_pnames[5] = { GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START,
@@ -119,6 +122,7 @@ void fpgl_glPopAttrib(void)
         fpgl_attr_color(s->cur_color[0], s->cur_color[1], s->cur_color[2], s->cur_color[3]);
         fpgl_attr_normal(s->cur_normal[0], s->cur_normal[1], s->cur_normal[2]);
         memcpy(c->cur_tex, s->cur_tex, sizeof c->cur_tex);
+        c->cur_index = s->cur_index;
         fpgl_batch_edge_flag(c, s->edge_flag);
         c->raster_valid = s->raster_valid;
         memcpy(c->raster_pos, s->raster_pos, sizeof c->raster_pos);
@@ -145,6 +149,7 @@ void fpgl_glPopAttrib(void)
     }
     if (m & GL_LINE_BIT) {
         fpgl_glLineWidth(s->line_width);
+        fpgl_glLineStipple(s->stipple_factor, s->stipple_pattern);
         set_cap(a, GL_LINE_SMOOTH);
         set_cap(a, GL_LINE_STIPPLE);
     }
@@ -229,6 +234,8 @@ void fpgl_glPopAttrib(void)
         fpgl_glLogicOp(s->logic_op);
         set_cap(a, GL_INDEX_LOGIC_OP);
         fpgl_glClearColor(s->clear_color[0], s->clear_color[1], s->clear_color[2], s->clear_color[3]);
+        c->index_mask = s->index_mask;
+        c->clear_index = s->clear_index;
         c->draw_buffer = s->draw_buffer;   /* glColorMask applies it */
         fpgl_glColorMask(s->color_mask[0], s->color_mask[1], s->color_mask[2], s->color_mask[3]);
     }
@@ -243,6 +250,11 @@ void fpgl_glPopAttrib(void)
         fpgl_glScissor(s->scissor[0], s->scissor[1], s->scissor[2], s->scissor[3]);
     }
     if (m & GL_LIST_BIT) c->list_base = s->list_base;
+    if (m & GL_ACCUM_BUFFER_BIT) memcpy(c->clear_accum, s->clear_accum, sizeof c->clear_accum);
+    if (m & GL_POLYGON_STIPPLE_BIT) {
+        memcpy(c->stipple, s->stipple, sizeof c->stipple);
+        fp_polygon_stipple(fp, c->stipple);
+    }
     fp_load_matrixf(fp, mv);
     /* the matrix mode is TRANSFORM state */
     fpgl_glMatrixMode((m & GL_TRANSFORM_BIT) ? s->matrix_mode : c->matrix_mode);
@@ -271,7 +283,12 @@ void fpgl_glPushClientAttrib(GLbitfield mask)
     a->unpack_skip_pixels = c->unpack_skip_pixels;
     a->unpack_lsb_first = c->unpack_lsb_first;
     a->unpack_swap_bytes = c->unpack_swap_bytes;
+    a->pack_row_length = c->pack_row_length;
+    a->pack_skip_rows = c->pack_skip_rows;
+    a->pack_skip_pixels = c->pack_skip_pixels;
+    a->pack_lsb_first = c->pack_lsb_first;
     a->va = c->va; a->na = c->na; a->ca = c->ca; a->ta = c->ta; a->ea = c->ea;
+    a->ia = c->ia;
 }
 
 void fpgl_glPopClientAttrib(void)
@@ -292,9 +309,14 @@ void fpgl_glPopClientAttrib(void)
         c->unpack_skip_pixels = a->unpack_skip_pixels;
         c->unpack_lsb_first = a->unpack_lsb_first;
         c->unpack_swap_bytes = a->unpack_swap_bytes;
+        c->pack_row_length = a->pack_row_length;
+        c->pack_skip_rows = a->pack_skip_rows;
+        c->pack_skip_pixels = a->pack_skip_pixels;
+        c->pack_lsb_first = a->pack_lsb_first;
     }
     if (a->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
         c->va = a->va; c->na = a->na; c->ca = a->ca; c->ta = a->ta; c->ea = a->ea;
+        c->ia = a->ia;
     }
 }
 

@@ -19,6 +19,7 @@
 #define FPGL_MAX_ATTRIB_DEPTH 16
 #define FPGL_MAX_EVAL_ORDER 30   /* GL_MAX_EVAL_ORDER, Mesa's value */
 #define FPGL_MAX_PIXEL_MAP 256   /* GL_MAX_PIXEL_MAP_TABLE, Mesa's value */
+#define FPGL_MAX_NAME_STACK 64   /* GL_MAX_NAME_STACK_DEPTH, Mesa's value */
 
 /* One argument of a compiled command. */
 typedef union fpgl_slot {
@@ -88,6 +89,8 @@ typedef struct fpgl_ctx {
     /* OSMesa */
     GLenum format;
     GLint depth_bits, stencil_bits, accum_bits;
+    int16_t *accum;              /* the accumulation buffer (glaccum.c), RGBA shorts */
+    GLint accum_w, accum_h;      /* its size */
     void *buffer;                /* the user's image */
     GLenum type;
     GLint width, height;
@@ -107,6 +110,7 @@ typedef struct fpgl_ctx {
     GLenum cap_extra[32];        /* accepted capabilities we do not apply */
     int n_extra;
     float clear_color[4];
+    float clear_accum[4];        /* glClearAccum, clamped to [-1,1] */
     double clear_depth;
     GLint viewport[4], scissor[4];
     GLenum blend[2], alpha_func, logic_op;
@@ -131,6 +135,9 @@ typedef struct fpgl_ctx {
     GLenum hint[5];              /* perspective, point, line, polygon, fog */
     float fog_index;             /* GL_FOG_INDEX (colour index mode only) */
     GLenum poly_mode[2];         /* glPolygonMode: front, back */
+    GLubyte stipple[128];        /* glPolygonStipple, as the core has it (glstipple.c) */
+    GLint stipple_factor;        /* glLineStipple, clamped */
+    GLushort stipple_pattern;
 
     /* attribute stacks (glattrib.c), allocated at the first push */
     struct fpgl_attrib *attrib;
@@ -139,10 +146,25 @@ typedef struct fpgl_ctx {
 
     /* current attributes */
     float cur_color[4], cur_normal[3], cur_tex[4];
+    float cur_index;             /* glIndex (glindex.c) */
+    GLuint index_mask;           /* glIndexMask */
+    GLint clear_index;           /* glClearIndex, as Mesa keeps it */
     /* the current raster position (glraster.c; GL 1.1 sec. 2.12) */
     GLboolean raster_valid;
     float raster_pos[4];         /* window x, y, z, clip w */
     float raster_dist, raster_color[4], raster_tex[4];
+
+    /* selection and feedback (glselect.c; GL 1.1 sec. 5.2, 5.3) */
+    GLenum render_mode;          /* GL_RENDER (0 before the first MakeCurrent), _SELECT, _FEEDBACK */
+    GLuint *sel_buf;
+    GLsizei sel_size, sel_count; /* values room / written (past size: overflow) */
+    GLint sel_hits;
+    GLuint names[FPGL_MAX_NAME_STACK];
+    int name_depth, hit;
+    float hit_min, hit_max;
+    GLfloat *fb_buf;
+    GLsizei fb_size, fb_count;
+    GLenum fb_type;
 
     /* evaluators (gleval.c), allocated at first use */
     struct fpgl_eval *eval;
@@ -156,6 +178,8 @@ typedef struct fpgl_ctx {
     GLint pack_alignment, unpack_alignment;
     GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     GLboolean unpack_lsb_first, unpack_swap_bytes;
+    GLint pack_row_length, pack_skip_rows, pack_skip_pixels;   /* glGetPolygonStipple */
+    GLboolean pack_lsb_first;
     float zoom[2];
     /* pixel transfer (glraster.c): scale and bias of R, G, B, A, depth */
     float px_scale[5], px_bias[5];
@@ -167,6 +191,7 @@ typedef struct fpgl_ctx {
 
     /* client arrays */
     fpgl_array va, na, ca, ta, ea;   /* ea: edge flags (GLboolean) */
+    fpgl_array ia;               /* colour indices: kept, not drawn (glindex.c) */
 
     /* display lists */
     fpgl_list *lists;
@@ -258,7 +283,20 @@ void fpgl_raster_pos(float x, float y, float z, float w);
  * applied to an RGBA colour or a depth value (not clamped). */
 int fpgl_transfer_on(const fpgl_ctx *c, int depth);
 void fpgl_transfer_color(const fpgl_ctx *c, float rgba[4]);
+/* Unpack a w x h bitmap from client memory by the unpack state
+ * (alignment, row length, skips, LSB first) into one byte per pixel, 0 or
+ * 1, rows as given (glraster.c; glBitmap, glPolygonStipple). */
+void fpgl_unpack_bits(const fpgl_ctx *c, GLsizei w, GLsizei h, const GLubyte *src,
+                      unsigned char *out);
 float fpgl_transfer_depth(const fpgl_ctx *c, float z);
+
+/* Selection and feedback (glselect.c): the raster position's vertex or
+ * hit for glRasterPos, glBitmap, glDrawPixels and glCopyPixels outside
+ * GL_RENDER (token: 0 for glRasterPos, else GL_BITMAP_TOKEN, ...); 1 when
+ * the caller draws nothing (not GL_RENDER). */
+int fpgl_select_raster(fpgl_ctx *c, GLenum token);
+/* glGet of the selection and feedback state: values in v, 0 if not one. */
+int fpgl_select_values(fpgl_ctx *c, GLenum p, double *v);
 
 /* Immediate-mode batching (glbatch.c). */
 void fpgl_batch_begin(fpgl_ctx *c, GLenum mode);
@@ -274,6 +312,10 @@ void fpgl_batch_edge_flag(fpgl_ctx *c, GLboolean flag);
     do {                                                                     \
         if ((c) && (c)->batch_pending) fpgl_batch_flush(c);                  \
     } while (0)
+
+/* The accumulation buffer (glaccum.c): glClear's part, and freeing it. */
+void fpgl_accum_clear(fpgl_ctx *c);
+void fpgl_accum_free(fpgl_ctx *c);
 
 /* Free the attribute stacks (glattrib.c). */
 void fpgl_attrib_free(fpgl_ctx *c);

@@ -13,7 +13,7 @@
 
 int fpgl_cap_enabled(fpgl_ctx *c, GLenum cap);   /* glstate.c */
 
-enum { PLAIN = 0, COLOR = 1 };   /* integer conversion kinds */
+enum { PLAIN = 0, COLOR = 1, INDEX = 2, SNORM = 3 };   /* integer conversion kinds */
 
 /* Returns the count of values, 0 for an unknown pname. */
 static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
@@ -26,6 +26,8 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_SCISSOR_BOX: for (i = 0; i < 4; i++) v[i] = c->scissor[i]; return 4;
     case GL_BLEND_SRC: v[0] = c->blend[0]; return 1;
     case GL_LINE_WIDTH: v[0] = c->line_width; return 1;
+    case GL_LINE_STIPPLE_PATTERN: v[0] = c->stipple_pattern; return 1;
+    case GL_LINE_STIPPLE_REPEAT: v[0] = c->stipple_factor; return 1;
     /* aliased lines and points at integer widths and sizes
      * 1..FP_MAX_LINE_WIDTH (Mesa's range) */
     case GL_LINE_WIDTH_RANGE: case GL_ALIASED_LINE_WIDTH_RANGE:
@@ -65,6 +67,9 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_CLIENT_ATTRIB_STACK_DEPTH: v[0] = c->client_depth; return 1;
     case GL_MAX_ATTRIB_STACK_DEPTH: case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH:
         v[0] = FPGL_MAX_ATTRIB_DEPTH; return 1;
+    case GL_RENDER_MODE: case GL_NAME_STACK_DEPTH: case GL_MAX_NAME_STACK_DEPTH:
+    case GL_SELECTION_BUFFER_SIZE: case GL_FEEDBACK_BUFFER_SIZE: case GL_FEEDBACK_BUFFER_TYPE:
+        return fpgl_select_values(c, p, v);
     case GL_FOG_COLOR: *kind = COLOR; return fpgl_fog_values(c, p, v);
     case GL_FOG_MODE: case GL_FOG_DENSITY: case GL_FOG_START: case GL_FOG_END:
     case GL_FOG_INDEX:
@@ -116,6 +121,10 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_UNPACK_SKIP_PIXELS: v[0] = c->unpack_skip_pixels; return 1;
     case GL_UNPACK_LSB_FIRST: v[0] = c->unpack_lsb_first; return 1;
     case GL_UNPACK_SWAP_BYTES: v[0] = c->unpack_swap_bytes; return 1;
+    case GL_PACK_ROW_LENGTH: v[0] = c->pack_row_length; return 1;
+    case GL_PACK_SKIP_ROWS: v[0] = c->pack_skip_rows; return 1;
+    case GL_PACK_SKIP_PIXELS: v[0] = c->pack_skip_pixels; return 1;
+    case GL_PACK_LSB_FIRST: v[0] = c->pack_lsb_first; return 1;
     case GL_LIGHT_MODEL_AMBIENT: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->lm_ambient[i]; return 4;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = c->lm_local; return 1;
     case GL_LIGHT_MODEL_TWO_SIDE: v[0] = c->lm_two_side; return 1;
@@ -150,9 +159,12 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_STENCIL_PASS_DEPTH_PASS: v[0] = c->stencil_op[2]; return 1;
     case GL_STENCIL_CLEAR_VALUE: v[0] = c->clear_stencil; return 1;
     case GL_ACCUM_RED_BITS: case GL_ACCUM_GREEN_BITS:
-    case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: case GL_INDEX_BITS: v[0] = 0; return 1;
+    case GL_ACCUM_BLUE_BITS: case GL_ACCUM_ALPHA_BITS: v[0] = c->accum_bits; return 1;
+    case GL_ACCUM_CLEAR_VALUE: *kind = SNORM; for (i = 0; i < 4; i++) v[i] = c->clear_accum[i]; return 4;
+    case GL_INDEX_BITS: v[0] = 0; return 1;
     case GL_SUBPIXEL_BITS: v[0] = FP_SUBPIXEL_BITS; return 1;
     case GL_RGBA_MODE: v[0] = 1; return 1;
+    case GL_INDEX_MODE: v[0] = 0; return 1;
     case GL_DOUBLEBUFFER: case GL_STEREO: v[0] = 0; return 1;
     case GL_LIST_BASE: v[0] = c->list_base; return 1;
     case GL_LIST_INDEX: v[0] = c->compiling ? c->compile_name : 0; return 1;
@@ -177,6 +189,13 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_TEXTURE_COORD_ARRAY: v[0] = c->ta.enabled; return 1;
     case GL_EDGE_FLAG_ARRAY: v[0] = c->ea.enabled; return 1;
     case GL_EDGE_FLAG_ARRAY_STRIDE: v[0] = c->ea.stride; return 1;
+    /* colour-index state (glindex.c) */
+    case GL_CURRENT_INDEX: *kind = INDEX; v[0] = c->cur_index; return 1;
+    case GL_INDEX_WRITEMASK: v[0] = (GLint)c->index_mask; return 1;
+    case GL_INDEX_CLEAR_VALUE: v[0] = c->clear_index; return 1;
+    case GL_INDEX_ARRAY: v[0] = c->ia.enabled; return 1;
+    case GL_INDEX_ARRAY_TYPE: v[0] = c->ia.type; return 1;
+    case GL_INDEX_ARRAY_STRIDE: v[0] = c->ia.stride; return 1;
     default: break;
     }
     /* capabilities */
@@ -189,6 +208,7 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_CLIP_PLANE0: case GL_CLIP_PLANE1: case GL_CLIP_PLANE2: case GL_CLIP_PLANE3:
     case GL_CLIP_PLANE4: case GL_CLIP_PLANE5: case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
     case GL_POLYGON_SMOOTH: case GL_MULTISAMPLE: case GL_COLOR_LOGIC_OP: case GL_INDEX_LOGIC_OP:
+    case GL_POLYGON_STIPPLE: case GL_LINE_STIPPLE:
         v[0] = fpgl_cap_enabled(c, p);
         return 1;
     default:
@@ -229,12 +249,31 @@ static GLint round_int(double x)
     return (GLint)floor(x + 0.5);
 }
 
+/* The current index as Mesa gives it: the float rounded half away from
+ * zero to a 64-bit integer (lroundf), the low 32 bits kept; NaN and values
+ * beyond the 64-bit range give 0 (x86-64's conversion, 2^63 then its low bits). */
+static GLint index_int(double x)
+{
+    float f = (float)x;
+    if (!(fabsf(f) < 9.2233715e18f)) return 0;
+    return (GLint)(uint32_t)(uint64_t)(int64_t)roundf(f);
+}
+
+/* GL_ACCUM_CLEAR_VALUE as Mesa gives it: x in [-1,1] times 2^31 - 1,
+ * truncated (Mesa's FLOAT_TO_INT). */
+static GLint snorm_int(double x)
+{
+    return (GLint)(x * 2147483647.0);
+}
+
 void fpgl_glGetIntegerv(GLenum p, GLint *out)
 {
     double v[16];
     int kind, n = query(p, v, &kind, "glGetIntegerv"), i;
     if (!out) return;
-    for (i = 0; i < n; i++) out[i] = kind == COLOR ? color_to_int(v[i]) : round_int(v[i]);
+    for (i = 0; i < n; i++)
+        out[i] = kind == COLOR ? color_to_int(v[i]) : kind == INDEX ? index_int(v[i])
+               : kind == SNORM ? snorm_int(v[i]) : round_int(v[i]);
 }
 
 void fpgl_glGetFloatv(GLenum p, GLfloat *out)

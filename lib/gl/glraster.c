@@ -100,6 +100,7 @@ void fpgl_raster_pos(float x, float y, float z, float w)
     c->raster_dist = rp.distance;
     memcpy(c->raster_color, rp.color, sizeof c->raster_color);
     memcpy(c->raster_tex, c->cur_tex, sizeof c->raster_tex);
+    fpgl_select_raster(c, 0);   /* a hit in GL_SELECT (glselect.c) */
 }
 
 void fpgl_glPixelZoom(GLfloat xf, GLfloat yf)
@@ -303,7 +304,7 @@ static void bitmap_draw(fpgl_ctx *c, GLsizei w, GLsizei h, float xo, float yo, f
                         float ym, const unsigned char *bits)
 {
     if (!c->raster_valid) return;
-    if (bits && w > 0 && h > 0) {
+    if (!fpgl_select_raster(c, GL_BITMAP_TOKEN) && bits && w > 0 && h > 0) {   /* glselect.c */
         int bw, bh, stride;
         double fx = floor((double)c->raster_pos[0] + 1e-4 - xo);
         double fy = floor((double)c->raster_pos[1] + 1e-4 - yo);
@@ -345,36 +346,39 @@ static void replay_bitmap(const fpgl_slot *a)
                 (float)a[4].d, (float)a[5].d, a[6].p ? (const unsigned char *)(a + 7) : NULL);
 }
 
+void fpgl_unpack_bits(const fpgl_ctx *c, GLsizei w, GLsizei h, const GLubyte *src,
+                      unsigned char *out)
+{
+    /* rows of row_length (or w) bits, padded to the alignment (GL 1.1
+     * sec. 3.6.3 with s = 1 bit) */
+    size_t l = (size_t)(c->unpack_row_length > 0 ? c->unpack_row_length : w);
+    size_t a = (size_t)c->unpack_alignment, rowbytes = ((l + 7) / 8 + a - 1) / a * a;
+    GLsizei i, j;
+    for (j = 0; j < h; j++) {
+        const GLubyte *row = src + ((size_t)c->unpack_skip_rows + (size_t)j) * rowbytes;
+        for (i = 0; i < w; i++) {
+            size_t b = (size_t)c->unpack_skip_pixels + (size_t)i;
+            unsigned bit = c->unpack_lsb_first ? 1u << (b & 7) : 0x80u >> (b & 7);
+            out[(size_t)j * (size_t)w + (size_t)i] = (row[b >> 3] & bit) != 0;
+        }
+    }
+}
+
 void fpgl_glBitmap(GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLfloat ym,
                    const GLubyte *bitmap)
 {
     fpgl_ctx *c = fpgl_cur;
     unsigned char *bits = NULL;
-    size_t rowbytes, a;
-    GLsizei i, j;
     if (!c || !c->fp) return;
     if (w < 0 || h < 0) { call_error(c, GL_INVALID_VALUE, "glBitmap: negative size"); return; }
     if ((double)w * (double)h > (double)0x7fffffff) {
         fpgl_error(GL_OUT_OF_MEMORY, "glBitmap: %dx%d", w, h);
         return;
     }
-    /* unpack: rows of row_length (or w) bits, padded to the alignment
-     * (GL 1.1 sec. 3.6.3 with s = 1 bit) */
     if (bitmap && w > 0 && h > 0) {
-        size_t l = (size_t)(c->unpack_row_length > 0 ? c->unpack_row_length : w);
-        a = (size_t)c->unpack_alignment;
-        rowbytes = (l + 7) / 8;
-        rowbytes = (rowbytes + a - 1) / a * a;
         bits = (unsigned char *)malloc((size_t)w * (size_t)h);
         if (!bits) { fpgl_error(GL_OUT_OF_MEMORY, "glBitmap: %dx%d", w, h); return; }
-        for (j = 0; j < h; j++) {
-            const GLubyte *row = bitmap + ((size_t)c->unpack_skip_rows + (size_t)j) * rowbytes;
-            for (i = 0; i < w; i++) {
-                size_t b = (size_t)c->unpack_skip_pixels + (size_t)i;
-                unsigned bit = c->unpack_lsb_first ? 1u << (b & 7) : 0x80u >> (b & 7);
-                bits[(size_t)j * (size_t)w + (size_t)i] = (row[b >> 3] & bit) != 0;
-            }
-        }
+        fpgl_unpack_bits(c, w, h, bitmap, bits);
     }
     if (c->compiling) {
         unsigned char *data;
@@ -600,7 +604,7 @@ static void replay_pixels(const fpgl_slot *a)
         fpgl_error(GL_INVALID_OPERATION, "glDrawPixels: no depth buffer");
         return;
     }
-    pixels_draw(c, &s, (GLsizei)a[0].i, (GLsizei)a[1].i);
+    if (!fpgl_select_raster(c, GL_DRAW_PIXEL_TOKEN)) pixels_draw(c, &s, (GLsizei)a[0].i, (GLsizei)a[1].i);
 }
 
 void fpgl_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const void *pixels)
@@ -679,6 +683,7 @@ void fpgl_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const v
         }
         if (!c->compile_execute) return;
     }
+    if (fpgl_select_raster(c, GL_DRAW_PIXEL_TOKEN)) return;   /* glselect.c */
     pixels_draw(c, &s, w, h);
 }
 
@@ -717,6 +722,7 @@ void fpgl_glCopyPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum type)
         fpgl_error(GL_INVALID_OPERATION, "glCopyPixels: the read buffer is GL_NONE");
         return;
     }
+    if (fpgl_select_raster(c, GL_COPY_PIXEL_TOKEN)) return;   /* glselect.c */
     if (!c->raster_valid || w == 0 || h == 0) return;
     if ((double)w * (double)h > (double)0x7fffffff / 16) {
         fpgl_error(GL_OUT_OF_MEMORY, "glCopyPixels: %dx%d", w, h);

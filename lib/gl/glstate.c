@@ -62,6 +62,12 @@ void fpgl_init_state(fpgl_ctx *c)
     c->cur_color[0] = c->cur_color[1] = c->cur_color[2] = c->cur_color[3] = 1.0f;
     c->cur_normal[2] = 1.0f;
     c->cur_tex[3] = 1.0f;
+    c->cur_index = 1.0f;
+    memset(c->stipple, 0xff, sizeof c->stipple);
+    c->stipple_factor = 1;
+    c->stipple_pattern = 0xffff;
+    c->index_mask = 0xffffffffu;
+    c->ia.type = GL_FLOAT;
     c->pack_alignment = c->unpack_alignment = 4;
     c->zoom[0] = c->zoom[1] = 1.0f;
     for (i = 0; i < 5; i++) c->px_scale[i] = 1.0f;
@@ -111,8 +117,8 @@ static int accepted_cap(GLenum cap)
     switch (cap) {
     case GL_AUTO_NORMAL:
     case GL_DITHER: case GL_INDEX_LOGIC_OP:
-    case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: case GL_POINT_SMOOTH:
-    case GL_POLYGON_SMOOTH: case GL_POLYGON_STIPPLE:
+    case GL_LINE_SMOOTH: case GL_POINT_SMOOTH:
+    case GL_POLYGON_SMOOTH:
     case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D:
     case GL_TEXTURE_CUBE_MAP: case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T:
     case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q: case GL_MULTISAMPLE:
@@ -144,6 +150,7 @@ static int core_cap(GLenum cap)
            cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_POLYGON_OFFSET_FILL ||
            cap == GL_POLYGON_OFFSET_LINE || cap == GL_POLYGON_OFFSET_POINT ||
            cap == GL_FOG || cap == GL_STENCIL_TEST || cap == GL_COLOR_LOGIC_OP ||
+           cap == GL_POLYGON_STIPPLE || cap == GL_LINE_STIPPLE ||
            (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + 8) ||
            (cap >= GL_CLIP_PLANE0 && cap < GL_CLIP_PLANE0 + FP_MAX_CLIP_PLANES);
 }
@@ -199,6 +206,13 @@ static void enable(GLenum cap, int on, const char *who)
         normalize_state(c);
         return;
     }
+    if (cap == GL_DEPTH_TEST && c->depth_bits == 0) {
+        /* no depth buffer: the test is kept for glIsEnabled and passes
+         * every fragment (GL 1.1 sec. 4.1.5), the core's stays off */
+        c->enables_bits = on ? (c->enables_bits | 4u) : (c->enables_bits & ~4u);
+        fp_disable(fp, FP_DEPTH_TEST);
+        return;
+    }
     if (core_cap(cap)) {
         if (on) fp_enable(fp, cap); else fp_disable(fp, cap);
         if (cap == GL_COLOR_MATERIAL) {   /* glColor needs it inside glBegin */
@@ -225,6 +239,7 @@ GLboolean fpgl_glIsEnabled(GLenum cap)
     fpgl_ctx *c = fpgl_cur;
     if (!c || !c->fp) return GL_FALSE;
     if (cap == GL_NORMALIZE) return (c->enables_bits & 1u) ? GL_TRUE : GL_FALSE;
+    if (cap == GL_DEPTH_TEST && c->depth_bits == 0) return (c->enables_bits & 4u) ? GL_TRUE : GL_FALSE;
     if (core_cap(cap)) return fp_is_enabled(c->fp, cap) ? GL_TRUE : GL_FALSE;
     if (accepted_cap(cap)) return extra_enabled(c, cap) ? GL_TRUE : GL_FALSE;
     if (cap == GL_VERTEX_ARRAY) return (GLboolean)c->va.enabled;
@@ -232,7 +247,7 @@ GLboolean fpgl_glIsEnabled(GLenum cap)
     if (cap == GL_COLOR_ARRAY) return (GLboolean)c->ca.enabled;
     if (cap == GL_TEXTURE_COORD_ARRAY) return (GLboolean)c->ta.enabled;
     if (cap == GL_EDGE_FLAG_ARRAY) return (GLboolean)c->ea.enabled;
-    if (cap == GL_INDEX_ARRAY) return GL_FALSE;
+    if (cap == GL_INDEX_ARRAY) return (GLboolean)c->ia.enabled;
     fpgl_error(GL_INVALID_ENUM, "glIsEnabled: bad capability %s", fpgl_enum_str(cap));
     return GL_FALSE;
 }
@@ -240,6 +255,7 @@ GLboolean fpgl_glIsEnabled(GLenum cap)
 int fpgl_cap_enabled(fpgl_ctx *c, GLenum cap)   /* for glGet */
 {
     if (cap == GL_NORMALIZE) return (c->enables_bits & 1u) != 0;
+    if (cap == GL_DEPTH_TEST && c->depth_bits == 0) return (c->enables_bits & 4u) != 0;
     if (core_cap(cap)) return fp_is_enabled(c->fp, cap);
     return extra_enabled(c, cap);
 }
@@ -415,7 +431,9 @@ void fpgl_glClear(GLbitfield mask)
         return;
     }
     if (c->depth_bits == 0) mask &= ~(GLbitfield)GL_DEPTH_BUFFER_BIT;
+    if (c->render_mode == GL_SELECT || c->render_mode == GL_FEEDBACK) return;   /* as Mesa */
     fp_clear(fp, mask & (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT));
+    if (mask & GL_ACCUM_BUFFER_BIT) fpgl_accum_clear(c);
 }
 
 void fpgl_glClearStencil(GLint s)

@@ -2,7 +2,8 @@
  * public API: points and lines (pixel positions by GL's rules, colours,
  * depth test, clipping, the strip's shared end drawn once), the scissor
  * test (draws and clears), alpha test, blending, the logic op and colour
- * mask (values),
+ * mask (values), the polygon stipple (pixels, stencil, depth, counts),
+ * the line stipple (the count along lines, strips, primitives),
  * clears under the colour and depth masks,
  * polygon offset (depth moves by units * 2^-32 steps), fog, user clip
  * planes, polygon modes, the stencil test and its operations, fp_resize,
@@ -16,6 +17,21 @@
 
 static int fails;
 #define CHECK(c) do { if (!(c)) { printf("FAIL line %d: %s\n", __LINE__, #c); fails++; } } while (0)
+
+/* fp_feedback's sink: what it was given, in order */
+typedef struct fbrec { fp_enum kind; int reset, n; fp_feedback_vertex v[3]; } fbrec;
+static fbrec fbr[64];
+static int nfb;
+static void fb_sink(void *user, fp_enum kind, int reset, int n, const fp_feedback_vertex *v)
+{
+    int k;
+    (*(int *)user)++;
+    if (nfb == 64) return;
+    fbr[nfb].kind = kind; fbr[nfb].reset = reset; fbr[nfb].n = n;
+    for (k = 0; k < n && k < 3; k++) fbr[nfb].v[k] = v[k];
+    nfb++;
+}
+static int near(float a, float b) { return fabsf(a - b) < 1e-4f; }
 
 static const uint8_t *px(fp_context *c, int x, int y)
 {
@@ -606,6 +622,261 @@ int main(void)
     CHECK(fp_get_error(c) == FP_INVALID_ENUM);
     fp_context_destroy(c);
     fp_logic_op(NULL, FP_LOGIC_XOR);
+    /* the polygon stipple: a 40 x 40 quad of two triangles covers every
+     * pixel; a pixel is drawn exactly where the mask's bit at (x mod 32,
+     * y mod 32) is set (the pattern repeats past 32), the others keep the
+     * clear colour, depth and stencil and are counted; lines, points and
+     * fp_draw_fragments are not stippled; bad calls refused */
+    {
+        uint8_t mask[128];
+        const uint8_t *st;
+        fp_frame_stats fs;
+        int y, k, bits = 0, wrong = 0, wrong_s = 0;
+        fp_fragment_rect r;
+        for (k = 0; k < 128; k++) mask[k] = (uint8_t)(0xa5 ^ (k * 37 + (k >> 2)));
+        mask[0] = 0x80;   /* pixel (0, 0) drawn, (1..7, 0) not */
+        c = fp_context_create(NULL, 40, 40, 0, NULL);
+        ortho(c, 40, 40);
+        fp_stencil_buffer(c, 8);
+        fp_clear_color(c, 0, 0, 0, 0);
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT | FP_STENCIL_BUFFER_BIT);
+        CHECK(!fp_is_enabled(c, FP_POLYGON_STIPPLE));
+        fp_polygon_stipple(c, mask);
+        fp_enable(c, FP_POLYGON_STIPPLE);
+        CHECK(fp_is_enabled(c, FP_POLYGON_STIPPLE));
+        fp_enable(c, FP_STENCIL_TEST);
+        fp_stencil_func(c, FP_ALWAYS, 7, 0xff);
+        fp_stencil_op(c, FP_REPLACE, FP_REPLACE, FP_REPLACE);
+        fp_enable(c, FP_DEPTH_TEST);
+        fp_reset_stats(c);
+        for (k = 0; k < 2; k++) {   /* the stencil path, then the plain one */
+            if (k) {
+                fp_disable(c, FP_STENCIL_TEST);
+                fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+            }
+            fp_begin(c, FP_QUADS);
+            fp_color3f(c, 1, 1, 1);
+            fp_vertex3f(c, 0, 0, 0.5f); fp_vertex3f(c, 40, 0, 0.5f);
+            fp_vertex3f(c, 40, 40, 0.5f); fp_vertex3f(c, 0, 40, 0.5f);
+            fp_end(c);
+            st = fp_stencil_data(c);
+            for (y = 0; y < 40; y++)
+                for (x = 0; x < 40; x++) {
+                    int on = (mask[4 * (y % 32) + (x % 32) / 8] >> (7 - x % 8)) & 1;
+                    bits += on;
+                    wrong += px(c, x, y)[0] != (on ? 255 : 0) || px(c, x, y)[3] != (on ? 255 : 0) ||
+                             (fp_depth_buffer(c)[y * 40 + x] == 0xffffffffu) == on;
+                    if (!k) wrong_s += st[y * 40 + x] != (on ? 7 : 0);
+                }
+        }
+        CHECK(wrong == 0 && wrong_s == 0);
+        CHECK(px(c, 0, 0)[0] == 255 && px(c, 1, 0)[0] == 0 && px(c, 32, 0)[0] == 255 &&
+              px(c, 33, 32)[0] == 0);
+        CHECK(bits > 800 && bits < 2400);   /* the pattern is mixed */
+        fp_get_stats(c, &fs);
+        CHECK(fs.covered == 2 * 1600 && fs.pixels_written == (uint64_t)bits &&
+              fs.stipple_rejected == (uint64_t)(2 * 1600 - bits));
+        /* not stippled: a line along row 1, a point, a rectangle of fragments */
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+        fp_begin(c, FP_LINES);
+        fp_vertex3f(c, 0, 1.5f, 0); fp_vertex3f(c, 40, 1.5f, 0);
+        fp_end(c);
+        fp_begin(c, FP_POINTS);
+        fp_vertex3f(c, 1.5f, 0.5f, 0);
+        fp_end(c);
+        memset(&r, 0, sizeof r);
+        r.x = 0; r.y = 4; r.width = 40; r.height = 2; r.z = 0.25;
+        r.color[0] = r.color[1] = r.color[2] = r.color[3] = 1;
+        fp_draw_fragments(c, &r);
+        CHECK(count_lit(c, 40, 40) == 40 + 1 + 80);
+        /* polygons as lines are lines */
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+        fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_LINE);
+        fp_begin(c, FP_TRIANGLES);
+        fp_vertex3f(c, 2.5f, 2.5f, 0); fp_vertex3f(c, 30.5f, 2.5f, 0); fp_vertex3f(c, 2.5f, 30.5f, 0);
+        fp_end(c);
+        CHECK(px(c, 3, 2)[0] == 255 && px(c, 4, 2)[0] == 255 && px(c, 5, 2)[0] == 255);
+        fp_polygon_mode(c, FP_FRONT_AND_BACK, FP_FILL);
+        /* off again: every pixel */
+        fp_disable(c, FP_POLYGON_STIPPLE);
+        fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+        fp_begin(c, FP_QUADS);
+        fp_vertex3f(c, 0, 0, 0); fp_vertex3f(c, 40, 0, 0);
+        fp_vertex3f(c, 40, 40, 0); fp_vertex3f(c, 0, 40, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 40, 40) == 1600);
+        CHECK(fp_get_error(c) == FP_NO_ERROR);
+        fp_polygon_stipple(c, NULL);
+        CHECK(fp_get_error(c) == FP_INVALID_VALUE);
+        fp_begin(c, FP_TRIANGLES);
+        fp_polygon_stipple(c, mask);
+        fp_end(c);
+        CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
+        fp_context_destroy(c);
+        fp_polygon_stipple(NULL, mask);
+    }
+    /* the line stipple: a row from pixel centre 0.5 to 39.5 has the
+     * fragments x = 0 .. 38 (diamond exit), counted s = x from its first
+     * vertex; drawn where bit (s / factor) % 16 of the pattern is set.
+     * Right to left the count starts at x = 39.  FP_LINES restart it per
+     * line, a strip runs it on, a new primitive restarts it. */
+    {
+        static const float strip2[6] = { 0.5f, 5.5f, 0, 10.5f, 5.5f, 0 };
+        static const float strip3[9] = { 0.5f, 6.5f, 0, 10.5f, 6.5f, 0, 20.5f, 6.5f, 0 };
+        fp_frame_stats fs;
+        int y, wrong = 0, k;
+        const unsigned pat = 0x00f3;
+        c = fp_context_create(NULL, 40, 8, 0, NULL);
+        ortho(c, 40, 8);
+        fp_clear(c, FP_COLOR_BUFFER_BIT);
+        CHECK(!fp_is_enabled(c, FP_LINE_STIPPLE));
+        fp_enable(c, FP_LINE_STIPPLE);
+        CHECK(fp_is_enabled(c, FP_LINE_STIPPLE));
+        fp_line_stipple(c, 2, pat | 0xabcd0000u);   /* the high bits are ignored */
+        fp_reset_stats(c);
+        fp_begin(c, FP_LINES);
+        fp_color3f(c, 1, 1, 1);
+        fp_vertex3f(c, 0.5f, 0.5f, 0); fp_vertex3f(c, 39.5f, 0.5f, 0);   /* y 0 */
+        fp_vertex3f(c, 39.5f, 1.5f, 0); fp_vertex3f(c, 0.5f, 1.5f, 0);   /* y 1, leftwards */
+        fp_end(c);
+        fp_begin(c, FP_LINE_STRIP);   /* y 2: two lines, one count */
+        fp_vertex3f(c, 0.5f, 2.5f, 0); fp_vertex3f(c, 17.5f, 2.5f, 0); fp_vertex3f(c, 39.5f, 2.5f, 0);
+        fp_end(c);
+        fp_line_stipple(c, 0, pat);   /* factor 1 */
+        fp_draw_elements(c, FP_LINE_STRIP, 2, strip2, NULL, NULL, 2, NULL);   /* y 5 */
+        fp_draw_elements(c, FP_LINE_STRIP, 3, strip3, NULL, NULL, 3, NULL);   /* y 6 */
+        fp_line_stipple(c, 1000, 0x0001);   /* factor 256: s < 256 all on */
+        fp_begin(c, FP_LINES);
+        fp_vertex3f(c, 0.5f, 7.5f, 0); fp_vertex3f(c, 39.5f, 7.5f, 0);
+        fp_end(c);
+        for (x = 0; x < 40; x++) {
+            int on0 = x < 39 && (pat >> ((x / 2) % 16) & 1);
+            int on1 = x > 0 && (pat >> (((39 - x) / 2) % 16) & 1);
+            int on5 = x < 10 && (pat >> (x % 16) & 1);
+            int on6 = x < 20 && (pat >> (x % 16) & 1);
+            wrong += (px(c, x, 0)[0] == 255) != on0;
+            wrong += (px(c, x, 1)[0] == 255) != on1;
+            wrong += (px(c, x, 2)[0] == 255) != on0;
+            wrong += (px(c, x, 5)[0] == 255) != on5;
+            wrong += (px(c, x, 6)[0] == 255) != on6;
+            wrong += (px(c, x, 7)[0] == 255) != (x < 39);
+        }
+        CHECK(wrong == 0);
+        CHECK(px(c, 0, 0)[0] == 255 && px(c, 3, 0)[0] == 255 && px(c, 4, 0)[0] == 0 &&
+              px(c, 8, 0)[0] == 255 && px(c, 38, 1)[0] == 255 && px(c, 34, 1)[0] == 0 &&
+              px(c, 10, 6)[0] == 0 && px(c, 16, 6)[0] == 255);
+        fp_get_stats(c, &fs);
+        for (y = 0, k = 0; y < 8; y++)
+            for (x = 0; x < 40; x++) k += px(c, x, y)[0] == 255;
+        CHECK(fs.pixels_written == (uint64_t)k && fs.covered == 4 * 39 + 10 + 20 &&
+              fs.stipple_rejected == 4 * 39 + 10 + 20 - (uint64_t)k);
+        /* off again, and points are never stippled */
+        fp_line_stipple(c, 1, 0);
+        fp_begin(c, FP_POINTS);
+        fp_vertex3f(c, 3.5f, 3.5f, 0);
+        fp_end(c);
+        fp_begin(c, FP_LINES);
+        fp_vertex3f(c, 0.5f, 4.5f, 0); fp_vertex3f(c, 39.5f, 4.5f, 0);
+        fp_end(c);
+        CHECK(px(c, 3, 3)[0] == 255 && count_lit(c, 40, 8) == k + 1);
+        fp_disable(c, FP_LINE_STIPPLE);
+        fp_begin(c, FP_LINES);
+        fp_vertex3f(c, 0.5f, 4.5f, 0); fp_vertex3f(c, 39.5f, 4.5f, 0);
+        fp_end(c);
+        CHECK(count_lit(c, 40, 8) == k + 1 + 39);
+        CHECK(fp_get_error(c) == FP_NO_ERROR);
+        fp_begin(c, FP_LINES);
+        fp_line_stipple(c, 1, 0xffff);
+        fp_end(c);
+        CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
+        fp_context_destroy(c);
+        fp_line_stipple(NULL, 1, 1);
+    }
+    {
+        /* feedback: primitives after clipping and culling go to the sink,
+         * nothing is drawn; window coordinates unsnapped, lit colours */
+        fp_context *c = fp_context_create(NULL, 40, 20, 0, NULL);
+        fp_frame_stats st;
+        int calls = 0, threads, i;
+        for (threads = 1; threads <= 2; threads++) {
+            fp_threads(c, threads);
+            ortho(c, 40, 20);
+            fp_clear(c, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+            fp_reset_stats(c);
+            nfb = 0;
+            calls = 0;
+            fp_feedback(c, fb_sink, &calls);
+            fp_begin(c, FP_TRIANGLES);
+            fp_color3f(c, 1, 0, 0); fp_vertex3f(c, 2.3f, 2.1f, 0.5f);
+            fp_color3f(c, 0, 1, 0); fp_vertex3f(c, 12.7f, 2.1f, 0);
+            fp_color3f(c, 0, 0, 1); fp_vertex3f(c, 5.2f, 9.9f, -0.5f);
+            fp_vertex3f(c, 2, 2, 0); fp_vertex3f(c, 2, 12, 0); fp_vertex3f(c, 12, 2, 0);   /* clockwise */
+            fp_vertex3f(c, 30, 5, 0); fp_vertex3f(c, 50, 5, 0); fp_vertex3f(c, 30, 15, 0); /* clipped */
+            fp_end(c);
+            fp_enable(c, FP_CULL_FACE);
+            fp_begin(c, FP_TRIANGLES);
+            fp_vertex3f(c, 2, 2, 0); fp_vertex3f(c, 2, 12, 0); fp_vertex3f(c, 12, 2, 0);   /* culled */
+            fp_end(c);
+            fp_disable(c, FP_CULL_FACE);
+            fp_begin(c, FP_LINES);
+            fp_vertex3f(c, 1.25f, 15.5f, 0); fp_vertex3f(c, 60, 15.5f, 0);   /* clipped at x = 40 */
+            fp_end(c);
+            fp_begin(c, FP_LINE_STRIP);
+            fp_vertex3f(c, 1, 1, 0); fp_vertex3f(c, 5, 1, 0); fp_vertex3f(c, 5, 5, 0);
+            fp_end(c);
+            fp_begin(c, FP_POINTS);
+            fp_vertex3f(c, 7.5f, 3.25f, 0); fp_vertex3f(c, -7.5f, 3.25f, 0);   /* second outside */
+            fp_end(c);
+            fp_finish(c);
+            CHECK(calls == nfb && nfb == 8);
+            /* the first triangle as given, colours per vertex, z in [0, 1] */
+            CHECK(fbr[0].kind == FP_TRIANGLES && fbr[0].n == 3);
+            CHECK(near(fbr[0].v[0].window[0], 2.3f) && near(fbr[0].v[0].window[1], 2.1f));
+            CHECK(near(fbr[0].v[0].window[2], 0.25f) && near(fbr[0].v[2].window[2], 0.75f));
+            CHECK(near(fbr[0].v[0].window[3], 1) && fbr[0].v[0].color[0] == 1 && fbr[0].v[1].color[1] == 1);
+            CHECK(near(fbr[0].v[2].window[0], 5.2f) && fbr[0].v[2].color[2] == 1);
+            /* the clockwise one (no culling) in its own order */
+            CHECK(fbr[1].kind == FP_TRIANGLES && near(fbr[1].v[1].window[1], 12));
+            /* the clipped one: the part x <= 40, a quadrilateral as two triangles */
+            CHECK(fbr[2].kind == FP_TRIANGLES && fbr[3].kind == FP_TRIANGLES);
+            for (i = 0; i < 3; i++) CHECK(fbr[2].v[i].window[0] <= 40.0001f && fbr[3].v[i].window[0] <= 40.0001f);
+            /* the clipped line ends at the view's edge; GL_LINES restarts the stipple */
+            CHECK(fbr[4].kind == FP_LINES && fbr[4].n == 2 && fbr[4].reset == 1);
+            CHECK(near(fbr[4].v[0].window[0], 1.25f) && near(fbr[4].v[1].window[0], 40));
+            CHECK(fbr[5].kind == FP_LINES && fbr[5].reset == 1 && fbr[6].reset == 0);   /* the strip */
+            CHECK(near(fbr[6].v[1].window[1], 5));
+            CHECK(fbr[7].kind == FP_POINTS && near(fbr[7].v[0].window[1], 3.25f));
+            CHECK(count_lit(c, 40, 20) == 0);   /* nothing drawn */
+            fp_get_stats(c, &st);
+            CHECK(st.triangles_culled == 1 && st.triangles_clipped == 1 && st.pixels_written == 0);
+            CHECK(st.triangles_rasterized == 0);
+            /* NULL draws again */
+            fp_feedback(c, NULL, NULL);
+            fp_begin(c, FP_TRIANGLES);
+            fp_color3f(c, 1, 0, 0);
+            fp_vertex3f(c, 2, 2, 0); fp_vertex3f(c, 12, 2, 0); fp_vertex3f(c, 2, 12, 0);
+            fp_end(c);
+            fp_finish(c);
+            CHECK(count_lit(c, 40, 20) > 40 && calls == 8);
+        }
+        /* fp_draw_elements and quads reach it as well; inside begin/end it is refused */
+        {
+            static const float pos[12] = { 1, 1, 0, 9, 1, 0, 9, 9, 0, 1, 9, 0 };
+            static const unsigned idx[6] = { 0, 1, 2, 0, 2, 3 };
+            nfb = 0; calls = 0;
+            fp_feedback(c, fb_sink, &calls);
+            fp_draw_elements(c, FP_TRIANGLES, 4, pos, NULL, NULL, 6, idx);
+            fp_draw_elements(c, FP_QUADS, 4, pos, NULL, NULL, 4, NULL);
+            CHECK(calls == 4 && fbr[0].kind == FP_TRIANGLES && near(fbr[1].v[2].window[1], 9));
+            fp_begin(c, FP_TRIANGLES);
+            fp_feedback(c, NULL, NULL);
+            CHECK(fp_get_error(c) == FP_INVALID_OPERATION);
+            fp_end(c);
+            fp_feedback(c, NULL, NULL);
+        }
+        fp_context_destroy(c);
+        fp_feedback(NULL, fb_sink, NULL);
+    }
     fp_resize(NULL, 8, 8);
     fp_scissor(NULL, 0, 0, 1, 1);
     fp_blend_func(NULL, FP_FACTOR_ONE, FP_FACTOR_ZERO);

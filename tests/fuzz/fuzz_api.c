@@ -65,7 +65,8 @@ static const char *const op_names[OP_COUNT] = {
     "polygon_offset", "line_width", "point_size", "edge_flag", "draw_edges",
     "clip_plane", "scissor", "color_mask", "blend_func", "alpha_func", "fog",
     "enable2", "disable2", "resize", "threads", "simd", "pipeline", "finish",
-    "stencil"
+    "stencil", "logic_op", "polygon_stipple", "line_stipple", "raster_pos",
+    "draw_fragments", "fast_min_area"
 };
 
 /* ---- failures ------------------------------------------------------------ */
@@ -191,6 +192,8 @@ typedef struct fz_state {
     uint32_t *counts;      /* write counter array, or NULL */
     uint64_t wc_acc, wc_base;
     int cb_on;
+    int fb_on;                   /* OP_FEEDBACK's sink installed */
+    uint64_t fb_calls;
     int cb_have_last;
     uint64_t cb_last;
     uint64_t covered_acc;  /* covered pixels over resets and contexts */
@@ -247,9 +250,10 @@ static void get_stats(fz_state *s, fp_frame_stats *st)
     memset(st, 0, sizeof *st);
     fp_get_stats(s->ctx, st);
     FZ_CHECK(st->covered == st->pixels_written + st->depth_rejected + st->alpha_rejected +
-                            st->stencil_rejected,
-             "frame stats: covered != written + depth, alpha and stencil rejected", st->covered,
-             st->pixels_written + st->depth_rejected + st->alpha_rejected + st->stencil_rejected);
+                            st->stencil_rejected + st->stipple_rejected,
+             "frame stats: covered != written + depth, alpha, stencil and stipple rejected",
+             st->covered, st->pixels_written + st->depth_rejected + st->alpha_rejected +
+                              st->stencil_rejected + st->stipple_rejected);
 }
 
 static void hash_stats(fz_state *s, const fp_frame_stats *st)
@@ -299,6 +303,24 @@ static void snapshot(fz_state *s)
     check_counter(s);
 }
 
+/* fp_feedback's sink: each primitive well formed (kind and count, a
+ * clipped vertex's w > 0, a reset flag of 0 or 1). */
+static void fb_cb(void *user, fp_enum kind, int reset, int n, const fp_feedback_vertex *v)
+{
+    fz_state *s = (fz_state *)user;
+    int k;
+    FZ_CHECK(s && s->ctx, "feedback sink with a bad user pointer", 0, 0);
+    FZ_CHECK(s->fb_on, "feedback sink called while uninstalled", 0, 0);
+    FZ_CHECK(v != NULL, "feedback sink with NULL vertices", 0, 0);
+    FZ_CHECK((kind == FP_POINTS && n == 1) || (kind == FP_LINES && n == 2) ||
+             (kind == FP_TRIANGLES && n == 3), "feedback: bad kind or count", kind, (uint64_t)n);
+    FZ_CHECK(reset == 0 || (reset == 1 && kind == FP_LINES), "feedback: bad reset flag",
+             (uint64_t)reset, kind);
+    for (k = 0; k < n && v; k++)
+        FZ_CHECK(v[k].window[3] > 0.0f, "feedback: a vertex with w <= 0", (uint64_t)k, 0);
+    s->fb_calls++;
+}
+
 static void tri_cb(void *user, const fp_triangle_stats *t)
 {
     fz_state *s = (fz_state *)user;
@@ -307,9 +329,10 @@ static void tri_cb(void *user, const fp_triangle_stats *t)
     FZ_CHECK(s->cb_on, "triangle callback while uninstalled", 0, 0);
     FZ_CHECK(t != NULL, "triangle callback with NULL record", 0, 0);
     FZ_CHECK(t->covered == t->written + t->depth_rejected + t->alpha_rejected +
-                           t->stencil_rejected,
-             "triangle stats: covered != written + depth, alpha and stencil rejected", t->covered,
-             (uint64_t)t->written + t->depth_rejected + t->alpha_rejected + t->stencil_rejected);
+                           t->stencil_rejected + t->stipple_rejected,
+             "triangle stats: covered != written + depth, alpha, stencil and stipple rejected",
+             t->covered, (uint64_t)t->written + t->depth_rejected + t->alpha_rejected +
+                             t->stencil_rejected + t->stipple_rejected);
     FZ_CHECK(t->visited_outside <= t->visited, "triangle stats: visited_outside > visited",
              t->visited_outside, t->visited);
     if (t->covered) {
@@ -560,6 +583,7 @@ static void create_ctx(fz_state *s, uint8_t bw, uint8_t bh, uint8_t cf)
     s->in_begin = 0;
     s->cb_on = 0;
     s->cb_have_last = 0;
+    s->fb_on = 0;
 }
 
 /* ---- operand helpers --------------------------------------------------------- */
@@ -984,6 +1008,82 @@ static void step_raster_state(fz_state *s, int op)
     }
     case OP_PIPELINE: op_pipeline(s); break;
     case OP_FINISH: fp_finish(c); break;
+    case OP_LOGIC_OP: fp_logic_op(c, rd_enum(r, fz_logic_ops)); break;
+    case OP_POLYGON_STIPPLE: {
+        uint8_t how = rd_u8(r);
+        if (how == 0) {
+            fp_polygon_stipple(c, NULL);
+        } else if (how <= 2) {
+            if (how == 1) fp_enable(c, FP_POLYGON_STIPPLE); else fp_disable(c, FP_POLYGON_STIPPLE);
+            hash_u64(&s->hash, (uint64_t)fp_is_enabled(c, FP_POLYGON_STIPPLE));
+        } else {
+            uint8_t m[128], b = rd_u8(r);
+            int k;
+            for (k = 0; k < 128; k++) m[k] = (uint8_t)(how * (k + 1) ^ (b << (k & 3)) ^ (k * b));
+            fp_polygon_stipple(c, m);
+        }
+        break;
+    }
+    case OP_LINE_STIPPLE: {
+        int factor = rd_int(r);
+        unsigned lo = rd_u8(r), hi = rd_u8(r);
+        uint8_t how = rd_u8(r);
+        fp_line_stipple(c, factor, lo | hi << 8 | (unsigned)how << 16);
+        if (how == 0) fp_disable(c, FP_LINE_STIPPLE);
+        if (how == 1) fp_enable(c, FP_LINE_STIPPLE);
+        break;
+    }
+    case OP_RASTER_POS: {
+        float obj[4], nrm[3] = { 0, 0, 1 }, col[4] = { 1, 0.5f, 0.25f, 1 };
+        fp_raster_pos rp;
+        uint8_t b;
+        int k;
+        for (k = 0; k < 4; k++) obj[k] = rd_float(r);
+        b = rd_u8(r);
+        memset(&rp, 0, sizeof rp);
+        fp_raster_position(c, (b & 2) ? NULL : obj, nrm, col, (b & 1) ? NULL : &rp);
+        FZ_CHECK(rp.valid == 0 || rp.valid == 1, "fp_raster_position: valid not 0 or 1", rp.valid, 0);
+        hash_bytes(&s->hash, &rp.valid, sizeof rp.valid);
+        if (rp.valid) hash_bytes(&s->hash, rp.window, sizeof rp.window);
+        break;
+    }
+    case OP_DRAW_FRAGMENTS: {
+        fp_fragment_rect fr;
+        uint8_t cov[16 * 16], bz, how;
+        float rgba[16 * 16 * 4];
+        int k, n;
+        memset(&fr, 0, sizeof fr);
+        fr.x = rd_int(r);
+        fr.y = rd_int(r);
+        fr.width = rd_u8(r) % 17;
+        fr.height = rd_u8(r) % 17;
+        bz = rd_u8(r);
+        /* a depth within the ranges in use (the depth check below) */
+        fr.z = s->m_zlo <= s->m_zhi ? s->m_zlo + (s->m_zhi - s->m_zlo) * (bz / 255.0) : 0.5;
+        for (k = 0; k < 4; k++) fr.color[k] = rd_float(r);
+        how = rd_u8(r);
+        n = fr.width * fr.height;
+        if (how & 1) {
+            uint8_t g = rd_u8(r);
+            for (k = 0; k < n; k++) cov[k] = (uint8_t)((g >> (k & 7)) & 1);
+            fr.coverage = cov;
+        }
+        if (how & 2) {
+            for (k = 0; k < 4 * n; k++) rgba[k] = (float)((k * 37 + how) % 300) / 255.0f - 0.1f;
+            fr.rgba = rgba;
+        }
+        if (s->m_zlo > s->m_zhi) s->m_zlo = s->m_zhi = fr.z;
+        fp_draw_fragments(c, (how & 4) ? NULL : &fr);
+        break;
+    }
+    case OP_FAST_MIN_AREA: fp_fast_min_area(c, rd_float(r)); break;
+    case OP_FEEDBACK: {
+        uint8_t b = rd_u8(r) % 3;
+        if (s->in_begin) { fp_feedback(c, NULL, NULL); break; }   /* refused: kept as it was */
+        s->fb_on = b == 1;
+        fp_feedback(c, b == 1 ? fb_cb : NULL, b ? (void *)s : NULL);
+        break;
+    }
     case OP_STENCIL: {
         uint8_t how = rd_u8(r) % 5;
         if (how == 0) {
@@ -1038,8 +1138,10 @@ static int step(fz_state *s)
         uint8_t b = rd_u8(r);
         unsigned mask = b % 6 == 5 ? rd_u32(r) : masks[b % 6];
         fp_clear(c, mask);
+        /* a depth clear under depth writes off clears nothing (fp_clear
+         * honours the depth mask) */
         if (!s->in_begin && !(mask & ~(unsigned)(FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT | FP_STENCIL_BUFFER_BIT)) &&
-            (mask & FP_DEPTH_BUFFER_BIT)) {
+            (mask & FP_DEPTH_BUFFER_BIT) && s->m_depth_mask) {
             if (s->m_scissor) mirror_depth_partly_cleared(s);
             else mirror_depth_cleared(s);
         }

@@ -4,7 +4,9 @@
  * unimplemented entry points, the strings, GL_WIN_phong_shading, formats
  * RGB and BGR against RGBA byte for byte, a context rebound to an image of
  * another size, strips and fans in line mode with the edge flag off (GL
- * ignores it there; llvmpipe hides the edges).  Exits 1 at the first
+ * ignores it there; llvmpipe hides the edges), glClearIndex in a display
+ * list and glIndexPointer with a negative stride (Mesa 22.3 differs:
+ * gl_index), NULL polygon stipple masks.  Exits 1 at the first
  * failed check. */
 #include "gltest.h"
 
@@ -70,7 +72,7 @@ int main(int argc, char **argv)
     glBegin(GL_TRIANGLES); glVertex3f(0, 0, 0); glEnd();
     glEnable(GL_LIGHTING); glClear(GL_COLOR_BUFFER_BIT); glFinish();
     glNewList(1, GL_COMPILE); glEndList(); glCallList(1);
-    glLineStipple(1, 0x0f0f);
+    glBindTexture(GL_TEXTURE_2D, 1);
     CHECK(glGetError() == GL_NO_ERROR);
     CHECK(glGetString(GL_RENDERER) == NULL);
     v = 7; glGetIntegerv(GL_VIEWPORT, &v); CHECK(v == 7);
@@ -78,7 +80,6 @@ int main(int argc, char **argv)
 
     /* refused requests */
     CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 16, 0, NULL) == NULL);
-    CHECK(OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 16, NULL) == NULL);
     CHECK(OSMesaCreateContext(OSMESA_COLOR_INDEX, NULL) == NULL);
     CHECK(OSMesaCreateContextAttribs(core, NULL) == NULL);
     CHECK(OSMesaCreateContextAttribs(v2, NULL) == NULL);
@@ -99,18 +100,62 @@ int main(int argc, char **argv)
     CHECK(OSMesaGetProcAddress("glNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("OSMesaNoSuchFunction") == NULL);
     CHECK(OSMesaGetProcAddress("glBegin") == (OSMESAproc)glBegin);
-    CHECK(OSMesaGetProcAddress("glLineStipple") != NULL);
+    CHECK(OSMesaGetProcAddress("glBindTexture") != NULL);
     ext = (const char *)glGetString(GL_EXTENSIONS);
     CHECK(ext && strstr(ext, "GL_WIN_phong_shading"));
     CHECK(gt_is_fastphong());
 
     /* an unimplemented entry point: GL_INVALID_OPERATION each time, one
      * line on stderr (difftest counts it) */
-    glLineStipple(1, 0x0f0f);
+    glBindTexture(GL_TEXTURE_2D, 1);
     CHECK(glGetError() == GL_INVALID_OPERATION);
-    glLineStipple(1, 0x0f0f);
+    glBindTexture(GL_TEXTURE_2D, 1);
     CHECK(glGetError() == GL_INVALID_OPERATION);
     CHECK(glGetError() == GL_NO_ERROR);
+
+    /* feedback: GL_LINE_RESET_TOKEN wherever the stipple count restarts
+     * (GL 1.1 sec. 5.3): each line of GL_LINES, a strip's first; Mesa 22.3
+     * gives GL_LINE_TOKEN for all of them (tests/gl/gl_select) */
+    {
+        GLfloat fb[64];
+        GLint n;
+        glFeedbackBuffer(64, GL_2D, fb);
+        glRenderMode(GL_FEEDBACK);
+        glBegin(GL_LINES);
+        glVertex2f(-0.5f, 0); glVertex2f(0.5f, 0); glVertex2f(0, -0.5f); glVertex2f(0, 0.5f);
+        glEnd();
+        glBegin(GL_LINE_STRIP);
+        glVertex2f(-0.5f, 0); glVertex2f(0.5f, 0); glVertex2f(0.5f, 0.5f);
+        glEnd();
+        n = glRenderMode(GL_RENDER);
+        CHECK(n == 4 * 5);
+        CHECK(fb[0] == GL_LINE_RESET_TOKEN && fb[5] == GL_LINE_RESET_TOKEN);
+        CHECK(fb[10] == GL_LINE_RESET_TOKEN && fb[15] == GL_LINE_TOKEN);
+        CHECK(glGetError() == GL_NO_ERROR);
+    }
+
+    /* glClearIndex compiled into a list replays its value (Mesa 22.3
+     * replays the bits of the float as an integer: 9.5 as 1092091904) */
+    glNewList(1, GL_COMPILE);
+    glClearIndex(9.5f);
+    glEndList();
+    glGetIntegerv(GL_INDEX_CLEAR_VALUE, &v); CHECK(v == 0);
+    glCallList(1);
+    glGetIntegerv(GL_INDEX_CLEAR_VALUE, &v); CHECK(v == 9);
+    glDeleteLists(1, 1);
+    /* and a negative stride leaves the index array as it was (Mesa 22.3
+     * takes it) */
+    glIndexPointer(GL_SHORT, 4, rgba);
+    glIndexPointer(GL_FLOAT, -4, bgr);
+    CHECK(glGetError() == GL_INVALID_VALUE);
+    glGetIntegerv(GL_INDEX_ARRAY_STRIDE, &v); CHECK(v == 4);
+    glGetIntegerv(GL_INDEX_ARRAY_TYPE, &v); CHECK(v == GL_SHORT);
+    CHECK(glGetError() == GL_NO_ERROR);
+    /* NULL masks (Mesa does nothing or crashes) */
+    glPolygonStipple(NULL);
+    CHECK(glGetError() == GL_INVALID_VALUE);
+    glGetPolygonStipple(NULL);
+    CHECK(glGetError() == GL_INVALID_VALUE);
 
     /* GL_WIN_phong_shading */
     glShadeModel(GL_PHONG_WIN);

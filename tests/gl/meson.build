@@ -79,6 +79,34 @@ gl_tests = {
   # bit operations on the 8-bit channels: exact; the background's and
   # the lines' own pixels are Mesa's (gl_fragment, gl_points_lines)
   'gl_logicop' : ['--fail', '0.5', '--failpercent', '0'],
+  # colour-index state in RGBA: every glGet value must equal Mesa's; the
+  # pictures (a smooth triangle, a point, flat quads from arrays with the
+  # index array on) draw as without it: Gouraud rounding as gl_primitives
+  # (measured: 3 pixels, 0.07%, by 1/255)
+  'gl_index' : ['--fail', '1.5', '--failpercent', '0'],
+  # polygon stipple: the masks, packed and unpacked, and the stencil
+  # histogram must equal Mesa's; the pictures are flat polygons, lines,
+  # points, a bitmap and pixels (bit-exact) and one smooth triangle
+  # (Gouraud rounding: 1/255 as gl_primitives)
+  'gl_stipple' : ['--fail', '1.5', '--failpercent', '0'],
+  # line stipple: the queries must equal Mesa's.  Lines from pixel centre
+  # to pixel centre ('centred': GL_LINES, strips, loops, both majors and
+  # directions, wide, every factor, pairs): measured bit-exact, any pixel
+  # fails.  Unstippled ('off', 'general_off'): the line ends of
+  # gl_points_lines (measured 6 pixels, 0.04%, and 0).  End points anywhere
+  # ('general'): llvmpipe cuts the pattern by the line's length (its draw
+  # module's stipple stage), GL counts fragments; the dashes' ends move by
+  # a pixel where they part: measured 41 pixels (0.25%).  Fail: > 0.4%.
+  # accumulation buffer: every printed value (probes of the results,
+  # bits, clear values) must equal Mesa's; the pictures are flat colours
+  # accumulated with Mesa's arithmetic: any pixel off fails
+  'gl_accum' : ['--fail', '0.5', '--failpercent', '0'],
+  # depth bits for every request, with and without stencil: printed
+  # values only (bits, the depth test, polygon offset's unit), equal to
+  # Mesa's
+  'gl_depthbits' : ['--fail', '0.5', '--failpercent', '0'],
+  'gl_linestipple' : ['--fail', '1.5', '--failpercent', '0.05', '--image', 'centred=0.5:0',
+                      '--image', 'general=1.5:0.4'],
   # Stencil: the masks and counts are exact (the printed histograms must
   # equal Mesa's); flat colours bit-exact, smooth ones within 1/255
   # (Gouraud rounding, as gl_primitives).
@@ -122,6 +150,9 @@ gl_tests = {
   # the two blended pictures, measured: 0 pixels differ), so any pixel
   # off by 1/255 fails.
   'gl_pixels' : ['--fail', '0.5', '--failpercent', '0'],
+  # Selection and feedback: no image; hit records and feedback values
+  # (to 1/1000) must equal Mesa's.
+  'gl_select' : ['--fail', '0.5', '--failpercent', '0'],
 }
 
 foreach name, extra : gl_tests
@@ -178,7 +209,7 @@ foreach quiet : ['0', '1']
        args : [difftest, '--prog', gl_only, '--lib', libosmesa_dir,
                '--compare', glcompare, '--log-dir', gl_log_dir,
                '--name', 'gl_fastphong_only' + quiet, '--no-mesa',
-               '--stderr-once', 'glLineStipple is not implemented',
+               '--stderr-once', 'glBindTexture is not implemented',
                '--ours-env', 'FASTPHONG_QUIET=' + quiet],
        depends : [libosmesa, glcompare], suite : 'gl', timeout : 60)
 endforeach
