@@ -24,6 +24,7 @@ typedef struct fp_derived {
     int lighting;               /* lighting enabled and used */
     int vertex_lighting;        /* lit colours are computed per vertex */
     int two_side;
+    fp_vertices_fn vertices;    /* fp_draw_elements' vertex phase (geometry.h) */
     /* rasterizer state, keyed for the span table */
     int kind;                   /* FP_SK_* */
     int dm;                     /* FP_DM_* */

@@ -146,6 +146,22 @@ void fp_geom_vertex_counted(const fp_context *ctx, const float obj[4], const flo
     out->win = 0;
 }
 
+void fp_geom_vertices(const fp_context *ctx, const fp_vertex_arrays *va, int lo, int hi,
+                      fp_vertex *out, uint64_t *zero_normals)
+{
+    int i;
+    for (i = lo; i < hi; i++) {
+        float obj[4];
+        obj[0] = va->positions[3 * i]; obj[1] = va->positions[3 * i + 1];
+        obj[2] = va->positions[3 * i + 2]; obj[3] = 1.0f;
+        fp_geom_vertex_counted(ctx, obj, va->normals ? va->normals + 3 * i : ctx->cur_normal,
+                               va->colors ? va->colors + 4 * i : ctx->cur_color, &out[i],
+                               zero_normals);
+        fp_geom_vertex_window(ctx, &out[i]);
+        out[i].edge = va->edges ? va->edges[i] != 0 : ctx->edge_flag;
+    }
+}
+
 /* ---- primitive assembly -------------------------------------------------- */
 
 void fp_assembler_reset(fp_assembler *as)

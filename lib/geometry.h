@@ -58,6 +58,25 @@ void fp_geom_vertex_counted(const struct fp_context *ctx, const float obj[4],
                             const float normal[3], const float color[4],
                             fp_vertex *out, uint64_t *zero_normals);
 
+/* The vertex arrays of one fp_draw_elements call: positions (x y z, w 1),
+ * normals (x y z) and colours (RGBA), or NULL for the current normal or
+ * colour; edge flags, or NULL for the current flag. */
+typedef struct fp_vertex_arrays {
+    const float *positions, *normals, *colors;
+    const unsigned char *edges;
+} fp_vertex_arrays;
+
+/* Vertices lo..hi-1 of the arrays into out[lo..hi-1]: each as
+ * fp_geom_vertex_counted, then fp_geom_vertex_window, and its edge flag;
+ * zero normals counted into *zero_normals.  Reads the context only (safe
+ * on several threads).  fp_geom_vertices is the scalar form, every state;
+ * validate picks it or a SIMD twin (simd.h's fp_simd_vertices) into
+ * derived.vertices, which gives the same bits in the states it takes. */
+typedef void (*fp_vertices_fn)(const struct fp_context *ctx, const fp_vertex_arrays *va,
+                               int lo, int hi, fp_vertex *out, uint64_t *zero_normals);
+void fp_geom_vertices(const struct fp_context *ctx, const fp_vertex_arrays *va, int lo,
+                      int hi, fp_vertex *out, uint64_t *zero_normals);
+
 /* Computes the window transform of an unclipped vertex (clipmask 0) once,
  * into v->wx..wiw (v->win = 1), so that every triangle using the vertex
  * takes it from there; a vertex with a clip bit keeps win = 0.  Reads the

@@ -126,29 +126,19 @@ int fp_edge_flag_value(fp_context *ctx)
 
 typedef struct vertex_job {
     const fp_context *ctx;
-    const float *positions, *normals, *colors;
-    const unsigned char *edges;
+    fp_vertex_arrays va;
     fp_vertex *vb;
     int nvertices;
     uint64_t zero[FP_MAX_THREADS];   /* zero normals, per slice */
 } vertex_job;
 
-/* Worker k of n: the k-th contiguous slice of the vertices. */
+/* Worker k of n: the k-th contiguous slice of the vertices, by the vertex
+ * function validate chose (the scalar one or its SIMD twin: same bits). */
 static void vertex_range(void *arg, int k, int n)
 {
     vertex_job *j = (vertex_job *)arg;
-    const fp_context *ctx = j->ctx;
-    int lo = (int)((long)j->nvertices * k / n), hi = (int)((long)j->nvertices * (k + 1) / n), i;
-    for (i = lo; i < hi; i++) {
-        float obj[4];
-        obj[0] = j->positions[3 * i]; obj[1] = j->positions[3 * i + 1];
-        obj[2] = j->positions[3 * i + 2]; obj[3] = 1.0f;
-        fp_geom_vertex_counted(ctx, obj, j->normals ? j->normals + 3 * i : ctx->cur_normal,
-                               j->colors ? j->colors + 4 * i : ctx->cur_color, &j->vb[i],
-                               &j->zero[k]);
-        fp_geom_vertex_window(ctx, &j->vb[i]);
-        j->vb[i].edge = j->edges ? j->edges[i] != 0 : ctx->edge_flag;
-    }
+    int lo = (int)((long)j->nvertices * k / n), hi = (int)((long)j->nvertices * (k + 1) / n);
+    j->ctx->derived.vertices(j->ctx, &j->va, lo, hi, j->vb, &j->zero[k]);
 }
 
 void fp_draw_elements(fp_context *ctx, fp_enum mode, int nvertices,
@@ -205,8 +195,9 @@ void fp_draw_elements_edges(fp_context *ctx, fp_enum mode, int nvertices,
          * when there is one (the vertices are independent) */
         vertex_job j;
         int k;
-        j.ctx = ctx; j.positions = positions; j.normals = normals; j.colors = colors;
-        j.edges = edge_flags;
+        j.ctx = ctx;
+        j.va.positions = positions; j.va.normals = normals; j.va.colors = colors;
+        j.va.edges = edge_flags;
         j.vb = vb; j.nvertices = nvertices;
         memset(j.zero, 0, sizeof j.zero);
         if (nvertices < 256 || !fp_raster_parallel(ctx, vertex_range, &j))

@@ -69,6 +69,22 @@ const fp_span_entry *fp_simd_span(const fp_span_entry *e, int level)
     return e;
 }
 
+fp_vertices_fn fp_simd_vertices(const fp_context *ctx)
+{
+#ifdef FP_HAVE_SIMD
+    const fp_derived *d = &ctx->derived;
+    fp_vertices_fn f = ctx->simd == FP_SIMD_AVX2 ? fp_vertices_avx2
+                     : ctx->simd == FP_SIMD_SSE2 ? fp_vertices_sse2 : NULL;
+    if (f && ctx->fast_paths && !(ctx->enables & FP_EN_CLIP_USER) &&
+        !(d->vertex_lighting &&
+          ((ctx->enables & FP_EN_COLOR_MATERIAL) || d->lights.any_spot)))
+        return f;
+#else
+    (void)ctx;
+#endif
+    return fp_geom_vertices;
+}
+
 void fp_set_simd(fp_context *ctx, fp_enum level)
 {
     OUTSIDE_BEGIN(ctx, "fp_set_simd");

@@ -24,6 +24,7 @@
 #define FP_SIMD_H
 
 #include "funit.h"
+#include "geometry.h"
 
 /* Best level this CPU supports. */
 int fp_simd_best(void);
@@ -34,11 +35,21 @@ int fp_simd_default(void);
 /* The SIMD twin of a scalar span entry at level (or e itself). */
 const fp_span_entry *fp_simd_span(const fp_span_entry *e, int level);
 
+/* The vertex function of fp_draw_elements for the context's state and
+ * SIMD level (validate): a SIMD twin of fp_geom_vertices (vertex_simd.h)
+ * when the level is not scalar, fast paths are on, no user clip plane is
+ * enabled and, with per-vertex lighting, no light is a spot and colour
+ * material is off; else fp_geom_vertices. */
+struct fp_context;
+fp_vertices_fn fp_simd_vertices(const struct fp_context *ctx);
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define FP_HAVE_SIMD 1
 extern const fp_span_entry fp_span_table_sse2[];
 extern const fp_span_entry fp_span_table_avx2[];
 extern const int fp_span_table_sse2_n, fp_span_table_avx2_n;
+/* NULL in a build without AVX2 */
+extern const fp_vertices_fn fp_vertices_sse2, fp_vertices_avx2;
 #endif
 
 #endif

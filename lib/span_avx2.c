@@ -2,7 +2,8 @@
  * span_avx2.c - the SIMD span functions with AVX2, 8 pixels per step,
  * compiled with -mavx2 and -ffp-contract=off (lib/meson.build): no FMA, so
  * every lane rounds exactly as the scalar code.  Called only when the CPU
- * supports AVX2 (simd.c).  The spans themselves are in span_simd.h.
+ * supports AVX2 (simd.c).  The spans themselves are in span_simd.h; the
+ * vertex phase, 8 vertices per step, in vertex_simd.h.
  */
 #include "context.h"
 #include "simd.h"
@@ -34,6 +35,74 @@ static inline VF vneq(VF a, VF b) { return _mm256_cmp_ps(a, b, _CMP_NEQ_UQ); }
 static inline VF vand(VF a, VF b) { return _mm256_and_ps(a, b); }
 static inline VF vsel(VF m, VF a, VF b) { return _mm256_blendv_ps(b, a, m); }
 static inline int vmovemask(VF m) { return _mm256_movemask_ps(m); }
+static inline VF vfload(const float *p) { return _mm256_loadu_ps(p); }
+static inline void vfstore(float *p, VF v) { _mm256_storeu_ps(p, v); }
+static inline VF vneg(VF a) { return _mm256_xor_ps(a, _mm256_set1_ps(-0.0f)); }   /* -a: the sign bit */
+static inline VF vor(VF a, VF b) { return _mm256_or_ps(a, b); }
+
+typedef struct { __m256d a, b; } VD;   /* W doubles: lanes 0-3, 4-7 */
+static inline VD vd1(double x) { VD d; d.a = d.b = _mm256_set1_pd(x); return d; }
+static inline VD vf2d(VF x)
+{
+    VD d;
+    d.a = _mm256_cvtps_pd(_mm256_castps256_ps128(x));
+    d.b = _mm256_cvtps_pd(_mm256_extractf128_ps(x, 1));
+    return d;
+}
+static inline VF vd2f(VD d)
+{
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(d.a)),
+                                _mm256_cvtpd_ps(d.b), 1);
+}
+static inline VD vdadd(VD x, VD y) { x.a = _mm256_add_pd(x.a, y.a); x.b = _mm256_add_pd(x.b, y.b); return x; }
+static inline VD vdmul(VD x, VD y) { x.a = _mm256_mul_pd(x.a, y.a); x.b = _mm256_mul_pd(x.b, y.b); return x; }
+static inline VD vddiv(VD x, VD y) { x.a = _mm256_div_pd(x.a, y.a); x.b = _mm256_div_pd(x.b, y.b); return x; }
+static inline VD vdsqrt(VD x) { x.a = _mm256_sqrt_pd(x.a); x.b = _mm256_sqrt_pd(x.b); return x; }
+static inline void vdstore(double *p, VD x) { _mm256_storeu_pd(p, x.a); _mm256_storeu_pd(p + 4, x.b); }
+/* The low (vdlo) and high (vdhi) 32 bits of each lane's double. */
+static inline __m128i vdwords_(__m256d x, int odd)
+{
+    __m256i v = _mm256_castpd_si256(x);
+    __m256i s = odd ? _mm256_shuffle_epi32(v, _MM_SHUFFLE(3, 1, 3, 1))
+                    : _mm256_shuffle_epi32(v, _MM_SHUFFLE(2, 0, 2, 0));
+    return _mm256_castsi256_si128(_mm256_permute4x64_epi64(s, _MM_SHUFFLE(3, 1, 2, 0)));
+}
+static inline VI vdlo(VD x)
+{
+    return _mm256_inserti128_si256(_mm256_castsi128_si256(vdwords_(x.a, 0)), vdwords_(x.b, 0), 1);
+}
+static inline VI vdhi(VD x)
+{
+    return _mm256_inserti128_si256(_mm256_castsi128_si256(vdwords_(x.a, 1)), vdwords_(x.b, 1), 1);
+}
+/* x < 0 ? 0 : (x > 1 ? 1 : x) per lane */
+static inline __m256d vdclamp01_(__m256d x)
+{
+    __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+    x = _mm256_blendv_pd(x, one, _mm256_cmp_pd(x, one, _CMP_GT_OQ));
+    return _mm256_blendv_pd(x, zero, _mm256_cmp_pd(x, zero, _CMP_LT_OQ));
+}
+static inline VD vdclamp01(VD x) { x.a = vdclamp01_(x.a); x.b = vdclamp01_(x.b); return x; }
+/* Lane j of rows r[0..W-1] to dst[j * stride + 0..W-1]: an 8x8 transpose. */
+static inline void vstore_columns(float *dst, size_t stride, const VF *r)
+{
+    __m256 t[8], u[8];
+    int k;
+    for (k = 0; k < 4; k++) {
+        t[2 * k] = _mm256_unpacklo_ps(r[2 * k], r[2 * k + 1]);
+        t[2 * k + 1] = _mm256_unpackhi_ps(r[2 * k], r[2 * k + 1]);
+    }
+    for (k = 0; k < 2; k++) {   /* rows 4k..4k+3: columns j and j + 4 */
+        u[4 * k] = _mm256_shuffle_ps(t[4 * k], t[4 * k + 2], _MM_SHUFFLE(1, 0, 1, 0));
+        u[4 * k + 1] = _mm256_shuffle_ps(t[4 * k], t[4 * k + 2], _MM_SHUFFLE(3, 2, 3, 2));
+        u[4 * k + 2] = _mm256_shuffle_ps(t[4 * k + 1], t[4 * k + 3], _MM_SHUFFLE(1, 0, 1, 0));
+        u[4 * k + 3] = _mm256_shuffle_ps(t[4 * k + 1], t[4 * k + 3], _MM_SHUFFLE(3, 2, 3, 2));
+    }
+    for (k = 0; k < 4; k++) {
+        _mm256_storeu_ps(dst + k * stride, _mm256_permute2f128_ps(u[k], u[4 + k], 0x20));
+        _mm256_storeu_ps(dst + (k + 4) * stride, _mm256_permute2f128_ps(u[k], u[4 + k], 0x31));
+    }
+}
 
 static inline VI vi1(int32_t x) { return _mm256_set1_epi32(x); }
 static inline VI viload(const int32_t *p) { return _mm256_loadu_si256((const __m256i *)(const void *)p); }
@@ -228,9 +297,11 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"
+#include "vertex_simd.h"
 
 #elif defined(FP_HAVE_SIMD)
 /* built without -mavx2: no AVX2 spans (simd.c then never picks them) */
 const fp_span_entry fp_span_table_avx2[1] = { { -2, -2, -2, -2, 0, "", 0 } };
 const int fp_span_table_avx2_n = 0;
+const fp_vertices_fn fp_vertices_avx2 = NULL;
 #endif

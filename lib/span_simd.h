@@ -15,6 +15,8 @@
  *                        for lanes in [-2^51, 2^51), fewer instructions),
  *                        vqdepth (bits 16..47 of lanes in [0, 2^48))
  *   vgather(tab, VI)     tab[i] per lane
+ *   vneg (sign flip), and for vertex_simd.h: VD (W doubles) vd1 vf2d vd2f
+ *   vdadd vdmul vddiv vdsqrt vdstore vdlo vdhi vdclamp01, vstore_columns
  *   vqtranspose8(src, dst)  W rows of 8 int64 into 8 rows of W
  *
  * Each lane performs exactly the operations of the scalar span (funit.c,
@@ -257,20 +259,40 @@ static FP_SIMD_INLINE void vphong_lights(const fp_lightset *ls, const fp_materia
     }
 }
 
-/* Exact Phong (lighting.h's fp_light_eval_inline without spots and
- * colour material: the span checks those), the normal in
+/* The lit colour before the clamp: lighting.h's fp_light_eval_inline
+ * without spots and colour material (the callers check those), the
+ * normal (n0, n1, n2) used as given, the eye position (p0, p1, p2). */
+static FP_SIMD_INLINE void vlight_rgb(const fp_lightset *ls, const fp_material *m, VF n0,
+                                      VF n1, VF n2, VF p0, VF p1, VF p2, VF *r, VF *g, VF *b)
+{
+    VF shin = vf1(m->shininess);
+    *r = vf1(m->emission[0] + m->ambient[0] * ls->global_ambient[0]);
+    *g = vf1(m->emission[1] + m->ambient[1] * ls->global_ambient[1]);
+    *b = vf1(m->emission[2] + m->ambient[2] * ls->global_ambient[2]);
+    if (ls->local_viewer) {
+        /* the unit direction to the viewer, v = normalize(-p), once per
+         * pixel (the scalar code makes the same one for each light; -1 * x
+         * is -x exactly, zeros signed as the scalar negation) */
+        VF v0 = vmul(vf1(-1.0f), p0), v1 = vmul(vf1(-1.0f), p1), v2 = vmul(vf1(-1.0f), p2);
+        vnormalize3(&v0, &v1, &v2);
+        vphong_lights(ls, m, n0, n1, n2, p0, p1, p2, shin, r, g, b, 1, v0, v1, v2);
+    } else {
+        vphong_lights(ls, m, n0, n1, n2, p0, p1, p2, shin, r, g, b, 0, p0, p1, p2);
+    }
+}
+
+/* Exact Phong (vlight_rgb of the normalized normal), the normal in
  * registers ln.., the eye position in lp.. (or lp < 0), q in lq (or
  * lq < 0). */
 static FP_SIMD_INLINE VI vshade_phong_at(const fp_shade *sh, const lanes *L, int persp,
                                          int ln, int lp, int lq)
 {
-    const fp_lightset *ls = sh->ls;
     const fp_material *m = &sh->mat;
     VF n0 = vlin2f(L, vqload(L->lin[ln]), 0);
     VF n1 = vlin2f(L, vqload(L->lin[ln + 1]), 0);
     VF n2 = vlin2f(L, vqload(L->lin[ln + 2]), 0);
     VF p0 = vf1(0.0f), p1 = vf1(0.0f), p2 = vf1(0.0f);
-    VF r, g, b, shin = vf1(m->shininess);
+    VF r, g, b;
     vnormalize3(&n0, &n1, &n2);
     if (lp >= 0) {
         VF inv = vinv_q(L, lq, persp);
@@ -278,19 +300,7 @@ static FP_SIMD_INLINE VI vshade_phong_at(const fp_shade *sh, const lanes *L, int
         p1 = vattr(L, lp + 1, lq, persp, inv);
         p2 = vattr(L, lp + 2, lq, persp, inv);
     }
-    r = vf1(m->emission[0] + m->ambient[0] * ls->global_ambient[0]);
-    g = vf1(m->emission[1] + m->ambient[1] * ls->global_ambient[1]);
-    b = vf1(m->emission[2] + m->ambient[2] * ls->global_ambient[2]);
-    if (ls->local_viewer) {
-        /* the unit direction to the viewer, v = normalize(-p), once per
-         * pixel (the scalar code makes the same one for each light; -1 * x
-         * is -x exactly, zeros signed as the scalar negation) */
-        VF v0 = vmul(vf1(-1.0f), p0), v1 = vmul(vf1(-1.0f), p1), v2 = vmul(vf1(-1.0f), p2);
-        vnormalize3(&v0, &v1, &v2);
-        vphong_lights(ls, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 1, v0, v1, v2);
-    } else {
-        vphong_lights(ls, m, n0, n1, n2, p0, p1, p2, shin, &r, &g, &b, 0, p0, p1, p2);
-    }
+    vlight_rgb(sh->ls, m, n0, n1, n2, p0, p1, p2, &r, &g, &b);
     return vpack(vclamp01(r), vclamp01(g), vclamp01(b), vf1(fp_clamp01(m->diffuse[3])));
 }
 

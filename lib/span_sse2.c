@@ -1,6 +1,7 @@
 /*
  * span_sse2.c - the SIMD span functions with SSE2 (the x86-64 baseline),
- * 4 pixels per step.  The spans themselves are in span_simd.h.
+ * 4 pixels per step, and the vertex phase 4 vertices per step.  The spans
+ * themselves are in span_simd.h, the vertices in vertex_simd.h.
  */
 #include "context.h"
 #include "simd.h"
@@ -32,6 +33,55 @@ static inline VF vneq(VF a, VF b) { return _mm_cmpneq_ps(a, b); }
 static inline VF vand(VF a, VF b) { return _mm_and_ps(a, b); }
 static inline VF vsel(VF m, VF a, VF b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
 static inline int vmovemask(VF m) { return _mm_movemask_ps(m); }
+static inline VF vfload(const float *p) { return _mm_loadu_ps(p); }
+static inline void vfstore(float *p, VF v) { _mm_storeu_ps(p, v); }
+static inline VF vneg(VF a) { return _mm_xor_ps(a, _mm_set1_ps(-0.0f)); }   /* -a: the sign bit */
+static inline VF vor(VF a, VF b) { return _mm_or_ps(a, b); }
+
+typedef struct { __m128d a, b; } VD;   /* W doubles: lanes 0-1, 2-3 */
+static inline VD vd1(double x) { VD d; d.a = d.b = _mm_set1_pd(x); return d; }
+static inline VD vf2d(VF x)
+{
+    VD d;
+    d.a = _mm_cvtps_pd(x);
+    d.b = _mm_cvtps_pd(_mm_movehl_ps(x, x));
+    return d;
+}
+static inline VF vd2f(VD d) { return _mm_movelh_ps(_mm_cvtpd_ps(d.a), _mm_cvtpd_ps(d.b)); }
+static inline VD vdadd(VD x, VD y) { x.a = _mm_add_pd(x.a, y.a); x.b = _mm_add_pd(x.b, y.b); return x; }
+static inline VD vdmul(VD x, VD y) { x.a = _mm_mul_pd(x.a, y.a); x.b = _mm_mul_pd(x.b, y.b); return x; }
+static inline VD vddiv(VD x, VD y) { x.a = _mm_div_pd(x.a, y.a); x.b = _mm_div_pd(x.b, y.b); return x; }
+static inline VD vdsqrt(VD x) { x.a = _mm_sqrt_pd(x.a); x.b = _mm_sqrt_pd(x.b); return x; }
+static inline void vdstore(double *p, VD x) { _mm_storeu_pd(p, x.a); _mm_storeu_pd(p + 2, x.b); }
+/* The low (vdlo) and high (vdhi) 32 bits of each lane's double. */
+static inline VI vdlo(VD x)
+{
+    return _mm_unpacklo_epi64(_mm_shuffle_epi32(_mm_castpd_si128(x.a), _MM_SHUFFLE(2, 0, 2, 0)),
+                              _mm_shuffle_epi32(_mm_castpd_si128(x.b), _MM_SHUFFLE(2, 0, 2, 0)));
+}
+static inline VI vdhi(VD x)
+{
+    return _mm_unpacklo_epi64(_mm_shuffle_epi32(_mm_castpd_si128(x.a), _MM_SHUFFLE(3, 1, 3, 1)),
+                              _mm_shuffle_epi32(_mm_castpd_si128(x.b), _MM_SHUFFLE(3, 1, 3, 1)));
+}
+/* x < 0 ? 0 : (x > 1 ? 1 : x) per lane */
+static inline __m128d vdclamp01_(__m128d x)
+{
+    __m128d one = _mm_set1_pd(1.0), gt = _mm_cmpgt_pd(x, one);
+    x = _mm_or_pd(_mm_and_pd(gt, one), _mm_andnot_pd(gt, x));
+    return _mm_andnot_pd(_mm_cmplt_pd(x, _mm_setzero_pd()), x);
+}
+static inline VD vdclamp01(VD x) { x.a = vdclamp01_(x.a); x.b = vdclamp01_(x.b); return x; }
+/* Lane j of rows r[0..W-1] to dst[j * stride + 0..W-1]: a 4x4 transpose. */
+static inline void vstore_columns(float *dst, size_t stride, const VF *r)
+{
+    __m128 a = r[0], b = r[1], c = r[2], d = r[3];
+    _MM_TRANSPOSE4_PS(a, b, c, d);
+    _mm_storeu_ps(dst, a);
+    _mm_storeu_ps(dst + stride, b);
+    _mm_storeu_ps(dst + 2 * stride, c);
+    _mm_storeu_ps(dst + 3 * stride, d);
+}
 
 static inline VI vi1(int32_t x) { return _mm_set1_epi32(x); }
 static inline VI viload(const int32_t *p) { return _mm_loadu_si128((const __m128i *)(const void *)p); }
@@ -227,5 +277,6 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"
+#include "vertex_simd.h"
 
 #endif
