@@ -16,6 +16,7 @@ unit_tests = {
   'fastpath' : ['test_fastpath.c', 120, 10],
   'stress' : ['test_stress.c', 240, 20],
   'simd_spans' : ['test_simd_spans.c', 60, 0],
+  'simd_vertex' : ['test_simd_vertex.c', 30, 0],     # SIMD vertex phase = scalar, bit for bit
   'span_runs' : ['test_span_runs.c', 30, 0],         # batch linear spans = one by one
   'fastphong_bound' : ['test_fastphong_bound.c', 120, 10],
   'planes' : ['test_planes.c', 30, 0],               # set-up's planes in bulk = one by one

@@ -11,7 +11,11 @@
  * projection (perspective, orthographic), colour material, two-sided
  * lighting with culling off, one light, three (directional, positional
  * with attenuation, a local viewer: the SIMD exact-Phong span's) or four
- * (and a spot, which the scalar span takes).
+ * (and a spot, which the scalar span takes).  The sphere's lower half goes
+ * through fp_draw_elements, whose vertex phase is the SIMD one
+ * (vertex_simd.h) with fast paths and the scalar one without (asserted
+ * per state), so the comparison covers the SIMD vertices in every
+ * lighting variant they take.
  *
  * So that the comparison cannot pass trivially, the test asserts that the
  * fast context selects a non-generic span function for the common states
@@ -153,10 +157,32 @@ static void set_state(fp_context *ctx, const config *c)
 
 static void draw_scene(fp_context *ctx)
 {
-    const int stacks = 14, slices = 22;
-    int i, j;
-    /* sphere of radius 1 at (0,0,-4) */
-    for (i = 0; i < stacks; i++) {
+    enum { stacks = 14, slices = 22, rows = stacks / 2 + 2 };
+    static float pos[rows * (slices + 1) * 3], nrm[rows * (slices + 1) * 3];
+    static float col[rows * (slices + 1) * 4];
+    static unsigned idx[(rows - 2) * slices * 6];
+    int i, j, n = 0;
+    /* sphere of radius 1 at (0,0,-4): the upper half in immediate mode,
+     * the lower half through fp_draw_elements' vertex phase (the SIMD one
+     * with fast paths), from an array of 9 rows of 23 vertices (207: not a
+     * multiple of 4 or 8, and the first row unused) */
+    for (i = 0; i < rows; i++)
+        for (j = 0; j <= slices; j++) {
+            double t = PI_ / 2 - PI_ * (stacks / 2 - 1 + i) / stacks, p = 2 * PI_ * j / slices;
+            int v = i * (slices + 1) + j;
+            float nx = (float)(cos(t) * cos(p)), ny = (float)sin(t), nz = (float)(cos(t) * sin(p));
+            nrm[3 * v] = nx; nrm[3 * v + 1] = ny; nrm[3 * v + 2] = nz;
+            pos[3 * v] = nx; pos[3 * v + 1] = ny; pos[3 * v + 2] = nz - 4.0f;
+            col[4 * v] = 0.5f + 0.5f * nx; col[4 * v + 1] = 0.5f + 0.5f * ny;
+            col[4 * v + 2] = 0.5f + 0.5f * nz; col[4 * v + 3] = 0.8f;
+            if (i >= 1 && i + 1 < rows && j < slices) {
+                unsigned a = (unsigned)v, b = a + 1, c = a + slices + 1, d = c + 1;
+                idx[n++] = a; idx[n++] = c; idx[n++] = b;
+                idx[n++] = b; idx[n++] = c; idx[n++] = d;
+            }
+        }
+    fp_draw_elements(ctx, FP_TRIANGLES, rows * (slices + 1), pos, nrm, col, n, idx);
+    for (i = 0; i < stacks / 2; i++) {
         double t0 = PI_ / 2 - PI_ * i / stacks, t1 = PI_ / 2 - PI_ * (i + 1) / stacks;
         fp_begin(ctx, FP_QUAD_STRIP);
         for (j = 0; j <= slices; j++) {
@@ -213,9 +239,9 @@ static int distinct_colours(fp_context *ctx)
 
 /* Totals over the renders, for the final assertions. */
 static struct {
-    long renders, identical, fast_named, total_written;
+    long renders, identical, fast_named, total_written, vertex_simd_lit;
     int min_colours;
-} T = { 0, 0, 0, 0, 1 << 30 };
+} T = { 0, 0, 0, 0, 0, 1 << 30 };
 
 /* Render the scene in state c with and without fast paths and compare. */
 static void check_config(fp_context *fast, fp_context *gen, const config *cf)
@@ -249,6 +275,21 @@ static void check_config(fp_context *fast, fp_context *gen, const config *cf)
                   "%s depth %s: fast context uses %s / %s / %s", shade_name(c.shade, c.lit),
                   depth_names[c.depth], nf, d->span[0][s]->name, d->span[1][s]->name);
         T.fast_named++;
+    }
+    {
+        /* the vertex phase: SIMD with fast paths (simd.c's
+         * fp_simd_vertices) where no spot light (lights 4) or colour
+         * material meets per-vertex lighting, scalar without */
+        int vlit = c.lit && (c.shade == FP_FLAT || c.shade == FP_SMOOTH);
+        int simd = fp_get_simd(fast) != FP_SIMD_SCALAR && !(vlit && (c.cm || c.lights > 2));
+        FPT_CHECK((fast->derived.vertices != fp_geom_vertices) == simd,
+                  "%s cm %d lights %d: vertex function %s, expected %s",
+                  shade_name(c.shade, c.lit), c.cm, c.lights,
+                  fast->derived.vertices == fp_geom_vertices ? "scalar" : "SIMD",
+                  simd ? "SIMD" : "scalar");
+        FPT_CHECK(gen->derived.vertices == fp_geom_vertices,
+                  "fast paths disabled but a SIMD vertex function");
+        if (simd && vlit) T.vertex_simd_lit++;
     }
     FPT_CHECK(strcmp(ng, "generic") == 0 && strcmp(gen->derived.span[0][0]->name, "generic") == 0 &&
               strcmp(gen->derived.span[1][1]->name, "generic") == 0,
@@ -338,12 +379,16 @@ int main(void)
             for (i = 0; i < nv; i++) check_config(fast, gen, &v[i]);
     }
     printf("renders: %ld of %ld span-key states, identical (colour, depth, stats): %ld, "
-           "fast span asserted: %ld, pixels written %ld, min distinct colours %d\n",
-           T.renders, keys, T.identical, T.fast_named, T.total_written, T.min_colours);
+           "fast span asserted: %ld, lit SIMD vertices: %ld, pixels written %ld, min distinct "
+           "colours %d\n", T.renders, keys, T.identical, T.fast_named, T.vertex_simd_lit,
+           T.total_written, T.min_colours);
     FPT_CHECK(T.renders >= keys, "%ld renders for %ld states", T.renders, keys);
     FPT_CHECK(T.fast_named >= (reduced ? 20 : 40), "only %ld states checked for a fast span",
               T.fast_named);
     FPT_CHECK(T.min_colours >= 8, "an image had only %d colours", T.min_colours);
+    if (fp_get_simd(fast) != FP_SIMD_SCALAR)
+        FPT_CHECK(T.vertex_simd_lit >= (reduced ? 8 : 40),
+                  "only %ld renders with lit SIMD vertices", T.vertex_simd_lit);
     fp_context_destroy(fast);
     fp_context_destroy(gen);
     return fpt_finish("test_fastpath");
