@@ -63,20 +63,20 @@ static inline VF vnonfinite(VF x)
     return vneq(vmul(x, vf1(0.0f)), vf1(0.0f));
 }
 
+/* The matrices of a call, each element in every lane (broadcast once). */
+typedef struct VX_N(vx_mats) { VF mvp[16], mv[16], nm[9]; } VX_N(vx_mats);
+
 /* One row of a column-major 4x4 matrix times (x, y, z, w). */
-static FP_SIMD_INLINE VF vrow4(const float *m, int r, VF x, VF y, VF z, VF w)
+static FP_SIMD_INLINE VF vrow4(const VF *m, int r, VF x, VF y, VF z, VF w)
 {
-    return vadd(vadd(vadd(vmul(vf1(m[r]), x), vmul(vf1(m[4 + r]), y)), vmul(vf1(m[8 + r]), z)),
-                vmul(vf1(m[12 + r]), w));
+    return vadd(vadd(vadd(vmul(m[r], x), vmul(m[4 + r], y)), vmul(m[8 + r], z)),
+                vmul(m[12 + r], w));
 }
 
 /* W consecutive records of n floats from p, component k into lane j. */
 static FP_SIMD_INLINE VF vfield(const float *p, int n, int k)
 {
-    float t[W];
-    int j;
-    for (j = 0; j < W; j++) t[j] = p[n * j + k];
-    return vfload(t);
+    return vfload_stride(p + k, n);
 }
 
 /* The lit colour of one face (geometry.c light_face, no colour material). */
@@ -93,12 +93,11 @@ static FP_SIMD_INLINE void vlit_face(const fp_context *ctx, int face, VF n0, VF 
 }
 
 /* Vertices i..i+W-1; lit: per-vertex lighting, two: two-sided. */
-static FP_SIMD_INLINE void VX_N(vertex_step)(const fp_context *ctx, const fp_vertex_arrays *va,
-                                             int i, fp_vertex *out, uint64_t *zero_normals,
-                                             const int lit, const int two)
+static FP_SIMD_INLINE void VX_N(vertex_step)(const fp_context *ctx, const VX_N(vx_mats) *M,
+                                             const fp_vertex_arrays *va, int i, fp_vertex *out,
+                                             uint64_t *zero_normals, const int lit, const int two)
 {
-    const fp_derived *d = &ctx->derived;
-    const float *mp = d->mvp, *mv = ctx->modelview[ctx->mv_top], *nm = d->normal_matrix;
+    const VF *mp = M->mvp, *mv = M->mv, *nm = M->nm;
     const float *pos = va->positions + 3 * (size_t)i;
     VF R[32];   /* the 32 words of W fp_vertex, in lanes */
     VF x = vfield(pos, 3, 0), y = vfield(pos, 3, 1), z = vfield(pos, 3, 2), one = vf1(1.0f);
@@ -116,8 +115,7 @@ static FP_SIMD_INLINE void VX_N(vertex_step)(const fp_context *ctx, const fp_ver
     for (k = 0; k < 3; k++)
         a[k] = va->normals ? vfield(va->normals + 3 * (size_t)i, 3, k) : vf1(ctx->cur_normal[k]);
     for (k = 0; k < 3; k++)
-        n[k] = vadd(vadd(vmul(vf1(nm[k]), a[0]), vmul(vf1(nm[3 + k]), a[1])),
-                    vmul(vf1(nm[6 + k]), a[2]));
+        n[k] = vadd(vadd(vmul(nm[k], a[0]), vmul(nm[3 + k], a[1])), vmul(nm[6 + k], a[2]));
     zm = vnot(vor(vor(vneq(n[0], vf1(0.0f)), vneq(n[1], vf1(0.0f))), vneq(n[2], vf1(0.0f))));
     *zero_normals += (uint64_t)__builtin_popcount((unsigned)vmovemask(zm));
     if (ctx->enables & FP_EN_NORMALIZE) {
@@ -194,8 +192,16 @@ static FP_SIMD_INLINE void VX_N(vertex_run)(const fp_context *ctx, const fp_vert
                                             int lo, int hi, fp_vertex *out,
                                             uint64_t *zero_normals, const int lit, const int two)
 {
+    const float *mv = ctx->modelview[ctx->mv_top];
+    VX_N(vx_mats) M;
     int i;
-    for (i = lo; i + W <= hi; i += W) VX_N(vertex_step)(ctx, va, i, out, zero_normals, lit, two);
+    for (i = 0; i < 16; i++) {
+        M.mvp[i] = vf1(ctx->derived.mvp[i]);
+        M.mv[i] = vf1(mv[i]);
+    }
+    for (i = 0; i < 9; i++) M.nm[i] = vf1(ctx->derived.normal_matrix[i]);
+    for (i = lo; i + W <= hi; i += W)
+        VX_N(vertex_step)(ctx, &M, va, i, out, zero_normals, lit, two);
     if (i < hi) fp_geom_vertices(ctx, va, i, hi, out, zero_normals);
 }
 
