@@ -46,7 +46,7 @@ static inline VF vneg(VF a) { return _mm256_xor_ps(a, _mm256_set1_ps(-0.0f)); } 
 static inline VF vor(VF a, VF b) { return _mm256_or_ps(a, b); }
 
 typedef struct { __m256d a, b; } VD;   /* W doubles: lanes 0-3, 4-7 */
-static inline VD vd1(double x) { VD d; d.a = d.b = _mm256_set1_pd(x); return d; }
+#define VDH(op) _mm256_##op##_pd   /* a half of VD (vertex_simd.h) */
 static inline VD vf2d(VF x)
 {
     VD d;
@@ -59,11 +59,6 @@ static inline VF vd2f(VD d)
     return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(d.a)),
                                 _mm256_cvtpd_ps(d.b), 1);
 }
-static inline VD vdadd(VD x, VD y) { x.a = _mm256_add_pd(x.a, y.a); x.b = _mm256_add_pd(x.b, y.b); return x; }
-static inline VD vdmul(VD x, VD y) { x.a = _mm256_mul_pd(x.a, y.a); x.b = _mm256_mul_pd(x.b, y.b); return x; }
-static inline VD vddiv(VD x, VD y) { x.a = _mm256_div_pd(x.a, y.a); x.b = _mm256_div_pd(x.b, y.b); return x; }
-static inline VD vdsqrt(VD x) { x.a = _mm256_sqrt_pd(x.a); x.b = _mm256_sqrt_pd(x.b); return x; }
-static inline void vdstore(double *p, VD x) { _mm256_storeu_pd(p, x.a); _mm256_storeu_pd(p + 4, x.b); }
 /* The low (vdlo) and high (vdhi) 32 bits of each lane's double. */
 static inline __m128i vdwords_(__m256d x, int odd)
 {

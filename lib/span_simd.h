@@ -15,8 +15,9 @@
  *                        for lanes in [-2^51, 2^51), fewer instructions),
  *                        vqdepth (bits 16..47 of lanes in [0, 2^48))
  *   vgather(tab, VI)     tab[i] per lane
- *   vneg (sign flip), vfload_stride, and for vertex_simd.h: VD (W doubles) vd1 vf2d vd2f
- *   vdadd vdmul vddiv vdsqrt vdstore vdlo vdhi vdclamp01, vstore_columns
+ *   vneg (sign flip), vfload_stride, and for vertex_simd.h: VD (W doubles,
+ *   two halves, VDH(op) a half's intrinsic) vf2d vd2f vdlo vdhi vdclamp01,
+ *   vstore_columns
  *   vqtranspose8(src, dst)  W rows of 8 int64 into 8 rows of W
  *
  * Each lane performs exactly the operations of the scalar span (funit.c,

@@ -41,7 +41,7 @@ static inline VF vneg(VF a) { return _mm_xor_ps(a, _mm_set1_ps(-0.0f)); }   /* -
 static inline VF vor(VF a, VF b) { return _mm_or_ps(a, b); }
 
 typedef struct { __m128d a, b; } VD;   /* W doubles: lanes 0-1, 2-3 */
-static inline VD vd1(double x) { VD d; d.a = d.b = _mm_set1_pd(x); return d; }
+#define VDH(op) _mm_##op##_pd   /* a half of VD (vertex_simd.h) */
 static inline VD vf2d(VF x)
 {
     VD d;
@@ -50,11 +50,6 @@ static inline VD vf2d(VF x)
     return d;
 }
 static inline VF vd2f(VD d) { return _mm_movelh_ps(_mm_cvtpd_ps(d.a), _mm_cvtpd_ps(d.b)); }
-static inline VD vdadd(VD x, VD y) { x.a = _mm_add_pd(x.a, y.a); x.b = _mm_add_pd(x.b, y.b); return x; }
-static inline VD vdmul(VD x, VD y) { x.a = _mm_mul_pd(x.a, y.a); x.b = _mm_mul_pd(x.b, y.b); return x; }
-static inline VD vddiv(VD x, VD y) { x.a = _mm_div_pd(x.a, y.a); x.b = _mm_div_pd(x.b, y.b); return x; }
-static inline VD vdsqrt(VD x) { x.a = _mm_sqrt_pd(x.a); x.b = _mm_sqrt_pd(x.b); return x; }
-static inline void vdstore(double *p, VD x) { _mm_storeu_pd(p, x.a); _mm_storeu_pd(p + 2, x.b); }
 /* The low (vdlo) and high (vdhi) 32 bits of each lane's double. */
 static inline VI vdlo(VD x)
 {

@@ -4,7 +4,7 @@
  * fp_simd_vertices chooses one at validate).  Included by span_sse2.c
  * (W = 4) and span_avx2.c (W = 8) after span_simd.h, whose vector
  * vocabulary and lighting (vlight_rgb) it uses, plus the W doubles of VD
- * (vd1 vf2d vd2f vdadd vdmul vddiv vdsqrt vdstore).
+ * (vf2d vd2f vdlo vdhi vdclamp01, VDH for the rest, below).
  *
  * Lane j holds vertex i + j; each lane performs the operations of
  * fp_geom_vertex_counted and fp_geom_vertex_window in the same order, in
@@ -43,6 +43,13 @@ typedef char VX_N(vertex_words)[sizeof(fp_vertex) == 128 && FP_VA_COUNT == 22 &&
                                 offsetof(fp_vertex, wiw) == 120 ? 1 : -1];
 
 static inline VF vnot(VF m) { return vasf(vixor(vasi(m), vi1(-1))); }
+
+/* W doubles as two halves (VDH(op): the intrinsic of a half) */
+static inline VD vd1(double x) { VD d; d.a = d.b = VDH(set1)(x); return d; }
+static inline VD vdadd(VD x, VD y) { x.a = VDH(add)(x.a, y.a); x.b = VDH(add)(x.b, y.b); return x; }
+static inline VD vdmul(VD x, VD y) { x.a = VDH(mul)(x.a, y.a); x.b = VDH(mul)(x.b, y.b); return x; }
+static inline VD vddiv(VD x, VD y) { x.a = VDH(div)(x.a, y.a); x.b = VDH(div)(x.b, y.b); return x; }
+static inline VD vdsqrt(VD x) { x.a = VDH(sqrt)(x.a); x.b = VDH(sqrt)(x.b); return x; }
 
 /* geometry.c clip_mask of W vertices. */
 static FP_SIMD_INLINE VI vclip_mask(VF c0, VF c1, VF c2, VF c3)
