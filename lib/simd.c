@@ -76,8 +76,7 @@ fp_vertices_fn fp_simd_vertices(const fp_context *ctx)
     fp_vertices_fn f = ctx->simd == FP_SIMD_AVX2 ? fp_vertices_avx2
                      : ctx->simd == FP_SIMD_SSE2 ? fp_vertices_sse2 : NULL;
     if (f && ctx->fast_paths && !(ctx->enables & FP_EN_CLIP_USER) &&
-        !(d->vertex_lighting &&
-          ((ctx->enables & FP_EN_COLOR_MATERIAL) || d->lights.any_spot)))
+        !(d->vertex_lighting && d->lights.any_spot))
         return f;
 #else
     (void)ctx;

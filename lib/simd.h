@@ -38,8 +38,8 @@ const fp_span_entry *fp_simd_span(const fp_span_entry *e, int level);
 /* The vertex function of fp_draw_elements for the context's state and
  * SIMD level (validate): a SIMD twin of fp_geom_vertices (vertex_simd.h)
  * when the level is not scalar, fast paths are on, no user clip plane is
- * enabled and, with per-vertex lighting, no light is a spot and colour
- * material is off; else fp_geom_vertices. */
+ * enabled and, with per-vertex lighting, no light is a spot; else
+ * fp_geom_vertices. */
 struct fp_context;
 fp_vertices_fn fp_simd_vertices(const struct fp_context *ctx);
 

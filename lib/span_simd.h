@@ -175,6 +175,13 @@ static FP_SIMD_INLINE void vhalf(VF a0, VF a1, VF a2, VF b0, VF b1, VF b2, VF *H
     vnormalize3(H0, H1, H2);
 }
 
+/* A material's colours with one value per lane: colour material, where
+ * each vertex tracks its own colour (vertex_simd.h).  The lighting below
+ * takes m and vm; a NULL vm (a constant in the span functions' calls)
+ * means m's colours in every lane. */
+typedef struct vmaterial { VF ambient[4], diffuse[4], specular[4], emission[4]; } vmaterial;
+#define VMAT(m, vm, f, k) ((vm) ? (vm)->f[k] : vf1((m)->f[k]))
+
 /* One light's terms of vshade_phong, added to r, g, b.  Instantiated for
  * a positional and a directional light: for the latter att is 1, and
  * since 1 * x == x exactly, the terms below are the ones with att, on
@@ -182,7 +189,7 @@ static FP_SIMD_INLINE void vhalf(VF a0, VF a1, VF a2, VF b0, VF b1, VF b2, VF *H
  * a local viewer, whose unit direction from the pixel is (v0, v1, v2);
  * then H = normalize(L + v) (lighting.h's fp_light_vectors_inline). */
 static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material *m,
-                                        VF n0, VF n1, VF n2, VF p0, VF p1, VF p2, VF shin,
+                                        const vmaterial *vm, VF n0, VF n1, VF n2, VF p0, VF p1, VF p2, VF shin,
                                         VF *r, VF *g, VF *b, const int positional,
                                         const int local, VF v0, VF v1, VF v2)
 {
@@ -217,36 +224,36 @@ static FP_SIMD_INLINE void vphong_light(const fp_light_eye *l, const fp_material
     }
     nl = vadd(vadd(vmul(n0, L0), vmul(n1, L1)), vmul(n2, L2));
     if (positional) {
-        *r = vsel(on, vadd(*r, vmul(vmul(att, vf1(m->ambient[0])), vf1(l->ambient[0]))), *r);
-        *g = vsel(on, vadd(*g, vmul(vmul(att, vf1(m->ambient[1])), vf1(l->ambient[1]))), *g);
-        *b = vsel(on, vadd(*b, vmul(vmul(att, vf1(m->ambient[2])), vf1(l->ambient[2]))), *b);
+        *r = vsel(on, vadd(*r, vmul(vmul(att, VMAT(m, vm, ambient, 0)), vf1(l->ambient[0]))), *r);
+        *g = vsel(on, vadd(*g, vmul(vmul(att, VMAT(m, vm, ambient, 1)), vf1(l->ambient[1]))), *g);
+        *b = vsel(on, vadd(*b, vmul(vmul(att, VMAT(m, vm, ambient, 2)), vf1(l->ambient[2]))), *b);
         dif = vand(on, vgt(nl, vf1(0.0f)));
     } else {
-        *r = vadd(*r, vmul(vf1(m->ambient[0]), vf1(l->ambient[0])));
-        *g = vadd(*g, vmul(vf1(m->ambient[1]), vf1(l->ambient[1])));
-        *b = vadd(*b, vmul(vf1(m->ambient[2]), vf1(l->ambient[2])));
+        *r = vadd(*r, vmul(VMAT(m, vm, ambient, 0), vf1(l->ambient[0])));
+        *g = vadd(*g, vmul(VMAT(m, vm, ambient, 1), vf1(l->ambient[1])));
+        *b = vadd(*b, vmul(VMAT(m, vm, ambient, 2), vf1(l->ambient[2])));
         dif = vgt(nl, vf1(0.0f));
     }
     if (!vmovemask(dif)) return;
     nh = vadd(vadd(vmul(n0, H0), vmul(n1, H1)), vmul(n2, H2));
     an = positional ? vmul(att, nl) : nl;
-    *r = vsel(dif, vadd(*r, vmul(vmul(an, vf1(m->diffuse[0])), vf1(l->diffuse[0]))), *r);
-    *g = vsel(dif, vadd(*g, vmul(vmul(an, vf1(m->diffuse[1])), vf1(l->diffuse[1]))), *g);
-    *b = vsel(dif, vadd(*b, vmul(vmul(an, vf1(m->diffuse[2])), vf1(l->diffuse[2]))), *b);
+    *r = vsel(dif, vadd(*r, vmul(vmul(an, VMAT(m, vm, diffuse, 0)), vf1(l->diffuse[0]))), *r);
+    *g = vsel(dif, vadd(*g, vmul(vmul(an, VMAT(m, vm, diffuse, 1)), vf1(l->diffuse[1]))), *g);
+    *b = vsel(dif, vadd(*b, vmul(vmul(an, VMAT(m, vm, diffuse, 2)), vf1(l->diffuse[2]))), *b);
     spon = vand(dif, vgt(nh, vf1(0.0f)));
     if (!vmovemask(spon)) return;
     sp = vsel(spon, vpowf(nh, shin), vf1(0.0f));
     spon = vand(spon, vgt(sp, vf1(0.0f)));
     as = positional ? vmul(att, sp) : sp;
-    *r = vsel(spon, vadd(*r, vmul(vmul(as, vf1(m->specular[0])), vf1(l->specular[0]))), *r);
-    *g = vsel(spon, vadd(*g, vmul(vmul(as, vf1(m->specular[1])), vf1(l->specular[1]))), *g);
-    *b = vsel(spon, vadd(*b, vmul(vmul(as, vf1(m->specular[2])), vf1(l->specular[2]))), *b);
+    *r = vsel(spon, vadd(*r, vmul(vmul(as, VMAT(m, vm, specular, 0)), vf1(l->specular[0]))), *r);
+    *g = vsel(spon, vadd(*g, vmul(vmul(as, VMAT(m, vm, specular, 1)), vf1(l->specular[1]))), *g);
+    *b = vsel(spon, vadd(*b, vmul(vmul(as, VMAT(m, vm, specular, 2)), vf1(l->specular[2]))), *b);
 }
 
 /* Every light's terms (vphong_light, each light's kind and the viewer's a
  * constant in the call). */
 static FP_SIMD_INLINE void vphong_lights(const fp_lightset *ls, const fp_material *m,
-                                         VF n0, VF n1, VF n2, VF p0, VF p1, VF p2, VF shin,
+                                         const vmaterial *vm, VF n0, VF n1, VF n2, VF p0, VF p1, VF p2, VF shin,
                                          VF *r, VF *g, VF *b, const int local, VF v0, VF v1,
                                          VF v2)
 {
@@ -254,31 +261,38 @@ static FP_SIMD_INLINE void vphong_lights(const fp_lightset *ls, const fp_materia
     for (i = 0; i < ls->n; i++) {
         const fp_light_eye *l = &ls->l[i];
         if (l->positional)
-            vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, r, g, b, 1, local, v0, v1, v2);
+            vphong_light(l, m, vm, n0, n1, n2, p0, p1, p2, shin, r, g, b, 1, local, v0, v1, v2);
         else
-            vphong_light(l, m, n0, n1, n2, p0, p1, p2, shin, r, g, b, 0, local, v0, v1, v2);
+            vphong_light(l, m, vm, n0, n1, n2, p0, p1, p2, shin, r, g, b, 0, local, v0, v1, v2);
     }
 }
 
 /* The lit colour before the clamp: lighting.h's fp_light_eval_inline
- * without spots and colour material (the callers check those), the
- * normal (n0, n1, n2) used as given, the eye position (p0, p1, p2). */
-static FP_SIMD_INLINE void vlight_rgb(const fp_lightset *ls, const fp_material *m, VF n0,
-                                      VF n1, VF n2, VF p0, VF p1, VF p2, VF *r, VF *g, VF *b)
+ * without spots (the callers check those), the material's colours vm's
+ * (colour material) or m's (vm NULL), the normal (n0, n1, n2) used as given, the eye position (p0, p1, p2). */
+static FP_SIMD_INLINE void vlight_rgb(const fp_lightset *ls, const fp_material *m,
+                                      const vmaterial *vm, VF n0, VF n1, VF n2, VF p0, VF p1,
+                                      VF p2, VF *r, VF *g, VF *b)
 {
     VF shin = vf1(m->shininess);
-    *r = vf1(m->emission[0] + m->ambient[0] * ls->global_ambient[0]);
-    *g = vf1(m->emission[1] + m->ambient[1] * ls->global_ambient[1]);
-    *b = vf1(m->emission[2] + m->ambient[2] * ls->global_ambient[2]);
+    if (vm) {
+        *r = vadd(vm->emission[0], vmul(vm->ambient[0], vf1(ls->global_ambient[0])));
+        *g = vadd(vm->emission[1], vmul(vm->ambient[1], vf1(ls->global_ambient[1])));
+        *b = vadd(vm->emission[2], vmul(vm->ambient[2], vf1(ls->global_ambient[2])));
+    } else {
+        *r = vf1(m->emission[0] + m->ambient[0] * ls->global_ambient[0]);
+        *g = vf1(m->emission[1] + m->ambient[1] * ls->global_ambient[1]);
+        *b = vf1(m->emission[2] + m->ambient[2] * ls->global_ambient[2]);
+    }
     if (ls->local_viewer) {
         /* the unit direction to the viewer, v = normalize(-p), once per
          * pixel (the scalar code makes the same one for each light; -1 * x
          * is -x exactly, zeros signed as the scalar negation) */
         VF v0 = vmul(vf1(-1.0f), p0), v1 = vmul(vf1(-1.0f), p1), v2 = vmul(vf1(-1.0f), p2);
         vnormalize3(&v0, &v1, &v2);
-        vphong_lights(ls, m, n0, n1, n2, p0, p1, p2, shin, r, g, b, 1, v0, v1, v2);
+        vphong_lights(ls, m, vm, n0, n1, n2, p0, p1, p2, shin, r, g, b, 1, v0, v1, v2);
     } else {
-        vphong_lights(ls, m, n0, n1, n2, p0, p1, p2, shin, r, g, b, 0, p0, p1, p2);
+        vphong_lights(ls, m, vm, n0, n1, n2, p0, p1, p2, shin, r, g, b, 0, p0, p1, p2);
     }
 }
 
@@ -301,7 +315,7 @@ static FP_SIMD_INLINE VI vshade_phong_at(const fp_shade *sh, const lanes *L, int
         p1 = vattr(L, lp + 1, lq, persp, inv);
         p2 = vattr(L, lp + 2, lq, persp, inv);
     }
-    vlight_rgb(sh->ls, m, n0, n1, n2, p0, p1, p2, &r, &g, &b);
+    vlight_rgb(sh->ls, m, NULL, n0, n1, n2, p0, p1, p2, &r, &g, &b);
     return vpack(vclamp01(r), vclamp01(g), vclamp01(b), vf1(fp_clamp01(m->diffuse[3])));
 }
 

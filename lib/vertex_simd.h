@@ -18,9 +18,10 @@
  *   and the GL_NORMALIZE skip test that instead; normalization in double
  *   ((float)(n / sqrt(l2)), as 1 / sqrt then a product); colours clamped;
  *   "bad" where a coordinate is not finite (x * 0 != 0); the lit colours
- *   by vlight_rgb (lighting.h's equation without spots and colour
- *   material, which fp_simd_vertices leaves to the scalar function), the
- *   back face with the normal's sign flipped; clip codes by the same
+ *   by vlight_rgb (lighting.h's equation without spots, which
+ *   fp_simd_vertices leaves to the scalar function; colour material with
+ *   the tracked colours per lane), the back face with the normal's sign
+ *   flipped; clip codes by the same
  *   comparisons; the window transform in double, rounded per lane by
  *   fp_rint.  The last hi - lo mod W vertices of a slice go to
  *   fp_geom_vertices itself.
@@ -86,17 +87,40 @@ static FP_SIMD_INLINE VF vfield(const float *p, int n, int k)
     return vfload_stride(p + k, n);
 }
 
-/* The lit colour of one face (geometry.c light_face, no colour material). */
+/* The lit colour of one face (geometry.c light_face); with colour material
+ * on for the face, the tracked colours are the vertices' clamped colours
+ * col (lighting.c fp_material_track). */
 static FP_SIMD_INLINE void vlit_face(const fp_context *ctx, int face, VF n0, VF n1, VF n2,
-                                     VF p0, VF p1, VF p2, VF out[4])
+                                     VF p0, VF p1, VF p2, const VF col[4], VF out[4])
 {
     const fp_material *m = &ctx->material[face];
     VF r, g, b;
-    vlight_rgb(&ctx->derived.lights, m, n0, n1, n2, p0, p1, p2, &r, &g, &b);
+    if ((ctx->enables & FP_EN_COLOR_MATERIAL) &&
+        (ctx->cm_face == FP_FRONT_AND_BACK || ctx->cm_face == (face ? FP_BACK : FP_FRONT))) {
+        vmaterial vm;
+        int k;
+        for (k = 0; k < 4; k++) {
+            vm.ambient[k] = vf1(m->ambient[k]);
+            vm.diffuse[k] = vf1(m->diffuse[k]);
+            vm.specular[k] = vf1(m->specular[k]);
+            vm.emission[k] = vf1(m->emission[k]);
+            switch (ctx->cm_mode) {
+            case FP_AMBIENT: vm.ambient[k] = col[k]; break;
+            case FP_DIFFUSE: vm.diffuse[k] = col[k]; break;
+            case FP_SPECULAR: vm.specular[k] = col[k]; break;
+            case FP_EMISSION: vm.emission[k] = col[k]; break;
+            default: vm.ambient[k] = vm.diffuse[k] = col[k]; break;
+            }
+        }
+        vlight_rgb(&ctx->derived.lights, m, &vm, n0, n1, n2, p0, p1, p2, &r, &g, &b);
+        out[3] = vclamp01(vm.diffuse[3]);
+    } else {
+        vlight_rgb(&ctx->derived.lights, m, NULL, n0, n1, n2, p0, p1, p2, &r, &g, &b);
+        out[3] = vf1(fp_clamp01(m->diffuse[3]));
+    }
     out[0] = vclamp01(r);
     out[1] = vclamp01(g);
     out[2] = vclamp01(b);
-    out[3] = vf1(fp_clamp01(m->diffuse[3]));
 }
 
 /* Vertices i..i+W-1; lit: per-vertex lighting, two: two-sided. */
@@ -148,10 +172,11 @@ static FP_SIMD_INLINE void VX_N(vertex_step)(const fp_context *ctx, const VX_N(v
     }
     if (lit) {
         VF f[4];
-        vlit_face(ctx, 0, n[0], n[1], n[2], e[0], e[1], e[2], f);
+        vlit_face(ctx, 0, n[0], n[1], n[2], e[0], e[1], e[2], col, f);
         for (k = 0; k < 4; k++) R[FP_VA_LIT0 + k] = vsel(bad, col[k], f[k]);
         if (two)
-            vlit_face(ctx, 1, vneg(n[0]), vneg(n[1]), vneg(n[2]), e[0], e[1], e[2], f);
+            vlit_face(ctx, 1, vneg(n[0]), vneg(n[1]), vneg(n[2]), e[0], e[1], e[2], col,
+                      f);
         for (k = 0; k < 4; k++) R[FP_VA_LIT1 + k] = two ? vsel(bad, col[k], f[k]) : R[FP_VA_LIT0 + k];
     } else {
         for (k = 0; k < 4; k++) R[FP_VA_LIT0 + k] = R[FP_VA_LIT1 + k] = col[k];

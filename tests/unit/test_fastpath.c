@@ -278,10 +278,10 @@ static void check_config(fp_context *fast, fp_context *gen, const config *cf)
     }
     {
         /* the vertex phase: SIMD with fast paths (simd.c's
-         * fp_simd_vertices) where no spot light (lights 4) or colour
-         * material meets per-vertex lighting, scalar without */
+         * fp_simd_vertices) unless a spot light (lights 4) meets per-vertex
+         * lighting, scalar without */
         int vlit = c.lit && (c.shade == FP_FLAT || c.shade == FP_SMOOTH);
-        int simd = fp_get_simd(fast) != FP_SIMD_SCALAR && !(vlit && (c.cm || c.lights > 2));
+        int simd = fp_get_simd(fast) != FP_SIMD_SCALAR && !(vlit && c.lights > 2);
         FPT_CHECK((fast->derived.vertices != fp_geom_vertices) == simd,
                   "%s cm %d lights %d: vertex function %s, expected %s",
                   shade_name(c.shade, c.lit), c.cm, c.lights,

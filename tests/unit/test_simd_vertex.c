@@ -9,7 +9,9 @@
  * material of its own, with and without a local viewer; GL_NORMALIZE off;
  * a projective modelview, whose eye w is not 1; per-vertex colours,
  * constant normals, edge flags; shininess 0 and 128; flat shading; Phong,
- * where vertices are not lit), the test runs derived.vertices over 1021
+ * where vertices are not lit; colour material of each mode, for both
+ * faces or the front one, from per-vertex or the current colour), the
+ * test runs derived.vertices over 1021
  * vertices in three slices of odd lengths (as the thread pool cuts them)
  * and fp_geom_vertices over all of them, and compares: the 22 attributes
  * (a NaN equal to any NaN: a vertex with one is flagged bad and dropped),
@@ -21,8 +23,8 @@
  * outside [0,1] or NaN.  The test asserts that the SIMD function is the
  * one chosen in those states (so the comparison cannot pass by comparing
  * the scalar function with itself) and that the scalar one is chosen with
- * spot lights, colour material, a user clip plane or fast paths off, and
- * at the scalar level.
+ * spot lights, a user clip plane or fast paths off, and at the scalar
+ * level.
  */
 #include "context.h"
 #include "simd.h"
@@ -51,9 +53,14 @@ enum {
     S_FLAT = 1 << 11,
     S_PHONG = 1 << 12,
     S_SPOT = 1 << 13,      /* scalar only */
-    S_CM = 1 << 14,        /* scalar only */
+    S_CM = 1 << 14,        /* colour material, ambient and diffuse, both faces */
     S_CLIP = 1 << 15,      /* scalar only */
-    S_NOFAST = 1 << 16     /* scalar only */
+    S_NOFAST = 1 << 16,    /* scalar only */
+    S_CM_FRONT = 1 << 17,  /* ... front face only */
+    S_CM_SPEC = 1 << 18,   /* ... specular */
+    S_CM_EMIS = 1 << 19,   /* ... emission */
+    S_CM_AMB = 1 << 20,    /* ... ambient */
+    S_CM_DIF = 1 << 21     /* ... diffuse */
 };
 
 typedef struct state { const char *name; unsigned f; } state;
@@ -74,7 +81,12 @@ static const state states[] = {
     { "flat four lights", S_FLAT | S_LIGHTS3 },
     { "phong (unlit vertices)", S_PHONG | S_LIGHTS3 | S_COLORS },
     { "spot (scalar)", S_SPOT | S_LIGHTS3 },
-    { "colour material (scalar)", S_CM | S_COLORS },
+    { "colour material", S_CM | S_COLORS | S_LIGHTS3 | S_LOCAL },
+    { "colour material front, two-sided", S_CM | S_CM_FRONT | S_TWO | S_COLORS | S_LIGHTS3 },
+    { "colour material specular", S_CM | S_CM_SPEC | S_COLORS | S_LIGHTS3 },
+    { "colour material emission, two-sided", S_CM | S_CM_EMIS | S_TWO | S_COLORS },
+    { "colour material ambient, constant colour", S_CM | S_CM_AMB | S_LIGHTS3 },
+    { "colour material diffuse", S_CM | S_CM_DIF | S_COLORS | S_LIGHTS3 | S_LOCAL },
     { "user clip plane (scalar)", S_CLIP },
     { "fast paths off (scalar)", S_NOFAST | S_LIGHTS3 },
 };
@@ -203,7 +215,10 @@ static void set_state(fp_context *ctx, unsigned f)
     fp_materialfv(ctx, FP_BACK, FP_DIFFUSE, v);
     fp_materialf(ctx, FP_BACK, FP_SHININESS, 5.0f);
     if (f & S_CM) {
-        fp_color_material(ctx, FP_FRONT_AND_BACK, FP_AMBIENT_AND_DIFFUSE);
+        fp_color_material(ctx, f & S_CM_FRONT ? FP_FRONT : FP_FRONT_AND_BACK,
+                          f & S_CM_SPEC ? FP_SPECULAR : f & S_CM_EMIS ? FP_EMISSION
+                          : f & S_CM_AMB ? FP_AMBIENT : f & S_CM_DIF ? FP_DIFFUSE
+                          : FP_AMBIENT_AND_DIFFUSE);
         fp_enable(ctx, FP_COLOR_MATERIAL);
     } else {
         fp_disable(ctx, FP_COLOR_MATERIAL);
@@ -258,7 +273,7 @@ static void check_state(fp_context *ctx, const state *st, fp_enum level)
 {
     const unsigned f = st->f;
     const int expect_simd = level != FP_SIMD_SCALAR &&
-                            !(f & (S_SPOT | S_CM | S_CLIP | S_NOFAST));
+                            !(f & (S_SPOT | S_CLIP | S_NOFAST));
     fp_vertex_arrays va;
     uint64_t zs = 0, zv = 0;
     int cuts[4] = { 0, 3, 517, NV }, c, i, ndiff = 0;
@@ -315,7 +330,7 @@ int main(void)
     printf("levels %d, vertices compared %ld (bad %ld, clipped %ld, window-cached %ld), "
            "SIMD runs %ld\n", nlevels, compared, bad_seen, clipped_seen, win_seen, simd_runs);
 #ifdef FP_HAVE_SIMD
-    FPT_CHECK(nlevels >= 2 && simd_runs >= 14 * (nlevels - 1),
+    FPT_CHECK(nlevels >= 2 && simd_runs >= 20 * (nlevels - 1),
               "only %ld runs of a SIMD vertex function", simd_runs);
 #endif
     FPT_CHECK(bad_seen > 0 && clipped_seen > compared / 10 && win_seen > compared / 10,
