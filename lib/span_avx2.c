@@ -35,13 +35,11 @@ static inline VF vneq(VF a, VF b) { return _mm256_cmp_ps(a, b, _CMP_NEQ_UQ); }
 static inline VF vand(VF a, VF b) { return _mm256_and_ps(a, b); }
 static inline VF vsel(VF m, VF a, VF b) { return _mm256_blendv_ps(b, a, m); }
 static inline int vmovemask(VF m) { return _mm256_movemask_ps(m); }
-static inline VF vfload(const float *p) { return _mm256_loadu_ps(p); }
 /* p[0], p[n], p[2n], ... (vertex_simd.h's array records) */
 static inline VF vfload_stride(const float *p, int n)
 {
     return _mm256_setr_ps(p[0], p[n], p[2 * n], p[3 * n], p[4 * n], p[5 * n], p[6 * n], p[7 * n]);
 }
-static inline void vfstore(float *p, VF v) { _mm256_storeu_ps(p, v); }
 static inline VF vneg(VF a) { return _mm256_xor_ps(a, _mm256_set1_ps(-0.0f)); }   /* -a: the sign bit */
 static inline VF vor(VF a, VF b) { return _mm256_or_ps(a, b); }
 

@@ -3,7 +3,7 @@
  * vector vocabulary that span_sse2.c (W = 4) and span_avx2.c (W = 8)
  * define before including this file:
  *
- *   VF   W floats        vf1 vfload vfstore vadd vsub vmul vdiv vsqrt vmin
+ *   VF   W floats        vf1 vfload_stride vadd vsub vmul vdiv vsqrt vmin
  *                        vgt (a > b) vneq (a != b, true for NaN) vand vor
  *                        vsel(m, a, b) = m ? a : b, vmovemask
  *   VI   W int32 lanes   vi1 viload vistore viadd visub viand vior vislli
@@ -15,7 +15,7 @@
  *                        for lanes in [-2^51, 2^51), fewer instructions),
  *                        vqdepth (bits 16..47 of lanes in [0, 2^48))
  *   vgather(tab, VI)     tab[i] per lane
- *   vneg (sign flip), vfload_stride, and for vertex_simd.h: VD (W doubles,
+ *   vneg (sign flip), and for vertex_simd.h: VD (W doubles,
  *   two halves, VDH(op) a half's intrinsic) vf2d vd2f vdlo vdhi vdclamp01,
  *   vstore_columns
  *   vqtranspose8(src, dst)  W rows of 8 int64 into 8 rows of W

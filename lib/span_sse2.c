@@ -33,10 +33,8 @@ static inline VF vneq(VF a, VF b) { return _mm_cmpneq_ps(a, b); }
 static inline VF vand(VF a, VF b) { return _mm_and_ps(a, b); }
 static inline VF vsel(VF m, VF a, VF b) { return _mm_or_ps(_mm_and_ps(m, a), _mm_andnot_ps(m, b)); }
 static inline int vmovemask(VF m) { return _mm_movemask_ps(m); }
-static inline VF vfload(const float *p) { return _mm_loadu_ps(p); }
 /* p[0], p[n], p[2n], ... (vertex_simd.h's array records) */
 static inline VF vfload_stride(const float *p, int n) { return _mm_setr_ps(p[0], p[n], p[2 * n], p[3 * n]); }
-static inline void vfstore(float *p, VF v) { _mm_storeu_ps(p, v); }
 static inline VF vneg(VF a) { return _mm_xor_ps(a, _mm_set1_ps(-0.0f)); }   /* -a: the sign bit */
 static inline VF vor(VF a, VF b) { return _mm_or_ps(a, b); }
 
