@@ -2,7 +2,8 @@
  * span_avx2.c - the SIMD span functions with AVX2, 8 pixels per step,
  * compiled with -mavx2 and -ffp-contract=off (lib/meson.build): no FMA, so
  * every lane rounds exactly as the scalar code.  Called only when the CPU
- * supports AVX2 (simd.c).  The spans themselves are in span_simd.h.
+ * supports AVX2 (simd.c).  The spans themselves are in span_simd.h; the
+ * vertex phase, 8 vertices per step, in vertex_simd.h.
  */
 #include "context.h"
 #include "simd.h"
@@ -34,6 +35,78 @@ static inline VF vneq(VF a, VF b) { return _mm256_cmp_ps(a, b, _CMP_NEQ_UQ); }
 static inline VF vand(VF a, VF b) { return _mm256_and_ps(a, b); }
 static inline VF vsel(VF m, VF a, VF b) { return _mm256_blendv_ps(b, a, m); }
 static inline int vmovemask(VF m) { return _mm256_movemask_ps(m); }
+/* p[0], p[n], p[2n], ... (vertex_simd.h's array records) */
+static inline VF vfload_stride(const float *p, int n)
+{
+    return _mm256_setr_ps(p[0], p[n], p[2 * n], p[3 * n], p[4 * n], p[5 * n], p[6 * n], p[7 * n]);
+}
+static inline VF vneg(VF a) { return _mm256_xor_ps(a, _mm256_set1_ps(-0.0f)); }   /* -a: the sign bit */
+static inline VF vor(VF a, VF b) { return _mm256_or_ps(a, b); }
+
+typedef struct { __m256d a, b; } VD;   /* W doubles: lanes 0-3, 4-7 */
+#define VDH(op) _mm256_##op##_pd   /* a half of VD (vertex_simd.h) */
+static inline VD vf2d(VF x)
+{
+    VD d;
+    d.a = _mm256_cvtps_pd(_mm256_castps256_ps128(x));
+    d.b = _mm256_cvtps_pd(_mm256_extractf128_ps(x, 1));
+    return d;
+}
+static inline VF vd2f(VD d)
+{
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(d.a)),
+                                _mm256_cvtpd_ps(d.b), 1);
+}
+/* The low (vdlo) and high (vdhi) 32 bits of each lane's double. */
+static inline __m128i vdwords_(__m256d x, int odd)
+{
+    __m256i v = _mm256_castpd_si256(x);
+    __m256i s = odd ? _mm256_shuffle_epi32(v, _MM_SHUFFLE(3, 1, 3, 1))
+                    : _mm256_shuffle_epi32(v, _MM_SHUFFLE(2, 0, 2, 0));
+    return _mm256_castsi256_si128(_mm256_permute4x64_epi64(s, _MM_SHUFFLE(3, 1, 2, 0)));
+}
+static inline VI vdlo(VD x)
+{
+    return _mm256_inserti128_si256(_mm256_castsi128_si256(vdwords_(x.a, 0)), vdwords_(x.b, 0), 1);
+}
+static inline VI vdhi(VD x)
+{
+    return _mm256_inserti128_si256(_mm256_castsi128_si256(vdwords_(x.a, 1)), vdwords_(x.b, 1), 1);
+}
+/* x < 0 ? 0 : (x > 1 ? 1 : x) per lane */
+static inline __m256d vdclamp01_(__m256d x)
+{
+    __m256d one = _mm256_set1_pd(1.0), zero = _mm256_setzero_pd();
+    x = _mm256_blendv_pd(x, one, _mm256_cmp_pd(x, one, _CMP_GT_OQ));
+    return _mm256_blendv_pd(x, zero, _mm256_cmp_pd(x, zero, _CMP_LT_OQ));
+}
+static inline VD vdclamp01(VD x) { x.a = vdclamp01_(x.a); x.b = vdclamp01_(x.b); return x; }
+/* Lane j of rows r[0..W-1] to dst[j * stride + 0..W-1]: an 8x8 transpose
+ * (written out: as loops over arrays the compiler keeps them in memory). */
+static inline void vstore_columns(float *dst, size_t stride, const VF *r)
+{
+    __m256 t0 = _mm256_unpacklo_ps(r[0], r[1]), t1 = _mm256_unpackhi_ps(r[0], r[1]);
+    __m256 t2 = _mm256_unpacklo_ps(r[2], r[3]), t3 = _mm256_unpackhi_ps(r[2], r[3]);
+    __m256 t4 = _mm256_unpacklo_ps(r[4], r[5]), t5 = _mm256_unpackhi_ps(r[4], r[5]);
+    __m256 t6 = _mm256_unpacklo_ps(r[6], r[7]), t7 = _mm256_unpackhi_ps(r[6], r[7]);
+    /* rows 0-3 (u0..u3) and 4-7 (u4..u7) of columns k and k + 4 */
+    __m256 u0 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(1, 0, 1, 0));
+    __m256 u1 = _mm256_shuffle_ps(t0, t2, _MM_SHUFFLE(3, 2, 3, 2));
+    __m256 u2 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(1, 0, 1, 0));
+    __m256 u3 = _mm256_shuffle_ps(t1, t3, _MM_SHUFFLE(3, 2, 3, 2));
+    __m256 u4 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(1, 0, 1, 0));
+    __m256 u5 = _mm256_shuffle_ps(t4, t6, _MM_SHUFFLE(3, 2, 3, 2));
+    __m256 u6 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(1, 0, 1, 0));
+    __m256 u7 = _mm256_shuffle_ps(t5, t7, _MM_SHUFFLE(3, 2, 3, 2));
+    _mm256_storeu_ps(dst, _mm256_permute2f128_ps(u0, u4, 0x20));
+    _mm256_storeu_ps(dst + stride, _mm256_permute2f128_ps(u1, u5, 0x20));
+    _mm256_storeu_ps(dst + 2 * stride, _mm256_permute2f128_ps(u2, u6, 0x20));
+    _mm256_storeu_ps(dst + 3 * stride, _mm256_permute2f128_ps(u3, u7, 0x20));
+    _mm256_storeu_ps(dst + 4 * stride, _mm256_permute2f128_ps(u0, u4, 0x31));
+    _mm256_storeu_ps(dst + 5 * stride, _mm256_permute2f128_ps(u1, u5, 0x31));
+    _mm256_storeu_ps(dst + 6 * stride, _mm256_permute2f128_ps(u2, u6, 0x31));
+    _mm256_storeu_ps(dst + 7 * stride, _mm256_permute2f128_ps(u3, u7, 0x31));
+}
 
 static inline VI vi1(int32_t x) { return _mm256_set1_epi32(x); }
 static inline VI viload(const int32_t *p) { return _mm256_loadu_si256((const __m256i *)(const void *)p); }
@@ -228,9 +301,11 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"
+#include "vertex_simd.h"
 
 #elif defined(FP_HAVE_SIMD)
 /* built without -mavx2: no AVX2 spans (simd.c then never picks them) */
 const fp_span_entry fp_span_table_avx2[1] = { { -2, -2, -2, -2, 0, "", 0 } };
 const int fp_span_table_avx2_n = 0;
+const fp_vertices_fn fp_vertices_avx2 = NULL;
 #endif
