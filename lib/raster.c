@@ -191,8 +191,9 @@ typedef struct fp_bin { uint32_t *idx; int n, cap; } fp_bin;
 /* Late set-up: a triangle as geometry emitted it, binned by its box; each
  * tile it overlaps sets it up and draws it (draw_tile_late). */
 typedef struct fp_btri {
-    fp_wvert w[3];              /* .v: in the call's vertices */
+    fp_wvert w[3];              /* counter-clockwise; .v: in the call's vertices */
     const fp_vertex *prov;      /* the provoking vertex, likewise */
+    int front;                  /* its face (fp_setup_bin) */
 } fp_btri;
 
 /* One chunk's set-up triangles of a batch, in submission order (so the
@@ -461,28 +462,26 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
     const fp_isrc *src = &r->src;
     fp_wout *o = &bt->out[k];
     fp_bin *bins = bt->bins + (size_t)k * r->ntiles;
-    const int32_t vx[3] = { a->x, b->x, c->x }, vy[3] = { a->y, b->y, c->y };
-    int box[4], x0, y0, x1, y1, tx, ty, ccw, front, i, inside = 1;
+    int box[4], x0, y0, x1, y1, tx, ty, front, i, inside = 1, how;
+    const fp_wvert *w[3];
     const fp_vertex *v[4];
     fp_btri *e;
     uintptr_t vlo = (uintptr_t)src->vb, vhi = (uintptr_t)(src->vb + src->nvertices);
-    if (!fp_setup_face(ctx, a, b, c, &ccw, &front, &o->fs)) return;   /* counted */
+    how = fp_setup_bin(ctx, a, b, c, src->clip, w, &front, box, &o->fs);
+    if (how == FP_SETUP_REJECT) return;        /* counted */
     o->n++;                                    /* drawn or empty, as set-up's */
-    if (!fp_setup_box(vx, vy, src->clip, box)) return;   /* no pixel centre */
+    if (how == FP_SETUP_EMPTY) return;         /* no pixel centre */
     x0 = box[0]; y0 = box[1]; x1 = box[2]; y1 = box[3];
     v[0] = a->v; v[1] = b->v; v[2] = c->v; v[3] = prov;
     for (i = 0; i < 4; i++)
         if ((uintptr_t)v[i] < vlo || (uintptr_t)v[i] >= vhi) inside = 0;
     if (!inside || x0 / FP_TILE != x1 / FP_TILE || y0 / FP_TILE != y1 / FP_TILE) {
-        fp_frame_stats scratch;   /* set-up's own tests pass: counted above */
-        const fp_wvert *wv[3];
         fp_tri *t;
         if (o->nt == o->cap && wout_grow(o) != 0) { o->oom = 1; return; }
         t = &o->tri[o->nt];
-        memset(&scratch, 0, sizeof scratch);
-        if (fp_setup_triangle(ctx, t, a, b, c, wv, &front, &scratch) != FP_SETUP_DRAW)
-            return;   /* not reached */
-        fp_funit_setup(ctx, t, wv, front, prov, &o->fs);
+        if (fp_setup_triangle_ccw(ctx, t, w, src->clip) != FP_SETUP_DRAW)
+            return;   /* not reached: the box holds a centre */
+        fp_funit_setup(ctx, t, w, front, prov, &o->fs);
         for (ty = y0 / FP_TILE; ty <= y1 / FP_TILE; ty++)
             for (tx = x0 / FP_TILE; tx <= x1 / FP_TILE; tx++)
                 if (bin_push(&bins[ty * r->tiles_x + tx], (uint32_t)o->nt | BIN_SET) != 0)
@@ -498,8 +497,9 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
         o->bcap = cap;
     }
     e = &o->btri[o->nb];
-    e->w[0] = *a; e->w[1] = *b; e->w[2] = *c;
+    e->w[0] = *w[0]; e->w[1] = *w[1]; e->w[2] = *w[2];   /* counter-clockwise */
     e->prov = prov;
+    e->front = front;
     if (bin_push(&bins[(y0 / FP_TILE) * r->tiles_x + x0 / FP_TILE], (uint32_t)o->nb) != 0)
         o->oom = 1;
     o->nb++;
@@ -619,17 +619,14 @@ static void draw_tile_late(struct fp_raster *r, fp_batch *bt, int k, int tile, f
 {
     fp_context *ctx = r->ctx;
     fp_triangle_stats *tot = &bt->sum[k].tot;
-    fp_frame_stats scratch;   /* set-up's tests, counted by bin_one already */
     int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
     int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
-    memset(&scratch, 0, sizeof scratch);
     for (src = 0; src < r->nchunks; src++) {
         const fp_bin *b = &bt->bins[(size_t)src * r->ntiles + tile];
         const fp_wout *o = &bt->out[src];
         for (j = 0; j < b->n; j++) {
             const fp_btri *e;
             const fp_wvert *wv[3];
-            int front;
             if (b->idx[j] & BIN_SET) {
                 copy_clipped(tmp, &o->tri[b->idx[j] & ~BIN_SET], x0, y0, x1, y1);
                 ctx->derived.traverse(ctx, tmp);
@@ -637,10 +634,11 @@ static void draw_tile_late(struct fp_raster *r, fp_batch *bt, int k, int tile, f
                 continue;
             }
             e = &o->btri[b->idx[j]];
-            if (fp_setup_triangle(ctx, tmp, &e->w[0], &e->w[1], &e->w[2], wv, &front,
-                                  &scratch) != FP_SETUP_DRAW)
-                continue;   /* not reached: bin_one's tests are set-up's */
-            fp_funit_setup(ctx, tmp, wv, front, e->prov, &bt->sum[k].tfs);
+            wv[0] = &e->w[0]; wv[1] = &e->w[1]; wv[2] = &e->w[2];
+            /* set-up after bin_one's fp_setup_bin: its face and order */
+            if (fp_setup_triangle_ccw(ctx, tmp, wv, r->src.clip) != FP_SETUP_DRAW)
+                continue;   /* not reached: the box holds a centre */
+            fp_funit_setup(ctx, tmp, wv, e->front, e->prov, &bt->sum[k].tfs);
             ctx->derived.traverse(ctx, tmp);
             add_counts(tot, &tmp->st);
         }

@@ -251,20 +251,28 @@ void fp_setup_clip_box(const fp_context *ctx, int box[4])
     clip_box(ctx, box);
 }
 
-int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
-                      const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
-                      int *front, fp_frame_stats *fs)
+int fp_setup_bin(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
+                 const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
+                 int box[4], fp_frame_stats *fs)
 {
-    int ccw, i, clip[4];
+    int ccw;
     int32_t vx[3], vy[3];
-
     if (!face(ctx, a, b, c, &ccw, front, fs)) return FP_SETUP_REJECT;
     w[0] = a;
     w[1] = ccw ? b : c;
     w[2] = ccw ? c : b;
+    vx[0] = a->x; vx[1] = b->x; vx[2] = c->x;
+    vy[0] = a->y; vy[1] = b->y; vy[2] = c->y;
+    return box_of(vx, vy, clip[0], clip[1], clip[2], clip[3], box) ? FP_SETUP_DRAW
+                                                                   : FP_SETUP_EMPTY;
+}
 
+int fp_setup_triangle_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *const w[3],
+                          const int clip[4])
+{
+    int i;
+    int32_t vx[3], vy[3];
     for (i = 0; i < 3; i++) { vx[i] = w[i]->x; vy[i] = w[i]->y; }
-    clip_box(ctx, clip);
     if (!fp_setup_edges(t, vx, vy, clip[0], clip[1], clip[2], clip[3]))
         return FP_SETUP_EMPTY;   /* no pixel centre: nothing to do */
     t->z = fp_setup_plane(t, w[0]->z * 4294967295.0, w[1]->z * 4294967295.0,
@@ -286,4 +294,18 @@ int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
     }
     if (ctx->enables & FP_EN_POLYGON_OFFSET_FILL) fp_offset_triangle(ctx, t);
     return FP_SETUP_DRAW;
+}
+
+int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
+                      const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
+                      int *front, fp_frame_stats *fs)
+{
+    int ccw, clip[4];
+
+    if (!face(ctx, a, b, c, &ccw, front, fs)) return FP_SETUP_REJECT;
+    w[0] = a;
+    w[1] = ccw ? b : c;
+    w[2] = ccw ? c : b;
+    clip_box(ctx, clip);
+    return fp_setup_triangle_ccw(ctx, t, w, clip);
 }

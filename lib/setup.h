@@ -33,6 +33,17 @@ void fp_setup_clip_box(const struct fp_context *ctx, int box[4]);
 int fp_setup_face(const struct fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                   const fp_wvert *c, int *ccw, int *front, fp_frame_stats *fs);
 int fp_setup_box(const int32_t vx[3], const int32_t vy[3], const int clip[4], int box[4]);
+/* Both in one call: FP_SETUP_REJECT (counted in fs), FP_SETUP_EMPTY, or
+ * FP_SETUP_DRAW with w the vertices counter-clockwise, *front the face
+ * and box as fp_setup_box's. */
+int fp_setup_bin(const struct fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
+                 const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
+                 int box[4], fp_frame_stats *fs);
+/* The rest of fp_setup_triangle for a triangle fp_setup_bin passed (w
+ * counter-clockwise, clip the same clip box): FP_SETUP_EMPTY or
+ * FP_SETUP_DRAW, t as fp_setup_triangle makes it. */
+int fp_setup_triangle_ccw(const struct fp_context *ctx, fp_tri *t, const fp_wvert *const w[3],
+                          const int clip[4]);
 int fp_setup_triangle(const struct fp_context *ctx, fp_tri *t, const fp_wvert *a,
                       const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
                       int *front, fp_frame_stats *fs);
