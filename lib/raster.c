@@ -548,6 +548,18 @@ static void job_indexed_chunk(struct fp_raster *r, fp_batch *bt, int k)
     e.r = r;
     e.bt = bt;
     e.k = k;
+    if (src->mode == FP_TRIANGLES && src->idx) {
+        /* the common case without tri_of's switch per triangle */
+        const unsigned *ix = src->idx;
+        const fp_geom_emit_fn emit = src->late ? emit_bin : emit_setup;
+        for (j = lo; j < hi; j++) {
+            const fp_vertex *c = &src->vb[ix[3 * j + 2]];
+            if (fp_geom_triangle_emit(r->ctx, &src->vb[ix[3 * j]], &src->vb[ix[3 * j + 1]], c, c,
+                                      &o->fs, emit, &e) != 0)
+                o->bad = 1;
+        }
+        return;
+    }
     for (j = lo; j < hi; j++) {
         long v[4], i;
         const fp_vertex *p[4];
