@@ -267,8 +267,9 @@ int fp_setup_bin(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                                                                    : FP_SETUP_EMPTY;
 }
 
-int fp_setup_triangle_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *const w[3],
-                          const int clip[4])
+/* fp_setup_triangle_ccw's body, inlined into both entries. */
+static inline int setup_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *const w[3],
+                            const int clip[4])
 {
     int i;
     int32_t vx[3], vy[3];
@@ -296,6 +297,12 @@ int fp_setup_triangle_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *cons
     return FP_SETUP_DRAW;
 }
 
+int fp_setup_triangle_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *const w[3],
+                          const int clip[4])
+{
+    return setup_ccw(ctx, t, w, clip);
+}
+
 int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
                       const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
                       int *front, fp_frame_stats *fs)
@@ -307,5 +314,5 @@ int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
     w[1] = ccw ? b : c;
     w[2] = ccw ? c : b;
     clip_box(ctx, clip);
-    return fp_setup_triangle_ccw(ctx, t, w, clip);
+    return setup_ccw(ctx, t, w, clip);
 }
