@@ -6,7 +6,8 @@
  * stack overflow; immediate-mode batches with repeats, a material change
  * and w != 1 inside a pair; evaluators; edge flags and clipped polygons in
  * line and point mode; wide lines and a large point over the edges; 16-bit and float images;
- * stencil through wide lines, points and a resize; bitmaps and pixel
+ * stencil through wide lines, points and a resize; selection and feedback
+ * into buffers too small; bitmaps and pixel
  * rectangles over the edges, with huge zooms and moves, packed and
  * byte-swapped types, in lists; copies from outside the buffer; the
  * accumulation buffer across a resize; both stipples) with its pixels checked against
@@ -601,6 +602,63 @@ int main(void)
         glGetPolygonStipple(mask);
         CHECK(glGetError() == GL_NO_ERROR, "accum and stipples");
         OSMesaDestroyContext(c3);
+    }
+    {
+        /* selection and feedback into buffers far too small (guarded on
+         * both sides: nothing may be written past them), with every kind
+         * of primitive, clipped ones, the raster-position tokens, polygon
+         * modes, a list of name-stack commands and a stack overflow */
+        GLuint selg[2 + 5 + 2];
+        GLfloat fbg[2 + 7 + 2];
+        GLint n;
+        int k;
+        GLuint list;
+        static const GLubyte bits[2] = { 0xff, 0xff };
+        CHECK(OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H), "back to RGBA");
+        list = glGenLists(1);
+        glMatrixMode(GL_PROJECTION); glLoadIdentity();
+        glMatrixMode(GL_MODELVIEW); glLoadIdentity();
+        glNewList(list, GL_COMPILE);
+        glPushName(7); glLoadName(8); glPopName();
+        glEndList();
+        for (k = 0; k < 9; k++) selg[k] = 0xdeadbeefu;
+        glSelectBuffer(5, selg + 2);
+        glRenderMode(GL_SELECT);
+        glInitNames();
+        for (k = 0; k < 80; k++) {
+            glPushName((GLuint)k);
+            quad(-0.5f + 0.01f * k, -0.5f, 0.5f, 0.5f, 0.1f);
+        }
+        glCallList(list);
+        glBegin(GL_LINES); glVertex2f(-3, 0); glVertex2f(3, 0.2f); glEnd();
+        glBegin(GL_POINTS); glVertex2f(0, 0); glEnd();
+        glRasterPos2f(0.1f, 0.1f);
+        n = glRenderMode(GL_RENDER);
+        CHECK(n == -1 && selg[0] == 0xdeadbeefu && selg[1] == 0xdeadbeefu &&
+              selg[7] == 0xdeadbeefu && selg[8] == 0xdeadbeefu && selg[2] == 1,
+              "selection overflow: %d, guards %x %x %x %x", n, selg[0], selg[1], selg[7], selg[8]);
+        for (k = 0; k < 11; k++) fbg[k] = -7.0f;
+        glGetError();
+        glFeedbackBuffer(7, GL_4D_COLOR_TEXTURE, fbg + 2);
+        glRenderMode(GL_FEEDBACK);
+        quad(-3, -3, 3, 3, 0.5f);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+        quad(-0.5f, -0.5f, 0.5f, 0.5f, 0);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_POINT);
+        quad(-0.5f, -0.5f, 0.5f, 0.5f, 0);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+        glRasterPos2f(0, 0);
+        glBitmap(2, 1, 0, 0, 1, 0, bits);
+        glDrawPixels(1, 1, GL_RGBA, GL_UNSIGNED_BYTE, bits);
+        glCopyPixels(0, 0, 2, 2, GL_COLOR);
+        glPassThrough(3);
+        glAccum(GL_LOAD, 1);   /* no accumulation buffer: an error, nothing else */
+        n = glRenderMode(GL_RENDER);
+        CHECK(n == -1 && fbg[0] == -7.0f && fbg[1] == -7.0f && fbg[9] == -7.0f && fbg[10] == -7.0f &&
+              fbg[2] == (GLfloat)GL_POLYGON_TOKEN,
+              "feedback overflow: %d, guards %g %g %g %g", n, fbg[0], fbg[1], fbg[9], fbg[10]);
+        glGetError();
+        glDeleteLists(list, 1);
     }
     OSMesaDestroyContext(ctx);
     free(buf);
