@@ -28,13 +28,12 @@ void fp_feedback(fp_context *ctx, fp_feedback_fn fn, void *user)
 static void out_vertex(const fp_context *ctx, const fp_vertex *v, int face,
                        fp_feedback_vertex *o)
 {
-    const float *c = &v->a[FP_VA_CLIP];
-    double iw = 1.0 / (double)c[3];
-    o->window[0] = (float)(ctx->vp_x + ((double)c[0] * iw + 1.0) * 0.5 * ctx->vp_w);
-    o->window[1] = (float)(ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h);
-    o->window[2] = (float)(ctx->depth_near +
-                           ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near));
-    o->window[3] = c[3];
+    double win[3];
+    fp_geom_window_exact(ctx, v, win);
+    o->window[0] = (float)win[0];
+    o->window[1] = (float)win[1];
+    o->window[2] = (float)win[2];
+    o->window[3] = v->a[FP_VA_CLIP + 3];
     fp_geom_lit_color(ctx, v, face, o->color);
 }
 

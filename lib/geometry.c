@@ -435,6 +435,15 @@ void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
                      "non-finite vertex coordinate or attribute: triangle dropped");
 }
 
+void fp_geom_window_exact(const fp_context *ctx, const fp_vertex *v, double out[3])
+{
+    const float *c = &v->a[FP_VA_CLIP];
+    double iw = 1.0 / (double)c[3];
+    out[0] = ctx->vp_x + ((double)c[0] * iw + 1.0) * 0.5 * ctx->vp_w;
+    out[1] = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
+    out[2] = ctx->depth_near + ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
+}
+
 /* The window transform, for the point and line stage (lines.c). */
 void fp_geom_window(fp_context *ctx, const fp_vertex *v, fp_wvert *w)
 {

@@ -113,6 +113,12 @@ double fp_geom_plane_dist(const struct fp_context *ctx, const fp_vertex *v, int 
  * offset of unfilled polygons). */
 void fp_geom_window(struct fp_context *ctx, const fp_vertex *v, struct fp_wvert *w);
 
+/* The window position of v (w > 0) in double, neither snapped to the
+ * 1/256 grid nor clamped: finite wherever v is (feedback.c, and the
+ * polygon offset of a face drawn as lines or points with a vertex outside
+ * the view, polymode.c, where the snapped transform could overflow). */
+void fp_geom_window_exact(const struct fp_context *ctx, const fp_vertex *v, double out[3]);
+
 /* v's lit colour of face (0 front, 1 back) as vertex lighting gives it,
  * lit here when the state lights per pixel. */
 void fp_geom_lit_color(const struct fp_context *ctx, const fp_vertex *v, int face, float out[4]);

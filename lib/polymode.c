@@ -44,9 +44,11 @@
  * the triangle's plane in window space (window x, y in pixels, z in
  * [0,1]), r = 1/(2^32-1), each edge of a polygon taking the offset of the
  * triangle it is drawn for (Mesa: the same, before its unfilled stage).
- * The gradient is taken from the window positions of the three vertices,
- * so it needs every w > 0; a triangle with a vertex at or behind the eye
- * gets the units term only.  FP_POLYGON_OFFSET_FILL does not move them.
+ * The gradient is taken from the window positions of the three vertices
+ * (snapped as set-up's when all are inside the view, in double when one is
+ * outside, where the snapped transform's range ends), so it needs every
+ * w > 0; a triangle with a vertex at or behind the eye, or one whose
+ * gradient overflows, gets the units term only.  FP_POLYGON_OFFSET_FILL does not move them.
  */
 #include "context.h"
 #include <math.h>
@@ -60,17 +62,30 @@ static double unfilled_offset(fp_context *ctx, const fp_vertex *a, const fp_vert
     double m = 0.0;
     if (a->a[FP_VA_CLIP + 3] > 0.0f && b->a[FP_VA_CLIP + 3] > 0.0f &&
         c->a[FP_VA_CLIP + 3] > 0.0f) {
-        fp_wvert w0, w1, w2;
         double x1, y1, z1, x2, y2, z2, det;
-        fp_geom_window(ctx, a, &w0);
-        fp_geom_window(ctx, b, &w1);
-        fp_geom_window(ctx, c, &w2);
-        x1 = (w1.x - w0.x) / 256.0; y1 = (w1.y - w0.y) / 256.0; z1 = w1.z - w0.z;
-        x2 = (w2.x - w0.x) / 256.0; y2 = (w2.y - w0.y) / 256.0; z2 = w2.z - w0.z;
+        if (!(a->clipmask | b->clipmask | c->clipmask)) {
+            /* inside the view: the snapped positions, as set-up sees them */
+            fp_wvert w0, w1, w2;
+            fp_geom_window(ctx, a, &w0);
+            fp_geom_window(ctx, b, &w1);
+            fp_geom_window(ctx, c, &w2);
+            x1 = (w1.x - w0.x) / 256.0; y1 = (w1.y - w0.y) / 256.0; z1 = w1.z - w0.z;
+            x2 = (w2.x - w0.x) / 256.0; y2 = (w2.y - w0.y) / 256.0; z2 = w2.z - w0.z;
+        } else {
+            /* a vertex outside: its window position may be far beyond the
+             * snapped grid's range (w near 0), so in double */
+            double p0[3], p1[3], p2[3];
+            fp_geom_window_exact(ctx, a, p0);
+            fp_geom_window_exact(ctx, b, p1);
+            fp_geom_window_exact(ctx, c, p2);
+            x1 = p1[0] - p0[0]; y1 = p1[1] - p0[1]; z1 = p1[2] - p0[2];
+            x2 = p2[0] - p0[0]; y2 = p2[1] - p0[1]; z2 = p2[2] - p0[2];
+        }
         det = x1 * y2 - x2 * y1;
         if (det != 0.0) {
             double gx = fabs((z1 * y2 - z2 * y1) / det), gy = fabs((x1 * z2 - x2 * z1) / det);
             m = gx > gy ? gx : gy;
+            if (!isfinite(m)) m = 0.0;   /* positions too far apart for doubles */
         }
     }
     return ctx->offset_factor * m + ctx->offset_units * r;
