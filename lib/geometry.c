@@ -301,17 +301,25 @@ static void clip_lerp(const fp_vertex *in, const fp_vertex *out, double din,
     r->win = 0;
 }
 
+/* The viewport and depth-range transform of clip coordinates c in double:
+ * window x, y (pixels) and z in out; returns 1 / w.  The one formula of
+ * to_window, fp_geom_window_exact and fp_raster_position. */
+static inline double window_d(const fp_context *ctx, const float c[4], double out[3])
+{
+    double iw = 1.0 / (double)c[3];
+    out[0] = ctx->vp_x + ((double)c[0] * iw + 1.0) * 0.5 * ctx->vp_w;
+    out[1] = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
+    out[2] = ctx->depth_near + ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
+    return iw;
+}
+
 static void to_window(const fp_context *ctx, const fp_vertex *v, fp_wvert *w)
 {
-    const float *c = &v->a[FP_VA_CLIP];
-    double iw = 1.0 / (double)c[3];
-    double x = ctx->vp_x + ((double)c[0] * iw + 1.0) * 0.5 * ctx->vp_w;
-    double y = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
-    double z = ctx->depth_near +
-               ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
-    w->x = (int32_t)fp_rint(x * 256.0);   /* within +-2^24: clipped */
-    w->y = (int32_t)fp_rint(y * 256.0);
-    w->z = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+    double p[3];
+    double iw = window_d(ctx, &v->a[FP_VA_CLIP], p);
+    w->x = (int32_t)fp_rint(p[0] * 256.0);   /* within +-2^24: clipped */
+    w->y = (int32_t)fp_rint(p[1] * 256.0);
+    w->z = p[2] < 0.0 ? 0.0 : (p[2] > 1.0 ? 1.0 : p[2]);
     w->invw = iw;
     w->v = v;
 }
@@ -437,11 +445,7 @@ void fp_geom_triangle(fp_context *ctx, const fp_vertex *a, const fp_vertex *b,
 
 void fp_geom_window_exact(const fp_context *ctx, const fp_vertex *v, double out[3])
 {
-    const float *c = &v->a[FP_VA_CLIP];
-    double iw = 1.0 / (double)c[3];
-    out[0] = ctx->vp_x + ((double)c[0] * iw + 1.0) * 0.5 * ctx->vp_w;
-    out[1] = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
-    out[2] = ctx->depth_near + ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
+    window_d(ctx, &v->a[FP_VA_CLIP], out);
 }
 
 /* The window transform, for the point and line stage (lines.c). */
@@ -457,7 +461,6 @@ void fp_raster_position(fp_context *ctx, const float obj[4], const float normal[
     fp_vertex v;
     const float *c = &v.a[FP_VA_CLIP];
     float eye[4];
-    double iw;
     OUTSIDE_BEGIN(ctx, "fp_raster_position");
     if (!obj || !normal || !color || !out) {
         fp_set_error(ctx, FP_INVALID_VALUE, "fp_raster_position: NULL argument");
@@ -470,12 +473,8 @@ void fp_raster_position(fp_context *ctx, const float obj[4], const float normal[
     if (v.bad || v.clipmask) return;
     if (ctx->derived.lighting) light_face(ctx, 0, &v);
     else memcpy(&v.a[FP_VA_LIT0], &v.a[FP_VA_COLOR], 4 * sizeof(float));
-    iw = 1.0 / (double)c[3];
     out->valid = 1;
-    out->window[0] = ctx->vp_x + ((double)c[0] * iw + 1.0) * 0.5 * ctx->vp_w;
-    out->window[1] = ctx->vp_y + ((double)c[1] * iw + 1.0) * 0.5 * ctx->vp_h;
-    out->window[2] = ctx->depth_near +
-                     ((double)c[2] * iw + 1.0) * 0.5 * (ctx->depth_far - ctx->depth_near);
+    window_d(ctx, c, out->window);
     out->window[3] = c[3];
     /* of the eye coordinates as transformed, not divided by their w (Mesa) */
     xform4(ctx->modelview[ctx->mv_top], obj, eye);

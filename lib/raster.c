@@ -443,9 +443,8 @@ static void emit_setup(void *arg, const fp_wvert *a, const fp_wvert *b, const fp
 }
 
 /* Late set-up, chunk k: set-up's own first steps (setup.c) decide whether
- * a triangle is drawn at all (fp_setup_face: zero area, culling, counted
- * here, once) and give its box (fp_setup_box, clamped to
- * fp_setup_clip_box).  A triangle whose box lies in one tile is stored as
+ * a triangle is drawn at all and give its box (fp_setup_bin: zero area and
+ * culling counted here, once; the box clamped to fp_setup_clip_box).  A triangle whose box lies in one tile is stored as
  * emitted and binned: set-up runs in the tile phase, on the thread that
  * draws it, into a triangle that stays in that thread's cache (most
  * triangles of a fine mesh; a set-up triangle is about 1 KB that would

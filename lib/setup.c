@@ -163,11 +163,6 @@ static inline int box_of(const int32_t vx[3], const int32_t vy[3], int cx0, int 
     return box[0] <= box[2] && box[1] <= box[3];
 }
 
-int fp_setup_box(const int32_t vx[3], const int32_t vy[3], const int clip[4], int box[4])
-{
-    return box_of(vx, vy, clip[0], clip[1], clip[2], clip[3], box);
-}
-
 int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
                    int cx0, int cy0, int cx1, int cy1)
 {
@@ -246,6 +241,19 @@ int fp_setup_face(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     return face(ctx, a, b, c, ccw, front, fs);
 }
 
+/* face, and w the vertices counter-clockwise. */
+static inline int face_ordered(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
+                               const fp_wvert *c, const fp_wvert *w[3], int *front,
+                               fp_frame_stats *fs)
+{
+    int ccw;
+    if (!face(ctx, a, b, c, &ccw, front, fs)) return 0;
+    w[0] = a;
+    w[1] = ccw ? b : c;
+    w[2] = ccw ? c : b;
+    return 1;
+}
+
 void fp_setup_clip_box(const fp_context *ctx, int box[4])
 {
     clip_box(ctx, box);
@@ -255,12 +263,8 @@ int fp_setup_bin(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                  const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
                  int box[4], fp_frame_stats *fs)
 {
-    int ccw;
     int32_t vx[3], vy[3];
-    if (!face(ctx, a, b, c, &ccw, front, fs)) return FP_SETUP_REJECT;
-    w[0] = a;
-    w[1] = ccw ? b : c;
-    w[2] = ccw ? c : b;
+    if (!face_ordered(ctx, a, b, c, w, front, fs)) return FP_SETUP_REJECT;
     vx[0] = a->x; vx[1] = b->x; vx[2] = c->x;
     vy[0] = a->y; vy[1] = b->y; vy[2] = c->y;
     return box_of(vx, vy, clip[0], clip[1], clip[2], clip[3], box) ? FP_SETUP_DRAW
@@ -307,12 +311,8 @@ int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
                       const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
                       int *front, fp_frame_stats *fs)
 {
-    int ccw, clip[4];
-
-    if (!face(ctx, a, b, c, &ccw, front, fs)) return FP_SETUP_REJECT;
-    w[0] = a;
-    w[1] = ccw ? b : c;
-    w[2] = ccw ? c : b;
+    int clip[4];
+    if (!face_ordered(ctx, a, b, c, w, front, fs)) return FP_SETUP_REJECT;
     clip_box(ctx, clip);
     return setup_ccw(ctx, t, w, clip);
 }

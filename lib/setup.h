@@ -26,16 +26,16 @@ enum { FP_SETUP_REJECT = 0, FP_SETUP_EMPTY = 1, FP_SETUP_DRAW = 2 };
  *   inclusive bounds box[0..3] = x0, y0, x1, y1 (the viewport within the
  *   buffer, and the scissor box when enabled);
  * fp_setup_face: 0 for a triangle of zero area or a culled one (counted
- *   in fs), else 1 with *ccw its orientation and *front its face;
- * fp_setup_box: the box of pixel centres inside the vertices' extent
- *   (1/256 pixel), clamped to clip; 0 when it holds no pixel centre. */
+ *   in fs), else 1 with *ccw its orientation and *front its face
+ *   (feedback.c);
+ * fp_setup_bin: that test and the box: FP_SETUP_REJECT (counted in fs),
+ *   FP_SETUP_EMPTY (no pixel centre in the box), or FP_SETUP_DRAW with w
+ *   the vertices counter-clockwise, *front the face and box the box of
+ *   pixel centres inside the vertices' extent (1/256 pixel), clamped to
+ *   clip. */
 void fp_setup_clip_box(const struct fp_context *ctx, int box[4]);
 int fp_setup_face(const struct fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                   const fp_wvert *c, int *ccw, int *front, fp_frame_stats *fs);
-int fp_setup_box(const int32_t vx[3], const int32_t vy[3], const int clip[4], int box[4]);
-/* Both in one call: FP_SETUP_REJECT (counted in fs), FP_SETUP_EMPTY, or
- * FP_SETUP_DRAW with w the vertices counter-clockwise, *front the face
- * and box as fp_setup_box's. */
 int fp_setup_bin(const struct fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                  const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
                  int box[4], fp_frame_stats *fs);
