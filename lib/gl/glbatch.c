@@ -119,6 +119,7 @@ static void reset(fpgl_batch *b)
     settle(b);
     b->nv = b->nres = b->ni = b->pair_start = 0;
     b->nsoa = 0;
+    b->soa_failed = 0;   /* the next batch tries to allocate again */
     b->hits = 0;
     b->dedupe = 1;
     if (b->hash && b->hused) memset(b->hash, 0, ((size_t)b->hmask + 1) * sizeof *b->hash);

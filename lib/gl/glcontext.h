@@ -79,7 +79,7 @@ typedef struct fpgl_batch {
     uint32_t *hash;              /* open addressing: vertex + 1, 0 empty */
     int hmask, hshift, hused;    /* size - 1, 64 - log2(size), entries */
     int dedupe, hits;            /* repeats looked up / found */
-    int soa_failed;              /* no memory for soa */
+    int soa_failed;              /* no memory for soa (this batch) */
     char pad1[64];
 } fpgl_batch;
 
