@@ -33,14 +33,11 @@
 #define BW 72
 #define BH 48
 
-static uint64_t rng = 0x2545f4914f6cdd1dull;
-static uint64_t rnd(void)
-{
-    rng ^= rng << 13; rng ^= rng >> 7; rng ^= rng << 17;
-    return rng;
-}
-static double unif(double a, double b) { return a + (b - a) * (double)(rnd() >> 11) / 9007199254740992.0; }
-static int pick(int n) { return (int)(rnd() % (uint64_t)n); }
+/* fptest.h's generator under this file's short names */
+static fpt_rng rng = { 0x2545f4914f6cdd1dull };
+static uint64_t rnd(void) { return fpt_next(&rng); }
+static double unif(double a, double b) { return a + (b - a) * fpt_uniform(&rng); }
+static int pick(int n) { return (int)(fpt_next(&rng) % (uint64_t)n); }
 static fp_reg fix(double v, int frac) { return (fp_reg)(int64_t)(v * ldexp(1.0, frac)); }
 
 /* A plane of frac fractional bits: value v at the origin, gradients. */
