@@ -204,6 +204,21 @@ typedef struct clear_job {
     uint8_t s, smask;       /* stencil clear value and writemask */
 } clear_job;
 
+/* n copies of the 4 bytes at v from dst on: memset when the bytes are
+ * equal (black, white, depth 0 or 1), else the first 64 bytes stored and
+ * then doubled with memcpy, so that the C library's block copy does the
+ * rest (the same bytes as n 4-byte stores). */
+static void fill4(void *dst, const uint8_t v[4], size_t n)
+{
+    uint8_t *p = (uint8_t *)dst;
+    size_t done, total = 4 * n, i;
+    if (n == 0) return;
+    if (v[0] == v[1] && v[1] == v[2] && v[2] == v[3]) { memset(p, v[0], total); return; }
+    for (i = 0; i < n && i < 16; i++) memcpy(p + 4 * i, v, 4);
+    for (done = 4 * i; done < total; done *= 2)
+        memcpy(p + done, p, done < total - done ? done : total - done);
+}
+
 /* Worker k of n clears the k-th contiguous band of rows. */
 static void clear_rows(void *arg, int k, int n)
 {
@@ -212,18 +227,15 @@ static void clear_rows(void *arg, int k, int n)
     int y0 = (int)((long)ctx->height * k / n), y1 = (int)((long)ctx->height * (k + 1) / n);
     int x, y, w = ctx->width;
     size_t i, n0 = (size_t)y0 * w, n1 = (size_t)y1 * w;
-    uint32_t d = j->d;   /* locals: the byte stores below could alias j */
-    uint8_t px[4];
+    uint8_t px[4], d[4];
     memcpy(px, j->px, 4);
+    memcpy(d, &j->d, 4);
     if ((j->mask & FP_COLOR_BUFFER_BIT) && !j->partial) {
-        for (y = y0; y < y1; y++) {
-            uint8_t *row = ctx->color + (size_t)y * ctx->stride;
-            for (x = 0; x < w; x++) memcpy(row + 4 * x, px, 4);
-        }
-        if (ctx->pm) {
-            uint8_t *c = ctx->pm->color;
-            for (i = n0; i < n1; i++) memcpy(c + 4 * i, px, 4);
-        }
+        if ((size_t)ctx->stride == 4 * (size_t)w)   /* rows back to back: the band at once */
+            fill4(ctx->color + (size_t)y0 * ctx->stride, px, n1 - n0);
+        else
+            for (y = y0; y < y1; y++) fill4(ctx->color + (size_t)y * ctx->stride, px, (size_t)w);
+        if (ctx->pm) fill4(ctx->pm->color + 4 * n0, px, n1 - n0);
     } else if (j->mask & FP_COLOR_BUFFER_BIT) {   /* the colour mask keeps some channels */
         for (y = y0; y < y1; y++) {
             uint8_t *row = ctx->color + (size_t)y * ctx->stride;
@@ -234,15 +246,12 @@ static void clear_rows(void *arg, int k, int n)
     }
     if ((j->mask & FP_STENCIL_BUFFER_BIT) && ctx->stencil) {
         uint8_t s = j->s, m = j->smask;
-        for (i = n0; i < n1; i++) ctx->stencil[i] = (uint8_t)((ctx->stencil[i] & ~m) | (s & m));
+        if (m == 0xff) memset(ctx->stencil + n0, s, n1 - n0);
+        else for (i = n0; i < n1; i++) ctx->stencil[i] = (uint8_t)((ctx->stencil[i] & ~m) | (s & m));
     }
     if (j->mask & FP_DEPTH_BUFFER_BIT) {
-        uint32_t *z = ctx->depth;
-        for (i = n0; i < n1; i++) z[i] = d;
-        if (ctx->pm) {
-            z = ctx->pm->depth;
-            for (i = n0; i < n1; i++) z[i] = d;
-        }
+        fill4(ctx->depth + n0, d, n1 - n0);
+        if (ctx->pm) fill4(ctx->pm->depth + n0, d, n1 - n0);
     }
 }
 

@@ -877,6 +877,45 @@ int main(void)
         fp_context_destroy(c);
         fp_feedback(NULL, fb_sink, NULL);
     }
+    /* clears fill every pixel of every row and nothing beyond: a caller's
+     * buffer with padded rows (sentinel bytes in the padding), a width
+     * that is no multiple of any block, colours whose four bytes differ
+     * (a pattern) and agree (a byte fill), on 1 and 3 threads (bands of
+     * rows above 65536 pixels) */
+    {
+        enum { CW = 301, CH = 233, CS = 4 * CW + 12 };
+        static uint8_t buf[CS * CH];
+        const float cols[2][4] = { { 0.2f, 0.4f, 0.6f, 0.8f }, { 1, 1, 1, 1 } };
+        const double depths[2] = { 0.25, 1.0 };
+        int th, k, y, bad = 0, badz = 0, badpad = 0;
+        for (th = 1; th <= 3; th += 2)
+            for (k = 0; k < 2; k++) {
+                fp_context *cc;
+                const uint32_t *z;
+                uint8_t want[4];
+                uint32_t wz = (uint32_t)(depths[k] * 4294967295.0);
+                int i;
+                memset(buf, 0xA5, sizeof buf);
+                cc = fp_context_create(buf, CW, CH, CS, NULL);
+                fp_threads(cc, th);
+                fp_clear_color(cc, cols[k][0], cols[k][1], cols[k][2], cols[k][3]);
+                fp_clear_depth(cc, depths[k]);
+                fp_clear(cc, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+                fp_finish(cc);
+                for (i = 0; i < 4; i++) want[i] = (uint8_t)(cols[k][i] * 255.0f + 0.5f);
+                z = fp_depth_buffer(cc);
+                for (y = 0; y < CH; y++) {
+                    for (x = 0; x < CW; x++) {
+                        bad += memcmp(buf + (size_t)y * CS + 4 * (size_t)x, want, 4) != 0;
+                        badz += z[(size_t)y * CW + (size_t)x] != wz;
+                    }
+                    for (i = 4 * CW; i < CS; i++) badpad += buf[(size_t)y * CS + (size_t)i] != 0xA5;
+                }
+                CHECK(fp_get_error(cc) == FP_NO_ERROR);
+                fp_context_destroy(cc);
+            }
+        CHECK(bad == 0 && badz == 0 && badpad == 0);
+    }
     fp_resize(NULL, 8, 8);
     fp_scissor(NULL, 0, 0, 1, 1);
     fp_blend_func(NULL, FP_FACTOR_ONE, FP_FACTOR_ZERO);
