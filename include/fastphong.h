@@ -707,7 +707,11 @@ FP_API const uint32_t *fp_pipeline_depth(fp_context *ctx);
  * for every context created while it is set.                               */
 FP_API void fp_set_fast_paths(fp_context *ctx, int enable);
 /* Threads that rasterize: 1 draws every triangle as it arrives, on the
- * calling thread.  n > 1 queues the triangles of a drawing call, sets them
+ * calling thread, except a large one (its box 16384 pixels or more): that
+ * one and the rest of the drawing call are queued and drawn at its end in
+ * bands of rows, so that overlapping large triangles share the cache
+ * (without a per-triangle statistics callback only: with one, each
+ * triangle is one traversal, as the records promise).  n > 1 queues the triangles of a drawing call, sets them
  * up and bins them into screen tiles in parallel, and rasterizes the tiles
  * on n threads; fp_end and fp_draw_elements return with their pixels drawn
  * (so a caller's own colour buffer is complete after each call, as with one
@@ -716,7 +720,10 @@ FP_API void fp_set_fast_paths(fp_context *ctx, int enable);
  * n = 0 picks the number of online cores; the default is the value of
  * FASTPHONG_THREADS when set, else the number of cores.  n outside
  * 0..FP_MAX_THREADS: FP_INVALID_VALUE.  The cycle model runs on the
- * calling thread (with it enabled, triangles are drawn as they arrive). */
+ * calling thread (with it enabled, triangles are drawn as they arrive).
+ * A triangle drawn in tiles or bands is traversed once per tile: its
+ * pixel counts are the same, its visit counts (visited, rows, moves) are
+ * the sums of the tiles' traversals. */
 #define FP_MAX_THREADS 64
 FP_API void fp_threads(fp_context *ctx, int n);
 FP_API int  fp_get_threads(fp_context *ctx);

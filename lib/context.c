@@ -513,6 +513,7 @@ void fp_set_triangle_stats_callback(fp_context *ctx, fp_triangle_stats_fn fn,
     fp_raster_flush(ctx);   /* records of queued triangles go to the old one */
     ctx->tri_cb = fn;
     ctx->tri_user = user;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* one thread: records of one traversal each */
 }
 
 void fp_set_write_counter(fp_context *ctx, uint32_t *counts)

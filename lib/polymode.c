@@ -110,6 +110,7 @@ void fp_polygon_mode(fp_context *ctx, fp_enum face, fp_enum mode)
     if (face != FP_BACK) ctx->poly_mode[0] = mode;
     if (face != FP_FRONT) ctx->poly_mode[1] = mode;
     ctx->poly_unfilled = ctx->poly_mode[0] != FP_FILL || ctx->poly_mode[1] != FP_FILL;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.raster (validate.c) */
 }
 
 /* The planes a triangle drawn in mode m is clipped against as a polygon:

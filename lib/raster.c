@@ -10,7 +10,20 @@
  * nothing here decides per triangle by state.
  *
  * One thread (or the cycle model on, which runs on the calling thread):
- * every triangle is drawn as it arrives.
+ * every triangle is drawn as it arrives, except (one thread, no cycle
+ * model, no per-triangle callback) a large one, whose box covers
+ * FP_LARGE_AREA pixels or more: it,
+ * and every triangle after it until the next flush, go into the queue of
+ * b. below, and the flush draws them tile by tile on the calling thread.
+ * Large triangles over one another (full-screen layers, a floor under a
+ * wall) are then drawn while a tile's colour and depth are in the cache,
+ * instead of each streaming the whole buffer through memory.  One thread's
+ * tiles are bands of whole rows (FP_BAND_BYTES of colour and depth), so a
+ * row of a triangle stays one span: four flat layers of 2048x2048 (32 MB
+ * of colour and depth) take 6.9-7.0 ms instead of 22-24 drawn as they
+ * come, and 16.5 with 64 x 64 tiles (bench/frame --mode flat-large).
+ * Small triangles, the usual mesh, are not queued: their set-up stays in
+ * the cache as they are drawn.
  *
  * n threads, two ways in, the same two parallel steps after (the calling
  * thread is worker 0 of the pool):
@@ -101,11 +114,15 @@
 #define FP_SPIN 1000    /* pauses (about 60 us) a worker waits awake for the
                            next hand-off before it sleeps */
 #define FP_IBATCH 4096  /* triangles of an indexed call per batch */
-#define FP_TILE  64     /* tile size in pixels */
+#define FP_TILE_LOG2 6  /* tiles of 2^6 = 64 x 64 pixels (n threads) */
+#define FP_TILE  (1 << FP_TILE_LOG2)
+#define FP_BAND_BYTES (512 * 1024)   /* one thread: colour and depth of a band */
 #define FP_MAX_CHUNKS 64 /* chunks of a batch, slices of fp_raster_parallel: 4
                            per thread, at most this (<= FP_MAX_THREADS) */
 #define FP_SERIAL_TRIS 32  /* a flush of fewer triangles sets them up on the
                               calling thread alone */
+#define FP_LARGE_AREA (4 * FP_TILE * FP_TILE)   /* one thread: a triangle whose
+                              box covers this many pixels goes by tiles */
 
 /* ---- statistics ----------------------------------------------------------- */
 
@@ -160,14 +177,28 @@ static void add_setup_counts(fp_frame_stats *d, const fp_frame_stats *s)
 
 /* ---- one triangle now ------------------------------------------------------ */
 
-void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
-                   const fp_wvert *c, const fp_vertex *provoking)
+#if defined(__GNUC__)
+#define FP_RASTER_INLINE inline __attribute__((always_inline))
+#else
+#define FP_RASTER_INLINE inline
+#endif
+
+/* fp_raster_now's body (inlined into both entries); may_queue (fp_raster_one): a large triangle goes
+ * to the queue instead, once set-up has found its box (its set-up is
+ * done again there: a large triangle's pixels cost far more). */
+static FP_RASTER_INLINE void raster_tri(fp_context *ctx, const fp_wvert *a,
+                                        const fp_wvert *b, const fp_wvert *c,
+                                        const fp_vertex *provoking, const int may_queue)
 {
     fp_tri t;
     const fp_wvert *w[3];
     int front, r = fp_setup_triangle(ctx, &t, a, b, c, w, &front, &ctx->stats);
     if (r == FP_SETUP_REJECT) return;
     if (r == FP_SETUP_DRAW) {
+        if (may_queue && (int64_t)(t.x1 - t.x0 + 1) * (t.y1 - t.y0 + 1) >= FP_LARGE_AREA) {
+            fp_raster_queue(ctx, a, b, c, provoking);   /* set-up counted nothing */
+            return;
+        }
         fp_funit_setup(ctx, &t, w, front, provoking, &ctx->stats);
         if (ctx->fb.frag) fp_fragment_setup(ctx, &t, w);   /* fog coordinate */
         if (ctx->pm) {   /* the model's accessor follows the context's state */
@@ -177,6 +208,12 @@ void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
         ctx->derived.traverse(ctx, &t);
     }
     finish_stats(ctx, &t.st);
+}
+
+void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
+                   const fp_wvert *c, const fp_vertex *provoking)
+{
+    raster_tri(ctx, a, b, c, provoking, 0);
 }
 
 /* ---- the queue and the pool ----------------------------------------------- */
@@ -251,6 +288,7 @@ struct fp_raster {
     int nq;
     fp_isrc src;
     int tiles_x, tiles_y, ntiles, width, height;
+    int tws, ths;                   /* tiles of 2^tws x 2^ths pixels */
     fp_batch batch[2];
     int set_up, tiled;              /* JOB_PIPE: the batches to set up and to
                                        draw, -1 for none */
@@ -409,8 +447,8 @@ static void setup_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *
     o->slot[o->n] = -1;
     if (s == FP_SETUP_DRAW) {
         fp_funit_setup(ctx, t, wv, front, prov, &o->fs);
-        tx0 = t->x0 / FP_TILE; tx1 = t->x1 / FP_TILE;
-        ty0 = t->y0 / FP_TILE; ty1 = t->y1 / FP_TILE;
+        tx0 = t->x0 >> r->tws; tx1 = t->x1 >> r->tws;
+        ty0 = t->y0 >> r->ths; ty1 = t->y1 >> r->ths;
         multi = tx0 != tx1 || ty0 != ty1;
         if (multi) o->slot[o->n] = o->nmulti++;
         for (ty = ty0; ty <= ty1; ty++)
@@ -474,15 +512,15 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
     v[0] = a->v; v[1] = b->v; v[2] = c->v; v[3] = prov;
     for (i = 0; i < 4; i++)
         if ((uintptr_t)v[i] < vlo || (uintptr_t)v[i] >= vhi) inside = 0;
-    if (!inside || x0 / FP_TILE != x1 / FP_TILE || y0 / FP_TILE != y1 / FP_TILE) {
+    if (!inside || x0 >> r->tws != x1 >> r->tws || y0 >> r->ths != y1 >> r->ths) {
         fp_tri *t;
         if (o->nt == o->cap && wout_grow(o) != 0) { o->oom = 1; return; }
         t = &o->tri[o->nt];
         if (fp_setup_triangle_ccw(ctx, t, w, src->clip) != FP_SETUP_DRAW)
             return;   /* not reached: the box holds a centre */
         fp_funit_setup(ctx, t, w, front, prov, &o->fs);
-        for (ty = y0 / FP_TILE; ty <= y1 / FP_TILE; ty++)
-            for (tx = x0 / FP_TILE; tx <= x1 / FP_TILE; tx++)
+        for (ty = y0 >> r->ths; ty <= y1 >> r->ths; ty++)
+            for (tx = x0 >> r->tws; tx <= x1 >> r->tws; tx++)
                 if (bin_push(&bins[ty * r->tiles_x + tx], (uint32_t)o->nt | BIN_SET) != 0)
                     o->oom = 1;
         o->nt++;
@@ -499,7 +537,7 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
     e->w[0] = *w[0]; e->w[1] = *w[1]; e->w[2] = *w[2];   /* counter-clockwise */
     e->prov = prov;
     e->front = front;
-    if (bin_push(&bins[(y0 / FP_TILE) * r->tiles_x + x0 / FP_TILE], (uint32_t)o->nb) != 0)
+    if (bin_push(&bins[(y0 >> r->ths) * r->tiles_x + (x0 >> r->tws)], (uint32_t)o->nb) != 0)
         o->oom = 1;
     o->nb++;
 }
@@ -601,8 +639,8 @@ static void draw_tile(struct fp_raster *r, fp_batch *bt, int k, int tile, fp_tri
     fp_context *ctx = r->ctx;
     fp_triangle_stats *tot = &bt->sum[k].tot;
     fp_triangle_stats *row = worker_row(r, k);
-    int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
-    int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
+    int x0 = (tile % r->tiles_x) << r->tws, y0 = (tile / r->tiles_x) << r->ths;
+    int x1 = x0 + (1 << r->tws) - 1, y1 = y0 + (1 << r->ths) - 1, src, j;
     for (src = 0; src < r->nchunks; src++) {
         const fp_bin *b = &bt->bins[(size_t)src * r->ntiles + tile];
         const fp_wout *o = &bt->out[src];
@@ -630,8 +668,8 @@ static void draw_tile_late(struct fp_raster *r, fp_batch *bt, int k, int tile, f
 {
     fp_context *ctx = r->ctx;
     fp_triangle_stats *tot = &bt->sum[k].tot;
-    int x0 = (tile % r->tiles_x) * FP_TILE, y0 = (tile / r->tiles_x) * FP_TILE;
-    int x1 = x0 + FP_TILE - 1, y1 = y0 + FP_TILE - 1, src, j;
+    int x0 = (tile % r->tiles_x) << r->tws, y0 = (tile / r->tiles_x) << r->ths;
+    int x1 = x0 + (1 << r->tws) - 1, y1 = y0 + (1 << r->ths) - 1, src, j;
     for (src = 0; src < r->nchunks; src++) {
         const fp_bin *b = &bt->bins[(size_t)src * r->ntiles + tile];
         const fp_wout *o = &bt->out[src];
@@ -751,7 +789,7 @@ static void run_jobs(struct fp_raster *r, int job, int serial)
     r->job = job;
     r->next_chunk = r->next_tile = r->next_slice = 0;
 #ifdef FP_HAVE_THREADS
-    if (r->started && !serial) {
+    if (r->started && !serial && r->nthreads > 1) {
         unsigned st;
 #ifdef FP_ATOMICS
         int i;
@@ -827,8 +865,20 @@ static struct fp_raster *raster_create(fp_context *ctx)
     r->ctx = ctx;
     r->width = ctx->width;
     r->height = ctx->height;
-    r->tiles_x = (ctx->width + FP_TILE - 1) / FP_TILE;
-    r->tiles_y = (ctx->height + FP_TILE - 1) / FP_TILE;
+    if (n == 1) {
+        /* one thread: bands of whole rows (the width rounded up to a power
+         * of two) of 2^ths rows, ths the largest with a band's colour and
+         * depth within FP_BAND_BYTES (a level-2 cache), 8..64 rows: a
+         * row of a triangle stays one span */
+        r->tws = 0;
+        while ((1 << r->tws) < ctx->width) r->tws++;
+        r->ths = 6;
+        while (r->ths > 3 && ((size_t)8 * ctx->width << r->ths) > FP_BAND_BYTES) r->ths--;
+    } else {
+        r->tws = r->ths = FP_TILE_LOG2;
+    }
+    r->tiles_x = (int)(((long)ctx->width + (1L << r->tws) - 1) >> r->tws);
+    r->tiles_y = (int)(((long)ctx->height + (1L << r->ths) - 1) >> r->ths);
     r->ntiles = r->tiles_x * r->tiles_y;
     r->q = (fp_qtri *)malloc(FP_BATCH * sizeof *r->q);
     r->batch[0].bins = (fp_bin *)calloc((size_t)r->nchunks * r->ntiles, sizeof(fp_bin));
@@ -922,6 +972,20 @@ void fp_raster_queue(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
     q->v[0] = *a->v; q->v[1] = *b->v; q->v[2] = *c->v; q->v[3] = *provoking;
     for (k = 0; k < 3; k++) q->w[k].v = &q->v[k];
     if (r->nq == FP_BATCH) fp_raster_flush(ctx);
+}
+
+/* One thread: fp_raster_now, or the queue for a large triangle (its box,
+ * clipped as set-up makes it, of FP_LARGE_AREA pixels or more) and for
+ * any triangle after one, until the flush; submission order is kept,
+ * since nothing is drawn now while the queue holds triangles.  Validate
+ * picks fp_raster_now instead when polygon modes draw lines or points
+ * (they are not queued) or a per-triangle statistics callback wants
+ * records of one traversal each, as with the cycle model. */
+void fp_raster_one(fp_context *ctx, const fp_wvert *a, const fp_wvert *b, const fp_wvert *c,
+                   const fp_vertex *provoking)
+{
+    if (ctx->raster && ctx->raster->nq) fp_raster_queue(ctx, a, b, c, provoking);
+    else raster_tri(ctx, a, b, c, provoking, 1);
 }
 
 static void add_geom_counts(fp_frame_stats *d, const fp_frame_stats *s)

@@ -21,6 +21,12 @@ typedef void (*fp_raster_fn)(struct fp_context *ctx, const struct fp_wvert *a,
 void fp_raster_now(struct fp_context *ctx, const struct fp_wvert *a,
                    const struct fp_wvert *b, const struct fp_wvert *c,
                    const struct fp_vertex *provoking);
+/* One thread: draws the triangle now (fp_raster_now), or queues it
+ * (fp_raster_queue) when it is large or the queue already holds one, so
+ * that large triangles are drawn tile by tile at the flush (raster.c). */
+void fp_raster_one(struct fp_context *ctx, const struct fp_wvert *a,
+                   const struct fp_wvert *b, const struct fp_wvert *c,
+                   const struct fp_vertex *provoking);
 /* The triangle to fp_feedback's sink, culled as set-up would (feedback.c). */
 void fp_raster_feedback(struct fp_context *ctx, const struct fp_wvert *a,
                         const struct fp_wvert *b, const struct fp_wvert *c,

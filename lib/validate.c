@@ -154,11 +154,16 @@ void fp_validate(fp_context *ctx)
         d->traverse = ctx->traversal == FP_TRAVERSAL_BBOX ? fp_traverse_bbox
                     : ctx->traversal == FP_TRAVERSAL_PINEDA ? fp_traverse_pineda
                     : fp_traverse_cwh;
-        /* threads rasterize binned tiles; the cycle model follows one
-         * traversal on the calling thread; per-fragment operations
-         * (fragment.c) draw serially */
+        /* threads rasterize binned tiles; one thread draws each triangle
+         * as it comes, large ones in bands (raster.c), unless polygon
+         * modes draw lines or points or per-triangle records are wanted
+         * (one traversal each); the cycle model
+         * follows one traversal on the calling thread; per-fragment
+         * operations (fragment.c) draw serially */
         d->raster = ctx->feedback_fn ? fp_raster_feedback
                   : ctx->nthreads > 1 && !ctx->pm && !ctx->fb.frag ? fp_raster_queue
+                  : !ctx->pm && !ctx->fb.frag && !ctx->poly_unfilled && !ctx->tri_cb
+                  ? fp_raster_one
                   : fp_raster_now;
     }
 }

@@ -26,6 +26,11 @@
  * (several batches, many chunks), under LESS (the first drawn keeps a
  * pixel) and without a depth test (the last), in one call and in three
  * (fp_draw_elements, fp_begin/fp_end, fp_draw_elements).
+ * One thread, large triangles (queued and drawn in bands of rows) among
+ * small ones, with state and polygon-mode changes between calls, at
+ * three widths: the same images and frame statistics as drawn one
+ * traversal each (with a per-triangle callback), and more visits (the
+ * bands ran).
  * Small flushes (fp_finish after every 1, 5, 31 or 33 triangles of
  * fp_begin/fp_end, the first three set up and drawn on the calling thread
  * alone): the same images, statistics and records at 2, 3 and 8 threads.
@@ -534,6 +539,81 @@ static void order_cases(void)
     free(col);
 }
 
+/* ---- one thread, large triangles in bands ---- */
+
+/* Large triangles over one another (a box of 16384 pixels or more: one
+ * thread queues them and draws the call in bands of rows), small ones
+ * between them, a depth-function change and a polygon mode of lines
+ * between calls, Gouraud and flat, under LESS; drawn with a per-triangle
+ * callback (each triangle one traversal, as it comes) and without. */
+static void large_render(int with_log, int w, int h, image *out)
+{
+    fp_context *ctx = fp_context_create(NULL, w, h, 0, NULL);
+    unsigned seed = 7;
+    int l, i, k;
+    memset(out, 0, sizeof *out);
+    fp_threads(ctx, 1);
+    if (with_log) fp_set_triangle_stats_callback(ctx, on_tri, &out->log);
+    fp_enable(ctx, FP_DEPTH_TEST);
+    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    for (l = 0; l < 4; l++) {
+        fp_shade_model(ctx, l & 1 ? FP_FLAT : FP_SMOOTH);
+        fp_depth_func(ctx, l == 2 ? FP_LEQUAL : FP_LESS);
+        fp_polygon_mode(ctx, FP_FRONT_AND_BACK, l == 3 ? FP_LINE : FP_FILL);
+        fp_begin(ctx, FP_TRIANGLES);
+        /* a tall sliver leaning across the image (its top vertex's column
+         * lies outside its lower rows) and a layer over most of it */
+        fp_color3f(ctx, 1, 0.2f * (float)l, 0); fp_vertex3f(ctx, -0.95f, 0.95f, 0.1f * (float)l - 0.5f);
+        fp_color3f(ctx, 0, 1, 0.3f); fp_vertex3f(ctx, 0.9f, -0.95f, 0.2f);
+        fp_color3f(ctx, 0, 0, 1); fp_vertex3f(ctx, 0.6f, -0.95f, -0.3f);
+        for (i = 0; i < 40; i++) {   /* small ones between the large */
+            float cx = (float)(ix_rand(&seed) % 1000) / 500.0f - 1.0f;
+            float cy = (float)(ix_rand(&seed) % 1000) / 500.0f - 1.0f;
+            for (k = 0; k < 3; k++) {
+                fp_color3f(ctx, (float)k / 2.0f, 0.5f, (float)(i % 5) / 4.0f);
+                fp_vertex3f(ctx, cx + 0.05f * (float)(k == 1), cy + 0.05f * (float)(k == 2),
+                            (float)(ix_rand(&seed) % 1000) / 1000.0f - 0.5f);
+            }
+        }
+        fp_color3f(ctx, 0.5f, 0.5f, 0.5f);
+        fp_vertex3f(ctx, -0.9f, -0.9f, 0.3f - 0.2f * (float)l);
+        fp_vertex3f(ctx, 0.9f, -0.8f, 0.3f - 0.2f * (float)l);
+        fp_color3f(ctx, 0.9f, 0.1f, 0.4f);
+        fp_vertex3f(ctx, 0.1f, 0.9f, -0.2f * (float)l);
+        fp_end(ctx);
+    }
+    out->color = (unsigned char *)malloc((size_t)w * h * 4);
+    out->depth = (uint32_t *)malloc((size_t)w * h * 4);
+    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
+    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
+    fp_get_stats(ctx, &out->st);
+    FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "large_render: %s", fp_get_error_message(ctx));
+    fp_context_destroy(ctx);
+}
+
+static void large_cases(void)
+{
+    static const int sizes[3][2] = { { 300, 200 }, { 1000, 130 }, { 2100, 40 } };
+    int i;
+    for (i = 0; i < 3; i++) {
+        const int w = sizes[i][0], h = sizes[i][1];
+        image now, bands;
+        char what[96];
+        snprintf(what, sizeof what, "one thread, large triangles in bands, %dx%d", w, h);
+        large_render(1, w, h, &now);
+        large_render(0, w, h, &bands);
+        compare_frame(what, &now, &bands, w, h);
+        /* the bands did run: the sliver's lower bands start in its top
+         * vertex's column, outside it, and walk to it */
+        FPT_CHECK(bands.st.visited > now.st.visited, "%s: visits %llu, one traversal each %llu",
+                  what, (unsigned long long)bands.st.visited, (unsigned long long)now.st.visited);
+        FPT_CHECK(now.st.pixels_written > (uint64_t)w * h / 2, "%s: %llu pixels written", what,
+                  (unsigned long long)now.st.pixels_written);
+        image_free(&now);
+        image_free(&bands);
+    }
+}
+
 static void api_checks(void)
 {
     fp_context *ctx = fp_context_create(NULL, 64, 64, 0, NULL);
@@ -577,6 +657,7 @@ int main(void)
     indexed_cases();
     small_flush_cases();
     order_cases();
+    large_cases();
     for (i = 0; names[i]; i++) {
         fp_scene sc;
         if (fp_scene_builtin(names[i], &sc) != 0) continue;
