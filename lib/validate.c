@@ -155,13 +155,15 @@ void fp_validate(fp_context *ctx)
                     : ctx->traversal == FP_TRAVERSAL_PINEDA ? fp_traverse_pineda
                     : fp_traverse_cwh;
         /* threads rasterize binned tiles; one thread draws each triangle
-         * as it comes, large ones in bands (raster.c), unless polygon
-         * modes draw lines or points or per-triangle records are wanted
-         * (one traversal each); the cycle model
-         * follows one traversal on the calling thread; per-fragment
-         * operations (fragment.c) draw serially */
+         * as it comes, large ones in bands (raster.c), unless per-triangle
+         * records are wanted (one traversal each); with polygon modes that
+         * draw lines or points every triangle is drawn as it comes, in
+         * order with the lines and points (which are never queued); the
+         * cycle model follows one traversal on the calling thread;
+         * per-fragment operations (fragment.c) draw serially */
         d->raster = ctx->feedback_fn ? fp_raster_feedback
-                  : ctx->nthreads > 1 && !ctx->pm && !ctx->fb.frag ? fp_raster_queue
+                  : ctx->nthreads > 1 && !ctx->pm && !ctx->fb.frag && !ctx->poly_unfilled
+                  ? fp_raster_queue
                   : !ctx->pm && !ctx->fb.frag && !ctx->poly_unfilled && !ctx->tri_cb
                   ? fp_raster_one
                   : fp_raster_now;

@@ -31,6 +31,10 @@
  * three widths: the same images and frame statistics as drawn one
  * traversal each (with a per-triangle callback), and more visits (the
  * bands ran).
+ * Polygon modes: filled front faces among back faces drawn as lines or
+ * as points, overlapping without a depth test, in one call: the same
+ * image on 2 and 3 threads as on one (the lines and points in order with
+ * the filled faces).
  * Small flushes (fp_finish after every 1, 5, 31 or 33 triangles of
  * fp_begin/fp_end, the first three set up and drawn on the calling thread
  * alone): the same images, statistics and records at 2, 3 and 8 threads.
@@ -614,6 +618,64 @@ static void large_cases(void)
     }
 }
 
+/* ---- polygon modes: filled faces among lines and points, in order ---- */
+
+/* Front faces filled, back faces as lines (or points), overlapping without
+ * a depth test, so that the image holds the drawing order: the same
+ * bytes on n threads as on one. */
+static void polymode_render(int threads, fp_enum back, image *out)
+{
+    fp_context *ctx = fp_context_create(NULL, 96, 64, 0, NULL);
+    int i;
+    memset(out, 0, sizeof *out);
+    fp_threads(ctx, threads);
+    fp_polygon_mode(ctx, FP_BACK, back);
+    fp_point_size(ctx, 3);
+    fp_clear(ctx, FP_COLOR_BUFFER_BIT | FP_DEPTH_BUFFER_BIT);
+    fp_begin(ctx, FP_TRIANGLES);
+    for (i = 0; i < 300; i++) {
+        float o = (float)(i % 11) * 0.1f - 0.5f;
+        fp_color3f(ctx, (float)(i & 1), (float)((i >> 1) & 1), (float)(i % 3) / 2.0f);
+        fp_vertex3f(ctx, -0.8f + o, -0.8f, 0);
+        if (i & 1) {   /* counter-clockwise: front, filled */
+            fp_vertex3f(ctx, 0.8f + o, -0.7f, 0);
+            fp_vertex3f(ctx, o, 0.8f, 0);
+        } else {       /* clockwise: back, lines or points */
+            fp_vertex3f(ctx, o, 0.8f, 0);
+            fp_vertex3f(ctx, 0.8f + o, -0.7f, 0);
+        }
+    }
+    fp_end(ctx);
+    out->color = (unsigned char *)malloc((size_t)96 * 64 * 4);
+    out->depth = (uint32_t *)malloc((size_t)96 * 64 * 4);
+    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)96 * 64 * 4);
+    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)96 * 64 * 4);
+    fp_get_stats(ctx, &out->st);
+    FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "polymode_render: %s", fp_get_error_message(ctx));
+    fp_context_destroy(ctx);
+}
+
+static void polymode_cases(void)
+{
+    static const fp_enum backs[2] = { FP_LINE, FP_POINT };
+    int b, n;
+    for (b = 0; b < 2; b++) {
+        image one;
+        polymode_render(1, backs[b], &one);
+        for (n = 2; n <= 3; n++) {
+            image many;
+            char what[80];
+            snprintf(what, sizeof what, "filled fronts, %s backs, %d threads",
+                     b ? "point" : "line", n);
+            polymode_render(n, backs[b], &many);
+            FPT_CHECK(memcmp(one.color, many.color, (size_t)96 * 64 * 4) == 0,
+                      "%s: colour differs", what);
+            image_free(&many);
+        }
+        image_free(&one);
+    }
+}
+
 static void api_checks(void)
 {
     fp_context *ctx = fp_context_create(NULL, 64, 64, 0, NULL);
@@ -658,6 +720,7 @@ int main(void)
     small_flush_cases();
     order_cases();
     large_cases();
+    polymode_cases();
     for (i = 0; names[i]; i++) {
         fp_scene sc;
         if (fp_scene_builtin(names[i], &sc) != 0) continue;
