@@ -229,6 +229,24 @@ static inline VQ vqlanes(int dir)
     q.b = dir > 0 ? _mm256_set_epi64x(7, 6, 5, 4) : _mm256_set_epi64x(0, 1, 2, 3);
     return q;
 }
+/* Depth registers in interleaved lanes: .a holds the pixels of the even
+ * output lanes 0, 2, 4, 6 and .b those of the odd ones (pixel j in lane
+ * j, or W-1-j when dir < 0); vqdepth_il then makes vqdepth's 32-bit
+ * depths in output order with one blend: bits 16..47 of .a are the low
+ * halves of .a >> 16 (its high halves are 0 below 2^48), those of .b
+ * the high halves of .b << 16. */
+static inline VQ vqlanes_il(int dir)
+{
+    VQ q;
+    q.a = dir > 0 ? _mm256_set_epi64x(6, 4, 2, 0) : _mm256_set_epi64x(1, 3, 5, 7);
+    q.b = dir > 0 ? _mm256_set_epi64x(7, 5, 3, 1) : _mm256_set_epi64x(0, 2, 4, 6);
+    return q;
+}
+static inline VI vqdepth_il(VQ q)
+{
+    return _mm256_blend_epi32(_mm256_srli_epi64(q.a, FP_ZFRAC), _mm256_slli_epi64(q.b, 32 - FP_ZFRAC),
+                              0xAA);
+}
 static inline VQ vqtri(int dir)   /* j(j-1)/2 */
 {
     VQ q;

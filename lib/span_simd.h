@@ -610,6 +610,83 @@ static FP_SIMD_INLINE int simd_linear(const fp_fb *fb, fp_tri *t, fp_span *s,
     return 1;
 }
 
+/* The flat kind's vector steps (simd_flat), depth clamped to the
+ * triangle's range or not (clamp: a constant in each instantiation). */
+static FP_SIMD_INLINE uint32_t flat_steps(uint8_t *row, uint32_t *zrow, const fp_tri *t,
+                                          const fp_span *s, VQ z, uint64_t zs, VI col,
+                                          const int clamp, const int dm)
+{
+    const int n = s->n, dir = s->dir, full = n / W, m = n - full * W;
+    const VI zlo = vi1((int32_t)t->zlo), zhi = vi1((int32_t)t->zhi);
+    uint32_t written = 0;
+    int g, lo = dir > 0 ? s->x : s->x - (W - 1);
+    for (g = 0; g < full; g++, lo += dir > 0 ? W : -W) {
+        uint32_t *zp = zrow + lo;
+        const VI zcur = viload((const int32_t *)zp);
+        const VI d = clamp ? vuclamp(vqdepth_il(z), zlo, zhi) : vqdepth_il(z);
+        const VI pass = dm == FP_DM_OFF ? vi1(-1) : vult(d, zcur);
+        const int bits = vmovemask(vasf(pass));
+        if (bits) {
+            simd_store(row + 4 * (ptrdiff_t)lo, zp, col, d, pass, zcur, pass, bits, 0, 0, W, dm);
+            written += (uint32_t)__builtin_popcount((unsigned)bits);
+        }
+        z = vqadd(z, zs);
+    }
+    if (m) {
+        const int klo = dir > 0 ? 0 : W - m;
+        uint32_t *zp = zrow + lo;
+        const VI valid = vivalid(klo, m);
+        const VI zcur = viload_part((const int32_t *)zp, valid, klo, m);
+        const VI d = vuclamp(vqdepth_il(z), zlo, zhi);
+        const VI pass = dm == FP_DM_OFF ? valid : viand(valid, vult(d, zcur));
+        const int bits = vmovemask(vasf(pass));
+        if (bits) {
+            simd_store(row + 4 * (ptrdiff_t)lo, zp, col, d, pass, zcur, valid, bits, 1, klo, m, dm);
+            written += (uint32_t)__builtin_popcount((unsigned)bits);
+        }
+    }
+    return written;
+}
+
+/* The flat kind when depth takes the vector form (as simd_linear's): the
+ * depth test and stores of simd_body with the depth register in a vector
+ * local (in vqlanes_il's interleaved lanes, whose depths vqdepth_il
+ * makes in fewer steps) and the colour one constant vector.  The clamp to [zlo, zhi] is
+ * left out when the span's first and last depths lie inside: the register
+ * is linear along the span, so every pixel's does, and the clamp would
+ * keep each value. */
+static FP_SIMD_INLINE int simd_flat(const fp_fb *fb, fp_tri *t, const fp_span *s,
+                                    const int dm)
+{
+    const int n = s->n;
+    const uint64_t zlast = s->z + s->dz * (uint64_t)(n - 1);
+    uint8_t *row = fb->color + (size_t)s->y * fb->stride;
+    uint32_t *zrow = fb->depth + (size_t)s->y * fb->dstride;
+    uint32_t written, flat;
+    uint64_t zs;
+    VQ z;
+    VI col;
+    if (!((int64_t)s->z >= 0 && (int64_t)s->z < ((int64_t)1 << 48) &&
+          (int64_t)zlast >= 0 && (int64_t)zlast < ((int64_t)1 << 48) &&
+          (int64_t)s->dz > -((int64_t)1 << 47) && (int64_t)s->dz < ((int64_t)1 << 47) &&
+          n < (1 << 15) && t->zlo <= t->zhi))
+        return 0;
+    memcpy(&flat, t->sh.flat_rgba, 4);
+    col = vi1((int32_t)flat);
+    z = vqiota(s->z, s->dz, vqlanes_il(s->dir));   /* vqdepth_il's order */
+    zs = s->dz * (uint64_t)W;
+    {
+        const uint32_t d0 = (uint32_t)(s->z >> FP_ZFRAC), d1 = (uint32_t)(zlast >> FP_ZFRAC);
+        if (d0 >= t->zlo && d0 <= t->zhi && d1 >= t->zlo && d1 <= t->zhi)
+            written = flat_steps(row, zrow, t, s, z, zs, col, 0, dm);
+        else
+            written = flat_steps(row, zrow, t, s, z, zs, col, 1, dm);
+    }
+    t->st.depth_rejected += (uint32_t)n - written;
+    t->st.written += written;
+    return 1;
+}
+
 #if defined(__GNUC__)
 #define FP_SIMD_NOINLINE __attribute__((noinline))
 #else
@@ -736,7 +813,8 @@ static FP_SIMD_INLINE void NAME(gather_span, FP_SIMD_SFX)(const fp_fb *fb, fp_tr
                                                           fp_tri *t,          \
                                                           fp_span *s)         \
     {                                                                         \
-        if (kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm))        \
+        if (kind == FP_SK_FLAT ? !simd_flat(fb, t, s, dm)                     \
+            : kind != FP_SK_LINEAR || !simd_linear(fb, t, s, persp, dm))      \
             simd_body(fb, t, s, kind, persp, dm, nquad);                      \
     }                                                                         \
     static void SPAN_NAME(name)(const fp_fb *fb, fp_tri *t, fp_span *s)       \

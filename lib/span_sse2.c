@@ -215,6 +215,23 @@ static inline VQ vqlanes(int dir)
     q.b = dir > 0 ? _mm_set_epi64x(3, 2) : _mm_set_epi64x(0, 1);
     return q;
 }
+/* Depth registers in interleaved lanes (span_avx2.c): .a the pixels of
+ * output lanes 0 and 2, .b of 1 and 3; vqdepth_il: vqdepth's depths in
+ * output order (.a >> 16 has zero high halves below 2^48; .b << 16 has
+ * bits 16..47 in its high halves, its low halves masked off). */
+static inline VQ vqlanes_il(int dir)
+{
+    VQ q;
+    q.a = dir > 0 ? _mm_set_epi64x(2, 0) : _mm_set_epi64x(1, 3);
+    q.b = dir > 0 ? _mm_set_epi64x(3, 1) : _mm_set_epi64x(0, 2);
+    return q;
+}
+static inline VI vqdepth_il(VQ q)
+{
+    return _mm_or_si128(_mm_srli_epi64(q.a, FP_ZFRAC),
+                        _mm_and_si128(_mm_slli_epi64(q.b, 32 - FP_ZFRAC),
+                                      _mm_set_epi32(-1, 0, -1, 0)));
+}
 static inline VQ vqtri(int dir)
 {
     VQ q;
