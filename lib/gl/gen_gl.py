@@ -196,7 +196,8 @@ def main():
         if e in values:
             h.append('#define %s %s' % (e, values[e]))
     for n in names:
-        h.append(cmds[n].sig('fpgl_' + n) + ';')
+        if n not in gen_attr:   # generated attribute calls: static in gl_entry.c
+            h.append(cmds[n].sig('fpgl_' + n) + ';')
         h.append('FPGL_API ' + cmds[n].sig(n) + ';')
     h.append('#define FPGL_NUM_COMMANDS %d' % len(names))
     h.append('#endif')
@@ -371,7 +372,9 @@ def attr_impls(names, cmds, gen):
             continue
         m = gen[n]
         cmd = cmds[n]
-        out.append('%s' % cmd.sig('fpgl_' + n))
+        # static: inlined into the exported entry (one call, one load of
+        # the current context, for every glVertex and glNormal of a mesh)
+        out.append('static inline %s' % cmd.sig('fpgl_' + n))
         out.append('{')
         if n.startswith('glRect'):
             t, vec = m.group(1), m.group(2)
