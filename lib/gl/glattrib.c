@@ -51,7 +51,7 @@ struct fpgl_client_attrib {
     GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     GLboolean unpack_lsb_first, unpack_swap_bytes;
     GLint pack_row_length, pack_skip_rows, pack_skip_pixels;
-    GLboolean pack_lsb_first;
+    GLboolean pack_lsb_first, pack_swap_bytes;
     fpgl_array va, na, ca, ta, ea, ia;
 };
 
@@ -287,6 +287,7 @@ void fpgl_glPushClientAttrib(GLbitfield mask)
     a->pack_skip_rows = c->pack_skip_rows;
     a->pack_skip_pixels = c->pack_skip_pixels;
     a->pack_lsb_first = c->pack_lsb_first;
+    a->pack_swap_bytes = c->pack_swap_bytes;
     a->va = c->va; a->na = c->na; a->ca = c->ca; a->ta = c->ta; a->ea = c->ea;
     a->ia = c->ia;
 }
@@ -313,6 +314,7 @@ void fpgl_glPopClientAttrib(void)
         c->pack_skip_rows = a->pack_skip_rows;
         c->pack_skip_pixels = a->pack_skip_pixels;
         c->pack_lsb_first = a->pack_lsb_first;
+        c->pack_swap_bytes = a->pack_swap_bytes;
     }
     if (a->mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
         c->va = a->va; c->na = a->na; c->ca = a->ca; c->ta = a->ta; c->ea = a->ea;

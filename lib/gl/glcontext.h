@@ -179,7 +179,7 @@ typedef struct fpgl_ctx {
     GLint unpack_row_length, unpack_skip_rows, unpack_skip_pixels;
     GLboolean unpack_lsb_first, unpack_swap_bytes;
     GLint pack_row_length, pack_skip_rows, pack_skip_pixels;   /* glGetPolygonStipple */
-    GLboolean pack_lsb_first;
+    GLboolean pack_lsb_first, pack_swap_bytes;
     float zoom[2];
     /* pixel transfer (glraster.c): scale and bias of R, G, B, A, depth */
     float px_scale[5], px_bias[5];

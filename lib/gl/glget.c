@@ -125,6 +125,7 @@ static int get_values(fpgl_ctx *c, GLenum p, double *v, int *kind)
     case GL_PACK_SKIP_ROWS: v[0] = c->pack_skip_rows; return 1;
     case GL_PACK_SKIP_PIXELS: v[0] = c->pack_skip_pixels; return 1;
     case GL_PACK_LSB_FIRST: v[0] = c->pack_lsb_first; return 1;
+    case GL_PACK_SWAP_BYTES: v[0] = c->pack_swap_bytes; return 1;
     case GL_LIGHT_MODEL_AMBIENT: *kind = COLOR; for (i = 0; i < 4; i++) v[i] = c->lm_ambient[i]; return 4;
     case GL_LIGHT_MODEL_LOCAL_VIEWER: v[0] = c->lm_local; return 1;
     case GL_LIGHT_MODEL_TWO_SIDE: v[0] = c->lm_two_side; return 1;

@@ -1,27 +1,37 @@
 /*
  * glpixels.c - glReadPixels, glPixelStore, glFlush, glFinish.
  *
- * glPixelStore keeps the alignments and the whole unpack state but the 3D
- * image parameters (glBitmap, glDrawPixels and glPolygonStipple read it,
- * glraster.c, glstipple.c), and the pack row length, skips and LSB first
- * (glGetPolygonStipple); the other pack parameters are accepted with a
- * note when not 0.  glReadPixels applies only GL_PACK_ALIGNMENT.
+ * glPixelStore keeps the alignments and the whole pack and unpack state
+ * but the 3D image parameters (accepted, only 0 applied).  glBitmap,
+ * glDrawPixels and glPolygonStipple read the unpack state (glraster.c,
+ * glstipple.c); glReadPixels and glGetPolygonStipple the pack state.
  *
  * glReadPixels reads the core's buffers through the public API
  * (fp_color_buffer, fp_depth_buffer), so rendering still in flight is
- * finished first.  Formats: GL_RGBA, GL_RGB, GL_BGRA, GL_DEPTH_COMPONENT,
- * GL_STENCIL_INDEX (GL_UNSIGNED_BYTE only; fp_stencil_data); types GL_UNSIGNED_BYTE (colour), GL_FLOAT, GL_UNSIGNED_INT,
- * GL_UNSIGNED_SHORT (colour and depth).  A colour component c of the 8-bit
- * buffer reads as GL's conversion of c/255 (GL 1.1 table 4.7): the float
- * c * (1/255) (Mesa's product, which differs from c/255 in the last bit
- * for some c), c * 257 as an unsigned short, c * 16843009 as an unsigned
- * int (both exact).  Rows are
- * GL_PACK_ALIGNMENT aligned.  With a pixel transfer set (glPixelTransfer:
+ * finished first.  Formats: GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_RED,
+ * GL_GREEN, GL_BLUE, GL_ALPHA, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+ * GL_DEPTH_COMPONENT, GL_STENCIL_INDEX (GL_UNSIGNED_BYTE only;
+ * fp_stencil_data); types GL_UNSIGNED_BYTE (colour), GL_FLOAT,
+ * GL_UNSIGNED_INT, GL_UNSIGNED_SHORT (colour and depth).  A colour
+ * component c of the 8-bit buffer reads as GL's conversion of c/255
+ * (GL 1.1 table 4.7): the float c * (1/255) (Mesa's product, which
+ * differs from c/255 in the last bit for some c), c * 257 as an unsigned
+ * short, c * 16843009 as an unsigned int (both exact).  Luminance is
+ * R + G + B of those floats, clamped to [0,1] (GL 1.1 sec. 4.3.2), then
+ * converted rounding to nearest (even on a tie, as Mesa).  The pack state
+ * applies as GL 1.1 sec. 4.3.2 says: rows of GL_PACK_ROW_LENGTH pixels
+ * (else the width), padded to GL_PACK_ALIGNMENT when a component is
+ * smaller than it, GL_PACK_SKIP_ROWS and GL_PACK_SKIP_PIXELS skipped, the
+ * bytes of each 2- and 4-byte component swapped with GL_PACK_SWAP_BYTES
+ * (GL_PACK_LSB_FIRST concerns bitmaps only).  tests/gl/gl_readpix
+ * compares every format, type and four pack states with Mesa.  With a
+ * pixel transfer set (glPixelTransfer:
  * scale, bias, GL_MAP_COLOR; glraster.c) colours and depths go through it
  * in float, are clamped to [0,1] (not colours read as GL_FLOAT, as Mesa)
  * and converted with rounding.
  */
 #include "glcontext.h"
+#include <math.h>
 #include <string.h>
 
 void fpgl_glPixelStorei(GLenum p, GLint v)
@@ -45,22 +55,18 @@ void fpgl_glPixelStorei(GLenum p, GLint v)
         else if (p == GL_UNPACK_SKIP_ROWS) c->unpack_skip_rows = v;
         else c->unpack_skip_pixels = v;
         return;
-    /* kept for glGetPolygonStipple (glstipple.c); glReadPixels applies
-     * only the alignment */
+    /* glReadPixels (below) and glGetPolygonStipple (glstipple.c) */
     case GL_PACK_LSB_FIRST: c->pack_lsb_first = v != 0; return;
+    case GL_PACK_SWAP_BYTES: c->pack_swap_bytes = v != 0; return;
     case GL_PACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS: case GL_PACK_SKIP_PIXELS:
         if (v < 0) { fpgl_error(GL_INVALID_VALUE, "glPixelStorei: negative value"); return; }
         if (p == GL_PACK_ROW_LENGTH) c->pack_row_length = v;
         else if (p == GL_PACK_SKIP_ROWS) c->pack_skip_rows = v;
         else c->pack_skip_pixels = v;
-        if (v != 0)
-            fpgl_note_once(fpgl_enum_str(p), "glPixelStorei(%s): glReadPixels applies only 0",
-                           fpgl_enum_str(p));
         return;
-    case GL_PACK_SWAP_BYTES:
     case GL_PACK_IMAGE_HEIGHT: case GL_UNPACK_IMAGE_HEIGHT:
     case GL_PACK_SKIP_IMAGES: case GL_UNPACK_SKIP_IMAGES:
-        if (v < 0 && p != GL_PACK_SWAP_BYTES && p != GL_PACK_LSB_FIRST) {
+        if (v < 0) {
             fpgl_error(GL_INVALID_VALUE, "glPixelStorei: negative value");
             return;
         }
@@ -76,25 +82,85 @@ void fpgl_glPixelStoref(GLenum p, GLfloat v)
     fpgl_glPixelStorei(p, (GLint)(v + (v >= 0 ? 0.5f : -0.5f)));
 }
 
+/* One component of a packed pixel: a colour byte c (exact: c/255 in the
+ * type, GL 1.1 table 4.7), or a float v in [0,1] (luminance, or a value
+ * through the pixel transfer) rounded to nearest; floats as they are.
+ * Bytes swapped within the component when GL_PACK_SWAP_BYTES is on. */
+static void put_comp(uint8_t *d, GLenum type, int exact, uint8_t cb, float v, int swap)
+{
+    uint8_t t[4];
+    size_t n;
+    if (type == GL_UNSIGNED_BYTE) {
+        *d = exact ? cb : (uint8_t)lrintf(v * 255.0f);
+        return;
+    }
+    if (type == GL_FLOAT) {
+        float f = exact ? cb * (1.0f / 255.0f) : v;
+        memcpy(t, &f, 4);
+        n = 4;
+    } else if (type == GL_UNSIGNED_INT) {
+        uint32_t u = exact ? cb * 16843009u : (uint32_t)llrint((double)v * 4294967295.0);
+        memcpy(t, &u, 4);
+        n = 4;
+    } else {
+        uint16_t u = exact ? (uint16_t)(cb * 257u) : (uint16_t)lrintf(v * 65535.0f);
+        memcpy(t, &u, 2);
+        n = 2;
+    }
+    if (swap) {
+        size_t k;
+        for (k = 0; k < n; k++) d[k] = t[n - 1 - k];
+    } else {
+        memcpy(d, t, n);
+    }
+}
+
+static float clamp01f(float v)
+{
+    return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
+}
+
+/* The components of a colour format, in order: 0..3 R G B A, 4 luminance;
+ * the count, or 0 for a format that is not a colour one. */
+static int colour_comps(GLenum format, int comp[4])
+{
+    switch (format) {
+    case GL_RGBA: comp[0] = 0; comp[1] = 1; comp[2] = 2; comp[3] = 3; return 4;
+    case GL_BGRA: comp[0] = 2; comp[1] = 1; comp[2] = 0; comp[3] = 3; return 4;
+    case GL_RGB: comp[0] = 0; comp[1] = 1; comp[2] = 2; return 3;
+    case GL_BGR: comp[0] = 2; comp[1] = 1; comp[2] = 0; return 3;
+    case GL_RED: comp[0] = 0; return 1;
+    case GL_GREEN: comp[0] = 1; return 1;
+    case GL_BLUE: comp[0] = 2; return 1;
+    case GL_ALPHA: comp[0] = 3; return 1;
+    case GL_LUMINANCE: comp[0] = 4; return 1;
+    case GL_LUMINANCE_ALPHA: comp[0] = 4; comp[1] = 3; return 2;
+    default: return 0;
+    }
+}
+
 void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type,
                        void *pixels)
 {
     fpgl_ctx *c = fpgl_cur;
-    int bw, bh, stride, i, j;
-    size_t bpp, row;
+    int bw, bh, stride, i, j, ncomp, comp[4] = { 0, 0, 0, 0 };
+    size_t cs, bpp, row, len;
+    uint8_t *base;
     const uint8_t *col;
     const uint32_t *dep;
     const uint8_t *sten = NULL;
-    int xfer;
+    int xfer, swap;
     if (!c || !c->fp) return;
     if (w < 0 || h < 0) { fpgl_error(GL_INVALID_VALUE, "glReadPixels: negative size"); return; }
+    ncomp = colour_comps(format, comp);
     if (format == GL_DEPTH_COMPONENT) {
         if (type != GL_FLOAT && type != GL_UNSIGNED_INT && type != GL_UNSIGNED_SHORT) {
             fpgl_error(GL_INVALID_ENUM, "glReadPixels: depth type %s not supported", fpgl_enum_str(type));
             return;
         }
         if (c->depth_bits == 0) { fpgl_error(GL_INVALID_OPERATION, "glReadPixels: no depth buffer"); return; }
-        bpp = type == GL_UNSIGNED_SHORT ? 2 : 4;
+        cs = type == GL_UNSIGNED_SHORT ? 2 : 4;
+        ncomp = 1;
     } else if (format == GL_STENCIL_INDEX) {
         if (type != GL_UNSIGNED_BYTE) {
             fpgl_error(GL_INVALID_ENUM, "glReadPixels: stencil type %s not supported", fpgl_enum_str(type));
@@ -102,10 +168,11 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
         }
         sten = fp_stencil_data(c->fp);
         if (!sten) { fpgl_error(GL_INVALID_OPERATION, "glReadPixels: no stencil buffer"); return; }
-        bpp = 1;
-    } else if (format == GL_RGBA || format == GL_BGRA || format == GL_RGB) {
-        size_t cs = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2
-                  : (type == GL_FLOAT || type == GL_UNSIGNED_INT) ? 4 : 0;
+        cs = 1;
+        ncomp = 1;
+    } else if (ncomp) {
+        cs = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2
+           : (type == GL_FLOAT || type == GL_UNSIGNED_INT) ? 4 : 0;
         if (!cs) {
             fpgl_error(GL_INVALID_ENUM, "glReadPixels: colour type %s not supported", fpgl_enum_str(type));
             return;
@@ -114,67 +181,95 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
             fpgl_error(GL_INVALID_OPERATION, "glReadPixels: the read buffer is GL_NONE");
             return;
         }
-        bpp = (format == GL_RGB ? 3 : 4) * cs;
     } else {
         fpgl_error(GL_INVALID_ENUM, "glReadPixels: format %s not supported", fpgl_enum_str(format));
         return;
     }
     if (!pixels || w == 0 || h == 0) return;
     xfer = !sten && fpgl_transfer_on(c, format == GL_DEPTH_COMPONENT);
-    row = (size_t)w * bpp;
-    row = (row + (size_t)c->pack_alignment - 1) / (size_t)c->pack_alignment * (size_t)c->pack_alignment;
+    swap = c->pack_swap_bytes && cs > 1;
+    /* GL 1.1 sec. 4.3.2 with 3.6.3's unpacking in reverse: rows of
+     * GL_PACK_ROW_LENGTH pixels (else w), padded to GL_PACK_ALIGNMENT when
+     * a component is smaller than it; GL_PACK_SKIP_ROWS rows and
+     * GL_PACK_SKIP_PIXELS pixels skipped first */
+    bpp = (size_t)ncomp * cs;
+    len = (size_t)(c->pack_row_length > 0 ? c->pack_row_length : w) * bpp;
+    row = cs >= (size_t)c->pack_alignment
+        ? len : (len + (size_t)c->pack_alignment - 1) / (size_t)c->pack_alignment * (size_t)c->pack_alignment;
+    base = (uint8_t *)pixels + (size_t)c->pack_skip_rows * row + (size_t)c->pack_skip_pixels * bpp;
     col = fp_color_buffer(c->fp, &bw, &bh, &stride);
     dep = fp_depth_buffer(c->fp);
     for (j = 0; j < h; j++) {
-        uint8_t *d = (uint8_t *)pixels + (size_t)j * row;
+        uint8_t *d = base + (size_t)j * row;
         int yy = y + j;
         for (i = 0; i < w; i++, d += bpp) {
-            int xx = x + i;
+            int xx = x + i, k;
             if (xx < 0 || yy < 0 || xx >= bw || yy >= bh) continue;   /* GL: undefined */
             if (sten) {
                 *d = sten[(size_t)yy * (size_t)bw + (size_t)xx];
             } else if (format == GL_DEPTH_COMPONENT) {
                 uint32_t z = dep[(size_t)yy * (size_t)bw + (size_t)xx];
+                float f;
                 if (xfer) {   /* scale and bias, clamped, then the type */
-                    float f = fpgl_transfer_depth(c, (float)(z / 4294967295.0));
-                    f = f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;
-                    if (type == GL_FLOAT) memcpy(d, &f, 4);
-                    else if (type == GL_UNSIGNED_INT) { uint32_t u = (uint32_t)(f * 4294967295.0 + 0.5); memcpy(d, &u, 4); }
-                    else { uint16_t u = (uint16_t)(f * 65535.0f + 0.5f); memcpy(d, &u, 2); }
-                    continue;
-                }
-                if (type == GL_FLOAT) { float f = (float)(z / 4294967295.0); memcpy(d, &f, 4); }
-                else if (type == GL_UNSIGNED_INT) memcpy(d, &z, 4);
-                else { uint16_t s = (uint16_t)(z >> 16); memcpy(d, &s, 2); }
-            } else {
-                const uint8_t *s = col + (size_t)yy * (size_t)stride + 4 * (size_t)xx;
-                uint8_t t[4];
-                int k, n = format == GL_RGB ? 3 : 4;
-                if (xfer) {   /* the pixel transfer in float, clamped, then the type */
-                    float f[4];
-                    static const int rgba[4] = { 0, 1, 2, 3 }, bgra[4] = { 2, 1, 0, 3 };
-                    const int *ord = format == GL_BGRA ? bgra : rgba;
-                    for (k = 0; k < 4; k++) f[k] = s[k] * (1.0f / 255.0f);
-                    fpgl_transfer_color(c, f);
-                    for (k = 0; k < n; k++) {
-                        float v = f[ord[k]];
-                        /* floats unclamped, as Mesa 22.3 (GL 3.0's
-                         * GL_CLAMP_READ_COLOR; GL 1.1 clamps them too) */
-                        if (type == GL_FLOAT) { memcpy(d + 4 * k, &v, 4); continue; }
-                        v = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-                        if (type == GL_UNSIGNED_BYTE) d[k] = (uint8_t)(v * 255.0f + 0.5f);
-                        else if (type == GL_UNSIGNED_INT) { uint32_t u = (uint32_t)(v * 4294967295.0 + 0.5); memcpy(d + 4 * k, &u, 4); }
-                        else { uint16_t u = (uint16_t)(v * 65535.0f + 0.5f); memcpy(d + 2 * k, &u, 2); }
+                    f = clamp01f(fpgl_transfer_depth(c, (float)(z / 4294967295.0)));
+                    if (type == GL_UNSIGNED_SHORT) {
+                        put_comp(d, type, 0, 0, f, swap);
+                    } else if (type == GL_UNSIGNED_INT) {
+                        uint32_t u = (uint32_t)(f * 4294967295.0 + 0.5);
+                        memcpy(d, &u, 4);
+                        if (swap) { uint8_t t = d[0]; d[0] = d[3]; d[3] = t; t = d[1]; d[1] = d[2]; d[2] = t; }
+                    } else {
+                        put_comp(d, type, 0, 0, f, swap);
                     }
                     continue;
                 }
-                if (format == GL_BGRA) { t[0] = s[2]; t[1] = s[1]; t[2] = s[0]; t[3] = s[3]; s = t; }
-                if (type == GL_UNSIGNED_BYTE) { memcpy(d, s, bpp); continue; }
-                for (k = 0; k < n; k++) {
-                    if (type == GL_FLOAT) { float f = s[k] * (1.0f / 255.0f); memcpy(d + 4 * k, &f, 4); }
-                    else if (type == GL_UNSIGNED_INT) { uint32_t u = s[k] * 16843009u; memcpy(d + 4 * k, &u, 4); }
-                    else { uint16_t u = (uint16_t)(s[k] * 257u); memcpy(d + 2 * k, &u, 2); }
+                if (type == GL_FLOAT) {
+                    put_comp(d, type, 0, 0, (float)(z / 4294967295.0), swap);
+                } else {
+                    uint8_t t[4];
+                    size_t n = type == GL_UNSIGNED_INT ? 4 : 2;
+                    if (n == 4) memcpy(t, &z, 4);
+                    else { uint16_t s16 = (uint16_t)(z >> 16); memcpy(t, &s16, 2); }
+                    for (k = 0; k < (int)n; k++) d[k] = swap ? t[n - 1 - k] : t[k];
                 }
+            } else {
+                const uint8_t *s = col + (size_t)yy * (size_t)stride + 4 * (size_t)xx;
+                float f[5];
+                if (xfer) {   /* the pixel transfer in float, then the type */
+                    for (k = 0; k < 4; k++) f[k] = s[k] * (1.0f / 255.0f);
+                    fpgl_transfer_color(c, f);
+                    /* floats unclamped, as Mesa 22.3 (GL 3.0's
+                     * GL_CLAMP_READ_COLOR; GL 1.1 clamps them too) */
+                    if (type != GL_FLOAT)
+                        for (k = 0; k < 4; k++) f[k] = clamp01f(f[k]);
+                    f[4] = clamp01f((f[0] + f[1]) + f[2]);
+                    for (k = 0; k < ncomp; k++) {
+                        if (type == GL_UNSIGNED_INT && comp[k] < 4) {
+                            /* the transfer's result to 32 bits, as before:
+                             * round half up in double */
+                            uint32_t u = (uint32_t)(f[comp[k]] * 4294967295.0 + 0.5);
+                            memcpy(d + 4 * k, &u, 4);
+                            if (swap) {
+                                uint8_t *q = d + 4 * k, t = q[0];
+                                q[0] = q[3]; q[3] = t; t = q[1]; q[1] = q[2]; q[2] = t;
+                            }
+                        } else {
+                            put_comp(d + cs * (size_t)k, type, 0, 0, f[comp[k]], swap);
+                        }
+                    }
+                    continue;
+                }
+                if (type == GL_UNSIGNED_BYTE && (format == GL_RGBA || format == GL_RGB)) {
+                    memcpy(d, s, bpp);   /* the buffer's own order */
+                    continue;
+                }
+                /* luminance: L = R + G + B clamped (GL 1.1 sec. 4.3.2), from
+                 * the components as floats c * (1/255) */
+                f[4] = clamp01f((s[0] * (1.0f / 255.0f) + s[1] * (1.0f / 255.0f)) +
+                                s[2] * (1.0f / 255.0f));
+                for (k = 0; k < ncomp; k++)
+                    put_comp(d + cs * (size_t)k, type, comp[k] < 4, comp[k] < 4 ? s[comp[k]] : 0,
+                             f[4], swap);
             }
         }
     }

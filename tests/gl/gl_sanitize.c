@@ -517,6 +517,33 @@ int main(void)
             glPixelTransferf(GL_DEPTH_SCALE, 1);
             CHECK(glGetError() == GL_NO_ERROR, "pixel transfer of huge scales");
         }
+        /* glReadPixels under a pack state (row length, skips, alignment 8,
+         * swapped bytes) into a heap block of exactly the bytes GL 1.1's
+         * formula reaches: ASan sees a byte past it; the last one written */
+        {
+            const int rw = 5, rh = 3, rl = 11, sr = 2, sp = 3;
+            const size_t bpp = 2 * 4, row = 88;   /* LUMINANCE_ALPHA floats; 11*8 is 8-aligned */
+            const size_t need = (size_t)(sr + rh - 1) * row + (size_t)(sp + rw) * bpp;
+            unsigned char *pk = (unsigned char *)malloc(need);
+            memset(pk, 0xcd, need);
+            glPixelStorei(GL_PACK_ALIGNMENT, 8);
+            glPixelStorei(GL_PACK_ROW_LENGTH, rl);
+            glPixelStorei(GL_PACK_SKIP_ROWS, sr);
+            glPixelStorei(GL_PACK_SKIP_PIXELS, sp);
+            glPixelStorei(GL_PACK_SWAP_BYTES, 1);
+            glReadPixels(W - rw, H - rh, rw, rh, GL_LUMINANCE_ALPHA, GL_FLOAT, pk);
+            CHECK(glGetError() == GL_NO_ERROR && pk[need - 1] != 0xcd &&
+                  pk[(size_t)sr * row + (size_t)sp * bpp - 1] == 0xcd &&
+                  pk[(size_t)sr * row + (size_t)sp * bpp] != 0xcd,
+                  "packed read: the last byte written, the skipped ones not");
+            glReadPixels(W - rw, H - rh, rw, rh, GL_DEPTH_COMPONENT, GL_FLOAT, pk);
+            glPixelStorei(GL_PACK_ALIGNMENT, 4);
+            glPixelStorei(GL_PACK_ROW_LENGTH, 0);
+            glPixelStorei(GL_PACK_SKIP_ROWS, 0);
+            glPixelStorei(GL_PACK_SKIP_PIXELS, 0);
+            glPixelStorei(GL_PACK_SWAP_BYTES, 0);
+            free(pk);
+        }
         /* pixel maps: the largest, compiled into a list, read back */
         {
             static GLfloat big[256];

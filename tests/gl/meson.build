@@ -150,6 +150,10 @@ gl_tests = {
   # the two blended pictures, measured: 0 pixels differ), so any pixel
   # off by 1/255 fails.
   'gl_pixels' : ['--fail', '0.5', '--failpercent', '0'],
+  # glReadPixels under the pack state: every value read must equal Mesa's
+  # (hashes of the whole output buffer); the picture is flat rectangles,
+  # bit-exact.
+  'gl_readpix' : ['--fail', '0.5', '--failpercent', '0'],
   # Selection and feedback: no image; hit records and feedback values
   # (to 1/1000) must equal Mesa's.
   'gl_select' : ['--fail', '0.5', '--failpercent', '0'],
