@@ -229,6 +229,16 @@ static inline VQ vqlanes(int dir)
     q.b = dir > 0 ? _mm256_set_epi64x(7, 6, 5, 4) : _mm256_set_epi64x(0, 1, 2, 3);
     return q;
 }
+/* Lanes d * j modulo 2^64 for one j < 2^32 (closed forms at a run's
+ * first pixel: fp_lin_at's products, u and v below 2^32). */
+static inline VQ vqmul32(VQ d, uint64_t j)
+{
+    const __m256i jj = _mm256_set1_epi64x((long long)j);
+    VQ q;
+    q.a = mul64s(d.a, jj);
+    q.b = mul64s(d.b, jj);
+    return q;
+}
 /* Depth registers in interleaved lanes: .a holds the pixels of the even
  * output lanes 0, 2, 4, 6 and .b those of the odd ones (pixel j in lane
  * j, or W-1-j when dir < 0); vqdepth_il then makes vqdepth's 32-bit

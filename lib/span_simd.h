@@ -961,6 +961,106 @@ SIMD_RUNS(span_linear_persp_zless,  1, FP_DM_LESS)
 SIMD_RUNS(span_linear_affine_noz,   0, FP_DM_OFF)
 SIMD_RUNS(span_linear_persp_noz,    1, FP_DM_OFF)
 
+/* The batch form of the exact-Phong span (fp_runs_fn, tri.h), for nr
+ * queue registers (gather_nr, a constant in each instantiation): per run,
+ * the registers at its first pixel in closed form (fp_lin_at's integers,
+ * the ones the traversal's span would be handed, in vector lanes:
+ * u, v >= 0 from the box's corner and below 2^32), then gather_run's loop
+ * (depth test and write pixel by pixel, the pixels that pass queued with
+ * their registers, a vector step each time W are) into a queue of this
+ * call's own, drawn at its end.  A run of W pixels or more goes to the
+ * span function itself (its vector path), and so does every run when the
+ * span would not queue (a write counter, colour material, spot lights). */
+static FP_SIMD_INLINE void NAME(runs_phong_nr, FP_SIMD_SFX)(const fp_fb *fb, fp_tri *t,
+                                                          const fp_run *r, int nruns,
+                                                          fp_span_fn span, const int nr)
+{
+    enum { NV = 8 / W };   /* vectors of registers per pixel */
+    const fp_shade *sh = &t->sh;
+    const fp_linreg *L = t->lin;
+    const int ox = t->ox, oy = t->oy;
+    const int queue = !fb->counter && simd_can(fb, sh, FP_SK_PHONG);
+    fp_gather g;
+    fp_span s;
+    const fp_linreg *reg[8];
+    int64_t v8[8] = { 0 }, d8[8] = { 0 }, y8[8] = { 0 };
+    uint32_t written = 0, covered = 0;
+    VQ d[NV], rv[NV], ry[NV];
+    int i, j, k;
+    g.n = 0;
+    g.flush = NAME(gather_flush, FP_SIMD_SFX);
+    s.gather = &g;
+    s.dir = 1;
+    s.dz = t->z.dx;
+    for (k = 0; k < t->nlin; k++) s.dlin[k] = L[k].dx;
+    for (k = 0; k < 3; k++) {
+        reg[k] = &L[sh->lin_n + k];
+        if (nr > 3) reg[3 + k] = &L[sh->lin_p + k];
+    }
+    if (nr > 6) reg[6] = &L[sh->lin_q];
+    for (k = 0; k < nr; k++) {
+        v8[k] = (int64_t)reg[k]->v;
+        d8[k] = (int64_t)reg[k]->dx;
+        y8[k] = (int64_t)reg[k]->dy;
+    }
+    for (k = 0; k < NV; k++) {
+        rv[k] = vqload(v8 + k * W);
+        d[k] = vqload(d8 + k * W);
+        ry[k] = vqload(y8 + k * W);
+    }
+    for (i = 0; i < nruns; i++) {
+        const int64_t u = r[i].x - ox, v = r[i].y - oy;
+        const int n = r[i].n;
+        uint8_t *px;
+        uint32_t *zb;
+        uint64_t z;
+        VQ q[NV];
+        if (!queue || n >= W) {
+            s.x = r[i].x; s.y = r[i].y; s.n = n;
+            s.z = fp_lin_at(&t->z, u, v);
+            for (k = 0; k < t->nlin; k++) s.lin[k] = fp_lin_at(&L[k], u, v);
+            span(fb, t, &s);
+            continue;
+        }
+        for (k = 0; k < NV; k++)   /* fp_lin_at of each lane's register */
+            q[k] = vqaddv(vqaddv(rv[k], vqmul32(d[k], (uint64_t)u)), vqmul32(ry[k], (uint64_t)v));
+        z = (uint64_t)fp_lin_at(&t->z, u, v);
+        px = fb->color + (size_t)r[i].y * fb->stride + 4 * (size_t)r[i].x;
+        zb = fb->depth + (size_t)r[i].y * fb->dstride + (size_t)r[i].x;
+        covered += (uint32_t)n;
+        for (j = 0; j < n; j++) {
+            const uint32_t dz = fp_fb_depth((fp_reg)z, t->zlo, t->zhi);
+            if (dz < *zb) {
+                const int gi = g.n++;
+                *zb = dz;
+                g.cp[gi] = px;
+                for (k = 0; k < NV; k++) vqstore(g.px[gi] + k * W, q[k]);
+                written++;
+                if (gi == W - 1) {
+                    NAME(gather_step, FP_SIMD_SFX)(t, &g, W);
+                    g.n = 0;
+                }
+            }
+            z += (uint64_t)t->z.dx;
+            for (k = 0; k < NV; k++) q[k] = vqaddv(q[k], d[k]);
+            px += 4;
+            zb++;
+        }
+    }
+    if (g.n) NAME(gather_flush, FP_SIMD_SFX)(t, &g);
+    t->st.written += written;
+    t->st.depth_rejected += covered - written;
+}
+
+static void NAME(SPAN_NAME(span_phong_zless), runs)(const fp_fb *fb, fp_tri *t,
+                                                  const fp_run *r, int nr)
+{
+    const int q = gather_nr(&t->sh);
+    if (q == 3) NAME(runs_phong_nr, FP_SIMD_SFX)(fb, t, r, nr, SPAN_NAME(span_phong_zless), 3);
+    else if (q == 6) NAME(runs_phong_nr, FP_SIMD_SFX)(fb, t, r, nr, SPAN_NAME(span_phong_zless), 6);
+    else NAME(runs_phong_nr, FP_SIMD_SFX)(fb, t, r, nr, SPAN_NAME(span_phong_zless), 7);
+}
+
 #define ENTRY(kind, persp, dm, lights, fn, name) \
     { kind, persp, dm, lights, SPAN_NAME(fn), name, NULL }   /* the scalar twin's name */
 #define ENTRY_RUNS(kind, persp, dm, lights, fn, name) \
@@ -973,7 +1073,7 @@ const fp_span_entry NAME(fp_span_table, FP_SIMD_SFX)[] = {
     ENTRY_RUNS(FP_SK_LINEAR, 1, FP_DM_LESS, -1, span_linear_persp_zless,  "linear_persp_zless"),
     ENTRY_RUNS(FP_SK_LINEAR, 0, FP_DM_OFF,  -1, span_linear_affine_noz,   "linear_affine_noz"),
     ENTRY_RUNS(FP_SK_LINEAR, 1, FP_DM_OFF,  -1, span_linear_persp_noz,    "linear_persp_noz"),
-    ENTRY(FP_SK_PHONG,     -1, FP_DM_LESS, -1, span_phong_zless,         "phong_zless"),
+    ENTRY_RUNS(FP_SK_PHONG, -1, FP_DM_LESS, -1, span_phong_zless,        "phong_zless"),
     ENTRY(FP_SK_FASTPHONG, -1, FP_DM_LESS,  0, span_fast_folded_zless,   "fastphong_folded_zless"),
     ENTRY(FP_SK_FASTPHONG, -1, FP_DM_LESS,  1, span_fast_lights_zless,   "fastphong_lights_zless"),
 };

@@ -215,6 +215,15 @@ static inline VQ vqlanes(int dir)
     q.b = dir > 0 ? _mm_set_epi64x(3, 2) : _mm_set_epi64x(0, 1);
     return q;
 }
+/* Lanes d * j modulo 2^64 for one j < 2^32 (span_avx2.c). */
+static inline VQ vqmul32(VQ d, uint64_t j)
+{
+    const __m128i jj = _mm_set1_epi64x((long long)j);
+    VQ q;
+    q.a = mul64s(d.a, jj);
+    q.b = mul64s(d.b, jj);
+    return q;
+}
 /* Depth registers in interleaved lanes (span_avx2.c): .a the pixels of
  * output lanes 0 and 2, .b of 1 and 3; vqdepth_il: vqdepth's depths in
  * output order (.a >> 16 has zero high halves below 2^48; .b << 16 has
