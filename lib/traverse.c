@@ -248,16 +248,15 @@ static FP_TRAV_INLINE void vmove(fp_walk *w, const int model, const int batch)
     if (w->dy > 0) vmove_dir(w, 1, model, batch); else vmove_dir(w, -1, model, batch);
 }
 
-/* Hand the n covered pixels of the row from x on (in +x) to the span
- * function, with the registers at x. */
-static FP_TRAV_INLINE void emit_span(fp_walk *w, int x, int n)
+/* Hand the n covered pixels of row y from x on (in +x) to the span
+ * function, with the registers at x (the quadratics' anchor at row y). */
+static FP_TRAV_INLINE void emit_span_at(fp_walk *w, int x, int y, int n)
 {
     fp_tri *t = w->t;
     fp_span *s = w->s;
-    int64_t u = x - t->ox, v = w->y - t->oy;
+    int64_t u = x - t->ox, v = y - t->oy;
     int k;
-    w->cnt.covered += (uint32_t)n;
-    s->x = x; s->y = w->y; s->n = n;
+    s->x = x; s->y = y; s->n = n;
     s->z = fp_lin_at(&t->z, u, v);
     for (k = 0; k < t->nlin; k++) s->lin[k] = fp_lin_at(&t->lin[k], u, v);
     for (k = 0; k < t->nquad; k++) {
@@ -267,6 +266,13 @@ static FP_TRAV_INLINE void emit_span(fp_walk *w, int x, int n)
         s->qd[k] = fp_quad_span_d(fx, &t->quad[k], 1);
     }
     t->span(&w->ctx->fb, t, s);
+}
+
+/* The same on the walk's row, counted as covered. */
+static FP_TRAV_INLINE void emit_span(fp_walk *w, int x, int n)
+{
+    w->cnt.covered += (uint32_t)n;
+    emit_span_at(w, x, w->y, n);
 }
 
 /* The runs held so far to the batch span function. */
@@ -487,12 +493,212 @@ static FP_TRAV_INLINE void traverse_dir(fp_context *ctx, fp_tri *t, int xr, cons
     walk_end(&w, model);
 }
 
+/* ---- without the cycle model ----
+ *
+ * traverse_dir's operations with model = 0 on local scalars: the edge
+ * functions at the reference, the reference's column, the row's bounds and
+ * the counts (fp_fast, beside the row's locals), so that they stay in
+ * registers rather than in the walk's arrays.  The same positions are
+ * checked, the same runs handed on in the same order and the same counts
+ * kept (tests/unit/test_scan.c compares them with the cycle model's
+ * instantiation); only the candidate is checked after the row's scans
+ * rather than before, which without the model changes nothing (the scans
+ * do not read it), and keeps fewer values live across the scans.  Two
+ * things are cheaper without changing a value: the candidate's edge
+ * functions, moved by the horizontal move when there is one, are the next
+ * row's reference (E + dX_y + k dX_x in either order, exact integers), and
+ * a walk's edge functions are the reference's after its horizontal move. */
+typedef struct fp_fast {
+    int64_t e0, e1, e2;        /* E1..E3 at (xr, the row) */
+    int xr;
+    int lim_lo, lim_hi;        /* known-outside bounds of the row */
+    uint32_t vout, refout, hmoves;   /* visited_outside, ref_outside,
+                                        horizontal_moves */
+} fp_fast;
+
+static FP_TRAV_INLINE int fast_inside(int64_t e0, int64_t e1, int64_t e2)
+{
+    return (e0 | e1 | e2) >= 0;
+}
+
+static FP_TRAV_INLINE int fast_det(const fp_tri *t, int64_t e0, int64_t e1, int64_t e2, int dy)
+{
+    fp_edges E;
+    E.e[0] = e0; E.e[1] = e1; E.e[2] = e2;
+    return determinator(t, &E, dy);
+}
+
+/* walk_row on fp_fast. */
+static FP_TRAV_INLINE int fast_walk(fp_fast *f, const fp_tri *t, const int dy)
+{
+    int64_t e0 = f->e0, e1 = f->e1, e2 = f->e2;
+    int x = f->xr, dw = fast_det(t, e0, e1, e2, dy), row = 0;
+    f->refout++;
+    if (dw == DIR_END) return -1;
+    while (dw != DIR_NONE) {
+        int d2;
+        if (x + dw <= f->lim_lo || x + dw >= f->lim_hi) break;   /* known outside */
+        x += dw;
+        if (dw > 0) { e0 += t->ex[0]; e1 += t->ex[1]; e2 += t->ex[2]; }
+        else { e0 -= t->ex[0]; e1 -= t->ex[1]; e2 -= t->ex[2]; }
+        if (fast_inside(e0, e1, e2)) { row = 1; break; }
+        f->vout++;
+        d2 = fast_det(t, e0, e1, e2, dy);
+        if (d2 == DIR_END) return -1;
+        if (d2 != dw) break;
+    }
+    if (row) {
+        if (dw > 0) f->lim_lo = x - 1; else f->lim_hi = x + 1;
+    }
+    if (x != f->xr) {   /* hmove: the walk's edge functions are the moved ones */
+        f->e0 = e0; f->e1 = e1; f->e2 = e2;
+        f->xr = x;
+        f->hmoves++;
+    }
+    return row;
+}
+
+/* scan on fp_fast (dir a constant), steps = fp_scan_steps: the last pixel
+ * inside, the visit outside (if any) counted. */
+static FP_TRAV_INLINE int fast_scan(fp_fast *f, const fp_tri *t, const int dir, int steps)
+{
+    const int64_t *ex = t->ex;
+    int64_t e0 = f->e0, e1 = f->e1, e2 = f->e2;
+    const int room = dir > 0 ? f->lim_hi - 1 - f->xr : f->xr - 1 - f->lim_lo;
+    int n = 0;
+    if (steps > room) steps = room;
+    for (;;) {
+        if (n == steps) {
+            if (n < room) {
+                /* the rest by division: room - n more steps at most */
+                const int64_t d0 = dir > 0 ? ex[0] : -ex[0], d1 = dir > 0 ? ex[1] : -ex[1],
+                              d2 = dir > 0 ? ex[2] : -ex[2];
+                int64_t m = room - n;
+                if (d0 < 0 && e0 / -d0 < m) m = e0 / -d0;
+                if (d1 < 0 && e1 / -d1 < m) m = e1 / -d1;
+                if (d2 < 0 && e2 / -d2 < m) m = e2 / -d2;
+                f->vout += (uint32_t)(m < room - n);
+                n += (int)m;
+            }
+            break;
+        }
+        if (dir > 0) { e0 += ex[0]; e1 += ex[1]; e2 += ex[2]; }
+        else { e0 -= ex[0]; e1 -= ex[1]; e2 -= ex[2]; }
+        if ((e0 | e1 | e2) < 0) { f->vout++; break; }
+        n++;
+    }
+    return f->xr + dir * n;
+}
+
+static FP_TRAV_INLINE void traverse_fast(fp_context *ctx, fp_tri *t, int xr, const int dy,
+                                         const int paper, const int batch)
+{
+    fp_walk w;
+    fp_walkq q;
+    fp_fast f;
+    fp_triangle_stats *st = &t->st;
+    const int ystart = dy < 0 ? t->y1 : t->y0, yend = dy < 0 ? t->y0 : t->y1;
+    const int box_lo = t->x0 - 1, box_hi = t->x1 + 1;   /* a row's bounds */
+    const int steps = fp_scan_steps;
+    int y = ystart, known = 0, known_in = 0, k;
+    uint32_t covered = 0, vm;
+    fp_run *rp = q.runs;       /* batch: the next run held */
+
+    {
+        const int64_t u = xr - t->ox, v = y - t->oy;
+        f.e0 = t->e[0] + u * t->ex[0] + v * t->ey[0];
+        f.e1 = t->e[1] + u * t->ex[1] + v * t->ey[1];
+        f.e2 = t->e[2] + u * t->ex[2] + v * t->ey[2];
+    }
+    f.xr = xr;
+    f.lim_lo = box_lo;
+    f.lim_hi = box_hi;
+    f.vout = f.refout = f.hmoves = 0;
+    if (!batch) walk_init(&w, &q, ctx, t, xr, y, dy, 0, 0);   /* the span and quadratics */
+    for (;;) {
+        int row = 1, next = y != yend, cand_in, d = DIR_NONE, sl = 0, sr = 0;
+        int64_t c0, c1, c2;
+        if (!known) {
+            known_in = fast_inside(f.e0, f.e1, f.e2);
+            if (!known_in) f.vout++;
+        }
+        if (!known_in && (row = fast_walk(&f, t, dy)) < 0) break;
+        if (row) {   /* the scans before the candidate: nothing shared */
+            int n;
+            sl = fast_scan(&f, t, -1, steps);
+            sr = fast_scan(&f, t, 1, steps);
+            n = sr - sl + 1;
+            covered += (uint32_t)n;
+            if (batch) {
+                rp->x = sl; rp->y = y; rp->n = n;
+                if (++rp == q.runs + FP_WALK_RUNS) {
+                    t->runs(&ctx->fb, t, q.runs, FP_WALK_RUNS);
+                    rp = q.runs;
+                }
+            } else {
+                emit_span_at(&w, sl, y, n);
+            }
+        }
+        if (!next) break;
+        /* candidate for the next row */
+        if (dy > 0) { c0 = f.e0 + t->ey[0]; c1 = f.e1 + t->ey[1]; c2 = f.e2 + t->ey[2]; }
+        else { c0 = f.e0 - t->ey[0]; c1 = f.e1 - t->ey[1]; c2 = f.e2 - t->ey[2]; }
+        cand_in = fast_inside(c0, c1, c2);
+        if (!cand_in) {
+            f.vout++;
+            d = fast_det(t, c0, c1, c2, dy);
+        }
+
+        /* horizontal move (the paper's traversal only), vertical move */
+        f.lim_lo = box_lo;
+        f.lim_hi = box_hi;
+        known = 1; known_in = cand_in;
+        if (!cand_in) {
+            int target = d > 0 ? sr : sl;
+            if (d == DIR_END) break;
+            if (paper && row && d != DIR_NONE && target != f.xr) {
+                const int64_t m = target - f.xr;
+                if (d > 0) f.lim_lo = f.xr; else f.lim_hi = f.xr;
+                c0 += m * t->ex[0]; c1 += m * t->ex[1]; c2 += m * t->ex[2];
+                f.xr = target;
+                f.hmoves++;
+                known = 0;
+            }
+        }
+        f.e0 = c0; f.e1 = c1; f.e2 = c2;
+        y += dy;
+        if (!batch)
+            for (k = 0; k < t->nquad; k++)
+                fp_quad_step_y(&w.qf[k], &w.qx[k], &w.qy[k], &t->quad[k], dy);
+    }
+    if (batch) {
+        if (rp != q.runs) t->runs(&ctx->fb, t, q.runs, (int)(rp - q.runs));
+    } else {
+        fp_gather_drain(t, &q.g);
+    }
+    /* walk_end's counts: every row but the last ends with a vertical move,
+     * and the visits are the covered pixels and the ones outside */
+    vm = (uint32_t)((y - ystart) * dy);
+    st->covered += covered;
+    st->visited += covered + f.vout;
+    st->visited_outside += f.vout;
+    st->rows += vm + 1;
+    st->vertical_moves += vm;
+    st->horizontal_moves += f.hmoves;
+    st->ref_outside += f.refout;
+}
+
 static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int paper,
                                         const int model, const int batch)
 {
     int dy, xr = start_column(t, paper, &dy);
-    if (dy < 0) traverse_dir(ctx, t, xr, -1, paper, model, batch);
-    else traverse_dir(ctx, t, xr, 1, paper, model, batch);
+    if (model) {
+        if (dy < 0) traverse_dir(ctx, t, xr, -1, paper, 1, batch);
+        else traverse_dir(ctx, t, xr, 1, paper, 1, batch);
+    } else {
+        if (dy < 0) traverse_fast(ctx, t, xr, -1, paper, batch);
+        else traverse_fast(ctx, t, xr, 1, paper, batch);
+    }
 }
 
 /* Each traversal in three instantiations: with the cycle model, and

@@ -12,7 +12,10 @@
  *    Pineda's, with fp_scan_steps = 2^30 (every position stepped, the
  *    reference) against 0 (every run divided), 1, 3 and 8 (the default):
  *    the same spans in the same order with the same registers' positions,
- *    and the same visited, visited_outside, covered, rows and moves.
+ *    and the same visited, visited_outside, covered, rows and moves; also
+ *    with the runs handed to a batch span function (fp_tri.runs), and
+ *    with the cycle model on (its own instantiation, every position
+ *    stepped).
  * 2. Through the API: a scene of large random triangles with the cycle
  *    model on (every position stepped) and off: the same per-triangle
  *    visit counts, covered pixels and image.
@@ -44,6 +47,18 @@ static void rec_span(const fp_fb *fb, fp_tri *t, fp_span *s)
     g_nsp++;
 }
 
+/* The batch form (fp_tri.runs): runs in +x. */
+static void rec_runs(const fp_fb *fb, fp_tri *t, const fp_run *r, int nr)
+{
+    int i;
+    (void)fb; (void)t;
+    for (i = 0; i < nr; i++, g_nsp++)
+        if (g_nsp < MAXSP) {
+            g_sp[g_nsp].x = r[i].x; g_sp[g_nsp].y = r[i].y;
+            g_sp[g_nsp].n = r[i].n; g_sp[g_nsp].dir = 1;
+        }
+}
+
 static uint64_t rng = 0x2545f4914f6cdd1dull;
 static uint64_t rnd(void)
 {
@@ -59,11 +74,12 @@ typedef struct {
 } result;
 
 static void traverse(fp_context *ctx, fp_traverse_fn fn, const fp_tri *base, int steps,
-                     result *r)
+                     int batch, result *r)
 {
     fp_tri t = *base;
     memset(&t.st, 0, sizeof t.st);
     t.span = rec_span;
+    t.runs = batch ? rec_runs : NULL;
     fp_scan_steps = steps;
     g_nsp = 0;
     fn(ctx, &t);
@@ -72,17 +88,22 @@ static void traverse(fp_context *ctx, fp_traverse_fn fn, const fp_tri *base, int
     memcpy(r->sp, g_sp, (size_t)r->nsp * sizeof g_sp[0]);
 }
 
-static int same(const result *a, const result *b)
+static int same_counts(const result *a, const result *b)
 {
     const fp_triangle_stats *s = &a->st, *t = &b->st;
     return s->visited == t->visited && s->visited_outside == t->visited_outside &&
            s->covered == t->covered && s->rows == t->rows &&
            s->vertical_moves == t->vertical_moves &&
-           s->horizontal_moves == t->horizontal_moves && s->ref_outside == t->ref_outside &&
-           a->nsp == b->nsp && memcmp(a->sp, b->sp, (size_t)a->nsp * sizeof a->sp[0]) == 0;
+           s->horizontal_moves == t->horizontal_moves && s->ref_outside == t->ref_outside;
 }
 
-static void white_box(fp_context *ctx)
+static int same(const result *a, const result *b)
+{
+    return same_counts(a, b) && a->nsp == b->nsp &&
+           memcmp(a->sp, b->sp, (size_t)a->nsp * sizeof a->sp[0]) == 0;
+}
+
+static void white_box(fp_context *ctx, fp_context *mctx)
 {
     static result ref, got;
     static const int steps[] = { 0, 1, 3, 8 };
@@ -124,16 +145,29 @@ static void white_box(fp_context *ctx)
         if (!fp_setup_edges(&t, vx, vy, cx0, cy0, cx1, cy1)) continue;
         tris++;
         for (f = 0; f < 2; f++) {
-            traverse(ctx, fn[f], &t, 1 << 30, &ref);
+            int b;
+            traverse(ctx, fn[f], &t, 1 << 30, 0, &ref);
             for (k = 0; k < ref.nsp; k++) long_runs += ref.sp[k].n > 16;
-            for (k = 0; k < (int)(sizeof steps / sizeof steps[0]); k++) {
-                traverse(ctx, fn[f], &t, steps[k], &got);
-                FPT_CHECK(same(&ref, &got),
-                          "triangle %d %s, %d steps: visited %u/%u outside %u/%u covered "
-                          "%u/%u spans %d/%d", i, names[f], steps[k], got.st.visited,
-                          ref.st.visited, got.st.visited_outside, ref.st.visited_outside,
-                          got.st.covered, ref.st.covered, got.nsp, ref.nsp);
-            }
+            /* the cycle model's instantiation steps every position (and
+             * shades each pixel itself: its counts only) */
+            traverse(mctx, fn[f], &t, 8, 0, &got);
+            FPT_CHECK(same_counts(&ref, &got),
+                      "triangle %d %s, cycle model: visited %u/%u outside %u/%u covered "
+                      "%u/%u moves %u/%u %u/%u ref_outside %u/%u", i, names[f],
+                      got.st.visited, ref.st.visited, got.st.visited_outside,
+                      ref.st.visited_outside, got.st.covered, ref.st.covered,
+                      got.st.vertical_moves, ref.st.vertical_moves, got.st.horizontal_moves,
+                      ref.st.horizontal_moves, got.st.ref_outside, ref.st.ref_outside);
+            for (b = 0; b < 2; b++)   /* each row to the span function, or batches of runs */
+                for (k = 0; k < (int)(sizeof steps / sizeof steps[0]); k++) {
+                    traverse(ctx, fn[f], &t, steps[k], b, &got);
+                    FPT_CHECK(same(&ref, &got),
+                              "triangle %d %s, %d steps%s: visited %u/%u outside %u/%u covered "
+                              "%u/%u spans %d/%d", i, names[f], steps[k], b ? ", batch" : "",
+                              got.st.visited, ref.st.visited, got.st.visited_outside,
+                              ref.st.visited_outside, got.st.covered, ref.st.covered, got.nsp,
+                              ref.nsp);
+                }
         }
     }
     fp_scan_steps = 8;
@@ -212,10 +246,15 @@ static void api(void)
 int main(void)
 {
     fp_context *ctx = fp_context_create(NULL, SZ, SZ, 0, NULL);
-    FPT_CHECK(ctx != NULL, "fp_context_create failed");
-    if (!ctx) return fpt_finish("test_scan");
-    white_box(ctx);
+    fp_context *mctx = fp_context_create(NULL, SZ, SZ, 0, NULL);
+    fp_pipeline_config cfg;
+    FPT_CHECK(ctx != NULL && mctx != NULL, "fp_context_create failed");
+    if (!ctx || !mctx) return fpt_finish("test_scan");
+    fp_pipeline_defaults(&cfg);
+    fp_pipeline_model(mctx, &cfg);
+    white_box(ctx, mctx);
     fp_context_destroy(ctx);
+    fp_context_destroy(mctx);
     api();
     return fpt_finish("test_scan");
 }
