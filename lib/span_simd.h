@@ -774,38 +774,122 @@ static inline lin2 lin2_load(const fp_linreg *a, const fp_linreg *b)
     return p;
 }
 
-static inline __m128i lin2_at(const lin2 *p, __m128i u, __m128i v)
+/* At (0, v) and, from there, at (u, v); fp_lin_at's sum in another order,
+ * the same integers modulo 2^64. */
+static inline __m128i lin2_row(const lin2 *p, __m128i v)
 {
-    __m128i xu = _mm_add_epi64(_mm_mul_epu32(p->dx, u),
-                               _mm_slli_epi64(_mm_mul_epu32(p->dxh, u), 32));
-    __m128i yv = _mm_add_epi64(_mm_mul_epu32(p->dy, v),
-                               _mm_slli_epi64(_mm_mul_epu32(p->dyh, v), 32));
-    return _mm_add_epi64(p->v, _mm_add_epi64(xu, yv));
+    return _mm_add_epi64(p->v, _mm_add_epi64(_mm_mul_epu32(p->dy, v),
+                                             _mm_slli_epi64(_mm_mul_epu32(p->dyh, v), 32)));
+}
+
+static inline __m128i lin2_col(const lin2 *p, __m128i row, __m128i u)
+{
+    return _mm_add_epi64(row, _mm_add_epi64(_mm_mul_epu32(p->dx, u),
+                                            _mm_slli_epi64(_mm_mul_epu32(p->dxh, u), 32)));
 }
 
 /* The batch form of a linear span (fp_runs_fn, tri.h): per run, the
- * registers at its first pixel in closed form (lin2_at, the integers
- * fp_lin_at gives the traversal's spans: u, v >= 0 as the local origin is
- * the box's corner), then the pixels as the span draws them: a run under
+ * registers at its first pixel in closed form (lin2_row, lin2_col: the
+ * integers fp_lin_at gives the traversal's spans, u, v >= 0 as the local
+ * origin is the box's corner; the row's part is stepped by dX_y from the
+ * last run's when the run lies on the row next to it, as the traversal's
+ * runs do), then the pixels as the span draws them: a run under
  * FP_SIMD_MIN_RUN_LINEAR pixels one at a time (span_short.h's
  * short_pixel, its increments loaded once per batch), a longer one
  * through the vector path.  With a write counter, or registers that may
  * leave +-2^50, each run goes to the span function itself. */
+static FP_SIMD_INLINE void runs_body(const fp_fb *fb, fp_tri *t, const fp_run *r, int nr,
+                                     const int useq, const int dm, fp_span_fn vec)
+{
+    const fp_linreg *L = t->lin;
+    const int lc = t->sh.lin_c, lq = useq ? t->sh.lin_q : -1;
+    const int ox = t->ox, oy = t->oy;
+    /* colour channels 0, 1 and 2, 3; depth and q (q's lane unused when
+     * affine) */
+    const lin2 p01 = lin2_load(&L[lc], &L[lc + 1]), p23 = lin2_load(&L[lc + 2], &L[lc + 3]);
+    const lin2 pzq = lin2_load(&t->z, useq ? &L[lq] : &t->z);
+    const short_c dc = short_c_make(p01.dx, p23.dx);
+    const fp_reg dz = t->z.dx, dq = useq ? L[lq].dx : 0;
+    const uint32_t zlo = t->zlo, zhi = t->zhi;
+    uint32_t written = 0, covered = 0;
+    /* the registers at (0, vr): a run on the row next to the last one's
+     * (the traversal's order) steps them by dX_y */
+    __m128i w01 = p01.v, w23 = p23.v, wzq = pzq.v;
+    int vr = -(1 << 30), i, k;
+    for (i = 0; i < nr; i++) {
+        const int n = r[i].n, v = r[i].y - oy;
+        const __m128i u = _mm_set1_epi64x(r[i].x - ox);
+        __m128i c01, c23, zq;
+        fp_reg z, q;
+        short_c c;
+        uint8_t *px;
+        uint32_t *zb;
+        int j;
+        if (v == vr - 1) {
+            w01 = _mm_sub_epi64(w01, p01.dy);
+            w23 = _mm_sub_epi64(w23, p23.dy);
+            wzq = _mm_sub_epi64(wzq, pzq.dy);
+        } else if (v == vr + 1) {
+            w01 = _mm_add_epi64(w01, p01.dy);
+            w23 = _mm_add_epi64(w23, p23.dy);
+            wzq = _mm_add_epi64(wzq, pzq.dy);
+        } else {
+            const __m128i vv = _mm_set1_epi64x(v);
+            w01 = lin2_row(&p01, vv);
+            w23 = lin2_row(&p23, vv);
+            wzq = lin2_row(&pzq, vv);
+        }
+        vr = v;
+        c01 = lin2_col(&p01, w01, u);
+        c23 = lin2_col(&p23, w23, u);
+        zq = lin2_col(&pzq, wzq, u);
+        z = (fp_reg)_mm_cvtsi128_si64(zq);
+        q = useq ? (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(zq, zq)) : 0;
+        if (n >= FP_SIMD_MIN_RUN_LINEAR) {
+            fp_span s;
+            s.x = r[i].x; s.y = r[i].y; s.n = n; s.dir = 1;
+            s.z = z; s.dz = dz;
+            for (k = 0; k < 4; k++) s.dlin[lc + k] = L[lc + k].dx;
+            if (useq) s.dlin[lq] = dq;
+            _mm_storeu_si128((__m128i *)(void *)&s.lin[lc], c01);
+            _mm_storeu_si128((__m128i *)(void *)&s.lin[lc + 2], c23);
+            if (useq) s.lin[lq] = q;
+            s.gather = NULL;
+            vec(fb, t, &s);
+            continue;
+        }
+        px = fb->color + (size_t)r[i].y * fb->stride + 4 * (size_t)r[i].x;
+        zb = fb->depth + (size_t)r[i].y * fb->dstride + (size_t)r[i].x;
+        covered += (uint32_t)n;
+        c = short_c_make(c01, c23);
+        written += short_pixel(px, zb, z, q, c, zlo, zhi, useq, dm);
+        for (j = 1; j < n; j++) {
+            z += dz;
+            q += dq;
+            c = short_c_add(c, dc);
+            px += 4;
+            zb++;
+            written += short_pixel(px, zb, z, q, c, zlo, zhi, useq, dm);
+        }
+    }
+    t->st.depth_rejected += covered - written;
+    t->st.written += written;
+}
+
 static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run *r, int nr,
                                        const int persp, const int dm, fp_span_fn span,
                                        fp_span_fn vec)
 {
-    const fp_linreg *L = t->lin;
-    const int lc = t->sh.lin_c, lq = persp ? t->sh.lin_q : -1;
-    const int ox = t->ox, oy = t->oy;
-    fp_span s;
-    int i, k;
     if (fb->counter || (t->wide & FP_WIDE_LIN)) {
+        const fp_linreg *L = t->lin;
+        fp_span s;
+        int i, k;
         s.dir = 1;
         s.dz = t->z.dx;
+        s.gather = NULL;
         for (k = 0; k < t->nlin; k++) s.dlin[k] = L[k].dx;
         for (i = 0; i < nr; i++) {
-            const int64_t u = r[i].x - ox, v = r[i].y - oy;
+            const int64_t u = r[i].x - t->ox, v = r[i].y - t->oy;
             s.x = r[i].x; s.y = r[i].y; s.n = r[i].n;
             s.z = fp_lin_at(&t->z, u, v);
             for (k = 0; k < t->nlin; k++) s.lin[k] = fp_lin_at(&L[k], u, v);
@@ -813,52 +897,9 @@ static FP_SIMD_INLINE void runs_linear(const fp_fb *fb, fp_tri *t, const fp_run 
         }
         return;
     }
-    {
-        /* colour channels 0, 1 and 2, 3; depth and q (q's lane unused when
-         * affine) */
-        const lin2 p01 = lin2_load(&L[lc], &L[lc + 1]), p23 = lin2_load(&L[lc + 2], &L[lc + 3]);
-        const lin2 pzq = lin2_load(&t->z, lq >= 0 ? &L[lq] : &t->z);
-        const fp_reg dz = t->z.dx, dq = lq >= 0 ? L[lq].dx : 0;
-        const uint32_t zlo = t->zlo, zhi = t->zhi;
-        uint32_t written = 0, covered = 0;
-        for (i = 0; i < nr; i++) {
-            const int n = r[i].n;
-            const __m128i u = _mm_set1_epi64x(r[i].x - ox), v = _mm_set1_epi64x(r[i].y - oy);
-            __m128i c01 = lin2_at(&p01, u, v), c23 = lin2_at(&p23, u, v);
-            const __m128i zq = lin2_at(&pzq, u, v);
-            fp_reg z = (fp_reg)_mm_cvtsi128_si64(zq);
-            fp_reg q = lq >= 0 ? (fp_reg)_mm_cvtsi128_si64(_mm_unpackhi_epi64(zq, zq)) : 0;
-            uint8_t *px;
-            uint32_t *zb;
-            int j;
-            if (n >= FP_SIMD_MIN_RUN_LINEAR) {
-                s.x = r[i].x; s.y = r[i].y; s.n = n; s.dir = 1;
-                s.z = z; s.dz = dz;
-                for (k = 0; k < 4; k++) s.dlin[lc + k] = L[lc + k].dx;
-                if (lq >= 0) s.dlin[lq] = dq;
-                _mm_storeu_si128((__m128i *)(void *)&s.lin[lc], c01);
-                _mm_storeu_si128((__m128i *)(void *)&s.lin[lc + 2], c23);
-                if (lq >= 0) s.lin[lq] = q;
-                vec(fb, t, &s);
-                continue;
-            }
-            px = fb->color + (size_t)r[i].y * fb->stride + 4 * (size_t)r[i].x;
-            zb = fb->depth + (size_t)r[i].y * fb->dstride + (size_t)r[i].x;
-            covered += (uint32_t)n;
-            written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
-            for (j = 1; j < n; j++) {
-                z += dz;
-                q += dq;
-                c01 = _mm_add_epi64(c01, p01.dx);
-                c23 = _mm_add_epi64(c23, p23.dx);
-                px += 4;
-                zb++;
-                written += short_pixel(px, zb, z, q, c01, c23, zlo, zhi, lq, dm);
-            }
-        }
-        t->st.depth_rejected += covered - written;
-        t->st.written += written;
-    }
+    /* perspective with q, or not: a constant in each loop */
+    if (persp && t->sh.lin_q >= 0) runs_body(fb, t, r, nr, 1, dm, vec);
+    else runs_body(fb, t, r, nr, 0, dm, vec);
 }
 
 #define SIMD_RUNS(name, persp, dm)                                            \
