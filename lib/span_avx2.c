@@ -292,12 +292,14 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
  * instructions at 3, 326.0 M at 2, 343.4 M at 1). */
 #define FP_SIMD_MIN_SPAN_FLAT 4
 #define FP_SIMD_MIN_SPAN_LINEAR 8
-/* The batch linear span (span_simd.h's runs_linear) takes runs under 12
- * pixels one pixel at a time: at 8 (the span's threshold) bunny 1024^2
- * Gouraud 159.80 M instructions, teapot 31.31 M, spot 36.38 M, default
- * 34.81 M, bunny 2048^2 268.79 M; at 12: 160.19, 30.95, 35.59, 34.14,
- * 265.09 M; at 16: 160.19, 31.06, 35.79, 34.30, 265.15 M (callgrind). */
-#define FP_SIMD_MIN_RUN_LINEAR 12
+/* The batch linear span (span_simd.h's runs_linear) takes runs under 24
+ * pixels one pixel at a time (span_short.h, one AVX2 vector of colour
+ * registers): Gouraud, 1024^2 unless said, callgrind: at 8 bunny 108.83 M
+ * instructions, spot 29.88 M, teapot 25.31 M, bunny 2048^2 201.09 M; at
+ * 12: 109.20, 28.13, 24.50, 192.42 M (default scene 26.26 M); at 16:
+ * 109.20, 27.53, 24.22, 192.11 M; at 24: 109.20, 27.38, 24.10, 192.09 M
+ * (default 25.71 M); at 32: 109.20, 27.40, 24.23, 192.09 M. */
+#define FP_SIMD_MIN_RUN_LINEAR 24
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"

@@ -268,7 +268,13 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
  * 195.7 M, 187.0 M, 186.2 M, 186.2 M), shaded ones under 2. */
 #define FP_SIMD_MIN_SPAN_FLAT 4
 #define FP_SIMD_MIN_SPAN_LINEAR 12
-#define FP_SIMD_MIN_RUN_LINEAR 12   /* the batch form's (span_avx2.c) */
+/* The batch form's (span_avx2.c): with four lanes a vector step costs
+ * about as many instructions as four pixels of span_short.h (Gouraud,
+ * FASTPHONG_SIMD=sse2, callgrind, 1024^2: at 12 spot 37.47 M, teapot
+ * 35.08 M, bunny 2048^2 218.45 M; at 24: 31.83, 31.21, 216.67 M; at 40:
+ * 31.49, 28.76, 216.67 M; at 64: 31.49, 28.33 M, default scene 29.46 M;
+ * never: 31.53, 28.36, 29.50 M). */
+#define FP_SIMD_MIN_RUN_LINEAR 64
 #define FP_SIMD_MIN_SPAN 2
 
 #include "span_simd.h"

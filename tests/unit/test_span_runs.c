@@ -7,8 +7,10 @@
  * four colour channels, q when perspective; sometimes values that leave
  * +-2^50 somewhere, then with fp_tri.wide as set-up sets it, and wide
  * marked at random otherwise), a random local origin and 1 to 40 runs on
- * distinct rows of 1 to 20 pixels (the short pixel-at-a-time path and the
- * vector path), depth partly passing, with and without the write counter.
+ * distinct rows (in random order, or row after row up or down as the
+ * traversal hands them) of 1 to 72 pixels, most under 21 (the short
+ * pixel-at-a-time path and the vector path), depth partly passing, with
+ * and without the write counter.
  * The reference builds each run's fp_span as the traversal's emit_span
  * does (registers at the first pixel by fp_lin_at, increments dX_x, +x)
  * and calls the span function; the batch call gets the runs at once.  For
@@ -101,10 +103,22 @@ static int run_case(int persp, int dm, fp_enum level, int iter)
 
     /* runs on distinct rows below and right of the origin */
     for (i = 0; i < BH; i++) rows[i] = i;
-    for (i = BH - 1; i > 0; i--) { int j = pick(i + 1), r = rows[i]; rows[i] = rows[j]; rows[j] = r; }
+    switch (pick(3)) {   /* in random order, or row after row (the traversal's order) */
+    case 0:
+        for (i = BH - 1; i > 0; i--) {
+            int j = pick(i + 1), r = rows[i];
+            rows[i] = rows[j]; rows[j] = r;
+        }
+        break;
+    case 1:
+        for (i = 0; i < BH; i++) rows[i] = BH - 1 - i;
+        break;
+    default:
+        break;
+    }
     nr = 1 + pick(40);
     for (i = k = 0; i < BH && k < nr; i++) {
-        int n = 1 + (pick(4) == 0 ? pick(20) : pick(4));
+        int n = 1 + (pick(8) == 0 ? pick(BW) : pick(4) == 0 ? pick(20) : pick(4));
         if (rows[i] < t.oy || n > BW - t.ox) continue;
         runs[k].y = rows[i];
         runs[k].n = n;
