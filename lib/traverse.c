@@ -139,25 +139,38 @@ typedef struct fp_walkq {
 #define FP_TRAV_INLINE inline
 #endif
 
+/* The span handed on and the quadratics at (ox, y) (for each row to the
+ * span function; a batch span function's triangle is linear). */
+static FP_TRAV_INLINE void walk_init_span(fp_walk *w, fp_walkq *q, fp_context *ctx, fp_tri *t,
+                                          int y, const int batch)
+{
+    int64_t v = y - t->oy;
+    int k;
+    w->qf = q->qf; w->qx = q->qx; w->qy = q->qy;
+    w->s = &q->s;
+    q->s.gather = &q->g;
+    q->g.n = 0;
+    w->ctx = ctx; w->t = t;
+    if (!batch) {
+        q->s.dir = 1;
+        q->s.dz = t->z.dx;
+        for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
+        for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
+        for (k = 0; k < t->nquad; k++)
+            fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
+    }
+}
+
 /* The start: edge functions at (xr, y), quadratics at (ox, y). */
 static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, fp_tri *t,
                                      int xr, int y, int dy, int model, const int batch)
 {
     int64_t u = xr - t->ox, v = y - t->oy;
     int k;
-    w->qf = q->qf; w->qx = q->qx; w->qy = q->qy;
-    w->s = &q->s;
+    walk_init_span(w, q, ctx, t, y, batch);
     w->runs = q->runs;
     w->nruns = 0;
-    q->s.gather = &q->g;
-    q->g.n = 0;
-    if (!batch) {
-        q->s.dir = 1;
-        q->s.dz = t->z.dx;
-        for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
-        for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
-    }
-    w->ctx = ctx; w->t = t; w->pm = model ? ctx->pm : NULL;
+    w->pm = model ? ctx->pm : NULL;
     w->cnt.covered = w->cnt.visited = w->cnt.visited_outside = w->cnt.rows = 0;
     w->cnt.vertical_moves = w->cnt.horizontal_moves = w->cnt.ref_outside = 0;
     w->xr = xr; w->y = y; w->dy = dy;
@@ -166,9 +179,6 @@ static FP_TRAV_INLINE void walk_init(fp_walk *w, fp_walkq *q, fp_context *ctx, f
     w->lim_hi = t->x1 + 1;
     w->steps = fp_scan_steps;
     for (k = 0; k < 3; k++) w->E.e[k] = t->e[k] + u * t->ex[k] + v * t->ey[k];
-    if (!batch)   /* a batch span function's triangle is linear: no quadratics */
-        for (k = 0; k < t->nquad; k++)
-            fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
     if (w->pm) fp_pm_begin(w->pm, t, xr, y);
 }
 
@@ -559,13 +569,25 @@ static FP_TRAV_INLINE int fast_walk(fp_fast *f, const fp_tri *t, const int dy)
 }
 
 /* scan on fp_fast (dir a constant), steps = fp_scan_steps: the last pixel
- * inside, the visit outside (if any) counted. */
-static FP_TRAV_INLINE int fast_scan(fp_fast *f, const fp_tri *t, const int dir, int steps)
+ * inside, the visit outside (if any) counted.  narrow: the box is at most
+ * steps + 1 pixels wide, so no run is long enough to be divided (a
+ * constant in each instantiation). */
+static FP_TRAV_INLINE int fast_scan(fp_fast *f, const fp_tri *t, const int dir, int steps,
+                                    const int narrow)
 {
     const int64_t *ex = t->ex;
     int64_t e0 = f->e0, e1 = f->e1, e2 = f->e2;
     const int room = dir > 0 ? f->lim_hi - 1 - f->xr : f->xr - 1 - f->lim_lo;
     int n = 0;
+    if (narrow) {
+        while (n < room) {
+            if (dir > 0) { e0 += ex[0]; e1 += ex[1]; e2 += ex[2]; }
+            else { e0 -= ex[0]; e1 -= ex[1]; e2 -= ex[2]; }
+            if ((e0 | e1 | e2) < 0) { f->vout++; break; }
+            n++;
+        }
+        return f->xr + dir * n;
+    }
     if (steps > room) steps = room;
     for (;;) {
         if (n == steps) {
@@ -591,7 +613,7 @@ static FP_TRAV_INLINE int fast_scan(fp_fast *f, const fp_tri *t, const int dir, 
 }
 
 static FP_TRAV_INLINE void traverse_fast(fp_context *ctx, fp_tri *t, int xr, const int dy,
-                                         const int paper, const int batch)
+                                         const int paper, const int batch, const int narrow)
 {
     fp_walk w;
     fp_walkq q;
@@ -614,7 +636,7 @@ static FP_TRAV_INLINE void traverse_fast(fp_context *ctx, fp_tri *t, int xr, con
     f.lim_lo = box_lo;
     f.lim_hi = box_hi;
     f.vout = f.refout = f.hmoves = 0;
-    if (!batch) walk_init(&w, &q, ctx, t, xr, y, dy, 0, 0);   /* the span and quadratics */
+    if (!batch) walk_init_span(&w, &q, ctx, t, y, 0);
     for (;;) {
         int row = 1, next = y != yend, cand_in, d = DIR_NONE, sl = 0, sr = 0;
         int64_t c0, c1, c2;
@@ -625,8 +647,8 @@ static FP_TRAV_INLINE void traverse_fast(fp_context *ctx, fp_tri *t, int xr, con
         if (!known_in && (row = fast_walk(&f, t, dy)) < 0) break;
         if (row) {   /* the scans before the candidate: nothing shared */
             int n;
-            sl = fast_scan(&f, t, -1, steps);
-            sr = fast_scan(&f, t, 1, steps);
+            sl = fast_scan(&f, t, -1, steps, narrow);
+            sr = fast_scan(&f, t, 1, steps, narrow);
             n = sr - sl + 1;
             covered += (uint32_t)n;
             if (batch) {
@@ -695,9 +717,12 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
     if (model) {
         if (dy < 0) traverse_dir(ctx, t, xr, -1, paper, 1, batch);
         else traverse_dir(ctx, t, xr, 1, paper, 1, batch);
+    } else if (t->x1 - t->x0 <= fp_scan_steps) {   /* a run has room <= steps */
+        if (dy < 0) traverse_fast(ctx, t, xr, -1, paper, batch, 1);
+        else traverse_fast(ctx, t, xr, 1, paper, batch, 1);
     } else {
-        if (dy < 0) traverse_fast(ctx, t, xr, -1, paper, batch);
-        else traverse_fast(ctx, t, xr, 1, paper, batch);
+        if (dy < 0) traverse_fast(ctx, t, xr, -1, paper, batch, 0);
+        else traverse_fast(ctx, t, xr, 1, paper, batch, 0);
     }
 }
 
