@@ -696,7 +696,7 @@ static FP_SIMD_INLINE void NAME(gather_run, FP_SIMD_SFX)(const fp_fb *fb, fp_tri
     for (k = 0; k < NV; k++) { r[k] = vqload(r8 + k * W); d[k] = vqload(d8 + k * W); }
     g->flush = NAME(gather_flush, FP_SIMD_SFX);
     for (j = 0; j < s->n; j++) {
-        const uint32_t dz = fp_fb_depth((fp_reg)z, t->zlo, t->zhi);
+        const uint32_t dz = short_depth((fp_reg)z, t->zlo, t->zhi);   /* fp_fb_depth */
         if (dz < *zb) {
             const int i = g->n++;
             *zb = dz;

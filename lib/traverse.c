@@ -154,7 +154,11 @@ static FP_TRAV_INLINE void walk_init_span(fp_walk *w, fp_walkq *q, fp_context *c
     if (!batch) {
         q->s.dir = 1;
         q->s.dz = t->z.dx;
-        for (k = 0; k < t->nlin; k++) q->s.dlin[k] = t->lin[k].dx;
+        for (k = 0; k + 1 < t->nlin; k += 2) {
+            q->s.dlin[k] = t->lin[k].dx;
+            q->s.dlin[k + 1] = t->lin[k + 1].dx;
+        }
+        if (k < t->nlin) q->s.dlin[k] = t->lin[k].dx;
         for (k = 0; k < t->nquad; k++) q->s.qdd[k] = t->quad[k].fxx;
         for (k = 0; k < t->nquad; k++)
             fp_quad_at(&t->quad[k], 0, v, &w->qf[k], &w->qx[k], &w->qy[k]);
@@ -268,7 +272,11 @@ static FP_TRAV_INLINE void emit_span_at(fp_walk *w, int x, int y, int n)
     int k;
     s->x = x; s->y = y; s->n = n;
     s->z = fp_lin_at(&t->z, u, v);
-    for (k = 0; k < t->nlin; k++) s->lin[k] = fp_lin_at(&t->lin[k], u, v);
+    for (k = 0; k + 1 < t->nlin; k += 2) {   /* two a step: half the loop's count */
+        s->lin[k] = fp_lin_at(&t->lin[k], u, v);
+        s->lin[k + 1] = fp_lin_at(&t->lin[k + 1], u, v);
+    }
+    if (k < t->nlin) s->lin[k] = fp_lin_at(&t->lin[k], u, v);
     for (k = 0; k < t->nquad; k++) {
         fp_reg f = w->qf[k], fx = w->qx[k], fy = w->qy[k];
         fp_quad_move_x(&f, &fx, &fy, &t->quad[k], u);
