@@ -677,22 +677,24 @@ static FP_SIMD_INLINE void NAME(gather_run, FP_SIMD_SFX)(const fp_fb *fb, fp_tri
     uint8_t *px = fb->color + (size_t)s->y * fb->stride + 4 * (size_t)s->x;
     uint32_t *zb = fb->depth + (size_t)s->y * fb->dstride + (size_t)s->x;
     uint64_t z = (uint64_t)s->z;
-    int64_t r8[8] = { 0 }, d8[8] = { 0 };
+    const fp_reg *ln = s->lin + sh->lin_n, *dn = s->dlin + sh->lin_n;
+    int64_t r8[8], d8[8];
     int j, k;
     uint32_t written = 0;
     VQ r[NV], d[NV];
-    for (k = 0; k < 3; k++) {
-        r8[k] = (int64_t)s->lin[sh->lin_n + k];
-        d8[k] = (int64_t)s->dlin[sh->lin_n + k];
-        if (nr > 3) {
-            r8[3 + k] = (int64_t)s->lin[sh->lin_p + k];
-            d8[3 + k] = (int64_t)s->dlin[sh->lin_p + k];
-        }
+    /* written out (a loop here costs as much as the copies) */
+    r8[0] = (int64_t)ln[0]; r8[1] = (int64_t)ln[1]; r8[2] = (int64_t)ln[2];
+    d8[0] = (int64_t)dn[0]; d8[1] = (int64_t)dn[1]; d8[2] = (int64_t)dn[2];
+    if (nr > 3) {
+        const fp_reg *lp = s->lin + sh->lin_p, *dp = s->dlin + sh->lin_p;
+        r8[3] = (int64_t)lp[0]; r8[4] = (int64_t)lp[1]; r8[5] = (int64_t)lp[2];
+        d8[3] = (int64_t)dp[0]; d8[4] = (int64_t)dp[1]; d8[5] = (int64_t)dp[2];
     }
     if (nr > 6) {
         r8[6] = (int64_t)s->lin[sh->lin_q];
         d8[6] = (int64_t)s->dlin[sh->lin_q];
     }
+    for (k = nr; k < 8; k++) r8[k] = d8[k] = 0;   /* the lanes no register fills */
     for (k = 0; k < NV; k++) { r[k] = vqload(r8 + k * W); d[k] = vqload(d8 + k * W); }
     g->flush = NAME(gather_flush, FP_SIMD_SFX);
     for (j = 0; j < s->n; j++) {
