@@ -453,7 +453,8 @@ static FP_TRAV_INLINE int start_column(const fp_tri *t, int paper, int *dy)
 }
 
 /* The traversal from column xr of the first row in direction dy, a
- * constant in each instantiation (traverse_ref). */
+ * constant in each instantiation (traverse_ref): with the cycle model
+ * (model = 1); traverse_fast below does the same without it. */
 static FP_TRAV_INLINE void traverse_dir(fp_context *ctx, fp_tri *t, int xr, const int dy,
                                         const int paper, const int model, const int batch)
 {
@@ -734,11 +735,12 @@ static FP_TRAV_INLINE void traverse_ref(fp_context *ctx, fp_tri *t, const int pa
     }
 }
 
-/* Each traversal in three instantiations: with the cycle model, and
- * without it (no model calls, the counts in registers) handing each row
- * to the span function, or the rows in batches to its batch form when it
- * has one (fp_tri.runs; the same pixels, the pixels of one triangle being
- * distinct). */
+/* Each traversal in three instantiations: with the cycle model
+ * (traverse_dir), and without it (traverse_fast: no model calls, the
+ * counts in registers) handing each row to the span function, or the rows
+ * in batches to its batch form when it has one (fp_tri.runs; the same
+ * pixels, the pixels of one triangle being distinct); the latter two each
+ * also for a narrow box (fast_scan). */
 void fp_traverse_cwh(fp_context *ctx, fp_tri *t)
 {
     if (ctx->pm) traverse_ref(ctx, t, 1, 1, 0);
