@@ -46,6 +46,10 @@
 #include "simd.h"
 #include <math.h>
 #include <string.h>
+#if defined(__SSE2__) && defined(__x86_64__)
+#define FP_FUNIT_SSE2 1
+#include <emmintrin.h>
+#endif
 
 #if defined(__GNUC__)
 #define FP_ALWAYS_INLINE inline __attribute__((always_inline))
@@ -64,42 +68,65 @@ void fp_build_pow_table(float *tab, float shininess)
 /* ---- set-up --------------------------------------------------------------- */
 
 /* A triangle's attribute planes are gathered (their vertex values) and
- * then set up together (fp_setup_planes: two at a time with SSE2).  add_*
- * return the register each plane will have; planes_done sets them up. */
+ * then set up together (fp_setup_planes: two at a time with SSE2), and
+ * the q plane, which set-up made (t->q), last.  add_* return the register
+ * each plane will have; planes_done sets them up. */
 typedef struct planes {
     int n;
+    int q;   /* 1: register n is q (nothing is added after it) */
     double a0[FP_MAX_LIN], a1[FP_MAX_LIN], a2[FP_MAX_LIN];
 } planes;
 
-static int add_plane(const fp_tri *t, planes *P, double a0, double a1, double a2)
+static int add_q(const fp_tri *t, planes *P)
 {
-    int k = P->n++;
-    P->a0[k] = a0; P->a1[k] = a1; P->a2[k] = a2;
-    return t->nlin + k;
+    P->q = 1;
+    return t->nlin + P->n;
+}
+
+/* n attributes of one vertex, each times s, into d: two at a time in
+ * SSE2 doubles (the conversion to double and the product as the scalar
+ * code's, per element). */
+static FP_ALWAYS_INLINE void attr_times(double *d, const float *a, double s, int n)
+{
+    int k = 0;
+#ifdef FP_FUNIT_SSE2
+    const __m128d S = _mm_set1_pd(s);
+    for (; k + 1 < n; k += 2) {
+        const __m128 f = _mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(a + k)));
+        _mm_storeu_pd(d + k, _mm_mul_pd(_mm_cvtps_pd(f), S));
+    }
+#endif
+    for (; k < n; k++) d[k] = a[k] * s;
 }
 
 /* Planes of n consecutive attributes (times q when perspective). */
-static int add_attr(const fp_tri *t, planes *P, const fp_wvert *w[3], const double q[3],
-                    int offset, int n, int face_neg)
+static FP_ALWAYS_INLINE int add_attr(const fp_tri *t, planes *P, const fp_wvert *w[3],
+                                     const double q[3], int offset, int n, int face_neg)
 {
-    int k, first = t->nlin + P->n;
-    const float *a0 = w[0]->v->a + offset, *a1 = w[1]->v->a + offset,
-                *a2 = w[2]->v->a + offset;
-    /* (+-1) a q: the factor 1 left out, -1 a negation (both exact) */
-    if (face_neg)
-        for (k = 0; k < n; k++)
-            add_plane(t, P, -(double)a0[k] * q[0], -(double)a1[k] * q[1], -(double)a2[k] * q[2]);
-    else
-        for (k = 0; k < n; k++)
-            add_plane(t, P, a0[k] * q[0], a1[k] * q[1], a2[k] * q[2]);
+    const int k = P->n, first = t->nlin + k;
+    /* (+-1) a q: the factor 1 left out, -1 a negation (both exact; a
+     * negated q gives the negated product, -a q, bit for bit) */
+    const double s = face_neg ? -1.0 : 1.0;
+    attr_times(P->a0 + k, w[0]->v->a + offset, s * q[0], n);
+    attr_times(P->a1 + k, w[1]->v->a + offset, s * q[1], n);
+    attr_times(P->a2 + k, w[2]->v->a + offset, s * q[2], n);
+    P->n = k + n;
     return first;
 }
 
-static void planes_done(fp_tri *t, planes *P)
+/* Sets up the gathered planes; returns fp_setup_planes' range bits. */
+static uint64_t planes_done(fp_tri *t, planes *P)
 {
-    fp_setup_planes(t, P->n, P->a0, P->a1, P->a2, FP_LFRAC, &t->lin[t->nlin]);
+    uint64_t m = fp_setup_planes(t, P->n, P->a0, P->a1, P->a2, FP_LFRAC, &t->lin[t->nlin]);
     t->nlin += P->n;
-    P->n = 0;
+    if (P->q) {
+        const fp_linreg *r = &t->q;
+        t->lin[t->nlin++] = *r;
+        m |= (r->v + ((uint64_t)1 << 35)) | (r->dx + ((uint64_t)1 << 35)) |
+             (r->dy + ((uint64_t)1 << 35));
+    }
+    P->n = P->q = 0;
+    return m;
 }
 
 static void setup_material(const fp_context *ctx, fp_shade *sh, int face)
@@ -118,13 +145,14 @@ static void setup_material(const fp_context *ctx, fp_shade *sh, int face)
 }
 
 /* material_done: setup_material(ctx, sh, face) has been called already
- * (a fast-Phong triangle shaded exactly). */
-static int setup_phong(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
+ * (a fast-Phong triangle shaded exactly).  Returns the planes' range bits
+ * (planes_done). */
+static uint64_t setup_phong(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
                        const double q[3], int face, int material_done)
 {
     fp_shade *sh = &t->sh;
     planes P;
-    P.n = 0;
+    P.n = P.q = 0;
     if (!material_done) setup_material(ctx, sh, face);
     sh->kind = FP_SK_PHONG;
     sh->ls = &ctx->derived.lights;
@@ -133,9 +161,8 @@ static int setup_phong(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3],
     sh->lin_p = sh->ls->needs_eye_pos ? add_attr(t, &P, w, q, FP_VA_EYE, 3, 0) : -1;
     sh->lin_c = sh->cm ? add_attr(t, &P, w, q, FP_VA_COLOR, 4, 0) : -1;
     sh->lin_q = (sh->persp && (sh->lin_p >= 0 || sh->lin_c >= 0))
-                ? add_plane(t, &P, q[0], q[1], q[2]) : -1;
-    planes_done(t, &P);
-    return 1;
+                ? add_q(t, &P) : -1;
+    return planes_done(t, &P);
 }
 
 /* Re-express a quadratic about (ue, ve) in the local frame (u, v), check
@@ -174,7 +201,8 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
     const fp_derived *d = &ctx->derived;
     fp_shade *sh = &t->sh;
     int face = (!front && d->two_side) ? 1 : 0;
-    double q[3], qmax;
+    const double *q = t->qv;
+    uint64_t range = 0;   /* range bits of t->lin (fp_setup_planes) */
     int k;
 
     sh->kind = d->kind;
@@ -182,11 +210,7 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
     sh->cm = 0;
     sh->back = 0;
     sh->lin_c = sh->lin_n = sh->lin_p = sh->lin_q = -1;
-    qmax = w[0]->invw;
-    if (w[1]->invw > qmax) qmax = w[1]->invw;
-    if (w[2]->invw > qmax) qmax = w[2]->invw;
-    sh->persp = !(w[0]->invw == w[1]->invw && w[1]->invw == w[2]->invw);
-    for (k = 0; k < 3; k++) q[k] = sh->persp ? w[k]->invw / qmax : 1.0;
+    sh->persp = t->persp;
 
     switch (sh->kind) {
     case FP_SK_FLAT: {
@@ -196,14 +220,14 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
     }
     case FP_SK_LINEAR: {
         planes P;
-        P.n = 0;
+        P.n = P.q = 0;
         sh->lin_c = add_attr(t, &P, w, q, face ? FP_VA_LIT1 : FP_VA_LIT0, 4, 0);
-        if (sh->persp) sh->lin_q = add_plane(t, &P, q[0], q[1], q[2]);
-        planes_done(t, &P);
+        if (sh->persp) sh->lin_q = add_q(t, &P);
+        range = planes_done(t, &P);
         break;
     }
     case FP_SK_PHONG:
-        setup_phong(ctx, t, w, q, face, 0);
+        range = setup_phong(ctx, t, w, q, face, 0);
         break;
     default: {
         fp_fallback why = FP_FALLBACK_NONE;
@@ -216,17 +240,17 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
             t->st.quadratics = (uint32_t)t->nquad;
             if (sh->cm) {
                 planes P;
-                P.n = 0;
+                P.n = P.q = 0;
                 sh->lin_c = add_attr(t, &P, w, q, FP_VA_COLOR, 4, 0);
-                sh->lin_q = sh->persp ? add_plane(t, &P, q[0], q[1], q[2]) : -1;
-                planes_done(t, &P);
+                sh->lin_q = sh->persp ? add_q(t, &P) : -1;
+                range = planes_done(t, &P);
             }
         } else {
             /* shade this one exactly (out of range, over the tolerance, or
              * too small to be worth it) */
             t->nlin = t->nquad = 0;
             sh->lin_c = sh->lin_n = sh->lin_p = sh->lin_q = -1;
-            setup_phong(ctx, t, w, q, face, 1);
+            range = setup_phong(ctx, t, w, q, face, 1);
             t->st.exact = (uint32_t)why;
             if (why == FP_FALLBACK_SMALL) fs->fastphong_small++;
             else fs->fastphong_fallbacks++;
@@ -241,13 +265,12 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
     {
         /* First in integers: when the box is under 2^13 pixels a side and
          * every origin value and increment lies in [-2^35, 2^35) (each
-         * plus 2^35 is below 2^36), the bound below is under
+         * plus 2^35 is below 2^36: fp_setup_planes' range bits of
+         * every plane set up here), the bound below is under
          * 2^35 (1 + 2 (2^13 - 1)) < 2^50, in double as well: nothing to
          * compute.  Otherwise the bound in double, register by register. */
-        const uint64_t h = (uint64_t)1 << 35;
-        uint64_t m = (uint64_t)((t->x1 - t->x0) | (t->y1 - t->y0)) << 23;   /* 2^13 -> bit 36 */
-        for (k = 0; k < t->nlin; k++)
-            m |= (t->lin[k].v + h) | (t->lin[k].dx + h) | (t->lin[k].dy + h);
+        const uint64_t m = range |
+            (uint64_t)((t->x1 - t->x0) | (t->y1 - t->y0)) << 23;   /* 2^13 -> bit 36 */
         if (m >> 36) {
             double U = t->x1 - t->x0, V = t->y1 - t->y0;
             for (k = 0; k < t->nlin; k++) {

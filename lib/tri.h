@@ -152,6 +152,12 @@ typedef struct fp_tri {
     int64_t ua, va;
     double gua, gva;       /* ua - gx0, va - gy0 */
     fp_linreg z;           /* depth, FP_ZFRAC */
+    /* the perspective weight q = (1/w) / max_vertex(1/w), in (0, 1]: at
+     * the vertices (1 when they share w: persp 0) and its plane, FP_LFRAC
+     * (the function unit's lin_q register) */
+    double qv[3];
+    int persp;
+    fp_linreg q;
     uint32_t zlo, zhi;     /* depth range of the vertices: pixels clamp to it */
     int nlin, nquad;
     unsigned wide;         /* FP_WIDE_*: registers that may leave +-2^50 */

@@ -8,7 +8,8 @@
  * huge (increments and values beyond 2^51 and beyond fp_fix's 2^62 clamp,
  * where the bulk path must hand the pair to the scalar code), equal (a
  * constant plane), or NaN and infinite; with FP_LFRAC and FP_ZFRAC.  Every
- * register (value, dX_x, dX_y) must be equal.
+ * register (value, dX_x, dX_y) must be equal, and the range bits it
+ * returns those of the registers.
  */
 #include "context.h"
 #include "setup.h"
@@ -43,13 +44,14 @@ static double value(int kind, double base)
 
 int main(void)
 {
-    long n = fpt_scaled(200000L, 2000L), i, planes = 0, bad = 0;
+    long n = fpt_scaled(200000L, 2000L), i, planes = 0, bad = 0, badrange = 0;
     for (i = 0; i < n; i++) {
         fp_tri t;
         int32_t vx[3], vy[3];
         int k, np = 1 + pick(FP_MAX_LIN), frac = pick(4) ? FP_LFRAC : FP_ZFRAC, kind;
         double a0[FP_MAX_LIN], a1[FP_MAX_LIN], a2[FP_MAX_LIN];
         fp_linreg bulk[FP_MAX_LIN];
+        uint64_t range, expect;
         int32_t cx = 256 * (int32_t)pick(2048), cy = 256 * (int32_t)pick(2048);
         int32_t span = pick(4) == 0 ? 200 : pick(3) == 0 ? 256 * 8 : pick(2) ? 256 * 200 : 256 * 2000;
         for (k = 0; k < 3; k++) {
@@ -72,9 +74,12 @@ int main(void)
             a1[k] = value(kk, a0[k]);
             a2[k] = value(kk, a0[k]);
         }
-        fp_setup_planes(&t, np, a0, a1, a2, frac, bulk);
+        range = fp_setup_planes(&t, np, a0, a1, a2, frac, bulk);
+        expect = 0;
         for (k = 0; k < np; k++) {
             fp_linreg r = fp_setup_plane(&t, a0[k], a1[k], a2[k], frac);
+            const uint64_t h = (uint64_t)1 << 35;
+            expect |= (r.v + h) | (r.dx + h) | (r.dy + h);
             planes++;
             if (r.v != bulk[k].v || r.dx != bulk[k].dx || r.dy != bulk[k].dy) {
                 if (bad++ < 5)
@@ -86,7 +91,11 @@ int main(void)
                               (unsigned long long)r.dx, (unsigned long long)r.dy);
             }
         }
+        if (range != expect && badrange++ < 5)
+            FPT_CHECK(0, "triangle %ld (%d planes): range bits %llx, expected %llx", i, np,
+                      (unsigned long long)range, (unsigned long long)expect);
     }
+    FPT_CHECK(badrange == 0, "%ld triangles' range bits differ", badrange);
     FPT_CHECK(bad == 0, "%ld of %ld planes differ", bad, planes);
     FPT_CHECK(planes > n, "only %ld planes compared", planes);
     fprintf(stderr, "test_planes: %ld planes compared\n", planes);
