@@ -14,6 +14,7 @@
 #include "fbaccess.h"
 #include "traverse.h"
 #include "raster.h"
+#include "setup.h"
 
 /* Derived state used by the geometry stage and the rasterizer. */
 typedef struct fp_derived {
@@ -25,6 +26,7 @@ typedef struct fp_derived {
     int vertex_lighting;        /* lit colours are computed per vertex */
     int two_side;
     fp_vertices_fn vertices;    /* fp_draw_elements' vertex phase (geometry.h) */
+    fp_planes_fn planes;        /* the function unit's planes (setup.h) */
     /* rasterizer state, keyed for the span table */
     int kind;                   /* FP_SK_* */
     int dm;                     /* FP_DM_* */

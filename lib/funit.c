@@ -114,16 +114,15 @@ static FP_ALWAYS_INLINE int add_attr(const fp_tri *t, planes *P, const fp_wvert 
     return first;
 }
 
-/* Sets up the gathered planes; returns fp_setup_planes' range bits. */
-static uint64_t planes_done(fp_tri *t, planes *P)
+/* Sets up the gathered planes with fn, validate's plane function
+ * (derived.planes); returns their range bits (fp_setup_planes). */
+static FP_ALWAYS_INLINE uint64_t planes_done(fp_planes_fn fn, fp_tri *t, planes *P)
 {
-    uint64_t m = fp_setup_planes(t, P->n, P->a0, P->a1, P->a2, FP_LFRAC, &t->lin[t->nlin]);
+    uint64_t m = fn(t, P->n, P->a0, P->a1, P->a2, FP_LFRAC, &t->lin[t->nlin]);
     t->nlin += P->n;
     if (P->q) {
-        const fp_linreg *r = &t->q;
-        t->lin[t->nlin++] = *r;
-        m |= (r->v + ((uint64_t)1 << 35)) | (r->dx + ((uint64_t)1 << 35)) |
-             (r->dy + ((uint64_t)1 << 35));
+        t->lin[t->nlin++] = t->q;
+        m |= fp_setup_range_bits(&t->q);
     }
     P->n = P->q = 0;
     return m;
@@ -162,7 +161,7 @@ static uint64_t setup_phong(const fp_context *ctx, fp_tri *t, const fp_wvert *w[
     sh->lin_c = sh->cm ? add_attr(t, &P, w, q, FP_VA_COLOR, 4, 0) : -1;
     sh->lin_q = (sh->persp && (sh->lin_p >= 0 || sh->lin_c >= 0))
                 ? add_q(t, &P) : -1;
-    return planes_done(t, &P);
+    return planes_done(ctx->derived.planes, t, &P);
 }
 
 /* Re-express a quadratic about (ue, ve) in the local frame (u, v), check
@@ -223,7 +222,7 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
         P.n = P.q = 0;
         sh->lin_c = add_attr(t, &P, w, q, face ? FP_VA_LIT1 : FP_VA_LIT0, 4, 0);
         if (sh->persp) sh->lin_q = add_q(t, &P);
-        range = planes_done(t, &P);
+        range = planes_done(ctx->derived.planes, t, &P);
         break;
     }
     case FP_SK_PHONG:
@@ -243,7 +242,7 @@ void fp_funit_setup(const fp_context *ctx, fp_tri *t, const fp_wvert *w[3], int 
                 P.n = P.q = 0;
                 sh->lin_c = add_attr(t, &P, w, q, FP_VA_COLOR, 4, 0);
                 sh->lin_q = sh->persp ? add_q(t, &P) : -1;
-                range = planes_done(t, &P);
+                range = planes_done(ctx->derived.planes, t, &P);
             }
         } else {
             /* shade this one exactly (out of range, over the tolerance, or

@@ -51,14 +51,8 @@ void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
     *a_origin = a0 - gx * t->gx0 - gy * t->gy0;
 }
 
-/* funit.c's range check of the linear registers: each plus 2^35, or'ed
- * (below 2^36 when all lie in [-2^35, 2^35)). */
+/* fp_setup_range_bits' bias */
 #define RANGE_BIAS ((uint64_t)1 << 35)
-
-static inline uint64_t range_bits(const fp_linreg *r)
-{
-    return (r->v + RANGE_BIAS) | (r->dx + RANGE_BIAS) | (r->dy + RANGE_BIAS);
-}
 
 #ifdef FP_SETUP_SSE2
 #if defined(__GNUC__)
@@ -92,8 +86,8 @@ static FP_SETUP_INLINE void geom2_of(const fp_tri *t, __m128d sc, geom2 *G)
  * writing unless |s| < 2^51 for the three values s of each lane, tested
  * on their sum: the rounded sum of non-negative terms is at least each
  * term, and a NaN or an infinity fails the test (then fp_fix's NaN rule,
- * clamps and llrint decide, in the scalar code).  *m accumulates
- * range_bits of the registers written. */
+ * clamps and llrint decide, in the scalar code).  *m accumulates the
+ * range bits of the registers written (fp_setup_range_bits). */
 static FP_SETUP_INLINE int plane2(const geom2 *G, __m128d A0, __m128d A1, __m128d A2,
                                   fp_linreg *o0, fp_linreg *o1, uint64_t *m)
 {
@@ -151,7 +145,7 @@ uint64_t fp_setup_planes(const fp_tri *t, int n, const double *a0, const double 
                     out + k, out + k + 1, &m)) {
             out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac);
             out[k + 1] = fp_setup_plane(t, a0[k + 1], a1[k + 1], a2[k + 1], frac);
-            m |= range_bits(&out[k]) | range_bits(&out[k + 1]);
+            m |= fp_setup_range_bits(&out[k]) | fp_setup_range_bits(&out[k + 1]);
         }
     /* an odd one in both lanes */
     if (k < n &&
@@ -160,7 +154,7 @@ uint64_t fp_setup_planes(const fp_tri *t, int n, const double *a0, const double 
 #endif
     for (; k < n; k++) {
         out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac);
-        m |= range_bits(&out[k]);
+        m |= fp_setup_range_bits(&out[k]);
     }
     return m;
 }
@@ -217,13 +211,19 @@ static inline int edges(fp_tri *t, int32_t x0, int32_t y0, int32_t x1, int32_t y
     }
 #ifdef FP_SETUP_SSE2
     {
-        /* t->st cleared 16 bytes at a time (a memset of its size is a
-         * string instruction), the box in its bbox */
-        char *st = (char *)&t->st;
-        size_t i;
-        for (i = 0; i + 16 <= sizeof t->st; i += 16)
-            _mm_storeu_si128((__m128i *)(st + i), _mm_setzero_si128());
-        if (i < sizeof t->st) memset(st + i, 0, sizeof t->st - i);
+        /* t->st cleared in 16-byte stores, written out (GCC makes a memset
+         * of its size, or a loop of them, a string instruction that costs
+         * one step per 8 bytes), the box in its bbox */
+        char *const st = (char *)&t->st;
+        const __m128i z = _mm_setzero_si128();
+        enum { N = sizeof t->st / 16, REST = sizeof t->st % 16 };
+#define FP_ST_CLEAR(i) if ((i) < N) _mm_storeu_si128((__m128i *)(st + 16 * (i)), z)
+        FP_ST_CLEAR(0); FP_ST_CLEAR(1); FP_ST_CLEAR(2); FP_ST_CLEAR(3);
+        FP_ST_CLEAR(4); FP_ST_CLEAR(5); FP_ST_CLEAR(6); FP_ST_CLEAR(7);
+        FP_ST_CLEAR(8); FP_ST_CLEAR(9);
+#undef FP_ST_CLEAR
+        if (N > 10) memset(st + 160, 0, sizeof t->st - 160);
+        else if (REST) memset(st + 16 * N, 0, REST);
     }
 #else
     memset(&t->st, 0, sizeof t->st);

@@ -84,13 +84,26 @@ static inline fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, do
     return r;
 }
 
+/* The range bits of a linear register: v, dx and dy each plus 2^35
+ * modulo 2^64, or'ed; below 2^36 exactly when all three lie in
+ * [-2^35, 2^35) (funit.c's range check). */
+static inline uint64_t fp_setup_range_bits(const fp_linreg *r)
+{
+    const uint64_t h = (uint64_t)1 << 35;
+    return (r->v + h) | (r->dx + h) | (r->dy + h);
+}
+
 /* n planes at once, out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac),
  * bit for bit: on x86-64 two at a time in SSE2 doubles (setup.c).
- * Returns the bitwise OR over the n registers of v, dx and dy, each plus
- * 2^35 modulo 2^64: below 2^36 exactly when every one of them lies in
- * [-2^35, 2^35) (funit.c's range check; 0 for n = 0). */
+ * Returns the OR of the n registers' range bits (0 for n <= 0). */
 uint64_t fp_setup_planes(const fp_tri *t, int n, const double *a0, const double *a1,
-                     const double *a2, int frac, fp_linreg *out);
+                         const double *a2, int frac, fp_linreg *out);
+
+/* fp_setup_planes or a SIMD twin (the same registers and range bits,
+ * bit for bit): validate's choice, derived.planes (simd.c). */
+typedef uint64_t (*fp_planes_fn)(const fp_tri *t, int n, const double *a0,
+                                 const double *a1, const double *a2, int frac,
+                                 fp_linreg *out);
 
 /* Screen-space gradient of a vertex quantity (per pixel) and its value at
  * local (u,v) = (0,0); used by planes and by fast-Phong set-up. */

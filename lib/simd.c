@@ -84,6 +84,16 @@ fp_vertices_fn fp_simd_vertices(const fp_context *ctx)
     return fp_geom_vertices;
 }
 
+fp_planes_fn fp_simd_planes(const fp_context *ctx)
+{
+#ifdef FP_HAVE_SIMD
+    if (ctx->simd == FP_SIMD_AVX2 && ctx->fast_paths && fp_planes_avx2) return fp_planes_avx2;
+#else
+    (void)ctx;
+#endif
+    return fp_setup_planes;
+}
+
 void fp_set_simd(fp_context *ctx, fp_enum level)
 {
     OUTSIDE_BEGIN(ctx, "fp_set_simd");

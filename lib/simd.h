@@ -25,6 +25,7 @@
 
 #include "funit.h"
 #include "geometry.h"
+#include "setup.h"
 
 /* Best level this CPU supports. */
 int fp_simd_best(void);
@@ -43,6 +44,12 @@ const fp_span_entry *fp_simd_span(const fp_span_entry *e, int level);
 struct fp_context;
 fp_vertices_fn fp_simd_vertices(const struct fp_context *ctx);
 
+/* The plane function of the function unit's set-up (validate,
+ * derived.planes): setup_simd.h's AVX2 twin of fp_setup_planes when the
+ * level is AVX2 and fast paths are on, else fp_setup_planes (SSE2 pairs
+ * on x86-64).  The same registers either way. */
+fp_planes_fn fp_simd_planes(const struct fp_context *ctx);
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define FP_HAVE_SIMD 1
 extern const fp_span_entry fp_span_table_sse2[];
@@ -50,6 +57,7 @@ extern const fp_span_entry fp_span_table_avx2[];
 extern const int fp_span_table_sse2_n, fp_span_table_avx2_n;
 /* NULL in a build without AVX2 */
 extern const fp_vertices_fn fp_vertices_sse2, fp_vertices_avx2;
+extern const fp_planes_fn fp_planes_avx2;
 #endif
 
 #endif

@@ -3,7 +3,8 @@
  * compiled with -mavx2 and -ffp-contract=off (lib/meson.build): no FMA, so
  * every lane rounds exactly as the scalar code.  Called only when the CPU
  * supports AVX2 (simd.c).  The spans themselves are in span_simd.h; the
- * vertex phase, 8 vertices per step, in vertex_simd.h.
+ * vertex phase, 8 vertices per step, in vertex_simd.h; set-up's planes,
+ * 4 per step, in setup_simd.h.
  */
 #include "context.h"
 #include "simd.h"
@@ -302,10 +303,12 @@ static inline VI vuclamp(VI d, VI lo, VI hi)
 
 #include "span_simd.h"
 #include "vertex_simd.h"
+#include "setup_simd.h"
 
 #elif defined(FP_HAVE_SIMD)
 /* built without -mavx2: no AVX2 spans (simd.c then never picks them) */
 const fp_span_entry fp_span_table_avx2[1] = { { -2, -2, -2, -2, 0, "", 0 } };
 const int fp_span_table_avx2_n = 0;
 const fp_vertices_fn fp_vertices_avx2 = NULL;
+const fp_planes_fn fp_planes_avx2 = NULL;
 #endif

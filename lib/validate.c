@@ -151,6 +151,7 @@ void fp_validate(fp_context *ctx)
                 d->span[p][0] = d->span[p][1] = d->span_fallback[p] = &fragment;
         }
         d->vertices = fp_simd_vertices(ctx);
+        d->planes = fp_simd_planes(ctx);
         d->traverse = ctx->traversal == FP_TRAVERSAL_BBOX ? fp_traverse_bbox
                     : ctx->traversal == FP_TRAVERSAL_PINEDA ? fp_traverse_pineda
                     : fp_traverse_cwh;
