@@ -393,6 +393,7 @@ void fp_cull_face(fp_context *ctx, fp_enum face)
         return;
     }
     ctx->cull_mode = face;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.cull */
 }
 
 void fp_front_face(fp_context *ctx, fp_enum winding)
@@ -403,6 +404,7 @@ void fp_front_face(fp_context *ctx, fp_enum winding)
         return;
     }
     ctx->front_face = winding;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.cull, front_ccw */
 }
 
 void fp_shade_model(fp_context *ctx, fp_enum model)

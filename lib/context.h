@@ -35,6 +35,10 @@ typedef struct fp_derived {
     const struct fp_span_entry *span_fallback[2]; /* [persp]: exact Phong
                                    for fast-Phong triangles shaded exactly */
     fp_traverse_fn traverse;    /* the context's traversal */
+    /* face culling for set-up's face test (setup.c), by orientation
+     * ccw = 1 (counter-clockwise in the window) or 0: */
+    unsigned cull;              /* bit ccw: that orientation is culled */
+    int front_ccw;              /* 1: counter-clockwise is the front face */
     fp_raster_fn raster;        /* window-space triangles from geometry:
                                    drawn now, or queued for the threads */
     float powtab[2][4097];      /* s^shininess per face (fast Phong) */

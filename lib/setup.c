@@ -272,19 +272,20 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
     return edges(t, vx[0], vy[0], vx[1], vy[1], vx[2], vy[2], cx0, cy0, cx1, cy1);
 }
 
-/* Orientation and face culling: 0 (counted in fs) for zero area or a
- * culled face. */
+/* Orientation and face culling (validate's derived.cull and front_ccw):
+ * 0 (counted in fs) for zero area or a culled face. */
 static inline int face(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                        const fp_wvert *c, int *ccw, int *front, fp_frame_stats *fs)
 {
+    const fp_derived *d = &ctx->derived;
     int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
                     (int64_t)(c->x - a->x) * (b->y - a->y);
+    int o;
     if (area2 == 0) { fs->triangles_degenerate++; return 0; }
-    *ccw = area2 > 0;
-    *front = *ccw == (ctx->front_face == FP_CCW);
-    if ((ctx->enables & FP_EN_CULL) &&
-        (ctx->cull_mode == FP_FRONT_AND_BACK ||
-         (ctx->cull_mode == FP_FRONT) == *front)) {
+    o = area2 > 0;
+    *ccw = o;
+    *front = o == d->front_ccw;
+    if ((d->cull >> o) & 1u) {
         fs->triangles_culled++;
         return 0;
     }
@@ -339,7 +340,10 @@ int fp_setup_bin(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                                                                    : FP_SETUP_EMPTY;
 }
 
-/* fp_setup_triangle_ccw's body, inlined into both entries. */
+/* fp_setup_triangle_ccw's body, inlined into it and into setup_draw. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 static inline int setup_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *const w[3],
                             const int clip[4])
 {
@@ -400,12 +404,23 @@ int fp_setup_triangle_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *cons
     return setup_ccw(ctx, t, w, clip);
 }
 
+/* fp_setup_triangle past the face test: its own function, so that the
+ * test, which rejects about half of a closed mesh's triangles, runs
+ * without this one's frame and the call is a tail call. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int setup_draw(const fp_context *ctx, fp_tri *t, const fp_wvert *const w[3])
+{
+    int clip[4];
+    clip_box(ctx, clip);
+    return setup_ccw(ctx, t, w, clip);
+}
+
 int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,
                       const fp_wvert *b, const fp_wvert *c, const fp_wvert *w[3],
                       int *front, fp_frame_stats *fs)
 {
-    int clip[4];
     if (!face_ordered(ctx, a, b, c, w, front, fs)) return FP_SETUP_REJECT;
-    clip_box(ctx, clip);
-    return setup_ccw(ctx, t, w, clip);
+    return setup_draw(ctx, t, w);
 }

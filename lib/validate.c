@@ -151,6 +151,11 @@ void fp_validate(fp_context *ctx)
                 d->span[p][0] = d->span[p][1] = d->span_fallback[p] = &fragment;
         }
         d->vertices = fp_simd_vertices(ctx);
+        d->front_ccw = ctx->front_face == FP_CCW;
+        d->cull = !(ctx->enables & FP_EN_CULL) ? 0u
+                : ctx->cull_mode == FP_FRONT_AND_BACK ? 3u
+                : ctx->cull_mode == FP_FRONT ? 1u << d->front_ccw
+                : 1u << !d->front_ccw;
         d->planes = fp_simd_planes(ctx);
         d->traverse = ctx->traversal == FP_TRAVERSAL_BBOX ? fp_traverse_bbox
                     : ctx->traversal == FP_TRAVERSAL_PINEDA ? fp_traverse_pineda
