@@ -165,6 +165,7 @@ void fp_viewport(fp_context *ctx, int x, int y, int width, int height)
     if (y < -2 * FP_MAX_SIZE) y = -2 * FP_MAX_SIZE;
     if (y > 2 * FP_MAX_SIZE) y = 2 * FP_MAX_SIZE;
     ctx->vp_x = x; ctx->vp_y = y; ctx->vp_w = width; ctx->vp_h = height;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.clip */
 }
 
 static double clampd01(double v)
@@ -546,6 +547,7 @@ void fp_scissor(fp_context *ctx, int x, int y, int width, int height)
     }
     ctx->sc_x = x; ctx->sc_y = y; ctx->sc_w = width; ctx->sc_h = height;
     ctx->sc_set = 1;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.clip */
 }
 
 void fp_polygon_offset(fp_context *ctx, float factor, float units)

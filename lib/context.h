@@ -39,6 +39,7 @@ typedef struct fp_derived {
      * ccw = 1 (counter-clockwise in the window) or 0: */
     unsigned cull;              /* bit ccw: that orientation is culled */
     int front_ccw;              /* 1: counter-clockwise is the front face */
+    int clip[4];                /* set-up's clip box (fp_setup_clip_box) */
     fp_raster_fn raster;        /* window-space triangles from geometry:
                                    drawn now, or queued for the threads */
     float powtab[2][4097];      /* s^shininess per face (fast Phong) */

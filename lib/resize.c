@@ -53,6 +53,7 @@ void fp_resize(fp_context *ctx, int width, int height)
     ctx->depth = depth;
     ctx->width = width;
     ctx->height = height;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.clip */
     ctx->stride = 4 * width;
     ctx->fb.color = color;
     ctx->fb.stride = (size_t)ctx->stride;

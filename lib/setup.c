@@ -404,17 +404,16 @@ int fp_setup_triangle_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *cons
     return setup_ccw(ctx, t, w, clip);
 }
 
-/* fp_setup_triangle past the face test: its own function, so that the
- * test, which rejects about half of a closed mesh's triangles, runs
- * without this one's frame and the call is a tail call. */
+/* fp_setup_triangle past the face test, on validate's clip box
+ * (derived.clip): its own function, so that the test, which rejects
+ * about half of a closed mesh's triangles, runs without this one's frame
+ * and the call is a tail call. */
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
 static int setup_draw(const fp_context *ctx, fp_tri *t, const fp_wvert *const w[3])
 {
-    int clip[4];
-    clip_box(ctx, clip);
-    return setup_ccw(ctx, t, w, clip);
+    return setup_ccw(ctx, t, w, ctx->derived.clip);
 }
 
 int fp_setup_triangle(const fp_context *ctx, fp_tri *t, const fp_wvert *a,

@@ -106,10 +106,15 @@ static uint64_t fp_setup_planes_avx2(const fp_tri *t, int n, const double *a0, c
                 m |= fp_setup_range_bits(&out[j]);
             }
     if (k < n) {
+        /* 1 to 3 left: plane4 for each count (its loop over the lanes
+         * then has a constant bound) */
         const int r = n - k;
         const __m256i live = _mm256_loadu_si256((const __m256i *)lanes[r]);
-        if (!plane4(&G, _mm256_maskload_pd(a0 + k, live), _mm256_maskload_pd(a1 + k, live),
-                    _mm256_maskload_pd(a2 + k, live), live, r, out + k, &m))
+        const __m256d A0 = _mm256_maskload_pd(a0 + k, live), A1 = _mm256_maskload_pd(a1 + k, live),
+                      A2 = _mm256_maskload_pd(a2 + k, live);
+        if (!(r == 1 ? plane4(&G, A0, A1, A2, live, 1, out + k, &m)
+              : r == 2 ? plane4(&G, A0, A1, A2, live, 2, out + k, &m)
+              : plane4(&G, A0, A1, A2, live, 3, out + k, &m)))
             for (j = k; j < n; j++) {
                 out[j] = fp_setup_plane(t, a0[j], a1[j], a2[j], frac);
                 m |= fp_setup_range_bits(&out[j]);

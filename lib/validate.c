@@ -151,6 +151,7 @@ void fp_validate(fp_context *ctx)
                 d->span[p][0] = d->span[p][1] = d->span_fallback[p] = &fragment;
         }
         d->vertices = fp_simd_vertices(ctx);
+        fp_setup_clip_box(ctx, d->clip);
         d->front_ccw = ctx->front_face == FP_CCW;
         d->cull = !(ctx->enables & FP_EN_CULL) ? 0u
                 : ctx->cull_mode == FP_FRONT_AND_BACK ? 3u
