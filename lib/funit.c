@@ -11,7 +11,9 @@
  *   eye positions     and each pixel divides (normals need no division:
  *   and colours       normalizing cancels q).  A triangle whose vertices
  *                     share one w (orthographic, or parallel to the image)
- *                     is affine and skips the division.
+ *                     is affine and skips the division.  Set-up makes q
+ *                     with the depth plane (t->qv, t->persp, the plane
+ *                     t->q, which becomes register lin_q).
  *   fast Phong        quadratics in screen x, y (eq. 3), as Bishop & Weimer
  *                     and the paper define them: the normal is modelled as
  *                     linear in screen space, N = A x + B y + C, from the

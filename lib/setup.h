@@ -12,8 +12,10 @@ struct fp_context;
 
 
 
-/* Set-up of one window-space triangle: orientation, face culling, edge
- * functions, box and depth plane.  Returns
+/* Set-up of one window-space triangle: orientation, face culling (on
+ * validate's derived.cull), edge functions, box (within derived.clip),
+ * the depth plane and the perspective weight q (t->qv, t->persp, its
+ * plane t->q).  Returns
  *   FP_SETUP_REJECT  zero area or culled (counted in fs): no record;
  *   FP_SETUP_EMPTY   no pixel centre in the box: t->st holds the box;
  *   FP_SETUP_DRAW    t is ready for the function unit;

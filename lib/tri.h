@@ -5,9 +5,10 @@
  * (traversal -> span function -> frame-buffer accessor).
  *
  * Flow (raster.c is the driver): geometry emits fp_wvert triples; setup
- * fills the edge functions, box and depth plane of an fp_tri; the function
- * unit adds the attribute registers and fp_shade; a traversal walks the
- * box and hands fp_span runs to the span function chosen at validate.
+ * fills the edge functions, box, depth and q planes of an fp_tri; the
+ * function unit adds the attribute registers and fp_shade; a traversal
+ * walks the box and hands fp_span runs to the span function chosen at
+ * validate.
  */
 #ifndef FP_TRI_H
 #define FP_TRI_H
