@@ -160,14 +160,19 @@ static void add_setup_counts(fp_frame_stats *d, const fp_frame_stats *s)
 
 /* ---- one triangle now ------------------------------------------------------ */
 
-void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
-                   const fp_wvert *c, const fp_vertex *provoking)
+/* fp_raster_now past the face test, with w counter-clockwise: its own
+ * function (a tail call), so that a culled triangle, about half of a
+ * closed mesh's, costs neither its frame nor a call. */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static void raster_ccw(fp_context *ctx, const fp_wvert *w0, const fp_wvert *w1,
+                       const fp_wvert *w2, int front, const fp_vertex *provoking)
 {
     fp_tri t;
     const fp_wvert *w[3];
-    int front, r = fp_setup_triangle(ctx, &t, a, b, c, w, &front, &ctx->stats);
-    if (r == FP_SETUP_REJECT) return;
-    if (r == FP_SETUP_DRAW) {
+    w[0] = w0; w[1] = w1; w[2] = w2;
+    if (fp_setup_triangle_ccw(ctx, &t, w, ctx->derived.clip) == FP_SETUP_DRAW) {
         fp_funit_setup(ctx, &t, w, front, provoking, &ctx->stats);
         if (ctx->fb.frag) fp_fragment_setup(ctx, &t, w);   /* fog coordinate */
         if (ctx->pm) {   /* the model's accessor follows the context's state */
@@ -177,6 +182,17 @@ void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
         ctx->derived.traverse(ctx, &t);
     }
     finish_stats(ctx, &t.st);
+}
+
+void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
+                   const fp_wvert *c, const fp_vertex *provoking)
+{
+    const fp_derived *d = &ctx->derived;
+    int front;
+    const int o = fp_setup_orient(d->cull, d->front_ccw, a, b, c, &front, &ctx->stats);
+    if (o < 0) return;
+    if (o) raster_ccw(ctx, a, b, c, front, provoking);
+    else raster_ccw(ctx, a, c, b, front, provoking);
 }
 
 /* ---- the queue and the pool ----------------------------------------------- */

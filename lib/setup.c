@@ -272,23 +272,14 @@ int fp_setup_edges(fp_tri *t, const int32_t vx[3], const int32_t vy[3],
     return edges(t, vx[0], vy[0], vx[1], vy[1], vx[2], vy[2], cx0, cy0, cx1, cy1);
 }
 
-/* Orientation and face culling (validate's derived.cull and front_ccw):
- * 0 (counted in fs) for zero area or a culled face. */
+/* Orientation and face culling (fp_setup_orient): 0 (counted in fs) for
+ * zero area or a culled face. */
 static inline int face(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                        const fp_wvert *c, int *ccw, int *front, fp_frame_stats *fs)
 {
-    const fp_derived *d = &ctx->derived;
-    int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
-                    (int64_t)(c->x - a->x) * (b->y - a->y);
-    int o;
-    if (area2 == 0) { fs->triangles_degenerate++; return 0; }
-    o = area2 > 0;
+    const int o = fp_setup_orient(ctx->derived.cull, ctx->derived.front_ccw, a, b, c, front, fs);
+    if (o < 0) return 0;
     *ccw = o;
-    *front = o == d->front_ccw;
-    if ((d->cull >> o) & 1u) {
-        fs->triangles_culled++;
-        return 0;
-    }
     return 1;
 }
 

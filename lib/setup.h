@@ -22,8 +22,31 @@ struct fp_context;
  * w receives the vertices counter-clockwise, *front the face. */
 enum { FP_SETUP_REJECT = 0, FP_SETUP_EMPTY = 1, FP_SETUP_DRAW = 2 };
 
+/* Orientation and face culling, on validate's derived.cull and
+ * derived.front_ccw (passed in: this header does not know the context):
+ * -1 (counted in fs) for a triangle of zero area or a culled one, else
+ * its orientation (1 counter-clockwise in the window, 0 clockwise) with
+ * *front its face.  Inline: the driver's one-triangle path (raster.c)
+ * tests it before it makes a triangle's frame. */
+static inline int fp_setup_orient(unsigned cull, int front_ccw, const fp_wvert *a,
+                                  const fp_wvert *b, const fp_wvert *c, int *front,
+                                  fp_frame_stats *fs)
+{
+    const int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
+                          (int64_t)(c->x - a->x) * (b->y - a->y);
+    int o;
+    if (area2 == 0) { fs->triangles_degenerate++; return -1; }
+    o = area2 > 0;
+    *front = o == front_ccw;
+    if ((cull >> o) & 1u) {
+        fs->triangles_culled++;
+        return -1;
+    }
+    return o;
+}
+
 /* The first steps of fp_setup_triangle, for a caller that decides before
- * set-up where a triangle goes (raster.c's binning):
+ * set-up where a triangle goes (raster.c's binning and fp_raster_now):
  * fp_setup_clip_box: the pixel rectangle triangles are clamped to, as
  *   inclusive bounds box[0..3] = x0, y0, x1, y1 (the viewport within the
  *   buffer, and the scissor box when enabled);
