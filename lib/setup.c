@@ -79,15 +79,16 @@ static FP_SETUP_INLINE void geom2_of(const fp_tri *t, __m128d sc, geom2 *G)
 
 /* Two planes of fp_setup_plane in the two lanes of SSE2 doubles (vertex
  * values A0, A1, A2, scale G->sc) into *o0 and *o1 (lane 1 is only
- * computed when o1 is NULL): the same IEEE operations in the same order per lane, and
- * fp_fix's rounding as fp_rint's below 2^51: s + 1.5 * 2^52 rounds s to
- * an integer k, and that double's bits minus those of 1.5 * 2^52 are k
- * (the reverse of the SIMD spans' int64 -> double).  Returns 0 without
- * writing unless |s| < 2^51 for the three values s of each lane, tested
- * on their sum: the rounded sum of non-negative terms is at least each
- * term, and a NaN or an infinity fails the test (then fp_fix's NaN rule,
- * clamps and llrint decide, in the scalar code).  *m accumulates the
- * range bits of the registers written (fp_setup_range_bits). */
+ * computed when o1 is NULL): the same IEEE operations in the same order
+ * per lane, and fp_fix's rounding as fp_rint's below 2^51:
+ * s + 1.5 * 2^52 rounds s to an integer k, and that double's bits minus
+ * those of 1.5 * 2^52 are k (the reverse of the SIMD spans' int64 ->
+ * double).  Returns 0 without writing unless |s| < 2^51 for the three
+ * values s of each lane, tested on their sum: the rounded sum of
+ * non-negative terms is at least each term, and a NaN or an infinity
+ * fails the test (then fp_fix's NaN rule, clamps and llrint decide, in
+ * the scalar code).  *m accumulates the range bits of the registers
+ * written (fp_setup_range_bits). */
 static FP_SETUP_INLINE int plane2(const geom2 *G, __m128d A0, __m128d A1, __m128d A2,
                                   fp_linreg *o0, fp_linreg *o1, uint64_t *m)
 {
@@ -195,9 +196,9 @@ static inline int box_of(const int32_t vx[3], const int32_t vy[3], int cx0, int 
     return box[0] <= box[2] && box[1] <= box[3];
 }
 
-/* fp_setup_edges' body on the vertices' coordinates as values (loaded
- * once: t may alias nothing they came from), inlined into it and into
- * setup_ccw. */
+/* fp_setup_edges' body on the vertices' coordinates as values, inlined
+ * into it and into setup_ccw: loaded once, where through pointers every
+ * store into t would reload them (the build has -fno-strict-aliasing). */
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
@@ -353,7 +354,8 @@ static inline int setup_ccw(const fp_context *ctx, fp_tri *t, const fp_wvert *co
         q0 = i0 / qmax; q1 = i1 / qmax; q2 = i2 / qmax;
     }
     t->qv[0] = q0; t->qv[1] = q1; t->qv[2] = q2;
-    /* the depth and q planes */
+    /* the depth and q planes: one SSE2 pair, a scale per lane; the scalar
+     * code when the pair declines (or without SSE2) */
 #ifdef FP_SETUP_SSE2
     {
         geom2 G;

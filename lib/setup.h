@@ -64,9 +64,10 @@ int fp_setup_face(const struct fp_context *ctx, const fp_wvert *a, const fp_wver
 int fp_setup_bin(const struct fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                  const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
                  int box[4], fp_frame_stats *fs);
-/* The rest of fp_setup_triangle for a triangle fp_setup_bin passed (w
- * counter-clockwise, clip the same clip box): FP_SETUP_EMPTY or
- * FP_SETUP_DRAW, t as fp_setup_triangle makes it. */
+/* The rest of fp_setup_triangle for a triangle fp_setup_bin or
+ * fp_setup_orient passed (w counter-clockwise, clip the same clip box:
+ * fp_setup_clip_box's, or validate's copy derived.clip): FP_SETUP_EMPTY
+ * or FP_SETUP_DRAW, t as fp_setup_triangle makes it. */
 int fp_setup_triangle_ccw(const struct fp_context *ctx, fp_tri *t, const fp_wvert *const w[3],
                           const int clip[4]);
 int fp_setup_triangle(const struct fp_context *ctx, fp_tri *t, const fp_wvert *a,

@@ -57,9 +57,12 @@ static FP_SETUP_SIMD_INLINE int plane4(const geom4 *G, __m256d A0, __m256d A1, _
     int64_t K[3][4];
     int j;
     if (_mm256_movemask_pd(_mm256_cmp_pd(sum, lim, _CMP_LT_OQ)) != 15) return 0;
-    kx = _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(sx, magic)), _mm256_castpd_si256(magic));
-    ky = _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(sy, magic)), _mm256_castpd_si256(magic));
-    kv = _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(sv, magic)), _mm256_castpd_si256(magic));
+    kx = _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(sx, magic)),
+                          _mm256_castpd_si256(magic));
+    ky = _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(sy, magic)),
+                          _mm256_castpd_si256(magic));
+    kv = _mm256_sub_epi64(_mm256_castpd_si256(_mm256_add_pd(sv, magic)),
+                          _mm256_castpd_si256(magic));
     {
         /* the increments' range bits, of the live lanes */
         const __m256i r = _mm256_and_si256(_mm256_or_si256(_mm256_add_epi64(kx, bias),
