@@ -165,6 +165,7 @@ void fp_viewport(fp_context *ctx, int x, int y, int width, int height)
     if (y < -2 * FP_MAX_SIZE) y = -2 * FP_MAX_SIZE;
     if (y > 2 * FP_MAX_SIZE) y = 2 * FP_MAX_SIZE;
     ctx->vp_x = x; ctx->vp_y = y; ctx->vp_w = width; ctx->vp_h = height;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.clip */
 }
 
 static double clampd01(double v)
@@ -402,6 +403,7 @@ void fp_cull_face(fp_context *ctx, fp_enum face)
         return;
     }
     ctx->cull_mode = face;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.cull */
 }
 
 void fp_front_face(fp_context *ctx, fp_enum winding)
@@ -412,6 +414,7 @@ void fp_front_face(fp_context *ctx, fp_enum winding)
         return;
     }
     ctx->front_face = winding;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.cull, front_ccw */
 }
 
 void fp_shade_model(fp_context *ctx, fp_enum model)
@@ -554,6 +557,7 @@ void fp_scissor(fp_context *ctx, int x, int y, int width, int height)
     }
     ctx->sc_x = x; ctx->sc_y = y; ctx->sc_w = width; ctx->sc_h = height;
     ctx->sc_set = 1;
+    ctx->dirty |= FP_DIRTY_RASTER;   /* derived.clip */
 }
 
 void fp_polygon_offset(fp_context *ctx, float factor, float units)

@@ -14,6 +14,7 @@
 #include "fbaccess.h"
 #include "traverse.h"
 #include "raster.h"
+#include "setup.h"
 
 /* Derived state used by the geometry stage and the rasterizer. */
 typedef struct fp_derived {
@@ -25,6 +26,7 @@ typedef struct fp_derived {
     int vertex_lighting;        /* lit colours are computed per vertex */
     int two_side;
     fp_vertices_fn vertices;    /* fp_draw_elements' vertex phase (geometry.h) */
+    fp_planes_fn planes;        /* the function unit's planes (setup.h) */
     /* rasterizer state, keyed for the span table */
     int kind;                   /* FP_SK_* */
     int dm;                     /* FP_DM_* */
@@ -33,6 +35,11 @@ typedef struct fp_derived {
     const struct fp_span_entry *span_fallback[2]; /* [persp]: exact Phong
                                    for fast-Phong triangles shaded exactly */
     fp_traverse_fn traverse;    /* the context's traversal */
+    /* face culling for set-up's face test (setup.c), by orientation
+     * ccw = 1 (counter-clockwise in the window) or 0: */
+    unsigned cull;              /* bit ccw: that orientation is culled */
+    int front_ccw;              /* 1: counter-clockwise is the front face */
+    int clip[4];                /* set-up's clip box (fp_setup_clip_box) */
     fp_raster_fn raster;        /* window-space triangles from geometry:
                                    drawn now, or queued for the threads */
     float powtab[2][4097];      /* s^shininess per face (fast Phong) */

@@ -179,22 +179,27 @@ static void add_setup_counts(fp_frame_stats *d, const fp_frame_stats *s)
 
 #if defined(__GNUC__)
 #define FP_RASTER_INLINE inline __attribute__((always_inline))
+#define FP_RASTER_NOINLINE __attribute__((noinline))
 #else
 #define FP_RASTER_INLINE inline
+#define FP_RASTER_NOINLINE
 #endif
 
-/* fp_raster_now's body (inlined into both entries); may_queue (fp_raster_one): a large triangle goes
- * to the queue instead, once set-up has found its box (its set-up is
- * done again there: a large triangle's pixels cost far more). */
-static FP_RASTER_INLINE void raster_tri(fp_context *ctx, const fp_wvert *a,
-                                        const fp_wvert *b, const fp_wvert *c,
-                                        const fp_vertex *provoking, const int may_queue)
+/* fp_raster_now past the face test, with w counter-clockwise (inlined
+ * into raster_ccw and raster_ccw_one).  may_queue (fp_raster_one): a
+ * large triangle goes to the queue instead, as given (a, b, c), once
+ * set-up has found its box (its set-up is done again there: a large
+ * triangle's pixels cost far more). */
+static FP_RASTER_INLINE void raster_ccw_body(fp_context *ctx, const fp_wvert *w0,
+                                             const fp_wvert *w1, const fp_wvert *w2,
+                                             int front, const fp_vertex *provoking,
+                                             const fp_wvert *a, const fp_wvert *b,
+                                             const fp_wvert *c, const int may_queue)
 {
     fp_tri t;
     const fp_wvert *w[3];
-    int front, r = fp_setup_triangle(ctx, &t, a, b, c, w, &front, &ctx->stats);
-    if (r == FP_SETUP_REJECT) return;
-    if (r == FP_SETUP_DRAW) {
+    w[0] = w0; w[1] = w1; w[2] = w2;
+    if (fp_setup_triangle_ccw(ctx, &t, w, ctx->derived.clip) == FP_SETUP_DRAW) {
         if (may_queue && (int64_t)(t.x1 - t.x0 + 1) * (t.y1 - t.y0 + 1) >= FP_LARGE_AREA) {
             fp_raster_queue(ctx, a, b, c, provoking);   /* set-up counted nothing */
             return;
@@ -210,10 +215,33 @@ static FP_RASTER_INLINE void raster_tri(fp_context *ctx, const fp_wvert *a,
     finish_stats(ctx, &t.st);
 }
 
+/* The body in its own function (a tail call), so that a culled triangle,
+ * about half of a closed mesh's, costs neither its frame nor a call. */
+static FP_RASTER_NOINLINE void raster_ccw(fp_context *ctx, const fp_wvert *w0,
+                                          const fp_wvert *w1, const fp_wvert *w2, int front,
+                                          const fp_vertex *provoking)
+{
+    raster_ccw_body(ctx, w0, w1, w2, front, provoking, NULL, NULL, NULL, 0);
+}
+
+static FP_RASTER_NOINLINE void raster_ccw_one(fp_context *ctx, const fp_wvert *w0,
+                                              const fp_wvert *w1, const fp_wvert *w2,
+                                              int front, const fp_vertex *provoking,
+                                              const fp_wvert *a, const fp_wvert *b,
+                                              const fp_wvert *c)
+{
+    raster_ccw_body(ctx, w0, w1, w2, front, provoking, a, b, c, 1);
+}
+
 void fp_raster_now(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                    const fp_wvert *c, const fp_vertex *provoking)
 {
-    raster_tri(ctx, a, b, c, provoking, 0);
+    const fp_derived *d = &ctx->derived;
+    int front;
+    const int o = fp_setup_orient(d->cull, d->front_ccw, a, b, c, &front, &ctx->stats);
+    if (o < 0) return;
+    if (o) raster_ccw(ctx, a, b, c, front, provoking);
+    else raster_ccw(ctx, a, c, b, front, provoking);
 }
 
 /* ---- the queue and the pool ----------------------------------------------- */
@@ -984,8 +1012,16 @@ void fp_raster_queue(fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
 void fp_raster_one(fp_context *ctx, const fp_wvert *a, const fp_wvert *b, const fp_wvert *c,
                    const fp_vertex *provoking)
 {
-    if (ctx->raster && ctx->raster->nq) fp_raster_queue(ctx, a, b, c, provoking);
-    else raster_tri(ctx, a, b, c, provoking, 1);
+    const fp_derived *d = &ctx->derived;
+    int front, o;
+    if (ctx->raster && ctx->raster->nq) {
+        fp_raster_queue(ctx, a, b, c, provoking);
+        return;
+    }
+    o = fp_setup_orient(d->cull, d->front_ccw, a, b, c, &front, &ctx->stats);
+    if (o < 0) return;
+    if (o) raster_ccw_one(ctx, a, b, c, front, provoking, a, b, c);
+    else raster_ccw_one(ctx, a, c, b, front, provoking, a, b, c);
 }
 
 static void add_geom_counts(fp_frame_stats *d, const fp_frame_stats *s)

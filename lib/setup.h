@@ -12,16 +12,41 @@ struct fp_context;
 
 
 
-/* Set-up of one window-space triangle: orientation, face culling, edge
- * functions, box and depth plane.  Returns
+/* Set-up of one window-space triangle: orientation, face culling (on
+ * validate's derived.cull), edge functions, box (within derived.clip),
+ * the depth plane and the perspective weight q (t->qv, t->persp, its
+ * plane t->q).  Returns
  *   FP_SETUP_REJECT  zero area or culled (counted in fs): no record;
  *   FP_SETUP_EMPTY   no pixel centre in the box: t->st holds the box;
  *   FP_SETUP_DRAW    t is ready for the function unit;
  * w receives the vertices counter-clockwise, *front the face. */
 enum { FP_SETUP_REJECT = 0, FP_SETUP_EMPTY = 1, FP_SETUP_DRAW = 2 };
 
+/* Orientation and face culling, on validate's derived.cull and
+ * derived.front_ccw (passed in: this header does not know the context):
+ * -1 (counted in fs) for a triangle of zero area or a culled one, else
+ * its orientation (1 counter-clockwise in the window, 0 clockwise) with
+ * *front its face.  Inline: the driver's one-triangle path (raster.c)
+ * tests it before it makes a triangle's frame. */
+static inline int fp_setup_orient(unsigned cull, int front_ccw, const fp_wvert *a,
+                                  const fp_wvert *b, const fp_wvert *c, int *front,
+                                  fp_frame_stats *fs)
+{
+    const int64_t area2 = (int64_t)(b->x - a->x) * (c->y - a->y) -
+                          (int64_t)(c->x - a->x) * (b->y - a->y);
+    int o;
+    if (area2 == 0) { fs->triangles_degenerate++; return -1; }
+    o = area2 > 0;
+    *front = o == front_ccw;
+    if ((cull >> o) & 1u) {
+        fs->triangles_culled++;
+        return -1;
+    }
+    return o;
+}
+
 /* The first steps of fp_setup_triangle, for a caller that decides before
- * set-up where a triangle goes (raster.c's binning):
+ * set-up where a triangle goes (raster.c's binning and fp_raster_now):
  * fp_setup_clip_box: the pixel rectangle triangles are clamped to, as
  *   inclusive bounds box[0..3] = x0, y0, x1, y1 (the viewport within the
  *   buffer, and the scissor box when enabled);
@@ -39,9 +64,10 @@ int fp_setup_face(const struct fp_context *ctx, const fp_wvert *a, const fp_wver
 int fp_setup_bin(const struct fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                  const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
                  int box[4], fp_frame_stats *fs);
-/* The rest of fp_setup_triangle for a triangle fp_setup_bin passed (w
- * counter-clockwise, clip the same clip box): FP_SETUP_EMPTY or
- * FP_SETUP_DRAW, t as fp_setup_triangle makes it. */
+/* The rest of fp_setup_triangle for a triangle fp_setup_bin or
+ * fp_setup_orient passed (w counter-clockwise, clip the same clip box:
+ * fp_setup_clip_box's, or validate's copy derived.clip): FP_SETUP_EMPTY
+ * or FP_SETUP_DRAW, t as fp_setup_triangle makes it. */
 int fp_setup_triangle_ccw(const struct fp_context *ctx, fp_tri *t, const fp_wvert *const w[3],
                           const int clip[4]);
 int fp_setup_triangle(const struct fp_context *ctx, fp_tri *t, const fp_wvert *a,
@@ -84,10 +110,26 @@ static inline fp_linreg fp_setup_plane(const fp_tri *t, double a0, double a1, do
     return r;
 }
 
+/* The range bits of a linear register: v, dx and dy each plus 2^35
+ * modulo 2^64, or'ed; below 2^36 exactly when all three lie in
+ * [-2^35, 2^35) (funit.c's range check). */
+static inline uint64_t fp_setup_range_bits(const fp_linreg *r)
+{
+    const uint64_t h = (uint64_t)1 << 35;
+    return (r->v + h) | (r->dx + h) | (r->dy + h);
+}
+
 /* n planes at once, out[k] = fp_setup_plane(t, a0[k], a1[k], a2[k], frac),
- * bit for bit: on x86-64 two at a time in SSE2 doubles (setup.c). */
-void fp_setup_planes(const fp_tri *t, int n, const double *a0, const double *a1,
-                     const double *a2, int frac, fp_linreg *out);
+ * bit for bit: on x86-64 two at a time in SSE2 doubles (setup.c).
+ * Returns the OR of the n registers' range bits (0 for n <= 0). */
+uint64_t fp_setup_planes(const fp_tri *t, int n, const double *a0, const double *a1,
+                         const double *a2, int frac, fp_linreg *out);
+
+/* fp_setup_planes or a SIMD twin (the same registers and range bits,
+ * bit for bit): validate's choice, derived.planes (simd.c). */
+typedef uint64_t (*fp_planes_fn)(const fp_tri *t, int n, const double *a0,
+                                 const double *a1, const double *a2, int frac,
+                                 fp_linreg *out);
 
 /* Screen-space gradient of a vertex quantity (per pixel) and its value at
  * local (u,v) = (0,0); used by planes and by fast-Phong set-up. */
