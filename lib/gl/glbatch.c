@@ -101,6 +101,7 @@ void fpgl_batch_free(fpgl_ctx *c)
     free(b->soa);
     free(b->idx);
     free(b->hash);
+    free(b->tail_hash);
     memset(b, 0, sizeof *b);
 }
 
@@ -494,6 +495,7 @@ static void *resolver_main(void *arg)
         resolve_to(r->b, target);
         soa_sync(r->b);
         pthread_mutex_lock(&r->mu);
+        if (r->target > target) continue;   /* the range was extended (resolve) */
         r->busy = 0;
         pthread_cond_signal(&r->done);
     }
@@ -587,11 +589,110 @@ static void hand_off(fpgl_ctx *c, fpgl_batch *b)
 }
 #endif
 
-/* Every vertex given resolved (the resolver's range finished first). */
+/* Vertices [lo, hi) resolved on their own, with the tail table (no
+ * look-up in the batch's table): the distinct ones compacted in place to
+ * lo, lo + 1, ..., and each vertex's index set to its distinct one's
+ * position there.  Returns their number, or -1 (nothing done) when there
+ * is no memory for the table. */
+static int resolve_tail(fpgl_batch *b, int lo, int hi)
+{
+    float *const vtx = b->vtx;
+    uint32_t *const idx = b->idx;
+    uint32_t *t, mask;
+    int size = 1024, bits = 10, shift, i, k = 0;
+    while (size < 2 * (hi - lo)) { size *= 2; bits++; }
+    if (b->tail_cap < size) {
+        free(b->tail_hash);
+        b->tail_cap = 0;
+        if (!(b->tail_hash = (uint32_t *)malloc((size_t)size * sizeof *t))) return -1;
+        b->tail_cap = size;
+    }
+    t = b->tail_hash;
+    memset(t, 0, (size_t)size * sizeof *t);
+    mask = (uint32_t)size - 1;
+    shift = 64 - bits;
+    for (i = lo; i < hi; i++) {
+        const float *v = vtx + (size_t)i * VW;
+        uint64_t hv = load64(v) * 0x9e3779b97f4a7c15ull;
+        uint32_t h, id;
+        hv = (hv ^ (hv >> 29) ^ load64(v + 2)) * 0xc2b2ae3d27d4eb4full;
+        hv = (hv ^ (hv >> 29) ^ load64(v + 4)) * 0x94d049bb133111ebull;
+        h = (uint32_t)(hv >> shift);
+        while ((id = t[h]) != 0) {
+            if (same(vtx + (size_t)(lo + (int)id - 1) * VW, v)) break;
+            h = (h + 1) & mask;
+        }
+        if (id) {
+            idx[i] = (uint32_t)(lo + (int)id - 1);
+            continue;
+        }
+        t[h] = (uint32_t)k + 1;
+        if (lo + k != i) memcpy(vtx + (size_t)(lo + k) * VW, v, VW * sizeof(float));
+        idx[i] = (uint32_t)(lo + k++);
+    }
+    return k;
+}
+
+/* Every vertex given resolved (the resolver's range finished first).
+ * With the resolver behind (it holds a range and at least SPLIT_MIN
+ * vertices lie past it), its range is extended by two fifths of the rest,
+ * to lo, and the calling thread resolves the tail [lo, ni) itself
+ * meanwhile, with a table of its own (resolve_tail), and then appends the
+ * tail's distinct vertices to the resolver's: the two parts run at once
+ * instead of one after the other (bunny, 208 k vertices: about 1.5 ms of
+ * the calling thread's resolving alone at each draw before).  A vertex in both
+ * parts is then kept twice; both copies give the core the same bits, so
+ * the pixels are the same as with one look-up.  FASTPHONG_RESOLVE_SPLIT=1
+ * (tests) splits every resolve of two vertices or more at its middle, on
+ * the calling thread alone when the resolver holds nothing, so that the
+ * merge runs whatever the timing. */
+#define SPLIT_MIN 16384
+
+static int split_forced(void)
+{
+    const char *e = getenv("FASTPHONG_RESOLVE_SPLIT");   /* once per resolve */
+    return e && e[0] == '1';
+}
+
 static void resolve(fpgl_batch *b)
 {
-    settle(b);
-    resolve_to(b, b->ni);
+    const int min = split_forced() ? 2 : SPLIT_MIN;
+    int lo = -1, k;
+#ifdef FPGL_HAVE_THREADS
+    struct fpgl_resolver *r = b->rs;
+    if (r) {
+        pthread_mutex_lock(&r->mu);
+        if (r->busy && b->ni - r->target >= min) {
+            /* the resolver goes on to lo, two fifths of the rest, after
+             * the range it holds; the calling thread takes the tail */
+            lo = r->target + (int)((long)(b->ni - r->target) * 2 / 5);
+            r->target = lo;
+        }
+        pthread_mutex_unlock(&r->mu);
+    }
+#endif
+    if (lo < 0 && split_forced() && b->ni - b->nres >= min) {
+        settle(b);
+        lo = b->nres + (b->ni - b->nres) / 2;
+        resolve_to(b, lo);
+    }
+    if (lo < 0 || b->ni - lo < min || (k = resolve_tail(b, lo, b->ni)) < 0) {
+        settle(b);
+        resolve_to(b, b->ni);
+        return;
+    }
+    settle(b);   /* the head [.., lo) resolved: its distinct vertices are [0, nv) */
+    {
+        const int nv = b->nv, n = b->ni;
+        const uint32_t off = (uint32_t)(lo - nv);
+        int i;
+        if (off) {
+            memmove(b->vtx + (size_t)nv * VW, b->vtx + (size_t)lo * VW, (size_t)k * VW * sizeof(float));
+            for (i = lo; i < n; i++) b->idx[i] -= off;
+        }
+        b->nv = nv + k;
+        b->nres = n;
+    }
 }
 
 /* Append a vertex (room checked). */

@@ -70,6 +70,9 @@ typedef struct fpgl_batch {
     int pair_start;              /* first index of the open pair */
     struct fpgl_resolver *rs;    /* the resolving thread, or NULL (glbatch.c) */
     int no_resolver;             /* it could not be started */
+    uint32_t *tail_hash;         /* the calling thread's own table for the
+                                    tail it resolves beside the resolver */
+    int tail_cap;                /* its slots (a power of two), or 0 */
     char pad0[64];               /* the resolver's fields on cache lines of their own */
     /* resolving: the resolver's while it holds a range, else the calling thread's */
     int nv, nres;                /* distinct, resolved */

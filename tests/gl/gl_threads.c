@@ -6,7 +6,9 @@
  *
  * One program draws the same frames in contexts made with
  * FASTPHONG_THREADS=1 (no resolver: the calling thread resolves), 2 and 3,
- * and compares the colour and depth buffers byte for byte.  The frames
+ * and with 1 and 2 under FASTPHONG_RESOLVE_SPLIT=1 (every resolve split in
+ * two parts looked up apart, the second appended), and compares the
+ * colour and depth buffers byte for byte.  The frames
  * hand the resolver ranges and then touch the batch while it may hold
  * one: a lit mesh of 120k vertices with repeats (the look-ups), colours
  * changing between repeats of a position, a glReadPixels and glGet of the
@@ -149,38 +151,45 @@ static int frame(int f, unsigned char *rgba, unsigned *depth)
     return drawn;
 }
 
-static const char *const thread_counts[] = { "1", "2", "3" };
+/* thread counts, and whether FASTPHONG_RESOLVE_SPLIT=1 forces the split
+ * resolve (glbatch.c: a tail resolved with a table of its own, then
+ * appended) */
+#define NRUN 5
+static const char *const thread_counts[NRUN] = { "1", "2", "3", "1", "2" };
+static const int split_run[NRUN] = { 0, 0, 0, 1, 1 };
 static const int min_drawn[NF] = { 15000, 14000, 12000, 2500, 12000 };
 
 int main(void)
 {
-    static unsigned char buf[W * H * 4], rgba[3][NF][W * H * 4];
-    static unsigned depth[3][NF][W * H];
+    static unsigned char buf[W * H * 4], rgba[NRUN][NF][W * H * 4];
+    static unsigned depth[NRUN][NF][W * H];
     int t, f;
-    for (t = 0; t < 3; t++) {
+    for (t = 0; t < NRUN; t++) {
         OSMesaContext ctx;
         setenv("FASTPHONG_THREADS", thread_counts[t], 1);
+        if (split_run[t]) setenv("FASTPHONG_RESOLVE_SPLIT", "1", 1);
+        else unsetenv("FASTPHONG_RESOLVE_SPLIT");
         ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
         CHECK(ctx && OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H), "context");
         if (!ctx) return 1;
         state();
         for (f = 0; f < NF; f++) {
             int drawn = frame(f, rgba[t][f], depth[t][f]);
-            CHECK(drawn >= min_drawn[f], "threads %s frame %d: %d pixels drawn, want >= %d",
-                  thread_counts[t], f, drawn, min_drawn[f]);
+            CHECK(drawn >= min_drawn[f], "threads %s%s frame %d: %d pixels drawn, want >= %d",
+                  thread_counts[t], split_run[t] ? " split" : "", f, drawn, min_drawn[f]);
         }
         /* destroyed in the middle of a pair, with ranges handed off */
         glBegin(GL_TRIANGLES);
         for (f = 0; f < 3 * 20000; f++) { glNormal3f(0, 0, 1); glVertex3f(0.001f * (f % 997), 0, 0); }
         OSMesaDestroyContext(ctx);
     }
-    for (t = 1; t < 3; t++)
+    for (t = 1; t < NRUN; t++)
         for (f = 0; f < NF; f++) {
             int k, nc = 0, nd = 0;
             for (k = 0; k < W * H * 4; k++) nc += rgba[t][f][k] != rgba[0][f][k];
             for (k = 0; k < W * H; k++) nd += depth[t][f][k] != depth[0][f][k];
-            CHECK(nc == 0 && nd == 0, "threads %s frame %d: %d colour bytes, %d depths differ from 1 thread",
-                  thread_counts[t], f, nc, nd);
+            CHECK(nc == 0 && nd == 0, "threads %s%s frame %d: %d colour bytes, %d depths differ from 1 thread",
+                  thread_counts[t], split_run[t] ? " split" : "", f, nc, nd);
         }
     if (failures) printf("%d failures\n", failures);
     else printf("gl_threads: ok\n");
