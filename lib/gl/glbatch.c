@@ -374,7 +374,7 @@ static void batch_full(fpgl_ctx *c)
  * vertex i (at vtx + i * VW) becomes index idx[i] of the distinct
  * vertices, which are moved down to vtx + nv * VW (nv <= i: the move never
  * overwrites a vertex not yet resolved).  Slots and vertices are
- * prefetched; ring[j % PF] holds the slot of vertex j for the PF vertices
+ * prefetched; ring[j & (PF - 1)] holds the slot of vertex j for the PF vertices
  * from i on.  The table stays at most half full (rehash). */
 static void resolve_to(fpgl_batch *b, int n)
 {
@@ -405,18 +405,18 @@ static void resolve_to(fpgl_batch *b, int n)
         hits = b->hits;
         hused = b->hused;
         for (j = i; j < n && j < i + PF; j++) {
-            ring[j % PF] = hash_vertex(b, vtx + (size_t)j * VW);
-            prefetch(hash + ring[j % PF]);
+            ring[j & (PF - 1)] = hash_vertex(b, vtx + (size_t)j * VW);
+            prefetch(hash + ring[j & (PF - 1)]);
         }
         for (; i < end; i++) {
             const float *v = vtx + (size_t)i * VW;
-            uint32_t h = ring[i % PF], id;
+            uint32_t h = ring[i & (PF - 1)], id;
             if (i + PF < n) {
                 uint32_t hj = hash_vertex(b, v + PF * VW);
-                ring[i % PF] = hj;
+                ring[i & (PF - 1)] = hj;
                 prefetch(hash + hj);
             }
-            if (i + PF / 2 < n && (id = hash[ring[(i + PF / 2) % PF]]) != 0)
+            if (i + PF / 2 < n && (id = hash[ring[(i + PF / 2) & (PF - 1)]]) != 0)
                 prefetch(vtx + (size_t)(id - 1) * VW);
             while ((id = hash[h]) != 0) {
                 if (same(vtx + (size_t)(id - 1) * VW, v)) break;
