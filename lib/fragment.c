@@ -704,8 +704,11 @@ void fp_fragment_write(fp_context *ctx, int x, int y, double z, const float c[4]
 {
     fp_fb *fb = &ctx->fb;
     uint32_t *zb = fb->depth + (size_t)y * fb->dstride + (size_t)x;
-    double zc = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
-    uint32_t d = (uint32_t)(zc * 4294967295.0);
+    double zc;
+    uint32_t d;
+    if (!(z == z)) return;   /* no depth: a clipped vertex at w = 0 (a point or line of a polygon) */
+    zc = z < 0.0 ? 0.0 : (z > 1.0 ? 1.0 : z);
+    d = (uint32_t)(zc * 4294967295.0);
     ctx->stats.covered++;
     if (fb->frag && fb->frag->stencil) {   /* stencil before depth (fragment.c) */
         size_t idx = (size_t)y * fb->dstride + (size_t)x;
