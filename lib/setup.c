@@ -34,10 +34,6 @@
 #include <emmintrin.h>
 #endif
 
-static int ceil_div256(int64_t v)
-{
-    return (int)-fp_floor_div256(-v);
-}
 
 void fp_setup_gradient(const fp_tri *t, double a0, double a1, double a2,
                        double *dadx, double *dady, double *a_origin)
@@ -172,29 +168,6 @@ static inline void edge(fp_tri *t, int i, int64_t xa, int64_t ya, int64_t xb, in
     t->ey[i] = 256 * B;
 }
 
-/* The box of pixel centres 256 X + 128 inside the vertices' extent,
- * clamped to clip (inclusive x0, y0, x1, y1); 0 when it is empty. */
-static inline int box_of(const int32_t vx[3], const int32_t vy[3], int cx0, int cy0,
-                         int cx1, int cy1, int box[4])
-{
-    int32_t xmin = vx[0], xmax = vx[0], ymin = vy[0], ymax = vy[0];
-    int i;
-    for (i = 1; i < 3; i++) {
-        if (vx[i] < xmin) xmin = vx[i];
-        if (vx[i] > xmax) xmax = vx[i];
-        if (vy[i] < ymin) ymin = vy[i];
-        if (vy[i] > ymax) ymax = vy[i];
-    }
-    box[0] = ceil_div256((int64_t)xmin - 128);
-    box[1] = ceil_div256((int64_t)ymin - 128);
-    box[2] = (int)fp_floor_div256((int64_t)xmax - 128);
-    box[3] = (int)fp_floor_div256((int64_t)ymax - 128);
-    if (box[0] < cx0) box[0] = cx0;
-    if (box[1] < cy0) box[1] = cy0;
-    if (box[2] > cx1) box[2] = cx1;
-    if (box[3] > cy1) box[3] = cy1;
-    return box[0] <= box[2] && box[1] <= box[3];
-}
 
 /* fp_setup_edges' body on the vertices' coordinates as values, inlined
  * into it and into setup_ccw: loaded once, where through pointers every
@@ -208,7 +181,7 @@ static inline int edges(fp_tri *t, int32_t x0, int32_t y0, int32_t x1, int32_t y
     int box[4], any;
     {
         const int32_t vx[3] = { x0, x1, x2 }, vy[3] = { y0, y1, y2 };
-        any = box_of(vx, vy, cx0, cy0, cx1, cy1, box);
+        any = fp_setup_box_of(vx, vy, cx0, cy0, cx1, cy1, box);
     }
 #ifdef FP_SETUP_SSE2
     {
@@ -324,12 +297,8 @@ int fp_setup_bin(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                  const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
                  int box[4], fp_frame_stats *fs)
 {
-    int32_t vx[3], vy[3];
-    if (!face_ordered(ctx, a, b, c, w, front, fs)) return FP_SETUP_REJECT;
-    vx[0] = a->x; vx[1] = b->x; vx[2] = c->x;
-    vy[0] = a->y; vy[1] = b->y; vy[2] = c->y;
-    return box_of(vx, vy, clip[0], clip[1], clip[2], clip[3], box) ? FP_SETUP_DRAW
-                                                                   : FP_SETUP_EMPTY;
+    return fp_setup_bin_inline(ctx->derived.cull, ctx->derived.front_ccw, a, b, c, clip, w,
+                               front, box, fs);
 }
 
 /* fp_setup_triangle_ccw's body, inlined into it and into setup_draw. */

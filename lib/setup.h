@@ -45,6 +45,49 @@ static inline int fp_setup_orient(unsigned cull, int front_ccw, const fp_wvert *
     return o;
 }
 
+/* The box of pixel centres 256 X + 128 inside the vertices' extent,
+ * clamped to clip (inclusive x0, y0, x1, y1); 0 when it is empty. */
+static inline int fp_setup_box_of(const int32_t vx[3], const int32_t vy[3], int cx0, int cy0,
+                                  int cx1, int cy1, int box[4])
+{
+    int32_t xmin = vx[0], xmax = vx[0], ymin = vy[0], ymax = vy[0];
+    int i;
+    for (i = 1; i < 3; i++) {
+        if (vx[i] < xmin) xmin = vx[i];
+        if (vx[i] > xmax) xmax = vx[i];
+        if (vy[i] < ymin) ymin = vy[i];
+        if (vy[i] > ymax) ymax = vy[i];
+    }
+    box[0] = (int)-fp_floor_div256(-((int64_t)xmin - 128));   /* ceil */
+    box[1] = (int)-fp_floor_div256(-((int64_t)ymin - 128));
+    box[2] = (int)fp_floor_div256((int64_t)xmax - 128);
+    box[3] = (int)fp_floor_div256((int64_t)ymax - 128);
+    if (box[0] < cx0) box[0] = cx0;
+    if (box[1] < cy0) box[1] = cy0;
+    if (box[2] > cx1) box[2] = cx1;
+    if (box[3] > cy1) box[3] = cy1;
+    return box[0] <= box[2] && box[1] <= box[3];
+}
+
+/* fp_setup_bin (below) on validate's derived.cull and derived.front_ccw,
+ * inline for the binning loop (raster.c). */
+static inline int fp_setup_bin_inline(unsigned cull, int front_ccw, const fp_wvert *a,
+                                      const fp_wvert *b, const fp_wvert *c, const int clip[4],
+                                      const fp_wvert *w[3], int *front, int box[4],
+                                      fp_frame_stats *fs)
+{
+    int32_t vx[3], vy[3];
+    const int o = fp_setup_orient(cull, front_ccw, a, b, c, front, fs);
+    if (o < 0) return FP_SETUP_REJECT;
+    w[0] = a;
+    w[1] = o ? b : c;
+    w[2] = o ? c : b;
+    vx[0] = a->x; vx[1] = b->x; vx[2] = c->x;
+    vy[0] = a->y; vy[1] = b->y; vy[2] = c->y;
+    return fp_setup_box_of(vx, vy, clip[0], clip[1], clip[2], clip[3], box) ? FP_SETUP_DRAW
+                                                                           : FP_SETUP_EMPTY;
+}
+
 /* The first steps of fp_setup_triangle, for a caller that decides before
  * set-up where a triangle goes (raster.c's binning and fp_raster_now):
  * fp_setup_clip_box: the pixel rectangle triangles are clamped to, as
