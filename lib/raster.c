@@ -532,8 +532,8 @@ static void bin_one(struct fp_raster *r, fp_batch *bt, int k, const fp_wvert *a,
     const fp_vertex *v[4];
     fp_btri *e;
     uintptr_t vlo = (uintptr_t)src->vb, vhi = (uintptr_t)(src->vb + src->nvertices);
-    how = fp_setup_bin_inline(ctx->derived.cull, ctx->derived.front_ccw, a, b, c, src->clip, w,
-                              &front, box, &o->fs);
+    how = fp_setup_bin(ctx->derived.cull, ctx->derived.front_ccw, a, b, c, src->clip, w, &front,
+                       box, &o->fs);
     if (how == FP_SETUP_REJECT) return;        /* counted */
     o->n++;                                    /* drawn or empty, as set-up's */
     if (how == FP_SETUP_EMPTY) return;         /* no pixel centre */

@@ -293,13 +293,6 @@ void fp_setup_clip_box(const fp_context *ctx, int box[4])
     clip_box(ctx, box);
 }
 
-int fp_setup_bin(const fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
-                 const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
-                 int box[4], fp_frame_stats *fs)
-{
-    return fp_setup_bin_inline(ctx->derived.cull, ctx->derived.front_ccw, a, b, c, clip, w,
-                               front, box, fs);
-}
 
 /* fp_setup_triangle_ccw's body, inlined into it and into setup_draw. */
 #if defined(__GNUC__)

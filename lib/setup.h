@@ -69,12 +69,16 @@ static inline int fp_setup_box_of(const int32_t vx[3], const int32_t vy[3], int 
     return box[0] <= box[2] && box[1] <= box[3];
 }
 
-/* fp_setup_bin (below) on validate's derived.cull and derived.front_ccw,
- * inline for the binning loop (raster.c). */
-static inline int fp_setup_bin_inline(unsigned cull, int front_ccw, const fp_wvert *a,
-                                      const fp_wvert *b, const fp_wvert *c, const int clip[4],
-                                      const fp_wvert *w[3], int *front, int box[4],
-                                      fp_frame_stats *fs)
+/* The binning loop's test (raster.c), inline: fp_setup_orient on
+ * validate's derived.cull and derived.front_ccw (passed in), then the box:
+ * FP_SETUP_REJECT (counted in fs), FP_SETUP_EMPTY (no pixel centre in the
+ * box), or FP_SETUP_DRAW with w the vertices counter-clockwise, *front
+ * the face and box the box of pixel centres inside the vertices' extent
+ * (1/256 pixel), clamped to clip. */
+static inline int fp_setup_bin(unsigned cull, int front_ccw, const fp_wvert *a,
+                               const fp_wvert *b, const fp_wvert *c, const int clip[4],
+                               const fp_wvert *w[3], int *front, int box[4],
+                               fp_frame_stats *fs)
 {
     int32_t vx[3], vy[3];
     const int o = fp_setup_orient(cull, front_ccw, a, b, c, front, fs);
@@ -95,18 +99,10 @@ static inline int fp_setup_bin_inline(unsigned cull, int front_ccw, const fp_wve
  *   buffer, and the scissor box when enabled);
  * fp_setup_face: 0 for a triangle of zero area or a culled one (counted
  *   in fs), else 1 with *ccw its orientation and *front its face
- *   (feedback.c);
- * fp_setup_bin: that test and the box: FP_SETUP_REJECT (counted in fs),
- *   FP_SETUP_EMPTY (no pixel centre in the box), or FP_SETUP_DRAW with w
- *   the vertices counter-clockwise, *front the face and box the box of
- *   pixel centres inside the vertices' extent (1/256 pixel), clamped to
- *   clip. */
+ *   (feedback.c). */
 void fp_setup_clip_box(const struct fp_context *ctx, int box[4]);
 int fp_setup_face(const struct fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
                   const fp_wvert *c, int *ccw, int *front, fp_frame_stats *fs);
-int fp_setup_bin(const struct fp_context *ctx, const fp_wvert *a, const fp_wvert *b,
-                 const fp_wvert *c, const int clip[4], const fp_wvert *w[3], int *front,
-                 int box[4], fp_frame_stats *fs);
 /* The rest of fp_setup_triangle for a triangle fp_setup_bin or
  * fp_setup_orient passed (w counter-clockwise, clip the same clip box:
  * fp_setup_clip_box's, or validate's copy derived.clip): FP_SETUP_EMPTY

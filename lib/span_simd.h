@@ -744,6 +744,41 @@ static void NAME(gather_flush, FP_SIMD_SFX)(fp_tri *t, fp_gather *g)
  * pixel, the pixels that pass queued with their registers (in vectors of
  * W, stepped by vector additions), a vector step each time W are; nr
  * registers in the queue's order, a constant in each instantiation. */
+/* The pixel loop of a short exact-Phong run: n pixels from px / zb on,
+ * step apart; depth test and write pixel by pixel, the pixels that pass
+ * queued in g with their registers r (stepped by d, modulo 2^64 as the
+ * scalar steps), a vector step each time W are.  Returns the pixels
+ * written. */
+static FP_SIMD_INLINE uint32_t NAME(gather_pixels, FP_SIMD_SFX)(fp_tri *t, fp_gather *g,
+                                                             uint8_t *px, uint32_t *zb,
+                                                             ptrdiff_t step, uint64_t z,
+                                                             uint64_t dz, VQ *r, const VQ *d,
+                                                             int n)
+{
+    enum { NV = 8 / W };
+    uint32_t written = 0;
+    int j, k;
+    for (j = 0; j < n; j++) {
+        const uint32_t zv = short_depth((fp_reg)z, t->zlo, t->zhi);   /* fp_fb_depth */
+        if (zv < *zb) {
+            const int i = g->n++;
+            *zb = zv;
+            g->cp[i] = px;
+            for (k = 0; k < NV; k++) vqstore(g->px[i] + k * W, r[k]);
+            written++;
+            if (i == W - 1) {
+                NAME(gather_step, FP_SIMD_SFX)(t, g, W);
+                g->n = 0;
+            }
+        }
+        z += dz;
+        for (k = 0; k < NV; k++) r[k] = vqaddv(r[k], d[k]);
+        px += 4 * step;
+        zb += step;
+    }
+    return written;
+}
+
 static FP_SIMD_INLINE void NAME(gather_run, FP_SIMD_SFX)(const fp_fb *fb, fp_tri *t,
                                                        fp_span *s, const int nr)
 {
@@ -756,7 +791,7 @@ static FP_SIMD_INLINE void NAME(gather_run, FP_SIMD_SFX)(const fp_fb *fb, fp_tri
     uint64_t z = (uint64_t)s->z;
     const fp_reg *ln = s->lin + sh->lin_n, *dn = s->dlin + sh->lin_n;
     int64_t r8[8], d8[8];
-    int j, k;
+    int k;
     uint32_t written = 0;
     VQ r[NV], d[NV];
     /* written out (a loop here costs as much as the copies) */
@@ -774,24 +809,7 @@ static FP_SIMD_INLINE void NAME(gather_run, FP_SIMD_SFX)(const fp_fb *fb, fp_tri
     for (k = nr; k < 8; k++) r8[k] = d8[k] = 0;   /* the lanes no register fills */
     for (k = 0; k < NV; k++) { r[k] = vqload(r8 + k * W); d[k] = vqload(d8 + k * W); }
     g->flush = NAME(gather_flush, FP_SIMD_SFX);
-    for (j = 0; j < s->n; j++) {
-        const uint32_t dz = short_depth((fp_reg)z, t->zlo, t->zhi);   /* fp_fb_depth */
-        if (dz < *zb) {
-            const int i = g->n++;
-            *zb = dz;
-            g->cp[i] = px;
-            for (k = 0; k < NV; k++) vqstore(g->px[i] + k * W, r[k]);
-            written++;
-            if (i == W - 1) {
-                NAME(gather_step, FP_SIMD_SFX)(t, g, W);
-                g->n = 0;
-            }
-        }
-        z += (uint64_t)s->dz;
-        for (k = 0; k < NV; k++) r[k] = vqaddv(r[k], d[k]);
-        px += 4 * step;
-        zb += step;
-    }
+    written = NAME(gather_pixels, FP_SIMD_SFX)(t, g, px, zb, step, z, (uint64_t)s->dz, r, d, s->n);
     t->st.written += written;
     t->st.depth_rejected += (uint32_t)s->n - written;
 }
@@ -1029,7 +1047,7 @@ static FP_SIMD_INLINE void NAME(runs_phong_nr, FP_SIMD_SFX)(const fp_fb *fb, fp_
     int64_t v8[8] = { 0 }, d8[8] = { 0 }, y8[8] = { 0 };
     uint32_t written = 0, covered = 0;
     VQ d[NV], rv[NV], ry[NV];
-    int i, j, k;
+    int i, k;
     g.n = 0;
     g.flush = NAME(gather_flush, FP_SIMD_SFX);
     s.gather = &g;
@@ -1071,24 +1089,7 @@ static FP_SIMD_INLINE void NAME(runs_phong_nr, FP_SIMD_SFX)(const fp_fb *fb, fp_
         px = fb->color + (size_t)r[i].y * fb->stride + 4 * (size_t)r[i].x;
         zb = fb->depth + (size_t)r[i].y * fb->dstride + (size_t)r[i].x;
         covered += (uint32_t)n;
-        for (j = 0; j < n; j++) {
-            const uint32_t dz = fp_fb_depth((fp_reg)z, t->zlo, t->zhi);
-            if (dz < *zb) {
-                const int gi = g.n++;
-                *zb = dz;
-                g.cp[gi] = px;
-                for (k = 0; k < NV; k++) vqstore(g.px[gi] + k * W, q[k]);
-                written++;
-                if (gi == W - 1) {
-                    NAME(gather_step, FP_SIMD_SFX)(t, &g, W);
-                    g.n = 0;
-                }
-            }
-            z += (uint64_t)t->z.dx;
-            for (k = 0; k < NV; k++) q[k] = vqaddv(q[k], d[k]);
-            px += 4;
-            zb++;
-        }
+        written += NAME(gather_pixels, FP_SIMD_SFX)(t, &g, px, zb, 1, z, (uint64_t)t->z.dx, q, d, n);
     }
     if (g.n) NAME(gather_flush, FP_SIMD_SFX)(t, &g);
     t->st.written += written;

@@ -285,12 +285,17 @@ static uint64_t load64(const void *p) { uint64_t v; memcpy(&v, p, 8); return v; 
 /* Slot of a vertex of VW words: a multiplicative hash of its position and
  * normal (vertices differing in colour only share a slot's probe
  * sequence; the comparison takes every word), its top bits. */
-static inline uint32_t hash_vertex(const fpgl_batch *b, const float *v)
+static inline uint32_t hash_bits(const float *v, int shift)
 {
     uint64_t h = load64(v) * 0x9e3779b97f4a7c15ull;
     h = (h ^ (h >> 29) ^ load64(v + 2)) * 0xc2b2ae3d27d4eb4full;
     h = (h ^ (h >> 29) ^ load64(v + 4)) * 0x94d049bb133111ebull;
-    return (uint32_t)(h >> b->hshift);
+    return (uint32_t)(h >> shift);
+}
+
+static inline uint32_t hash_vertex(const fpgl_batch *b, const float *v)
+{
+    return hash_bits(v, b->hshift);
 }
 
 /* Two vertices with the same bits. */
@@ -613,11 +618,7 @@ static int resolve_tail(fpgl_batch *b, int lo, int hi)
     shift = 64 - bits;
     for (i = lo; i < hi; i++) {
         const float *v = vtx + (size_t)i * VW;
-        uint64_t hv = load64(v) * 0x9e3779b97f4a7c15ull;
-        uint32_t h, id;
-        hv = (hv ^ (hv >> 29) ^ load64(v + 2)) * 0xc2b2ae3d27d4eb4full;
-        hv = (hv ^ (hv >> 29) ^ load64(v + 4)) * 0x94d049bb133111ebull;
-        h = (uint32_t)(hv >> shift);
+        uint32_t h = hash_bits(v, shift), id;
         while ((id = t[h]) != 0) {
             if (same(vtx + (size_t)(lo + (int)id - 1) * VW, v)) break;
             h = (h + 1) & mask;

@@ -286,6 +286,10 @@ void fpgl_raster_pos(float x, float y, float z, float w);
  * applied to an RGBA colour or a depth value (not clamped). */
 int fpgl_transfer_on(const fpgl_ctx *c, int depth);
 void fpgl_transfer_color(const fpgl_ctx *c, float rgba[4]);
+/* Components of a pixel format and where each goes: 0 R, 1 G, 2 B, 3 A,
+ * 4 luminance, 5 depth; returns the count, 0 for a format that is not
+ * GL's, -1 for GL's not implemented (glraster.c). */
+int fpgl_format_layout(GLenum format, int dst[4]);
 /* Unpack a w x h bitmap from client memory by the unpack state
  * (alignment, row length, skips, LSB first) into one byte per pixel, 0 or
  * 1, rows as given (glraster.c; glBitmap, glPolygonStipple). */

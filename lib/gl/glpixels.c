@@ -82,6 +82,23 @@ void fpgl_glPixelStoref(GLenum p, GLfloat v)
     fpgl_glPixelStorei(p, (GLint)(v + (v >= 0 ? 0.5f : -0.5f)));
 }
 
+/* n bytes of one component from src to d, reversed with
+ * GL_PACK_SWAP_BYTES (swap). */
+static void put_bytes(uint8_t *d, const void *src, size_t n, int swap)
+{
+    const uint8_t *t = (const uint8_t *)src;
+    size_t k;
+    if (!swap) { memcpy(d, t, n); return; }
+    for (k = 0; k < n; k++) d[k] = t[n - 1 - k];
+}
+
+/* The transfer's result as 32 bits: round half up in double. */
+static void put_u32_up(uint8_t *d, float v, int swap)
+{
+    const uint32_t u = (uint32_t)(v * 4294967295.0 + 0.5);
+    put_bytes(d, &u, 4, swap);
+}
+
 /* One component of a packed pixel: a colour byte c (exact: c/255 in the
  * type, GL 1.1 table 4.7), or a float v in [0,1] (luminance, or a value
  * through the pixel transfer) rounded to nearest; floats as they are.
@@ -107,36 +124,12 @@ static void put_comp(uint8_t *d, GLenum type, int exact, uint8_t cb, float v, in
         memcpy(t, &u, 2);
         n = 2;
     }
-    if (swap) {
-        size_t k;
-        for (k = 0; k < n; k++) d[k] = t[n - 1 - k];
-    } else {
-        memcpy(d, t, n);
-    }
+    put_bytes(d, t, n, swap);
 }
 
 static float clamp01f(float v)
 {
     return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
-}
-
-/* The components of a colour format, in order: 0..3 R G B A, 4 luminance;
- * the count, or 0 for a format that is not a colour one. */
-static int colour_comps(GLenum format, int comp[4])
-{
-    switch (format) {
-    case GL_RGBA: comp[0] = 0; comp[1] = 1; comp[2] = 2; comp[3] = 3; return 4;
-    case GL_BGRA: comp[0] = 2; comp[1] = 1; comp[2] = 0; comp[3] = 3; return 4;
-    case GL_RGB: comp[0] = 0; comp[1] = 1; comp[2] = 2; return 3;
-    case GL_BGR: comp[0] = 2; comp[1] = 1; comp[2] = 0; return 3;
-    case GL_RED: comp[0] = 0; return 1;
-    case GL_GREEN: comp[0] = 1; return 1;
-    case GL_BLUE: comp[0] = 2; return 1;
-    case GL_ALPHA: comp[0] = 3; return 1;
-    case GL_LUMINANCE: comp[0] = 4; return 1;
-    case GL_LUMINANCE_ALPHA: comp[0] = 4; comp[1] = 3; return 2;
-    default: return 0;
-    }
 }
 
 void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GLenum type,
@@ -152,7 +145,8 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
     int xfer, swap;
     if (!c || !c->fp) return;
     if (w < 0 || h < 0) { fpgl_error(GL_INVALID_VALUE, "glReadPixels: negative size"); return; }
-    ncomp = colour_comps(format, comp);
+    ncomp = fpgl_format_layout(format, comp);   /* glraster.c's, as glDrawPixels */
+    if (ncomp < 0 || (ncomp > 0 && comp[0] == 5)) ncomp = 0;   /* colour formats only */
     if (format == GL_DEPTH_COMPONENT) {
         if (type != GL_FLOAT && type != GL_UNSIGNED_INT && type != GL_UNSIGNED_SHORT) {
             fpgl_error(GL_INVALID_ENUM, "glReadPixels: depth type %s not supported", fpgl_enum_str(type));
@@ -212,25 +206,17 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
                 float f;
                 if (xfer) {   /* scale and bias, clamped, then the type */
                     f = clamp01f(fpgl_transfer_depth(c, (float)(z / 4294967295.0)));
-                    if (type == GL_UNSIGNED_SHORT) {
-                        put_comp(d, type, 0, 0, f, swap);
-                    } else if (type == GL_UNSIGNED_INT) {
-                        uint32_t u = (uint32_t)(f * 4294967295.0 + 0.5);
-                        memcpy(d, &u, 4);
-                        if (swap) { uint8_t t = d[0]; d[0] = d[3]; d[3] = t; t = d[1]; d[1] = d[2]; d[2] = t; }
-                    } else {
-                        put_comp(d, type, 0, 0, f, swap);
-                    }
+                    if (type == GL_UNSIGNED_INT) put_u32_up(d, f, swap);
+                    else put_comp(d, type, 0, 0, f, swap);
                     continue;
                 }
                 if (type == GL_FLOAT) {
                     put_comp(d, type, 0, 0, (float)(z / 4294967295.0), swap);
+                } else if (type == GL_UNSIGNED_INT) {
+                    put_bytes(d, &z, 4, swap);
                 } else {
-                    uint8_t t[4];
-                    size_t n = type == GL_UNSIGNED_INT ? 4 : 2;
-                    if (n == 4) memcpy(t, &z, 4);
-                    else { uint16_t s16 = (uint16_t)(z >> 16); memcpy(t, &s16, 2); }
-                    for (k = 0; k < (int)n; k++) d[k] = swap ? t[n - 1 - k] : t[k];
+                    const uint16_t s16 = (uint16_t)(z >> 16);
+                    put_bytes(d, &s16, 2, swap);
                 }
             } else {
                 const uint8_t *s = col + (size_t)yy * (size_t)stride + 4 * (size_t)xx;
@@ -245,14 +231,7 @@ void fpgl_glReadPixels(GLint x, GLint y, GLsizei w, GLsizei h, GLenum format, GL
                     f[4] = clamp01f((f[0] + f[1]) + f[2]);
                     for (k = 0; k < ncomp; k++) {
                         if (type == GL_UNSIGNED_INT && comp[k] < 4) {
-                            /* the transfer's result to 32 bits, as before:
-                             * round half up in double */
-                            uint32_t u = (uint32_t)(f[comp[k]] * 4294967295.0 + 0.5);
-                            memcpy(d + 4 * k, &u, 4);
-                            if (swap) {
-                                uint8_t *q = d + 4 * k, t = q[0];
-                                q[0] = q[3]; q[3] = t; t = q[1]; q[1] = q[2]; q[2] = t;
-                            }
+                            put_u32_up(d + 4 * k, f[comp[k]], swap);
                         } else {
                             put_comp(d + cs * (size_t)k, type, 0, 0, f[comp[k]], swap);
                         }

@@ -399,8 +399,8 @@ void fpgl_glBitmap(GLsizei w, GLsizei h, GLfloat xo, GLfloat yo, GLfloat xm, GLf
 
 /* Components of a format: count, and where each goes (0 R, 1 G, 2 B, 3 A,
  * 4 luminance, 5 depth); 0 for a format that is not GL's, -1 for GL's
- * formats not implemented. */
-static int format_layout(GLenum format, int dst[4])
+ * formats not implemented (glDrawPixels; glReadPixels, glpixels.c). */
+int fpgl_format_layout(GLenum format, int dst[4])
 {
     switch (format) {
     case GL_RGBA: dst[0] = 0; dst[1] = 1; dst[2] = 2; dst[3] = 3; return 4;
@@ -616,7 +616,7 @@ void fpgl_glDrawPixels(GLsizei w, GLsizei h, GLenum format, GLenum type, const v
     if (!c || !c->fp) return;
     if (w < 0 || h < 0) { call_error(c, GL_INVALID_VALUE, "glDrawPixels: negative size"); return; }
     memset(&s, 0, sizeof s);
-    n = format_layout(format, s.dst);
+    n = fpgl_format_layout(format, s.dst);
     cs = type_size(type);
     if (n == 0 || cs == 0) {
         call_error(c, GL_INVALID_ENUM, "glDrawPixels: bad format %s or type %s",

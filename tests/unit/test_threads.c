@@ -586,13 +586,8 @@ static void large_render(int with_log, int w, int h, image *out)
         fp_vertex3f(ctx, 0.1f, 0.9f, -0.2f * (float)l);
         fp_end(ctx);
     }
-    out->color = (unsigned char *)malloc((size_t)w * h * 4);
-    out->depth = (uint32_t *)malloc((size_t)w * h * 4);
-    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)w * h * 4);
-    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)w * h * 4);
-    fp_get_stats(ctx, &out->st);
     FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "large_render: %s", fp_get_error_message(ctx));
-    fp_context_destroy(ctx);
+    ix_read_back(ctx, w, h, out);
 }
 
 static void large_cases(void)
@@ -646,13 +641,8 @@ static void polymode_render(int threads, fp_enum back, image *out)
         }
     }
     fp_end(ctx);
-    out->color = (unsigned char *)malloc((size_t)96 * 64 * 4);
-    out->depth = (uint32_t *)malloc((size_t)96 * 64 * 4);
-    memcpy(out->color, fp_color_buffer(ctx, NULL, NULL, NULL), (size_t)96 * 64 * 4);
-    memcpy(out->depth, fp_depth_buffer(ctx), (size_t)96 * 64 * 4);
-    fp_get_stats(ctx, &out->st);
     FPT_CHECK(fp_get_error(ctx) == FP_NO_ERROR, "polymode_render: %s", fp_get_error_message(ctx));
-    fp_context_destroy(ctx);
+    ix_read_back(ctx, 96, 64, out);
 }
 
 static void polymode_cases(void)
